@@ -1,0 +1,113 @@
+// Process-wide atom and functor tables.
+//
+// Writers take a mutex; readers index fixed-size chunks that are allocated once and never
+// moved, so atom_name() and functor_arity() need no lock.
+#include "onlooker/logic/atoms.hpp"
+
+#include <array>
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+namespace onlooker::logic {
+namespace {
+
+template <typename T>
+class ChunkedVector {
+ public:
+  static constexpr uint32_t kChunkBits = 12;
+  static constexpr uint32_t kChunkSize = 1u << kChunkBits;
+  static constexpr uint32_t kMaxChunks = 1u << 16;  // 268 million entries
+
+  const T& operator[](uint32_t i) const {
+    return chunks_[i >> kChunkBits].load(std::memory_order_acquire)[i & (kChunkSize - 1)];
+  }
+  uint32_t size() const { return size_.load(std::memory_order_acquire); }
+  // Caller holds the table's mutex.
+  uint32_t push(T value) {
+    uint32_t i = size_.load(std::memory_order_relaxed);
+    uint32_t c = i >> kChunkBits;
+    if (c >= kMaxChunks) throw std::length_error("too many atoms");
+    if (!chunks_[c].load(std::memory_order_relaxed)) {
+      owned_[c] = std::make_unique<T[]>(kChunkSize);
+      chunks_[c].store(owned_[c].get(), std::memory_order_release);
+    }
+    owned_[c][i & (kChunkSize - 1)] = std::move(value);
+    size_.store(i + 1, std::memory_order_release);
+    return i;
+  }
+
+ private:
+  std::unique_ptr<std::atomic<T*>[]> chunks_ = std::make_unique<std::atomic<T*>[]>(kMaxChunks);
+  std::unique_ptr<std::unique_ptr<T[]>[]> owned_ = std::make_unique<std::unique_ptr<T[]>[]>(kMaxChunks);
+  std::atomic<uint32_t> size_{0};
+};
+
+struct FunctorEntry {
+  Atom name;
+  uint32_t arity = 0;
+};
+
+struct Tables {
+  std::mutex mutex;
+  ChunkedVector<std::string_view> names;           // views into `storage`
+  std::unordered_map<std::string_view, uint32_t> by_name;
+  std::vector<std::unique_ptr<char[]>> storage;
+  ChunkedVector<FunctorEntry> functors;
+  std::unordered_map<uint64_t, uint32_t> functor_by_key;
+
+  Tables() {
+#define ONLOOKER_ATOM_INTERN(id, text) intern_locked(text);
+    ONLOOKER_FIXED_ATOMS(ONLOOKER_ATOM_INTERN)
+#undef ONLOOKER_ATOM_INTERN
+  }
+
+  uint32_t intern_locked(std::string_view name) {
+    auto it = by_name.find(name);
+    if (it != by_name.end()) return it->second;
+    auto copy = std::make_unique<char[]>(name.size() + 1);
+    std::copy(name.begin(), name.end(), copy.get());
+    copy[name.size()] = '\0';
+    std::string_view view(copy.get(), name.size());
+    storage.push_back(std::move(copy));
+    uint32_t id = names.push(view);
+    by_name.emplace(view, id);
+    return id;
+  }
+};
+
+Tables& tables() {
+  static Tables* t = new Tables();  // never destroyed: atoms outlive every engine
+  return *t;
+}
+
+}  // namespace
+
+Atom intern(std::string_view name) {
+  Tables& t = tables();
+  std::lock_guard lock(t.mutex);
+  return Atom{t.intern_locked(name)};
+}
+
+std::string_view atom_name(Atom a) { return tables().names[a.id]; }
+uint32_t atom_count() { return tables().names.size(); }
+
+Functor intern_functor(Atom name, uint32_t arity) {
+  Tables& t = tables();
+  uint64_t key = (uint64_t(name.id) << 32) | arity;
+  std::lock_guard lock(t.mutex);
+  auto it = t.functor_by_key.find(key);
+  if (it != t.functor_by_key.end()) return Functor{it->second};
+  uint32_t id = t.functors.push(FunctorEntry{name, arity});
+  t.functor_by_key.emplace(key, id);
+  return Functor{id};
+}
+
+Atom functor_name(Functor f) { return tables().functors[f.id].name; }
+uint32_t functor_arity(Functor f) { return tables().functors[f.id].arity; }
+uint32_t functor_count() { return tables().functors.size(); }
+
+}  // namespace onlooker::logic
