@@ -1,6 +1,6 @@
 # logic/: the Prolog engine (terms, reader, writer, solver, builtins), the JSON clause-set
 # codec and the ILP learner. No PCL here: `ilp` must start in milliseconds.
-file(GLOB ONLOOKER_LOGIC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB_RECURSE ONLOOKER_LOGIC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(onlooker_logic STATIC ${ONLOOKER_LOGIC_SOURCES})
 target_include_directories(onlooker_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
