@@ -63,6 +63,18 @@ struct Tables {
 #define ONLOOKER_ATOM_INTERN(id, text) intern_locked(text);
     ONLOOKER_FIXED_ATOMS(ONLOOKER_ATOM_INTERN)
 #undef ONLOOKER_ATOM_INTERN
+#define ONLOOKER_FUNCTOR_INTERN(id, atom, arity) intern_functor_locked(atoms::atom, arity);
+    ONLOOKER_FIXED_FUNCTORS(ONLOOKER_FUNCTOR_INTERN)
+#undef ONLOOKER_FUNCTOR_INTERN
+  }
+
+  uint32_t intern_functor_locked(Atom name, uint32_t arity) {
+    uint64_t key = (uint64_t(name.id) << 32) | arity;
+    auto it = functor_by_key.find(key);
+    if (it != functor_by_key.end()) return it->second;
+    uint32_t id = functors.push(FunctorEntry{name, arity});
+    functor_by_key.emplace(key, id);
+    return id;
   }
 
   uint32_t intern_locked(std::string_view name) {
@@ -97,13 +109,8 @@ uint32_t atom_count() { return tables().names.size(); }
 
 Functor intern_functor(Atom name, uint32_t arity) {
   Tables& t = tables();
-  uint64_t key = (uint64_t(name.id) << 32) | arity;
   std::lock_guard lock(t.mutex);
-  auto it = t.functor_by_key.find(key);
-  if (it != t.functor_by_key.end()) return Functor{it->second};
-  uint32_t id = t.functors.push(FunctorEntry{name, arity});
-  t.functor_by_key.emplace(key, id);
-  return Functor{id};
+  return Functor{t.intern_functor_locked(name, arity)};
 }
 
 Atom functor_name(Functor f) { return tables().functors[f.id].name; }

@@ -61,6 +61,27 @@ ONLOOKER_FIXED_ATOMS(ONLOOKER_ATOM_CONST)
 #undef ONLOOKER_ATOM_CONST
 }  // namespace atoms
 
+/// Functors interned right after the fixed atoms, with fixed ids.
+#define ONLOOKER_FIXED_FUNCTORS(X)                                                         \
+  X(dot2, dot, 2) X(comma2, comma, 2) X(semicolon2, semicolon, 2) X(arrow2, arrow, 2)     \
+  X(soft_arrow2, soft_arrow, 2) X(neck2, neck, 2) X(neck1, neck, 1) X(not1, not_provable, 1) \
+  X(call1, call, 1) X(error2, error, 2) X(slash2, slash, 2) X(minus2, minus, 2)           \
+  X(plus2, plus, 2) X(minus1, minus, 1) X(plus1, plus, 1) X(var1, var_functor, 1)         \
+  X(eq2, eq, 2) X(caret2, caret, 2) X(curly1, curly, 1) X(query1, query, 1)               \
+  X(dcg2, dcg_arrow, 2) X(bar2, bar, 2) X(catch3, catch_, 3) X(findall3, findall, 3)
+
+namespace functors {
+enum : uint32_t {
+#define ONLOOKER_FUNCTOR_ENUM(id, atom, arity) id##_id,
+  ONLOOKER_FIXED_FUNCTORS(ONLOOKER_FUNCTOR_ENUM)
+#undef ONLOOKER_FUNCTOR_ENUM
+  fixed_count
+};
+#define ONLOOKER_FUNCTOR_CONST(id, atom, arity) inline constexpr Functor id{id##_id};
+ONLOOKER_FIXED_FUNCTORS(ONLOOKER_FUNCTOR_CONST)
+#undef ONLOOKER_FUNCTOR_CONST
+}  // namespace functors
+
 }  // namespace onlooker::logic
 
 template <>
