@@ -1,0 +1,84 @@
+// The covering loop (Progol's): take the first positive not yet covered, saturate it,
+// search, keep the best clause, drop the positives it covers, repeat — per target
+// predicate, in modeh order. Under posonly (the default without negatives) a seeded random
+// sample drawn from the head modes' types stands in for the negatives (Muggleton 1996).
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "onlooker/logic/diagnostics.hpp"
+#include "onlooker/logic/learn/bottom.hpp"
+#include "onlooker/logic/learn/modes.hpp"
+#include "onlooker/logic/learn/prover.hpp"
+#include "onlooker/logic/learn/search.hpp"
+#include "onlooker/logic/learn/settings.hpp"
+
+namespace onlooker::logic::learn {
+
+/// A learning problem as data: bias, examples and settings; the background lives behind
+/// the BackgroundProver.
+struct Problem {
+  TermBank bank;
+  std::vector<Mode> modes;
+  std::vector<Determination> determinations;
+  std::vector<TermId> positives, negatives;  // ground atoms
+  std::vector<Location> positive_locs, negative_locs;
+  std::vector<PredKey> targets;              // restrict to these (Progol's generalise/1); empty = all modeh
+  Settings settings;
+};
+
+/// One clause of a learned theory with its statistics.
+struct LearnedClause {
+  Clause clause;
+  std::string text;         // Prolog, variables A, B, ... in order of appearance
+  PredKey target;
+  size_t positives = 0;     // positives covered when it was found (not covered by earlier clauses)
+  size_t negatives = 0;     // negatives covered (posonly: random examples)
+  size_t length = 0;        // literals, head included
+  double score = 0;
+  std::string seed;         // the example whose bottom clause it came from
+  uint64_t nodes = 0;       // clauses evaluated in its search
+  size_t bottom_literals = 0;
+};
+
+struct Theory {
+  std::vector<LearnedClause> clauses;
+  std::vector<TermId> uncovered;  // positives no clause covers
+  EvalFn evalfn = EvalFn::PosOnly;
+  size_t positives = 0, negatives = 0, random = 0;
+  uint64_t nodes = 0, limit_proofs = 0, background_calls = 0;
+  double seconds = 0;
+  std::vector<std::string> notes;  // limits hit, truncations: shown to the user
+};
+
+/// Checks the problem against the background (modes naming unknown predicates, missing
+/// modeh, contradictory examples, ...). Errors make learning impossible; warnings do not.
+bool check_problem(const Problem& problem, BackgroundProver& prover, Diagnostics& diags);
+
+/// Draws the posonly random sample for `target`: `count` atoms from its head modes, each
+/// place filled from its type's domain (type predicate answers plus the terms the positives
+/// hold there), with a splitmix64 generator seeded by `seed`.
+std::vector<TermId> random_examples(Problem& problem, PredKey target, uint64_t count,
+                                    uint64_t seed, BackgroundProver& prover);
+
+/// Closed-world negatives for `target`: every tuple of its head modes' type domains that is
+/// not a positive, up to `cap`, in a fixed order.
+std::vector<TermId> closed_world_negatives(Problem& problem, PredKey target, size_t cap,
+                                           BackgroundProver& prover);
+
+/// Learns a theory. `trace`, when set, receives bottom clauses and the search.
+Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& tester,
+             std::ostream* trace = nullptr);
+
+/// The theory as Prolog text: a header comment, each clause after a statistics comment,
+/// then the uncovered positives as comments.
+std::string theory_to_prolog(const Theory& t, const Problem& problem);
+/// The theory as JSON ({"format": "onlooker-theory", "version": 1, ...}).
+std::string theory_to_json(const Theory& t, const Problem& problem);
+/// One line for stderr: clauses, examples covered, nodes, time.
+std::string theory_summary(const Theory& t);
+
+}  // namespace onlooker::logic::learn

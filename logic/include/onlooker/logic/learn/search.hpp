@@ -1,0 +1,58 @@
+// The search for the best clause: the lattice of ordered subsets of a bottom clause's body
+// (each literal's + inputs bound by the head or an earlier literal), explored best-first
+// with branch-and-bound on the refinement bound of score.hpp, under the nodes,
+// clauselength and searchtime limits, ties broken by score, then length, then literal order.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "onlooker/logic/learn/bottom.hpp"
+#include "onlooker/logic/learn/prover.hpp"
+#include "onlooker/logic/learn/score.hpp"
+
+namespace onlooker::logic::learn {
+
+struct SearchOptions {
+  ScoreContext score;
+  uint32_t clauselength = 4;   // head included
+  uint64_t nodes = 5000;
+  uint64_t noise = 0;          // not applied to posonly's random examples
+  double minacc = 0;           // not applied to posonly
+  uint64_t minpos = 1;
+  double searchtime = 0;       // seconds; 0 = none
+  std::ostream* trace = nullptr;
+};
+
+/// A clause of the lattice: chosen bottom-clause body literals, increasing indices.
+struct Candidate {
+  std::vector<uint32_t> literals;
+  TestResult result;
+  double score = 0;
+};
+
+struct SearchResult {
+  std::optional<Candidate> best;
+  uint64_t nodes = 0;           // clauses evaluated (each tested once)
+  uint64_t limit_proofs = 0;    // proofs a limit stopped, over all nodes
+  bool node_limit = false;      // stopped by `nodes`
+  bool time_limit = false;      // stopped by `searchtime`
+};
+
+/// The clause made of the bottom clause's head and the chosen body literals.
+Clause candidate_clause(const BottomClause& bottom, std::span<const uint32_t> literals);
+
+/// Searches for the best acceptable clause over positives `pos` and negatives `neg` (the
+/// random sample under posonly). Acceptable: head outputs bound, p >= minpos, and (unless
+/// posonly) n <= noise and p/(p+n) >= minacc.
+SearchResult search_clause(const BottomClause& bottom, std::span<const TermId> pos,
+                           std::span<const TermId> neg, CoverageTester& tester,
+                           const TermBank& bank, const SearchOptions& options);
+
+/// Text of a clause with variables renamed A, B, C... in order of appearance.
+std::string clause_text(const Clause& c, const TermBank& bank);
+
+}  // namespace onlooker::logic::learn

@@ -1,0 +1,364 @@
+// Problem checks, example sampling, the covering loop and the theory's text form.
+#include "onlooker/logic/learn/learner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <ostream>
+#include <set>
+
+namespace onlooker::logic::learn {
+
+namespace {
+
+std::vector<PredKey> target_preds(const Problem& p) {
+  std::vector<PredKey> out;
+  for (const Mode& m : p.modes) {
+    if (!m.head) continue;
+    if (std::find(out.begin(), out.end(), m.pred) != out.end()) continue;
+    if (!p.targets.empty() && std::find(p.targets.begin(), p.targets.end(), m.pred) == p.targets.end())
+      continue;
+    out.push_back(m.pred);
+  }
+  return out;
+}
+
+// splitmix64: a tiny generator whose output is the same on every platform and library.
+struct SplitMix {
+  uint64_t s;
+  uint64_t next() {
+    uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  size_t below(size_t n) { return static_cast<size_t>(next() % n); }
+};
+
+void sort_unique(std::vector<TermId>& v, const TermBank& bank) {
+  std::sort(v.begin(), v.end(), [&](TermId a, TermId b) { return bank.compare(a, b) < 0; });
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+// The domain of each place of a head mode: the type predicate's answers plus the terms
+// positives hold at that place.
+std::vector<std::vector<TermId>> place_domains(Problem& problem, const Mode& m,
+                                               BackgroundProver& prover,
+                                               std::map<uint32_t, std::vector<TermId>>& type_cache) {
+  std::vector<std::vector<TermId>> dom(m.places.size());
+  for (size_t k = 0; k < m.places.size(); ++k) {
+    Atom type = m.places[k].type;
+    auto it = type_cache.find(type.id);
+    if (it == type_cache.end()) {
+      std::vector<TermId> d;
+      if (prover.defined({type, 1})) {
+        CallAnswers a = prover.call(Pat::structure(type, {Pat::var(0)}), 1, 100000, problem.bank);
+        for (const auto& row : a.rows) d.push_back(row[0]);
+      }
+      it = type_cache.emplace(type.id, std::move(d)).first;
+    }
+    dom[k] = it->second;
+  }
+  for (TermId e : problem.positives) {
+    std::vector<TermId> vals(m.places.size(), UINT32_MAX);
+    if (!match(m.templ, e, problem.bank, vals)) continue;
+    for (size_t k = 0; k < vals.size(); ++k) dom[k].push_back(vals[k]);
+  }
+  for (auto& d : dom) sort_unique(d, problem.bank);
+  return dom;
+}
+
+std::string fmt(double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+}  // namespace
+
+bool check_problem(const Problem& problem, BackgroundProver& prover, Diagnostics& diags) {
+  size_t errors_before = diags.error_count();
+  bool any_head = false;
+  std::set<uint32_t> warned_types;
+  for (const Mode& m : problem.modes) {
+    any_head = any_head || m.head;
+    if (!m.head && !prover.defined(m.pred))
+      diags.error(m.loc, "mode " + m.text + " names " + pred_text(m.pred) +
+                             ", which the background knowledge does not define");
+    if (!m.head) continue;
+    for (const Place& pl : m.places) {
+      if (warned_types.count(pl.type.id) || prover.defined({pl.type, 1})) continue;
+      warned_types.insert(pl.type.id);
+      diags.warning(m.loc, "type '" + std::string(atom_name(pl.type)) + "' of " + m.text +
+                               " has no type predicate " + atom_text(atom_name(pl.type)) +
+                               "/1; its domain is the terms the examples hold there");
+    }
+  }
+  if (!any_head) diags.error({}, "no modeh declaration: nothing to learn (add :- modeh(Recall, Template).)");
+  for (const Determination& d : problem.determinations)
+    if (!prover.defined(d.body) &&
+        std::none_of(problem.modes.begin(), problem.modes.end(),
+                     [&](const Mode& m) { return m.head && m.pred == d.body; }))
+      diags.error(d.loc, "determination names " + pred_text(d.body) +
+                             ", which the background knowledge does not define");
+  std::set<TermId> pos(problem.positives.begin(), problem.positives.end());
+  for (size_t k = 0; k < problem.negatives.size(); ++k)
+    if (pos.count(problem.negatives[k]))
+      diags.error(k < problem.negative_locs.size() ? problem.negative_locs[k] : Location{},
+                  "contradictory examples: " + problem.bank.text(problem.negatives[k]) +
+                      " is both a positive and a negative example");
+  for (PredKey t : target_preds(problem)) {
+    bool has = std::any_of(problem.positives.begin(), problem.positives.end(),
+                           [&](TermId e) { return pred_of_term(e, problem.bank) == t; });
+    if (!has) diags.warning({}, "no positive examples of " + pred_text(t) + "; nothing to learn for it");
+  }
+  if (problem.positives.empty()) diags.error({}, "no positive examples: facts of the modeh predicates are the positives");
+  for (size_t k = 0; k < problem.positives.size(); ++k) {
+    TermId e = problem.positives[k];
+    bool matched = false;
+    for (const Mode& m : problem.modes) {
+      if (!m.head) continue;
+      std::vector<TermId> vals(m.places.size(), UINT32_MAX);
+      matched = matched || match(m.templ, e, problem.bank, vals);
+    }
+    if (!matched)
+      diags.warning(k < problem.positive_locs.size() ? problem.positive_locs[k] : Location{},
+                    "positive example " + problem.bank.text(e) + " matches no modeh template");
+  }
+  return diags.error_count() == errors_before;
+}
+
+std::vector<TermId> random_examples(Problem& problem, PredKey target, uint64_t count,
+                                    uint64_t seed, BackgroundProver& prover) {
+  std::vector<const Mode*> heads;
+  for (const Mode& m : problem.modes)
+    if (m.head && m.pred == target) heads.push_back(&m);
+  std::vector<TermId> out;
+  if (heads.empty()) return out;
+  std::map<uint32_t, std::vector<TermId>> cache;
+  std::vector<std::vector<std::vector<TermId>>> doms;
+  for (const Mode* m : heads) doms.push_back(place_domains(problem, *m, prover, cache));
+  SplitMix rng{seed ^ 0x6f6e6c6f6f6b6572ULL};
+  for (uint64_t n = 0; n < count; ++n) {
+    size_t h = heads.size() == 1 ? 0 : rng.below(heads.size());
+    std::vector<TermId> vals(heads[h]->places.size());
+    bool ok = true;
+    for (size_t k = 0; k < vals.size(); ++k) {
+      if (doms[h][k].empty()) { ok = false; break; }
+      vals[k] = doms[h][k][rng.below(doms[h][k].size())];
+    }
+    if (!ok) break;
+    out.push_back(instantiate(heads[h]->templ, vals, problem.bank));
+  }
+  return out;
+}
+
+std::vector<TermId> closed_world_negatives(Problem& problem, PredKey target, size_t cap,
+                                           BackgroundProver& prover) {
+  std::set<TermId> pos(problem.positives.begin(), problem.positives.end());
+  std::set<TermId> seen;
+  std::vector<TermId> out;
+  std::map<uint32_t, std::vector<TermId>> cache;
+  for (const Mode& m : problem.modes) {
+    if (!m.head || !(m.pred == target)) continue;
+    auto dom = place_domains(problem, m, prover, cache);
+    if (std::any_of(dom.begin(), dom.end(), [](const auto& d) { return d.empty(); })) continue;
+    std::vector<size_t> idx(dom.size(), 0);
+    std::vector<TermId> vals(dom.size());
+    while (out.size() < cap) {
+      for (size_t k = 0; k < dom.size(); ++k) vals[k] = dom[k][idx[k]];
+      TermId e = instantiate(m.templ, vals, problem.bank);
+      if (!pos.count(e) && seen.insert(e).second) out.push_back(e);
+      size_t q = dom.size();
+      bool done = true;
+      while (q > 0) {
+        --q;
+        if (++idx[q] < dom[q].size()) { done = false; break; }
+        idx[q] = 0;
+      }
+      if (done) break;
+    }
+  }
+  return out;
+}
+
+Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& tester,
+             std::ostream* trace) {
+  auto t0 = std::chrono::steady_clock::now();
+  const Settings& s = problem.settings;
+  Theory th;
+  bool have_negatives = !problem.negatives.empty() || s.closed_world;
+  th.evalfn = s.evalfn ? *s.evalfn : (have_negatives ? EvalFn::Compression : EvalFn::PosOnly);
+
+  SaturationOptions so;
+  so.i = s.i;
+  so.recall_star = s.recall_star;
+
+  for (PredKey target : target_preds(problem)) {
+    std::vector<TermId> pos;
+    std::set<TermId> seen;
+    for (TermId e : problem.positives)
+      if (pred_of_term(e, problem.bank) == target && seen.insert(e).second) pos.push_back(e);
+    if (pos.empty()) continue;
+    th.positives += pos.size();
+
+    std::vector<TermId> neg;
+    if (th.evalfn == EvalFn::PosOnly) {
+      neg = random_examples(problem, target, s.gsamplesize, s.seed, prover);
+      th.random += neg.size();
+    } else {
+      std::set<TermId> nseen;
+      for (TermId e : problem.negatives)
+        if (pred_of_term(e, problem.bank) == target && nseen.insert(e).second) neg.push_back(e);
+      if (s.closed_world)
+        for (TermId e : closed_world_negatives(problem, target, s.max_negatives, prover))
+          if (nseen.insert(e).second) neg.push_back(e);
+      th.negatives += neg.size();
+    }
+
+    std::vector<const Mode*> heads, body;
+    bool restricted = std::any_of(problem.determinations.begin(), problem.determinations.end(),
+                                  [&](const Determination& d) { return d.target == target; });
+    for (const Mode& m : problem.modes) {
+      if (m.head) {
+        if (m.pred == target) heads.push_back(&m);
+        continue;
+      }
+      if (restricted &&
+          std::none_of(problem.determinations.begin(), problem.determinations.end(),
+                       [&](const Determination& d) { return d.target == target && d.body == m.pred; }))
+        continue;
+      body.push_back(&m);
+    }
+    bool recursive = std::any_of(body.begin(), body.end(), [&](const Mode* m) { return m->pred == target; });
+
+    SearchOptions opt;
+    opt.score.fn = th.evalfn;
+    opt.score.random_total = static_cast<double>(neg.size());
+    double total = static_cast<double>(pos.size() + neg.size());
+    opt.score.prior = total > 0 ? static_cast<double>(pos.size()) / total : 0.5;
+    opt.score.m = s.mestimate_m;
+    opt.clauselength = s.clauselength;
+    opt.nodes = s.nodes;
+    opt.noise = s.noise;
+    opt.minacc = s.minacc;
+    opt.minpos = s.minpos;
+    opt.searchtime = s.searchtime;
+    opt.trace = trace;
+
+    if (trace)
+      *trace << "% target " << pred_text(target) << ": " << pos.size() << " positives, "
+             << neg.size() << (th.evalfn == EvalFn::PosOnly ? " random" : " negative")
+             << " examples, evalfn " << evalfn_name(th.evalfn) << "\n";
+
+    std::vector<TermId> remaining = pos;
+    while (!remaining.empty()) {
+      TermId seed = remaining.front();
+      std::optional<BottomClause> bottom;
+      for (const Mode* h : heads) {
+        bottom = saturate(seed, *h, body, prover, problem.bank, so);
+        if (bottom) break;
+      }
+      if (!bottom) {
+        th.uncovered.push_back(seed);
+        remaining.erase(remaining.begin());
+        continue;
+      }
+      th.background_calls += bottom->calls;
+      if (bottom->truncated)
+        th.notes.push_back("bottom clause of " + problem.bank.text(seed) +
+                           " truncated at " + std::to_string(bottom->body.size()) + " literals");
+      if (bottom->limit_hits)
+        th.notes.push_back(std::to_string(bottom->limit_hits) + " background calls for " +
+                           problem.bank.text(seed) + " stopped at a proof limit");
+      for (const auto& e : bottom->errors)
+        th.notes.push_back("a background call for " + problem.bank.text(seed) + " raised " + e);
+      if (trace)
+        *trace << "% seed " << problem.bank.text(seed) << ", bottom clause ("
+               << bottom->body.size() << " literals, " << bottom->calls << " calls):\n% "
+               << [&] {
+                    std::string t = bottom_text(*bottom, problem.bank), o;
+                    for (char c : t) { o += c; if (c == '\n') o += "% "; }
+                    return o;
+                  }()
+               << "\n";
+      SearchResult r = search_clause(*bottom, remaining, neg, tester, problem.bank, opt);
+      th.nodes += r.nodes;
+      th.limit_proofs += r.limit_proofs;
+      if (r.node_limit)
+        th.notes.push_back("search from " + problem.bank.text(seed) + " stopped at nodes=" +
+                           std::to_string(s.nodes));
+      if (r.time_limit)
+        th.notes.push_back("search from " + problem.bank.text(seed) + " stopped at searchtime");
+      bool seed_covered = false;
+      if (r.best)
+        for (uint32_t k : r.best->result.pos) seed_covered = seed_covered || k == 0;
+      if (!r.best || !seed_covered) {
+        th.uncovered.push_back(seed);
+        remaining.erase(remaining.begin());
+        continue;
+      }
+      LearnedClause lc;
+      lc.clause = candidate_clause(*bottom, r.best->literals);
+      lc.text = clause_text(lc.clause, problem.bank);
+      lc.target = target;
+      lc.positives = r.best->result.p();
+      lc.negatives = r.best->result.n();
+      lc.length = r.best->literals.size() + 1;
+      lc.score = r.best->score;
+      lc.seed = problem.bank.text(seed);
+      lc.nodes = r.nodes;
+      lc.bottom_literals = bottom->body.size();
+      if (trace) *trace << "% accepted: " << lc.text << "\n";
+      std::vector<bool> drop(remaining.size(), false);
+      for (uint32_t k : r.best->result.pos) drop[k] = true;
+      std::vector<TermId> next;
+      for (size_t k = 0; k < remaining.size(); ++k)
+        if (!drop[k]) next.push_back(remaining[k]);
+      remaining = std::move(next);
+      if (recursive) prover.add_to_background(lc.clause, problem.bank);
+      th.clauses.push_back(std::move(lc));
+    }
+  }
+  th.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return th;
+}
+
+std::string theory_to_prolog(const Theory& t, const Problem& problem) {
+  std::string out = "% learned by ilp learn: evalfn " + std::string(evalfn_name(t.evalfn));
+  if (t.evalfn == EvalFn::PosOnly)
+    out += ", " + std::to_string(t.random) + " random examples (seed " +
+           std::to_string(problem.settings.seed) + ")";
+  else
+    out += ", " + std::to_string(t.negatives) + " negative examples";
+  size_t covered = t.positives - std::min(t.positives, t.uncovered.size());
+  out += "; " + std::to_string(covered) + " of " + std::to_string(t.positives) +
+         " positives covered\n";
+  for (const LearnedClause& c : t.clauses) {
+    out += "% pos " + std::to_string(c.positives) + ", " +
+           (t.evalfn == EvalFn::PosOnly ? "random " : "neg ") + std::to_string(c.negatives) +
+           ", length " + std::to_string(c.length) + ", score " + fmt(c.score) + ", nodes " +
+           std::to_string(c.nodes) + ", seed " + c.seed + "\n";
+    out += c.text + "\n";
+  }
+  if (!t.uncovered.empty()) {
+    out += "% uncovered positives (" + std::to_string(t.uncovered.size()) + "):\n";
+    for (TermId e : t.uncovered) out += "%   " + problem.bank.text(e) + ".\n";
+  }
+  for (const std::string& n : t.notes) out += "% note: " + n + "\n";
+  return out;
+}
+
+std::string theory_summary(const Theory& t) {
+  size_t covered = t.positives - std::min(t.positives, t.uncovered.size());
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "ilp learn: %zu clause%s, %zu/%zu positives covered, %llu nodes, %s, %.3f s",
+                t.clauses.size(), t.clauses.size() == 1 ? "" : "s", covered, t.positives,
+                static_cast<unsigned long long>(t.nodes), std::string(evalfn_name(t.evalfn)).c_str(),
+                t.seconds);
+  return buf;
+}
+
+}  // namespace onlooker::logic::learn

@@ -1,0 +1,242 @@
+// Best-first branch-and-bound over the subsets of a bottom clause's body.
+#include "onlooker/logic/learn/search.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <ostream>
+#include <queue>
+
+namespace onlooker::logic::learn {
+
+Clause candidate_clause(const BottomClause& bottom, std::span<const uint32_t> literals) {
+  Clause c;
+  c.head = bottom.head;
+  c.body.reserve(literals.size());
+  for (uint32_t k : literals) c.body.push_back(bottom.body[k].atom);
+  return c;
+}
+
+std::string clause_text(const Clause& c, const TermBank& bank) {
+  std::vector<uint32_t> order;
+  pattern_vars(c.head, order);
+  for (const Pat& b : c.body) pattern_vars(b, order);
+  uint32_t top = 0;
+  for (uint32_t v : order) top = std::max(top, v + 1);
+  std::vector<std::string> names(top);
+  for (size_t k = 0; k < order.size(); ++k) names[order[k]] = var_letter_name(static_cast<uint32_t>(k));
+  std::string out = pattern_text(c.head, bank, names);
+  if (!c.body.empty()) {
+    out += " :- ";
+    for (size_t k = 0; k < c.body.size(); ++k) {
+      if (k) out += ", ";
+      out += pattern_text(c.body[k], bank, names);
+    }
+  }
+  return out + ".";
+}
+
+namespace {
+
+constexpr double kEps = 1e-9;
+
+struct Node {
+  std::vector<uint32_t> lits;
+  TestResult res;
+  double score = 0, bound = 0, priority = 0;
+  uint64_t seq = 0;
+  std::vector<bool> bound_vars;
+  bool acceptable = false;
+};
+
+// True when a is a better clause than b: higher score, then fewer literals, then the
+// lexicographically smaller literal list (earlier bottom-clause literals).
+bool better(const Node& a, const Node& b) {
+  if (a.score > b.score + kEps) return true;
+  if (a.score < b.score - kEps) return false;
+  if (a.lits.size() != b.lits.size()) return a.lits.size() < b.lits.size();
+  return a.lits < b.lits;
+}
+
+class Searcher {
+ public:
+  Searcher(const BottomClause& b, std::span<const TermId> pos, std::span<const TermId> neg,
+           CoverageTester& tester, const TermBank& bank, const SearchOptions& o)
+      : b_(b), pos_(pos), neg_(neg), tester_(tester), bank_(bank), o_(o) {}
+
+  SearchResult run() {
+    start_ = std::chrono::steady_clock::now();
+    if (o_.trace) *o_.trace << "% search: " << pos_.size() << " positives, " << neg_.size()
+                            << (o_.score.fn == EvalFn::PosOnly ? " random" : " negative")
+                            << " examples\n";
+    Node root;
+    root.bound_vars.assign(b_.var_count(), false);
+    for (uint32_t v : b_.head_inputs) root.bound_vars[v] = true;
+    std::vector<uint32_t> all_pos(pos_.size()), all_neg(neg_.size());
+    for (uint32_t k = 0; k < all_pos.size(); ++k) all_pos[k] = k;
+    for (uint32_t k = 0; k < all_neg.size(); ++k) all_neg[k] = k;
+    evaluate(root, all_pos, all_neg);
+    consider(root);
+    auto cmp = [this](uint32_t x, uint32_t y) {  // priority_queue: true = x after y
+      const Node& a = nodes_[x];
+      const Node& c = nodes_[y];
+      if (a.priority != c.priority) return a.priority < c.priority;
+      if (a.score != c.score) return a.score < c.score;
+      if (a.lits.size() != c.lits.size()) return a.lits.size() > c.lits.size();
+      return a.seq > c.seq;
+    };
+    std::priority_queue<uint32_t, std::vector<uint32_t>, decltype(cmp)> open(cmp);
+    nodes_.push_back(std::move(root));
+    if (expandable(nodes_[0])) open.push(0);
+    while (!open.empty() && !stop_) {
+      uint32_t ni = open.top();
+      open.pop();
+      if (best_ && nodes_[ni].bound <= best_->score + kEps) continue;
+      expand(ni, open);
+    }
+    SearchResult r;
+    r.nodes = evaluated_;
+    r.limit_proofs = limit_proofs_;
+    r.node_limit = node_limit_;
+    r.time_limit = time_limit_;
+    if (best_) {
+      Candidate c;
+      c.literals = best_->lits;
+      c.result = best_->res;
+      c.score = best_->score;
+      r.best = std::move(c);
+    }
+    return r;
+  }
+
+ private:
+  bool expandable(const Node& n) const {
+    if (n.res.p() == 0) return false;
+    if (n.lits.size() + 2 > o_.clauselength) return false;
+    return !best_ || n.bound > best_->score + kEps;
+  }
+
+  // Progol's h: the fewest further literals needed to bind every head output.
+  size_t needed(const Node& n) const {
+    std::vector<bool> have = n.bound_vars;
+    size_t layers = 0;
+    while (true) {
+      bool all = true;
+      for (uint32_t v : b_.head_outputs) all = all && have[v];
+      if (all) return layers;
+      std::vector<bool> next = have;
+      bool grew = false;
+      for (const BottomLiteral& l : b_.body) {
+        bool ok = true;
+        for (uint32_t v : l.inputs) ok = ok && have[v];
+        if (!ok) continue;
+        for (uint32_t v : l.outputs)
+          if (!next[v]) { next[v] = true; grew = true; }
+      }
+      if (!grew) return 1000;  // cannot be completed
+      have = std::move(next);
+      ++layers;
+    }
+  }
+
+  void evaluate(Node& n, const std::vector<uint32_t>& pos_idx, const std::vector<uint32_t>& neg_idx) {
+    Clause c = candidate_clause(b_, n.lits);
+    std::vector<TermId> ex;
+    ex.reserve(pos_idx.size() + neg_idx.size());
+    for (uint32_t k : pos_idx) ex.push_back(pos_[k]);
+    for (uint32_t k : neg_idx) ex.push_back(neg_[k]);
+    proofs_.clear();
+    if (!ex.empty()) tester_.test(c, ex, proofs_);
+    n.res = TestResult{};
+    for (size_t k = 0; k < ex.size(); ++k) {
+      if (proofs_[k] == Proof::Limit) ++n.res.limits;
+      if (proofs_[k] != Proof::Proved) continue;
+      if (k < pos_idx.size()) n.res.pos.push_back(pos_idx[k]);
+      else n.res.neg.push_back(neg_idx[k - pos_idx.size()]);
+    }
+    limit_proofs_ += n.res.limits;
+    ++evaluated_;
+    n.seq = evaluated_;
+    size_t h = needed(n);
+    n.acceptable = h == 0;
+    size_t body = n.lits.size();
+    n.score = clause_score(o_.score, n.res.p(), n.res.n(), body);
+    n.bound = refinement_bound(o_.score, n.res.p(), body, std::max<size_t>(1, h));
+    n.priority = node_priority(o_.score, n.res.p(), n.res.n(), body, h);
+    if (o_.trace) {
+      *o_.trace << "%   [" << evaluated_ << "] " << clause_text(c, bank_) << "  p=" << n.res.p()
+                << " n=" << n.res.n();
+      if (n.res.limits) *o_.trace << " limits=" << n.res.limits;
+      *o_.trace << " score=" << n.score << (n.acceptable ? "" : " (incomplete)") << "\n";
+    }
+  }
+
+  void consider(const Node& n) {
+    if (!n.acceptable || n.res.p() < o_.minpos || n.res.p() == 0) return;
+    if (o_.score.fn != EvalFn::PosOnly) {
+      if (n.res.n() > o_.noise) return;
+      double acc = static_cast<double>(n.res.p()) / static_cast<double>(n.res.p() + n.res.n());
+      if (acc + kEps < o_.minacc) return;
+    }
+    if (!std::isfinite(n.score)) return;
+    if (!best_ || better(n, *best_)) {
+      best_ = n;
+      if (o_.trace) *o_.trace << "%   best so far: [" << n.seq << "] score=" << n.score << "\n";
+    }
+  }
+
+  bool out_of_time() {
+    if (o_.searchtime <= 0) return false;
+    double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    return s > o_.searchtime;
+  }
+
+  template <typename Q>
+  void expand(uint32_t ni, Q& open) {
+    uint32_t first = nodes_[ni].lits.empty() ? 0 : nodes_[ni].lits.back() + 1;
+    for (uint32_t j = first; j < b_.body.size(); ++j) {
+      const Node& parent = nodes_[ni];
+      const BottomLiteral& l = b_.body[j];
+      bool ok = true;
+      for (uint32_t v : l.inputs) ok = ok && parent.bound_vars[v];
+      if (!ok) continue;
+      if (evaluated_ >= o_.nodes) { node_limit_ = stop_ = true; return; }
+      if (out_of_time()) { time_limit_ = stop_ = true; return; }
+      Node child;
+      child.lits = parent.lits;
+      child.lits.push_back(j);
+      child.bound_vars = parent.bound_vars;
+      for (uint32_t v : l.outputs) child.bound_vars[v] = true;
+      // A refinement covers a subset of what its parent covers: test only those.
+      std::vector<uint32_t> pos_idx = parent.res.pos, neg_idx = parent.res.neg;
+      evaluate(child, pos_idx, neg_idx);
+      consider(child);
+      if (expandable(child)) {
+        nodes_.push_back(std::move(child));
+        open.push(static_cast<uint32_t>(nodes_.size() - 1));
+      }
+    }
+  }
+
+  const BottomClause& b_;
+  std::span<const TermId> pos_, neg_;
+  CoverageTester& tester_;
+  const TermBank& bank_;
+  const SearchOptions& o_;
+  std::vector<Node> nodes_;
+  std::optional<Node> best_;
+  std::vector<Proof> proofs_;
+  uint64_t evaluated_ = 0, limit_proofs_ = 0;
+  bool stop_ = false, node_limit_ = false, time_limit_ = false;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+SearchResult search_clause(const BottomClause& bottom, std::span<const TermId> pos,
+                           std::span<const TermId> neg, CoverageTester& tester,
+                           const TermBank& bank, const SearchOptions& options) {
+  Searcher s(bottom, pos, neg, tester, bank, options);
+  return s.run();
+}
+
+}  // namespace onlooker::logic::learn

@@ -1,0 +1,179 @@
+// The settings table and its parser: one place that says what each setting means, what
+// values it takes and what it defaults to.
+#include "onlooker/logic/learn/settings.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+namespace onlooker::logic::learn {
+
+std::string_view evalfn_name(EvalFn f) {
+  switch (f) {
+    case EvalFn::Coverage: return "coverage";
+    case EvalFn::Compression: return "compression";
+    case EvalFn::PosOnly: return "posonly";
+    case EvalFn::Laplace: return "laplace";
+    case EvalFn::MEstimate: return "mestimate";
+  }
+  return "?";
+}
+
+const std::vector<SettingDef>& setting_defs() {
+  static const std::vector<SettingDef> defs = {
+      {"i", "", "integer 0..10", "variable depth: layers of modeb calls in the bottom clause"},
+      {"clauselength", "c", "integer 1..20", "most literals in a clause, head included"},
+      {"nodes", "", "integer >= 1", "most candidate clauses evaluated in one search"},
+      {"noise", "", "integer >= 0", "most negative examples an accepted clause may cover"},
+      {"minacc", "", "float 0..1", "least accuracy p/(p+n) of an accepted clause"},
+      {"minpos", "", "integer >= 1", "least positive examples an accepted clause must cover"},
+      {"depth", "h", "integer 1..100000", "proof depth limit for background calls and coverage"},
+      {"resolutions", "r", "integer >= 1", "inference limit of one proof (a loop counts as a failed proof)"},
+      {"searchtime", "", "float >= 0", "seconds allowed for one clause search; 0 = unlimited"},
+      {"evalfn", "", "coverage|compression|posonly|laplace|mestimate|auto",
+       "clause score; auto = posonly when there are no negatives, else compression"},
+      {"gsamplesize", "", "integer 1..1000000", "random examples drawn from the head modes' types for posonly"},
+      {"seed", "", "integer >= 0", "seed of the random example generator (runs are reproducible)"},
+      {"recall_star", "", "integer >= 1", "answers taken from a call whose mode recall is *"},
+      {"threads", "", "integer 1..64", "threads testing coverage, one engine each"},
+      {"closed_world", "", "true|false", "take every type tuple that is not a positive as a negative"},
+      {"max_negatives", "", "integer >= 1", "cap on closed-world negatives"},
+      {"m", "", "float >= 0", "the m of the m-estimate"},
+  };
+  return defs;
+}
+
+namespace {
+
+std::string canonical_name(std::string_view name) {
+  for (const auto& d : setting_defs())
+    if (d.name == name || (!d.alias.empty() && d.alias == name)) return std::string(d.name);
+  return {};
+}
+
+std::optional<int64_t> parse_int(std::string_view v) {
+  int64_t x = 0;
+  auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+  if (ec != std::errc() || p != v.data() + v.size()) return std::nullopt;
+  return x;
+}
+
+std::optional<double> parse_float(std::string_view v) {
+  if (auto i = parse_int(v)) return static_cast<double>(*i);
+  double x = 0;
+  auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+  if (ec != std::errc() || p != v.data() + v.size() || !std::isfinite(x)) return std::nullopt;
+  return x;
+}
+
+std::string format_double(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  std::string s = buf;
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+const SettingDef& def_of(std::string_view canonical) {
+  for (const auto& d : setting_defs())
+    if (d.name == canonical) return d;
+  return setting_defs().front();
+}
+
+std::string domain_error(std::string_view name, std::string_view value) {
+  return "setting '" + std::string(name) + "' takes " + std::string(def_of(name).domain) +
+         ", not '" + std::string(value) + "'";
+}
+
+}  // namespace
+
+std::optional<std::string> setting_value(const Settings& s, std::string_view name) {
+  std::string n = canonical_name(name);
+  if (n.empty()) return std::nullopt;
+  if (n == "i") return std::to_string(s.i);
+  if (n == "clauselength") return std::to_string(s.clauselength);
+  if (n == "nodes") return std::to_string(s.nodes);
+  if (n == "noise") return std::to_string(s.noise);
+  if (n == "minacc") return format_double(s.minacc);
+  if (n == "minpos") return std::to_string(s.minpos);
+  if (n == "depth") return std::to_string(s.depth);
+  if (n == "resolutions") return std::to_string(s.resolutions);
+  if (n == "searchtime") return format_double(s.searchtime);
+  if (n == "evalfn") return s.evalfn ? std::string(evalfn_name(*s.evalfn)) : std::string("auto");
+  if (n == "gsamplesize") return std::to_string(s.gsamplesize);
+  if (n == "seed") return std::to_string(s.seed);
+  if (n == "recall_star") return std::to_string(s.recall_star);
+  if (n == "threads") return std::to_string(s.threads);
+  if (n == "closed_world") return s.closed_world ? "true" : "false";
+  if (n == "max_negatives") return std::to_string(s.max_negatives);
+  if (n == "m") return format_double(s.mestimate_m);
+  return std::nullopt;
+}
+
+std::string apply_setting(Settings& s, std::string_view name, std::string_view value) {
+  std::string n = canonical_name(name);
+  if (n.empty()) return "unknown setting '" + std::string(name) + "' (see `ilp settings`)";
+  auto int_in = [&](int64_t lo, int64_t hi, auto& field) -> std::string {
+    auto v = parse_int(value);
+    if (!v || *v < lo || *v > hi) return domain_error(n, value);
+    field = static_cast<std::remove_reference_t<decltype(field)>>(*v);
+    return {};
+  };
+  auto float_in = [&](double lo, double hi, double& field) -> std::string {
+    auto v = parse_float(value);
+    if (!v || *v < lo || *v > hi) return domain_error(n, value);
+    field = *v;
+    return {};
+  };
+  constexpr int64_t big = INT64_MAX;
+  if (n == "i") return int_in(0, 10, s.i);
+  if (n == "clauselength") return int_in(1, 20, s.clauselength);
+  if (n == "nodes") return int_in(1, big, s.nodes);
+  if (n == "noise") return int_in(0, big, s.noise);
+  if (n == "minacc") return float_in(0, 1, s.minacc);
+  if (n == "minpos") return int_in(1, big, s.minpos);
+  if (n == "depth") return int_in(1, 100000, s.depth);
+  if (n == "resolutions") return int_in(1, big, s.resolutions);
+  if (n == "searchtime") return float_in(0, 1e9, s.searchtime);
+  if (n == "gsamplesize") return int_in(1, 1000000, s.gsamplesize);
+  if (n == "seed") return int_in(0, big, s.seed);
+  if (n == "recall_star") return int_in(1, big, s.recall_star);
+  if (n == "threads") return int_in(1, 64, s.threads);
+  if (n == "max_negatives") return int_in(1, big, s.max_negatives);
+  if (n == "m") return float_in(0, 1e9, s.mestimate_m);
+  if (n == "closed_world") {
+    if (value == "true") s.closed_world = true;
+    else if (value == "false") s.closed_world = false;
+    else return domain_error(n, value);
+    return {};
+  }
+  if (n == "evalfn") {
+    if (value == "auto") { s.evalfn.reset(); return {}; }
+    for (EvalFn f : {EvalFn::Coverage, EvalFn::Compression, EvalFn::PosOnly, EvalFn::Laplace,
+                     EvalFn::MEstimate})
+      if (evalfn_name(f) == value) { s.evalfn = f; return {}; }
+    if (value == "m_estimate" || value == "m-estimate") { s.evalfn = EvalFn::MEstimate; return {}; }
+    return domain_error(n, value);
+  }
+  return domain_error(n, value);
+}
+
+std::string format_settings_table(const Settings& s) {
+  std::string out;
+  char line[512];
+  std::snprintf(line, sizeof line, "%-16s %-12s %-44s %s\n", "name", "value", "domain",
+                "description");
+  out += line;
+  for (const auto& d : setting_defs()) {
+    std::string name(d.name);
+    if (!d.alias.empty()) name += " (" + std::string(d.alias) + ")";
+    std::string v = setting_value(s, d.name).value_or("?");
+    std::snprintf(line, sizeof line, "%-16s %-12s %-44s %s\n", name.c_str(), v.c_str(),
+                  std::string(d.domain).c_str(), std::string(d.description).c_str());
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace onlooker::logic::learn
