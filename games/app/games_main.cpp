@@ -1,0 +1,195 @@
+// games: the command line over the games library — list the games, solve one, or record
+// its play as a synthetic RGB-D sequence (PCD frames + truth.json).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "onlooker/games/game.hpp"
+#include "onlooker/games/play.hpp"
+#include "onlooker/games/recorder.hpp"
+
+using namespace onlooker::games;
+
+namespace {
+
+// The game parameters shared by `solve` and `render`.
+struct GameArgs {
+  std::string game;
+  GameOptions opts;
+  std::string moves = "optimal";
+  uint64_t seed = 1;
+  std::vector<std::pair<std::string, CLI::Option*>> given;
+};
+
+void add_game_args(CLI::App* cmd, GameArgs& a) {
+  cmd->add_option("game", a.game, "hanoi | peg | coloured-hanoi | chess (see `games list`)")
+      ->required();
+  a.given = {
+      {"--disks", cmd->add_option("--disks", a.opts.disks, "hanoi: 3..8 disks; coloured-hanoi: 3..7")},
+      {"--pegs", cmd->add_option("--pegs", a.opts.pegs, "peg: pegs per colour, 2..4 (2 = the thesis' 2+2)")},
+      {"--board", cmd->add_option("--board", a.opts.board, "chess: board side N (NxN), 3..8")},
+      {"--knights", cmd->add_option("--knights", a.opts.knights, "chess: knights, 0..4 (default 2)")},
+      {"--bishops", cmd->add_option("--bishops", a.opts.bishops, "chess: bishops, 0..4 (default 2)")},
+      {"--distractors",
+       cmd->add_option("--distractors", a.opts.distractors,
+                       "coloured-hanoi: fixed pieces of other colours/shapes, 0..4 (default 2)")},
+  };
+  cmd->add_option("--moves", a.moves,
+                  "optimal (a shortest solution) or random:N (N seeded random legal moves)")
+      ->capture_default_str();
+  cmd->add_option("--seed", a.seed, "seed of random play and sensor noise")->capture_default_str();
+}
+
+// Which game takes which parameter, so `--pegs` on hanoi is an error, not silently ignored.
+void check_params(const GameArgs& a) {
+  auto takes = [&](const std::string& opt) {
+    if (a.game == "hanoi") return opt == "--disks";
+    if (a.game == "coloured-hanoi" || a.game == "colored-hanoi")
+      return opt == "--disks" || opt == "--distractors";
+    if (a.game == "peg" || a.game == "peg-solitaire") return opt == "--pegs";
+    if (a.game == "chess") return opt == "--board" || opt == "--knights" || opt == "--bishops";
+    return true;  // unknown game: make_game reports it
+  };
+  for (const auto& [name, opt] : a.given)
+    if (opt->count() && !takes(name)) throw GameError(a.game + " does not take " + name);
+}
+
+std::unique_ptr<Game> build(const GameArgs& a) {
+  check_params(a);
+  return make_game(a.game, a.opts);
+}
+
+int run_list() {
+  for (const auto& info : game_list()) {
+    const auto g = make_game(info.name, {});
+    std::printf("%-15s %s\n%-15s   parameters: %s\n%-15s   default: %zu pieces, %zu places, %zu "
+                "reachable states\n",
+                info.name.c_str(), info.description.c_str(), "", info.parameters.c_str(), "",
+                g->pieces().size(), g->places().size(), reachable_state_count(*g));
+  }
+  return 0;
+}
+
+int run_solve(const GameArgs& a, bool json) {
+  const auto g = build(a);
+  const auto moves = choose_moves(*g, parse_moves_spec(a.moves), a.seed);
+  State s = g->start();
+  if (json) {
+    nlohmann::ordered_json j;
+    j["game"] = g->name();
+    for (const auto& [k, v] : g->params()) j["params"][k] = v;
+    j["start"] = state_text(*g, s);
+    j["moves"] = nlohmann::ordered_json::array();
+    for (const Move& m : moves) {
+      j["moves"].push_back({{"piece", g->pieces()[m.piece].label},
+                            {"from", g->places()[m.from].label},
+                            {"to", g->places()[m.to].label}});
+      s = g->apply(s, m);
+    }
+    j["end"] = state_text(*g, s);
+    j["goal"] = g->has_goal() && g->is_goal(s);
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "% " << g->name();
+  for (const auto& [k, v] : g->params()) std::cout << " " << k << "=" << v;
+  std::cout << ", " << moves.size() << " moves (" << a.moves << ")\n";
+  std::cout << "% start " << state_text(*g, s) << "\n";
+  for (size_t i = 0; i < moves.size(); ++i) {
+    s = g->apply(s, moves[i]);
+    std::cout << i + 1 << ". " << move_text(*g, moves[i]) << "    " << state_text(*g, s) << "\n";
+  }
+  if (g->has_goal()) std::cout << "% goal " << (g->is_goal(s) ? "reached" : "not reached") << "\n";
+  return 0;
+}
+
+int run_render(const GameArgs& a, RecordOptions o, bool quiet) {
+  const auto g = build(a);
+  o.seed = a.seed;
+  o.moves_spec = a.moves;
+  validate(o);  // before solving: report a bad folder at once
+  const auto moves = choose_moves(*g, parse_moves_spec(a.moves), a.seed);
+  std::function<void(size_t, size_t)> progress;
+  if (!quiet)
+    progress = [](size_t done, size_t total) {
+      std::fprintf(stderr, "\rrendering frame %zu/%zu", done, total);
+      if (done == total) std::fprintf(stderr, "\n");
+    };
+  const RecordSummary s = record(*g, moves, o, progress);
+  std::printf("%s: %zu frames, %zu states, %zu moves, %.1f MB (%.0f kB/frame), %.1f s "
+              "(%.1f frames/s)\n",
+              o.out_dir.c_str(), s.frames, s.states, s.moves, s.bytes / 1e6,
+              s.bytes / 1e3 / std::max<size_t>(1, s.frames), s.seconds,
+              s.frames / std::max(1e-9, s.seconds));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "games — game models, solvers and a synthetic RGB-D recorder for Onlooker.\n\n"
+      "Examples:\n"
+      "  games list\n"
+      "  games solve hanoi --disks 4\n"
+      "  games solve peg --pegs 3 --json\n"
+      "  games solve chess --board 5 --moves random:20 --seed 7\n"
+      "  games render hanoi --disks 4 --out clouds/hanoi4\n"
+      "  games render peg --pegs 2 --out /tmp/peg --width 320 --height 240 --pace 3 --noise 0"};
+  app.require_subcommand(1);
+
+  app.add_subcommand("list", "list the games, their parameters and sizes");
+
+  GameArgs solve_args;
+  bool json = false;
+  CLI::App* solve = app.add_subcommand(
+      "solve", "print a play of a game: a shortest solution, or seeded random legal moves");
+  add_game_args(solve, solve_args);
+  solve->add_flag("--json", json, "print the moves as JSON");
+
+  GameArgs render_args;
+  RecordOptions ro;
+  bool no_hand = false, quiet = false;
+  CLI::App* render = app.add_subcommand(
+      "render",
+      "record a play as organized XYZRGB PCD frames (frame_000000.pcd, ...) plus truth.json, "
+      "seen by a Kinect-like camera above and in front of the table, with a hand that moves "
+      "the pieces at a human pace (a move takes about 1.5 s at --pace 1)");
+  add_game_args(render, render_args);
+  render->add_option("--out", ro.out_dir, "output folder (created; written atomically)")->required();
+  render->add_flag("--force", ro.force, "replace an existing earlier recording in --out");
+  render->add_option("--width", ro.width, "image width in pixels")->capture_default_str();
+  render->add_option("--height", ro.height, "image height in pixels")->capture_default_str();
+  render->add_option("--fps", ro.fps, "frames per second")->capture_default_str();
+  render->add_option("--pace", ro.pace, "speed-up over human pace (3 = three times fewer frames)")
+      ->capture_default_str();
+  render->add_option("--noise", ro.noise,
+                     "sensor realism: 0 = exact depth and colour; 1 = Kinect-like depth noise, "
+                     "disparity steps, dropouts at edges and on dark surfaces, colour noise")
+      ->capture_default_str();
+  render->add_flag("--no-hand", no_hand, "pieces move by themselves (like the thesis' BlenSor data)");
+  render->add_option("--threads", ro.threads, "render threads (0 = one per core); output unchanged")
+      ->capture_default_str();
+  render->add_option("--focal", ro.focal, "focal length in pixels at 640 wide")->capture_default_str();
+  render->add_option("--cam-distance", ro.cam_distance, "camera distance to the board centre (m)")
+      ->capture_default_str();
+  render->add_option("--cam-pitch", ro.cam_pitch, "camera look-down angle (degrees)")
+      ->capture_default_str();
+  render->add_flag("--quiet", quiet, "no progress output");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (app.got_subcommand("list")) return run_list();
+    if (app.got_subcommand("solve")) return run_solve(solve_args, json);
+    ro.hand = !no_hand;
+    return run_render(render_args, ro, quiet);
+  } catch (const GameError& e) {
+    std::fprintf(stderr, "games: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "games: internal error: %s\n", e.what());
+    return 3;
+  }
+}

@@ -1,0 +1,109 @@
+// Shared game machinery: move application, the registry of games, text forms.
+#include "onlooker/games/game.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "registry.hpp"
+
+namespace onlooker::games {
+
+const char* shape_name(Shape s) {
+  switch (s) {
+    case Shape::Cylinder: return "cylinder";
+    case Shape::Box: return "box";
+    case Shape::Sphere: return "sphere";
+  }
+  return "?";
+}
+
+bool Game::is_legal(const State& s, const Move& m) const {
+  const auto moves = legal_moves(s);
+  return std::binary_search(moves.begin(), moves.end(), m);
+}
+
+State Game::apply(const State& s, const Move& m) const {
+  if (m.from < 0 || m.to < 0 || m.from >= static_cast<int>(s.places.size()) ||
+      m.to >= static_cast<int>(s.places.size()) || s.places[m.from].empty() ||
+      s.places[m.from].back() != m.piece)
+    throw std::logic_error("Game::apply: move of a piece that is not on top of its place");
+  State t = s;
+  t.places[m.from].pop_back();
+  t.places[m.to].push_back(m.piece);
+  return t;
+}
+
+int Game::piece_index(const std::string& label) const {
+  for (size_t i = 0; i < pieces_.size(); ++i)
+    if (pieces_[i].label == label) return static_cast<int>(i);
+  return -1;
+}
+
+std::vector<GameInfo> game_list() {
+  return {
+      {"hanoi", "--disks N (3..8, default 4)",
+       "Towers of Hanoi: 3 poles; never a larger disk on a smaller one"},
+      {"peg", "--pegs N (2..4 per colour, default 2)",
+       "1D peg solitaire (frogs and toads): red steps/jumps right, blue left, into the hole"},
+      {"coloured-hanoi", "--disks N (3..7, default 5) --distractors N (0..4, default 2)",
+       "Hanoi variant: only a red disk may go on a larger green one; shift all to the right"},
+      {"chess", "--board N (3..8, default 5) --knights N --bishops N (0..4, default 2)",
+       "knights and bishops on an NxN board, no captures; free play (no goal)"},
+  };
+}
+
+std::unique_ptr<Game> make_game(const std::string& name, const GameOptions& opts) {
+  if (name == "hanoi") return detail::make_hanoi(opts);
+  if (name == "peg" || name == "peg-solitaire") return detail::make_peg(opts);
+  if (name == "coloured-hanoi" || name == "colored-hanoi") return detail::make_coloured_hanoi(opts);
+  if (name == "chess") return detail::make_chess(opts);
+  std::string known;
+  for (const auto& g : game_list()) known += (known.empty() ? "" : ", ") + g.name;
+  throw GameError("unknown game '" + name + "' (known: " + known + ")");
+}
+
+std::string state_text(const Game& g, const State& s) {
+  std::string out = "{";
+  for (size_t p = 0; p < s.places.size(); ++p) {
+    out += p ? ",{" : "{";
+    for (size_t i = 0; i < s.places[p].size(); ++i) {
+      if (i) out += ',';
+      out += g.pieces()[s.places[p][i]].label;
+    }
+    out += '}';
+  }
+  return out + "}";
+}
+
+std::string move_text(const Game& g, const Move& m) {
+  return g.pieces()[m.piece].label + ": " + g.places()[m.from].label + " -> " +
+         g.places()[m.to].label;
+}
+
+namespace detail {
+
+NamedColour palette(const std::string& name) {
+  static const NamedColour colours[] = {
+      {"red", {215, 30, 35}},     {"green", {30, 165, 60}},   {"blue", {35, 70, 215}},
+      {"yellow", {235, 205, 30}}, {"orange", {240, 125, 20}}, {"violet", {135, 55, 195}},
+      {"cyan", {30, 195, 205}},   {"magenta", {215, 40, 165}}, {"white", {235, 235, 235}},
+  };
+  for (const auto& c : colours)
+    if (name == c.name) return c;
+  throw std::logic_error("palette: no colour " + name);
+}
+
+std::string piece_label(int i) {
+  std::string s(1, static_cast<char>('a' + i % 26));
+  if (i >= 26) s += std::to_string(i / 26);
+  return s;
+}
+
+void check_range(const std::string& game, const std::string& option, int v, int lo, int hi) {
+  if (v < lo || v > hi)
+    throw GameError(game + ": " + option + " must be between " + std::to_string(lo) + " and " +
+                    std::to_string(hi) + " (got " + std::to_string(v) + ")");
+}
+
+}  // namespace detail
+}  // namespace onlooker::games

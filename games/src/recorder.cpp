@@ -1,0 +1,185 @@
+// Recording a play: option checks, the output folder protocol (render into DIR.tmp-XXXXXX,
+// rename at the end), and rendering frames on several threads. Frame i's bytes depend only
+// on the options and i, so the thread count never changes the output.
+#include "onlooker/games/recorder.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+#include "onlooker/games/pcd.hpp"
+#include "onlooker/games/play.hpp"
+
+namespace onlooker::games {
+namespace fs = std::filesystem;
+
+namespace {
+
+void check(bool ok, const std::string& message) {
+  if (!ok) throw GameError(message);
+}
+
+fs::path clean_path(const std::string& s) {
+  fs::path p(s);
+  while (p.has_filename() == false && p.has_parent_path() && p != p.root_path())
+    p = p.parent_path();  // "out/" -> "out"
+  return p;
+}
+
+}  // namespace
+
+void validate(const RecordOptions& o) {
+  check(!o.out_dir.empty(), "--out DIR is required");
+  check(o.width >= 32 && o.width <= 4096, "--width must be between 32 and 4096");
+  check(o.height >= 24 && o.height <= 4096, "--height must be between 24 and 4096");
+  check(o.fps >= 1 && o.fps <= 240, "--fps must be between 1 and 240");
+  check(o.pace >= 0.05 && o.pace <= 20, "--pace must be between 0.05 and 20");
+  check(o.noise >= 0 && o.noise <= 5, "--noise must be between 0 (exact) and 5");
+  check(o.threads >= 0 && o.threads <= 64, "--threads must be between 0 (one per core) and 64");
+  check(o.focal >= 100 && o.focal <= 2000, "--focal must be between 100 and 2000 (pixels at 640 wide)");
+  check(o.cam_distance >= 0.5 && o.cam_distance <= 3, "--cam-distance must be between 0.5 and 3 m");
+  check(o.cam_pitch >= 15 && o.cam_pitch <= 89, "--cam-pitch must be between 15 and 89 degrees");
+  const fs::path out = clean_path(o.out_dir);
+  std::error_code ec;
+  const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  check(fs::is_directory(parent, ec),
+        "cannot write '" + o.out_dir + "': folder '" + parent.string() + "' does not exist");
+  if (fs::exists(out, ec)) {
+    check(fs::is_directory(out, ec), "'" + o.out_dir + "' exists and is not a folder");
+    const bool empty = fs::is_empty(out, ec);
+    check(empty || o.force,
+          "'" + o.out_dir + "' exists and is not empty; use --force to replace it");
+    check(empty || fs::exists(out / "truth.json", ec),
+          "'" + o.out_dir + "' is not an earlier recording (no truth.json); "
+          "--force only replaces recordings, so remove it yourself");
+  }
+  check(access(parent.c_str(), W_OK) == 0,
+        "cannot write into folder '" + parent.string() + "': " + std::strerror(errno));
+}
+
+Camera camera_for(const RecordOptions& o) {
+  return make_camera(o.width, o.height, o.focal, o.cam_distance, o.cam_pitch, Vec3{0, 0.02f, 0});
+}
+
+SensorOptions sensor_for(double level) {
+  SensorOptions s;
+  s.level = level;
+  return s;
+}
+
+uint64_t frame_seed(uint64_t seed, size_t index) {
+  SplitMix64 r(seed * 0x9E3779B97F4A7C15ull + index);
+  return r.next();
+}
+
+std::string frame_name(size_t index) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "frame_%06zu.pcd", index);
+  return buf;
+}
+
+RecordSummary record(const Game& g, const std::vector<Move>& moves, const RecordOptions& o,
+                     const std::function<void(size_t, size_t)>& progress) {
+  validate(o);
+  const auto t0 = std::chrono::steady_clock::now();
+  const Timeline tl = build_timeline(g, moves, o.fps, o.pace, o.hand);
+  const Camera cam = camera_for(o);
+  const SensorOptions sensor = sensor_for(o.noise);
+  const std::string truth = truth_json(g, tl, cam, o);
+
+  const fs::path out = clean_path(o.out_dir);
+  std::string tmpl = out.string() + ".tmp-XXXXXX";
+  if (!mkdtemp(tmpl.data()))
+    throw GameError("cannot create a folder next to '" + o.out_dir + "': " + std::strerror(errno));
+  const fs::path tmp(tmpl);
+  RecordSummary sum;
+  try {
+    const Renderer renderer(cam, static_primitives(g));
+    const size_t n = tl.frames.size();
+    unsigned threads = o.threads > 0 ? static_cast<unsigned>(o.threads)
+                                     : std::max(1u, std::thread::hardware_concurrency());
+    threads = static_cast<unsigned>(std::min<size_t>(threads, n));
+    std::atomic<size_t> next{0}, done{0}, bytes{0};
+    std::atomic<bool> failed{false};
+    std::exception_ptr error;
+    std::mutex mu;
+    auto work = [&] {
+      FrameBuffer fb;
+      PcdScratch scratch;
+      std::vector<Primitive> dyn;
+      try {
+        for (size_t i; !failed && (i = next.fetch_add(1)) < n;) {
+          dyn.clear();
+          dynamic_primitives(g, tl.frames[i], dyn);
+          renderer.render(dyn, sensor, frame_seed(o.seed, i), fb);
+          bytes += write_pcd((tmp / frame_name(i)).string(), fb, scratch);
+          done += 1;
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!error) error = std::current_exception();
+        failed = true;
+      }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+    if (progress) {
+      // The calling thread renders too; progress is reported between its frames.
+      std::thread reporter([&] {
+        while (done < n && !failed) {
+          progress(done, n);
+          std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        }
+      });
+      work();
+      for (auto& t : pool) t.join();
+      reporter.join();
+      progress(done, n);
+    } else {
+      work();
+      for (auto& t : pool) t.join();
+    }
+    if (error) std::rethrow_exception(error);
+    {
+      std::ofstream f(tmp / "truth.json", std::ios::binary);
+      f << truth;
+      f.close();
+      if (!f) throw std::runtime_error((tmp / "truth.json").string() + ": write failed");
+    }
+    std::error_code ec;
+    if (fs::exists(out, ec)) {
+      const fs::path old = fs::path(tmpl + ".old");
+      fs::rename(out, old);
+      fs::rename(tmp, out);
+      fs::remove_all(old, ec);
+    } else {
+      fs::rename(tmp, out);
+    }
+    sum.frames = n;
+    sum.bytes = bytes;
+  } catch (const GameError&) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw;
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw GameError(std::string("recording failed: ") + e.what());
+  }
+  sum.states = tl.states.size();
+  sum.moves = moves.size();
+  sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return sum;
+}
+
+}  // namespace onlooker::games
