@@ -1,11 +1,18 @@
-// ilp: the command line over the logic library (engine, clause sets, learner).
+// ilp: the command line over the logic library — a Prolog engine and a Progol-style
+// inductive logic programming learner. Each subcommand lives in its own cmd_*.cpp.
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 
+#include "commands.hpp"
+
 int main(int argc, char** argv) {
-  CLI::App app{"ilp — a Prolog engine and Progol-style inductive logic programming learner"};
+  CLI::App app{
+      "ilp — Onlooker's Prolog engine and Progol-style ILP learner.\n"
+      "Run Prolog (`ilp run`), check and convert clause files (`ilp check`, `ilp convert`),\n"
+      "and induce rules from examples (`ilp learn`). `ilp <command> --help` for each."};
   app.require_subcommand(1);
+  register_run_command(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

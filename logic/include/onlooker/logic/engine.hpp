@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,7 +33,9 @@ struct Limits {
 
 enum class Outcome { Success, Failure, Error };
 
+namespace engine {
 class ProgramImpl;
+}
 class EngineImpl;
 
 /// Stable handle to a clause added through the API, for removing it again.
@@ -56,7 +59,7 @@ class Program {
  private:
   friend class Engine;
   friend class EngineImpl;
-  std::unique_ptr<ProgramImpl> impl_;
+  std::unique_ptr<engine::ProgramImpl> impl_;
 };
 
 class Engine;
@@ -140,6 +143,8 @@ class Engine {
   void set_default_heap_cap(uint64_t cells);
   /// Total inferences this engine has run.
   uint64_t total_inferences() const;
+  /// Set once the program has called halt/0,1: the exit code it asked for.
+  std::optional<int> halt_requested() const;
 
  private:
   friend class Query;

@@ -1,0 +1,504 @@
+// The builtin table, the control constructs' entries, argument-check helpers, and the
+// term builtins: type tests, unification and comparison, term construction and
+// inspection, sorting, between/length.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <mutex>
+
+#include "engine/builtins.hpp"
+
+namespace onlooker::logic::engine {
+
+// ---------------------------------------------------------------------------------------
+// the table
+
+const std::vector<BuiltinDef>& builtin_table() {
+  static const std::vector<BuiltinDef> table = [] {
+    std::vector<BuiltinDef> t;
+    register_control_builtins(t);
+    register_term_builtins(t);
+    register_arith_builtins(t);
+    register_atom_builtins(t);
+    register_db_builtins(t);
+    register_io_builtins(t);
+    return t;
+  }();
+  return table;
+}
+
+void register_control_builtins(std::vector<BuiltinDef>& t) {
+  auto ctl = [&](const char* name, uint32_t arity, Control c, const char* mode, const char* doc) {
+    t.push_back({name, arity, nullptr, nullptr, c, mode, doc});
+  };
+  ctl(",", 2, Control::Conj, "+callable, +callable", "Conjunction.");
+  ctl("true", 0, Control::True, "", "Succeeds.");
+  ctl("fail", 0, Control::Fail, "", "Fails.");
+  ctl("false", 0, Control::Fail, "", "Fails.");
+  ctl("!", 0, Control::Cut, "", "Cut: commits to the clause and to the choices made in it.");
+  ctl(";", 2, Control::Disj, "+callable, +callable", "Disjunction; (C -> T ; E) is if-then-else.");
+  ctl("->", 2, Control::IfThen, "+callable, +callable", "If-then (fails when the condition fails).");
+  ctl("*->", 2, Control::SoftIf, "+callable, +callable", "Soft-cut if-then.");
+  ctl("\\+", 1, Control::Not, "+callable", "Negation as failure.");
+  ctl("not", 1, Control::Not, "+callable", "Negation as failure (same as \\+).");
+  for (uint32_t n = 1; n <= 8; ++n)
+    ctl("call", n, Control::Call, "+callable, ?term...",
+        "Calls the goal with extra arguments appended; opaque to cut.");
+  ctl("catch", 3, Control::Catch, "+callable, ?term, +callable",
+      "Runs Goal; if it throws a ball unifying with Catcher, runs Recovery.");
+  ctl("findall", 3, Control::Findall, "?term, +callable, -list",
+      "List of Template instances for every solution of Goal.");
+  ctl("throw", 1, Control::Throw, "+term", "Raises an exception.");
+}
+
+// ---------------------------------------------------------------------------------------
+// helpers
+
+Atom need_atom(Machine& m, Cell a) {
+  a = deref(a);
+  if (is_var(a)) m.instantiation_error();
+  if (!is_atom(a)) m.type_error("atom", a);
+  return atom_of(a);
+}
+
+int64_t need_int(Machine& m, Cell a) {
+  a = deref(a);
+  if (is_var(a)) m.instantiation_error();
+  int64_t v;
+  if (!m.get_integer(a, v)) m.type_error("integer", a);
+  return v;
+}
+
+int64_t need_nonneg_int(Machine& m, Cell a) {
+  int64_t v = need_int(m, a);
+  if (v < 0) m.domain_error("not_less_than_zero", deref(a));
+  return v;
+}
+
+Cell need_callable(Machine& m, Cell a) {
+  a = deref(a);
+  if (is_var(a)) m.instantiation_error();
+  if (!is_callable(a)) m.type_error("callable", a);
+  return a;
+}
+
+Cell need_nonvar(Machine& m, Cell a) {
+  a = deref(a);
+  if (is_var(a)) m.instantiation_error();
+  return a;
+}
+
+bool proper_list(Cell a, std::vector<Cell>* out) {
+  Cell tail = for_each_list(a, [&](Cell e) {
+    if (out) out->push_back(e);
+  });
+  return tail == kNil;
+}
+
+std::vector<Cell> need_list(Machine& m, Cell a) {
+  std::vector<Cell> items;
+  Cell tail = for_each_list(a, [&](Cell e) { items.push_back(e); });
+  if (is_var(tail)) m.instantiation_error();
+  if (tail != kNil) m.type_error("list", deref(a));
+  return items;
+}
+
+void need_indicator(Machine& m, Cell a, Atom& name, int64_t& arity) {
+  a = deref(a);
+  if (is_var(a)) m.instantiation_error();
+  if (!is_functor(a, functors::slash2)) m.type_error("predicate_indicator", a);
+  Cell n = deref(arg_of(a, 1)), k = deref(arg_of(a, 2));
+  if (is_var(n) || is_var(k)) m.instantiation_error();
+  if (!is_atom(n)) m.type_error("atom", n);
+  if (!is_int(k)) m.type_error("integer", k);
+  m.get_integer(k, arity);
+  if (arity < 0) m.domain_error("not_less_than_zero", k);
+  name = atom_of(n);
+}
+
+// ---------------------------------------------------------------------------------------
+// type tests
+
+namespace {
+bool bi_var(Machine&, Cell* a) { return is_var(deref(a[0])); }
+bool bi_nonvar(Machine&, Cell* a) { return !is_var(deref(a[0])); }
+bool bi_atom(Machine&, Cell* a) { return is_atom(deref(a[0])); }
+bool bi_number(Machine&, Cell* a) { return is_number(deref(a[0])); }
+bool bi_integer(Machine&, Cell* a) { return is_int(deref(a[0])); }
+bool bi_float(Machine&, Cell* a) { return is_float(deref(a[0])); }
+bool bi_atomic(Machine&, Cell* a) { return is_atomic(deref(a[0])); }
+bool bi_compound(Machine&, Cell* a) { return is_compound(deref(a[0])); }
+bool bi_callable(Machine&, Cell* a) { return is_callable(deref(a[0])); }
+bool bi_is_list(Machine&, Cell* a) { return proper_list(a[0]); }
+bool bi_ground(Machine&, Cell* a) {
+  std::vector<Cell> todo{a[0]};
+  while (!todo.empty()) {
+    Cell t = deref(todo.back());
+    todo.pop_back();
+    if (is_var(t)) return false;
+    if (is_compound(t))
+      for (uint32_t i = compound_arity(t); i > 0; --i) todo.push_back(arg_of(t, i));
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------
+// unification and comparison
+
+bool bi_unify(Machine& m, Cell* a) {
+  if (m.prog().flags.occurs_check) return m.unify_occurs_check(a[0], a[1]);
+  return m.unify(a[0], a[1]);
+}
+bool bi_not_unify(Machine& m, Cell* a) {
+  // Try, then undo: a local choicepoint-free trial using a trail mark.
+  return !m.unify_probe(a[0], a[1]);
+}
+bool bi_unify_oc(Machine& m, Cell* a) { return m.unify_occurs_check(a[0], a[1]); }
+bool bi_eq(Machine& m, Cell* a) { return m.compare(a[0], a[1]) == 0; }
+bool bi_neq(Machine& m, Cell* a) { return m.compare(a[0], a[1]) != 0; }
+bool bi_lt(Machine& m, Cell* a) { return m.compare(a[0], a[1]) < 0; }
+bool bi_gt(Machine& m, Cell* a) { return m.compare(a[0], a[1]) > 0; }
+bool bi_le(Machine& m, Cell* a) { return m.compare(a[0], a[1]) <= 0; }
+bool bi_ge(Machine& m, Cell* a) { return m.compare(a[0], a[1]) >= 0; }
+bool bi_compare(Machine& m, Cell* a) {
+  Cell o = deref(a[0]);
+  if (!is_var(o)) {
+    if (!is_atom(o)) m.type_error("atom", o);
+    std::string_view n = atom_name(atom_of(o));
+    if (n != "<" && n != ">" && n != "=") m.domain_error("order", o);
+  }
+  int c = m.compare(a[1], a[2]);
+  return m.unify(o, make_atom(intern(c < 0 ? "<" : (c > 0 ? ">" : "="))));
+}
+bool bi_variant(Machine& m, Cell* a) { return m.variant(a[0], a[1]); }
+
+// ---------------------------------------------------------------------------------------
+// term construction and inspection
+
+bool bi_functor(Machine& m, Cell* a) {
+  Cell t = deref(a[0]);
+  if (!is_var(t)) {
+    if (is_compound(t)) {
+      Functor f = compound_functor(t);
+      return m.unify(a[1], make_atom(functor_name(f))) &&
+             m.unify(a[2], make_small(functor_arity(f)));
+    }
+    return m.unify(a[1], t) && m.unify(a[2], make_small(0));
+  }
+  Cell name = deref(a[1]);
+  Cell n = deref(a[2]);
+  if (is_var(name) || is_var(n)) m.instantiation_error();
+  if (!is_int(n)) m.type_error("integer", n);
+  int64_t arity;
+  m.get_integer(n, arity);
+  if (arity < 0) m.domain_error("not_less_than_zero", n);
+  if (arity == 0) {
+    if (!is_atomic(name)) m.type_error("atomic", name);
+    return m.unify(t, name);
+  }
+  if (is_compound(name)) m.type_error("atomic", name);
+  if (!is_atom(name)) m.type_error("atom", name);
+  if (arity > (int64_t(1) << 24)) m.resource_error("memory");
+  Cell* p = m.alloc(static_cast<size_t>(arity) + 1);
+  p[0] = make_fun(intern_functor(atom_of(name), static_cast<uint32_t>(arity)),
+                  static_cast<uint32_t>(arity));
+  for (int64_t i = 1; i <= arity; ++i) p[i] = make_ref(p + i);
+  return m.unify(t, make_str(p));
+}
+
+int bi_arg(Machine& m, Cell* a, uint64_t& state) {
+  Cell n = deref(a[0]);
+  Cell t = deref(a[1]);
+  if (is_var(t)) m.instantiation_error();
+  if (!is_compound(t)) m.type_error("compound", t);
+  uint32_t arity = compound_arity(t);
+  if (!is_var(n)) {
+    if (!is_int(n)) m.type_error("integer", n);
+    int64_t i;
+    m.get_integer(n, i);
+    if (i < 0) m.domain_error("not_less_than_zero", n);
+    if (i < 1 || i > arity) return kFail;
+    return m.unify(a[2], arg_of(t, static_cast<uint32_t>(i))) ? kLast : kFail;
+  }
+  // Enumerate the arguments.
+  for (uint32_t i = static_cast<uint32_t>(state) + 1; i <= arity; ++i) {
+    if (m.unify_probe(a[2], arg_of(t, i))) {
+      m.unify(n, make_small(i));
+      m.unify(a[2], arg_of(t, i));
+      state = i;
+      return i == arity ? kLast : kMore;
+    }
+  }
+  return kFail;
+}
+
+bool bi_univ(Machine& m, Cell* a) {
+  Cell t = deref(a[0]);
+  if (!is_var(t)) {
+    if (is_compound(t)) {
+      uint32_t n = compound_arity(t);
+      std::vector<Cell> items;
+      items.reserve(n + 1);
+      items.push_back(make_atom(functor_name(compound_functor(t))));
+      for (uint32_t i = 1; i <= n; ++i) items.push_back(arg_of(t, i));
+      return m.unify(a[1], m.make_list(items, kNil));
+    }
+    return m.unify(a[1], m.make_list({t}, kNil));
+  }
+  std::vector<Cell> items;
+  Cell tail = for_each_list(a[1], [&](Cell e) { items.push_back(e); });
+  if (is_var(tail)) m.instantiation_error();
+  if (tail != kNil) m.type_error("list", deref(a[1]));
+  if (items.empty()) m.domain_error("non_empty_list", kNil);
+  Cell head = deref(items[0]);
+  if (is_var(head)) m.instantiation_error();
+  if (items.size() == 1) {
+    if (is_compound(head)) m.type_error("atomic", head);
+    return m.unify(t, head);
+  }
+  if (is_compound(head)) m.type_error("atomic", head);
+  if (!is_atom(head)) m.type_error("atom", head);
+  Functor f = intern_functor(atom_of(head), static_cast<uint32_t>(items.size() - 1));
+  return m.unify(t, m.make_compound(f, items.data() + 1));
+}
+
+bool bi_copy_term(Machine& m, Cell* a) { return m.unify(a[1], m.copy_term(a[0])); }
+
+bool bi_term_variables(Machine& m, Cell* a) {
+  std::vector<Cell> vars;
+  std::vector<Cell> todo{a[0]};
+  std::vector<Cell*> marked;
+  while (!todo.empty()) {
+    Cell t = deref(todo.back());
+    todo.pop_back();
+    if (is_var(t)) {
+      if (std::find(marked.begin(), marked.end(), ptr_of(t)) == marked.end()) {
+        marked.push_back(ptr_of(t));
+        vars.push_back(t);
+      }
+    } else if (is_compound(t)) {
+      for (uint32_t i = compound_arity(t); i > 0; --i) todo.push_back(arg_of(t, i));
+    }
+  }
+  return m.unify(a[1], m.make_list(vars, kNil));
+}
+
+// ---------------------------------------------------------------------------------------
+// sorting
+
+bool sort_impl(Machine& m, Cell in, Cell out, bool dedup, bool by_key, bool descending = false) {
+  std::vector<Cell> items = need_list(m, in);
+  // The output must be a partial list (ISO type check).
+  Cell tail = for_each_list(out, [](Cell) {});
+  if (!is_var(tail) && tail != kNil) m.type_error("list", deref(out));
+  std::vector<Cell> keys(items.size());
+  for (size_t i = 0; i < items.size(); ++i) {
+    Cell e = deref(items[i]);
+    if (by_key) {
+      if (is_var(e)) m.instantiation_error();
+      if (!is_functor(e, functors::minus2)) m.type_error("pair", e);
+      keys[i] = arg_of(e, 1);
+    } else {
+      keys[i] = e;
+    }
+  }
+  std::vector<size_t> order(items.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) {
+    int c = m.compare(keys[x], keys[y]);
+    return descending ? c > 0 : c < 0;
+  });
+  std::vector<Cell> sorted;
+  sorted.reserve(items.size());
+  for (size_t i : order) {
+    if (dedup && !sorted.empty() && m.compare(sorted.back(), items[i]) == 0) continue;
+    sorted.push_back(items[i]);
+  }
+  return m.unify(out, m.make_list(sorted, kNil));
+}
+bool bi_msort(Machine& m, Cell* a) { return sort_impl(m, a[0], a[1], false, false); }
+bool bi_sort(Machine& m, Cell* a) { return sort_impl(m, a[0], a[1], true, false); }
+bool bi_keysort(Machine& m, Cell* a) { return sort_impl(m, a[0], a[1], false, true); }
+bool bi_sort4(Machine& m, Cell* a) {
+  int64_t key = need_nonneg_int(m, a[0]);
+  std::string_view order = atom_name(need_atom(m, a[1]));
+  std::vector<Cell> items = need_list(m, a[2]);
+  std::vector<Cell> keys(items.size());
+  for (size_t i = 0; i < items.size(); ++i) {
+    Cell e = deref(items[i]);
+    if (key == 0) {
+      keys[i] = e;
+    } else {
+      if (!is_compound(e) || compound_arity(e) < key) m.type_error("compound", e);
+      keys[i] = arg_of(e, static_cast<uint32_t>(key));
+    }
+  }
+  bool desc = order == "@>" || order == "@>=";
+  bool dedup = order == "@<" || order == "@>";
+  if (!desc && !dedup && order != "@=<") m.domain_error("order", deref(a[1]));
+  std::vector<size_t> idx(items.size());
+  for (size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  std::stable_sort(idx.begin(), idx.end(), [&](size_t x, size_t y) {
+    int c = m.compare(keys[x], keys[y]);
+    return desc ? c > 0 : c < 0;
+  });
+  std::vector<Cell> sorted;
+  Cell last = 0;
+  bool have = false;
+  for (size_t i : idx) {
+    if (dedup && have && m.compare(last, keys[i]) == 0) continue;
+    sorted.push_back(items[i]);
+    last = keys[i];
+    have = true;
+  }
+  return m.unify(a[3], m.make_list(sorted, kNil));
+}
+
+// ---------------------------------------------------------------------------------------
+// between/3, length/2, succ/2, plus/3
+
+int bi_between(Machine& m, Cell* a, uint64_t& state) {
+  int64_t lo = need_int(m, a[0]);
+  Cell hi_c = deref(a[1]);
+  int64_t hi;
+  if (is_var(hi_c)) m.instantiation_error();
+  if (is_atom(hi_c) && (atom_name(atom_of(hi_c)) == "inf" || atom_name(atom_of(hi_c)) == "infinite")) {
+    hi = INT64_MAX;
+  } else {
+    hi = need_int(m, hi_c);
+  }
+  Cell x = deref(a[2]);
+  if (!is_var(x)) {
+    if (!is_int(x)) m.type_error("integer", x);
+    int64_t v;
+    m.get_integer(x, v);
+    return v >= lo && v <= hi ? kLast : kFail;
+  }
+  int64_t v = lo + static_cast<int64_t>(state);
+  if (v > hi || v < lo) return kFail;
+  m.bind(ptr_of(x), m.make_integer(v));
+  if (v == hi) return kLast;
+  state++;
+  return kMore;
+}
+
+int bi_length(Machine& m, Cell* a, uint64_t& state) {
+  // Count the list's cells up to its tail.
+  int64_t n = 0;
+  Cell l = deref(a[0]);
+  while (is_functor(l, functors::dot2)) {
+    ++n;
+    l = deref(arg_of(l, 2));
+  }
+  Cell len = deref(a[1]);
+  if (!is_var(len)) {
+    if (!is_int(len)) m.type_error("integer", len);
+    int64_t want;
+    m.get_integer(len, want);
+    if (want < 0) m.domain_error("not_less_than_zero", len);
+    if (l == kNil) return want == n ? kLast : kFail;
+    if (!is_var(l)) return kFail;
+    if (want < n) return kFail;
+    std::vector<Cell> fresh;
+    fresh.reserve(static_cast<size_t>(want - n));
+    for (int64_t i = n; i < want; ++i) fresh.push_back(m.new_var());
+    return m.unify(l, m.make_list(fresh, kNil)) ? kLast : kFail;
+  }
+  if (l == kNil) return m.unify(len, make_small(n)) ? kLast : kFail;
+  if (!is_var(l)) return kFail;  // not a list
+  if (ptr_of(l) == ptr_of(len)) m.resource_error("memory");  // length(L, L)
+  // Partial list with unbound length: enumerate longer and longer lists.
+  int64_t extra = static_cast<int64_t>(state);
+  std::vector<Cell> fresh;
+  for (int64_t i = 0; i < extra; ++i) fresh.push_back(m.new_var());
+  m.unify(l, m.make_list(fresh, kNil));
+  m.unify(len, m.make_integer(n + extra));
+  state++;
+  return kMore;
+}
+
+bool bi_succ(Machine& m, Cell* a) {
+  Cell x = deref(a[0]), y = deref(a[1]);
+  if (!is_var(x)) {
+    int64_t v = need_nonneg_int(m, x);
+    if (!is_var(y)) need_nonneg_int(m, y);
+    if (v == INT64_MAX) m.evaluation_error("int_overflow");
+    return m.unify(y, m.make_integer(v + 1));
+  }
+  if (is_var(y)) m.instantiation_error();
+  int64_t w = need_nonneg_int(m, y);
+  if (w == 0) return false;
+  return m.unify(x, m.make_integer(w - 1));
+}
+
+bool bi_plus(Machine& m, Cell* a) {
+  Cell x = deref(a[0]), y = deref(a[1]), z = deref(a[2]);
+  int64_t r;
+  if (!is_var(x) && !is_var(y)) {
+    if (__builtin_add_overflow(need_int(m, x), need_int(m, y), &r)) m.evaluation_error("int_overflow");
+    return m.unify(z, m.make_integer(r));
+  }
+  if (!is_var(x) && !is_var(z)) {
+    if (__builtin_sub_overflow(need_int(m, z), need_int(m, x), &r)) m.evaluation_error("int_overflow");
+    return m.unify(y, m.make_integer(r));
+  }
+  if (!is_var(y) && !is_var(z)) {
+    if (__builtin_sub_overflow(need_int(m, z), need_int(m, y), &r)) m.evaluation_error("int_overflow");
+    return m.unify(x, m.make_integer(r));
+  }
+  m.instantiation_error();
+}
+
+bool bi_halt0(Machine& m, Cell*) { throw HaltRequest{0}; (void)m; }
+bool bi_halt1(Machine& m, Cell* a) { throw HaltRequest{static_cast<int>(need_int(m, a[0]))}; }
+
+}  // namespace
+
+void register_term_builtins(std::vector<BuiltinDef>& t) {
+  auto det = [&](const char* name, uint32_t arity, DetFn fn, const char* mode, const char* doc) {
+    t.push_back({name, arity, fn, nullptr, Control::None, mode, doc});
+  };
+  auto nondet = [&](const char* name, uint32_t arity, NondetFn fn, const char* mode,
+                    const char* doc) {
+    t.push_back({name, arity, nullptr, fn, Control::None, mode, doc});
+  };
+  det("var", 1, bi_var, "@term", "True if the argument is an unbound variable.");
+  det("nonvar", 1, bi_nonvar, "@term", "True if the argument is not a variable.");
+  det("atom", 1, bi_atom, "@term", "True for atoms.");
+  det("number", 1, bi_number, "@term", "True for integers and floats.");
+  det("integer", 1, bi_integer, "@term", "True for integers.");
+  det("float", 1, bi_float, "@term", "True for floats.");
+  det("atomic", 1, bi_atomic, "@term", "True for atoms and numbers.");
+  det("compound", 1, bi_compound, "@term", "True for compound terms.");
+  det("callable", 1, bi_callable, "@term", "True for atoms and compound terms.");
+  det("is_list", 1, bi_is_list, "@term", "True for proper lists.");
+  det("ground", 1, bi_ground, "@term", "True if the term has no variables.");
+  det("=", 2, bi_unify, "?term, ?term", "Unification (occurs check per the occurs_check flag).");
+  det("\\=", 2, bi_not_unify, "?term, ?term", "True if the terms do not unify.");
+  det("unify_with_occurs_check", 2, bi_unify_oc, "?term, ?term", "Unification with occurs check.");
+  det("==", 2, bi_eq, "@term, @term", "Identical in the standard order.");
+  det("\\==", 2, bi_neq, "@term, @term", "Not identical.");
+  det("@<", 2, bi_lt, "@term, @term", "Standard order: before.");
+  det("@>", 2, bi_gt, "@term, @term", "Standard order: after.");
+  det("@=<", 2, bi_le, "@term, @term", "Standard order: not after.");
+  det("@>=", 2, bi_ge, "@term, @term", "Standard order: not before.");
+  det("compare", 3, bi_compare, "?atom, @term, @term", "Order is <, = or >.");
+  det("=@=", 2, bi_variant, "@term, @term", "The terms are variants of each other.");
+  det("functor", 3, bi_functor, "?term, ?atomic, ?integer", "Name and arity of a term, or a new term.");
+  nondet("arg", 3, bi_arg, "?integer, +compound, ?term", "The N-th argument of a compound term.");
+  det("=..", 2, bi_univ, "?term, ?list", "Term to and from [Name|Args].");
+  det("copy_term", 2, bi_copy_term, "+term, -term", "A copy with fresh variables.");
+  det("term_variables", 2, bi_term_variables, "@term, -list", "Variables in depth-first order.");
+  det("msort", 2, bi_msort, "+list, -list", "Sorts by standard order, keeping duplicates.");
+  det("sort", 2, bi_sort, "+list, -list", "Sorts by standard order, removing duplicates.");
+  det("sort", 4, bi_sort4, "+integer, +atom, +list, -list", "sort(Key, Order, List, Sorted) as SWI.");
+  det("keysort", 2, bi_keysort, "+list, -list", "Stable sort of K-V pairs by key.");
+  nondet("between", 3, bi_between, "+integer, +integer, ?integer", "Low =< X =< High (High may be inf).");
+  nondet("length", 2, bi_length, "?list, ?integer", "Length of a list; enumerates lists when both unbound.");
+  det("succ", 2, bi_succ, "?integer, ?integer", "Successor of a natural number.");
+  det("plus", 3, bi_plus, "?integer, ?integer, ?integer", "X + Y = Z with any two known.");
+  det("halt", 0, bi_halt0, "", "Stops the program (exit code 0).");
+  det("halt", 1, bi_halt1, "+integer", "Stops the program with an exit code.");
+}
+
+}  // namespace onlooker::logic::engine

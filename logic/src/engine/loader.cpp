@@ -1,0 +1,169 @@
+// Consulting: reads clauses with the reader, runs directives (op/3 takes effect for the
+// next clause), translates DCG rules, adds clauses, and reports every problem as a
+// diagnostic with file, line and column.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "engine/builtins.hpp"
+
+namespace onlooker::logic::engine {
+
+namespace {
+
+std::string source_line(std::string_view text, uint32_t line) {
+  uint32_t cur = 1;
+  size_t start = 0;
+  for (size_t i = 0; i < text.size() && cur < line; ++i) {
+    if (text[i] == '\n') {
+      ++cur;
+      start = i + 1;
+    }
+  }
+  if (cur != line) return {};
+  size_t end = text.find('\n', start);
+  return std::string(text.substr(start, end == std::string_view::npos ? text.size() - start : end - start));
+}
+
+}  // namespace
+
+/// A sentence describing an error term, for diagnostics and the CLI.
+std::string describe_error(Machine& m, Cell ball) {
+  Cell b = deref(ball);
+  if (is_functor(b, functors::error2)) {
+    Cell formal = deref(arg_of(b, 1));
+    auto q = [&](Cell t) { return m.format_q(t); };
+    if (is_atom(formal) && atom_name(atom_of(formal)) == "instantiation_error")
+      return "arguments are not sufficiently instantiated";
+    if (is_compound(formal)) {
+      std::string_view kind = atom_name(functor_name(compound_functor(formal)));
+      uint32_t n = compound_arity(formal);
+      if (kind == "existence_error" && n == 2 &&
+          atom_name(atom_of(deref(arg_of(formal, 1)))) == "procedure")
+        return "unknown procedure " + q(arg_of(formal, 2));
+      if (kind == "existence_error" && n == 2)
+        return q(arg_of(formal, 1)) + " " + q(arg_of(formal, 2)) + " does not exist";
+      if (kind == "type_error" && n == 2)
+        return "type error: " + q(arg_of(formal, 1)) + " expected, found " + q(arg_of(formal, 2));
+      if (kind == "domain_error" && n == 2)
+        return "domain error: " + q(arg_of(formal, 1)) + " expected, found " + q(arg_of(formal, 2));
+      if (kind == "permission_error" && n == 3)
+        return "no permission to " + q(arg_of(formal, 1)) + " " + q(arg_of(formal, 2)) + " " +
+               q(arg_of(formal, 3));
+      if (kind == "evaluation_error" && n == 1) return "arithmetic: " + q(arg_of(formal, 1));
+      if (kind == "resource_error" && n == 1)
+        return "resource limit exceeded: " + q(arg_of(formal, 1));
+      if (kind == "representation_error" && n == 1)
+        return "representation error: " + q(arg_of(formal, 1));
+      if (kind == "syntax_error" && n == 1) return "syntax error: " + q(arg_of(formal, 1));
+    }
+    return "error " + q(formal);
+  }
+  return "unhandled exception: " + m.format_q(b);
+}
+
+void Machine::add_clause_term(Cell term, bool front) {
+  auto c = compile_clause(*this, term, false);
+  Functor f = ProgramImpl::functor_of_head(c.get());
+  Predicate* p = prog_->lookup(f);
+  if (p && p->system && !prog_->loading_system) {
+    // A user definition replaces a library one (as SWI's autoloaded libraries allow).
+    prog_->wipe(p);
+    p->system = false;
+  }
+  prog_->add(std::move(c), front);
+  if (prog_->loading_system) prog_->get_or_create(f)->system = true;
+}
+
+void Machine::load_clause(Cell term, const std::string& file, SourcePos pos, Diagnostics& diags,
+                          std::vector<StoredTerm>& initialization) {
+  Cell t = deref(term);
+  Location loc{file, pos.line, pos.col};
+  if (is_functor(t, functors::neck1) || is_functor(t, functors::query1)) {
+    Cell goal = deref(arg_of(t, 1));
+    if (is_compound(goal) && atom_name(functor_name(compound_functor(goal))) == "initialization") {
+      initialization.emplace_back();
+      store(arg_of(goal, 1), initialization.back());
+      return;
+    }
+    Outcome o = run_nested(goal, Limits{});
+    if (o == Outcome::Failure) {
+      diags.warning(loc, "directive failed: " + format_q(goal));
+    } else if (o == Outcome::Error) {
+      Cell ball = load(error_ball_);
+      diags.error(loc, "directive " + format_q(goal) + " raised: " + describe_error(*this, ball));
+    }
+    return;
+  }
+  try {
+    if (is_functor(t, functors::dcg2)) {
+      Cell out = new_var();
+      Cell goal = make_compound("$dcg_rule", {t, out});
+      if (run_nested(goal, Limits{}) != Outcome::Success) {
+        diags.error(loc, "cannot translate grammar rule " + format_q(t));
+        return;
+      }
+      t = deref(out);
+    }
+    add_clause_term(t, false);
+  } catch (PrologThrow& e) {
+    diags.error(loc, describe_error(*this, e.ball));
+  }
+}
+
+bool Machine::consult_text(std::string_view text, const std::string& name, Diagnostics& diags) {
+  size_t errors_before = diags.error_count();
+  ReaderFlags flags;
+  Reader reader(text, name, prog_->ops, flags);
+  std::vector<StoredTerm> init;
+  Cell* mark = h_;
+  size_t trail_mark = trail_.size();
+  for (;;) {
+    flags.double_quotes = prog_->flags.double_quotes;
+    reader.set_flags(flags);
+    ast::Arena arena;
+    ReadTerm rt;
+    ReadStatus st = reader.next(arena, rt, diags);
+    if (st == ReadStatus::End) break;
+    if (st == ReadStatus::Error) continue;
+    std::vector<Cell> vars;
+    try {
+      Cell term = from_ast(arena, rt.term, vars);
+      load_clause(term, name, rt.start, diags, init);
+    } catch (PrologThrow& e) {
+      diags.error(Location{name, rt.start.line, rt.start.col}, describe_error(*this, e.ball),
+                  source_line(text, rt.start.line));
+    }
+    // Nothing of a clause outlives its loading: take the heap back.
+    trail_.resize(trail_mark);
+    h_ = mark;
+  }
+  for (const StoredTerm& st : init) {
+    Cell g = load(st);
+    Outcome o = run_nested(g, Limits{});
+    if (o == Outcome::Failure) diags.warning(Location{name, 0, 0}, "initialization goal failed: " + format_q(g));
+    if (o == Outcome::Error)
+      diags.error(Location{name, 0, 0}, "initialization goal raised: " + describe_error(*this, load(error_ball_)));
+  }
+  trail_.resize(trail_mark);
+  h_ = mark;
+  return diags.error_count() == errors_before;
+}
+
+bool Machine::consult_path(const std::string& path, Diagnostics& diags) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    diags.error(Location{path, 0, 0}, "cannot open file");
+    return false;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  std::string saved_dir = consult_dir;
+  consult_dir = std::filesystem::path(path).parent_path().string();
+  bool ok = consult_text(text, path, diags);
+  consult_dir = saved_dir;
+  return ok;
+}
+
+}  // namespace onlooker::logic::engine

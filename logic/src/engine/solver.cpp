@@ -1,0 +1,922 @@
+// The solver: SLD resolution as one loop over continuation frames and choicepoints.
+//
+// Control constructs (',', ';', '->', '*->', '\+', call/N, catch/3, findall/3, !) are
+// handled here; everything else is a user predicate (clauses, with first-argument or
+// first-bound-argument indexing) or a builtin from the table.
+#include <sys/mman.h>
+
+#include <algorithm>
+#include <cstring>
+
+#include "engine/machine.hpp"
+
+namespace onlooker::logic::engine {
+
+namespace {
+constexpr size_t kDefaultReserveCells = size_t(1) << 30;  // 8 GiB of address space
+constexpr size_t kErrorMargin = 1 << 16;                  // cells kept back to build errors
+constexpr uint64_t kCheckEvery = 1 << 12;
+
+Cell key_of(Cell a) {
+  a = deref(a);
+  switch (tag_of(a)) {
+    case kRef: return 0;
+    case kAtm: case kInt: return a;
+    case kStr: return *ptr_of(a);
+    case kFlt: case kBig: return (*ptr_of(a) & ~kTagMask) | tag_of(a);
+    default: return 0;
+  }
+}
+}  // namespace
+
+Machine::Machine(ProgramImpl* prog) : prog_(prog) {
+  size_t cells = kDefaultReserveCells;
+  void* mem = MAP_FAILED;
+  while (cells >= (size_t(1) << 22)) {
+    mem = mmap(nullptr, cells * sizeof(Cell), PROT_READ | PROT_WRITE,
+               MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+    if (mem != MAP_FAILED) break;
+    cells /= 2;
+  }
+  if (mem == MAP_FAILED) throw std::bad_alloc();
+  heap_base_ = static_cast<Cell*>(mem);
+  reserved_cells_ = cells;
+  heap_reserve_end_ = heap_base_ + cells;
+  default_heap_cap = cells / 2;
+  heap_end_ = heap_base_ + default_heap_cap;
+  h_ = hb_ = heap_base_;
+  frames_.reserve(1024);
+  cps_.reserve(256);
+  trail_.reserve(1024);
+  frames_.push_back(Frame{});  // index 0 is never a live frame
+  // Standard streams: 0 user_input, 1 user_output, 2 user_error.
+  auto in = std::make_unique<Stream>();
+  in->alias = "user_input";
+  in->input = true;
+  in->is_std = true;
+  streams.push_back(std::move(in));
+  auto out = std::make_unique<Stream>();
+  out->alias = "user_output";
+  out->is_std = true;
+  streams.push_back(std::move(out));
+  auto err = std::make_unique<Stream>();
+  err->alias = "user_error";
+  err->is_std = true;
+  streams.push_back(std::move(err));
+}
+
+Machine::~Machine() { munmap(heap_base_, reserved_cells_ * sizeof(Cell)); }
+
+void Machine::heap_overflow() {
+  // Give back the margin so the error term itself can be built; restore() takes it away
+  // again when the run ends.
+  if (heap_end_ < heap_reserve_end_) {
+    heap_end_ = std::min(heap_reserve_end_, heap_end_ + kErrorMargin);
+    resource_error("memory");
+  }
+  throw std::bad_alloc();
+}
+
+// ---------------------------------------------------------------------------------------
+// frames and choicepoints
+
+uint32_t Machine::push_frame(Cell goal, Cell* env, const Clause* clause, uint32_t next,
+                             uint32_t cut_b, uint32_t depth, FrameKind kind, uint32_t aux) {
+  frames_.push_back(Frame{goal, env, clause, next, cut_b, depth, aux, kind});
+  return static_cast<uint32_t>(frames_.size() - 1);
+}
+
+void Machine::push_cp(CpKind kind, uint32_t cont) {
+  ChoicePoint& cp = cps_.emplace_back();
+  cp.kind = kind;
+  cp.h = h_;
+  cp.trail_top = static_cast<uint32_t>(trail_.size());
+  cp.frames_top = static_cast<uint32_t>(frames_.size());
+  cp.args_base = static_cast<uint32_t>(args_stack_.size());
+  cp.cont = cont;
+  hb_ = h_;
+}
+
+void Machine::restore(const ChoicePoint& cp) {
+  for (size_t i = trail_.size(); i > cp.trail_top; --i) {
+    Cell* v = trail_[i - 1];
+    *v = make_ref(v);
+  }
+  trail_.resize(cp.trail_top);
+  h_ = cp.h;
+  frames_.resize(cp.frames_top);
+}
+
+void Machine::cut_to(uint32_t height) {
+  if (cps_.size() <= height) return;
+  uint32_t args_base = cps_[height].args_base;
+  while (cps_.size() > height) {
+    ChoicePoint& cp = cps_.back();
+    if (cp.kind == CpKind::Findall) {
+      collectors_.pop_back();
+      collector_roots_.pop_back();
+    }
+    cps_.pop_back();
+  }
+  args_stack_.resize(args_base);
+  hb_ = cps_.empty() ? heap_base_ : cps_.back().h;
+}
+
+// ---------------------------------------------------------------------------------------
+// limits
+
+void Machine::check_limits() {
+  const Limits2& l = runs_.back().limits;
+  next_check_ = inferences_ + kCheckEvery;
+  if (l.max_inferences) {
+    if (inferences_ - runs_.back().start_inferences > l.max_inferences) resource_error("inferences");
+    next_check_ = std::min(next_check_, runs_.back().start_inferences + l.max_inferences + 1);
+  }
+  if (l.has_deadline && std::chrono::steady_clock::now() > l.deadline) resource_error("time");
+  size_t used = static_cast<size_t>(h_ - heap_base_) +
+                (frames_.size() * sizeof(Frame) + cps_.size() * sizeof(ChoicePoint) +
+                 trail_.size() * sizeof(Cell*)) / sizeof(Cell);
+  if (used > static_cast<size_t>(heap_end_ - heap_base_)) resource_error("memory");
+}
+
+// ---------------------------------------------------------------------------------------
+// running
+
+void Machine::start(Cell goal, const Limits& limits) {
+  Run r;
+  r.limits.max_inferences = limits.inferences;
+  r.limits.max_depth = limits.depth;
+  if (limits.seconds > 0) {
+    r.limits.has_deadline = true;
+    r.limits.deadline = std::chrono::steady_clock::now() +
+                        std::chrono::microseconds(static_cast<int64_t>(limits.seconds * 1e6));
+  }
+  uint64_t cap = limits.heap_cells ? limits.heap_cells : default_heap_cap;
+  cap = std::min<uint64_t>(cap, reserved_cells_ - kErrorMargin);
+  heap_end_ = heap_base_ + cap;
+  r.start_inferences = inferences_;
+  next_check_ = inferences_ + 1;
+  push_cp(CpKind::Barrier, 0);
+  r.barrier = static_cast<uint32_t>(cps_.size() - 1);
+  r.done_frame = push_frame(0, nullptr, nullptr, 0, 0, 0, FrameKind::Done);
+  cont_ = push_frame(goal, nullptr, nullptr, r.done_frame, static_cast<uint32_t>(cps_.size()), 0);
+  r.limits.heap_limit = heap_end_;
+  runs_.push_back(r);
+  solved_ = false;
+}
+
+Outcome Machine::resume() {
+  if (solved_) {
+    solved_ = false;
+    try {
+      if (!backtrack()) return Outcome::Failure;
+    } catch (PrologThrow& t) {
+      if (!handle_throw(t.ball)) return Outcome::Error;
+    }
+  }
+  Outcome o = solve();
+  solved_ = o == Outcome::Success;
+  return o;
+}
+
+void Machine::stop() {
+  if (runs_.empty()) return;
+  Run r = runs_.back();
+  cut_to(r.barrier + 1);
+  ChoicePoint barrier = cps_[r.barrier];
+  restore(barrier);
+  cps_.pop_back();
+  args_stack_.resize(barrier.args_base);
+  hb_ = cps_.empty() ? heap_base_ : cps_.back().h;
+  runs_.pop_back();
+  solved_ = false;
+  if (runs_.empty()) heap_end_ = heap_base_ + default_heap_cap;
+}
+
+Outcome Machine::run_nested(Cell goal, const Limits& limits) {
+  uint32_t saved_cont = cont_;
+  bool saved_solved = solved_;
+  Cell saved_areg[8];
+  std::memcpy(saved_areg, areg_, sizeof(saved_areg));
+  Cell* saved_end = heap_end_;
+  uint64_t saved_check = next_check_;
+  start(goal, limits);
+  heap_end_ = saved_end;  // a nested run keeps the outer cap
+  runs_.back().limits.heap_limit = heap_end_;
+  Outcome o = solve();
+  Run r = runs_.back();
+  if (o == Outcome::Success) {
+    // Keep the bindings: drop the run's choicepoints and its barrier without undoing.
+    cut_to(r.barrier);
+    frames_.resize(r.done_frame);
+    runs_.pop_back();
+  } else {
+    stop();
+    heap_end_ = saved_end;
+  }
+  cont_ = saved_cont;
+  solved_ = saved_solved;
+  std::memcpy(areg_, saved_areg, sizeof(saved_areg));
+  next_check_ = saved_check;
+  return o;
+}
+
+Outcome Machine::solve() {
+  for (;;) {
+    try {
+      for (;;) {
+        const Frame& fr = frames_[cont_];
+        switch (fr.kind) {
+          case FrameKind::Done:
+            return Outcome::Success;
+          case FrameKind::Goal: {
+            Cell goal = fr.goal;
+            Cell* env = fr.env;
+            const Clause* owner = fr.clause;
+            uint32_t next = fr.next, cut_b = fr.cut_b, depth = fr.depth;
+            // Last-call: a frame on top that no choicepoint can come back to is dead now.
+            if (cont_ + 1 == frames_.size() && cont_ >= cps_.back().frames_top) frames_.pop_back();
+            if (!call_goal(goal, env, owner, next, cut_b, depth)) {
+              if (!backtrack()) return Outcome::Failure;
+            }
+            break;
+          }
+          case FrameKind::IteThen: {
+            uint32_t next = fr.next;
+            cut_to(fr.aux);
+            cont_ = next;
+            break;
+          }
+          case FrameKind::SoftThen: {
+            uint32_t next = fr.next;
+            if (fr.aux < cps_.size() && cps_[fr.aux].kind == CpKind::Alt)
+              cps_[fr.aux].kind = CpKind::Disabled;
+            cont_ = next;
+            break;
+          }
+          case FrameKind::NotFail:
+            cut_to(fr.aux);
+            if (!backtrack()) return Outcome::Failure;
+            break;
+          case FrameKind::CatchExit: {
+            uint32_t next = fr.next, aux = fr.aux;
+            if (cps_.size() == aux + 1) {
+              cut_to(aux);  // the catch goal left no choicepoints: the catch is over
+            } else {
+              Cell* flag = cps_[aux].flag;
+              bind(flag, kTrue);
+            }
+            cont_ = next;
+            break;
+          }
+          case FrameKind::FindallCollect: {
+            uint32_t aux = fr.aux;
+            Cell t = fr.goal;
+            StoredTerm& col = collectors_[aux];
+            uint32_t nv = 0;
+            Cell root = store_append(t, col.cells, nv);
+            // Each solution numbers its variables from 0; remember where its cells start.
+            collector_roots_[aux].push_back(root);
+            collector_roots_[aux].push_back(nv);
+            if (!backtrack()) return Outcome::Failure;
+            break;
+          }
+          case FrameKind::PopBarrier:
+            cont_ = fr.next;
+            break;
+        }
+      }
+    } catch (PrologThrow& t) {
+      if (!handle_throw(t.ball)) return Outcome::Error;
+    }
+  }
+}
+
+bool Machine::backtrack() {
+  for (;;) {
+    ChoicePoint& cp = cps_.back();
+    switch (cp.kind) {
+      case CpKind::Barrier:
+        restore(cp);
+        return false;
+      case CpKind::Disabled:
+      case CpKind::Catch:
+        restore(cp);
+        cut_to(static_cast<uint32_t>(cps_.size() - 1));
+        continue;
+      case CpKind::Alt: {
+        restore(cp);
+        ChoicePoint c = cp;
+        cut_to(static_cast<uint32_t>(cps_.size() - 1));
+        cont_ = push_frame(c.goal, c.env, c.clause, c.cont, c.cut_b, c.depth);
+        return true;
+      }
+      case CpKind::Clauses: {
+        restore(cp);
+        if (try_clauses(&cp, cp.pred, cp.functor, nullptr, cp.arity, cp.cont, cp.depth)) return true;
+        continue;
+      }
+      case CpKind::Redo: {
+        restore(cp);
+        uint64_t state = cp.state;
+        const BuiltinDef* b = cp.builtin;
+        uint32_t cont = cp.cont;
+        int r = b->nondet(*this, args_stack_.data() + cps_.back().args_base, state);
+        if (r == kFail) {
+          ChoicePoint& top = cps_.back();
+          restore(top);
+          cut_to(static_cast<uint32_t>(cps_.size() - 1));
+          continue;
+        }
+        if (r == kLast) {
+          cut_to(static_cast<uint32_t>(cps_.size() - 1));
+        } else {
+          cps_.back().state = state;
+        }
+        cont_ = cont;
+        return true;
+      }
+      case CpKind::Findall: {
+        restore(cp);
+        ChoicePoint c = cp;
+        StoredTerm col = std::move(collectors_.back());
+        std::vector<Cell> roots = std::move(collector_roots_.back());
+        cut_to(static_cast<uint32_t>(cps_.size() - 1));  // pops the collector too
+        std::vector<Cell> items;
+        items.reserve(roots.size() / 2);
+        for (size_t i = 0; i < roots.size(); i += 2) {
+          uint32_t nv = static_cast<uint32_t>(roots[i + 1]);
+          Cell* env = nv ? alloc(nv) : nullptr;
+          for (uint32_t k = 0; k < nv; ++k) env[k] = make_ref(env + k);
+          items.push_back(load(col.cells.data(), roots[i], env));
+        }
+        Cell list = make_list(items, kNil);
+        if (unify(c.goal2, list)) {
+          cont_ = c.cont;
+          return true;
+        }
+        continue;
+      }
+    }
+  }
+}
+
+bool Machine::handle_throw(Cell ball) {
+  StoredTerm saved;
+  store(ball, saved);
+  for (;;) {
+    ChoicePoint& cp = cps_.back();
+    if (cp.kind == CpKind::Barrier) {
+      restore(cp);
+      error_ball_ = std::move(saved);
+      return false;
+    }
+    if (cp.kind == CpKind::Catch && *cp.flag == make_ref(cp.flag)) {
+      restore(cp);
+      ChoicePoint c = cp;
+      cut_to(static_cast<uint32_t>(cps_.size() - 1));
+      heap_end_ = runs_.back().limits.heap_limit;
+      Cell b = load(saved);
+      size_t tr = trail_.size();
+      Cell* hmark = h_;
+      if (unify(c.goal, b)) {
+        cont_ = push_frame(c.goal2, nullptr, nullptr, c.cont,
+                           static_cast<uint32_t>(cps_.size()), c.depth);
+        return true;
+      }
+      for (size_t i = trail_.size(); i > tr; --i) *trail_[i - 1] = make_ref(trail_[i - 1]);
+      trail_.resize(tr);
+      h_ = hmark;
+      continue;
+    }
+    restore(cp);
+    cut_to(static_cast<uint32_t>(cps_.size() - 1));
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// calls
+
+Cell Machine::load_arg(const Cell* base, Cell t, Cell* env) {
+  switch (tag_of(t)) {
+    case kVar: return env[payload(t)];
+    case kAtm: case kInt: return t;
+    default: return load(base, t, env);
+  }
+}
+
+bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env) {
+  for (;;) {
+    switch (tag_of(t)) {
+      case kVar: {
+        Cell* slot = env + payload(t);
+        if (*slot == make_ref(slot)) {
+          *slot = a;  // first occurrence: the slot is newer than every choicepoint
+          return true;
+        }
+        return unify(*slot, a);
+      }
+      case kAtm:
+      case kInt: {
+        Cell d = deref(a);
+        if (d == t) return true;
+        if (tag_of(d) == kRef) {
+          bind(ptr_of(d), t);
+          return true;
+        }
+        return false;
+      }
+      case kFlt:
+      case kBig: {
+        Cell d = deref(a);
+        if (tag_of(d) == kRef) {
+          bind(ptr_of(d), load(base, t, env));
+          return true;
+        }
+        return tag_of(d) == tag_of(t) && *ptr_of(d) == base[payload(t)];
+      }
+      case kStr: {
+        Cell d = deref(a);
+        const Cell* tp = base + payload(t);
+        if (tag_of(d) == kRef) {
+          bind(ptr_of(d), load(base, t, env));
+          return true;
+        }
+        if (tag_of(d) != kStr) return false;
+        Cell* dp = ptr_of(d);
+        if (dp[0] != tp[0]) return false;
+        uint32_t n = arity_of(tp[0]);
+        for (uint32_t i = 1; i < n; ++i)
+          if (!unify_head(base, tp[i], dp[i], env)) return false;
+        t = tp[n];
+        a = dp[n];
+        continue;
+      }
+      default:
+        return false;
+    }
+  }
+}
+
+Clause* Machine::next_clause(ChoicePoint& cur, Cell* /*args*/) {
+  Predicate* pred = cur.pred;
+  if (pred) {
+    while (cur.pos < cur.end) {
+      int64_t p = cur.list ? (*cur.list)[static_cast<size_t>(cur.pos)] : cur.pos;
+      ++cur.pos;
+      Clause* c = pred->clauses.at(p);
+      if (!c->visible(cur.gen)) continue;
+      if (cur.key && c->key0 && c->key0 != cur.key) continue;
+      return c;
+    }
+  }
+  if (cur.local) {
+    while (cur.local_pos < cur.local->size()) {
+      Clause* c = (*cur.local)[cur.local_pos++];
+      if (c->erased()) continue;
+      if (cur.key && c->key0 && c->key0 != cur.key) continue;
+      return c;
+    }
+  }
+  return nullptr;
+}
+
+bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* args,
+                          uint32_t arity, uint32_t next, uint32_t depth) {
+  ChoicePoint cur;
+  uint32_t cut_b;
+  if (!retry) {
+    cut_b = static_cast<uint32_t>(cps_.size());
+    cur.pred = pred;
+    cur.functor = f;
+    cur.gen = prog_->generation();
+    cur.key = arity ? key_of(args[0]) : 0;
+    if (pred) {
+      cur.pos = pred->clauses.begin();
+      cur.end = pred->clauses.end();
+      if (pred->live >= 8 && arity) {
+        int arg = -1;
+        Cell key = 0;
+        int limit = std::min<int>(static_cast<int>(arity), Predicate::kIndexedArgs);
+        for (int k = 0; k < limit; ++k) {
+          key = k == 0 ? cur.key : key_of(args[k]);
+          if (key) {
+            arg = k;
+            break;
+          }
+        }
+        if (arg >= 0) {
+          if (const ArgIndex* ix = prog_->index_for(pred, arg)) {
+            auto it = ix->by_key.find(key);
+            cur.list = it == ix->by_key.end() ? &ix->var_only : &it->second;
+            cur.pos = 0;
+            cur.end = static_cast<int64_t>(cur.list->size());
+          }
+        }
+      }
+    }
+    if (!local_clauses.empty()) {
+      auto it = local_clauses.find(f.id);
+      if (it != local_clauses.end()) cur.local = &it->second;
+    }
+    Clause* c = next_clause(cur, args);
+    if (!c) return false;
+    ChoicePoint probe = cur;
+    Clause* c2 = next_clause(probe, args);
+    if (c2) {
+      // Leave a choicepoint that resumes at c2.
+      push_cp(CpKind::Clauses, next);
+      ChoicePoint& cp = cps_.back();
+      cp.pred = cur.pred;
+      cp.functor = f;
+      cp.list = cur.list;
+      cp.pos = cur.pos;
+      cp.end = cur.end;
+      cp.local = cur.local;
+      cp.local_pos = cur.local_pos;
+      cp.gen = cur.gen;
+      cp.key = cur.key;
+      cp.arity = arity;
+      cp.depth = depth;
+      cp.cut_b = cut_b;
+      args_stack_.insert(args_stack_.end(), args, args + arity);
+    }
+    return resolve_clause(c, args, arity, next, cut_b, depth);
+  }
+  // Retry from a choicepoint: the saved arguments are on the args stack.
+  cut_b = static_cast<uint32_t>(cps_.size() - 1);
+  ChoicePoint& cp = *retry;
+  Cell* saved = args_stack_.data() + cp.args_base;
+  Clause* c = next_clause(cp, saved);
+  if (!c) {
+    cut_to(cut_b);
+    return false;
+  }
+  ChoicePoint probe = cp;
+  Clause* c2 = next_clause(probe, saved);
+  if (!c2) {
+    // Last alternative: drop the choicepoint before resolving.
+    Cell tmp[256];
+    std::copy(saved, saved + arity, tmp);
+    cut_to(cut_b);
+    std::copy(tmp, tmp + arity, areg_);
+    return resolve_clause(c, areg_, arity, next, cut_b, depth);
+  }
+  return resolve_clause(c, saved, arity, next, cut_b, depth);
+}
+
+bool Machine::resolve_clause(Clause* c, Cell* args, uint32_t arity, uint32_t next,
+                             uint32_t cut_b, uint32_t depth) {
+  Cell* env = c->nvars ? alloc(c->nvars) : nullptr;
+  for (uint32_t i = 0; i < c->nvars; ++i) env[i] = make_ref(env + i);
+  const Cell* base = c->cells.data();
+  if (arity) {
+    const Cell* hp = base + payload(c->head);
+    for (uint32_t i = 0; i < arity; ++i)
+      if (!unify_head(base, hp[1 + i], args[i], env)) return false;
+  }
+  uint32_t nxt = next;
+  for (size_t i = c->goals.size(); i > 0; --i)
+    nxt = push_frame(c->goals[i - 1], env, c, nxt, cut_b, depth);
+  cont_ = nxt;
+  return true;
+}
+
+void Machine::check_callable_body(Cell goal) {
+  std::vector<Cell> todo{goal};
+  while (!todo.empty()) {
+    Cell g = deref(todo.back());
+    todo.pop_back();
+    switch (tag_of(g)) {
+      case kRef: case kAtm: break;
+      case kStr: {
+        Cell* p = ptr_of(g);
+        if (p[0] == make_fun(functors::comma2, 2) || p[0] == make_fun(functors::semicolon2, 2) ||
+            p[0] == make_fun(functors::arrow2, 2) || p[0] == make_fun(functors::soft_arrow2, 2)) {
+          todo.push_back(p[1]);
+          todo.push_back(p[2]);
+        }
+        break;
+      }
+      default:
+        type_error("callable", goal);
+    }
+  }
+}
+
+bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next, uint32_t cut_b,
+                        uint32_t depth) {
+  if (++inferences_ >= next_check_) check_limits();
+  const Run& run = runs_.back();
+  if (run.limits.max_depth && depth >= run.limits.max_depth) resource_error("depth");
+
+  const Cell* base = owner ? owner->cells.data() : nullptr;
+  Cell g = goal;
+  Functor f;
+  uint32_t arity = 0;
+  const Cell* sub = nullptr;  // the goal's arguments, stored (env != nullptr) or on the heap
+  if (env) {
+    switch (tag_of(g)) {
+      case kVar: {
+        // A variable body goal X means call(X): opaque to cut.
+        Cell h = deref(env[payload(g)]);
+        if (tag_of(h) == kRef) instantiation_error();
+        check_callable_body(h);
+        cont_ = push_frame(h, nullptr, nullptr, next, static_cast<uint32_t>(cps_.size()), depth);
+        return true;
+      }
+      case kAtm:
+        f = Functor{0};
+        break;
+      case kStr: {
+        const Cell* sp = base + payload(g);
+        f = functor_of(sp[0]);
+        arity = arity_of(sp[0]);
+        sub = sp + 1;
+        break;
+      }
+      default:
+        type_error("callable", load(base, g, env));
+    }
+  } else {
+    g = deref(g);
+    switch (tag_of(g)) {
+      case kRef: instantiation_error();
+      case kAtm: f = Functor{0}; break;
+      case kStr: {
+        Cell* p = ptr_of(g);
+        f = functor_of(p[0]);
+        arity = arity_of(p[0]);
+        sub = p + 1;
+        break;
+      }
+      default: type_error("callable", g);
+    }
+  }
+
+  Predicate* pred;
+  if (arity == 0) {
+    Atom a = atom_of(g);
+    pred = prog_->lookup_atom(a);
+    if (!pred) f = intern_functor(a, 0);
+    else f = pred->functor;
+  } else {
+    pred = prog_->lookup(f);
+  }
+
+  if (pred && pred->builtin) {
+    const BuiltinDef* b = pred->builtin;
+    if (b->control != Control::None)
+      return call_control(b->control, g, const_cast<Cell*>(sub), env, owner, next, cut_b, depth);
+    Cell* args;
+    if (env && arity) {
+      if (arity > 256) {
+        Cell h = load(base, g, env);
+        args = ptr_of(h) + 1;
+      } else {
+        for (uint32_t i = 0; i < arity; ++i) areg_[i] = load_arg(base, sub[i], env);
+        args = areg_;
+      }
+    } else {
+      args = const_cast<Cell*>(sub);
+    }
+    return call_builtin(b, args, arity, next, depth);
+  }
+
+  Cell* args = nullptr;
+  if (arity) {
+    if (env) {
+      if (arity > 256) {
+        Cell h = load(base, g, env);
+        args = ptr_of(h) + 1;
+      } else {
+        for (uint32_t i = 0; i < arity; ++i) areg_[i] = load_arg(base, sub[i], env);
+        args = areg_;
+      }
+    } else {
+      args = const_cast<Cell*>(sub);
+    }
+  }
+  if (!pred || (pred->live == 0 && !pred->defined)) {
+    bool has_local = false;
+    if (!local_clauses.empty()) {
+      auto it = local_clauses.find(f.id);
+      has_local = it != local_clauses.end() && !it->second.empty();
+    }
+    if (!has_local) {
+      if (pred && pred->defined) return false;
+      if (!prog_->flags.unknown_error) return false;
+      existence_error("procedure", indicator(f));
+    }
+  }
+  return try_clauses(nullptr, pred, f, args, arity, next, depth + 1);
+}
+
+bool Machine::call_builtin(const BuiltinDef* b, Cell* args, uint32_t arity, uint32_t next,
+                           uint32_t /*depth*/) {
+  if (b->det) {
+    if (!b->det(*this, args)) return false;
+    cont_ = next;
+    return true;
+  }
+  // Nondeterministic: the choicepoint goes first so that the builtin's bindings are undone
+  // when it is retried.
+  push_cp(CpKind::Redo, next);
+  ChoicePoint& cp = cps_.back();
+  cp.builtin = b;
+  cp.arity = arity;
+  args_stack_.insert(args_stack_.end(), args, args + arity);
+  uint64_t state = 0;
+  int r = b->nondet(*this, args_stack_.data() + cps_.back().args_base, state);
+  if (r == kFail) {
+    restore(cps_.back());
+    cut_to(static_cast<uint32_t>(cps_.size() - 1));
+    return false;
+  }
+  if (r == kLast) {
+    cut_to(static_cast<uint32_t>(cps_.size() - 1));
+  } else {
+    cps_.back().state = state;
+  }
+  cont_ = next;
+  return true;
+}
+
+bool Machine::call_control(Control c, Cell goal, Cell* sub, Cell* env, const Clause* owner,
+                           uint32_t next, uint32_t cut_b, uint32_t depth) {
+  const Cell* base = owner ? owner->cells.data() : nullptr;
+  // The functor of a sub-goal, whether stored or on the heap.
+  auto head_fun = [&](Cell t) -> Cell {
+    if (env) {
+      if (tag_of(t) == kStr) return base[payload(t)];
+      if (tag_of(t) == kVar) {
+        Cell d = deref(env[payload(t)]);
+        return tag_of(d) == kStr ? *ptr_of(d) : 0;
+      }
+      return 0;
+    }
+    Cell d = deref(t);
+    return tag_of(d) == kStr ? *ptr_of(d) : 0;
+  };
+  // The two arguments of a sub-goal known to be binary (stored or heap).
+  auto sub_args = [&](Cell t, Cell& x, Cell& y, Cell*& e, const Clause*& o) {
+    if (env && tag_of(t) == kStr) {
+      const Cell* p = base + payload(t);
+      x = p[1];
+      y = p[2];
+      e = env;
+      o = owner;
+      return;
+    }
+    Cell d = env ? deref(env[payload(t)]) : deref(t);
+    Cell* p = ptr_of(d);
+    x = p[1];
+    y = p[2];
+    e = nullptr;
+    o = nullptr;
+  };
+  auto to_heap = [&](Cell t) -> Cell { return env ? load_arg(base, t, env) : t; };
+
+  switch (c) {
+    case Control::True:
+      cont_ = next;
+      return true;
+    case Control::Fail:
+      return false;
+    case Control::Cut:
+      cut_to(cut_b);
+      cont_ = next;
+      return true;
+    case Control::Conj: {
+      uint32_t fb = push_frame(sub[1], env, owner, next, cut_b, depth);
+      cont_ = push_frame(sub[0], env, owner, fb, cut_b, depth);
+      return true;
+    }
+    case Control::Disj: {
+      Cell lf = head_fun(sub[0]);
+      uint32_t h = static_cast<uint32_t>(cps_.size());
+      push_cp(CpKind::Alt, next);
+      ChoicePoint& cp = cps_.back();
+      cp.goal = sub[1];
+      cp.env = env;
+      cp.clause = owner;
+      cp.cut_b = cut_b;
+      cp.depth = depth;
+      if (lf == make_fun(functors::arrow2, 2) || lf == make_fun(functors::soft_arrow2, 2)) {
+        Cell cond, then;
+        Cell* e;
+        const Clause* o;
+        sub_args(sub[0], cond, then, e, o);
+        uint32_t ft = push_frame(then, e, o, next, cut_b, depth);
+        uint32_t fi = lf == make_fun(functors::arrow2, 2)
+                          ? push_frame(0, nullptr, nullptr, ft, 0, depth, FrameKind::IteThen, h)
+                          : push_frame(0, nullptr, nullptr, ft, 0, depth, FrameKind::SoftThen, h);
+        cont_ = push_frame(cond, e, o, fi, h + 1, depth);
+        return true;
+      }
+      cont_ = push_frame(sub[0], env, owner, next, cut_b, depth);
+      return true;
+    }
+    case Control::IfThen: {
+      uint32_t h = static_cast<uint32_t>(cps_.size());
+      uint32_t ft = push_frame(sub[1], env, owner, next, cut_b, depth);
+      uint32_t fi = push_frame(0, nullptr, nullptr, ft, 0, depth, FrameKind::IteThen, h);
+      cont_ = push_frame(sub[0], env, owner, fi, h, depth);
+      return true;
+    }
+    case Control::SoftIf: {
+      uint32_t fb = push_frame(sub[1], env, owner, next, cut_b, depth);
+      cont_ = push_frame(sub[0], env, owner, fb, static_cast<uint32_t>(cps_.size()), depth);
+      return true;
+    }
+    case Control::Not: {
+      uint32_t h = static_cast<uint32_t>(cps_.size());
+      push_cp(CpKind::Alt, next);
+      ChoicePoint& cp = cps_.back();
+      cp.goal = kTrue;
+      cp.cut_b = cut_b;
+      cp.depth = depth;
+      uint32_t fn = push_frame(0, nullptr, nullptr, 0, 0, depth, FrameKind::NotFail, h);
+      cont_ = push_frame(sub[0], env, owner, fn, h + 1, depth);
+      return true;
+    }
+    case Control::Call: {
+      Cell g = deref(to_heap(sub[0]));
+      uint32_t extra = 0;
+      Cell gf = 0;
+      if (tag_of(goal) == kStr || (env && tag_of(goal) == kStr)) {
+        Cell hf = env ? base[payload(goal)] : *ptr_of(goal);
+        extra = arity_of(hf) - 1;
+        gf = hf;
+      }
+      (void)gf;
+      if (extra > 0) {
+        if (tag_of(g) == kRef) instantiation_error();
+        Atom name;
+        std::vector<Cell> args;
+        if (tag_of(g) == kAtm) {
+          name = atom_of(g);
+        } else if (tag_of(g) == kStr) {
+          Cell* p = ptr_of(g);
+          name = functor_name(functor_of(p[0]));
+          args.assign(p + 1, p + 1 + arity_of(p[0]));
+        } else {
+          type_error("callable", g);
+        }
+        for (uint32_t i = 1; i <= extra; ++i) args.push_back(to_heap(sub[i]));
+        g = make_compound(intern_functor(name, static_cast<uint32_t>(args.size())), args.data());
+      }
+      if (tag_of(g) == kRef) instantiation_error();
+      check_callable_body(g);
+      cont_ = push_frame(g, nullptr, nullptr, next, static_cast<uint32_t>(cps_.size()), depth);
+      return true;
+    }
+    case Control::Catch: {
+      Cell g = to_heap(sub[0]);
+      Cell catcher = to_heap(sub[1]);
+      Cell recovery = to_heap(sub[2]);
+      Cell* flag = alloc(1);
+      *flag = make_ref(flag);
+      uint32_t h = static_cast<uint32_t>(cps_.size());
+      push_cp(CpKind::Catch, next);
+      ChoicePoint& cp = cps_.back();
+      cp.goal = catcher;
+      cp.goal2 = recovery;
+      cp.flag = flag;
+      cp.depth = depth;
+      uint32_t fe = push_frame(0, nullptr, nullptr, next, 0, depth, FrameKind::CatchExit, h);
+      cont_ = push_frame(g, nullptr, nullptr, fe, h + 1, depth);
+      return true;
+    }
+    case Control::Findall: {
+      Cell tmpl = to_heap(sub[0]);
+      Cell g = to_heap(sub[1]);
+      Cell result = to_heap(sub[2]);
+      // ISO: the result must be a partial list.
+      Cell tail = for_each_list(result, [](Cell) {});
+      if (tag_of(tail) != kRef && tail != kNil) type_error("list", result);
+      uint32_t h = static_cast<uint32_t>(cps_.size());
+      collectors_.emplace_back();
+      collector_roots_.emplace_back();
+      push_cp(CpKind::Findall, next);
+      ChoicePoint& cp = cps_.back();
+      cp.goal2 = result;
+      cp.collector = static_cast<uint32_t>(collectors_.size() - 1);
+      cp.depth = depth;
+      uint32_t fc = push_frame(tmpl, nullptr, nullptr, 0, 0, depth, FrameKind::FindallCollect,
+                               cp.collector);
+      cont_ = push_frame(g, nullptr, nullptr, fc, h + 1, depth);
+      return true;
+    }
+    case Control::Throw: {
+      Cell b = deref(to_heap(sub[0]));
+      if (tag_of(b) == kRef) instantiation_error();
+      throw_term(b);
+    }
+    case Control::None:
+      break;
+  }
+  return false;
+}
+
+}  // namespace onlooker::logic::engine
