@@ -17,6 +17,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 
@@ -167,6 +168,11 @@ class Lexer {
         ++p_;
         while (p_ < end_ && cls(static_cast<unsigned char>(*p_)) == C_SYMBOL) ++p_;
         size_t n = static_cast<size_t>(p_ - s);
+        if (c == '.' && end_followed_by_comment(s)) {
+          p_ = s + 1;  // `./*`: the end token, then a comment
+          t.kind = Tok::End;
+          return;
+        }
         if (n == 1 && (c == '.' || (c == '?' && progol)) && end_follows()) {
           t.kind = Tok::End;
           t.question = c == '?';
@@ -227,6 +233,11 @@ class Lexer {
   // After a lone '.' (or '?'): the end token needs layout, '%' or end of file next.
   bool end_follows() const {
     return p_ >= end_ || cls(static_cast<unsigned char>(*p_)) == C_LAYOUT || *p_ == '%';
+  }
+
+  // `.` directly followed by a block comment also ends a clause (`p./* c */`).
+  bool end_followed_by_comment(const char* dot) const {
+    return dot + 2 < end_ && dot[1] == '/' && dot[2] == '*';
   }
 
   void newline_at(const char* p) {
@@ -343,12 +354,9 @@ class Lexer {
     double v = 0;
     auto r = std::from_chars(s, p_, v);
     if (r.ec == std::errc::result_out_of_range) {
-      // Underflow gives 0 or a subnormal, which is fine; overflow is an error.
-      if (std::isinf(v) || std::fabs(v) > 1.0) {
-        error(t, "float too large");
-        return;
-      }
-      v = 0.0;
+      // from_chars leaves v untouched here; strtod tells overflow (HUGE_VAL) from
+      // underflow (0 or a subnormal, which is fine).
+      v = std::strtod(std::string(s, p_).c_str(), nullptr);
     } else if (r.ec != std::errc() || r.ptr != p_) {
       error(t, "malformed float");
       return;
@@ -733,8 +741,22 @@ struct Reader::Impl {
           }
           return true;
         }
-        if (t.punct == '[') return parse_list(pos, out);
+        if (t.punct == '[') {
+          const Token& n = peek();
+          if (n.kind == Tok::Punct && n.punct == ']') {  // `[ ]`
+            advance();
+            out = arena->atom(atoms::nil, pos);
+            return true;
+          }
+          return parse_list(pos, out);
+        }
         if (t.punct == '{') {
+          const Token& n = peek();
+          if (n.kind == Tok::Punct && n.punct == '}') {  // `{ }`
+            advance();
+            out = arena->atom(atoms::curly, pos);
+            return true;
+          }
           ast::NodeId inner;
           uint16_t p;
           if (!parse(1200, false, inner, p)) return false;
@@ -1040,6 +1062,15 @@ std::optional<ReadTerm> read_one(std::string_view text, ast::Arena& arena,
                                  ReaderFlags flags) {
   // Read the text followed by a synthetic end token; the term may also carry its own
   // final `.`, after which only layout and the synthetic end may follow.
+  {
+    Lexer probe(text);
+    Token first;
+    probe.next(first);
+    if (first.kind == Tok::Eof) {
+      diags.error(Location{"", 1, 1}, "empty term");
+      return std::nullopt;
+    }
+  }
   std::string buf(text);
   buf += "\n.\n";
   Reader reader(buf, "", ops, flags);

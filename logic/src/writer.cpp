@@ -34,7 +34,7 @@ AtomForm atom_form(std::string_view s) {
   if (is_symbol_char(c0)) {
     for (unsigned char c : s)
       if (!is_symbol_char(c)) return AtomForm::Quoted;
-    if (s == "." || s.substr(0, 2) == "/*") return AtomForm::Quoted;
+    if (s == "." || s.find("/*") != std::string_view::npos) return AtomForm::Quoted;
     return AtomForm::Symbols;
   }
   return AtomForm::Quoted;
@@ -161,6 +161,8 @@ class Writer {
     const std::string& n = arena_.var_name(v);
     if (!n.empty() && n != "_") {
       s = n;
+    } else if (opt_.anonymous_as_underscore && n == "_") {
+      s = "_";
     } else {
       s = "_G" + std::to_string(v);
     }

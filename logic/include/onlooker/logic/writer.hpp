@@ -15,6 +15,7 @@ struct WriteOptions {
   bool ignore_ops = false;    // write_canonical: f(x, y) form, lists still as [a,b]
   bool numbervars = false;    // '$VAR'(N) printed as A, B, ..., Z, A1, ...
   uint32_t max_depth = 0;     // 0 = no limit; deeper parts print as ...
+  bool anonymous_as_underscore = false;  // variables named "_" print as `_` (each distinct)
 };
 
 /// Appends the text of term `id` to `out`. Variables print by their arena name when it is a
