@@ -90,7 +90,7 @@ class Chess final : public Game {
 }  // namespace
 
 std::unique_ptr<Game> make_chess(const GameOptions& o) {
-  const int n = o.board ? o.board : 5;
+  const int n = o.board >= 0 ? o.board : 5;
   const int k = o.knights >= 0 ? o.knights : 2;
   const int b = o.bishops >= 0 ? o.bishops : 2;
   check_range("chess", "--board", n, 3, 8);

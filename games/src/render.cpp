@@ -180,11 +180,16 @@ void Renderer::render(const std::vector<Primitive>& dynamics, const SensorOption
         continue;
       }
       if (effects) {
-        const uint64_t h1 = mix64(base + i * 0x9E3779B97F4A7C15ull + 1);
+        // Depth noise is correlated over 4x4 pixel blocks (a structured-light sensor
+        // matches correlation windows, so neighbours err together) and colour noise over
+        // 2x2 blocks (Bayer demosaicing); this also keeps the PCD files compressible.
+        const uint64_t block4 = static_cast<uint64_t>(v / 4) * 4096 + u / 4;
+        const uint64_t block2 = static_cast<uint64_t>(v / 2) * 4096 + u / 2;
+        const uint64_t h1 = mix64(base + block4 * 0x9E3779B97F4A7C15ull + 1);
         if (sensor.depth_noise) z += gauss4(h1) * level * 1.425e-3f * z * z;
         if (sensor.quantise) z = fb / (std::round(8 * fb / z) / 8);
         if (sensor.colour_noise) {
-          const uint64_t h2 = mix64(base + i * 0x9E3779B97F4A7C15ull + 2);
+          const uint64_t h2 = mix64(base + block2 * 0x9E3779B97F4A7C15ull + 2);
           const uint32_t c = out.rgb[i];
           const float sd = 4 * level;
           out.rgb[i] = pack_rgb(clamp_u8(((c >> 16) & 0xFF) + sd * gauss2(h2)),

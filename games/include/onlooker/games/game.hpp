@@ -90,15 +90,15 @@ struct BoardLook {
 /// One named integer parameter of a game (e.g. disks = 4).
 using Param = std::pair<std::string, int>;
 
-/// The options a game is built from; fields a game does not use are ignored, and 0 means
+/// The options a game is built from; fields a game does not use are ignored, and -1 means
 /// "the game's default".
 struct GameOptions {
-  int disks = 0;        // hanoi, coloured-hanoi
-  int pegs = 0;         // peg: pegs per colour
-  int board = 0;        // chess: board side
-  int knights = -1;     // chess (-1 = default)
-  int bishops = -1;     // chess (-1 = default)
-  int distractors = -1; // coloured-hanoi (-1 = default)
+  int disks = -1;        // hanoi, coloured-hanoi
+  int pegs = -1;         // peg: pegs per colour
+  int board = -1;        // chess: board side
+  int knights = -1;      // chess
+  int bishops = -1;      // chess
+  int distractors = -1;  // coloured-hanoi
 };
 
 /// A game: pieces, places, start state, legal moves and goal.

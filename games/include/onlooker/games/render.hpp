@@ -12,11 +12,11 @@ namespace onlooker::games {
 /// Sensor realism. level 0 = exact (no effect at all); 1 = Kinect-like; larger = worse.
 struct SensorOptions {
   double level = 1;
-  bool depth_noise = true;      // Gaussian, sigma = level * 1.425e-3 * z^2 (z in metres)
+  bool depth_noise = true;      // Gaussian, sigma = level * 1.425e-3 * z^2 (z in metres), per 4x4 block
   bool quantise = true;         // disparity steps of 1/8 px (f = 580 px, baseline 7.5 cm)
   bool edge_dropout = true;     // missing returns where depth jumps between neighbours
   bool dark_dropout = true;     // missing returns on dark surfaces
-  bool colour_noise = true;     // Gaussian per channel, sigma = 4 * level
+  bool colour_noise = true;     // Gaussian per channel, sigma = 4 * level, per 2x2 block
   double min_range = 0.4, max_range = 4.0;  // metres; outside: no return
 };
 
