@@ -47,7 +47,8 @@ class FakeProver : public BackgroundProver, public CoverageTester {
   bool defined(PredKey p) override { return facts_.count(p) || computed_.count(p); }
   void add_to_background(const Clause&, const TermBank&) override {}
 
-  void test(const Clause& c, std::span<const TermId> examples, std::vector<Proof>& out) override {
+  void test(const Clause& c, std::span<const TermId> examples, const TermBank&,
+            std::vector<Proof>& out) override {
     ++tests;
     out.assign(examples.size(), Proof::Failed);
     uint32_t nv = 0;

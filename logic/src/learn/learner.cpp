@@ -75,6 +75,44 @@ std::string fmt(double v) {
   return buf;
 }
 
+// Theory reduction: a clause whose positives the target's other clauses also cover is
+// dropped (covering can find a special case first and the general rule later). Each kept
+// clause's `positives` becomes its coverage over all of the target's positives.
+void reduce_theory(Theory& th, size_t first, const std::vector<TermId>& pos, CoverageTester& tester,
+                   const TermBank& bank, std::ostream* trace) {
+  size_t n = th.clauses.size() - first;
+  if (n == 0) return;
+  std::vector<std::vector<bool>> cov(n, std::vector<bool>(pos.size(), false));
+  std::vector<Proof> proofs;
+  for (size_t k = 0; k < n; ++k) {
+    tester.test(th.clauses[first + k].clause, pos, bank, proofs);
+    for (size_t j = 0; j < pos.size(); ++j) cov[k][j] = proofs[j] == Proof::Proved;
+  }
+  std::vector<bool> kept(n, true);
+  for (size_t k = 0; k < n && n > 1; ++k) {
+    bool redundant = true;
+    for (size_t j = 0; j < pos.size() && redundant; ++j) {
+      if (!cov[k][j]) continue;
+      bool other = false;
+      for (size_t m = 0; m < n && !other; ++m) other = m != k && kept[m] && cov[m][j];
+      redundant = other;
+    }
+    if (redundant) {
+      kept[k] = false;
+      if (trace) *trace << "% reduction: dropped " << th.clauses[first + k].text
+                        << " (the other clauses cover its positives)\n";
+    }
+  }
+  std::vector<LearnedClause> out(th.clauses.begin(), th.clauses.begin() + static_cast<long>(first));
+  for (size_t k = 0; k < n; ++k) {
+    if (!kept[k]) continue;
+    LearnedClause c = std::move(th.clauses[first + k]);
+    c.positives = static_cast<size_t>(std::count(cov[k].begin(), cov[k].end(), true));
+    out.push_back(std::move(c));
+  }
+  th.clauses = std::move(out);
+}
+
 }  // namespace
 
 bool check_problem(const Problem& problem, BackgroundProver& prover, Diagnostics& diags) {
@@ -253,6 +291,7 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
              << " examples, evalfn " << evalfn_name(th.evalfn) << "\n";
 
     std::vector<TermId> remaining = pos;
+    const size_t first_clause = th.clauses.size();
     while (!remaining.empty()) {
       TermId seed = remaining.front();
       std::optional<BottomClause> bottom;
@@ -320,6 +359,7 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
       if (recursive) prover.add_to_background(lc.clause, problem.bank);
       th.clauses.push_back(std::move(lc));
     }
+    if (!recursive) reduce_theory(th, first_clause, pos, tester, problem.bank, trace);
   }
   th.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return th;

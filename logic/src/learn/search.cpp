@@ -145,7 +145,7 @@ class Searcher {
     for (uint32_t k : pos_idx) ex.push_back(pos_[k]);
     for (uint32_t k : neg_idx) ex.push_back(neg_[k]);
     proofs_.clear();
-    if (!ex.empty()) tester_.test(c, ex, proofs_);
+    if (!ex.empty()) tester_.test(c, ex, bank_, proofs_);
     n.res = TestResult{};
     for (size_t k = 0; k < ex.size(); ++k) {
       if (proofs_[k] == Proof::Limit) ++n.res.limits;
@@ -210,6 +210,13 @@ class Searcher {
       std::vector<uint32_t> pos_idx = parent.res.pos, neg_idx = parent.res.neg;
       evaluate(child, pos_idx, neg_idx);
       consider(child);
+      // A test literal (no new variables) that rejects nothing adds length and nothing else:
+      // its refinements are the parent's, longer. Do not expand it.
+      bool new_vars = false;
+      for (uint32_t v : l.outputs) new_vars = new_vars || !nodes_[ni].bound_vars[v];
+      bool same = child.res.pos.size() == nodes_[ni].res.pos.size() &&
+                  child.res.neg.size() == nodes_[ni].res.neg.size();
+      if (!new_vars && same) continue;
       if (expandable(child)) {
         nodes_.push_back(std::move(child));
         open.push(static_cast<uint32_t>(nodes_.size() - 1));

@@ -54,7 +54,7 @@ class CoverageTester {
   /// For each example (a ground atom of `bank`), whether background + `clause` proves it.
   /// `out` is resized to examples.size().
   virtual void test(const Clause& clause, std::span<const TermId> examples,
-                    std::vector<Proof>& out) = 0;
+                    const TermBank& bank, std::vector<Proof>& out) = 0;
 };
 
 /// Popper-style confusion counts of one candidate clause over the examples it was tested on.

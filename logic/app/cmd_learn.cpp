@@ -1,0 +1,124 @@
+// `ilp learn` and `ilp settings`: argument parsing and printing over learn/session.hpp.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "onlooker/logic/learn/session.hpp"
+#include "onlooker/logic/learn/settings.hpp"
+
+namespace {
+
+using namespace onlooker::logic;
+using namespace onlooker::logic::learn;
+
+struct LearnArgs {
+  std::vector<std::string> inputs;
+  std::vector<std::string> sets;
+  std::string output;
+  bool json = false;
+  bool trace = false;
+  bool quiet = false;
+  bool posonly = false;
+  bool closed_world = false;
+};
+
+// Writes `text` to `path` through a temporary name and a rename, so a reader never sees
+// half a file.
+bool write_atomically(const std::string& path, const std::string& text) {
+  std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return false;
+    out << text;
+    if (!out.flush()) return false;
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) std::filesystem::remove(tmp, ec);
+  return !ec;
+}
+
+int run_learn(const LearnArgs& a) {
+  LearnRequest req;
+  req.inputs = a.inputs;
+  req.overrides = a.sets;
+  if (a.posonly) req.overrides.push_back("evalfn=posonly");
+  if (a.closed_world) req.overrides.push_back("closed_world=true");
+  auto s = learn_from_files(req, a.trace ? &std::cerr : nullptr);
+  s->diags.sort();
+  s->diags.print(std::cerr);
+  if (!s->ok) {
+    std::cerr << "ilp learn: " << s->diags.error_count() << " error"
+              << (s->diags.error_count() == 1 ? "" : "s") << "; nothing learned\n";
+    return 1;
+  }
+  std::string text = a.json ? theory_to_json(s->theory, s->problem)
+                            : theory_to_prolog(s->theory, s->problem);
+  if (a.output.empty()) {
+    std::cout << text << std::flush;
+  } else if (!write_atomically(a.output, text)) {
+    std::cerr << a.output << ": error: cannot write the theory\n";
+    return 1;
+  }
+  if (!a.quiet) std::cerr << theory_summary(s->theory) << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void register_learn_commands(CLI::App& app) {
+  auto args = std::make_shared<LearnArgs>();
+  CLI::App* learn = app.add_subcommand(
+      "learn",
+      "Induce rules (a Progol-style ILP learner). Positives are the facts of the modeh "
+      "predicates; negatives are Progol's `:- atom.` lines or an Aleph .n file. Without "
+      "negatives it learns from positives alone (Muggleton's posonly score over a seeded random "
+      "sample).");
+  learn->footer(
+      "Inputs, mixed freely:\n"
+      "  FILE.pl    Prolog text: background, :- modeh/modeb(Recall, Template), determination/2,\n"
+      "             set(Name, Value), examples (CProgol 4.4 files with `?` directives too)\n"
+      "  FILE.json  an onlooker clause set (format onlooker-clauses, version 1)\n"
+      "  STEM       Aleph's STEM.b (background, modes, settings), STEM.f (positives), STEM.n\n"
+      "Examples:\n"
+      "  ilp learn kb/hanoi.pl\n"
+      "  ilp learn kb/games.pl observations/clauses.json --json -o theory.json\n"
+      "  ilp learn kb/peg.pl --set i=2 --set nodes=2000 --trace\n"
+      "See `ilp settings` for every setting, its domain and its default.");
+  learn->add_option("inputs", args->inputs, "input files or Aleph stems")->required();
+  learn->add_option("-s,--set", args->sets, "override a setting, NAME=VALUE (repeatable)");
+  learn->add_option("-o,--output", args->output, "write the theory here (atomically) instead of stdout");
+  learn->add_flag("--json", args->json, "print the theory as JSON");
+  learn->add_flag("--trace", args->trace, "show bottom clauses and the search on stderr");
+  learn->add_flag("--posonly", args->posonly, "learn from positives alone (set evalfn=posonly)");
+  learn->add_flag("--closed-world", args->closed_world,
+                  "treat every type tuple that is not a positive as a negative");
+  learn->add_flag("-q,--quiet", args->quiet, "no summary line on stderr");
+  learn->callback([args] {
+    int rc = run_learn(*args);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+
+  auto sets = std::make_shared<std::vector<std::string>>();
+  CLI::App* settings = app.add_subcommand(
+      "settings", "Print the learner's settings: name, current value, domain, description.");
+  settings->add_option("-s,--set", *sets, "show the table after NAME=VALUE overrides");
+  settings->callback([sets] {
+    Settings s;
+    for (const std::string& o : *sets) {
+      size_t eq = o.find('=');
+      std::string err = eq == std::string::npos ? "expected NAME=VALUE, not '" + o + "'"
+                                                : apply_setting(s, o.substr(0, eq), o.substr(eq + 1));
+      if (!err.empty()) {
+        std::cerr << "--set: error: " << err << "\n";
+        throw CLI::RuntimeError(1);
+      }
+    }
+    std::cout << format_settings_table(s);
+  });
+}

@@ -1,0 +1,55 @@
+// Reading a learning problem from files: Prolog (.pl, Progol's conventions, CProgol's `?`
+// directives), JSON clause sets (.json) and Aleph's STEM.b / STEM.f / STEM.n, mixed freely.
+// Parts are merged into one InputSet; facts of any modeh predicate (from whichever file)
+// are positives. Then the background goes into an Engine and the rest into a Problem.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "onlooker/logic/ast.hpp"
+#include "onlooker/logic/diagnostics.hpp"
+#include "onlooker/logic/engine.hpp"
+#include "onlooker/logic/learn/learner.hpp"
+
+namespace onlooker::logic::learn {
+
+/// Everything read from the input files, each item with where it came from.
+struct InputSet {
+  struct Item {
+    ast::NodeId term = 0;
+    Location loc;
+  };
+  struct ModeItem {
+    bool head = false;
+    int64_t recall = 1;  // -1 = *
+    ast::NodeId atom = 0;
+    Location loc;
+  };
+  ast::Arena arena;
+  std::vector<Item> background, positives, negatives, determinations, directives;
+  std::vector<ModeItem> modes;
+  std::vector<std::pair<std::string, Item>> settings;
+  std::vector<std::string> files;  // as read, in order
+};
+
+/// Reads one input: `path` ending in .json is a clause set; .f / .n are Aleph positives /
+/// negatives; any other existing file is Prolog text; a path that does not exist but
+/// whose STEM.b does is an Aleph triple (STEM.b, STEM.f, optional STEM.n).
+bool read_input(const std::string& path, const OperatorTable& ops, InputSet& into,
+                Diagnostics& diags);
+
+/// After all inputs are read: facts (and `:- Atom.` negatives) of modeh predicates that
+/// other files' background held move to the examples.
+void classify_examples(InputSet& in);
+
+/// Loads the background clauses into the engine's program and runs the directives that are
+/// not the learner's own (set/1, generalise/1, ... are interpreted by build_problem).
+bool load_background(const InputSet& in, Engine& engine, Diagnostics& diags);
+
+/// Builds the problem: modes, determinations, settings (then `overrides`, NAME=VALUE),
+/// examples. Errors name file and line.
+bool build_problem(const InputSet& in, const std::vector<std::string>& overrides,
+                   Problem& problem, Diagnostics& diags);
+
+}  // namespace onlooker::logic::learn

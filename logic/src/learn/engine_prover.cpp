@@ -1,0 +1,192 @@
+// Engine-backed background prover and coverage tester, with a small persistent thread pool.
+#include "onlooker/logic/learn/engine_prover.hpp"
+
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <unordered_map>
+
+namespace onlooker::logic::learn {
+
+ast::NodeId clause_to_ast(const Clause& clause, const TermBank& bank, ast::Arena& arena) {
+  std::vector<int64_t> vars;
+  ast::NodeId head = pattern_to_ast(clause.head, bank, arena, vars);
+  if (clause.body.empty()) return head;
+  std::vector<ast::NodeId> lits;
+  for (const Pat& b : clause.body) lits.push_back(pattern_to_ast(b, bank, arena, vars));
+  ast::NodeId body = lits.back();
+  for (size_t k = lits.size() - 1; k-- > 0;) {
+    ast::NodeId pair[2] = {lits[k], body};
+    body = arena.compound(atoms::comma, pair);
+  }
+  ast::NodeId c[2] = {head, body};
+  return arena.compound(atoms::neck, c);
+}
+
+struct EngineProver::Impl {
+  std::shared_ptr<Program> program;
+  Limits limits;
+  std::vector<std::unique_ptr<Engine>> engines;
+  // Examples converted to parse-time terms once; read by all workers during a test.
+  ast::Arena example_arena;
+  std::unordered_map<TermId, ast::NodeId> example_nodes;
+
+  // Pool: workers 1..n-1 wait for a new generation, run job(worker), report back.
+  std::vector<std::thread> workers;
+  std::mutex m;
+  std::condition_variable start_cv, done_cv;
+  uint64_t generation = 0;
+  unsigned pending = 0;
+  bool quit = false;
+  std::function<void(unsigned)> job;
+
+  void worker_loop(unsigned w) {
+    uint64_t seen = 0;
+    while (true) {
+      std::function<void(unsigned)> j;
+      {
+        std::unique_lock<std::mutex> lock(m);
+        start_cv.wait(lock, [&] { return quit || generation != seen; });
+        if (quit) return;
+        seen = generation;
+        j = job;
+      }
+      j(w);
+      {
+        std::lock_guard<std::mutex> lock(m);
+        if (--pending == 0) done_cv.notify_one();
+      }
+    }
+  }
+
+  // Runs fn(0..n-1) with fn(0) on the calling thread.
+  void run(unsigned n, const std::function<void(unsigned)>& fn) {
+    if (n <= 1) { fn(0); return; }
+    {
+      std::lock_guard<std::mutex> lock(m);
+      job = [&fn, n](unsigned w) { if (w < n) fn(w); };
+      pending = static_cast<unsigned>(workers.size());
+      ++generation;
+    }
+    start_cv.notify_all();
+    fn(0);
+    std::unique_lock<std::mutex> lock(m);
+    done_cv.wait(lock, [&] { return pending == 0; });
+  }
+};
+
+EngineProver::EngineProver(std::shared_ptr<Program> program, const ProofLimits& limits,
+                           unsigned threads)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->program = std::move(program);
+  impl_->limits.inferences = limits.inferences;
+  impl_->limits.depth = limits.depth;
+  impl_->limits.seconds = limits.seconds;
+  if (threads < 1) threads = 1;
+  for (unsigned k = 0; k < threads; ++k)
+    impl_->engines.push_back(std::make_unique<Engine>(impl_->program));
+  for (unsigned k = 1; k < threads; ++k)
+    impl_->workers.emplace_back([this, k] { impl_->worker_loop(k); });
+}
+
+EngineProver::~EngineProver() {
+  {
+    std::lock_guard<std::mutex> lock(impl_->m);
+    impl_->quit = true;
+  }
+  impl_->start_cv.notify_all();
+  for (auto& t : impl_->workers) t.join();
+}
+
+Engine& EngineProver::engine() { return *impl_->engines[0]; }
+
+uint64_t EngineProver::inferences() const {
+  uint64_t n = 0;
+  for (const auto& e : impl_->engines) n += e->total_inferences();
+  return n;
+}
+
+CallAnswers EngineProver::call(const Pat& goal, uint32_t nvars, uint64_t max, TermBank& bank) {
+  CallAnswers out;
+  ast::Arena arena;
+  std::vector<int64_t> vars(nvars, -1);
+  ast::NodeId g = pattern_to_ast(goal, bank, arena, vars);
+  Query q = engine().query(arena, g, impl_->limits);
+  while ((max == 0 || out.rows.size() < max) && q.next()) {
+    std::vector<TermId> row(nvars);
+    bool ground = true;
+    for (uint32_t v = 0; v < nvars && ground; ++v) {
+      if (vars[v] < 0) { ground = false; break; }
+      ast::OwnedTerm t = q.value(static_cast<uint32_t>(vars[v]));
+      auto id = bank.from_ast(t.arena, t.root);
+      if (!id) ground = false;
+      else row[v] = *id;
+    }
+    if (ground) out.rows.push_back(std::move(row));
+  }
+  if (q.outcome() == Outcome::Error) {
+    if (!q.resource_exceeded().empty()) out.limit_hit = true;
+    else out.error = q.error_text();
+  }
+  q.close();
+  return out;
+}
+
+bool EngineProver::defined(PredKey pred) {
+  // current_predicate(N/A) ; functor(H, N, A), predicate_property(H, built_in)
+  ast::Arena a;
+  ast::NodeId name = a.atom(pred.name);
+  ast::NodeId arity = a.integer(pred.arity);
+  ast::NodeId pi[2] = {name, arity};
+  ast::NodeId ind = a.compound(atoms::slash, pi);
+  ast::NodeId cp = a.compound(intern("current_predicate"), std::span<const ast::NodeId>(&ind, 1));
+  if (engine().prove(a, cp, impl_->limits) == Outcome::Success) return true;
+  ast::NodeId h = a.new_var("H");
+  ast::NodeId fargs[3] = {h, a.atom(pred.name), a.integer(pred.arity)};
+  ast::NodeId f = a.compound(intern("functor"), fargs);
+  ast::NodeId pargs[2] = {a.var(a.node(h).var), a.atom("built_in")};
+  ast::NodeId pp = a.compound(intern("predicate_property"), pargs);
+  ast::NodeId both[2] = {f, pp};
+  ast::NodeId g = a.compound(atoms::comma, both);
+  return engine().prove(a, g, impl_->limits) == Outcome::Success;
+}
+
+void EngineProver::add_to_background(const Clause& clause, const TermBank& bank) {
+  ast::Arena a;
+  ast::NodeId c = clause_to_ast(clause, bank, a);
+  engine().add_clause(a, c, true);
+}
+
+void EngineProver::test(const Clause& clause, std::span<const TermId> examples,
+                        const TermBank& bank, std::vector<Proof>& out) {
+  out.assign(examples.size(), Proof::Failed);
+  if (examples.empty()) return;
+  ast::Arena carena;
+  ast::NodeId cnode = clause_to_ast(clause, bank, carena);
+  // Convert every example once (before the workers start, so they only read).
+  std::vector<ast::NodeId> goals(examples.size());
+  for (size_t k = 0; k < examples.size(); ++k) {
+    auto [it, fresh] = impl_->example_nodes.try_emplace(examples[k], 0);
+    if (fresh) it->second = bank.to_ast(impl_->example_arena, examples[k]);
+    goals[k] = it->second;
+  }
+  // Small batches are not worth waking the other threads for.
+  unsigned n = static_cast<unsigned>(impl_->engines.size());
+  if (examples.size() < 16 * n) n = 1;
+  const size_t chunk = (examples.size() + n - 1) / n;
+  const ast::Arena& ex_arena = impl_->example_arena;
+  impl_->run(n, [&](unsigned w) {
+    Engine& e = *impl_->engines[w];
+    ClauseId id = e.add_local_clause(carena, cnode);
+    size_t lo = w * chunk, hi = std::min(examples.size(), lo + chunk);
+    for (size_t k = lo; k < hi; ++k) {
+      Outcome o = e.prove(ex_arena, goals[k], impl_->limits);
+      if (o == Outcome::Success) out[k] = Proof::Proved;
+      else if (o == Outcome::Error && !e.last_resource_exceeded().empty()) out[k] = Proof::Limit;
+    }
+    e.remove_local_clause(id);
+  });
+}
+
+}  // namespace onlooker::logic::learn

@@ -1,0 +1,277 @@
+// Reading and merging learning-problem inputs; loading the background into an engine.
+#include "onlooker/logic/learn/inputs.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "onlooker/logic/clause_set.hpp"
+#include "onlooker/logic/reader.hpp"
+
+namespace onlooker::logic::learn {
+
+namespace {
+
+bool read_text(const std::string& path, std::string& text, Diagnostics& diags) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    diags.error({path, 0, 0}, "cannot open '" + path + "'");
+    return false;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  text = ss.str();
+  return true;
+}
+
+bool ends_with(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+Location loc_of(const ast::Arena& a, ast::NodeId id, const std::string& file) {
+  return {file, a.node(id).pos.line, a.node(id).pos.col};
+}
+
+Location loc_at(SourcePos p, const std::string& file) { return {file, p.line, p.col}; }
+
+void merge(const ClauseSet& cs, const std::string& file, InputSet& into) {
+  auto imp = [&](ast::NodeId id) {
+    std::vector<int64_t> map;
+    return into.arena.import(cs.arena, id, map);
+  };
+  for (size_t k = 0; k < cs.background.size(); ++k) {
+    Location loc = k < cs.background_pos.size() ? loc_at(cs.background_pos[k], file)
+                                                : loc_of(cs.arena, cs.background[k], file);
+    into.background.push_back({imp(cs.background[k]), loc});
+  }
+  for (ast::NodeId p : cs.positives) into.positives.push_back({imp(p), loc_of(cs.arena, p, file)});
+  for (ast::NodeId n : cs.negatives) into.negatives.push_back({imp(n), loc_of(cs.arena, n, file)});
+  for (const ModeDecl& m : cs.modes)
+    into.modes.push_back({m.head, m.recall, imp(m.atom), loc_at(m.pos, file)});
+  for (ast::NodeId d : cs.determinations)
+    into.determinations.push_back({imp(d), loc_of(cs.arena, d, file)});
+  for (const auto& [name, v] : cs.settings)
+    into.settings.push_back({name, {imp(v), loc_of(cs.arena, v, file)}});
+  for (ast::NodeId d : cs.directives) into.directives.push_back({imp(d), loc_of(cs.arena, d, file)});
+}
+
+bool read_prolog(const std::string& path, const OperatorTable& ops, InputSet& into,
+                 Diagnostics& diags) {
+  std::string text;
+  if (!read_text(path, text, diags)) return false;
+  size_t before = diags.error_count();
+  ClauseSet cs = clause_set_from_prolog(text, path, ops, diags);
+  merge(cs, path, into);
+  into.files.push_back(path);
+  return diags.error_count() == before;
+}
+
+// Aleph's .f / .n: one example fact a clause.
+bool read_examples(const std::string& path, bool positive, const OperatorTable& ops,
+                   InputSet& into, Diagnostics& diags) {
+  std::string text;
+  if (!read_text(path, text, diags)) return false;
+  size_t before = diags.error_count();
+  ast::Arena arena;
+  auto terms = read_all(text, path, arena, ops, diags);
+  for (const ReadTerm& t : terms) {
+    Location loc{path, t.start.line, t.start.col};
+    const ast::Node& n = arena.node(t.term);
+    if (n.kind != ast::Kind::Atom && n.kind != ast::Kind::Compound) {
+      diags.error(loc, "an example must be an atom or a compound term");
+      continue;
+    }
+    if (arena.is_compound(t.term, ":-", 2) || arena.is_compound(t.term, ":-", 1)) {
+      diags.error(loc, "an example file holds facts only, not rules or directives");
+      continue;
+    }
+    std::vector<int64_t> map;
+    ast::NodeId id = into.arena.import(arena, t.term, map);
+    (positive ? into.positives : into.negatives).push_back({id, loc});
+  }
+  into.files.push_back(path);
+  return diags.error_count() == before;
+}
+
+std::optional<PredKey> head_pred(const ast::Arena& a, ast::NodeId t) {
+  const ast::Node& n = a.node(t);
+  if (n.kind == ast::Kind::Atom) return PredKey{n.atom, 0};
+  if (n.kind == ast::Kind::Compound) return PredKey{n.atom, n.arity};
+  return std::nullopt;
+}
+
+std::string value_text(const ast::Arena& a, ast::NodeId v) {
+  const ast::Node& n = a.node(v);
+  switch (n.kind) {
+    case ast::Kind::Atom: return std::string(atom_name(n.atom));
+    case ast::Kind::Int: return std::to_string(n.integer);
+    case ast::Kind::Float: {
+      char buf[40];
+      std::snprintf(buf, sizeof buf, "%.17g", n.real);
+      return buf;
+    }
+    default: return {};
+  }
+}
+
+// Directives the learner interprets itself rather than running.
+bool is_learner_directive(const ast::Arena& a, ast::NodeId g) {
+  for (auto [name, arity] : std::initializer_list<std::pair<const char*, uint32_t>>{
+           {"set", 1}, {"set", 2}, {"unset", 1}, {"generalise", 1}, {"generalize", 1},
+           {"observable", 1}, {"commutative", 1}, {"modeh", 2}, {"modeb", 2},
+           {"determination", 2}, {"induce", 0}, {"aleph", 0}})
+    if (arity == 0 ? a.is_atom(g, intern(name)) : a.is_compound(g, name, arity)) return true;
+  return false;
+}
+
+}  // namespace
+
+bool read_input(const std::string& path, const OperatorTable& ops, InputSet& into,
+                Diagnostics& diags) {
+  namespace fs = std::filesystem;
+  if (ends_with(path, ".json")) {
+    std::string text;
+    if (!read_text(path, text, diags)) return false;
+    size_t before = diags.error_count();
+    ClauseSet cs = clause_set_from_json(text, path, diags);
+    merge(cs, path, into);
+    into.files.push_back(path);
+    return diags.error_count() == before;
+  }
+  if (ends_with(path, ".f")) return read_examples(path, true, ops, into, diags);
+  if (ends_with(path, ".n")) return read_examples(path, false, ops, into, diags);
+  std::error_code ec;
+  if (!fs::exists(path, ec) && fs::exists(path + ".b", ec)) {
+    bool ok = read_prolog(path + ".b", ops, into, diags);
+    if (fs::exists(path + ".f", ec)) ok = read_examples(path + ".f", true, ops, into, diags) && ok;
+    else {
+      diags.error({path + ".f", 0, 0}, "Aleph stem '" + path + "' has no positive examples file " + path + ".f");
+      ok = false;
+    }
+    if (fs::exists(path + ".n", ec)) ok = read_examples(path + ".n", false, ops, into, diags) && ok;
+    return ok;
+  }
+  return read_prolog(path, ops, into, diags);
+}
+
+void classify_examples(InputSet& in) {
+  std::set<PredKey> heads;
+  for (const auto& m : in.modes)
+    if (m.head)
+      if (auto k = head_pred(in.arena, m.atom)) heads.insert(*k);
+  std::vector<InputSet::Item> keep;
+  for (const auto& b : in.background) {
+    auto k = head_pred(in.arena, b.term);
+    bool is_rule = in.arena.is_compound(b.term, ":-", 2);
+    if (!is_rule && k && heads.count(*k)) in.positives.push_back(b);
+    else keep.push_back(b);
+  }
+  in.background = std::move(keep);
+  std::vector<InputSet::Item> dirs;
+  for (const auto& d : in.directives) {
+    auto k = head_pred(in.arena, d.term);
+    if (k && heads.count(*k)) in.negatives.push_back(d);
+    else dirs.push_back(d);
+  }
+  in.directives = std::move(dirs);
+}
+
+bool load_background(const InputSet& in, Engine& engine, Diagnostics& diags) {
+  size_t before = diags.error_count();
+  for (const auto& b : in.background) {
+    if (!engine.add_clause(in.arena, b.term, true))
+      diags.error(b.loc, "this clause cannot be added to the background knowledge");
+  }
+  Limits lim;
+  lim.inferences = 10'000'000;
+  lim.seconds = 10;
+  for (const auto& d : in.directives) {
+    if (is_learner_directive(in.arena, d.term)) continue;
+    Query q = engine.query(in.arena, d.term, lim);
+    bool ok = q.next();
+    if (q.outcome() == Outcome::Error)
+      diags.warning(d.loc, "directive raised " + q.error_text());
+    else if (!ok)
+      diags.warning(d.loc, "directive failed");
+    q.close();
+  }
+  return diags.error_count() == before;
+}
+
+bool build_problem(const InputSet& in, const std::vector<std::string>& overrides,
+                   Problem& problem, Diagnostics& diags) {
+  size_t before = diags.error_count();
+  for (const auto& [name, item] : in.settings) {
+    std::string v = value_text(in.arena, item.term);
+    std::string err = v.empty() ? "the value of setting '" + name + "' must be an atom or a number"
+                                : apply_setting(problem.settings, name, v);
+    if (!err.empty()) diags.error(item.loc, err);
+  }
+  for (const auto& d : in.directives) {
+    const ast::Arena& a = in.arena;
+    if (a.is_compound(d.term, "set", 1)) {
+      ast::NodeId flag = a.arg(d.term, 0);
+      if (a.is_atom(flag, intern("posonly"))) problem.settings.evalfn = EvalFn::PosOnly;
+      else diags.warning(d.loc, "CProgol flag set(" + value_text(a, flag) + ") is not used by ilp learn; ignored");
+    } else if (a.is_compound(d.term, "generalise", 1) || a.is_compound(d.term, "generalize", 1)) {
+      ast::NodeId pi = a.arg(d.term, 0);
+      if (a.is_compound(pi, "/", 2) && a.kind(a.arg(pi, 0)) == ast::Kind::Atom &&
+          a.kind(a.arg(pi, 1)) == ast::Kind::Int)
+        problem.targets.push_back({a.name(a.arg(pi, 0)),
+                                   static_cast<uint32_t>(a.node(a.arg(pi, 1)).integer)});
+      else diags.error(d.loc, "generalise/1 takes a predicate indicator Name/Arity");
+    } else if (is_learner_directive(a, d.term) && !a.is_compound(d.term, "set", 2)) {
+      diags.warning(d.loc, "directive is not used by ilp learn; ignored");
+    }
+  }
+  for (const std::string& o : overrides) {
+    size_t eq = o.find('=');
+    std::string err = eq == std::string::npos
+                          ? "expected NAME=VALUE, not '" + o + "'"
+                          : apply_setting(problem.settings, o.substr(0, eq), o.substr(eq + 1));
+    if (!err.empty()) diags.error({"--set", 0, 0}, err);
+  }
+  for (const auto& m : in.modes) {
+    Mode mode;
+    mode.head = m.head;
+    mode.recall = m.recall < 0 ? 0 : static_cast<uint64_t>(m.recall);
+    mode.loc = m.loc;
+    if (m.recall == 0) {
+      diags.error(m.loc, "a mode's recall must be a positive integer or *");
+      continue;
+    }
+    std::string err = parse_mode_template(in.arena, m.atom, problem.bank, mode);
+    if (!err.empty()) {
+      diags.error(m.loc, "malformed mode: " + err);
+      continue;
+    }
+    mode.text = mode_text(mode, problem.bank);
+    problem.modes.push_back(std::move(mode));
+  }
+  for (const auto& d : in.determinations) {
+    Determination det;
+    det.loc = d.loc;
+    std::string err = parse_determination(in.arena, d.term, det);
+    if (!err.empty()) diags.error(d.loc, err);
+    else problem.determinations.push_back(det);
+  }
+  auto add_examples = [&](const std::vector<InputSet::Item>& items, std::vector<TermId>& out,
+                          std::vector<Location>& locs, const char* what) {
+    for (const auto& e : items) {
+      auto t = problem.bank.from_ast(in.arena, e.term);
+      if (!t) {
+        diags.warning(e.loc, std::string(what) + " example is not ground; ilp learn uses ground examples only, skipped");
+        continue;
+      }
+      out.push_back(*t);
+      locs.push_back(e.loc);
+    }
+  };
+  add_examples(in.positives, problem.positives, problem.positive_locs, "a positive");
+  add_examples(in.negatives, problem.negatives, problem.negative_locs, "a negative");
+  return diags.error_count() == before;
+}
+
+}  // namespace onlooker::logic::learn
