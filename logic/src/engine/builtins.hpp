@@ -10,6 +10,9 @@
 
 namespace onlooker::logic::engine {
 
+/// The max_arity flag: compound terms up to this arity.
+inline constexpr int64_t kMaxArity = 1 << 20;
+
 // --- classification (argument already dereferenced)
 inline bool is_var(Cell c) { return tag_of(c) == kRef; }
 inline bool is_atom(Cell c) { return tag_of(c) == kAtm; }

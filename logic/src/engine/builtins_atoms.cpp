@@ -137,6 +137,8 @@ Cell parse_number(Machine& m, const std::string& text) {
     body = body.substr(1);
   }
   if (body.empty() || !(body[0] >= '0' && body[0] <= '9')) m.syntax_error("illegal_number");
+  char last = body.back();
+  if (last == ' ' || last == '\t' || last == '\n' || last == '\r') m.syntax_error("illegal_number");
   auto t = read_one(body, arena, m.prog().ops, diags);
   if (!t || diags.has_errors()) m.syntax_error("illegal_number");
   const ast::Node& n = arena.node(t->term);
@@ -150,39 +152,51 @@ Cell parse_number(Machine& m, const std::string& text) {
 
 namespace {
 
-bool bi_atom_codes(Machine& m, Cell* a) {
-  Cell x = deref(a[0]);
-  if (!is_var(x)) {
-    if (!is_atomic(x)) m.type_error("atom", x);
-    return m.unify(a[1], codes_of(m, text_of(m, x, "atom")));
-  }
-  Cell l = deref(a[1]);
-  if (is_var(l)) m.instantiation_error();
-  std::string s = text_of(m, l, "list");
-  return m.unify(x, make_atom(intern(s)));
+// The text of a code list (codes = true) or char list, with ISO's errors per element.
+std::string list_text(Machine& m, Cell l, bool codes) {
+  std::string out;
+  Cell tail = for_each_list(l, [&](Cell e) {
+    if (is_var(e)) m.instantiation_error();
+    if (codes) {
+      if (!is_int(e)) m.representation_error("character_code");
+      int64_t c;
+      m.get_integer(e, c);
+      if (c < 0 || c > 0x10ffff) m.representation_error("character_code");
+      utf8_append(out, static_cast<uint32_t>(c));
+    } else {
+      if (!is_atom(e) || utf8_length(atom_name(atom_of(e))) != 1) m.type_error("character", e);
+      out += atom_name(atom_of(e));
+    }
+  });
+  if (is_var(tail)) m.instantiation_error();
+  if (tail != kNil) m.type_error("list", deref(l));
+  return out;
 }
 
-bool bi_atom_chars(Machine& m, Cell* a) {
+bool atom_text_pred(Machine& m, Cell* a, bool codes) {
   Cell x = deref(a[0]);
   if (!is_var(x)) {
     if (!is_atomic(x)) m.type_error("atom", x);
-    return m.unify(a[1], chars_of(m, text_of(m, x, "atom")));
+    std::string s = text_of(m, x, "atom");
+    return m.unify(a[1], codes ? codes_of(m, s) : chars_of(m, s));
   }
-  Cell l = deref(a[1]);
-  if (is_var(l)) m.instantiation_error();
-  std::string s = text_of(m, l, "list");
-  return m.unify(x, make_atom(intern(s)));
+  return m.unify(x, make_atom(intern(list_text(m, a[1], codes))));
 }
+
+bool bi_atom_codes(Machine& m, Cell* a) { return atom_text_pred(m, a, true); }
+bool bi_atom_chars(Machine& m, Cell* a) { return atom_text_pred(m, a, false); }
 
 bool bi_char_code(Machine& m, Cell* a) {
   Cell c = deref(a[0]);
   if (!is_var(c)) {
     if (!is_atom(c) || utf8_length(atom_name(atom_of(c))) != 1) m.type_error("character", c);
+    Cell k = deref(a[1]);
+    if (!is_var(k) && !is_int(k)) m.type_error("integer", k);
     return m.unify(a[1], make_small(utf8_decode(atom_name(atom_of(c)))[0]));
   }
   Cell k = deref(a[1]);
   if (is_var(k)) m.instantiation_error();
-  if (!is_int(k)) m.type_error("integer", k);
+  if (!is_int(k)) m.representation_error("character_code");
   int64_t v;
   m.get_integer(k, v);
   if (v < 0 || v > 0x10ffff) m.representation_error("character_code");
@@ -193,7 +207,7 @@ bool bi_char_code(Machine& m, Cell* a) {
 bool bi_atom_length(Machine& m, Cell* a) {
   Cell x = deref(a[0]);
   if (is_var(x)) m.instantiation_error();
-  if (!is_atomic(x)) m.type_error("atom", x);
+  if (!is_atom(x)) m.type_error("atom", x);
   Cell l = deref(a[1]);
   if (!is_var(l)) {
     if (!is_int(l)) m.type_error("integer", l);
@@ -207,16 +221,16 @@ bool bi_atom_length(Machine& m, Cell* a) {
 int bi_atom_concat(Machine& m, Cell* a, uint64_t& state) {
   Cell x = deref(a[0]), y = deref(a[1]);
   if (!is_var(x) && !is_var(y)) {
-    if (!is_atomic(x)) m.type_error("atomic", x);
-    if (!is_atomic(y)) m.type_error("atomic", y);
+    if (!is_atomic(x)) m.type_error("atom", x);
+    if (!is_atomic(y)) m.type_error("atom", y);
     return m.unify(a[2], make_atom(intern(text_of(m, x, "atomic") + text_of(m, y, "atomic"))))
                ? kLast : kFail;
   }
   Cell z = deref(a[2]);
   if (is_var(z)) m.instantiation_error();
-  if (!is_atomic(z)) m.type_error("atomic", z);
-  if (!is_var(x) && !is_atomic(x)) m.type_error("atomic", x);
-  if (!is_var(y) && !is_atomic(y)) m.type_error("atomic", y);
+  if (!is_atomic(z)) m.type_error("atom", z);
+  if (!is_var(x) && !is_atomic(x)) m.type_error("atom", x);
+  if (!is_var(y) && !is_atomic(y)) m.type_error("atom", y);
   std::string s = text_of(m, z, "atomic");
   size_t len = utf8_length(s);
   for (size_t i = state; i <= len; ++i) {
@@ -324,7 +338,7 @@ bool number_from_text(Machine& m, Cell n, Cell list, const char* what) {
       m.type_error("character", e);
     }
   });
-  s = text_of(m, l, "list");
+  s = list_text(m, l, std::string_view(what) == "codes");
   if (!is_var(num) && !is_number(num)) m.type_error("number", num);
   return m.unify(num, parse_number(m, s));
 }

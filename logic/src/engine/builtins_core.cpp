@@ -198,7 +198,7 @@ bool bi_functor(Machine& m, Cell* a) {
   }
   if (is_compound(name)) m.type_error("atomic", name);
   if (!is_atom(name)) m.type_error("atom", name);
-  if (arity > (int64_t(1) << 24)) m.resource_error("memory");
+  if (arity > kMaxArity) m.representation_error("max_arity");
   Cell* p = m.alloc(static_cast<size_t>(arity) + 1);
   p[0] = make_fun(intern_functor(atom_of(name), static_cast<uint32_t>(arity)),
                   static_cast<uint32_t>(arity));
@@ -220,16 +220,9 @@ int bi_arg(Machine& m, Cell* a, uint64_t& state) {
     if (i < 1 || i > arity) return kFail;
     return m.unify(a[2], arg_of(t, static_cast<uint32_t>(i))) ? kLast : kFail;
   }
-  // Enumerate the arguments.
-  for (uint32_t i = static_cast<uint32_t>(state) + 1; i <= arity; ++i) {
-    if (m.unify_probe(a[2], arg_of(t, i))) {
-      m.unify(n, make_small(i));
-      m.unify(a[2], arg_of(t, i));
-      state = i;
-      return i == arity ? kLast : kMore;
-    }
-  }
-  return kFail;
+  (void)arity;
+  (void)state;
+  m.instantiation_error();  // ISO: N must be bound (SWI enumerates; ISO wins here)
 }
 
 bool bi_univ(Machine& m, Cell* a) {

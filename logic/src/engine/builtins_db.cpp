@@ -161,7 +161,7 @@ bool bi_abolish(Machine& m, Cell* a) {
   int64_t arity;
   m.get_integer(k, arity);
   if (arity < 0) m.domain_error("not_less_than_zero", k);
-  if (arity > 1000000) m.representation_error("max_arity");
+  if (arity > kMaxArity) m.representation_error("max_arity");
   Functor f = intern_functor(atom_of(n), static_cast<uint32_t>(arity));
   Predicate* p = m.prog().lookup(f);
   if (!p) return true;
@@ -339,8 +339,9 @@ Cell flag_value(Machine& m, std::string_view name) {
   if (name == "integer_rounding_function") return make_atom(intern("toward_zero"));
   if (name == "char_conversion") return make_atom(atoms::off);
   if (name == "debug") return make_atom(atoms::off);
-  if (name == "max_arity") return make_atom(intern("unbounded"));
-  if (name == "unknown") return make_atom(intern(f.unknown_error ? "error" : "fail"));
+  if (name == "max_arity") return m.make_integer(kMaxArity);
+  if (name == "unknown")
+    return make_atom(intern(f.unknown_error ? "error" : f.unknown_warning ? "warning" : "fail"));
   if (name == "double_quotes")
     return make_atom(intern(f.double_quotes == DoubleQuotes::Codes ? "codes"
                             : f.double_quotes == DoubleQuotes::Chars ? "chars" : "atom"));
@@ -356,13 +357,7 @@ bool bi_set_flag(Machine& m, Cell* a) {
   const FlagInfo* info = nullptr;
   for (const FlagInfo& fi : kFlags)
     if (name == fi.name) info = &fi;
-  if (!info) {
-    // Unknown flags: kept as user flags (SWI's create_prolog_flag behaviour).
-    StoredTerm st;
-    m.store(v, st);
-    m.prog().user_flags[std::string(name)] = std::move(st);
-    return true;
-  }
+  if (!info) m.domain_error("prolog_flag", n);
   Cell pair[2] = {n, v};
   Cell fv = m.make_compound(functors::plus2, pair);
   if (!info->changeable) m.permission_error("modify", "flag", n);
@@ -372,6 +367,7 @@ bool bi_set_flag(Machine& m, Cell* a) {
     if (val == "error") f.unknown_error = true;
     else if (val == "fail" || val == "warning") f.unknown_error = false;
     else m.domain_error("flag_value", fv);
+    f.unknown_warning = val == "warning";
   } else if (name == "double_quotes") {
     if (val == "codes") f.double_quotes = DoubleQuotes::Codes;
     else if (val == "chars") f.double_quotes = DoubleQuotes::Chars;

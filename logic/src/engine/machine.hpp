@@ -130,7 +130,8 @@ struct Predicate {
 
 struct Flags {
   DoubleQuotes double_quotes = DoubleQuotes::Codes;
-  bool unknown_error = true;   // unknown = error | fail
+  bool unknown_error = true;   // unknown = error | fail | warning (warning: fail quietly)
+  bool unknown_warning = false;
   bool occurs_check = false;
 };
 

@@ -130,6 +130,29 @@ const ArgIndex* ProgramImpl::index_for(Predicate* p, int arg) {
 // ---------------------------------------------------------------------------------------
 // compiling a clause
 
+namespace {
+bool is_control(Cell fun) {
+  return fun == make_fun(functors::comma2, 2) || fun == make_fun(functors::semicolon2, 2) ||
+         fun == make_fun(functors::arrow2, 2) || fun == make_fun(functors::soft_arrow2, 2);
+}
+
+// ISO 7.6.2: a variable in a control position of a body stands for call(V).
+Cell wrap_body_vars(Machine& m, Cell body) {
+  Cell b = deref(body);
+  if (tag_of(b) == kRef) {
+    Cell arg[1] = {b};
+    return m.make_compound(functors::call1, arg);
+  }
+  if (tag_of(b) != kStr || !is_control(*ptr_of(b))) return b;
+  Cell* p = ptr_of(b);
+  Cell l = wrap_body_vars(m, p[1]);
+  Cell r = wrap_body_vars(m, p[2]);
+  if (l == p[1] && r == p[2]) return b;
+  Cell args[2] = {l, r};
+  return m.make_compound(functor_of(p[0]), args);
+}
+}  // namespace
+
 std::unique_ptr<Clause> compile_clause(Machine& m, Cell term, bool local) {
   Cell t = deref(term);
   Cell head = t, body = kTrue;
@@ -159,6 +182,7 @@ std::unique_ptr<Clause> compile_clause(Machine& m, Cell term, bool local) {
       }
     }
   }
+  body = wrap_body_vars(m, body);
   auto c = std::make_unique<Clause>();
   c->local = local;
   // Store head and body in one pass so they share variable numbers.

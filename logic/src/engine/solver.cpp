@@ -873,6 +873,7 @@ bool Machine::call_control(Control c, Cell goal, Cell* sub, Cell* env, const Cla
     }
     case Control::Catch: {
       Cell g = to_heap(sub[0]);
+      if (!is_unbound(deref(g))) check_callable_body(g);
       Cell catcher = to_heap(sub[1]);
       Cell recovery = to_heap(sub[2]);
       Cell* flag = alloc(1);
@@ -892,6 +893,8 @@ bool Machine::call_control(Control c, Cell goal, Cell* sub, Cell* env, const Cla
       Cell tmpl = to_heap(sub[0]);
       Cell g = to_heap(sub[1]);
       Cell result = to_heap(sub[2]);
+      if (is_unbound(deref(g))) instantiation_error();
+      check_callable_body(g);
       // ISO: the result must be a partial list.
       Cell tail = for_each_list(result, [](Cell) {});
       if (tag_of(tail) != kRef && tail != kNil) type_error("list", result);
