@@ -44,7 +44,7 @@ std::vector<GameInfo> game_list() {
       {"hanoi", "--disks N (3..8, default 4)",
        "Towers of Hanoi: 3 poles; never a larger disk on a smaller one"},
       {"peg", "--pegs N (2..4 per colour, default 2)",
-       "1D peg solitaire (frogs and toads): red steps/jumps right, blue left, into the hole"},
+       "1D peg solitaire (frogs and toads): blue steps/jumps right, red left, into the hole"},
       {"coloured-hanoi", "--disks N (3..7, default 5) --distractors N (0..4, default 2)",
        "Hanoi variant: only a red disk may go on a larger green one; shift all to the right"},
       {"chess", "--board N (3..8, default 5) --knights N --bishops N (0..4, default 2)",

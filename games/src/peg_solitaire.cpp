@@ -1,6 +1,7 @@
-// 1D peg solitaire (frogs and toads): N red pegs on the left, N blue on the right, one hole
-// between. A red peg steps one place right into the hole or jumps over one peg into it; a
-// blue peg does the same to the left. Goal: colours swapped.
+// 1D peg solitaire (frogs and toads): N blue pegs on the left, N red on the right, one hole
+// between. A blue peg steps one place right into the hole or jumps over one peg into it; a
+// red peg does the same to the left. Goal: colours swapped. (Colours and directions as in
+// the thesis' recorded data and learned rules: blue moves to higher locations, red lower.)
 #include <algorithm>
 
 #include "registry.hpp"
@@ -17,7 +18,7 @@ class PegSolitaire final : public Game {
       Piece p;
       p.label = piece_label(i);
       p.kind = "peg";
-      const auto c = palette(i < n ? "red" : "blue");
+      const auto c = palette(i < n ? "blue" : "red");
       p.colour = c.name;
       p.rgb = c.rgb;
       p.shape = Shape::Cylinder;
@@ -48,7 +49,7 @@ class PegSolitaire final : public Game {
     for (int f = 0; f < places; ++f) {
       if (s.places[f].empty()) continue;
       const int p = s.places[f].back();
-      const int dir = pieces_[p].colour == "red" ? 1 : -1;
+      const int dir = pieces_[p].colour == "blue" ? 1 : -1;
       for (int dist = 1; dist <= 2; ++dist) {
         const int t = f + dir * dist;
         if (t < 0 || t >= places || !s.places[t].empty()) continue;
@@ -61,9 +62,9 @@ class PegSolitaire final : public Game {
   }
   bool is_goal(const State& s) const override {
     for (int i = 0; i < n_; ++i)
-      if (s.places[i].empty() || pieces_[s.places[i][0]].colour != "blue") return false;
-    for (int i = n_ + 1; i <= 2 * n_; ++i)
       if (s.places[i].empty() || pieces_[s.places[i][0]].colour != "red") return false;
+    for (int i = n_ + 1; i <= 2 * n_; ++i)
+      if (s.places[i].empty() || pieces_[s.places[i][0]].colour != "blue") return false;
     return true;
   }
 

@@ -58,14 +58,14 @@ TEST_CASE("peg: optimal solutions have n(n+2) moves; steps and jumps by colour")
     CHECK(g->is_goal(replay(*g, *sol)));
   }
   const auto g = make_game("peg", {});
-  const State s = g->start();  // {{a},{b},{},{c},{d}}: a,b red; c,d blue
+  const State s = g->start();  // {{a},{b},{},{c},{d}}: a,b blue; c,d red
   const auto moves = g->legal_moves(s);
   // b steps right, a jumps right, c steps left, d jumps left.
   const std::vector<Move> want{{0, 0, 2}, {1, 1, 2}, {2, 3, 2}, {3, 4, 2}};
   CHECK(moves == want);
   for (const Move& m : moves) {
     const int d = m.to - m.from;
-    CHECK((g->pieces()[m.piece].colour == "red" ? d > 0 : d < 0));
+    CHECK((g->pieces()[m.piece].colour == "blue" ? d > 0 : d < 0));
     CHECK(std::abs(d) <= 2);
   }
 }

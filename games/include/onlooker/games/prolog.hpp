@@ -1,0 +1,23 @@
+// A game as Prolog text, in the vocabulary of kb/rules/<game>.pl: the facts about its
+// pieces and places, and states and moves as terms, so the true rules can be run against
+// (and compared with) the C++ model or a learned theory.
+#pragma once
+
+#include <string>
+
+#include "onlooker/games/game.hpp"
+
+namespace onlooker::games {
+
+/// piece/1, size/2, colour/2, shape/2, kind/2 for every piece; project/2 (1D places with
+/// their position number, as kb/games.pl) or square(L, Row, Col) (2D places) for every place.
+std::string prolog_facts(const Game& g);
+
+/// A state as a term: [place(l1,[a,b]), place(l2,[]), ...] (stacks bottom to top).
+std::string prolog_state(const Game& g, const State& s);
+
+/// The path of the rules file of `g` below the repository root: kb/rules/<name>.pl (with
+/// `-` in the name as `_`, e.g. kb/rules/coloured_hanoi.pl).
+std::string rules_file(const Game& g);
+
+}  // namespace onlooker::games
