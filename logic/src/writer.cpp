@@ -178,8 +178,9 @@ class Writer {
         emit("]");
         return;
       }
+      // Element i of a list at depth D prints at depth D+i+1 (SWI-Prolog's max_depth).
       stack_.push_back(Item{ItemKind::ListTail, arena_.arg(t, 1), 0, false, it.depth + 1, {}, nullptr});
-      push_term(arena_.arg(t, 0), 999, false, it.depth + 1);
+      push_term(arena_.arg(t, 0), 999, false, it.depth);
       push_text(",");
       return;
     }
@@ -188,7 +189,7 @@ class Writer {
       return;
     }
     push_text("]");
-    push_term(t, 999, false, it.depth + 1);
+    push_term(t, 999, false, it.depth);
     push_text("|");
   }
 
@@ -233,7 +234,7 @@ class Writer {
     uint32_t arity = n.arity;
     if (name == atoms::dot && arity == 2) {
       emit("[");
-      stack_.push_back(Item{ItemKind::ListTail, arena_.arg(id, 1), 0, false, it.depth + 1, {}, nullptr});
+      stack_.push_back(Item{ItemKind::ListTail, arena_.arg(id, 1), 0, false, it.depth + 2, {}, nullptr});
       push_term(arena_.arg(id, 0), 999, false, it.depth + 1);
       return;
     }
