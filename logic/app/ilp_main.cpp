@@ -13,6 +13,9 @@ int main(int argc, char** argv) {
       "and induce rules from examples (`ilp learn`). `ilp <command> --help` for each."};
   app.require_subcommand(1);
   register_run_command(app);
+  register_check_convert_commands(app);
+  register_learn_commands(app);
+  register_builtins_command(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

@@ -7,6 +7,12 @@ namespace onlooker::logic {
 
 using namespace engine;
 
+std::vector<BuiltinInfo> builtin_predicates() {
+  std::vector<BuiltinInfo> out;
+  for (const BuiltinDef& b : builtin_table()) out.push_back({b.name, b.arity, b.mode, b.doc});
+  return out;
+}
+
 // ---------------------------------------------------------------------------------------
 // Program
 

@@ -33,6 +33,16 @@ struct Limits {
 
 enum class Outcome { Success, Failure, Error };
 
+/// One entry of the engine's builtin table (control constructs included).
+struct BuiltinInfo {
+  std::string name;
+  uint32_t arity = 0;
+  std::string mode;
+  std::string doc;
+};
+/// Every builtin predicate, in registration order: the table is the documentation.
+std::vector<BuiltinInfo> builtin_predicates();
+
 namespace engine {
 class ProgramImpl;
 }
