@@ -298,8 +298,9 @@ TEST_CASE("search: positive-only learns on(A,B) :- greatersize(B,A) and never re
   CHECK(t.uncovered.empty());
   CHECK(t.evalfn == EvalFn::PosOnly);
   CHECK(t.random == 100);
-  // Each node is tested once (one test call per node evaluated).
-  CHECK(static_cast<uint64_t>(h.prover.tests) == t.nodes);
+  // Each node is tested once (one test call per node evaluated), plus one test per clause
+  // in the final theory reduction.
+  CHECK(static_cast<uint64_t>(h.prover.tests) == t.nodes + t.clauses.size());
   std::string text = theory_to_prolog(t, h.problem);
   CHECK(text.find("on(A,B) :- greatersize(B,A).") != std::string::npos);
   CHECK(text.find("% pos 12, random ") != std::string::npos);

@@ -174,6 +174,9 @@ class Searcher {
     if (!n.acceptable || n.res.p() < o_.minpos || n.res.p() == 0) return;
     if (o_.score.fn != EvalFn::PosOnly) {
       if (n.res.n() > o_.noise) return;
+      // As in Progol, a clause must compress (p - n - c >= 0) to be worth more than facts.
+      if (o_.score.fn == EvalFn::Compression && n.score < -kEps) return;
+      if (o_.score.fn == EvalFn::Coverage && n.res.p() <= n.res.n()) return;
       double acc = static_cast<double>(n.res.p()) / static_cast<double>(n.res.p() + n.res.n());
       if (acc + kEps < o_.minacc) return;
     }

@@ -47,7 +47,8 @@ Clause candidate_clause(const BottomClause& bottom, std::span<const uint32_t> li
 
 /// Searches for the best acceptable clause over positives `pos` and negatives `neg` (the
 /// random sample under posonly). Acceptable: head outputs bound, p >= minpos, and (unless
-/// posonly) n <= noise and p/(p+n) >= minacc.
+/// posonly) n <= noise, p/(p+n) >= minacc, and for compression p - n - c >= 0 (for
+/// coverage p > n).
 SearchResult search_clause(const BottomClause& bottom, std::span<const TermId> pos,
                            std::span<const TermId> neg, CoverageTester& tester,
                            const TermBank& bank, const SearchOptions& options);
