@@ -2,6 +2,10 @@
 // hand, split into ray casting + sensor model, PCD compression + writing, and the whole
 // `games render` path on all cores; plus the size of a sequence on disk per frame.
 // Usage: bench_games_render [frames=120] [scratch-dir=/tmp] [noise=1]
+// Per-frame costs are thread CPU time (CLOCK_THREAD_CPUTIME_ID), which stays meaningful on a
+// machine shared with other work; the whole-recording figure is wall time.
+#include <time.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +22,11 @@ using Clock = std::chrono::steady_clock;
 
 static double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
+}
+static double cpu_now() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
 int main(int argc, char** argv) {
@@ -42,25 +51,29 @@ int main(int argc, char** argv) {
   FrameBuffer fb;
   PcdScratch scratch;
   std::vector<Primitive> dyn;
-  double render_s = 0, write_s = 0;
+  double render_s = 0, write_s = 0, c;
   size_t bytes = 0;
   const std::string path = dir + "/bench_games_frame.pcd";
   for (size_t i : picks) {
     dyn.clear();
-    t = Clock::now();
+    c = cpu_now();
     dynamic_primitives(*game, tl.frames[i], dyn);
     renderer.render(dyn, sensor_for(noise), frame_seed(1, i), fb);
-    render_s += since(t);
-    t = Clock::now();
+    render_s += cpu_now() - c;
+    c = cpu_now();
     bytes += write_pcd(path, fb, scratch);
-    write_s += since(t);
+    write_s += cpu_now() - c;
   }
   std::filesystem::remove(path);
   const double n = static_cast<double>(picks.size());
-  std::printf("one thread, %zu frames with the hand, noise %.1f:\n", picks.size(), noise);
-  std::printf("  ray cast + sensor: %6.2f ms/frame (%6.1f frames/s)\n", render_s / n * 1e3, n / render_s);
-  std::printf("  compress + write:  %6.2f ms/frame (%6.1f frames/s), %.0f kB/frame\n",
-              write_s / n * 1e3, n / write_s, bytes / n / 1e3);
+  std::printf("one thread, %zu %dx%d frames with the hand, noise %.1f (CPU time):\n", picks.size(),
+              cam.width, cam.height, noise);
+  std::printf("  ray cast + sensor: %6.2f ms/frame\n", render_s / n * 1e3);
+  std::printf("  compress + write:  %6.2f ms/frame, %.0f kB/frame\n", write_s / n * 1e3,
+              bytes / n / 1e3);
+  const double per = (render_s + write_s) / n;
+  std::printf("  total %.2f ms/frame = %.1f frames/s per core, %.1f frames/s on 2 free cores\n",
+              per * 1e3, 1 / per, 2 / per);
 
   o.out_dir = dir + "/bench_games_recording";
   o.force = true;

@@ -1,7 +1,7 @@
 # games/: game models, solvers, the synthetic RGB-D recorder and the `games` CLI.
-# PCL is used in one source only (src/pcd_writer.cpp: LZF compression for PCD output) and
-# never appears in a public header.
-find_package(Eigen3 REQUIRED NO_MODULE)
+# The library writes PCL's binary_compressed PCD format itself (src/pcd_writer.cpp with its
+# own LZF coder), so neither it nor the `games` binary links PCL (and `games` starts fast);
+# PCL is found for the tests, which read every frame back with PCL's own reader.
 find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 
 file(GLOB ONLOOKER_GAMES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
@@ -10,11 +10,9 @@ target_include_directories(onlooker_games PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(onlooker_games
   PUBLIC Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json ${PCL_IO_LIBRARIES} ${PCL_COMMON_LIBRARIES}
-          onlooker_warnings)
+  PRIVATE nlohmann_json::nlohmann_json onlooker_warnings)
 set(ONLOOKER_PCL_INCLUDES ${PCL_INCLUDE_DIRS})
 list(REMOVE_ITEM ONLOOKER_PCL_INCLUDES /usr/include)
-target_include_directories(onlooker_games SYSTEM PRIVATE ${ONLOOKER_PCL_INCLUDES})
 
 file(GLOB ONLOOKER_GAMES_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(games ${ONLOOKER_GAMES_APP_SOURCES})

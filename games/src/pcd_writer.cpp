@@ -1,33 +1,31 @@
-// Writes organized XYZRGB clouds as PCL binary_compressed PCD files. The only PCL use in
-// the library: pcl::lzfCompress, so the frame goes straight from our planar buffers to the
-// file without building a pcl::PointCloud (PCL's reader accepts the result; tested).
+// Writes organized XYZRGB clouds as PCL binary_compressed PCD files (PCL's reader accepts
+// them; tested). binary_compressed = header, then uint32 compressed size, uint32 raw size,
+// then the LZF-compressed fields one after another (all x, all y, all z, all rgb). Each
+// plane is compressed on its own straight from the frame buffer: concatenated LZF streams
+// decode to the concatenated planes, so no copy of the frame is needed.
 #include "onlooker/games/pcd.hpp"
-
-#include <pcl/io/lzf.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
+#include "lzf.hpp"
+
 namespace onlooker::games {
 
 size_t write_pcd(const std::string& path, const FrameBuffer& f, PcdScratch& scratch) {
   const size_t n = static_cast<size_t>(f.width) * f.height;
-  const size_t raw = n * 16;
-  scratch.raw.resize(raw);
-  // binary_compressed stores fields one after another (x..., y..., z..., rgb...).
-  std::memcpy(scratch.raw.data(), f.x.data(), n * 4);
-  std::memcpy(scratch.raw.data() + n * 4, f.y.data(), n * 4);
-  std::memcpy(scratch.raw.data() + n * 8, f.z.data(), n * 4);
-  std::memcpy(scratch.raw.data() + n * 12, f.rgb.data(), n * 4);
-  scratch.packed.resize(raw + raw / 16 + 64 + 8);
-  const unsigned packed = pcl::lzfCompress(scratch.raw.data(), static_cast<unsigned>(raw),
-                                           scratch.packed.data() + 8,
-                                           static_cast<unsigned>(scratch.packed.size() - 8));
-  if (packed == 0) throw std::runtime_error(path + ": LZF compression failed");
-  const uint32_t sizes[2] = {packed, static_cast<uint32_t>(raw)};
-  std::memcpy(scratch.packed.data(), sizes, 8);
+  const uint8_t* planes[4] = {reinterpret_cast<const uint8_t*>(f.x.data()),
+                              reinterpret_cast<const uint8_t*>(f.y.data()),
+                              reinterpret_cast<const uint8_t*>(f.z.data()),
+                              reinterpret_cast<const uint8_t*>(f.rgb.data())};
+  size_t packed = 0;
+  for (int p = 0; p < 4; ++p)
+    packed += detail::lzf_compress(planes[p], n * 4, scratch.packed[p], scratch.table);
+  if (packed > 0xFFFFFFFFull || n * 16 > 0xFFFFFFFFull)
+    throw std::runtime_error(path + ": frame too large for a PCD file");
+  const uint32_t sizes[2] = {static_cast<uint32_t>(packed), static_cast<uint32_t>(n * 16)};
 
   char header[512];
   const int hl = std::snprintf(header, sizeof header,
@@ -38,13 +36,15 @@ size_t write_pcd(const std::string& path, const FrameBuffer& f, PcdScratch& scra
                                f.width, f.height, n);
   std::FILE* out = std::fopen(path.c_str(), "wb");
   if (!out) throw std::runtime_error(path + ": cannot create: " + std::strerror(errno));
-  const size_t body = packed + 8;
-  const bool ok = std::fwrite(header, 1, hl, out) == static_cast<size_t>(hl) &&
-                  std::fwrite(scratch.packed.data(), 1, body, out) == body;
+  bool ok = std::fwrite(header, 1, hl, out) == static_cast<size_t>(hl) &&
+            std::fwrite(sizes, 1, 8, out) == 8;
+  for (int p = 0; p < 4 && ok; ++p)
+    ok = std::fwrite(scratch.packed[p].data(), 1, scratch.packed[p].size(), out) ==
+         scratch.packed[p].size();
   const int err = errno;
   if (std::fclose(out) != 0 || !ok)
     throw std::runtime_error(path + ": write failed: " + std::strerror(ok ? errno : err));
-  return hl + body;
+  return hl + 8 + packed;
 }
 
 }  // namespace onlooker::games

@@ -1,6 +1,7 @@
 // PCD output of rendered frames (PCL's binary_compressed format, XYZRGB, organized).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -10,7 +11,8 @@ namespace onlooker::games {
 
 /// Reusable buffers for write_pcd (one per thread).
 struct PcdScratch {
-  std::vector<char> raw, packed;
+  std::vector<uint8_t> packed[4];
+  std::vector<uint32_t> table;
 };
 
 /// Writes `f` to `path` as a binary_compressed PCD; returns the file size in bytes.

@@ -1,0 +1,106 @@
+// LZF compression (format: a control byte below 32 starts a run of ctrl+1 literal bytes;
+// otherwise its top 3 bits are a match length - 2 (7 = one more length byte follows) and its
+// low 5 bits with the next byte a backward offset - 1 of up to 8 KiB).
+#include "lzf.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace onlooker::games::detail {
+namespace {
+
+constexpr int kHashLog = 14;
+constexpr size_t kMaxOffset = 1 << 13;
+constexpr size_t kMaxMatch = 7 + 255 + 2;
+
+inline uint32_t hash3(const uint8_t* p) {
+  const uint32_t v = uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16;
+  return (v * 2654435761u) >> (32 - kHashLog);
+}
+
+}  // namespace
+
+size_t lzf_compress(const uint8_t* in, size_t n, std::vector<uint8_t>& out,
+                    std::vector<uint32_t>& table) {
+  out.resize(n + n / 32 + 16);
+  table.assign(size_t(1) << kHashLog, 0);  // stores position + 1 (0 = empty)
+  uint8_t* op = out.data();
+  size_t lit = 0;  // start of pending literals
+  auto flush = [&](size_t end) {
+    while (lit < end) {
+      const size_t run = std::min<size_t>(32, end - lit);
+      *op++ = static_cast<uint8_t>(run - 1);
+      std::memcpy(op, in + lit, run);
+      op += run;
+      lit += run;
+    }
+  };
+  size_t ip = 0, misses = 0;
+  while (ip + 3 <= n) {
+    const uint32_t h = hash3(in + ip);
+    const size_t ref1 = table[h];
+    table[h] = static_cast<uint32_t>(ip + 1);
+    if (ref1) {
+      const size_t ref = ref1 - 1;
+      const size_t dist = ip - ref;
+      if (dist <= kMaxOffset && std::memcmp(in + ref, in + ip, 3) == 0) {
+        // Matches may overlap their source (dist < len), as in every LZF coder: decoders
+        // copy byte by byte then (ours below; PCL's too, tested).
+        const size_t limit = std::min(kMaxMatch, n - ip);
+        size_t len = 3;
+        while (len < limit && in[ref + len] == in[ip + len]) ++len;
+        flush(ip);
+        const size_t off = dist - 1;
+        const size_t l = len - 2;
+        if (l < 7) {
+          *op++ = static_cast<uint8_t>((l << 5) | (off >> 8));
+        } else {
+          *op++ = static_cast<uint8_t>((7 << 5) | (off >> 8));
+          *op++ = static_cast<uint8_t>(l - 7);
+        }
+        *op++ = static_cast<uint8_t>(off & 0xFF);
+        // Remember the position inside the match too (cheap, helps repeated runs).
+        if (ip + len + 2 < n) table[hash3(in + ip + len - 1)] = static_cast<uint32_t>(ip + len);
+        ip += len;
+        lit = ip;
+        misses = 0;
+        continue;
+      }
+    }
+    // No match: step one byte, or more after many misses in a row (incompressible data).
+    ++misses;
+    ip += 1 + (misses >> 6);
+  }
+  flush(n);
+  const size_t size = static_cast<size_t>(op - out.data());
+  out.resize(size);
+  return size;
+}
+
+bool lzf_decompress(const uint8_t* in, size_t size, uint8_t* out, size_t n) {
+  size_t ip = 0, op = 0;
+  while (ip < size) {
+    const unsigned ctrl = in[ip++];
+    if (ctrl < 32) {
+      const size_t run = ctrl + 1;
+      if (ip + run > size || op + run > n) return false;
+      std::memcpy(out + op, in + ip, run);
+      ip += run;
+      op += run;
+      continue;
+    }
+    size_t len = ctrl >> 5;
+    if (len == 7) {
+      if (ip >= size) return false;
+      len += in[ip++];
+    }
+    if (ip >= size) return false;
+    const size_t off = ((ctrl & 0x1F) << 8 | in[ip++]) + 1;
+    len += 2;
+    if (off > op || op + len > n) return false;
+    for (size_t k = 0; k < len; ++k, ++op) out[op] = out[op - off];
+  }
+  return op == n;
+}
+
+}  // namespace onlooker::games::detail

@@ -1,0 +1,20 @@
+// Internal: an LZF-format compressor (the format PCL's binary_compressed PCD files use),
+// tuned for point-cloud planes: on incompressible stretches it skips ahead faster, so noisy
+// float planes cost little time. Output is plain LZF that any LZF decoder reads.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace onlooker::games::detail {
+
+/// Compresses in[0, n) into out (resized to fit); returns the compressed size.
+size_t lzf_compress(const uint8_t* in, size_t n, std::vector<uint8_t>& out,
+                    std::vector<uint32_t>& table);
+
+/// Decompresses LZF data; returns false on malformed input or if it does not give exactly
+/// `n` bytes. (For tests and tools.)
+bool lzf_decompress(const uint8_t* in, size_t size, uint8_t* out, size_t n);
+
+}  // namespace onlooker::games::detail
