@@ -3,6 +3,7 @@
 // on the options and i, so the thread count never changes the output.
 #include "onlooker/games/recorder.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -95,13 +96,19 @@ RecordSummary record(const Game& g, const std::vector<Move>& moves, const Record
   const Timeline tl = build_timeline(g, moves, o.fps, o.pace, o.hand);
   const Camera cam = camera_for(o);
   const SensorOptions sensor = sensor_for(o.noise);
-  const std::string truth = truth_json(g, tl, cam, o);
 
   const fs::path out = clean_path(o.out_dir);
   std::string tmpl = out.string() + ".tmp-XXXXXX";
   if (!mkdtemp(tmpl.data()))
     throw GameError("cannot create a folder next to '" + o.out_dir + "': " + std::strerror(errno));
   const fs::path tmp(tmpl);
+  {
+    // mkdtemp makes the folder private (0700); give it the permissions mkdir would.
+    const mode_t mask = umask(0);
+    umask(mask);
+    std::error_code ec;
+    fs::permissions(tmp, static_cast<fs::perms>(0777 & ~mask), ec);
+  }
   RecordSummary sum;
   try {
     const Renderer renderer(cam, static_primitives(g));
@@ -112,6 +119,7 @@ RecordSummary record(const Game& g, const std::vector<Move>& moves, const Record
     std::atomic<size_t> next{0}, done{0}, bytes{0};
     std::atomic<bool> failed{false};
     std::exception_ptr error;
+    std::vector<std::vector<uint32_t>> visible(n, std::vector<uint32_t>(g.pieces().size(), 0));
     std::mutex mu;
     auto work = [&] {
       FrameBuffer fb;
@@ -122,6 +130,8 @@ RecordSummary record(const Game& g, const std::vector<Move>& moves, const Record
           dyn.clear();
           dynamic_primitives(g, tl.frames[i], dyn);
           renderer.render(dyn, sensor, frame_seed(o.seed, i), fb);
+          for (int16_t owner : fb.owner)
+            if (owner >= 0) ++visible[i][owner];
           bytes += write_pcd((tmp / frame_name(i)).string(), fb, scratch);
           done += 1;
         }
@@ -152,7 +162,7 @@ RecordSummary record(const Game& g, const std::vector<Move>& moves, const Record
     if (error) std::rethrow_exception(error);
     {
       std::ofstream f(tmp / "truth.json", std::ios::binary);
-      f << truth;
+      f << truth_json(g, tl, cam, o, &visible);
       f.close();
       if (!f) throw std::runtime_error((tmp / "truth.json").string() + ": write failed");
     }

@@ -1,5 +1,6 @@
 // truth.json: the ground truth beside a recording (camera, world, pieces, places, per-frame
 // poses and contacts, states as pieces per place, moves). Schema: docs/games.md.
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -50,7 +51,8 @@ std::string layout(const Json& j) {
 }  // namespace
 
 std::string truth_json(const Game& g, const Timeline& tl, const Camera& cam,
-                       const RecordOptions& o) {
+                       const RecordOptions& o,
+                       const std::vector<std::vector<uint32_t>>* visible) {
   Json j;
   j["format"] = "onlooker-truth";
   j["version"] = 1;
@@ -167,6 +169,10 @@ std::string truth_json(const Game& g, const Timeline& tl, const Camera& cam,
               {"frames", Json::array({tl.move_frames[i].first, tl.move_frames[i].second})},
               {"from_before", labels(g, before.places[from])},
               {"to_after", labels(g, after.places[to])}};
+    std::string ft = "fromto(" + g.places()[from].label + "," + labels(g, before.places[from]).dump() +
+                     "," + pl + "," + g.places()[to].label + "," + labels(g, after.places[to]).dump() + ")";
+    ft.erase(std::remove(ft.begin(), ft.end(), '"'), ft.end());
+    e["fromto"] = ft;
     if (g.places()[from].gy)
       e["grid"] = Json::array({Json::array({g.places()[from].gx, g.places()[from].gy}),
                                Json::array({g.places()[to].gx, g.places()[to].gy})});
@@ -196,6 +202,11 @@ std::string truth_json(const Game& g, const Timeline& tl, const Camera& cam,
                       {"hand", f.hand.visible ? vec(f.hand.palm) : Json(nullptr)},
                       {"poses", poses},
                       {"contacts", contacts}});
+    if (visible) {
+      Json vis = Json::object();
+      for (size_t p = 0; p < g.pieces().size(); ++p) vis[g.pieces()[p].label] = (*visible)[i][p];
+      frames.back()["visible_pixels"] = vis;
+    }
   }
   j["frames"] = frames;
   return layout(j);

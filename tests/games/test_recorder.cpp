@@ -210,6 +210,8 @@ TEST_CASE("PCL reads every frame: 640x480, organized, the pieces' colours where 
     CHECK(cloud.height == 480);
     CHECK_FALSE(cloud.is_dense);  // NaN where there is no return (beyond the table)
     if (f["state"].is_null()) continue;
+    // At rest every disk shows at least its rim (the ones below are partly hidden).
+    for (const Piece& p : g->pieces()) CHECK(f["visible_pixels"][p.label].get<int>() > 20);
     // The top piece of each place: a point on its top face, in front of the pole.
     const json& state = t["states"][f["state"].get<size_t>()];
     for (const json& stack : state["places"]) {

@@ -52,9 +52,11 @@ uint64_t frame_seed(uint64_t seed, size_t index);
 /// The file name of frame `index` (frame_000000.pcd).
 std::string frame_name(size_t index);
 
-/// truth.json text for a recording.
+/// truth.json text for a recording. `visible[f][p]`, when given, is the number of pixels of
+/// frame f that see piece p (before sensor dropouts).
 std::string truth_json(const Game& g, const Timeline& tl, const Camera& cam,
-                       const RecordOptions& o);
+                       const RecordOptions& o,
+                       const std::vector<std::vector<uint32_t>>* visible = nullptr);
 
 /// Renders `moves` of `g` into o.out_dir; throws GameError (bad options, illegal move, I/O),
 /// leaving no partial output behind. `progress(done, total)` is called now and then.
