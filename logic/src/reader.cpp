@@ -42,6 +42,8 @@ struct Token {
   SourcePos pos;
   size_t offset = 0;        // byte offset of the token start
   std::string error;        // Error: message
+  Atom atom;                // the interned name, once has_atom
+  bool has_atom = false;
 
   std::string_view name() const { return quoted ? std::string_view(buf) : text; }
 };
@@ -141,6 +143,7 @@ class Lexer {
     t.functional = false;
     t.quoted = false;
     t.question = false;
+    t.has_atom = false;
     t.offset = offset();
     t.pos = pos_at(p_);
     if (p_ >= end_) {
@@ -546,8 +549,9 @@ struct Reader::Impl {
   ReaderFlags flags;
   ast::Arena* arena = nullptr;
 
-  Token tok;            // the current token (already read)
-  Token peek_tok;       // one token of look-ahead, when has_peek
+  Token slots[2];
+  Token* tokp = &slots[0];   // the current token (already read)
+  Token* peekp = &slots[1];  // one token of look-ahead, when has_peek
   bool has_peek = false;
   size_t last_offset = 0;
   uint32_t depth = 0;
@@ -566,31 +570,60 @@ struct Reader::Impl {
 
   void advance() {
     if (has_peek) {
-      std::swap(tok, peek_tok);
+      std::swap(tokp, peekp);
       has_peek = false;
     } else {
-      lex.next(tok);
+      lex.next((*tokp));
     }
   }
-  const Token& peek() {
+  Token& peek() {
     if (!has_peek) {
-      lex.next(peek_tok);
+      lex.next((*peekp));
       has_peek = true;
     }
-    return peek_tok;
+    return (*peekp);
   }
 
-  void fail(const std::string& msg, const Token& at) {
+  void fail(const std::string& msg, Token& at) {
     if (failed) return;
     failed = true;
     err = SyntaxError{msg, at.pos, at.offset};
   }
 
-  Atom atom_of(const Token& t) { return intern(t.name()); }
+  // Interned name of a Name token, computed once per token. Unquoted names are views into
+  // the source, so a small direct-mapped cache keyed by those views avoids the global
+  // (locked) atom table for the names that repeat in a knowledge base.
+  struct CacheEntry {
+    const char* p = nullptr;
+    uint32_t len = 0;
+    Atom atom;
+  };
+  static constexpr size_t kCacheSize = 4096;
+  std::vector<CacheEntry> cache = std::vector<CacheEntry>(kCacheSize);
+
+  Atom atom_of(Token& t) {
+    if (t.has_atom) return t.atom;
+    std::string_view n = t.name();
+    if (!t.quoted) {
+      uint32_t h = 2166136261u;
+      for (unsigned char c : n) h = (h ^ c) * 16777619u;
+      CacheEntry& e = cache[h & (kCacheSize - 1)];
+      if (e.len == n.size() && e.p && std::memcmp(e.p, n.data(), n.size()) == 0) {
+        t.atom = e.atom;
+      } else {
+        t.atom = intern(n);
+        e = CacheEntry{n.data(), static_cast<uint32_t>(n.size()), t.atom};
+      }
+    } else {
+      t.atom = intern(n);
+    }
+    t.has_atom = true;
+    return t.atom;
+  }
 
   // True when the current token `t` cannot start a term: what follows a prefix operator
   // used as an atom.
-  bool ends_term(const Token& t) {
+  bool ends_term(Token& t) {
     switch (t.kind) {
       case Tok::End: case Tok::Eof: case Tok::Error: return true;
       case Tok::Punct: return t.punct == ')' || t.punct == ']' || t.punct == '}' ||
@@ -604,7 +637,7 @@ struct Reader::Impl {
     }
   }
 
-  ast::NodeId make_var(const Token& t) {
+  ast::NodeId make_var(Token& t) {
     std::string_view name = t.text;
     if (name == "_") return arena->new_var("_", t.pos);
     for (VarEntry& v : vars) {
@@ -618,7 +651,7 @@ struct Reader::Impl {
     return id;
   }
 
-  ast::NodeId make_string(const Token& t) {
+  ast::NodeId make_string(Token& t) {
     DoubleQuotes mode = t.kind == Tok::BackStr ? DoubleQuotes::Codes : flags.double_quotes;
     if (mode == DoubleQuotes::Atom) return arena->atom(intern(t.buf), t.pos);
     size_t base = arg_stack.size();
@@ -648,9 +681,9 @@ struct Reader::Impl {
       if (!parse(1200, true, a, pr)) return false;
       arg_stack.push_back(a);
       advance();
-      if (tok.kind == Tok::Punct && tok.punct == ',') continue;
-      if (tok.kind == Tok::Punct && tok.punct == ')') break;
-      unexpected(tok, "expected `,` or `)` after argument");
+      if ((*tokp).kind == Tok::Punct && (*tokp).punct == ',') continue;
+      if ((*tokp).kind == Tok::Punct && (*tokp).punct == ')') break;
+      unexpected((*tokp), "expected `,` or `)` after argument");
       return false;
     }
     std::span<const ast::NodeId> args(arg_stack.data() + base, arg_stack.size() - base);
@@ -669,19 +702,19 @@ struct Reader::Impl {
       if (!parse(1200, true, a, pr)) return false;
       arg_stack.push_back(a);
       advance();
-      if (tok.kind == Tok::Punct && tok.punct == ',') continue;
-      if (tok.kind == Tok::Punct && tok.punct == '|') {
+      if ((*tokp).kind == Tok::Punct && (*tokp).punct == ',') continue;
+      if ((*tokp).kind == Tok::Punct && (*tokp).punct == '|') {
         if (!parse(1200, true, tail, pr)) return false;
         has_tail = true;
         advance();
-        if (!(tok.kind == Tok::Punct && tok.punct == ']')) {
-          unexpected(tok, "expected `]` after the tail of a list");
+        if (!((*tokp).kind == Tok::Punct && (*tokp).punct == ']')) {
+          unexpected((*tokp), "expected `]` after the tail of a list");
           return false;
         }
         break;
       }
-      if (tok.kind == Tok::Punct && tok.punct == ']') break;
-      unexpected(tok, "expected `,`, `|` or `]` in list");
+      if ((*tokp).kind == Tok::Punct && (*tokp).punct == ']') break;
+      unexpected((*tokp), "expected `,`, `|` or `]` in list");
       return false;
     }
     if (!has_tail) tail = arena->atom(atoms::nil, pos);
@@ -697,7 +730,7 @@ struct Reader::Impl {
   }
 
   // Reports a token that is out of place, with the most helpful message.
-  void unexpected(const Token& t, const char* context) {
+  void unexpected(Token& t, const char* context) {
     switch (t.kind) {
       case Tok::Error: fail(t.error, t); return;
       case Tok::Eof: fail("unexpected end of file", t); return;
@@ -717,7 +750,7 @@ struct Reader::Impl {
   bool parse_primary(uint16_t max, bool arg, ast::NodeId& out, uint16_t& prio) {
     advance();
     prio = 0;
-    const Token& t = tok;
+    Token& t = (*tokp);
     switch (t.kind) {
       case Tok::Int:
         if (t.ival > static_cast<uint64_t>(std::numeric_limits<int64_t>::max())) {
@@ -735,14 +768,14 @@ struct Reader::Impl {
           uint16_t p;
           if (!parse(1200, false, out, p)) return false;
           advance();
-          if (!(tok.kind == Tok::Punct && tok.punct == ')')) {
-            unexpected(tok, "expected `)`");
+          if (!((*tokp).kind == Tok::Punct && (*tokp).punct == ')')) {
+            unexpected((*tokp), "expected `)`");
             return false;
           }
           return true;
         }
         if (t.punct == '[') {
-          const Token& n = peek();
+          Token& n = peek();
           if (n.kind == Tok::Punct && n.punct == ']') {  // `[ ]`
             advance();
             out = arena->atom(atoms::nil, pos);
@@ -751,7 +784,7 @@ struct Reader::Impl {
           return parse_list(pos, out);
         }
         if (t.punct == '{') {
-          const Token& n = peek();
+          Token& n = peek();
           if (n.kind == Tok::Punct && n.punct == '}') {  // `{ }`
             advance();
             out = arena->atom(atoms::curly, pos);
@@ -761,8 +794,8 @@ struct Reader::Impl {
           uint16_t p;
           if (!parse(1200, false, inner, p)) return false;
           advance();
-          if (!(tok.kind == Tok::Punct && tok.punct == '}')) {
-            unexpected(tok, "expected `}`");
+          if (!((*tokp).kind == Tok::Punct && (*tokp).punct == '}')) {
+            unexpected((*tokp), "expected `}`");
             return false;
           }
           ast::NodeId a[1] = {inner};
@@ -785,17 +818,17 @@ struct Reader::Impl {
       return parse_args(a, pos, out);
     }
     if (!t.quoted && a == atoms::minus) {
-      const Token& n = peek();
+      Token& n = peek();
       if (!n.layout_before && (n.kind == Tok::Int || n.kind == Tok::Float)) {
         advance();
-        if (tok.kind == Tok::Int) {
-          if (tok.ival > (uint64_t(1) << 63)) {
-            fail("integer too large", tok);
+        if ((*tokp).kind == Tok::Int) {
+          if ((*tokp).ival > (uint64_t(1) << 63)) {
+            fail("integer too large", (*tokp));
             return false;
           }
-          out = arena->integer(static_cast<int64_t>(0 - tok.ival), pos);
+          out = arena->integer(static_cast<int64_t>(0 - (*tokp).ival), pos);
         } else {
-          out = arena->real(-tok.fval, pos);
+          out = arena->real(-(*tokp).fval, pos);
         }
         return true;
       }
@@ -827,7 +860,7 @@ struct Reader::Impl {
   }
 
   // The infix/postfix operator the upcoming token stands for, if any.
-  bool infix_of(const Token& t, bool arg, Atom& name, OpDef& def, bool& postfix) {
+  bool infix_of(Token& t, bool arg, Atom& name, OpDef& def, bool& postfix) {
     postfix = false;
     if (t.kind == Tok::Punct) {
       if (t.punct == ',') {
@@ -879,7 +912,7 @@ struct Reader::Impl {
     uint16_t lp;
     if (!parse_primary(max, arg, left, lp)) return false;
     for (;;) {
-      const Token& n = peek();
+      Token& n = peek();
       Atom name;
       OpDef def;
       bool postfix;
@@ -917,7 +950,7 @@ struct Reader::Impl {
         operand_stack.push_back(left);
         op_stack.push_back({name, op_pos});
         left = right;
-        const Token& m = peek();
+        Token& m = peek();
         OpDef d2;
         bool pf2;
         if (infix_of(m, arg, name, d2, pf2) && !pf2 && d2.priority == p &&
@@ -961,17 +994,17 @@ struct Reader::Impl {
   }
 
   // After an error: skip tokens up to and including the next end token. The failing
-  // token is `tok`, or the look-ahead token when has_peek.
+  // token is `(*tokp)`, or the look-ahead token when has_peek.
   void recover() {
-    if (tok.kind == Tok::End || tok.kind == Tok::Eof) return;
+    if ((*tokp).kind == Tok::End || (*tokp).kind == Tok::Eof) return;
     if (has_peek) {
-      std::swap(tok, peek_tok);
+      std::swap(tokp, peekp);
       has_peek = false;
-      if (tok.kind == Tok::End || tok.kind == Tok::Eof) return;
+      if ((*tokp).kind == Tok::End || (*tokp).kind == Tok::Eof) return;
     }
     for (;;) {
-      lex.next(tok);
-      if (tok.kind == Tok::End || tok.kind == Tok::Eof) return;
+      lex.next((*tokp));
+      if ((*tokp).kind == Tok::End || (*tokp).kind == Tok::Eof) return;
     }
   }
 
@@ -1004,7 +1037,7 @@ ReadStatus Reader::next(ast::Arena& arena, ReadTerm& out, Diagnostics& diags) {
   r.reset_clause();
   // The error state of a previous clause never leaks: when we stopped at an end token
   // nothing is pending.
-  const Token& first = r.peek();
+  Token& first = r.peek();
   if (first.kind == Tok::Eof) {
     r.advance();
     r.last_offset = r.lex.offset();
@@ -1017,18 +1050,18 @@ ReadStatus Reader::next(ast::Arena& arena, ReadTerm& out, Diagnostics& diags) {
   bool ok = r.parse(1200, false, term, prio);
   if (ok) {
     r.advance();
-    if (r.tok.kind != Tok::End) {
-      if (r.tok.kind == Tok::Punct && (r.tok.punct == ')' || r.tok.punct == ']' ||
-                                       r.tok.punct == '}')) {
-        r.fail(std::string("unbalanced `") + r.tok.punct + "`", r.tok);
-      } else if (r.tok.kind == Tok::Eof) {
-        r.fail("unexpected end of file (missing `.` at the end of the clause?)", r.tok);
+    if ((*r.tokp).kind != Tok::End) {
+      if ((*r.tokp).kind == Tok::Punct && ((*r.tokp).punct == ')' || (*r.tokp).punct == ']' ||
+                                       (*r.tokp).punct == '}')) {
+        r.fail(std::string("unbalanced `") + (*r.tokp).punct + "`", (*r.tokp));
+      } else if ((*r.tokp).kind == Tok::Eof) {
+        r.fail("unexpected end of file (missing `.` at the end of the clause?)", (*r.tokp));
       } else {
-        r.unexpected(r.tok, "operator expected");
+        r.unexpected((*r.tokp), "operator expected");
       }
       ok = false;
     } else {
-      out.ended_with_question = r.tok.question;
+      out.ended_with_question = (*r.tokp).question;
     }
   }
   if (!ok) {
