@@ -4,6 +4,8 @@ file(GLOB_RECURSE ONLOOKER_LOGIC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURC
 add_library(onlooker_logic STATIC ${ONLOOKER_LOGIC_SOURCES})
 target_include_directories(onlooker_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# The solver's inner loop gains from -O3 (measured with bench/); only in optimised builds.
+target_compile_options(onlooker_logic PRIVATE $<$<CONFIG:RelWithDebInfo,Release>:-O3>)
 target_link_libraries(onlooker_logic PUBLIC Threads::Threads
                                      PRIVATE nlohmann_json::nlohmann_json onlooker_warnings)
 

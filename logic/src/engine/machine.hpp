@@ -213,6 +213,42 @@ struct Frame {
 
 enum class CpKind : uint8_t { Barrier, Clauses, Alt, Redo, Catch, Findall, Disabled };
 
+/// Where a call stands in its candidate clauses: the program's (an index list or the whole
+/// store) and then the engine-local ones.
+struct ClauseCursor {
+  Predicate* pred = nullptr;
+  const std::vector<int64_t>* list = nullptr;  // index list, or nullptr for the whole store
+  int64_t pos = 0;
+  int64_t end = 0;
+  const std::vector<Clause*>* local = nullptr;
+  uint32_t local_pos = 0;
+  uint64_t gen = 0;  // the call's generation (logical update view)
+  Cell key = 0;      // first-argument key of the call (0: unbound)
+
+  /// The next clause that may match, or nullptr.
+  Clause* next() {
+    if (pred) {
+      while (pos < end) {
+        int64_t p = list ? (*list)[static_cast<size_t>(pos)] : pos;
+        ++pos;
+        Clause* c = pred->clauses.at(p);
+        if (!c->visible(gen)) continue;
+        if (key && c->key0 && c->key0 != key) continue;
+        return c;
+      }
+    }
+    if (local) {
+      while (local_pos < local->size()) {
+        Clause* c = (*local)[local_pos++];
+        if (c->erased()) continue;
+        if (key && c->key0 && c->key0 != key) continue;
+        return c;
+      }
+    }
+    return nullptr;
+  }
+};
+
 struct ChoicePoint {
   CpKind kind = CpKind::Barrier;
   Cell* h = nullptr;
@@ -224,15 +260,7 @@ struct ChoicePoint {
   uint32_t cut_b = 0;
   uint32_t depth = 0;
   // Clauses: iteration state
-  Predicate* pred = nullptr;
-  const std::vector<int64_t>* list = nullptr;  // index list, or nullptr for the whole store
-  int64_t pos = 0;
-  int64_t end = 0;
-  const std::vector<Clause*>* local = nullptr;  // engine-local clauses, tried after the program's
-  uint32_t local_pos = 0;
-  uint64_t gen = 0;
-  Cell key = 0;
-  Functor functor{};
+  ClauseCursor cur;
   // Alt: the alternative frame's goal; Catch: catcher + recovery; Findall: template
   Cell goal = 0;
   Cell* env = nullptr;
@@ -340,6 +368,8 @@ class Machine {
   /// the caller, initialised unbound).
   Cell load(const Cell* base, Cell stored, Cell* env);
   Cell load(const StoredTerm& t);
+  Cell load_shallow(const Cell* base, Cell stored, Cell* env, int budget);
+  Cell load_deep(const Cell* base, Cell stored, Cell* env);
   Cell copy_term(Cell t);
 
   // --- conversions
@@ -431,7 +461,6 @@ class Machine {
                  uint32_t depth);
   bool try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* args, uint32_t arity,
                    uint32_t next, uint32_t depth);
-  Clause* next_clause(ChoicePoint& cur, Cell* args);
   bool unify_head(const Cell* base, Cell tmpl, Cell arg, Cell* env);
   Cell load_arg(const Cell* base, Cell tmpl, Cell* env);
   void check_callable_body(Cell goal);

@@ -313,7 +313,7 @@ bool Machine::backtrack() {
       }
       case CpKind::Clauses: {
         restore(cp);
-        if (try_clauses(&cp, cp.pred, cp.functor, nullptr, cp.arity, cp.cont, cp.depth)) return true;
+        if (try_clauses(&cp, cp.cur.pred, Functor{}, nullptr, cp.arity, cp.cont, cp.depth)) return true;
         continue;
       }
       case CpKind::Redo: {
@@ -458,37 +458,12 @@ bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env) {
   }
 }
 
-Clause* Machine::next_clause(ChoicePoint& cur, Cell* /*args*/) {
-  Predicate* pred = cur.pred;
-  if (pred) {
-    while (cur.pos < cur.end) {
-      int64_t p = cur.list ? (*cur.list)[static_cast<size_t>(cur.pos)] : cur.pos;
-      ++cur.pos;
-      Clause* c = pred->clauses.at(p);
-      if (!c->visible(cur.gen)) continue;
-      if (cur.key && c->key0 && c->key0 != cur.key) continue;
-      return c;
-    }
-  }
-  if (cur.local) {
-    while (cur.local_pos < cur.local->size()) {
-      Clause* c = (*cur.local)[cur.local_pos++];
-      if (c->erased()) continue;
-      if (cur.key && c->key0 && c->key0 != cur.key) continue;
-      return c;
-    }
-  }
-  return nullptr;
-}
-
 bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* args,
                           uint32_t arity, uint32_t next, uint32_t depth) {
-  ChoicePoint cur;
-  uint32_t cut_b;
   if (!retry) {
-    cut_b = static_cast<uint32_t>(cps_.size());
+    uint32_t cut_b = static_cast<uint32_t>(cps_.size());
+    ClauseCursor cur;
     cur.pred = pred;
-    cur.functor = f;
     cur.gen = prog_->generation();
     cur.key = arity ? key_of(args[0]) : 0;
     if (pred) {
@@ -519,23 +494,14 @@ bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* 
       auto it = local_clauses.find(f.id);
       if (it != local_clauses.end()) cur.local = &it->second;
     }
-    Clause* c = next_clause(cur, args);
+    Clause* c = cur.next();
     if (!c) return false;
-    ChoicePoint probe = cur;
-    Clause* c2 = next_clause(probe, args);
-    if (c2) {
-      // Leave a choicepoint that resumes at c2.
+    ClauseCursor probe = cur;
+    if (probe.next()) {
+      // Leave a choicepoint that resumes with the next candidate.
       push_cp(CpKind::Clauses, next);
       ChoicePoint& cp = cps_.back();
-      cp.pred = cur.pred;
-      cp.functor = f;
-      cp.list = cur.list;
-      cp.pos = cur.pos;
-      cp.end = cur.end;
-      cp.local = cur.local;
-      cp.local_pos = cur.local_pos;
-      cp.gen = cur.gen;
-      cp.key = cur.key;
+      cp.cur = cur;
       cp.arity = arity;
       cp.depth = depth;
       cp.cut_b = cut_b;
@@ -544,22 +510,19 @@ bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* 
     return resolve_clause(c, args, arity, next, cut_b, depth);
   }
   // Retry from a choicepoint: the saved arguments are on the args stack.
-  cut_b = static_cast<uint32_t>(cps_.size() - 1);
+  uint32_t cut_b = static_cast<uint32_t>(cps_.size() - 1);
   ChoicePoint& cp = *retry;
   Cell* saved = args_stack_.data() + cp.args_base;
-  Clause* c = next_clause(cp, saved);
+  Clause* c = cp.cur.next();
   if (!c) {
     cut_to(cut_b);
     return false;
   }
-  ChoicePoint probe = cp;
-  Clause* c2 = next_clause(probe, saved);
-  if (!c2) {
+  ClauseCursor probe = cp.cur;
+  if (!probe.next()) {
     // Last alternative: drop the choicepoint before resolving.
-    Cell tmp[256];
-    std::copy(saved, saved + arity, tmp);
+    std::copy(saved, saved + arity, areg_);
     cut_to(cut_b);
-    std::copy(tmp, tmp + arity, areg_);
     return resolve_clause(c, areg_, arity, next, cut_b, depth);
   }
   return resolve_clause(c, saved, arity, next, cut_b, depth);
@@ -572,8 +535,20 @@ bool Machine::resolve_clause(Clause* c, Cell* args, uint32_t arity, uint32_t nex
   const Cell* base = c->cells.data();
   if (arity) {
     const Cell* hp = base + payload(c->head);
-    for (uint32_t i = 0; i < arity; ++i)
-      if (!unify_head(base, hp[1 + i], args[i], env)) return false;
+    for (uint32_t i = 0; i < arity; ++i) {
+      Cell t = hp[1 + i];
+      if (tag_of(t) == kVar) {
+        // The common case inline: a head variable's first occurrence takes the argument.
+        Cell* slot = env + payload(t);
+        if (*slot == make_ref(slot)) {
+          *slot = args[i];
+        } else if (!unify(*slot, args[i])) {
+          return false;
+        }
+      } else if (!unify_head(base, t, args[i], env)) {
+        return false;
+      }
+    }
   }
   uint32_t nxt = next;
   for (size_t i = c->goals.size(); i > 0; --i)

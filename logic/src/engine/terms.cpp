@@ -81,6 +81,23 @@ bool Machine::get_integer(Cell c, int64_t& out) const {
 // unification
 
 bool Machine::unify(Cell a, Cell b) {
+  // Fast paths: variables and atomic terms need no work stack.
+  a = deref(a);
+  b = deref(b);
+  if (a == b) return true;
+  if (tag_of(a) == kRef) {
+    if (tag_of(b) == kRef && ptr_of(b) > ptr_of(a)) bind(ptr_of(b), a); else bind(ptr_of(a), b);
+    return true;
+  }
+  if (tag_of(b) == kRef) {
+    bind(ptr_of(b), a);
+    return true;
+  }
+  if (tag_of(a) != kStr || tag_of(b) != kStr) {
+    if (tag_of(a) != tag_of(b)) return false;
+    if (tag_of(a) == kFlt || tag_of(a) == kBig) return *ptr_of(a) == *ptr_of(b);
+    return false;
+  }
   size_t base = work_.size();
   work_.emplace_back(a, b);
   while (work_.size() > base) {
@@ -371,7 +388,46 @@ void Machine::store(Cell term, StoredTerm& out, std::vector<Cell*>* vars) {
   out.root = store_append(term, out.cells, out.nvars);
 }
 
-Cell Machine::load(const Cell* base, Cell s, Cell* env) {
+// Recursive instantiation for the common shallow case; the last argument is a loop, so
+// lists cost no stack. Past `budget` levels the iterative version takes over.
+Cell Machine::load_shallow(const Cell* base, Cell s, Cell* env, int budget) {
+  Cell result;
+  Cell* dest = &result;
+  for (;;) {
+    switch (tag_of(s)) {
+      case kVar: *dest = env[payload(s)]; return result;
+      case kAtm: case kInt: *dest = s; return result;
+      case kFlt: case kBig: {
+        Cell* p = alloc(1);
+        *p = base[payload(s)];
+        *dest = reinterpret_cast<Cell>(p) | tag_of(s);
+        return result;
+      }
+      case kStr: {
+        const Cell* sp = base + payload(s);
+        uint32_t n = arity_of(sp[0]);
+        Cell* p = alloc(n + 1);
+        p[0] = sp[0];
+        *dest = make_str(p);
+        for (uint32_t i = 1; i < n; ++i) {
+          Cell a = sp[i];
+          Tag at = tag_of(a);
+          if (at == kVar) p[i] = env[payload(a)];
+          else if (at == kAtm || at == kInt) p[i] = a;
+          else p[i] = budget > 0 ? load_shallow(base, a, env, budget - 1) : load_deep(base, a, env);
+        }
+        dest = p + n;
+        s = sp[n];
+        continue;
+      }
+      default: *dest = s; return result;
+    }
+  }
+}
+
+Cell Machine::load(const Cell* base, Cell s, Cell* env) { return load_shallow(base, s, env, 32); }
+
+Cell Machine::load_deep(const Cell* base, Cell s, Cell* env) {
   Cell result = 0;
   size_t mark = load_work_.size();
   load_work_.emplace_back(&result, s);
