@@ -44,6 +44,7 @@ EngineImpl::EngineImpl(std::shared_ptr<Program> p) : program(std::move(p)) {
 void EngineImpl::close_query() {
   if (!open) return;
   while (m->running()) m->stop();
+  m->h_ = query_heap_mark;  // the goal itself was built below the query's barrier
   open = false;
   query_vars.clear();
   query_var_names.clear();
@@ -53,6 +54,7 @@ void EngineImpl::open_query(const ast::Arena& arena, ast::NodeId goal, const Lim
   close_query();
   ++serial;
   std::vector<Cell> vars;
+  query_heap_mark = m->top();
   Cell g = m->from_ast(arena, goal, vars);
   query_vars.clear();
   query_var_names.clear();

@@ -546,6 +546,7 @@ class EngineImpl {
   std::vector<std::string> query_var_names;
   std::string last_error_text, last_resource;
   int halted = -1;
+  engine::Cell* query_heap_mark = nullptr;
   void open_query(const ast::Arena& arena, ast::NodeId goal, const Limits& limits);
   void close_query();
   std::string error_text() const;
