@@ -21,7 +21,11 @@ piece(a). piece(b). piece(c). piece(d).      % animated dataset
 piece(e). piece(f). piece(g). piece(h).      % real dataset
 loc(l1). loc(l2). loc(l3).
 colour(red). colour(green). colour(blue). colour(yellow). colour(violet). colour(orange).
-stack(S) :- is_list(S).
+% the stacks (bottom-to-top lists) seen in the observations
+stack([a,b,c,d]). stack([d]). stack([a,b,c]). stack([c]). stack([c,d]). stack([a,b]).
+stack([b]). stack([a,d]). stack([b,c]). stack([b,c,d]). stack([a]). stack([e,f,g,h]).
+stack([h]). stack([e,f,g]). stack([g]). stack([g,h]). stack([e,f]). stack([f]).
+stack([e,h]). stack([f,g]). stack([f,g,h]). stack([e]).
 
 % --- background knowledge (from kb/games.pl) ------------------------------------------------
 greatersize(A, B) :- piece(A), piece(B), size(A, SA), size(B, SB), SA > SB.

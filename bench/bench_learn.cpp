@@ -1,0 +1,350 @@
+// bench_learn: the learner's speed on the thesis problems and on scale series, as whole
+// processes, with Aleph (SWI-Prolog) on the same files in the same run where given.
+//
+// Each measurement forks: the child runs one `ilp learn` session (learn_from_files, the
+// library call the CLI makes) and exits; the parent takes wall time and peak RSS from
+// wait4(). Aleph runs as `swipl` on STEM.b/.f/.n files written from the same problem.
+// Prints a Markdown table. A benchmark, never a pass/fail test.
+#include <CLI/CLI.hpp>
+
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "onlooker/logic/learn/inputs.hpp"
+#include "onlooker/logic/learn/session.hpp"
+#include "onlooker/logic/writer.hpp"
+
+using namespace onlooker::logic;
+using namespace onlooker::logic::learn;
+namespace fs = std::filesystem;
+
+namespace {
+
+#ifndef ONLOOKER_KB_DIR
+#define ONLOOKER_KB_DIR "kb"
+#endif
+
+struct Run {
+  bool ok = false;
+  double seconds = 0;
+  long peak_kb = 0;
+  std::string note;  // clauses / nodes for ours
+};
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Runs fn in a child process; the child's stdout line (first 200 bytes) becomes the note.
+template <typename F>
+Run in_child(F&& fn, double timeout) {
+  int pipefd[2];
+  if (pipe(pipefd) != 0) return {};
+  double t0 = now();
+  pid_t pid = fork();
+  if (pid == 0) {
+    close(pipefd[0]);
+    std::string note = fn();
+    (void)!write(pipefd[1], note.data(), note.size());
+    _exit(0);
+  }
+  close(pipefd[1]);
+  Run r;
+  int status = 0;
+  struct rusage ru {};
+  // Poll so a run over the time limit is killed rather than waited for.
+  while (true) {
+    pid_t w = wait4(pid, &status, WNOHANG, &ru);
+    if (w == pid) break;
+    if (now() - t0 > timeout) {
+      kill(pid, SIGKILL);
+      wait4(pid, &status, 0, &ru);
+      r.note = "timeout";
+      close(pipefd[0]);
+      r.seconds = now() - t0;
+      return r;
+    }
+    usleep(2000);
+  }
+  r.seconds = now() - t0;
+  r.peak_kb = ru.ru_maxrss;
+  char buf[256];
+  ssize_t n = read(pipefd[0], buf, sizeof buf - 1);
+  close(pipefd[0]);
+  if (n > 0) r.note.assign(buf, static_cast<size_t>(n));
+  r.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  return r;
+}
+
+Run run_ours(const std::string& file, double timeout) {
+  return in_child([&] {
+    LearnRequest req;
+    req.inputs = {file};
+    auto s = learn_from_files(req);
+    if (!s->ok) return std::string("error");
+    return std::to_string(s->theory.clauses.size()) + " clauses, " +
+           std::to_string(s->theory.nodes) + " nodes, " +
+           std::to_string(s->theory.positives - s->theory.uncovered.size()) + "/" +
+           std::to_string(s->theory.positives) + " covered";
+  }, timeout);
+}
+
+// Writes STEM.b/.f/.n for Aleph from a problem file read as ilp reads it.
+bool write_aleph(const std::string& file, const std::string& stem, size_t* npos) {
+  OperatorTable ops = learner_operators();
+  InputSet in;
+  Diagnostics d;
+  if (!read_input(file, ops, in, d)) return false;
+  classify_examples(in);
+  WriteOptions q;
+  q.quoted = true;
+  auto text = [&](ast::NodeId id) { return term_to_string(in.arena, id, ops, q); };
+  std::ofstream b(stem + ".b"), f(stem + ".f"), n(stem + ".n");
+  std::set<std::string> heads, bodies;
+  for (const auto& m : in.modes) {
+    const ast::Node& a = in.arena.node(m.atom);
+    std::string pi = std::string(atom_name(a.atom)) + "/" + std::to_string(a.arity);
+    (m.head ? heads : bodies).insert(pi);
+  }
+  if (in.negatives.empty()) b << ":- set(evalfn,posonly).\n";
+  b << ":- set(i,2).\n:- set(clauselength,4).\n:- set(nodes,5000).\n";
+  for (const auto& m : in.modes)
+    b << ":- " << (m.head ? "modeh(" : "modeb(") << (m.recall < 0 ? "*" : std::to_string(m.recall))
+      << ", " << text(m.atom) << ").\n";
+  for (const auto& h : heads)
+    for (const auto& x : bodies) b << ":- determination(" << h << ", " << x << ").\n";
+  for (const auto& c : in.background) b << text(c.term) << ".\n";
+  for (const auto& e : in.positives) f << text(e.term) << ".\n";
+  for (const auto& e : in.negatives) n << text(e.term) << ".\n";
+  if (npos) *npos = in.positives.size();
+  return true;
+}
+
+Run run_aleph(const std::string& swipl, const std::string& aleph, const std::string& stem,
+              double timeout) {
+  return in_child([&] {
+    std::string goal = "consult('" + aleph + "'),read_all('" + stem + "'),induce,halt";
+    int devnull = ::open("/dev/null", O_WRONLY);
+    pid_t pid = fork();
+    if (pid == 0) {
+      dup2(devnull, 1);
+      dup2(devnull, 2);
+      execlp(swipl.c_str(), swipl.c_str(), "-q", "-g", goal.c_str(), "-t", "halt", (char*)nullptr);
+      _exit(127);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return std::string(WIFEXITED(status) && WEXITSTATUS(status) == 0 ? "ok" : "failed");
+  }, timeout);
+}
+
+// --- scale-series generators -----------------------------------------------------------
+
+std::string peg_problem(int games, uint64_t seed) {
+  // The thesis' board: holes 1..5, blue pegs p1,p2 on the left, red p3,p4 on the right.
+  std::mt19937_64 rng(seed);
+  std::set<std::string> moves;
+  for (int g = 0; g < games; ++g) {
+    std::vector<int> at = {1, 2, 4, 5};  // p1 p2 p3 p4
+    for (int step = 0; step < 20; ++step) {
+      std::vector<std::pair<int, int>> legal;
+      auto occupied = [&](int h) { return std::find(at.begin(), at.end(), h) != at.end(); };
+      for (int p = 0; p < 4; ++p) {
+        int dir = p < 2 ? 1 : -1;
+        for (int d = 1; d <= 2; ++d) {
+          int to = at[p] + dir * d;
+          if (to < 1 || to > 5 || occupied(to)) continue;
+          if (d == 2 && !occupied(at[p] + dir)) continue;  // a jump goes over a peg
+          legal.push_back({p, to});
+        }
+      }
+      if (legal.empty()) break;
+      auto [p, to] = legal[rng() % legal.size()];
+      moves.insert("move(p" + std::to_string(p + 1) + ", l" + std::to_string(at[p]) + ", l" +
+                   std::to_string(to) + ").");
+      at[p] = to;
+    }
+  }
+  std::string s =
+      ":- op(500, fy, #).\n:- modeh(*, move(+peg, +hole, +hole)).\n"
+      ":- modeb(1, diff(+hole, +hole, #int)).\n:- modeb(1, colour(+peg, #colour)).\n"
+      "peg(p1). peg(p2). peg(p3). peg(p4).\nhole(l1). hole(l2). hole(l3). hole(l4). hole(l5).\n"
+      "project(l1,1). project(l2,2). project(l3,3). project(l4,4). project(l5,5).\n"
+      "diff(X1,X2,D) :- project(X1,N1), project(X2,N2), D is N1-N2.\n"
+      "colour(p1,blue). colour(p2,blue). colour(p3,red). colour(p4,red).\n";
+  for (const auto& m : moves) s += m + "\n";
+  return s;
+}
+
+std::string hanoi_problem(int games, uint64_t seed) {
+  // Four disks a (largest) .. d (smallest) on l1; random legal moves, 40 a game.
+  std::mt19937_64 rng(seed);
+  std::set<std::string> on, fromto;
+  const char* names = "abcd";
+  auto list = [&](const std::vector<int>& st) {
+    std::string s = "[";
+    for (size_t k = 0; k < st.size(); ++k) s += (k ? "," : "") + std::string(1, names[st[k]]);
+    return s + "]";
+  };
+  for (int g = 0; g < games; ++g) {
+    std::vector<std::vector<int>> peg = {{0, 1, 2, 3}, {}, {}};
+    for (int step = 0; step < 40; ++step) {
+      for (const auto& st : peg)
+        for (size_t k = 1; k < st.size(); ++k)
+          on.insert("on(" + std::string(1, names[st[k]]) + ", " + names[st[k - 1]] + ").");
+      std::vector<std::pair<int, int>> legal;
+      for (int f = 0; f < 3; ++f)
+        for (int t = 0; t < 3; ++t)
+          if (f != t && !peg[f].empty() && (peg[t].empty() || peg[t].back() < peg[f].back()))
+            legal.push_back({f, t});
+      auto [f, t] = legal[rng() % legal.size()];
+      std::string before = list(peg[f]);
+      int disk = peg[f].back();
+      peg[f].pop_back();
+      peg[t].push_back(disk);
+      fromto.insert("fromto(l" + std::to_string(f + 1) + ", " + before + ", " + names[disk] +
+                    ", l" + std::to_string(t + 1) + ", " + list(peg[t]) + ").");
+    }
+  }
+  std::string s =
+      ":- modeh(*, on(+piece, +piece)).\n:- modeb(1, greatersize(+piece, +piece)).\n"
+      ":- modeh(*, fromto(+loc, +stack, +piece, +loc, +stack)).\n"
+      ":- modeb(1, top(+piece, +stack)).\n:- modeb(1, bottom(+piece, +stack)).\n"
+      "piece(a). piece(b). piece(c). piece(d).\nloc(l1). loc(l2). loc(l3).\n"
+      "size(a,10). size(b,8). size(c,4). size(d,2).\n"
+      "greatersize(A,B) :- piece(A), piece(B), size(A,SA), size(B,SB), SA > SB.\n"
+      "top(P,[P]).\ntop(P,[_|T]) :- top(P,T).\nbottom(P,[P|_]).\n";
+  for (const auto& x : on) s += x + "\n";
+  for (const auto& x : fromto) s += x + "\n";
+  return s;
+}
+
+std::string chess_problem(int n) {
+  std::string s =
+      ":- op(500, fy, #).\n"
+      ":- modeh(*, move(#piece, pos(+row, +col), pos(+row, +col))).\n"
+      ":- modeb(1, xdiff(+col, +col, -delta)).\n:- modeb(1, ydiff(+row, +row, -delta)).\n"
+      ":- modeb(1, xdiff(+col, +col, #delta)).\n:- modeb(1, ydiff(+row, +row, #delta)).\n"
+      "piece(bishop). piece(knight).\n";
+  for (int i = 1; i <= n; ++i) s += "row(" + std::to_string(i) + "). col(" + std::to_string(i) + ").\n";
+  s += "xdiff(X1,X2,D) :- col(X1), col(X2), D is abs(X1-X2).\n"
+       "ydiff(Y1,Y2,D) :- row(Y1), row(Y2), D is abs(Y1-Y2).\n";
+  auto emit = [&](const char* piece, int r, int c, int r2, int c2) {
+    if (r2 < 1 || r2 > n || c2 < 1 || c2 > n) return;
+    s += std::string("move(") + piece + ", pos(" + std::to_string(r) + "," + std::to_string(c) +
+         "), pos(" + std::to_string(r2) + "," + std::to_string(c2) + ")).\n";
+  };
+  for (int r = 1; r <= n; ++r)
+    for (int c = 1; c <= n; ++c)
+      for (int k = 1; k < n; ++k)
+        for (int a : {1, -1})
+          for (int b : {1, -1}) emit("bishop", r, c, r + a * k, c + b * k);
+  const int kd[8][2] = {{1, 2}, {2, 1}, {-1, 2}, {-2, 1}, {1, -2}, {2, -1}, {-1, -2}, {-2, -1}};
+  for (int r = 1; r <= n; ++r)
+    for (int c = 1; c <= n; ++c)
+      for (auto& d : kd) emit("knight", r, c, r + d[0], c + d[1]);
+  return s;
+}
+
+std::string mb(long kb) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", static_cast<double>(kb) / 1024.0);
+  return buf;
+}
+
+std::string secs(const Run& r) {
+  if (!r.ok) return r.note == "timeout" ? "timeout" : "failed";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", r.seconds);
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"bench_learn: ilp learn vs Aleph on the thesis problems and scale series"};
+  std::string kb_dir = ONLOOKER_KB_DIR, swipl = "swipl", aleph, work;
+  bool quick = false, no_scale = false;
+  int repeats = 3;
+  double timeout = 120;
+  app.add_option("--kb", kb_dir, "folder of the thesis problems");
+  app.add_option("--aleph", aleph,
+                 "Aleph source for swipl (prolog/aleph_orig.pl of github:friguzzi/aleph); "
+                 "without it Aleph is not run");
+  app.add_option("--swipl", swipl, "SWI-Prolog executable");
+  app.add_option("--work", work, "folder for generated problems (default: a temp folder)");
+  app.add_option("--repeats", repeats, "runs per measurement; the fastest is reported");
+  app.add_option("--timeout", timeout, "seconds before a run is killed");
+  app.add_flag("--quick", quick, "small scale series only (chess up to 16x16, games up to 100)");
+  app.add_flag("--no-scale", no_scale, "thesis problems only");
+  CLI11_PARSE(app, argc, argv);
+  if (work.empty()) work = (fs::temp_directory_path() / "onlooker_bench_learn").string();
+  fs::create_directories(work);
+
+  struct Case {
+    std::string name, file;
+  };
+  std::vector<Case> cases;
+  for (const char* p : {"hanoi", "peg", "coloured_hanoi", "chess", "family"})
+    cases.push_back({std::string("kb/") + p + ".pl", kb_dir + "/" + p + ".pl"});
+  if (!no_scale) {
+    auto put = [&](const std::string& name, const std::string& text) {
+      std::string f = work + "/" + name + ".pl";
+      std::ofstream(f) << text;
+      cases.push_back({name, f});
+    };
+    std::vector<int> games = quick ? std::vector<int>{10, 100} : std::vector<int>{10, 100, 1000};
+    for (int g : games) put("peg_" + std::to_string(g) + "_games", peg_problem(g, 1));
+    for (int g : games) put("hanoi_" + std::to_string(g) + "_games", hanoi_problem(g, 1));
+    std::vector<int> boards = quick ? std::vector<int>{8, 12, 16} : std::vector<int>{8, 12, 16, 24, 32};
+    for (int n : boards) put("chess_" + std::to_string(n) + "x" + std::to_string(n), chess_problem(n));
+  }
+
+  std::cout << "| problem | positives | ilp learn s | peak MB | result | Aleph s | Aleph MB | Aleph/ilp |\n"
+               "|---|---:|---:|---:|---|---:|---:|---:|\n";
+  for (const Case& c : cases) {
+    size_t npos = 0;
+    std::string stem = work + "/aleph_" + fs::path(c.file).stem().string();
+    bool have_aleph = !aleph.empty() && write_aleph(c.file, stem, &npos);
+    if (aleph.empty()) write_aleph(c.file, stem, &npos);
+    Run best;
+    for (int k = 0; k < repeats; ++k) {
+      Run r = run_ours(c.file, timeout);
+      if (k == 0 || (r.ok && r.seconds < best.seconds)) best = r;
+      if (!r.ok) break;
+    }
+    Run ab;
+    if (have_aleph)
+      for (int k = 0; k < repeats; ++k) {
+        Run r = run_aleph(swipl, aleph, stem, timeout);
+        if (k == 0 || (r.ok && r.seconds < ab.seconds)) ab = r;
+        if (!r.ok) break;
+      }
+    std::string ratio = "";
+    if (have_aleph && ab.ok && best.ok && best.seconds > 0) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.1fx", ab.seconds / best.seconds);
+      ratio = buf;
+    }
+    std::cout << "| " << c.name << " | " << npos << " | " << secs(best) << " | " << mb(best.peak_kb)
+              << " | " << best.note << " | " << (have_aleph ? secs(ab) : "-") << " | "
+              << (have_aleph ? mb(ab.peak_kb) : "-") << " | " << ratio << " |\n"
+              << std::flush;
+  }
+  return 0;
+}
