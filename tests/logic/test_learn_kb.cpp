@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "onlooker/logic/clause_set.hpp"
 #include "onlooker/logic/learn/session.hpp"
 
 using namespace onlooker::logic;
@@ -179,4 +180,30 @@ TEST_CASE("bad input: each problem is a diagnostic with file and line") {
   d = diagnostics_of({"/nonexistent/file.pl"}, {}, &ok);
   CHECK_FALSE(ok);
   CHECK(d.find("cannot open") != std::string::npos);
+}
+
+TEST_CASE("JSON clause sets alone and mixed with .pl") {
+  // The whole peg problem as JSON gives the same theory as the .pl file.
+  std::ifstream in(kb("peg.pl"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  Diagnostics d;
+  ClauseSet all = clause_set_from_prolog(ss.str(), "peg.pl", learner_operators(), d);
+  REQUIRE_FALSE(d.has_errors());
+  std::string json = temp_file("peg.json", clause_set_to_json(all));
+  auto from_pl = learned({kb("peg.pl")});
+  CHECK(learned({json}) == from_pl);
+  // Modes and background in .pl, the observations (positives only) in JSON.
+  ClauseSet obs;
+  for (ast::NodeId p : all.positives) {
+    std::vector<int64_t> map;
+    obs.positives.push_back(obs.arena.import(all.arena, p, map));
+  }
+  std::string obs_json = temp_file("peg_obs.json", clause_set_to_json(obs));
+  std::string text = ss.str(), bg;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("move(", 0) != 0) bg += line + "\n";
+  std::string bg_pl = temp_file("peg_bg.pl", bg);
+  CHECK(learned({bg_pl, obs_json}) == from_pl);
 }
