@@ -322,6 +322,18 @@ Number eval(Machine& m, Cell t, int depth) {
       if (n == 2) {
         Number x = eval(m, arg_of(t, 1), depth + 1);
         Number y = eval(m, arg_of(t, 2), depth + 1);
+        // Integer + - * without the by-name dispatch: the common case in loops.
+        if (!x.is_float && !y.is_float) {
+          static const Functor kMul = intern_functor(intern("*"), 2);
+          int64_t r;
+          if (f == functors::plus2) {
+            if (!__builtin_add_overflow(x.i, y.i, &r)) return mk_int(r);
+          } else if (f == functors::minus2) {
+            if (!__builtin_sub_overflow(x.i, y.i, &r)) return mk_int(r);
+          } else if (f == kMul) {
+            if (!__builtin_mul_overflow(x.i, y.i, &r)) return mk_int(r);
+          }
+        }
         return eval_binary(m, name, x, y);
       }
       not_evaluable(m, name, n);
@@ -338,12 +350,45 @@ int num_compare(const Number& x, const Number& y) {
 }
 
 bool bi_is(Machine& m, Cell* a) { return m.unify(a[0], number_cell(m, eval(m, a[1], 0))); }
-bool bi_eq(Machine& m, Cell* a) { return num_compare(eval(m, a[0], 0), eval(m, a[1], 0)) == 0; }
-bool bi_ne(Machine& m, Cell* a) { return num_compare(eval(m, a[0], 0), eval(m, a[1], 0)) != 0; }
-bool bi_lt(Machine& m, Cell* a) { return num_compare(eval(m, a[0], 0), eval(m, a[1], 0)) < 0; }
-bool bi_gt(Machine& m, Cell* a) { return num_compare(eval(m, a[0], 0), eval(m, a[1], 0)) > 0; }
-bool bi_le(Machine& m, Cell* a) { return num_compare(eval(m, a[0], 0), eval(m, a[1], 0)) <= 0; }
-bool bi_ge(Machine& m, Cell* a) { return num_compare(eval(m, a[0], 0), eval(m, a[1], 0)) >= 0; }
+
+// Both sides small integers already: compare without evaluating.
+inline bool small_pair(Cell* a, int64_t& x, int64_t& y) {
+  Cell p = deref(a[0]), q = deref(a[1]);
+  if (tag_of(p) != kInt || tag_of(q) != kInt) return false;
+  x = small_value(p);
+  y = small_value(q);
+  return true;
+}
+bool bi_eq(Machine& m, Cell* a) {
+  int64_t x, y;
+  if (small_pair(a, x, y)) return x == y;
+  return num_compare(eval(m, a[0], 0), eval(m, a[1], 0)) == 0;
+}
+bool bi_ne(Machine& m, Cell* a) {
+  int64_t x, y;
+  if (small_pair(a, x, y)) return x != y;
+  return num_compare(eval(m, a[0], 0), eval(m, a[1], 0)) != 0;
+}
+bool bi_lt(Machine& m, Cell* a) {
+  int64_t x, y;
+  if (small_pair(a, x, y)) return x < y;
+  return num_compare(eval(m, a[0], 0), eval(m, a[1], 0)) < 0;
+}
+bool bi_gt(Machine& m, Cell* a) {
+  int64_t x, y;
+  if (small_pair(a, x, y)) return x > y;
+  return num_compare(eval(m, a[0], 0), eval(m, a[1], 0)) > 0;
+}
+bool bi_le(Machine& m, Cell* a) {
+  int64_t x, y;
+  if (small_pair(a, x, y)) return x <= y;
+  return num_compare(eval(m, a[0], 0), eval(m, a[1], 0)) <= 0;
+}
+bool bi_ge(Machine& m, Cell* a) {
+  int64_t x, y;
+  if (small_pair(a, x, y)) return x >= y;
+  return num_compare(eval(m, a[0], 0), eval(m, a[1], 0)) >= 0;
+}
 
 }  // namespace
 
