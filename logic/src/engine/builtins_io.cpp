@@ -66,10 +66,6 @@ void Machine::write_out(int stream, std::string_view text) {
 
 namespace {
 
-int out_index(Machine& m, Cell* a, bool has_stream) {
-  return has_stream ? m.stream_of(a[0], true) : m.cur_out;
-}
-
 Stream& input_stream(Machine& m, int idx) {
   Stream& st = *m.streams[idx];
   if (idx == 0 && !st.eof_seen && st.text.empty()) {

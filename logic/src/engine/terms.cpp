@@ -242,14 +242,14 @@ int Machine::compare(Cell a, Cell b) {
       case 1: {
         bool fx = tag_of(x) == kFlt, fy = tag_of(y) == kFlt;
         if (!fx && !fy) {
-          int64_t i, j;
+          int64_t i = 0, j = 0;
           get_integer(x, i);
           get_integer(y, j);
           if (i != j) return i < j ? -1 : 1;
           break;
         }
         double dx, dy;
-        int64_t i;
+        int64_t i = 0;
         if (fx) dx = float_value(x); else { get_integer(x, i); dx = static_cast<double>(i); }
         if (fy) dy = float_value(y); else { get_integer(y, i); dy = static_cast<double>(i); }
         if (dx < dy) return -1;
