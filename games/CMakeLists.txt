@@ -28,7 +28,8 @@ target_link_libraries(onlooker_games_pcl_for_tests INTERFACE ${PCL_IO_LIBRARIES}
                       ${PCL_COMMON_LIBRARIES} nlohmann_json::nlohmann_json)
 function(onlooker_games_test_setup)
   if(TARGET test_games)
-    target_link_libraries(test_games PRIVATE onlooker_games_pcl_for_tests)
+    # The Prolog engine, for the check that kb/rules/*.pl agree with the C++ models.
+    target_link_libraries(test_games PRIVATE onlooker_games_pcl_for_tests onlooker_logic)
     target_compile_definitions(test_games PRIVATE ONLOOKER_GAMES_BINARY="$<TARGET_FILE:games>")
     add_dependencies(test_games games)
   endif()

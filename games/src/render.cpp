@@ -160,8 +160,11 @@ void Renderer::render(const std::vector<Primitive>& dynamics, const SensorOption
               0.299f * ((c >> 16) & 0xFF) + 0.587f * ((c >> 8) & 0xFF) + 0.114f * (c & 0xFF);
           if (lum < 50) pd = std::max(pd, p_dark * (1 - lum / 50));
         }
-        const uint64_t h = mix64(base + i * 0x9E3779B97F4A7C15ull + 3);
-        drop[i] = (pd > 0 && (h >> 40) * (1.0f / 16777216.0f) < pd) ? 1.0f : 0.0f;
+        drop[i] = 0;
+        if (pd > 0) {
+          const uint64_t h = mix64(base + i * 0x9E3779B97F4A7C15ull + 3);
+          if ((h >> 40) * (1.0f / 16777216.0f) < pd) drop[i] = 1;
+        }
       }
   } else {
     std::fill(drop.begin(), drop.end(), 0.0f);

@@ -1,0 +1,260 @@
+// games check / play / export gdl: the commands that use a learned theory. Each runs from
+// its subcommand's callback during parsing and ends the process with its exit code, so
+// games_main.cpp only has to call register_theory_commands(app) before parsing.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "onlooker/games/game.hpp"
+#include "onlooker/games/theory.hpp"
+
+using namespace onlooker::games;
+
+namespace {
+
+struct TheoryArgs {
+  std::string game;
+  GameOptions opts;
+  TheorySources src;
+  std::vector<std::pair<std::string, CLI::Option*>> given;
+  bool json = false;
+};
+
+void add_source_args(CLI::App* cmd, TheoryArgs& a) {
+  cmd->add_option("--obs", a.src.obs_dir,
+                  "a `vision extract` output folder: use its background facts and piece names "
+                  "(default: the game model's own facts)");
+  cmd->add_option("--kb", a.src.kb_path, "shared background knowledge")->capture_default_str();
+  cmd->add_option("--inference-limit", a.src.inference_limit,
+                  "inferences allowed per candidate move (more is an error, not a hang)")
+      ->capture_default_str();
+}
+
+void add_game_opts(CLI::App* cmd, TheoryArgs& a) {
+  a.given = {
+      {"--disks", cmd->add_option("--disks", a.opts.disks, "hanoi: 3..8; coloured-hanoi: 3..7")},
+      {"--pegs", cmd->add_option("--pegs", a.opts.pegs, "peg: pegs per colour, 2..4")},
+      {"--board", cmd->add_option("--board", a.opts.board, "chess: board side N, 3..8")},
+      {"--knights", cmd->add_option("--knights", a.opts.knights, "chess: knights, 0..4")},
+      {"--bishops", cmd->add_option("--bishops", a.opts.bishops, "chess: bishops, 0..4")},
+      {"--distractors", cmd->add_option("--distractors", a.opts.distractors, "coloured-hanoi: 0..4")},
+  };
+}
+
+std::unique_ptr<Game> build(const TheoryArgs& a) {
+  auto takes = [&](const std::string& opt) {
+    if (a.game == "hanoi") return opt == "--disks";
+    if (a.game == "coloured-hanoi" || a.game == "colored-hanoi") return opt == "--disks" || opt == "--distractors";
+    if (a.game == "peg" || a.game == "peg-solitaire") return opt == "--pegs";
+    if (a.game == "chess") return opt == "--board" || opt == "--knights" || opt == "--bishops";
+    return true;
+  };
+  for (const auto& [name, opt] : a.given)
+    if (opt->count() && !takes(name)) throw GameError(a.game + " does not take " + name);
+  return make_game(a.game, a.opts);
+}
+
+std::string fmt(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4f", x);
+  return b;
+}
+
+// Runs `body`, turning errors into messages and exit codes, then ends the process.
+template <class F>
+[[noreturn]] void run_and_exit(F body) {
+  int code = 0;
+  try {
+    code = body();
+  } catch (const GameError& e) {
+    std::fflush(stdout);
+    std::fprintf(stderr, "games: error: %s\n", e.what());
+    code = 1;
+  } catch (const std::exception& e) {
+    std::fflush(stdout);
+    std::fprintf(stderr, "games: internal error: %s\n", e.what());
+    code = 3;
+  }
+  std::cout.flush();
+  std::fflush(stdout);
+  std::exit(code);
+}
+
+void print_header(const Game& g, const LearnedRules& r, const TheorySources& s) {
+  std::cout << "% " << g.name();
+  for (const auto& [k, v] : g.params()) std::cout << " " << k << "=" << v;
+  std::cout << ", theory " << s.theory_path << " (";
+  const auto preds = r.move_predicates();
+  for (size_t i = 0; i < preds.size(); ++i) std::cout << (i ? ", " : "") << preds[i];
+  std::cout << ")\n";
+  for (const auto& n : r.notes()) std::cout << "% " << n << "\n";
+}
+
+}  // namespace
+
+void register_theory_commands(CLI::App& app) {
+  // --- games check
+  static TheoryArgs ca;
+  static CheckOptions co;
+  static double min_p = 0, min_r = 0;
+  CLI::App* check = app.add_subcommand(
+      "check",
+      "run a learned theory against the game's true legal moves: every candidate move (a top "
+      "piece to another place) of every reachable state, or a seeded sample when there are more "
+      "than --max-candidates; prints precision, recall and the moves it gets wrong.\n"
+      "  games check hanoi theory.pl --disks 4 --obs obs/hanoi4");
+  check->add_option("game", ca.game, "hanoi | peg | coloured-hanoi | chess")->required();
+  check->add_option("theory", ca.src.theory_path, "the learned theory (.pl, as `ilp learn` prints it)")
+      ->required();
+  add_game_opts(check, ca);
+  add_source_args(check, ca);
+  check->add_option("--max-candidates", co.max_candidates, "candidate moves to examine at most")
+      ->capture_default_str();
+  check->add_option("--seed", co.seed, "seed of the state sample")->capture_default_str();
+  check->add_option("--show", co.show, "wrong moves to print")->capture_default_str();
+  check->add_option("--min-precision", min_p, "exit 2 when precision is below this");
+  check->add_option("--min-recall", min_r, "exit 2 when recall is below this");
+  check->add_flag("--json", ca.json, "print the report as JSON");
+  check->callback([] {
+    run_and_exit([] {
+      const auto g = build(ca);
+      LearnedRules rules(*g, ca.src);
+      const CheckReport r = check_theory(*g, rules, co);
+      if (ca.json) {
+        nlohmann::ordered_json j;
+        j["game"] = g->name();
+        for (const auto& [k, v] : g->params()) j["params"][k] = v;
+        j["theory"] = ca.src.theory_path;
+        j["states"] = r.states;
+        j["sampled"] = r.sampled;
+        j["candidates"] = r.candidates;
+        j["tp"] = r.tp;
+        j["fp"] = r.fp;
+        j["fn"] = r.fn;
+        j["tn"] = r.tn;
+        j["precision"] = r.precision();
+        j["recall"] = r.recall();
+        j["wrong"] = nlohmann::ordered_json::array();
+        for (const auto& w : r.wrong)
+          j["wrong"].push_back({{"state", state_text(*g, w.state)},
+                                {"move", rules.move_text(w.move)},
+                                {"theory", w.theory_allows ? "allows" : "forbids"}});
+        j["seconds"] = r.seconds;
+        std::cout << j.dump(2) << "\n";
+      } else {
+        print_header(*g, rules, ca.src);
+        std::cout << "states      " << r.states
+                  << (r.sampled ? " (seeded sample of the reachable states)" : " (all reachable)") << "\n"
+                  << "candidates  " << r.candidates << " moves (tp " << r.tp << ", fp " << r.fp << ", fn "
+                  << r.fn << ", tn " << r.tn << ")\n"
+                  << "precision   " << fmt(r.precision()) << "\n"
+                  << "recall      " << fmt(r.recall()) << "\n";
+        for (const auto& w : r.wrong)
+          std::cout << (w.theory_allows ? "  allows illegal  " : "  misses legal    ") << rules.move_text(w.move)
+                    << "   in " << state_text(*g, w.state) << "\n";
+        if (r.fp + r.fn > r.wrong.size())
+          std::cout << "  ... " << (r.fp + r.fn - r.wrong.size()) << " more wrong (--show N)\n";
+        std::printf("%% %.2f s\n", r.seconds);
+      }
+      return r.precision() < min_p || r.recall() < min_r ? 2 : 0;
+    });
+  });
+
+  // --- games play
+  static TheoryArgs pa;
+  static size_t max_states = 500000;
+  CLI::App* play = app.add_subcommand(
+      "play",
+      "solve the puzzle from its start state with only the learned rules generating moves "
+      "(breadth-first, so a solution is shortest under the theory), then verify it with the true "
+      "rules. Exit 0: solved and verified; 2: the theory is not enough to play.\n"
+      "  games play hanoi theory.pl --disks 4 --obs obs/hanoi4");
+  play->add_option("game", pa.game, "hanoi | peg | coloured-hanoi | chess")->required();
+  play->add_option("theory", pa.src.theory_path, "the learned theory (.pl)")->required();
+  add_game_opts(play, pa);
+  add_source_args(play, pa);
+  play->add_option("--max-states", max_states, "stop the search after this many states")->capture_default_str();
+  play->add_flag("--json", pa.json, "print the result as JSON");
+  play->callback([] {
+    run_and_exit([] {
+      const auto g = build(pa);
+      LearnedRules rules(*g, pa.src);
+      const PlayReport r = play_with_theory(*g, rules, max_states);
+      if (pa.json) {
+        nlohmann::ordered_json j;
+        j["game"] = g->name();
+        for (const auto& [k, v] : g->params()) j["params"][k] = v;
+        j["solved"] = r.solved;
+        j["verified"] = r.verified;
+        j["length"] = r.moves.size();
+        j["optimal"] = r.optimal;
+        j["expanded"] = r.expanded;
+        j["moves"] = nlohmann::ordered_json::array();
+        for (const Move& m : r.moves) j["moves"].push_back(rules.move_text(m));
+        j["verdict"] = r.verdict;
+        j["seconds"] = r.seconds;
+        std::cout << j.dump(2) << "\n";
+      } else {
+        print_header(*g, rules, pa.src);
+        State s = g->start();
+        std::cout << "% start " << state_text(*g, s) << "\n";
+        for (size_t i = 0; i < r.moves.size(); ++i) {
+          s = g->apply(s, r.moves[i]);
+          std::cout << i + 1 << ". " << rules.move_text(r.moves[i]) << "    " << state_text(*g, s) << "\n";
+        }
+        std::printf("%% %s; %zu states expanded, %.2f s\n", r.verdict.c_str(), r.expanded, r.seconds);
+      }
+      return r.verified ? 0 : 2;
+    });
+  });
+
+  // --- games export gdl
+  static TheoryArgs ea;
+  static std::string out_path;
+  CLI::App* exp = app.add_subcommand("export", "write a learned theory in another language");
+  exp->require_subcommand(1);
+  CLI::App* gdl = exp->add_subcommand(
+      "gdl",
+      "the learned rules as Game Description Language (legal/next, KIF syntax). With --game the "
+      "output is a whole game: constants, the background the rules use as ground facts, "
+      "init, legal, next, terminal and goal.\n"
+      "  games export gdl theory.pl --game hanoi --disks 4 -o hanoi.kif");
+  gdl->add_option("theory", ea.src.theory_path, "the learned theory (.pl)")->required();
+  gdl->add_option("--game", ea.game, "hanoi | peg | coloured-hanoi | chess");
+  add_game_opts(gdl, ea);
+  add_source_args(gdl, ea);
+  gdl->add_option("-o,--out", out_path, "output file (default: standard output; written atomically)");
+  gdl->callback([] {
+    run_and_exit([] {
+      std::string text;
+      if (ea.game.empty()) {
+        for (const auto& [name, opt] : ea.given)
+          if (opt->count()) throw GameError(name + " needs --game");
+        text = theory_to_gdl(ea.src.theory_path, nullptr, nullptr);
+      } else {
+        const auto g = build(ea);
+        LearnedRules rules(*g, ea.src);
+        text = theory_to_gdl(ea.src.theory_path, g.get(), &rules);
+      }
+      if (out_path.empty()) {
+        std::cout << text;
+        return 0;
+      }
+      const std::string tmp = out_path + ".tmp";
+      {
+        std::ofstream o(tmp, std::ios::binary);
+        if (!(o << text)) throw GameError("cannot write " + tmp);
+      }
+      std::error_code ec;
+      std::filesystem::rename(tmp, out_path, ec);
+      if (ec) throw GameError("cannot rename " + tmp + " to " + out_path + ": " + ec.message());
+      return 0;
+    });
+  });
+}

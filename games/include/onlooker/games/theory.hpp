@@ -1,0 +1,119 @@
+// Using a learned theory: the learned clauses (with kb/games.pl and, for a recording, the
+// background facts `vision extract` wrote) become a move generator for a game model; it is
+// checked against the model's true legal-move relation, used to solve the puzzle, and
+// exported as Game Description Language. The mapping from a theory to moves is in
+// docs/e2e.md ("From a theory to a move generator").
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "onlooker/games/game.hpp"
+
+namespace onlooker::games {
+
+/// Where the theory's vocabulary comes from.
+struct TheorySources {
+  std::string theory_path;             // the learned clauses (.pl, as `ilp learn` prints them)
+  std::string kb_path = "kb/games.pl"; // shared background (top/2, diff/3, greatersize/2, ...)
+  std::string obs_dir;                 // a `vision extract` folder: its background facts and
+                                       // piece names are used ("" = the game's own facts)
+  uint64_t inference_limit = 1000000;  // per candidate move; exceeding it is an error
+};
+
+/// A learned theory turned into a move generator for one game.
+class LearnedRules {
+ public:
+  /// Loads kb, facts and theory into a fresh engine; throws GameError naming the file (and
+  /// line:column) on unreadable or malformed input, or when the theory defines none of
+  /// on/2, move/3, fromto/5.
+  LearnedRules(const Game& g, const TheorySources& src);
+  ~LearnedRules();
+  LearnedRules(const LearnedRules&) = delete;
+  LearnedRules& operator=(const LearnedRules&) = delete;
+
+  /// Whether the theory allows moving the top piece of m.from onto place m.to in `s`.
+  /// Throws GameError when the engine raises an error (e.g. the inference limit).
+  bool allows(const State& s, const Move& m);
+  /// Every move the theory allows in `s` (candidates in legal_moves() order).
+  std::vector<Move> moves(const State& s);
+  /// Every physically possible move in `s`: a top piece to any other place.
+  std::vector<Move> candidates(const State& s) const;
+
+  /// The name piece `i` has in the theory's vocabulary (the game label, or vision's name).
+  const std::string& piece_name(int i) const;
+  /// Place `i` as the theory sees it: 1D a number along the board, 2D pos(Row,Col).
+  const std::string& place_term(int i) const;
+  /// "on/2", "fromto/5", "move/3" — the move predicates the theory defines, in that order.
+  std::vector<std::string> move_predicates() const;
+  /// The learned clauses as read (writeq text, one per clause).
+  const std::vector<std::string>& clauses() const;
+  /// How the game was mapped onto the theory's vocabulary (for printing).
+  const std::vector<std::string>& notes() const;
+  /// A move in the theory's vocabulary: "c: 1 -> 3".
+  std::string move_text(const Move& m) const;
+  /// Distinct instances (writeq text) of `goal` proved in the theory's engine, up to `max`;
+  /// an error raised by the goal counts as failure.
+  std::vector<std::string> solutions(const std::string& goal, size_t max = 100000);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// What to check.
+struct CheckOptions {
+  size_t max_candidates = 200000;  // above this many candidate moves, sample states
+  uint64_t seed = 1;               // of the state sample
+  size_t show = 10;                // wrong moves to keep for printing
+};
+
+/// A candidate move the theory classifies differently from the true rules.
+struct WrongMove {
+  State state;
+  Move move;
+  bool theory_allows = false;  // true: a false positive; false: a legal move it misses
+};
+
+/// The confusion matrix of the learned legal-move relation against the true one.
+struct CheckReport {
+  size_t states = 0;          // states examined
+  size_t reachable = 0;       // reachable states (0 = not counted: too many)
+  bool sampled = false;       // states were a seeded sample
+  size_t candidates = 0;      // candidate moves examined
+  size_t tp = 0, fp = 0, fn = 0, tn = 0;
+  std::vector<WrongMove> wrong;  // the first CheckOptions::show of fp + fn
+  double seconds = 0;
+  /// tp / (tp + fp); 1 when the theory allows nothing and nothing is legal.
+  double precision() const;
+  /// tp / (tp + fn); 1 when nothing is legal.
+  double recall() const;
+};
+
+/// Runs the theory on every candidate move of every reachable state (or a seeded sample).
+CheckReport check_theory(const Game& g, LearnedRules& rules, const CheckOptions& o);
+
+/// What play found.
+struct PlayReport {
+  bool solved = false;             // a goal was reached with the theory's moves
+  bool verified = false;           // every move legal by the true rules, and the end a goal
+  std::vector<Move> moves;         // the solution
+  size_t expanded = 0;             // states expanded by the search
+  size_t optimal = 0;              // length of a true shortest solution (0 = unknown)
+  std::string verdict;             // one line for the user: solved, or why not
+  double seconds = 0;
+};
+
+/// Breadth-first search from the start state with the theory's moves only; the goal test is
+/// the game's. Verifies the solution with the true rules. Never throws for an unsolvable
+/// theory: the verdict says why it is not enough to play.
+PlayReport play_with_theory(const Game& g, LearnedRules& rules, size_t max_states = 500000);
+
+/// The theory as GDL (KIF syntax): its clauses, the background it uses (ground facts over the
+/// game's pieces and places when `rules` is given), and role/init/legal/next/terminal/goal
+/// for the game `g`. Throws GameError on an unreadable theory.
+std::string theory_to_gdl(const std::string& theory_path, const Game* g, LearnedRules* rules);
+
+}  // namespace onlooker::games

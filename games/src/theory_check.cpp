@@ -1,0 +1,425 @@
+// A learned theory as a move generator (LearnedRules) and its check against a game's true
+// legal-move relation (check_theory). The mapping is documented in docs/e2e.md.
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "onlooker/games/play.hpp"
+#include "onlooker/games/prolog.hpp"
+#include "onlooker/games/theory.hpp"
+#include "onlooker/logic/clause_set.hpp"
+#include "onlooker/logic/engine.hpp"
+#include "onlooker/logic/reader.hpp"
+#include "onlooker/logic/writer.hpp"
+
+namespace onlooker::games {
+
+namespace lg = onlooker::logic;
+
+namespace {
+
+std::string read_text(const std::string& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw GameError(std::string("cannot read ") + what + " " + path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string diagnostics_text(lg::Diagnostics& d) {
+  d.sort();
+  std::string out;
+  for (const auto& x : d.all())
+    if (x.severity == lg::Severity::Error) out += lg::format_diagnostic(x);
+  while (!out.empty() && out.back() == '\n') out.pop_back();
+  return out;
+}
+
+// The head of a clause (H :- B) or fact H.
+lg::ast::NodeId head_of(const lg::ast::Arena& a, lg::ast::NodeId c) {
+  return a.is_compound(c, ":-", 2) ? a.arg(c, 0) : c;
+}
+
+std::string indicator(const lg::ast::Arena& a, lg::ast::NodeId t) {
+  const auto& n = a.node(t);
+  if (n.kind != lg::ast::Kind::Atom && n.kind != lg::ast::Kind::Compound) return "";
+  return std::string(lg::atom_name(n.atom)) + "/" + std::to_string(n.arity);
+}
+
+std::string list_text(const std::vector<std::string>& xs) {
+  std::string out = "[";
+  for (size_t i = 0; i < xs.size(); ++i) out += (i ? "," : "") + xs[i];
+  return out + "]";
+}
+
+}  // namespace
+
+struct LearnedRules::Impl {
+  const Game& g;
+  lg::Engine engine;
+  lg::Limits limits;
+  std::vector<std::string> piece_names;  // per game piece
+  std::vector<std::string> place_terms;  // per game place
+  std::vector<std::string> clauses;
+  std::vector<std::string> notes;
+  bool has_on = false, has_fromto = false, has_move = false;
+  bool move_by_kind = false;  // move/3's first argument is the piece's kind (thesis chess)
+
+  explicit Impl(const Game& game) : g(game) {}
+
+  void consult(const std::string& text, const std::string& name) {
+    lg::Diagnostics d;
+    if (!engine.consult_string(text, name, d)) throw GameError(diagnostics_text(d));
+  }
+
+  // Game places as the theory sees them: 1D the number along the board, 2D pos(Row, Col).
+  void number_places() {
+    for (size_t i = 0; i < g.places().size(); ++i) {
+      const Place& p = g.places()[i];
+      const int gx = p.gx ? p.gx : static_cast<int>(i) + 1;
+      place_terms.push_back(p.gy ? "pos(" + std::to_string(p.gy) + "," + std::to_string(gx) + ")"
+                                 : std::to_string(gx));
+    }
+  }
+
+  // The game's own facts, places as numbers (no project/2 or square/3 needed).
+  void game_facts() {
+    for (const Piece& p : g.pieces()) piece_names.push_back(p.label);
+    std::string facts;
+    for (const std::string& line : split_lines(prolog_facts(g)))
+      if (line.rfind("project(", 0) != 0 && line.rfind("square(", 0) != 0) facts += line + "\n";
+    consult(facts, "<facts of " + g.name() + ">");
+    notes.push_back("facts: the game model's (piece/1, size/2, colour/2, shape/2, kind/2)");
+  }
+
+  static std::vector<std::string> split_lines(const std::string& s) {
+    std::vector<std::string> out;
+    std::istringstream in(s);
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+  }
+
+  // A recording's vocabulary: vision's background facts (clauses.json, examples left out)
+  // and its piece names, matched to the game's pieces through the first observed state.
+  void observed_facts(const std::string& dir) {
+    const std::string cpath = dir + "/clauses.json";
+    lg::Diagnostics d;
+    lg::ClauseSet cs = lg::clause_set_from_json(read_text(cpath, "observations"), cpath, d);
+    if (d.has_errors()) throw GameError(diagnostics_text(d));
+    for (lg::ast::NodeId c : cs.background)
+      if (!engine.add_clause(cs.arena, c))
+        throw GameError(cpath + ": a background clause the engine rejects: " +
+                        engine.last_error_text());
+    const std::string spath = dir + "/states.json";
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(read_text(spath, "observed states"));
+    } catch (const nlohmann::json::parse_error& e) {
+      throw GameError(spath + ": " + e.what());
+    }
+    if (!j.contains("states") || !j["states"].is_array() || j["states"].empty())
+      throw GameError(spath + ": no observed states, so the pieces cannot be matched to " +
+                      g.name() + "'s");
+    // Observed colour per name, to break ties between mirror-image matchings (peg).
+    std::map<std::string, std::string> colour_of;
+    if (j.contains("pieces"))
+      for (const auto& p : j["pieces"])
+        if (p.contains("name") && p.contains("colour"))
+          colour_of[p["name"].get<std::string>()] = p["colour"].get<std::string>();
+    std::map<std::pair<int, int>, std::vector<std::string>> seen;  // (x, y) -> stack
+    int max_x = 0, max_y = 0;
+    for (const auto& cell : j["states"][0].value("representation", nlohmann::json::array())) {
+      const int x = cell.value("x", 0), y = cell.value("y", 0);
+      std::vector<std::string> stack;
+      for (const auto& n : cell.value("stack", nlohmann::json::array())) stack.push_back(n.get<std::string>());
+      seen[{x, y}] = stack;
+      max_x = std::max(max_x, x);
+      max_y = std::max(max_y, y);
+    }
+    // Try the four axis orientations; keep the one whose stacks have the game's heights and
+    // whose colours agree most (vision numbers places from one side; the game from its left).
+    const State s0 = g.start();
+    int best = -1, best_score = -1;
+    std::vector<std::string> best_names;
+    for (int orient = 0; orient < 4; ++orient) {
+      const bool flip_x = orient & 1, flip_y = orient & 2;
+      if (flip_y && max_y == 0) continue;
+      std::vector<std::string> names(g.pieces().size());
+      bool fits = true;
+      int score = 0;
+      for (size_t i = 0; i < g.places().size() && fits; ++i) {
+        const Place& p = g.places()[i];
+        int x = p.gx ? p.gx : static_cast<int>(i) + 1, y = p.gy;
+        if (flip_x) x = max_x + 1 - x;
+        if (flip_y) y = max_y + 1 - y;
+        auto it = seen.find({x, y});
+        const std::vector<std::string> empty;
+        const auto& obs = it == seen.end() ? empty : it->second;
+        if (obs.size() != s0.places[i].size()) {
+          fits = false;
+          break;
+        }
+        for (size_t k = 0; k < obs.size(); ++k) {
+          const int piece = s0.places[i][k];
+          names[piece] = obs[k];
+          if (colour_of.count(obs[k]) && colour_of[obs[k]] == g.pieces()[piece].colour) ++score;
+        }
+      }
+      if (fits && score > best_score) {
+        best = orient;
+        best_score = score;
+        best_names = names;
+      }
+    }
+    if (best < 0)
+      throw GameError(spath + ": the first observed state does not have the pieces of " + g.name() +
+                      "'s start state on its places (a different game or game options?)");
+    if (best & 1) notes.push_back("places: vision numbered x from the other side; mirrored");
+    if (best & 2) notes.push_back("places: vision numbered y from the other side; mirrored");
+    piece_names = best_names;
+    for (size_t i = 0; i < piece_names.size(); ++i)
+      if (piece_names[i].empty()) {
+        // Not on a place at the start (a distractor): it never takes part in a move.
+        piece_names[i] = "unseen_" + g.pieces()[i].label;
+      }
+    if (best & 1 || best & 2) {
+      const int mx = max_x, my = max_y;
+      for (size_t i = 0; i < g.places().size(); ++i) {
+        const Place& p = g.places()[i];
+        int x = p.gx ? p.gx : static_cast<int>(i) + 1, y = p.gy;
+        if (best & 1) x = mx + 1 - x;
+        if (best & 2) y = my + 1 - y;
+        place_terms[i] = y ? "pos(" + std::to_string(y) + "," + std::to_string(x) + ")" : std::to_string(x);
+      }
+    }
+    std::string map = "pieces: ";
+    for (size_t i = 0; i < piece_names.size(); ++i)
+      if (piece_names[i].rfind("unseen_", 0) != 0)
+        map += g.pieces()[i].label + "=" + piece_names[i] + " ";
+    notes.push_back(map + "(game=observed, matched on the first observed state)");
+    notes.push_back("facts: the background vision wrote in " + cpath);
+    // kind/2 is the game's knowledge of a piece (the thesis names chess moves by kind).
+    std::string kinds;
+    for (size_t i = 0; i < piece_names.size(); ++i)
+      kinds += "kind(" + piece_names[i] + "," + g.pieces()[i].kind + ").\n";
+    consult(":- dynamic kind/2.\n" + kinds, "<kinds of " + g.name() + ">");
+  }
+
+  void load_theory(const std::string& path) {
+    const std::string text = read_text(path, "theory");
+    lg::Diagnostics d;
+    lg::ast::Arena arena;
+    lg::OperatorTable ops;
+    auto terms = lg::read_all(text, path, arena, ops, d);
+    if (d.has_errors()) throw GameError(diagnostics_text(d));
+    std::set<std::string> kinds;
+    for (const Piece& p : g.pieces()) kinds.insert(p.kind);
+    lg::WriteOptions q;
+    q.quoted = true;
+    for (const auto& t : terms) {
+      const lg::ast::NodeId h = head_of(arena, t.term);
+      if (arena.is_compound(t.term, ":-", 1)) continue;  // directives are not rules
+      const std::string ind = indicator(arena, h);
+      if (ind == "on/2") has_on = true;
+      if (ind == "fromto/5") has_fromto = true;
+      if (ind == "move/3") {
+        has_move = true;
+        const auto a0 = arena.arg(h, 0);
+        if (arena.kind(a0) == lg::ast::Kind::Atom && kinds.count(std::string(lg::atom_name(arena.name(a0)))))
+          move_by_kind = true;
+      }
+      clauses.push_back(lg::term_to_string(arena, t.term, ops, q));
+    }
+    if (!has_on && !has_fromto && !has_move)
+      throw GameError(path + ": the theory defines none of on/2, fromto/5, move/3, so it says nothing "
+                             "about moves");
+    lg::Diagnostics d2;
+    if (!engine.consult_string(text, path, d2)) throw GameError(diagnostics_text(d2));
+    if (move_by_kind) notes.push_back("move/3: first argument is the piece's kind (kind/2)");
+  }
+
+  std::string stack_text(const std::vector<int>& st, int extra = -1) const {
+    std::vector<std::string> names;
+    for (int p : st) names.push_back(piece_names[p]);
+    if (extra >= 0) names.push_back(piece_names[extra]);
+    return list_text(names);
+  }
+
+  std::string goal(const State& s, const Move& m) const {
+    const std::string P = piece_names[m.piece], F = place_terms[m.from], T = place_terms[m.to];
+    const auto& to_stack = s.places[m.to];
+    std::vector<std::string> parts;
+    if (!to_stack.empty()) {
+      // Stacking needs on/2; with no on/2 rule nothing was ever seen on a piece.
+      if (!has_on) return "";
+      parts.push_back("on(" + P + "," + piece_names[to_stack.back()] + ")");
+    }
+    if (has_fromto)
+      parts.push_back("fromto(" + F + "," + stack_text(s.places[m.from]) + "," + P + "," + T + "," +
+                      stack_text(to_stack, m.piece) + ")");
+    if (has_move) {
+      if (move_by_kind)
+        parts.push_back("kind(" + P + ",K__), move(K__," + F + "," + T + ")");
+      else
+        parts.push_back("move(" + P + "," + F + "," + T + ")");
+    }
+    std::string out;
+    for (const auto& p : parts) out += (out.empty() ? "" : ", ") + p;
+    return out.empty() ? "true" : out;
+  }
+};
+
+LearnedRules::LearnedRules(const Game& g, const TheorySources& src) : impl_(std::make_unique<Impl>(g)) {
+  Impl& I = *impl_;
+  I.limits.inferences = src.inference_limit;
+  std::ostringstream sink;  // the theory's own output (print/1 in a directive) stays quiet
+  I.engine.set_output(&sink);
+  I.consult(read_text(src.kb_path, "background knowledge"), src.kb_path);
+  I.number_places();
+  if (src.obs_dir.empty())
+    I.game_facts();
+  else
+    I.observed_facts(src.obs_dir);
+  I.load_theory(src.theory_path);
+}
+
+LearnedRules::~LearnedRules() = default;
+
+std::vector<Move> LearnedRules::candidates(const State& s) const {
+  std::vector<Move> out;
+  for (int f = 0; f < static_cast<int>(s.places.size()); ++f) {
+    if (s.places[f].empty()) continue;
+    const int p = s.places[f].back();
+    if (!impl_->g.pieces()[p].movable) continue;
+    for (int t = 0; t < static_cast<int>(s.places.size()); ++t)
+      if (t != f) out.push_back({p, f, t});
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool LearnedRules::allows(const State& s, const Move& m) {
+  const std::string goal = impl_->goal(s, m);
+  if (goal.empty()) return false;
+  lg::Query q = impl_->engine.query(goal, impl_->limits);
+  const bool yes = q.next();
+  if (q.outcome() == lg::Outcome::Error)
+    throw GameError("the theory raised an error on " + goal + ": " + q.error_text());
+  return yes;
+}
+
+std::vector<Move> LearnedRules::moves(const State& s) {
+  std::vector<Move> out;
+  for (const Move& m : candidates(s))
+    if (allows(s, m)) out.push_back(m);
+  return out;
+}
+
+const std::string& LearnedRules::piece_name(int i) const { return impl_->piece_names.at(i); }
+const std::string& LearnedRules::place_term(int i) const { return impl_->place_terms.at(i); }
+const std::vector<std::string>& LearnedRules::clauses() const { return impl_->clauses; }
+const std::vector<std::string>& LearnedRules::notes() const { return impl_->notes; }
+
+std::vector<std::string> LearnedRules::move_predicates() const {
+  std::vector<std::string> out;
+  if (impl_->has_on) out.push_back("on/2");
+  if (impl_->has_fromto) out.push_back("fromto/5");
+  if (impl_->has_move) out.push_back("move/3");
+  return out;
+}
+
+std::string LearnedRules::move_text(const Move& m) const {
+  return impl_->piece_names[m.piece] + ": " + impl_->place_terms[m.from] + " -> " +
+         impl_->place_terms[m.to];
+}
+
+std::vector<std::string> LearnedRules::solutions(const std::string& goal, size_t max) {
+  std::vector<std::string> out;
+  lg::Query q = impl_->engine.query("G__ = (" + goal + "), catch(G__, _, fail)", impl_->limits);
+  lg::OperatorTable ops;
+  lg::WriteOptions w;
+  w.quoted = true;
+  std::set<std::string> seen;
+  while (out.size() < max && q.next()) {
+    const auto t = q.value("G__");
+    std::string s = lg::term_to_string(t.arena, t.root, ops, w);
+    if (seen.insert(s).second) out.push_back(s);
+  }
+  if (q.outcome() == lg::Outcome::Error)  // a limit (errors of the goal itself are failures)
+    throw GameError("the background raised an error on " + goal + ": " + q.error_text());
+  return out;
+}
+
+double CheckReport::precision() const { return tp + fp ? double(tp) / double(tp + fp) : (fn ? 0.0 : 1.0); }
+double CheckReport::recall() const { return tp + fn ? double(tp) / double(tp + fn) : 1.0; }
+
+CheckReport check_theory(const Game& g, LearnedRules& rules, const CheckOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CheckReport r;
+  // Every reachable state, breadth first, while the candidate count stays under the cap.
+  std::vector<State> states;
+  std::set<State> seen{g.start()};
+  std::vector<State> frontier{g.start()};
+  size_t cands = 0;
+  bool complete = true;
+  for (size_t i = 0; i < frontier.size(); ++i) {
+    cands += rules.candidates(frontier[i]).size();
+    if (cands > o.max_candidates) {
+      complete = false;
+      break;
+    }
+    for (const Move& m : g.legal_moves(frontier[i])) {
+      State n = g.apply(frontier[i], m);
+      if (seen.insert(n).second) frontier.push_back(std::move(n));
+    }
+  }
+  if (complete) {
+    states = frontier;
+    r.reachable = states.size();
+  } else {
+    // Too many: seeded random walks from the start, restarted now and then, until the
+    // candidate budget is spent (distinct states only).
+    r.sampled = true;
+    SplitMix64 rng(o.seed);
+    std::set<State> picked;
+    State s = g.start();
+    cands = 0;
+    size_t steps = 0, misses = 0;
+    while (cands < o.max_candidates && misses < 100000) {
+      if (picked.insert(s).second) {
+        cands += rules.candidates(s).size();
+        states.push_back(s);
+        misses = 0;
+      } else {
+        ++misses;
+      }
+      const auto legal = g.legal_moves(s);
+      if (legal.empty() || ++steps % 50 == 0 || (g.has_goal() && g.is_goal(s)))
+        s = g.start();
+      else
+        s = g.apply(s, legal[rng.below(legal.size())]);
+    }
+  }
+  r.states = states.size();
+  for (const State& s : states) {
+    const auto legal = g.legal_moves(s);
+    for (const Move& m : rules.candidates(s)) {
+      const bool truth = std::binary_search(legal.begin(), legal.end(), m);
+      const bool said = rules.allows(s, m);
+      ++r.candidates;
+      if (truth && said) ++r.tp;
+      if (!truth && said) ++r.fp;
+      if (truth && !said) ++r.fn;
+      if (!truth && !said) ++r.tn;
+      if (truth != said && r.wrong.size() < o.show) r.wrong.push_back({s, m, said});
+    }
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace onlooker::games

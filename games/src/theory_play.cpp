@@ -1,0 +1,77 @@
+// Playing with a learned theory: breadth-first search from the start state over the moves
+// the theory allows (the goal test is the game's), then a check of the solution against
+// the true rules, and a verdict saying plainly when the theory is not enough to play.
+#include <algorithm>
+#include <chrono>
+#include <deque>
+#include <map>
+#include <optional>
+
+#include "onlooker/games/play.hpp"
+#include "onlooker/games/theory.hpp"
+
+namespace onlooker::games {
+
+PlayReport play_with_theory(const Game& g, LearnedRules& rules, size_t max_states) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlayReport r;
+  auto done = [&](std::string verdict) {
+    r.verdict = std::move(verdict);
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  };
+  if (!g.has_goal())
+    return done(g.name() + " has no goal (free play): there is no puzzle to solve; `games check` "
+                           "measures the theory's moves instead");
+  if (const auto best = solve_optimal(g)) r.optimal = best->size();
+
+  // BFS; parents give the path. Deterministic: successors in candidate order.
+  std::map<State, std::pair<State, Move>> parent;
+  std::deque<State> queue{g.start()};
+  parent.emplace(g.start(), std::make_pair(g.start(), Move{}));
+  std::optional<State> goal;
+  if (g.is_goal(g.start())) goal = g.start();
+  while (!queue.empty() && !goal) {
+    State s = std::move(queue.front());
+    queue.pop_front();
+    ++r.expanded;
+    for (const Move& m : rules.moves(s)) {
+      State n = g.apply(s, m);
+      if (!parent.emplace(n, std::make_pair(s, m)).second) continue;
+      if (g.is_goal(n)) {
+        goal = n;
+        break;
+      }
+      if (parent.size() >= max_states)
+        return done("not solved: the theory's moves reach more than " + std::to_string(max_states) +
+                    " states without a goal (search stopped)");
+      queue.push_back(std::move(n));
+    }
+  }
+  if (!goal)
+    return done("the learned theory is not enough to play: its moves reach " +
+                std::to_string(parent.size()) + " states from the start, none of them a goal");
+  for (State s = *goal; !(s == g.start());) {
+    const auto& [prev, m] = parent.at(s);
+    r.moves.push_back(m);
+    s = prev;
+  }
+  std::reverse(r.moves.begin(), r.moves.end());
+  r.solved = true;
+
+  // Verify with the true rules.
+  State s = g.start();
+  for (size_t i = 0; i < r.moves.size(); ++i) {
+    if (!g.is_legal(s, r.moves[i]))
+      return done("the learned theory is not enough to play: its solution's move " + std::to_string(i + 1) +
+                  " (" + games::move_text(g, r.moves[i]) + ") is illegal by the true rules");
+    s = g.apply(s, r.moves[i]);
+  }
+  if (!g.is_goal(s)) return done("the solution does not end in a goal by the true rules");
+  r.verified = true;
+  std::string v = "solved in " + std::to_string(r.moves.size()) + " moves, every move legal by the true rules";
+  if (r.optimal) v += r.moves.size() == r.optimal ? " (optimal)" : " (a shortest solution has " + std::to_string(r.optimal) + ")";
+  return done(v);
+}
+
+}  // namespace onlooker::games

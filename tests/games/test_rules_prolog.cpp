@@ -1,0 +1,103 @@
+// The true rules in kb/rules/<game>.pl agree with the C++ model: for every reachable state
+// of small games, the Prolog legal/4 gives exactly the model's legal moves and goal/1 the
+// model's goal test. Runs on Onlooker's own Prolog engine.
+#include <doctest/doctest.h>
+
+#include <deque>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "onlooker/games/game.hpp"
+#include "onlooker/games/prolog.hpp"
+#include "onlooker/logic/engine.hpp"
+
+using namespace onlooker::games;
+namespace logic = onlooker::logic;
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  REQUIRE_MESSAGE(f, "cannot read ", path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// Consults the game's facts and rules, then checks up to `cap` reachable states.
+void agree(const std::string& name, const GameOptions& o, size_t cap, size_t min_states) {
+  CAPTURE(name);
+  const auto g = make_game(name, o);
+  logic::Engine e;
+  logic::Diagnostics d;
+  REQUIRE(e.consult_string(prolog_facts(*g) + "start(" + prolog_state(*g, g->start()) + ").\n",
+                           name + "-facts", d));
+  const std::string rules = std::string(ONLOOKER_SOURCE_DIR) + "/" + rules_file(*g);
+  REQUIRE(e.consult_string(slurp(rules), rules, d));
+
+  std::set<State> seen{g->start()};
+  std::deque<State> queue{g->start()};
+  size_t checked = 0;
+  while (!queue.empty() && checked < cap) {
+    const State s = queue.front();
+    queue.pop_front();
+    std::string expected = "[";
+    for (const Move& m : g->legal_moves(s)) {
+      if (expected.size() > 1) expected += ',';
+      expected += "m(" + g->pieces()[m.piece].label + "," + g->places()[m.from].label + "," +
+                  g->places()[m.to].label + ")";
+      State t = g->apply(s, m);
+      if (seen.insert(t).second) queue.push_back(std::move(t));
+    }
+    expected += "]";
+    const std::string st = prolog_state(*g, s);
+    CAPTURE(st);
+    auto q = e.query("findall(m(P,F,T), legal(" + st + ",P,F,T), L), msort(L, A), msort(" +
+                     expected + ", B), A == B");
+    CHECK_MESSAGE(q.next(), "legal moves differ; expected ", expected, " ", q.error_text());
+    q.close();
+    const bool goal = g->has_goal() && g->is_goal(s);
+    auto q2 = e.query(std::string(goal ? "" : "\\+ ") + "goal(" + st + ")");
+    CHECK_MESSAGE(q2.next(), "goal/1 differs (model says ", goal, ") ", q2.error_text());
+    q2.close();
+    ++checked;
+  }
+  CHECK(checked >= min_states);
+}
+
+}  // namespace
+
+TEST_CASE("kb/rules/hanoi.pl agrees with the model (3 and 4 disks, every state)") {
+  GameOptions o;
+  o.disks = 3;
+  agree("hanoi", o, 1000, 27);
+  o.disks = 4;
+  agree("hanoi", o, 1000, 81);
+}
+
+TEST_CASE("kb/rules/peg.pl agrees with the model (2+2 and 3+3, every state)") {
+  GameOptions o;
+  o.pegs = 2;
+  agree("peg", o, 1000, 25);
+  o.pegs = 3;
+  agree("peg", o, 1000, 80);
+}
+
+TEST_CASE("kb/rules/coloured_hanoi.pl agrees with the model (3 and 5 disks, every state)") {
+  GameOptions o;
+  o.disks = 3;
+  agree("coloured-hanoi", o, 1000, 18);
+  o.disks = 5;
+  agree("coloured-hanoi", o, 1000, 216);
+}
+
+TEST_CASE("kb/rules/chess.pl agrees with the model (3x3 and 4x4 boards)") {
+  GameOptions o;
+  o.board = 3;
+  o.knights = 1;
+  o.bishops = 2;
+  agree("chess", o, 200, 124);
+  o.board = 4;
+  agree("chess", o, 300, 300);
+}
