@@ -1,0 +1,69 @@
+// bench_vision: frames per second of `vision extract` over a recording (end to end:
+// reading, segmentation on N threads, tracking, states, board, clauses; output writing
+// excluded), plus the per-frame cost of reading and of segmenting alone, single-threaded.
+// Usage: bench_vision RECORDING_DIR [--threads N] [--frames N]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "onlooker/vision/extract.hpp"
+
+using namespace onlooker::vision;
+using clock_type = std::chrono::steady_clock;
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: bench_vision RECORDING_DIR [--threads N] [--frames N]\n"
+                         "  e.g. games render hanoi --disks 3 --out /tmp/h3 && bench_vision /tmp/h3\n");
+    return 2;
+  }
+  const std::string dir = argv[1];
+  int threads = 2, frames = -1;
+  for (int i = 2; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i];
+    if (flag == "--threads") threads = std::atoi(argv[i + 1]);
+    else if (flag == "--frames") frames = std::atoi(argv[i + 1]);
+    else {
+      std::fprintf(stderr, "bench_vision: unknown flag %s\n", argv[i]);
+      return 2;
+    }
+  }
+  try {
+    const auto files = list_frames(dir);
+    // Per-frame stages on the first frames, one thread.
+    const size_t sample = std::min<size_t>(files.size(), 30);
+    double read_s = 0, seg_s = 0;
+    size_t objects = 0;
+    SegmentParams params;
+    std::optional<Plane> prior;
+    for (size_t i = 0; i < sample; ++i) {
+      const auto t0 = clock_type::now();
+      FrameRead r = read_frame(files[i]);
+      const auto t1 = clock_type::now();
+      if (!r.frame) continue;
+      const Segmentation s = segment_frame(*r.frame, params, prior ? &*prior : nullptr);
+      prior = s.plane;
+      const auto t2 = clock_type::now();
+      read_s += std::chrono::duration<double>(t1 - t0).count();
+      seg_s += std::chrono::duration<double>(t2 - t1).count();
+      objects += s.objects.size();
+    }
+    std::printf("per frame, 1 thread, first %zu frames: read %.1f ms, segment %.1f ms (%.1f objects)\n",
+                sample, 1000 * read_s / sample, 1000 * seg_s / sample, double(objects) / sample);
+    ExtractOptions opt;
+    opt.threads = threads;
+    if (frames > 0) opt.last_frame = frames;
+    const auto t0 = clock_type::now();
+    const Extraction x = extract(dir, opt);
+    const double total = std::chrono::duration<double>(clock_type::now() - t0).count();
+    std::printf("extract, %d threads: %zu frames (%dx%d) in %.2f s = %.1f frames/s end to end "
+                "(segmentation stage %.2f s); %zu pieces, %zu states, %zu moves\n",
+                threads, x.frame_names.size(), x.width, x.height, total, x.frame_names.size() / total,
+                x.seconds_segment, x.pieces.size(), x.states.size(), x.moves.size());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_vision: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,259 @@
+// Unit tests of the per-stage functions of vision/: colour classes, Hungarian assignment,
+// voxel overlap, exact 1-D k-means and the choice of k, board discovery, and segmentation
+// of synthetic organized frames (table plane, coloured cylinders and boxes, NaNs).
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <random>
+#include <stdexcept>
+
+#include "onlooker/vision/board.hpp"
+#include "onlooker/vision/extract.hpp"
+#include "onlooker/vision/segment.hpp"
+#include "onlooker/vision/track.hpp"
+#include "synthetic_scene.hpp"
+
+using namespace onlooker::vision;
+
+TEST_CASE("HSV conversion and colour classes") {
+  SegmentParams p;
+  auto name = [&](int r, int g, int b) {
+    const auto hsv = rgb_to_hsv(r, g, b);
+    return colour_names()[colour_class(hsv[0], hsv[1], hsv[2], p)];
+  };
+  CHECK(name(220, 30, 30) == "red");
+  CHECK(name(230, 20, 60) == "red");  // hue wraps past 345
+  CHECK(name(240, 140, 20) == "orange");
+  CHECK(name(230, 220, 30) == "yellow");
+  CHECK(name(30, 200, 40) == "green");
+  CHECK(name(30, 60, 220) == "blue");
+  CHECK(name(240, 240, 240) == "white");
+  CHECK(name(128, 128, 128) == "grey");
+  CHECK(name(10, 10, 12) == "black");
+  const auto hsv = rgb_to_hsv(0, 255, 0);
+  CHECK(hsv[0] == doctest::Approx(120));
+  CHECK(hsv[1] == doctest::Approx(1));
+  CHECK(hsv[2] == doctest::Approx(1));
+}
+
+TEST_CASE("Hungarian assignment is optimal, handles rectangles and forbidden cells") {
+  // Optimum 1+2+2 = 5 on the anti-diagonal-ish choice; greedy would take the 1 first and lose.
+  const std::vector<double> c = {4, 1, 3,
+                                 2, 0, 5,
+                                 3, 2, 2};
+  auto a = hungarian(c, 3, 3);
+  REQUIRE(a.size() == 3);
+  double total = 0;
+  for (int r = 0; r < 3; ++r) total += c[r * 3 + a[r]];
+  CHECK(total == doctest::Approx(5));
+  // Brute force over all 6 permutations agrees.
+  std::vector<int> perm = {0, 1, 2};
+  double best = 1e9;
+  do {
+    best = std::min(best, c[perm[0]] + c[3 + perm[1]] + c[6 + perm[2]]);
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  CHECK(total == doctest::Approx(best));
+
+  // 2 rows, 3 columns.
+  auto b = hungarian({5, 1, 9, 1, 7, 9}, 2, 3);
+  CHECK(b == std::vector<int>{1, 0});
+  // 3 rows, 1 column: only the cheapest row gets it.
+  auto d = hungarian({3, 1, 2}, 3, 1);
+  CHECK(d == std::vector<int>{-1, 0, -1});
+  // Forbidden cells are never chosen, even if that leaves a row unassigned.
+  const double X = 1e9;
+  auto e = hungarian({X, X, 1, X}, 2, 2, X);
+  CHECK(e == std::vector<int>{-1, 0});
+}
+
+TEST_CASE("voxel keys, IoU and touching") {
+  std::vector<float> a, b, far;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) {
+      a.insert(a.end(), {0.005f + 0.01f * i, 0.005f + 0.01f * j, 0.505f});
+      b.insert(b.end(), {0.055f + 0.01f * i, 0.005f + 0.01f * j, 0.505f});  // shifted 5 voxels
+      far.insert(far.end(), {0.5f + 0.01f * i, 0.005f + 0.01f * j, 0.505f});
+    }
+  const auto ka = voxel_keys(a, 0.01), kb = voxel_keys(b, 0.01), kf = voxel_keys(far, 0.01);
+  CHECK(ka.size() == 100);
+  CHECK(voxel_iou(ka, ka) == doctest::Approx(1.0));
+  CHECK(voxel_iou(ka, kb) == doctest::Approx(50.0 / 150.0));
+  CHECK(voxel_iou(ka, kf) == 0.0);
+  CHECK(voxels_touch(ka, kb));
+  CHECK_FALSE(voxels_touch(ka, kf));
+}
+
+TEST_CASE("exact 1-D k-means and the choice of k") {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0, 0.002);
+  std::vector<double> v;
+  for (double c : {-0.15, 0.0, 0.15})
+    for (int i = 0; i < 20; ++i) v.push_back(c + noise(rng));
+  double sse = 0;
+  std::vector<int> labels;
+  auto centres = kmeans_1d(v, 3, &labels, &sse);
+  REQUIRE(centres.size() == 3);
+  CHECK(centres[0] == doctest::Approx(-0.15).epsilon(0.02));
+  CHECK(centres[1] == doctest::Approx(0.0).scale(1).epsilon(0.003));
+  CHECK(centres[2] == doctest::Approx(0.15).epsilon(0.02));
+  CHECK(labels[0] == 0);
+  CHECK(labels[25] == 1);
+  CHECK(sse < 60 * 0.003 * 0.003);
+  CHECK(choose_k(v, 10, "elbow").k == 3);
+  CHECK(choose_k(v, 10, "silhouette").k == 3);
+
+  // Seven equally spaced holes with noisier positions (the case where the largest drop of
+  // the error curve alone would say 2).
+  std::vector<double> w;
+  std::normal_distribution<double> noisy(0, 0.004);
+  for (int h = 0; h < 7; ++h)
+    for (int i = 0; i < 8; ++i) w.push_back(0.04 * h + noisy(rng));
+  CHECK(choose_k(w, 12, "elbow").k == 7);
+  CHECK(choose_k(w, 12, "silhouette").k == 7);
+
+  // One place only.
+  std::vector<double> one(10, 0.3);
+  CHECK(choose_k(one, 5, "elbow").k == 1);
+
+  // k-means is exact: compare with brute force over all splits of 6 sorted values into 2.
+  std::vector<double> s = {0.0, 0.1, 0.15, 0.5, 0.55, 0.9};
+  double best = 1e9;
+  for (int cut = 1; cut < 6; ++cut) {
+    auto err = [&](int lo, int hi) {
+      double m = 0;
+      for (int i = lo; i < hi; ++i) m += s[i] / (hi - lo);
+      double e = 0;
+      for (int i = lo; i < hi; ++i) e += (s[i] - m) * (s[i] - m);
+      return e;
+    };
+    best = std::min(best, err(0, cut) + err(cut, 6));
+  }
+  double got = 0;
+  kmeans_1d(s, 2, nullptr, &got);
+  CHECK(got == doctest::Approx(best));
+}
+
+TEST_CASE("board discovery: 1-D line of places and a 2-D grid") {
+  const Vec3 normal{0, -0.7071, -0.7071};
+  // In-plane directions for a camera looking down at 45 degrees: x = (1,0,0), y = (0,-0.7071,0.7071).
+  std::vector<Vec3> line;
+  for (int p = 0; p < 5; ++p)
+    for (int i = 0; i < 4; ++i)
+      line.push_back({-0.1 + 0.05 * p + 0.001 * i, 0.0005 * i * -0.7071, 1.0 + 0.0005 * i * 0.7071});
+  Board b = discover_board(line, normal, {});
+  CHECK(b.dimensions == 1);
+  CHECK(b.x_centres.size() == 5);
+  CHECK(b.x_axis.x > 0.99);
+  CHECK(b.x_place(b.to_board(line.front()).x) == 1);
+  CHECK(b.x_place(b.to_board(line.back()).x) == 5);
+
+  // A 4x4 grid rotated by 30 degrees in the plane: the grid axes must be recovered.
+  std::vector<Vec3> grid;
+  const double t = 30 * M_PI / 180, s = 0.05;
+  const Vec3 ex{1, 0, 0}, ey{0, -0.7071, 0.7071};
+  for (int gx = 0; gx < 4; ++gx)
+    for (int gy = 0; gy < 4; ++gy) {
+      const double u = std::cos(t) * gx * s - std::sin(t) * gy * s, v = std::sin(t) * gx * s + std::cos(t) * gy * s;
+      grid.push_back({u * ex.x + v * ey.x, u * ex.y + v * ey.y, 1.0 + u * ex.z + v * ey.z});
+    }
+  Board g = discover_board(grid, normal, {});
+  CHECK(g.dimensions == 2);
+  CHECK(g.x_centres.size() == 4);
+  CHECK(g.y_centres.size() == 4);
+  CHECK(std::abs(g.x_axis.x) == doctest::Approx(std::cos(t)).epsilon(0.02));
+  CHECK_THROWS_AS(discover_board({}, normal, {}), std::runtime_error);
+}
+
+namespace {
+
+synthetic::Scene three_objects() {
+  synthetic::Scene s;
+  s.cylinders.push_back({-0.15, 0.05, 0.045, 0.0, 0.02, {210, 30, 30}});   // red disk
+  s.cylinders.push_back({-0.15, 0.05, 0.03, 0.02, 0.04, {30, 60, 220}});   // blue disk on it
+  s.cylinders.push_back({0.15, 0.05, 0.02, 0.0, 0.06, {30, 190, 40}});     // green peg
+  s.boxes.push_back({{0.0, 0.15, 0.0}, {0.05, 0.2, 0.03}, {230, 210, 30}});  // yellow box
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("segmentation of a synthetic table top") {
+  const synthetic::Camera cam;
+  const Frame f = synthetic::render(three_objects(), cam, "scene.pcd", 97);
+  SegmentParams p;
+  const Segmentation seg = segment_frame(f, p);
+  const auto n = synthetic::table_normal_in_camera(cam);
+  CHECK(seg.plane.normal.x == doctest::Approx(n.x).scale(1).epsilon(0.01));
+  CHECK(seg.plane.normal.y == doctest::Approx(n.y).epsilon(0.01));
+  CHECK(seg.plane.normal.z == doctest::Approx(n.z).epsilon(0.01));
+  std::vector<std::string> colours;
+  for (const auto& o : seg.objects) colours.push_back(o.colour);
+  std::sort(colours.begin(), colours.end());
+  CHECK(colours == std::vector<std::string>{"blue", "green", "red", "yellow"});
+  const Object* red = nullptr;
+  const Object* blue = nullptr;
+  const Object* green = nullptr;
+  for (const auto& o : seg.objects) {
+    if (o.colour == "red") red = &o;
+    if (o.colour == "blue") blue = &o;
+    if (o.colour == "green") green = &o;
+  }
+  REQUIRE(red);
+  REQUIRE(blue);
+  REQUIRE(green);
+  CHECK(green->top == doctest::Approx(0.06).epsilon(0.1));
+  CHECK(blue->bottom == doctest::Approx(0.02).epsilon(0.15));
+  CHECK(red->top == doctest::Approx(0.02).epsilon(0.15));
+  // The stacked disks separate by colour and the graph says blue is on red, red on the board.
+  SceneParams sp;
+  CHECK(rests_on(*blue, *red, sp));
+  CHECK_FALSE(rests_on(*red, *blue, sp));
+  std::vector<std::string> names;
+  std::vector<std::vector<uint64_t>> keys;
+  for (const auto& o : seg.objects) {
+    names.push_back(o.colour);
+    keys.push_back(voxel_keys(o.xyz, 0.01));
+  }
+  const SceneGraph g = scene_graph(seg.objects, names, keys, sp);
+  auto has = [&](const std::string& a, const std::string& b, bool on) {
+    for (const auto& e : g.edges)
+      if (e.a == a && e.b == b && e.on == on) return true;
+    return false;
+  };
+  CHECK(has("blue", "red", true));
+  CHECK(has("red", "board", true));
+  CHECK(has("green", "board", true));
+  CHECK(has("blue", "red", false));  // contact
+  CHECK_FALSE(has("green", "red", false));
+}
+
+TEST_CASE("the hand reaching in from the border is removed; no plane is an error") {
+  const synthetic::Camera cam;
+  synthetic::Scene s = three_objects();
+  s.boxes.push_back({{0.15, 0.03, 0.065}, {1.5, 0.07, 0.1}, {225, 175, 140}});  // arm from the right
+  const Frame f = synthetic::render(s, cam, "hand.pcd");
+  const Segmentation seg = segment_frame(f, SegmentParams{});
+  CHECK(seg.hand_clusters >= 1);
+  CHECK(seg.objects.size() == 4);
+
+  // Points scattered through a volume: RANSAC finds no plane holding enough of them.
+  Frame nf = f;
+  nf.name = "frame_000007.pcd";
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> uni(-0.5f, 0.5f);
+  for (size_t i = 0; i < nf.size(); ++i) {
+    nf.xyz[3 * i] = uni(rng), nf.xyz[3 * i + 1] = uni(rng), nf.xyz[3 * i + 2] = 1.5f + uni(rng);
+  }
+  try {
+    segment_frame(nf, SegmentParams{});
+    FAIL("expected an error");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find("frame_000007.pcd: no plane") != std::string::npos);
+  }
+  // All NaN.
+  Frame empty = f;
+  empty.name = "nan.pcd";
+  std::fill(empty.xyz.begin(), empty.xyz.end(), std::numeric_limits<float>::quiet_NaN());
+  CHECK_THROWS_WITH_AS(segment_frame(empty, SegmentParams{}), doctest::Contains("nan.pcd: no valid points"),
+                       std::runtime_error);
+}

@@ -1,0 +1,37 @@
+# vision/: PCD sequences to observations. PCL is confined to two sources (frame_io.cpp,
+# plane.cpp) because its headers compile slowly; OctoMap keys only in track.cpp.
+find_package(PCL 1.13 REQUIRED COMPONENTS common io filters segmentation search kdtree
+             sample_consensus features octree)
+find_package(octomap REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+file(GLOB ONLOOKER_VISION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(onlooker_vision STATIC ${ONLOOKER_VISION_SOURCES})
+target_include_directories(onlooker_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(onlooker_vision SYSTEM PRIVATE ${PCL_INCLUDE_DIRS}
+                                                          ${OCTOMAP_INCLUDE_DIRS})
+target_compile_definitions(onlooker_vision PRIVATE ${PCL_DEFINITIONS})
+target_link_libraries(onlooker_vision
+  PUBLIC onlooker_logic
+  PRIVATE ${PCL_IO_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
+          ${PCL_COMMON_LIBRARIES} ${OCTOMAP_LIBRARIES} Eigen3::Eigen nlohmann_json::nlohmann_json
+          Threads::Threads onlooker_warnings)
+
+file(GLOB ONLOOKER_VISION_APP CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+add_executable(vision ${ONLOOKER_VISION_APP})
+target_link_libraries(vision PRIVATE onlooker_vision CLI11::CLI11 onlooker_warnings)
+
+# clauses.json needs logic's JSON codec; until logic defines clause_set_to_json, only
+# clauses.pl is written. (Re-run cmake after the codec lands.)
+file(GLOB_RECURSE _logic_sources ${PROJECT_SOURCE_DIR}/logic/src/*.cpp)
+set(_have_codec OFF)
+foreach(_src ${_logic_sources})
+  file(STRINGS ${_src} _hit REGEX "std::string clause_set_to_json\\(")
+  if(_hit)
+    set(_have_codec ON)
+  endif()
+endforeach()
+if(_have_codec)
+  target_compile_definitions(onlooker_vision PRIVATE ONLOOKER_VISION_HAVE_CLAUSE_JSON)
+endif()

@@ -1,0 +1,184 @@
+// `vision`: thin CLI over onlooker_vision. `vision extract DIR -o OUT` turns a recording
+// into observations for `ilp`; `vision inspect FRAME.pcd` shows what one frame contains.
+#include <cstdio>
+#include <iostream>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include "onlooker/vision/extract.hpp"
+
+using namespace onlooker::vision;
+
+namespace {
+
+// "A:B" -> two numbers (either may be empty: open end).
+bool parse_range(const std::string& text, double& a, double& b, bool& has_a, bool& has_b) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) return false;
+  try {
+    const std::string l = text.substr(0, colon), r = text.substr(colon + 1);
+    has_a = !l.empty(), has_b = !r.empty();
+    size_t used = 0;
+    if (has_a && (a = std::stod(l, &used), used != l.size())) return false;
+    if (has_b && (b = std::stod(r, &used), used != r.size())) return false;
+  } catch (const std::exception&) {
+    return false;
+  }
+  return true;
+}
+
+void add_segment_flags(CLI::App& app, SegmentParams& p, std::vector<std::string>& crops) {
+  app.add_option("--min-depth", p.min_depth, "pass-through: nearest camera z kept, metres")->capture_default_str();
+  app.add_option("--max-depth", p.max_depth, "pass-through: farthest camera z kept, metres")->capture_default_str();
+  app.add_option("--crop-x", crops[0], "manual pass-through on camera x, A:B metres");
+  app.add_option("--crop-y", crops[1], "manual pass-through on camera y, A:B metres");
+  app.add_option("--crop-z", crops[2], "manual pass-through on camera z, A:B metres");
+  app.add_flag("!--no-auto-crop", p.auto_work_area,
+               "keep every object above the plane, not only those over the table's footprint");
+  app.add_option("--work-area-margin", p.work_area_margin, "margin around the table footprint, metres")->capture_default_str();
+  app.add_option("--plane-distance", p.plane_distance, "RANSAC inlier distance to the table plane, metres")->capture_default_str();
+  app.add_option("--plane-stride", p.plane_stride, "RANSAC uses every n-th pixel in each direction")->capture_default_str();
+  app.add_option("--plane-iterations", p.plane_iterations, "RANSAC iterations")->capture_default_str();
+  app.add_option("--min-plane-fraction", p.min_plane_fraction, "least share of sampled points on the plane")->capture_default_str();
+  app.add_option("--min-height", p.min_height, "object points are at least this high above the plane, metres")->capture_default_str();
+  app.add_option("--max-height", p.max_height, "... and at most this high, metres")->capture_default_str();
+  app.add_option("--min-saturation", p.min_saturation, "HSV: below this saturation a colour is white/grey/black")->capture_default_str();
+  app.add_option("--min-value", p.min_value, "HSV: below this value a colour is black")->capture_default_str();
+  app.add_option("--cluster-tolerance", p.cluster_tolerance, "largest 3-D gap inside one cluster, metres")->capture_default_str();
+  app.add_option("--min-points", p.min_points, "smallest cluster kept, points")->capture_default_str();
+  app.add_option("--max-objects", p.max_objects, "more objects in a frame than this is an error")->capture_default_str();
+  app.add_flag("!--keep-hand", p.remove_hand, "do not remove large clusters touching the image border");
+  app.add_option("--border-margin", p.border_margin, "hand/arm: clusters within this many pixels of the border")->capture_default_str();
+  app.add_option("--hand-min-points", p.hand_min_points, "hand/arm: ... with at least this many points")->capture_default_str();
+  app.add_option("--mixed-colour-border", p.mixed_colour_border,
+                 "clusters of two colours whose border is this share of the smaller one's pixels are one "
+                 "textured object (0: off)")->capture_default_str();
+  app.add_option("--surface-min-extent", p.surface_min_extent, "board: clusters wider than this, metres...")->capture_default_str();
+  app.add_option("--surface-max-height", p.surface_max_height, "board: ... and lower than this, metres")->capture_default_str();
+}
+
+void add_scene_flags(CLI::App& app, SceneParams& s) {
+  app.add_option("--on-tolerance", s.on_tolerance, "A is on B when A's bottom is this close to B's top, metres")->capture_default_str();
+}
+
+bool apply_crops(const std::vector<std::string>& crops, SegmentParams& p) {
+  std::optional<std::array<double, 2>>* targets[] = {&p.crop_x, &p.crop_y, &p.crop_z};
+  const char* names[] = {"--crop-x", "--crop-y", "--crop-z"};
+  for (int i = 0; i < 3; ++i) {
+    if (crops[i].empty()) continue;
+    double a = -1e9, b = 1e9;
+    bool ha, hb;
+    if (!parse_range(crops[i], a, b, ha, hb) || a > b) {
+      std::cerr << "vision: error: " << names[i] << " expects A:B with A <= B, got '" << crops[i] << "'\n";
+      return false;
+    }
+    *targets[i] = std::array<double, 2>{a, b};
+  }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vision: watch RGB-D recordings of a game and write what was seen as clauses.\n"
+               "  vision extract clouds/ -o observations/   a recording (folder of organized .pcd)\n"
+               "  vision inspect clouds/frame_000000.pcd    one frame: plane, objects, graph"};
+  app.require_subcommand(1);
+
+  ExtractOptions opt;
+  std::vector<std::string> crops(3);
+  std::string dir, out_dir, frames;
+  bool quiet = false, force = false;
+  auto* ex = app.add_subcommand("extract",
+      "Segment every frame, track the pieces, find the game states and the board, and write\n"
+      "OUT/clauses.json (for `ilp learn kb/games.pl OUT/clauses.json`), OUT/clauses.pl,\n"
+      "OUT/states.json and OUT/graphs/state_NNN.dot.\n"
+      "Example: vision extract recordings/hanoi3 -o obs/hanoi3 --frames 0:600");
+  ex->add_option("dir", dir, "folder of .pcd frames (names sort in frame order)")->required();
+  ex->add_option("-o,--out", out_dir, "output folder (written whole or not at all)")->required();
+  ex->add_flag("--force", force, "replace a non-empty output folder");
+  ex->add_option("--frames", frames, "A:B use frames A (inclusive) to B (exclusive) in name order");
+  ex->add_flag("-q,--quiet", quiet, "no progress bar or summary");
+  ex->add_flag("--strict", opt.strict, "an unreadable frame is an error (default: skip it with a warning)");
+  ex->add_option("-j,--threads", opt.threads, "threads segmenting frames")->capture_default_str();
+  add_segment_flags(*ex, opt.segment, crops);
+  add_scene_flags(*ex, opt.scene);
+  ex->add_option("--voxel", opt.track.voxel, "tracking: voxel edge of the overlap affinity, metres")->capture_default_str();
+  ex->add_option("--min-overlap", opt.track.min_overlap, "tracking: IoU below this is no overlap")->capture_default_str();
+  ex->add_option("--gate", opt.track.gate, "tracking: centroid distance allowed without overlap, metres")->capture_default_str();
+  ex->add_option("--reacquire-gate", opt.track.reacquire_gate, "tracking: distance allowed to re-find a hidden piece, metres")->capture_default_str();
+  ex->add_option("--still-distance", opt.scene.still_distance, "states: per-frame motion of a still piece, metres")->capture_default_str();
+  ex->add_option("--move-distance", opt.scene.move_distance, "states: displacement that is a move, metres")->capture_default_str();
+  ex->add_option("--stable-frames", opt.scene.stable_frames, "states: still resting frames in a row")->capture_default_str();
+  ex->add_option("--min-track-frames", opt.scene.min_track_frames, "tracks seen in fewer frames are noise")->capture_default_str();
+  ex->add_flag("--all-objects-are-pieces", opt.scene.all_objects_are_pieces,
+               "every tracked object is a piece (default: only those that change place)");
+  ex->add_option("--dimension-ratio", opt.board.dimension_ratio, "board: 2-D when s2/s1 exceeds this")->capture_default_str();
+  ex->add_option("--k-max", opt.board.k_max, "board: most places tried per axis")->capture_default_str();
+  ex->add_option("--k-method", opt.board.k_method, "board: elbow or silhouette")
+      ->check(CLI::IsMember({"elbow", "silhouette"}))->capture_default_str();
+  ex->add_option("--elbow-min-drop", opt.board.elbow_min_drop, "board: least error ratio that is an elbow")->capture_default_str();
+  ex->add_option("--position-noise", opt.board.noise, "board: noise of piece positions, metres")->capture_default_str();
+
+  SegmentParams inspect_params;
+  SceneParams inspect_scene;
+  std::vector<std::string> inspect_crops(3);
+  std::string frame_path;
+  auto* in = app.add_subcommand("inspect", "Segment one frame and print its plane, objects and graph.\n"
+                                           "Example: vision inspect clouds/frame_000000.pcd");
+  in->add_option("frame", frame_path, "an organized .pcd file")->required();
+  add_segment_flags(*in, inspect_params, inspect_crops);
+  add_scene_flags(*in, inspect_scene);
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (in->parsed()) {
+      if (!apply_crops(inspect_crops, inspect_params)) return 2;
+      std::cout << inspect_frame(frame_path, inspect_params, inspect_scene);
+      return 0;
+    }
+    if (!apply_crops(crops, opt.segment)) return 2;
+    if (!frames.empty()) {
+      double a = 0, b = -1;
+      bool ha, hb;
+      if (!parse_range(frames, a, b, ha, hb) || a < 0 || (hb && b <= a)) {
+        std::cerr << "vision: error: --frames expects A:B with 0 <= A < B, got '" << frames << "'\n";
+        return 2;
+      }
+      opt.first_frame = static_cast<int>(a);
+      opt.last_frame = hb ? static_cast<int>(b) : -1;
+    }
+    const bool tty = !quiet && ::isatty(2);
+    if (tty)
+      opt.progress = [](size_t done, size_t total) {
+        if (done != total && done % 4 != 0) return;
+        const int width = 40, filled = static_cast<int>(width * done / std::max<size_t>(1, total));
+        std::fprintf(stderr, "\rsegmenting [%.*s%*s] %zu/%zu", filled,
+                     "########################################", width - filled, "", done, total);
+        if (done == total) std::fprintf(stderr, "\n");
+      };
+    opt.warn = [tty](const std::string& m) {
+      if (tty) std::fprintf(stderr, "\r\033[K");
+      std::fprintf(stderr, "vision: warning: %s\n", m.c_str());
+    };
+    check_output(out_dir, force);  // fail fast, before minutes of work
+    const Extraction x = extract(dir, opt);
+    write_output(x, out_dir, force);
+    if (!quiet) {
+      std::fprintf(stderr,
+                   "%zu frames (%zu skipped), %zu pieces, %zu states, %zu moves, %d-D board with %zu x %zu "
+                   "places; %.2f s (%.1f frames/s)\n",
+                   x.frame_names.size(), x.skipped.size(), x.pieces.size(), x.states.size(),
+                   x.moves.size(), x.board.dimensions, x.board.x_centres.size(),
+                   x.board.dimensions == 2 ? x.board.y_centres.size() : size_t(1), x.seconds_total,
+                   x.frame_names.size() / std::max(1e-9, x.seconds_total));
+      if (x.pieces.empty()) std::fprintf(stderr, "vision: note: no piece changed place: no game was seen\n");
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "vision: error: " << e.what() << "\n";
+    return 1;
+  }
+}

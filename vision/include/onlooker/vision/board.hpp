@@ -1,0 +1,60 @@
+// Board discovery (thesis §3.2): the board frame from the plane normal and the SVD of the
+// pieces' positions over the game states, the game's dimensionality from the singular
+// values, and the places as 1-D k-means clusters per board axis with k chosen by the elbow
+// of the error curve or by the silhouette.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "onlooker/vision/frame.hpp"
+
+namespace onlooker::vision {
+
+/// Exact 1-D k-means (dynamic programming over sorted values): sorted cluster centres and,
+/// per input value, its cluster index. `sse` receives the within-cluster squared error.
+std::vector<double> kmeans_1d(const std::vector<double>& values, int k,
+                              std::vector<int>* labels = nullptr, double* sse = nullptr);
+
+struct KChoice {
+  int k = 1;
+  std::vector<double> sse;         // sse[k-1] for k = 1..k_max
+  std::vector<double> silhouette;  // silhouette[k-1] (0 for k = 1)
+};
+
+/// Chooses the number of clusters of 1-D data. "elbow": the k after the largest relative
+/// drop of the error, if that drop is at least `min_drop` times (else 1), with errors
+/// floored at `noise`² per point. "silhouette": the k in 2..k_max with the best mean
+/// silhouette, or 1 when none exceeds 0.5.
+KChoice choose_k(const std::vector<double>& values, int k_max, const std::string& method,
+                 double min_drop = 4.0, double noise = 0.003);
+
+struct BoardParams {
+  double dimension_ratio = 0.25;   // 2-D when the second singular value is this large
+  int k_max = 12;                  // largest number of places tried per axis
+  std::string k_method = "elbow";  // or "silhouette"
+  double elbow_min_drop = 4.0;
+  double noise = 0.003;            // position noise floor, metres
+};
+
+/// The board: its axes in camera coordinates and the places along each axis.
+struct Board {
+  int dimensions = 1;              // 1 or 2
+  Vec3 origin, x_axis, y_axis, z_axis;
+  std::vector<double> singular_values;   // of the in-plane positions, largest first
+  std::vector<double> x_centres, y_centres;  // place centres along each axis, board metres
+  std::vector<int> x_numbers, y_numbers;     // the number of each place (1-based, ordered)
+  KChoice x_choice, y_choice;
+  /// Board coordinates (metres) of a camera-frame point.
+  Vec3 to_board(const Vec3& p) const;
+  /// Place number along x (and y) of a board-frame position: the nearest centre's number.
+  int x_place(double bx) const;
+  int y_place(double by) const;
+};
+
+/// Discovers the board from piece positions (camera frame) seen in game states and the
+/// table normal (towards the camera). Throws std::runtime_error when there are no positions.
+Board discover_board(const std::vector<Vec3>& positions, const Vec3& normal,
+                     const BoardParams& params);
+
+}  // namespace onlooker::vision

@@ -1,0 +1,130 @@
+// `vision extract`: a recording in, observations out. Per frame segmentation (in parallel),
+// tracking (in order), semantic graphs (thesis §2.5), game states, board discovery (§3.2),
+// and the clause set (§3.3): piece/1, x/1 (y/1), colour/2, size/2, height/2 with their
+// comparators, and positive examples on/2, move/3 and fromto/5 with their modes.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "onlooker/logic/clause_set.hpp"
+#include "onlooker/vision/board.hpp"
+#include "onlooker/vision/segment.hpp"
+#include "onlooker/vision/track.hpp"
+
+namespace onlooker::vision {
+
+/// Thresholds of the sequence stages (each a flag of `vision extract`).
+struct SceneParams {
+  double on_tolerance = 0.015;     // |bottom of A - top of B| for A on B, metres
+  double still_distance = 0.006;   // in-plane motion per frame below which a piece is still
+  double move_distance = 0.03;     // in-plane displacement that counts as a move
+  int stable_frames = 5;           // a state is this many still, resting frames in a row
+  int min_track_frames = 5;        // tracks seen in fewer frames are noise
+  bool all_objects_are_pieces = false;  // else only objects that change place are pieces
+};
+
+struct ExtractOptions {
+  SegmentParams segment;
+  TrackParams track;
+  SceneParams scene;
+  BoardParams board;
+  int first_frame = 0;             // --frames A:B (B exclusive; -1 = to the end)
+  int last_frame = -1;
+  int threads = 2;
+  bool strict = false;             // an unreadable frame is an error, not a warning
+  std::function<void(size_t done, size_t total)> progress;   // may be empty
+  std::function<void(const std::string&)> warn;              // may be empty
+};
+
+/// A node-edge view of one frame: board "board" plus pieces.
+struct SceneGraph {
+  struct Edge {
+    std::string a, b;   // on: a is on b (b may be "board"); contact: unordered, a < b
+    bool on = false;
+  };
+  std::vector<std::string> nodes;
+  std::vector<Edge> edges;
+};
+
+/// One resting configuration of the game.
+struct GameState {
+  int frame = 0;                   // representative frame (middle of the still run)
+  int first_frame = 0, last_frame = 0;
+  std::string frame_name;
+  SceneGraph graph;
+  /// Per piece (same order as Extraction::pieces): position and place.
+  std::vector<Vec3> positions;     // board frame, metres (z = bottom height)
+  std::vector<int> px, py;         // place numbers (py all 0 in 1-D)
+  /// Stacks per place, bottom to top: key (x, y) -> piece names.
+  std::vector<std::pair<std::pair<int, int>, std::vector<std::string>>> stacks;
+};
+
+struct Move {
+  std::string piece;
+  int from_x = 0, from_y = 0, to_x = 0, to_y = 0;
+  std::vector<std::string> from_before, to_after;
+  int state = 0;                   // index of the state after the move
+};
+
+struct PieceInfo {
+  std::string name;
+  int track = 0;
+  std::string colour;
+  int size_mm = 0;                 // mean of its board-frame box sides, median over states
+  int height_mm = 0;
+  std::array<double, 3> mean_rgb{};
+  int frames_seen = 0;
+};
+
+/// Everything `vision extract` found.
+struct Extraction {
+  std::vector<std::string> frame_names;     // frames used, in order
+  std::vector<std::string> skipped;         // messages about frames skipped
+  int width = 0, height = 0;
+  Plane plane;
+  std::vector<PieceInfo> pieces;
+  std::vector<GameState> states;
+  std::vector<Move> moves;
+  Board board;
+  double seconds_segment = 0, seconds_total = 0;
+  logic::ClauseSet clauses;
+};
+
+/// Runs the whole pipeline over `dir`. Throws std::runtime_error with a message naming the
+/// folder or frame on bad input (no frames, frames of different sizes, unorganized, no plane).
+Extraction extract(const std::string& dir, const ExtractOptions& options);
+
+/// Builds the clause set of an extraction (called by extract; public for tests).
+logic::ClauseSet make_clauses(const Extraction& x);
+
+/// The states.json document (frames, graphs, representation, board, moves).
+std::string states_json(const Extraction& x);
+/// The Graphviz text of one state's semantic graph.
+std::string graph_dot(const SceneGraph& g, const std::string& title);
+
+/// Checks, before any work, that `out_dir` can be written (its parent exists; it is absent,
+/// empty, or `force`). Throws std::runtime_error naming it.
+void check_output(const std::string& out_dir, bool force);
+
+/// Writes clauses.json, states.json and graphs/state_NNN.dot into `out_dir`, through a
+/// temporary sibling folder renamed at the end (no half-written output). An existing
+/// non-empty `out_dir` is replaced only with `force`. Throws std::runtime_error.
+void write_output(const Extraction& x, const std::string& out_dir, bool force);
+
+/// `vision inspect`: segments one frame and describes its plane, objects and graph as text.
+/// Throws std::runtime_error naming the frame on bad input.
+std::string inspect_frame(const std::string& path, const SegmentParams& segment,
+                          const SceneParams& scene, double voxel = 0.01);
+
+/// Semantic graph of one frame's objects (pieces named by `names`, "" = not a piece).
+SceneGraph scene_graph(const std::vector<Object>& objects, const std::vector<std::string>& names,
+                       const std::vector<std::vector<uint64_t>>& keys, const SceneParams& params);
+
+/// Whether object i rests on something (the board, a surface or another object).
+std::vector<bool> supported(const std::vector<Object>& objects, const SceneParams& params);
+/// Whether object a rests on object b.
+bool rests_on(const Object& a, const Object& b, const SceneParams& params);
+
+}  // namespace onlooker::vision

@@ -1,0 +1,46 @@
+// Organized RGB-D frames as plain arrays (no PCL types here), and reading a recording:
+// a folder of .pcd files whose names sort in frame order.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace onlooker::vision {
+
+/// A 3-vector of doubles; the only geometry type in the public headers.
+struct Vec3 {
+  double x = 0, y = 0, z = 0;
+};
+
+/// One organized frame: width*height points, row-major, NaN xyz where the sensor had no return.
+struct Frame {
+  std::string name;           // file name (no folder), used in every message about the frame
+  uint32_t width = 0;
+  uint32_t height = 0;
+  std::vector<float> xyz;     // 3 per point, metres, camera frame
+  std::vector<uint8_t> rgb;   // 3 per point
+  size_t size() const { return static_cast<size_t>(width) * height; }
+};
+
+/// Result of reading one frame: the frame, or a message saying why it could not be used.
+struct FrameRead {
+  std::optional<Frame> frame;
+  std::string error;  // "frame_000012.pcd: ..." when frame is empty
+};
+
+/// Reads an organized XYZRGB or XYZRGBA .pcd file (ascii, binary or binary_compressed).
+/// Errors (unreadable, truncated, no x/y/z or no colour field, unorganized) are returned,
+/// never thrown.
+FrameRead read_frame(const std::string& path);
+
+/// Writes a frame as a binary_compressed organized XYZRGB .pcd (tests and fixtures).
+/// Returns an error message, empty on success.
+std::string write_frame(const Frame& frame, const std::string& path);
+
+/// The .pcd files of `dir` in name order. Throws std::runtime_error naming the folder when
+/// it is missing, not a folder, or holds no .pcd file; other files are ignored.
+std::vector<std::string> list_frames(const std::string& dir);
+
+}  // namespace onlooker::vision

@@ -1,0 +1,101 @@
+// Table-top segmentation of one organized frame (thesis §2.3, Algorithm 1): pass-through
+// crop, RANSAC table plane, HSV colour classes, Euclidean clustering per colour on the
+// organized grid, hand/arm removal, and the attributes of every object found.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "onlooker/vision/frame.hpp"
+
+namespace onlooker::vision {
+
+/// Every threshold of the per-frame stage; each is a documented flag of `vision`.
+struct SegmentParams {
+  double min_depth = 0.2;          // pass-through on camera z, metres
+  double max_depth = 3.0;
+  std::optional<std::array<double, 2>> crop_x, crop_y, crop_z;  // manual pass-through box
+  bool auto_work_area = true;      // keep only objects standing over the table's footprint
+  double work_area_margin = 0.02;  // metres added around the table's footprint
+  int plane_stride = 4;            // RANSAC sees every n-th pixel in each direction
+  double plane_distance = 0.012;   // RANSAC inlier distance, metres
+  int plane_iterations = 200;
+  double min_plane_fraction = 0.15;  // of the sampled points, else "no plane"
+  double min_height = 0.008;       // object points lie at least this far above the plane
+  double max_height = 0.6;         // ... and at most this far
+  double min_saturation = 0.25;    // below: achromatic (white/grey/black)
+  double min_value = 0.15;         // below: black, whatever the hue
+  double cluster_tolerance = 0.012;  // max 3-D gap between neighbouring points of a cluster
+  int min_points = 40;             // smaller clusters are noise
+  int max_objects = 64;            // more objects than this is an error, not a game
+  int border_margin = 3;           // clusters within this many pixels of the image border...
+  int hand_min_points = 300;       // ...and at least this big are the hand or arm
+  bool remove_hand = true;
+  double mixed_colour_border = 0.3;  // clusters of two colours whose shared border is this
+                                   // share of the smaller one's pixels are one textured object (0: off)
+  double surface_min_extent = 0.12;  // a cluster wider than this and ...
+  double surface_max_height = 0.05;  // ...lower than this is part of the board (or its base)
+};
+
+/// The supporting plane n·p + d = 0, n unit length and oriented towards the camera.
+struct Plane {
+  Vec3 normal;
+  double d = 0;
+  double height(double x, double y, double z) const {
+    return normal.x * x + normal.y * y + normal.z * z + d;
+  }
+};
+
+/// One segment: a piece, part of the board surface, or the hand.
+struct Object {
+  enum class Kind { Piece, Surface, Hand };
+  Kind kind = Kind::Piece;
+  int colour_class = 0;          // index into colour_names()
+  std::string colour;            // name of the mean colour
+  Vec3 centroid;                 // camera frame, metres
+  Vec3 bbox_min, bbox_max;       // camera frame axis-aligned box
+  std::array<double, 3> mean_rgb{};  // 0..255
+  std::array<double, 3> mean_hsv{};  // hue in degrees, s and v in 0..1
+  double bottom = 0;             // height above the plane of its lowest points (2nd percentile)
+  double top = 0;                // height above the plane of its highest points (98th percentile)
+  double plane_u = 0, plane_v = 0;  // centre of its footprint in an in-plane frame (metres)
+  std::array<double, 4> plane_box{};  // footprint u0,u1,v0,v1 (2nd..98th percentiles)
+  double extent = 0;             // largest in-plane extent, metres
+  Vec3 foot;                     // centre of the footprint on the plane, camera frame
+  int points = 0;
+  std::array<int, 4> pixel_box{};  // col0,row0,col1,row1
+  std::vector<float> xyz;        // its points (3 per point), for voxel overlap and figures
+};
+
+/// What segmentation found in one frame.
+struct Segmentation {
+  Plane plane;
+  size_t valid_points = 0;       // finite points inside the depth range
+  size_t plane_inliers = 0;      // of the sampled points
+  std::vector<Object> objects;   // pieces and surfaces (hand removed unless keep_hand)
+  int hand_clusters = 0;         // clusters removed as hand/arm
+  std::array<double, 4> footprint{};  // table footprint u0,u1,v0,v1 in the in-plane frame
+};
+
+/// Segments one frame. Throws std::runtime_error naming the frame when no plane is found
+/// or there are more than params.max_objects objects. `prior` is the previous frame's plane,
+/// tried first (a static camera sees the same table); RANSAC runs when it no longer fits.
+Segmentation segment_frame(const Frame& frame, const SegmentParams& params,
+                           const Plane* prior = nullptr);
+
+/// Finds the dominant plane with PCL's RANSAC on every `stride`-th pixel (those with finite
+/// xyz inside the crop mask). Returns nothing when PCL finds no plane or too few inliers.
+std::optional<Plane> fit_plane(const Frame& frame, const std::vector<uint8_t>& mask,
+                               const SegmentParams& params, size_t* inliers = nullptr);
+
+/// The colour classes, in class-index order: chromatic hues first, then white, grey, black.
+const std::vector<std::string>& colour_names();
+/// Colour class of an HSV colour (hue in degrees, s and v in 0..1).
+int colour_class(double hue, double sat, double val, const SegmentParams& params);
+/// RGB (0..255) to HSV (hue in degrees, s and v in 0..1).
+std::array<double, 3> rgb_to_hsv(double r, double g, double b);
+
+}  // namespace onlooker::vision

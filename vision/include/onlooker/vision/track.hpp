@@ -1,0 +1,68 @@
+// Multi-object tracking (thesis §2.4, Algorithm 2): voxel-overlap affinity between an
+// object's cells in consecutive frames (OctoMap keys), Hungarian assignment, and a
+// constant-velocity Kalman model that keeps identities while a piece is hidden or lifted.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "onlooker/vision/segment.hpp"
+
+namespace onlooker::vision {
+
+/// Minimum-cost assignment of rows to columns (Kuhn-Munkres, O(n^3)) on a rectangular
+/// matrix given row-major. Entries >= `forbidden` are never chosen. Returns, per row, the
+/// assigned column or -1.
+std::vector<int> hungarian(const std::vector<double>& cost, int rows, int cols,
+                           double forbidden = std::numeric_limits<double>::infinity());
+
+/// The occupied voxels of a point set at `resolution` metres, as sorted packed OctoMap keys.
+std::vector<uint64_t> voxel_keys(const std::vector<float>& xyz, double resolution);
+/// |A ∩ B| / |A ∪ B| of two sorted key sets.
+double voxel_iou(const std::vector<uint64_t>& a, const std::vector<uint64_t>& b);
+/// True when some voxel of `a` is one of the 26 neighbours of (or equal to) a voxel of `b`.
+bool voxels_touch(const std::vector<uint64_t>& a, const std::vector<uint64_t>& b);
+
+struct TrackParams {
+  double voxel = 0.01;            // voxel edge for the overlap affinity, metres
+  double min_overlap = 0.02;      // IoU below this is no overlap
+  double gate = 0.08;             // centroid distance allowed without overlap, metres
+  double reacquire_gate = 0.6;    // distance allowed when re-finding a hidden track
+  double process_noise = 0.05;    // Kalman acceleration noise, m/s^2 scale per frame
+  double measurement_noise = 0.005;  // metres
+};
+
+/// One tracked object: its observation (index into that frame's objects) in each frame.
+struct Track {
+  int id = 0;
+  int colour_class = 0;
+  std::vector<int> obs;            // per frame: object index, or -1 when not seen
+  int frames_seen = 0;
+};
+
+/// Tracks objects across frames in order; feed frames with `step`.
+class Tracker {
+ public:
+  explicit Tracker(TrackParams params) : params_(params) {}
+  /// Associates this frame's objects (with their voxel keys, same order) to the tracks.
+  void step(const std::vector<Object>& objects, const std::vector<std::vector<uint64_t>>& keys);
+  const std::vector<Track>& tracks() const { return tracks_; }
+  int frames() const { return frames_; }
+
+ private:
+  struct State {
+    double x[3] = {0, 0, 0}, v[3] = {0, 0, 0};
+    double P[3][2][2] = {};      // per-axis covariance of (position, velocity)
+    std::vector<uint64_t> keys;  // voxels when last seen
+    int missed = 0;
+  };
+  void predict(State& s) const;
+  void correct(State& s, const Vec3& z) const;
+  TrackParams params_;
+  std::vector<Track> tracks_;
+  std::vector<State> states_;
+  int frames_ = 0;
+};
+
+}  // namespace onlooker::vision

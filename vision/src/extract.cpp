@@ -1,0 +1,480 @@
+// The sequence pipeline: frames segmented in parallel (each worker keeps its own plane
+// prior), tracked in order, then semantic graphs, game states (still, resting runs of
+// frames after a change), board discovery, stacks per place, moves.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <tuple>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#include "onlooker/vision/extract.hpp"
+
+namespace onlooker::vision {
+
+namespace {
+
+bool boxes_overlap(const std::array<double, 4>& a, const std::array<double, 4>& b, double margin) {
+  return a[0] <= b[1] + margin && b[0] <= a[1] + margin && a[2] <= b[3] + margin &&
+         b[2] <= a[3] + margin;
+}
+
+struct FrameResult {
+  std::string read_error;    // unreadable: skipped
+  std::string fatal;         // no plane, too many objects: the run stops
+  uint32_t width = 0, height = 0;
+  Plane plane;
+  std::vector<Object> objects;   // pieces (tracked), xyz dropped
+  std::vector<Object> surfaces;  // board surface parts
+  std::vector<std::vector<uint64_t>> keys;
+};
+
+double in_plane_distance(const Object& a, const Object& b) {
+  return std::hypot(a.plane_u - b.plane_u, a.plane_v - b.plane_v);
+}
+
+std::string piece_name(int i) {
+  if (i < 26) return std::string(1, static_cast<char>('a' + i));
+  return "p" + std::to_string(i + 1);
+}
+
+}  // namespace
+
+bool rests_on(const Object& a, const Object& b, const SceneParams& params) {
+  if (!boxes_overlap(a.plane_box, b.plane_box, 0.0)) return false;
+  if (std::abs(a.bottom - b.top) > params.on_tolerance) return false;
+  return a.bottom > b.bottom + 0.5 * params.on_tolerance;
+}
+
+std::vector<bool> supported(const std::vector<Object>& objects, const SceneParams& params) {
+  std::vector<bool> out(objects.size(), false);
+  for (size_t i = 0; i < objects.size(); ++i) {
+    if (objects[i].bottom < params.on_tolerance) {
+      out[i] = true;
+      continue;
+    }
+    for (size_t j = 0; j < objects.size() && !out[i]; ++j)
+      if (j != i && rests_on(objects[i], objects[j], params)) out[i] = true;
+  }
+  return out;
+}
+
+SceneGraph scene_graph(const std::vector<Object>& objects, const std::vector<std::string>& names,
+                       const std::vector<std::vector<uint64_t>>& keys, const SceneParams& params) {
+  SceneGraph g;
+  g.nodes.push_back("board");
+  for (size_t i = 0; i < objects.size(); ++i)
+    if (!names[i].empty()) g.nodes.push_back(names[i]);
+  std::sort(g.nodes.begin() + 1, g.nodes.end());
+  for (size_t i = 0; i < objects.size(); ++i) {
+    if (names[i].empty()) continue;
+    bool on_piece = false, on_board = objects[i].bottom < params.on_tolerance;
+    for (size_t j = 0; j < objects.size(); ++j) {
+      if (j == i || !rests_on(objects[i], objects[j], params)) continue;
+      if (names[j].empty()) on_board = true;  // a fixture or surface is part of the board
+      else {
+        g.edges.push_back({names[i], names[j], true});
+        on_piece = true;
+      }
+    }
+    if (on_board && !on_piece) g.edges.push_back({names[i], "board", true});
+    for (size_t j = i + 1; j < objects.size(); ++j) {
+      if (names[j].empty() || i >= keys.size() || j >= keys.size()) continue;
+      if (!boxes_overlap(objects[i].plane_box, objects[j].plane_box, 0.02)) continue;
+      if (voxels_touch(keys[i], keys[j]))
+        g.edges.push_back({std::min(names[i], names[j]), std::max(names[i], names[j]), false});
+    }
+  }
+  std::sort(g.edges.begin(), g.edges.end(), [](const SceneGraph::Edge& x, const SceneGraph::Edge& y) {
+    if (x.on != y.on) return x.on > y.on;  // on edges first
+    return std::tie(x.a, x.b) < std::tie(y.a, y.b);
+  });
+  return g;
+}
+
+Extraction extract(const std::string& dir, const ExtractOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::string> files = list_frames(dir);
+  const int total_files = static_cast<int>(files.size());
+  const int a = std::max(0, opt.first_frame);
+  const int b = opt.last_frame < 0 ? total_files : std::min(total_files, opt.last_frame);
+  if (a >= b)
+    throw std::runtime_error(dir + ": --frames " + std::to_string(opt.first_frame) + ":" +
+                             std::to_string(opt.last_frame) + " selects no frame of the " +
+                             std::to_string(total_files) + " there");
+  files = std::vector<std::string>(files.begin() + a, files.begin() + b);
+  const size_t n = files.size();
+
+  // 1. Per frame, in parallel.
+  std::vector<FrameResult> results(n);
+  std::atomic<size_t> next{0}, done{0};
+  std::atomic<bool> stop{false};
+  std::mutex progress_mutex;
+  auto worker = [&] {
+    std::optional<Plane> prior;
+    for (;;) {
+      if (stop) return;
+      const size_t i = next++;
+      if (i >= n) return;
+      FrameResult& r = results[i];
+      FrameRead fr = read_frame(files[i]);
+      if (!fr.frame) {
+        r.read_error = fr.error;
+      } else {
+        r.width = fr.frame->width;
+        r.height = fr.frame->height;
+        try {
+          Segmentation seg = segment_frame(*fr.frame, opt.segment, prior ? &*prior : nullptr);
+          prior = seg.plane;
+          r.plane = seg.plane;
+          for (auto& o : seg.objects) {
+            if (o.kind == Object::Kind::Surface) {
+              o.xyz.clear();
+              r.surfaces.push_back(std::move(o));
+              continue;
+            }
+            r.keys.push_back(voxel_keys(o.xyz, opt.track.voxel));
+            o.xyz.clear();
+            o.xyz.shrink_to_fit();
+            r.objects.push_back(std::move(o));
+          }
+        } catch (const std::exception& e) {
+          r.fatal = e.what();
+          stop = true;
+        }
+      }
+      const size_t d = ++done;
+      if (opt.progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        opt.progress(d, n);
+      }
+    }
+  };
+  const int threads = std::max(1, std::min<int>(opt.threads, static_cast<int>(n)));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  const auto t1 = std::chrono::steady_clock::now();
+
+  // 2. In order: skip unreadable frames, stop at the first fatal one, check sizes.
+  Extraction x;
+  std::vector<size_t> used;
+  for (size_t i = 0; i < n; ++i) {
+    FrameResult& r = results[i];
+    if (!r.fatal.empty()) throw std::runtime_error(r.fatal);
+    if (!r.read_error.empty()) {
+      if (opt.strict) throw std::runtime_error(r.read_error);
+      x.skipped.push_back(r.read_error + " (skipped)");
+      if (opt.warn) opt.warn(r.read_error + " (skipped)");
+      continue;
+    }
+    const std::string name = std::filesystem::path(files[i]).filename().string();
+    if (used.empty()) {
+      x.width = static_cast<int>(r.width);
+      x.height = static_cast<int>(r.height);
+      x.plane = r.plane;
+    } else if (static_cast<int>(r.width) != x.width || static_cast<int>(r.height) != x.height) {
+      throw std::runtime_error(name + ": frame is " + std::to_string(r.width) + "x" +
+                               std::to_string(r.height) + " but " + x.frame_names.front() +
+                               " is " + std::to_string(x.width) + "x" + std::to_string(x.height) +
+                               "; all frames of a recording must have one size");
+    }
+    used.push_back(i);
+    x.frame_names.push_back(name);
+  }
+  if (used.empty())
+    throw std::runtime_error(dir + ": none of the " + std::to_string(n) + " frames could be read");
+
+  // 3. Tracking.
+  Tracker tracker(opt.track);
+  for (size_t i : used) tracker.step(results[i].objects, results[i].keys);
+  const auto& tracks = tracker.tracks();
+  const int F = static_cast<int>(used.size());
+  auto obj = [&](int track, int f) -> const Object* {
+    const int o = tracks[track].obs[f];
+    return o < 0 ? nullptr : &results[used[f]].objects[o];
+  };
+
+  // Support of every object of every frame (tracked objects and surfaces together).
+  std::vector<std::vector<bool>> support(F);
+  for (int f = 0; f < F; ++f) {
+    const FrameResult& r = results[used[f]];
+    std::vector<Object> all = r.objects;
+    all.insert(all.end(), r.surfaces.begin(), r.surfaces.end());
+    support[f] = supported(all, opt.scene);
+    support[f].resize(r.objects.size());
+  }
+
+  // 4. Pieces: established tracks that change place while resting.
+  std::vector<int> piece_tracks;
+  for (const auto& t : tracks) {
+    if (t.frames_seen < opt.scene.min_track_frames) continue;
+    bool moved = opt.scene.all_objects_are_pieces;
+    const Object* first = nullptr;
+    for (int f = 0; f < F && !moved; ++f) {
+      const Object* o = obj(t.id, f);
+      if (!o || !support[f][t.obs[f]]) continue;
+      if (!first) first = o;
+      else if (in_plane_distance(*first, *o) > opt.scene.move_distance) moved = true;
+    }
+    if (!moved) {
+      // Moved relative to some later resting position, not only the first one.
+      std::vector<const Object*> rest;
+      for (int f = 0; f < F; ++f)
+        if (const Object* o = obj(t.id, f); o && support[f][t.obs[f]]) rest.push_back(o);
+      for (size_t i = 0; i < rest.size() && !moved; i += std::max<size_t>(1, rest.size() / 50))
+        for (size_t j = i + 1; j < rest.size() && !moved; j += std::max<size_t>(1, rest.size() / 50))
+          moved = in_plane_distance(*rest[i], *rest[j]) > opt.scene.move_distance;
+    }
+    if (moved) piece_tracks.push_back(t.id);
+  }
+
+  // Objects that never move are pieces too when a moved piece rests on them (the bottom
+  // disk of a tower) or when they are shaped like a moved piece (within 15% in width and
+  // height); fixtures (poles, bases) are neither.
+  if (!opt.scene.all_objects_are_pieces && !piece_tracks.empty()) {
+    auto dims = [&](int t) {
+      std::vector<double> w, h;
+      for (int f = 0; f < F; ++f)
+        if (const Object* o = obj(t, f); o && support[f][tracks[t].obs[f]]) {
+          w.push_back(o->extent);
+          h.push_back(o->top - o->bottom);
+        }
+      if (w.empty()) return std::pair<double, double>{0, 0};
+      std::nth_element(w.begin(), w.begin() + w.size() / 2, w.end());
+      std::nth_element(h.begin(), h.begin() + h.size() / 2, h.end());
+      return std::pair<double, double>{w[w.size() / 2], h[h.size() / 2]};
+    };
+    std::vector<std::pair<double, double>> moved_dims;
+    for (int p : piece_tracks) moved_dims.push_back(dims(p));
+    const std::vector<int> moved = piece_tracks;
+    for (const auto& t : tracks) {
+      if (t.frames_seen < opt.scene.min_track_frames) continue;
+      if (std::find(moved.begin(), moved.end(), t.id) != moved.end()) continue;
+      bool piece = false;
+      const auto d = dims(t.id);
+      for (const auto& m : moved_dims)
+        if (d.first > 0 && std::abs(d.first - m.first) < 0.15 * m.first &&
+            std::abs(d.second - m.second) < 0.15 * m.second)
+          piece = true;
+      for (int f = 0; f < F && !piece; ++f) {
+        const Object* base = obj(t.id, f);
+        if (!base) continue;
+        for (int p : moved)
+          if (const Object* o = obj(p, f); o && rests_on(*o, *base, opt.scene)) piece = true;
+      }
+      if (piece) piece_tracks.push_back(t.id);
+    }
+    std::sort(piece_tracks.begin(), piece_tracks.end());
+  }
+
+  // 5. Quiet frames: every piece visible, resting and still.
+  std::vector<char> quiet(F, 0);
+  for (int f = 0; f < F; ++f) {
+    bool ok = !piece_tracks.empty();
+    for (int t : piece_tracks) {
+      const Object* o = obj(t, f);
+      if (!o || !support[f][tracks[t].obs[f]]) { ok = false; break; }
+      if (f > 0) {
+        const Object* p = obj(t, f - 1);
+        if (!p || in_plane_distance(*o, *p) > opt.scene.still_distance) { ok = false; break; }
+      }
+    }
+    quiet[f] = ok;
+  }
+  struct Run { int first, last; };
+  std::vector<Run> runs;
+  for (int f = 0; f < F;) {
+    if (!quiet[f]) { ++f; continue; }
+    int g = f;
+    while (g + 1 < F && quiet[g + 1]) ++g;
+    if (g - f + 1 >= opt.scene.stable_frames) runs.push_back({f, g});
+    f = g + 1;
+  }
+  // Runs with the same configuration are one state (the hand came and went, nothing moved).
+  std::vector<Run> state_runs;
+  auto same_configuration = [&](int f, int g) {
+    for (int t : piece_tracks)
+      if (in_plane_distance(*obj(t, f), *obj(t, g)) > opt.scene.move_distance) return false;
+    return true;
+  };
+  for (const Run& r : runs) {
+    if (!state_runs.empty()) {
+      const Run& prev = state_runs.back();
+      if (same_configuration((prev.first + prev.last) / 2, (r.first + r.last) / 2)) {
+        state_runs.back().last = r.last;
+        continue;
+      }
+    }
+    state_runs.push_back(r);
+  }
+  if (piece_tracks.empty() || state_runs.empty()) {
+    x.seconds_segment = std::chrono::duration<double>(t1 - t0).count();
+    x.seconds_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    x.clauses = make_clauses(x);
+    return x;  // no game seen: an empty, valid result (the CLI says so)
+  }
+  // Representative frame of a state: the middle of its first still run.
+  std::vector<int> rep;
+  for (const Run& r : state_runs) {
+    int best = r.first;
+    for (const Run& q : runs)
+      if (q.first >= r.first && q.last <= r.last) { best = (q.first + q.last) / 2; break; }
+    rep.push_back(best);
+  }
+
+  // 6. Board from the footprints of the pieces in every state.
+  std::vector<Vec3> feet;
+  for (int f : rep)
+    for (int t : piece_tracks) feet.push_back(obj(t, f)->foot);
+  x.board = discover_board(feet, x.plane.normal, opt.board);
+
+  // 7. Names in reading order of the first state: by place, bottom to top.
+  struct Key { int px, py; double z; int track; };
+  std::vector<Key> order;
+  for (int t : piece_tracks) {
+    const Object* o = obj(t, rep.front());
+    const Vec3 q = x.board.to_board(o->foot);
+    order.push_back({x.board.x_place(q.x), x.board.y_place(q.y), o->bottom, t});
+  }
+  std::sort(order.begin(), order.end(), [](const Key& p, const Key& q) {
+    return std::tie(p.py, p.px, p.z, p.track) < std::tie(q.py, q.px, q.z, q.track);
+  });
+  std::map<int, std::string> name_of;
+  for (size_t i = 0; i < order.size(); ++i) {
+    name_of[order[i].track] = piece_name(static_cast<int>(i));
+    PieceInfo info;
+    info.name = piece_name(static_cast<int>(i));
+    info.track = order[i].track;
+    info.colour = colour_names()[tracks[order[i].track].colour_class];
+    info.frames_seen = tracks[order[i].track].frames_seen;
+    std::vector<double> sizes, heights, rgb[3];
+    for (int f : rep) {
+      const Object* o = obj(info.track, f);
+      const auto& bx = o->plane_box;
+      sizes.push_back(((bx[1] - bx[0]) + (bx[3] - bx[2]) + (o->top - o->bottom)) / 3.0);
+      heights.push_back(o->top - o->bottom);
+      for (int c = 0; c < 3; ++c) rgb[c].push_back(o->mean_rgb[c]);
+    }
+    auto median = [](std::vector<double> v) {
+      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+      return v[v.size() / 2];
+    };
+    info.size_mm = static_cast<int>(std::lround(1000 * median(sizes)));
+    info.height_mm = static_cast<int>(std::lround(1000 * median(heights)));
+    for (int c = 0; c < 3; ++c) info.mean_rgb[c] = median(rgb[c]);
+    x.pieces.push_back(info);
+  }
+
+  // 8. States: graph, positions, places, stacks.
+  for (size_t s = 0; s < state_runs.size(); ++s) {
+    const int f = rep[s];
+    const FrameResult& r = results[used[f]];
+    GameState st;
+    st.frame = a + static_cast<int>(used[f]);
+    st.first_frame = a + static_cast<int>(used[state_runs[s].first]);
+    st.last_frame = a + static_cast<int>(used[state_runs[s].last]);
+    st.frame_name = x.frame_names[f];
+    std::vector<Object> all = r.objects;
+    all.insert(all.end(), r.surfaces.begin(), r.surfaces.end());
+    std::vector<std::string> names(all.size());
+    for (int t : piece_tracks) names[tracks[t].obs[f]] = name_of[t];
+    st.graph = scene_graph(all, names, r.keys, opt.scene);
+    std::map<std::pair<int, int>, std::vector<std::pair<double, std::string>>> stacks;
+    for (const auto& p : x.pieces) {
+      const Object* o = obj(p.track, f);
+      Vec3 q = x.board.to_board(o->foot);
+      q.z = o->bottom;
+      st.positions.push_back(q);
+      st.px.push_back(x.board.x_place(q.x));
+      st.py.push_back(x.board.y_place(q.y));
+      stacks[{st.px.back(), st.py.back()}].push_back({o->bottom, p.name});
+    }
+    for (auto& [place, items] : stacks) {
+      std::sort(items.begin(), items.end());
+      std::vector<std::string> names_bottom_up;
+      for (auto& it : items) names_bottom_up.push_back(it.second);
+      st.stacks.push_back({place, names_bottom_up});
+    }
+    x.states.push_back(std::move(st));
+  }
+
+  // 9. Moves: the pieces whose place changed between consecutive states.
+  auto stack_at = [](const GameState& st, int px, int py) {
+    for (const auto& [place, names] : st.stacks)
+      if (place.first == px && place.second == py) return names;
+    return std::vector<std::string>{};
+  };
+  for (size_t s = 1; s < x.states.size(); ++s) {
+    const GameState &p = x.states[s - 1], &q = x.states[s];
+    int changed = 0;
+    for (size_t i = 0; i < x.pieces.size(); ++i) {
+      if (p.px[i] == q.px[i] && p.py[i] == q.py[i]) continue;
+      ++changed;
+      Move m;
+      m.piece = x.pieces[i].name;
+      m.from_x = p.px[i], m.from_y = p.py[i], m.to_x = q.px[i], m.to_y = q.py[i];
+      m.from_before = stack_at(p, m.from_x, m.from_y);
+      m.to_after = stack_at(q, m.to_x, m.to_y);
+      m.state = static_cast<int>(s);
+      x.moves.push_back(m);
+    }
+    if (changed != 1 && opt.warn)
+      opt.warn("states " + std::to_string(s - 1) + " -> " + std::to_string(s) + " (frames " +
+               p.frame_name + ", " + q.frame_name + "): " + std::to_string(changed) +
+               " pieces changed place" + (changed == 0 ? " (a piece moved within its place)" : " at once"));
+  }
+  x.seconds_segment = std::chrono::duration<double>(t1 - t0).count();
+  x.clauses = make_clauses(x);
+  x.seconds_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return x;
+}
+
+std::string inspect_frame(const std::string& path, const SegmentParams& segment,
+                          const SceneParams& scene, double voxel) {
+  FrameRead fr = read_frame(path);
+  if (!fr.frame) throw std::runtime_error(fr.error);
+  const Segmentation seg = segment_frame(*fr.frame, segment);
+  std::string out;
+  char line[512];
+  std::snprintf(line, sizeof line, "%s: %ux%u, %zu valid points\n", fr.frame->name.c_str(),
+                fr.frame->width, fr.frame->height, seg.valid_points);
+  out += line;
+  std::snprintf(line, sizeof line, "plane: n = (%.4f, %.4f, %.4f), d = %.4f m, %zu sampled inliers\n",
+                seg.plane.normal.x, seg.plane.normal.y, seg.plane.normal.z, seg.plane.d, seg.plane_inliers);
+  out += line;
+  std::snprintf(line, sizeof line, "hand/arm clusters removed: %d\n", seg.hand_clusters);
+  out += line;
+  std::snprintf(line, sizeof line, "%-4s %-8s %-8s %7s %8s %8s %8s %7s %7s %7s  %s\n", "id", "kind", "colour",
+                "points", "x", "y", "z", "bottom", "top", "extent", "rgb");
+  out += line;
+  std::vector<std::string> names;
+  std::vector<std::vector<uint64_t>> keys;
+  for (size_t i = 0; i < seg.objects.size(); ++i) {
+    const Object& o = seg.objects[i];
+    const bool piece = o.kind == Object::Kind::Piece;
+    names.push_back(piece ? "o" + std::to_string(i + 1) : std::string());
+    keys.push_back(voxel_keys(o.xyz, voxel));
+    std::snprintf(line, sizeof line, "%-4s %-8s %-8s %7d %8.3f %8.3f %8.3f %7.3f %7.3f %7.3f  %d,%d,%d\n",
+                  ("o" + std::to_string(i + 1)).c_str(), piece ? "object" : "surface", o.colour.c_str(),
+                  o.points, o.centroid.x, o.centroid.y, o.centroid.z, o.bottom, o.top, o.extent,
+                  int(std::lround(o.mean_rgb[0])), int(std::lround(o.mean_rgb[1])),
+                  int(std::lround(o.mean_rgb[2])));
+    out += line;
+  }
+  const SceneGraph g = scene_graph(seg.objects, names, keys, scene);
+  out += "graph:";
+  if (g.edges.empty()) out += " (no edges)";
+  out += "\n";
+  for (const auto& e : g.edges) out += "  " + e.a + (e.on ? " on " : " touches ") + e.b + "\n";
+  return out;
+}
+
+}  // namespace onlooker::vision

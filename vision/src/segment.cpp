@@ -1,0 +1,391 @@
+// Per-frame segmentation on the organized grid: crop, plane (plane.cpp), HSV colour
+// classes, connected components per colour with a 3-D distance test between grid
+// neighbours (the organized counterpart of Euclidean cluster extraction: O(pixels), no
+// kd-tree), merging of same-colour fragments split by occlusion, hand removal, attributes.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+#include <stdexcept>
+
+#include "onlooker/vision/segment.hpp"
+
+namespace onlooker::vision {
+
+const std::vector<std::string>& colour_names() {
+  static const std::vector<std::string> names = {"red",    "orange", "yellow", "green",
+                                                 "cyan",   "blue",   "purple", "magenta",
+                                                 "white",  "grey",   "black"};
+  return names;
+}
+
+std::array<double, 3> rgb_to_hsv(double r, double g, double b) {
+  r /= 255.0, g /= 255.0, b /= 255.0;
+  const double mx = std::max({r, g, b}), mn = std::min({r, g, b});
+  const double delta = mx - mn;
+  double h = 0;
+  if (delta > 1e-12) {
+    if (mx == r) h = 60.0 * std::fmod((g - b) / delta, 6.0);
+    else if (mx == g) h = 60.0 * ((b - r) / delta + 2.0);
+    else h = 60.0 * ((r - g) / delta + 4.0);
+    if (h < 0) h += 360.0;
+  }
+  const double s = mx > 1e-12 ? delta / mx : 0.0;
+  return {h, s, mx};
+}
+
+int colour_class(double hue, double sat, double val, const SegmentParams& params) {
+  if (val < params.min_value) return 10;                 // black
+  if (sat < params.min_saturation) return val > 0.75 ? 8 : (val > 0.35 ? 9 : 10);
+  // Non-overlapping hue ranges (degrees), boundaries between the usual named colours.
+  static const double upper[] = {15, 42, 70, 165, 195, 255, 290, 345};
+  for (int k = 0; k < 8; ++k)
+    if (hue < upper[k]) return k;
+  return 0;  // 345..360 is red again
+}
+
+namespace {
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(int a, int b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+float dist2(const float* a, const float* b) {
+  const float dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+  return dx * dx + dy * dy + dz * dz;
+}
+
+double percentile(std::vector<float>& v, double q) {
+  if (v.empty()) return 0;
+  const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[k];
+}
+
+// One connected component while it is being measured.
+struct Component {
+  int cls = 0;
+  std::vector<int> pixels;
+};
+
+// Smallest 3-D distance between two point sets, on at most ~150 points of each.
+double min_distance(const Frame& f, const std::vector<int>& a, const std::vector<int>& b) {
+  const size_t sa = std::max<size_t>(1, a.size() / 150), sb = std::max<size_t>(1, b.size() / 150);
+  float best = std::numeric_limits<float>::infinity();
+  for (size_t i = 0; i < a.size(); i += sa)
+    for (size_t j = 0; j < b.size(); j += sb)
+      best = std::min(best, dist2(&f.xyz[3 * a[i]], &f.xyz[3 * b[j]]));
+  return std::sqrt(best);
+}
+
+}  // namespace
+
+Segmentation segment_frame(const Frame& frame, const SegmentParams& params, const Plane* prior) {
+  const size_t n = frame.size();
+  const float* xyz = frame.xyz.data();
+  Segmentation out;
+
+  // 1. Pass-through: finite points in the depth range and the manual box.
+  std::vector<uint8_t> mask(n, 0);
+  for (size_t i = 0; i < n; ++i) {
+    const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) continue;
+    if (z < params.min_depth || z > params.max_depth) continue;
+    if (params.crop_x && (x < (*params.crop_x)[0] || x > (*params.crop_x)[1])) continue;
+    if (params.crop_y && (y < (*params.crop_y)[0] || y > (*params.crop_y)[1])) continue;
+    if (params.crop_z && (z < (*params.crop_z)[0] || z > (*params.crop_z)[1])) continue;
+    mask[i] = 1;
+    ++out.valid_points;
+  }
+  if (out.valid_points == 0)
+    throw std::runtime_error(frame.name + ": no valid points (all NaN or outside the depth range " +
+                             std::to_string(params.min_depth) + ".." +
+                             std::to_string(params.max_depth) + " m)");
+
+  // 2. The table plane: keep the previous one while it still explains the table.
+  const int stride = std::max(1, params.plane_stride);
+  auto sample_fit = [&](const Plane& p) {
+    size_t total = 0, in = 0;
+    for (uint32_t r = 0; r < frame.height; r += stride)
+      for (uint32_t c = 0; c < frame.width; c += stride) {
+        const size_t i = static_cast<size_t>(r) * frame.width + c;
+        if (!mask[i]) continue;
+        ++total;
+        if (std::abs(p.height(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2])) < params.plane_distance)
+          ++in;
+      }
+    return std::pair<size_t, size_t>{in, total};
+  };
+  std::optional<Plane> plane;
+  if (prior) {
+    auto [in, total] = sample_fit(*prior);
+    if (total > 0 && in >= (params.min_plane_fraction + 0.1) * total) {
+      plane = *prior;
+      out.plane_inliers = in;
+    }
+  }
+  if (!plane) plane = fit_plane(frame, mask, params, &out.plane_inliers);
+  if (!plane)
+    throw std::runtime_error(frame.name + ": no plane found (RANSAC found no plane holding " +
+                             std::to_string(static_cast<int>(params.min_plane_fraction * 100)) +
+                             "% of the points; is the table in view? see --plane-distance)");
+  out.plane = *plane;
+  const Vec3 nrm = plane->normal;
+
+  // In-plane axes: u along the camera's x projected on the plane, v = n x u.
+  Vec3 u{1 - nrm.x * nrm.x, -nrm.x * nrm.y, -nrm.x * nrm.z};
+  double ul = std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
+  if (ul < 1e-6) u = {-nrm.y * nrm.x, 1 - nrm.y * nrm.y, -nrm.y * nrm.z}, ul = std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
+  u = {u.x / ul, u.y / ul, u.z / ul};
+  const Vec3 v{nrm.y * u.z - nrm.z * u.y, nrm.z * u.x - nrm.x * u.z, nrm.x * u.y - nrm.y * u.x};
+  auto pu = [&](const float* p) { return u.x * p[0] + u.y * p[1] + u.z * p[2]; };
+  auto pv = [&](const float* p) { return v.x * p[0] + v.y * p[1] + v.z * p[2]; };
+
+  // 3. Work area: the table's footprint on its own plane, from the sampled inliers.
+  double fu0 = -1e9, fu1 = 1e9, fv0 = -1e9, fv1 = 1e9;
+  {
+    std::vector<float> us, vs;
+    for (uint32_t r = 0; r < frame.height; r += stride)
+      for (uint32_t c = 0; c < frame.width; c += stride) {
+        const size_t i = static_cast<size_t>(r) * frame.width + c;
+        if (!mask[i]) continue;
+        const float* p = &xyz[3 * i];
+        if (std::abs(plane->height(p[0], p[1], p[2])) >= params.plane_distance) continue;
+        us.push_back(static_cast<float>(pu(p)));
+        vs.push_back(static_cast<float>(pv(p)));
+      }
+    if (params.auto_work_area && us.size() > 20) {
+      fu0 = percentile(us, 0.005) - params.work_area_margin;
+      fu1 = percentile(us, 0.995) + params.work_area_margin;
+      fv0 = percentile(vs, 0.005) - params.work_area_margin;
+      fv1 = percentile(vs, 0.995) + params.work_area_margin;
+    }
+    out.footprint = {fu0, fu1, fv0, fv1};
+  }
+
+  // 4. Colour class of every point above the table (-1: none).
+  std::vector<int8_t> cls(n, -1);
+  std::vector<float> heights(n, 0.f);
+  for (size_t i = 0; i < n; ++i) {
+    if (!mask[i]) continue;
+    const float* p = &xyz[3 * i];
+    const double h = plane->height(p[0], p[1], p[2]);
+    if (h < params.min_height || h > params.max_height) continue;
+    const auto hsv = rgb_to_hsv(frame.rgb[3 * i], frame.rgb[3 * i + 1], frame.rgb[3 * i + 2]);
+    cls[i] = static_cast<int8_t>(colour_class(hsv[0], hsv[1], hsv[2], params));
+    heights[i] = static_cast<float>(h);
+  }
+
+  // 5. Connected components per colour: grid neighbours (and neighbours two pixels away,
+  // which bridges single missing returns) closer than the cluster tolerance in 3-D.
+  const float tol2 = static_cast<float>(params.cluster_tolerance * params.cluster_tolerance);
+  const int W = static_cast<int>(frame.width), H = static_cast<int>(frame.height);
+  UnionFind uf(n);
+  static const int offsets[][2] = {{1, 0}, {0, 1}, {1, 1}, {-1, 1}, {2, 0}, {0, 2}};
+  for (int r = 0; r < H; ++r)
+    for (int c = 0; c < W; ++c) {
+      const int i = r * W + c;
+      if (cls[i] < 0) continue;
+      for (const auto& o : offsets) {
+        const int cc = c + o[0], rr = r + o[1];
+        if (cc < 0 || cc >= W || rr >= H) continue;
+        const int j = rr * W + cc;
+        if (cls[j] != cls[i]) continue;
+        if (dist2(&xyz[3 * i], &xyz[3 * j]) < tol2) uf.unite(i, j);
+      }
+    }
+  std::vector<int> comp_of(n, -1);
+  std::vector<Component> comps;
+  for (int i = 0; i < static_cast<int>(n); ++i) {
+    if (cls[i] < 0) continue;
+    const int root = uf.find(i);
+    if (comp_of[root] < 0) {
+      comp_of[root] = static_cast<int>(comps.size());
+      comps.push_back({cls[i], {}});
+    }
+    comps[comp_of[root]].pixels.push_back(i);
+  }
+
+  // 6. Merge fragments of one colour that occlusion split in the image but touch in 3-D.
+  const int min_fragment = std::max(5, params.min_points / 4);
+  std::vector<int> big;
+  for (int k = 0; k < static_cast<int>(comps.size()); ++k)
+    if (static_cast<int>(comps[k].pixels.size()) >= min_fragment) big.push_back(k);
+  if (big.size() > 4 * static_cast<size_t>(params.max_objects) + 64)
+    throw std::runtime_error(frame.name + ": " + std::to_string(big.size()) +
+                             " clusters above the table, more than makes sense for a game "
+                             "(see --max-objects, --min-points, --cluster-tolerance)");
+  std::vector<std::array<float, 6>> box(comps.size());
+  for (int k : big) {
+    std::array<float, 6> b{1e9f, 1e9f, 1e9f, -1e9f, -1e9f, -1e9f};
+    for (int i : comps[k].pixels)
+      for (int a = 0; a < 3; ++a) {
+        b[a] = std::min(b[a], xyz[3 * i + a]);
+        b[3 + a] = std::max(b[3 + a], xyz[3 * i + a]);
+      }
+    box[k] = b;
+  }
+  UnionFind merge(comps.size());
+  const float tol = static_cast<float>(params.cluster_tolerance);
+  for (size_t x = 0; x < big.size(); ++x)
+    for (size_t y = x + 1; y < big.size(); ++y) {
+      const int a = big[x], b = big[y];
+      if (comps[a].cls != comps[b].cls) continue;
+      bool overlap = true;
+      for (int d = 0; d < 3; ++d)
+        if (box[a][d] > box[b][3 + d] + tol || box[b][d] > box[a][3 + d] + tol) overlap = false;
+      if (!overlap) continue;
+      if (min_distance(frame, comps[a].pixels, comps[b].pixels) < 1.5 * params.cluster_tolerance)
+        merge.unite(a, b);
+    }
+  // Border lengths between the groups of one colour found so far: the grid neighbours
+  // (closer than the tolerance) across each pair. A textured object splits into interleaved
+  // groups of several colours with long borders; pieces of different colours touch along a
+  // short edge only. The same counts tell which clusters touch the hand.
+  std::vector<int> root_of(comps.size(), -1);
+  std::vector<size_t> group_size(comps.size(), 0);
+  for (int k : big) {
+    root_of[k] = merge.find(k);
+    group_size[root_of[k]] += comps[k].pixels.size();
+  }
+  std::unordered_map<uint64_t, int> border;
+  for (int r = 0; r < H; ++r)
+    for (int c = 0; c < W; ++c) {
+      const int i = r * W + c;
+      if (cls[i] < 0) continue;
+      const int ra = root_of[comp_of[uf.find(i)]];
+      if (ra < 0) continue;
+      for (int k = 0; k < 2; ++k) {
+        const int cc = c + (k == 0), rr = r + (k == 1);
+        if (cc >= W || rr >= H) continue;
+        const int j = rr * W + cc;
+        if (cls[j] < 0 || cls[j] == cls[i]) continue;
+        const int rb = root_of[comp_of[uf.find(j)]];
+        if (rb < 0 || rb == ra || dist2(&xyz[3 * i], &xyz[3 * j]) >= tol2) continue;
+        ++border[(uint64_t(std::min(ra, rb)) << 32) | uint64_t(std::max(ra, rb))];
+      }
+    }
+  if (params.mixed_colour_border > 0)
+    for (const auto& [key, count] : border) {
+      const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
+      if (count >= params.mixed_colour_border * std::min(group_size[a], group_size[b])) merge.unite(a, b);
+    }
+  std::vector<std::vector<int>> groups(comps.size());
+  for (int k : big) groups[merge.find(k)].push_back(k);
+
+  // 7. Objects and their attributes.
+  std::vector<Object> found;
+  std::vector<int> found_root;
+  std::vector<char> hand;
+  for (int root : big) {
+    if (groups[root].empty()) continue;
+    std::vector<int> px;
+    for (int k : groups[root]) px.insert(px.end(), comps[k].pixels.begin(), comps[k].pixels.end());
+    if (static_cast<int>(px.size()) < params.min_points) continue;
+    std::sort(px.begin(), px.end());
+    Object o;
+    int largest = groups[root].front();
+    for (int k : groups[root])
+      if (comps[k].pixels.size() > comps[largest].pixels.size()) largest = k;
+    o.colour_class = comps[largest].cls;
+    o.points = static_cast<int>(px.size());
+    o.pixel_box = {W, H, -1, -1};
+    double sx = 0, sy = 0, sz = 0, sr = 0, sg = 0, sb = 0;
+    o.bbox_min = {1e9, 1e9, 1e9};
+    o.bbox_max = {-1e9, -1e9, -1e9};
+    std::vector<float> hs, us, vs;
+    hs.reserve(px.size());
+    o.xyz.reserve(3 * px.size());
+    for (int i : px) {
+      const float* p = &xyz[3 * i];
+      sx += p[0], sy += p[1], sz += p[2];
+      sr += frame.rgb[3 * i], sg += frame.rgb[3 * i + 1], sb += frame.rgb[3 * i + 2];
+      o.bbox_min = {std::min(o.bbox_min.x, double(p[0])), std::min(o.bbox_min.y, double(p[1])),
+                    std::min(o.bbox_min.z, double(p[2]))};
+      o.bbox_max = {std::max(o.bbox_max.x, double(p[0])), std::max(o.bbox_max.y, double(p[1])),
+                    std::max(o.bbox_max.z, double(p[2]))};
+      hs.push_back(heights[i]);
+      us.push_back(static_cast<float>(pu(p)));
+      vs.push_back(static_cast<float>(pv(p)));
+      o.xyz.insert(o.xyz.end(), p, p + 3);
+      const int r = i / W, c = i % W;
+      o.pixel_box = {std::min(o.pixel_box[0], c), std::min(o.pixel_box[1], r),
+                     std::max(o.pixel_box[2], c), std::max(o.pixel_box[3], r)};
+    }
+    const double m = static_cast<double>(px.size());
+    o.centroid = {sx / m, sy / m, sz / m};
+    o.mean_rgb = {sr / m, sg / m, sb / m};
+    o.mean_hsv = rgb_to_hsv(o.mean_rgb[0], o.mean_rgb[1], o.mean_rgb[2]);
+    o.colour = colour_names()[colour_class(o.mean_hsv[0], o.mean_hsv[1], o.mean_hsv[2], params)];
+    o.bottom = percentile(hs, 0.02);
+    o.top = percentile(hs, 0.98);
+    const double u0 = percentile(us, 0.02), u1 = percentile(us, 0.98);
+    const double v0 = percentile(vs, 0.02), v1 = percentile(vs, 0.98);
+    o.plane_u = 0.5 * (u0 + u1);
+    o.plane_v = 0.5 * (v0 + v1);
+    o.extent = std::max(u1 - u0, v1 - v0);
+    o.plane_box = {u0, u1, v0, v1};
+    o.foot = {o.plane_u * u.x + o.plane_v * v.x - plane->d * nrm.x,
+              o.plane_u * u.y + o.plane_v * v.y - plane->d * nrm.y,
+              o.plane_u * u.z + o.plane_v * v.z - plane->d * nrm.z};
+    const bool at_border = o.pixel_box[0] < params.border_margin ||
+                           o.pixel_box[1] < params.border_margin ||
+                           o.pixel_box[2] >= W - params.border_margin ||
+                           o.pixel_box[3] >= H - params.border_margin;
+    // The hand or arm reaches in from outside the view.
+    hand.push_back(params.remove_hand && at_border && o.points >= params.hand_min_points);
+    found_root.push_back(merge.find(root));
+    found.push_back(std::move(o));
+  }
+  // A skin-coloured cluster touching the arm (a palm beyond a sleeve) is the hand too.
+  if (params.remove_hand) {
+    std::unordered_map<int, int> index_of;
+    for (size_t i = 0; i < found.size(); ++i) index_of[found_root[i]] = static_cast<int>(i);
+    auto skin = [](const Object& o) {
+      const auto& h = o.mean_hsv;
+      return h[0] >= 5 && h[0] <= 45 && h[1] >= 0.15 && h[1] <= 0.6 && h[2] >= 0.35;
+    };
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (const auto& [key, count] : border) {
+        if (count < 3) continue;
+        const auto ia = index_of.find(merge.find(static_cast<int>(key >> 32)));
+        const auto ib = index_of.find(merge.find(static_cast<int>(key & 0xffffffffu)));
+        if (ia == index_of.end() || ib == index_of.end() || ia->second == ib->second) continue;
+        for (auto [x, y] : {std::pair{ia->second, ib->second}, std::pair{ib->second, ia->second}})
+          if (hand[x] && !hand[y] && skin(found[y])) hand[y] = 1, changed = true;
+      }
+    }
+  }
+  for (size_t i = 0; i < found.size(); ++i) {
+    Object& o = found[i];
+    if (hand[i]) {
+      ++out.hand_clusters;
+      continue;
+    }
+    // The work area applies to whole clusters, so an object over the table's edge stays
+    // whole and an arm reaching over it still touches the image border above.
+    if (o.plane_u < fu0 || o.plane_u > fu1 || o.plane_v < fv0 || o.plane_v > fv1) continue;
+    if (o.extent > params.surface_min_extent && o.top < params.surface_max_height)
+      o.kind = Object::Kind::Surface;
+    out.objects.push_back(std::move(o));
+  }
+  const auto pieces = std::count_if(out.objects.begin(), out.objects.end(),
+                                    [](const Object& o) { return o.kind == Object::Kind::Piece; });
+  if (pieces > params.max_objects)
+    throw std::runtime_error(frame.name + ": " + std::to_string(pieces) +
+                             " objects on the table, more than --max-objects " +
+                             std::to_string(params.max_objects));
+  return out;
+}
+
+}  // namespace onlooker::vision

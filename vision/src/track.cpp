@@ -1,0 +1,196 @@
+// Tracking: OctoMap voxel keys as the occupancy of an object, IoU of key sets as the
+// affinity (thesis Fig. 2.7), our own Kuhn-Munkres assignment, and a per-axis
+// constant-velocity Kalman filter that predicts hidden or lifted pieces.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include <octomap/OcTree.h>
+
+#include "onlooker/vision/track.hpp"
+
+namespace onlooker::vision {
+
+std::vector<int> hungarian(const std::vector<double>& cost_in, int rows, int cols, double forbidden) {
+  std::vector<int> result(rows, -1);
+  if (rows == 0 || cols == 0) return result;
+  // Square the problem; forbidden and padding cells get a cost larger than any real sum.
+  const int n = std::max(rows, cols);
+  double finite_max = 0;
+  for (double c : cost_in)
+    if (c < forbidden && std::isfinite(c)) finite_max = std::max(finite_max, std::abs(c));
+  const double big = (finite_max + 1) * (n + 1) * 4;
+  auto cost = [&](int r, int c) -> double {
+    if (r >= rows || c >= cols) return big / 2;
+    const double v = cost_in[static_cast<size_t>(r) * cols + c];
+    return (v >= forbidden || !std::isfinite(v)) ? big : v;
+  };
+  // Shortest augmenting paths with row/column potentials; 1-based with a virtual column 0.
+  std::vector<double> pu(n + 1, 0), pv(n + 1, 0);
+  std::vector<int> match(n + 1, 0), way(n + 1, 0);
+  for (int r = 1; r <= n; ++r) {
+    match[0] = r;
+    int c0 = 0;
+    std::vector<double> minv(n + 1, std::numeric_limits<double>::infinity());
+    std::vector<char> used(n + 1, 0);
+    do {
+      used[c0] = 1;
+      const int r0 = match[c0];
+      double delta = std::numeric_limits<double>::infinity();
+      int c1 = 0;
+      for (int c = 1; c <= n; ++c) {
+        if (used[c]) continue;
+        const double cur = cost(r0 - 1, c - 1) - pu[r0] - pv[c];
+        if (cur < minv[c]) minv[c] = cur, way[c] = c0;
+        if (minv[c] < delta) delta = minv[c], c1 = c;
+      }
+      for (int c = 0; c <= n; ++c) {
+        if (used[c]) pu[match[c]] += delta, pv[c] -= delta;
+        else minv[c] -= delta;
+      }
+      c0 = c1;
+    } while (match[c0] != 0);
+    do {
+      const int c1 = way[c0];
+      match[c0] = match[c1];
+      c0 = c1;
+    } while (c0);
+  }
+  for (int c = 1; c <= n; ++c) {
+    const int r = match[c] - 1, col = c - 1;
+    if (r < 0 || r >= rows || col >= cols) continue;
+    const double v = cost_in[static_cast<size_t>(r) * cols + col];
+    if (v < forbidden && std::isfinite(v)) result[r] = col;
+  }
+  return result;
+}
+
+std::vector<uint64_t> voxel_keys(const std::vector<float>& xyz, double resolution) {
+  thread_local std::unique_ptr<octomap::OcTree> tree;
+  if (!tree || tree->getResolution() != resolution) tree = std::make_unique<octomap::OcTree>(resolution);
+  std::vector<uint64_t> keys;
+  keys.reserve(xyz.size() / 3);
+  octomap::OcTreeKey k;
+  for (size_t i = 0; i + 2 < xyz.size(); i += 3) {
+    if (!tree->coordToKeyChecked(octomap::point3d(xyz[i], xyz[i + 1], xyz[i + 2]), k)) continue;
+    keys.push_back(uint64_t(k[0]) | (uint64_t(k[1]) << 16) | (uint64_t(k[2]) << 32));
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  return keys;
+}
+
+double voxel_iou(const std::vector<uint64_t>& a, const std::vector<uint64_t>& b) {
+  if (a.empty() || b.empty()) return 0;
+  size_t i = 0, j = 0, common = 0;
+  while (i < a.size() && j < b.size()) {
+    if (a[i] == b[j]) ++common, ++i, ++j;
+    else if (a[i] < b[j]) ++i;
+    else ++j;
+  }
+  return double(common) / double(a.size() + b.size() - common);
+}
+
+bool voxels_touch(const std::vector<uint64_t>& a, const std::vector<uint64_t>& b) {
+  const auto& small = a.size() < b.size() ? a : b;
+  const auto& large = a.size() < b.size() ? b : a;
+  for (uint64_t key : small) {
+    const int64_t k0 = key & 0xffff, k1 = (key >> 16) & 0xffff, k2 = (key >> 32) & 0xffff;
+    for (int d0 = -1; d0 <= 1; ++d0)
+      for (int d1 = -1; d1 <= 1; ++d1)
+        for (int d2 = -1; d2 <= 1; ++d2) {
+          const uint64_t q = uint64_t(k0 + d0) | (uint64_t(k1 + d1) << 16) | (uint64_t(k2 + d2) << 32);
+          if (std::binary_search(large.begin(), large.end(), q)) return true;
+        }
+  }
+  return false;
+}
+
+void Tracker::predict(State& s) const {
+  const double q = params_.process_noise * params_.process_noise;
+  for (int a = 0; a < 3; ++a) {
+    s.x[a] += s.v[a];
+    auto& P = s.P[a];
+    // P = F P F^T + Q with F = [1 1; 0 1], Q from a random acceleration per frame.
+    const double p00 = P[0][0] + P[0][1] + P[1][0] + P[1][1] + q / 4;
+    const double p01 = P[0][1] + P[1][1] + q / 2;
+    const double p11 = P[1][1] + q;
+    P[0][0] = p00, P[0][1] = P[1][0] = p01, P[1][1] = p11;
+  }
+}
+
+void Tracker::correct(State& s, const Vec3& z) const {
+  const double r = params_.measurement_noise * params_.measurement_noise;
+  const double zz[3] = {z.x, z.y, z.z};
+  for (int a = 0; a < 3; ++a) {
+    auto& P = s.P[a];
+    const double sden = P[0][0] + r;
+    const double k0 = P[0][0] / sden, k1 = P[1][0] / sden;
+    const double innov = zz[a] - s.x[a];
+    s.x[a] += k0 * innov;
+    s.v[a] += k1 * innov;
+    const double p00 = (1 - k0) * P[0][0], p01 = (1 - k0) * P[0][1];
+    const double p11 = P[1][1] - k1 * P[0][1];
+    P[0][0] = p00, P[0][1] = P[1][0] = p01, P[1][1] = p11;
+  }
+}
+
+void Tracker::step(const std::vector<Object>& objects, const std::vector<std::vector<uint64_t>>& keys) {
+  const int T = static_cast<int>(tracks_.size()), D = static_cast<int>(objects.size());
+  for (auto& s : states_) {
+    if (s.missed > 0)
+      for (double& v : s.v) v *= 0.7;  // hidden pieces slow down rather than fly away
+    predict(s);
+  }
+  const double forbidden = 1e9;
+  std::vector<double> cost(static_cast<size_t>(T) * D, forbidden);
+  for (int t = 0; t < T; ++t)
+    for (int d = 0; d < D; ++d) {
+      if (objects[d].colour_class != tracks_[t].colour_class) continue;
+      const State& s = states_[t];
+      const double iou = voxel_iou(s.keys, keys[d]);
+      if (iou >= params_.min_overlap) {
+        cost[static_cast<size_t>(t) * D + d] = 1.0 - iou;
+        continue;
+      }
+      const Vec3& c = objects[d].centroid;
+      const double dist = std::sqrt((s.x[0] - c.x) * (s.x[0] - c.x) + (s.x[1] - c.y) * (s.x[1] - c.y) +
+                                    (s.x[2] - c.z) * (s.x[2] - c.z));
+      const double g = s.missed > 0 ? params_.reacquire_gate : params_.gate;
+      if (dist < g) cost[static_cast<size_t>(t) * D + d] = 1.0 + dist / g;
+    }
+  const std::vector<int> assign = hungarian(cost, T, D, forbidden);
+  std::vector<char> taken(D, 0);
+  for (int t = 0; t < T; ++t) {
+    tracks_[t].obs.push_back(assign[t]);
+    State& s = states_[t];
+    if (assign[t] < 0) {
+      ++s.missed;
+      continue;
+    }
+    taken[assign[t]] = 1;
+    correct(s, objects[assign[t]].centroid);
+    s.keys = keys[assign[t]];
+    s.missed = 0;
+    ++tracks_[t].frames_seen;
+  }
+  for (int d = 0; d < D; ++d) {
+    if (taken[d]) continue;
+    Track t;
+    t.id = static_cast<int>(tracks_.size());
+    t.colour_class = objects[d].colour_class;
+    t.obs.assign(frames_, -1);
+    t.obs.push_back(d);
+    t.frames_seen = 1;
+    tracks_.push_back(std::move(t));
+    State s;
+    const Vec3& c = objects[d].centroid;
+    s.x[0] = c.x, s.x[1] = c.y, s.x[2] = c.z;
+    for (auto& P : s.P) P[0][0] = params_.measurement_noise * params_.measurement_noise, P[1][1] = 1e-4;
+    s.keys = keys[d];
+    states_.push_back(std::move(s));
+  }
+  ++frames_;
+}
+
+}  // namespace onlooker::vision
