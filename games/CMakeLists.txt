@@ -1,4 +1,5 @@
 # games/: game models, solvers, the synthetic RGB-D recorder and the `games` CLI.
+# Links onlooker_logic (learned theories are checked and played with the engine).
 # The library writes PCL's binary_compressed PCD format itself (src/pcd_writer.cpp with its
 # own LZF coder), so neither it nor the `games` binary links PCL (and `games` starts fast);
 # PCL is found for the tests, which read every frame back with PCL's own reader.
@@ -9,7 +10,7 @@ add_library(onlooker_games STATIC ${ONLOOKER_GAMES_SOURCES})
 target_include_directories(onlooker_games PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(onlooker_games
-  PUBLIC Threads::Threads
+  PUBLIC onlooker_logic Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json onlooker_warnings)
 set(ONLOOKER_PCL_INCLUDES ${PCL_INCLUDE_DIRS})
 list(REMOVE_ITEM ONLOOKER_PCL_INCLUDES /usr/include)
