@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# The Onlooker demo: watch a game being played, learn its rules, then play it with them.
+#
+#   scripts/demo.sh            4-disk Towers of Hanoi
+#   scripts/demo.sh peg        peg solitaire 2+2     (also: coloured-hanoi, chess, hanoi)
+#   scripts/demo.sh --no-build GAME   use the binaries already in $ONLOOKER_BUILD (default build/)
+#
+# Steps: build (scripts/build.sh, which installs what is missing) -> `games render` (a
+# synthetic RGB-D recording with a hand and Kinect-like noise) -> `vision extract` -> `ilp
+# learn` (the rules with their statistics) -> `games check` (the rules against the true
+# ones) -> `games play` (the puzzle solved with the learned rules only). Everything it writes
+# goes to $DEMO_DIR (default: a fresh temporary folder). Frame size and pace: $DEMO_RENDER.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${ONLOOKER_BUILD:-$root/build}
+do_build=1
+game=hanoi
+for a in "$@"; do
+  case $a in
+    --no-build) do_build=0 ;;
+    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    hanoi|peg|coloured-hanoi|chess) game=$a ;;
+    *) echo "demo.sh: unknown game or option '$a' (hanoi, peg, coloured-hanoi, chess, --no-build)" >&2; exit 1 ;;
+  esac
+done
+case $game in
+  hanoi) opts="--disks 4"; moves="" ;;
+  peg) opts="--pegs 2"; moves="" ;;
+  coloured-hanoi) opts="--disks 4"; moves="" ;;
+  chess) opts="--board 5"; moves="--moves random:40" ;;
+esac
+render=${DEMO_RENDER:---width 320 --height 240 --pace 2}
+
+step() { printf '\n\033[1m== %s\033[0m\n' "$*"; }
+t_start=$(date +%s.%N)
+elapsed() { awk -v a="$t_start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f s", b - a }'; }
+
+if [ $do_build = 1 ]; then
+  step "building (scripts/build.sh; the first time this takes a while, and is not demo time)"
+  ONLOOKER_BUILD=$build bash "$root/scripts/build.sh"
+  t_start=$(date +%s.%N)
+fi
+games=$build/games/games vision=$build/vision/vision ilp=$build/logic/ilp
+for b in "$games" "$vision" "$ilp"; do
+  [ -x "$b" ] || { echo "demo.sh: $b is missing; run scripts/build.sh (or drop --no-build)" >&2; exit 1; }
+done
+out=${DEMO_DIR:-$(mktemp -d "${TMPDIR:-/tmp}/onlooker-demo.XXXXXX")}
+mkdir -p "$out"
+kb=$root/kb/games.pl
+
+step "1/5 recording $game ($opts) as RGB-D frames with a hand and sensor noise -> $out/rec"
+# shellcheck disable=SC2086
+"$games" render "$game" $opts $moves $render --out "$out/rec" --force
+step "2/5 watching: vision extract -> $out/obs   [$(elapsed)]"
+"$vision" extract "$out/rec" -o "$out/obs" --force
+step "3/5 learning the rules: ilp learn   [$(elapsed)]"
+"$ilp" learn "$kb" "$out/obs/clauses.json" -o "$out/theory.pl"
+cat "$out/theory.pl"
+step "4/5 checking the learned rules against the true ones: games check   [$(elapsed)]"
+# shellcheck disable=SC2086
+"$games" check "$game" "$out/theory.pl" $opts --obs "$out/obs" --kb "$kb" --show 5 || true
+step "5/5 playing with the learned rules only: games play   [$(elapsed)]"
+set +e
+# shellcheck disable=SC2086
+"$games" play "$game" "$out/theory.pl" $opts --obs "$out/obs" --kb "$kb"
+rc=$?
+set -e
+step "done in $(elapsed); everything is in $out"
+[ $rc = 0 ] || [ "$game" = chess ] || exit $rc

@@ -1,0 +1,66 @@
+# The end-to-end suite (ctest -L e2e): every game rendered with the hand and sensor noise,
+# seen by `vision extract`, learned by `ilp learn`, the theory compared with the expected
+# one, checked by `games check` (precision and recall 1.0) and played by `games play`.
+# Frames are 320x240 at 3x human pace to stay inside CI's budget; bench/bench_pipeline
+# runs the full-size pipeline. docs/e2e.md describes the cases and their figures.
+# The theory commands of onlooker_games (src/theory_*.cpp, src/gdl.cpp) run learned rules in
+# the Prolog engine. (This belongs in games/CMakeLists.txt; kept here until it moves there.)
+if(TARGET onlooker_games)
+  target_link_libraries(onlooker_games PRIVATE onlooker_logic)
+endif()
+
+if(NOT (TARGET games AND TARGET ilp AND TARGET vision AND TARGET onlooker_logic))
+  message(STATUS "e2e suite: needs the games, vision and ilp binaries; not added")
+  return()
+endif()
+
+add_executable(theory_equal theory_equal.cpp)
+target_link_libraries(theory_equal PRIVATE onlooker_logic onlooker_warnings)
+
+set(E2E_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(E2E_RENDER "--width 320 --height 240 --pace 3 --seed 1")
+set(E2E_ENV
+  GAMES=$<TARGET_FILE:games> VISION=$<TARGET_FILE:vision> ILP=$<TARGET_FILE:ilp>
+  THEORY_EQUAL=$<TARGET_FILE:theory_equal> SRC=${PROJECT_SOURCE_DIR} WORK=${E2E_WORK})
+set(E2E_EXPECTED ${CMAKE_CURRENT_SOURCE_DIR}/expected)
+
+# name | game | game options | expected theory | puzzle or free play | extra render options
+set(E2E_CASES
+  "hanoi3|hanoi|--disks 3|hanoi.pl|puzzle|"
+  "hanoi4|hanoi|--disks 4|hanoi.pl|puzzle|"
+  "peg2|peg|--pegs 2|peg.pl|puzzle|"
+  "peg3|peg|--pegs 3|peg.pl|puzzle|"
+  "coloured-hanoi|coloured-hanoi|--disks 4|coloured_hanoi.pl|puzzle|"
+  "chess|chess|--board 5|chess.pl|free|--moves random:40")
+
+set(E2E_NAMES)
+foreach(spec ${E2E_CASES})
+  string(REPLACE "|" ";" f "${spec}")
+  list(GET f 0 name)
+  list(GET f 1 game)
+  list(GET f 2 gopts)
+  list(GET f 3 expected)
+  list(GET f 4 kind)
+  list(GET f 5 extra)
+  add_test(NAME e2e.${name}
+           COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV}
+                   bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh ${name} ${game} "${gopts}"
+                   ${E2E_EXPECTED}/${expected} ${kind} "${E2E_RENDER} ${extra}")
+  list(APPEND E2E_NAMES e2e.${name})
+endforeach()
+
+# One move seen wrongly: the noise setting still yields the Hanoi rules and reports the
+# injected example as uncovered.
+add_test(NAME e2e.tracking-error
+         COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV}
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh --tracking-error tracking-error hanoi
+                 "--disks 3" ${E2E_EXPECTED}/hanoi.pl "${E2E_RENDER}")
+list(APPEND E2E_NAMES e2e.tracking-error)
+
+set_tests_properties(${E2E_NAMES} PROPERTIES LABELS e2e TIMEOUT 900
+                     FAIL_REGULAR_EXPRESSION "E2E FAIL")
+
+# The figures table of every case that ran (docs/e2e.md quotes it).
+add_test(NAME e2e.figures
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures.sh ${E2E_WORK})
+set_tests_properties(e2e.figures PROPERTIES LABELS e2e DEPENDS "${E2E_NAMES}")

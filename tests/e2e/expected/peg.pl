@@ -1,0 +1,6 @@
+% 1D peg solitaire (thesis §4.2): step or jump, direction by colour (blue moves up the
+% numbering of the places, red down).
+move(A,B,C) :- diff(B,C,-1), colour(A,blue).
+move(A,B,C) :- diff(B,C,-2), colour(A,blue).
+move(A,B,C) :- diff(B,C,1), colour(A,red).
+move(A,B,C) :- diff(B,C,2), colour(A,red).

@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# One end-to-end case: render a game (hand + sensor noise) -> vision extract -> ilp learn ->
+# the learned theory must be the expected one, `games check` must give precision and recall
+# 1.0, and `games play` must solve the puzzle (where the game is one). Prints a figures row.
+#
+#   run_case.sh NAME GAME "GAME OPTIONS" EXPECTED.pl puzzle|free "RENDER OPTIONS" ["LEARN OPTIONS"]
+#   run_case.sh --tracking-error NAME GAME "GAME OPTIONS" EXPECTED.pl "RENDER OPTIONS"
+#
+# Environment (set by tests/e2e/CMakeLists.txt): GAMES VISION ILP THEORY_EQUAL SRC WORK.
+# Every stage's output is kept in $WORK/NAME for a look after a failure.
+set -u -o pipefail
+
+tracking=0
+if [ "${1:-}" = "--tracking-error" ]; then
+  tracking=1
+  shift
+fi
+name=$1 game=$2 gopts=$3 expected=$4
+if [ $tracking = 1 ]; then kind=puzzle; ropts=$5; lopts=""; else kind=$5; ropts=$6; lopts=${7:-}; fi
+for v in GAMES VISION ILP THEORY_EQUAL SRC WORK; do
+  if [ -z "${!v:-}" ]; then echo "run_case.sh: $v is not set" >&2; exit 2; fi
+done
+dir=$WORK/$name
+rm -rf "$dir" && mkdir -p "$dir" || exit 2
+kb=$SRC/kb/games.pl
+
+now() { date +%s.%N; }
+secs() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
+fail() { echo "E2E FAIL [$name] $*"; exit 1; }
+# shellcheck disable=SC2086  # options are word lists on purpose
+stage() {  # stage LABEL LOG command...
+  local label=$1 log=$2
+  shift 2
+  if ! "$@" > "$log" 2>&1; then
+    echo "--- $label failed: $*"
+    tail -n 40 "$log"
+    fail "$label"
+  fi
+}
+
+t0=$(now)
+# shellcheck disable=SC2086
+stage render "$dir/render.log" "$GAMES" render "$game" $gopts $ropts --out "$dir/rec" --quiet
+t1=$(now)
+stage "vision extract" "$dir/extract.log" "$VISION" extract "$dir/rec" -o "$dir/obs"
+t2=$(now)
+summary=$(grep -E '^[0-9]+ frames' "$dir/extract.log" | tail -n 1)
+echo "vision: $summary"
+frames=$(echo "$summary" | sed -nE 's/^([0-9]+) frames.*/\1/p')
+states=$(echo "$summary" | sed -nE 's/.* ([0-9]+) states,.*/\1/p')
+places=$(echo "$summary" | sed -nE 's/.*board with ([0-9]+ x [0-9]+) places.*/\1/p')
+
+learn_in=$dir/obs/clauses.json
+if [ $tracking = 1 ]; then
+  # Inject one tracking error: the largest disk seen resting on the smallest one.
+  big=$(grep -E '^size\(' "$dir/obs/clauses.pl" | sed -E 's/^size\(([^,]+),([0-9]+)\)\./\2 \1/' | sort -n | tail -n 1 | cut -d' ' -f2)
+  small=$(grep -E '^size\(' "$dir/obs/clauses.pl" | sed -E 's/^size\(([^,]+),([0-9]+)\)\./\2 \1/' | sort -n | head -n 1 | cut -d' ' -f2)
+  [ -n "$big" ] && [ -n "$small" ] || fail "no size/2 facts in $dir/obs/clauses.pl to build the wrong example from"
+  wrong="on($big,$small)."
+  cp "$dir/obs/clauses.pl" "$dir/obs_wrong.pl" && echo "$wrong" >> "$dir/obs_wrong.pl"
+  echo "injected tracking error: $wrong"
+  learn_in=$dir/obs_wrong.pl
+  # The noise setting for learning from positives alone: a clause must explain two
+  # observations, so one wrong observation cannot earn a rule of its own.
+  lopts="--set minpos=2"
+fi
+# shellcheck disable=SC2086
+stage "ilp learn" "$dir/learn.log" "$ILP" learn "$kb" "$learn_in" $lopts -o "$dir/theory.pl"
+t3=$(now)
+echo "learned:"
+grep -v '^%' "$dir/theory.pl" | sed 's/^/  /'
+rules=$(grep -vc '^%' "$dir/theory.pl")
+stage "theory_equal" "$dir/equal.log" "$THEORY_EQUAL" "$dir/theory.pl" "$expected"
+if [ $tracking = 1 ]; then
+  uncovered=$(sed -n '/uncovered positives/,$p' "$dir/theory.pl" "$dir/learn.log" | grep -F "%   $wrong" | head -n 1)
+  [ -n "$uncovered" ] || fail "the injected example $wrong is not reported uncovered"
+  echo "reported uncovered: ${uncovered#%   }"
+fi
+
+# shellcheck disable=SC2086
+stage "games check" "$dir/check.log" "$GAMES" check "$game" "$dir/theory.pl" $gopts --obs "$dir/obs" --kb "$kb" \
+  --min-precision 1 --min-recall 1
+t4=$(now)
+prec=$(sed -nE 's/^precision +([0-9.]+)/\1/p' "$dir/check.log")
+rec=$(sed -nE 's/^recall +([0-9.]+)/\1/p' "$dir/check.log")
+cands=$(sed -nE 's/^candidates +([0-9]+) .*/\1/p' "$dir/check.log")
+echo "check: precision $prec recall $rec over $cands candidate moves"
+
+solution="-"
+if [ "$kind" = puzzle ]; then
+  # shellcheck disable=SC2086
+  stage "games play" "$dir/play.log" "$GAMES" play "$game" "$dir/theory.pl" $gopts --obs "$dir/obs" --kb "$kb"
+  solution=$(grep -cE '^[0-9]+\. ' "$dir/play.log")
+  echo "play: $(grep -E '^% solved' "$dir/play.log")"
+fi
+t5=$(now)
+
+row="| $name | $frames | $states | $places | $rules | $prec / $rec | $solution | $(secs "$t0" "$t1") | $(secs "$t1" "$t2") | $(secs "$t2" "$t3") | $(secs "$t3" "$t5") |"
+echo "$row" > "$dir/figures.md"
+echo "figures: $row"
+echo "E2E PASS [$name]"

@@ -1,0 +1,124 @@
+// theory_equal: the end-to-end suite's assertion that a learned theory is a given one.
+// Usage: theory_equal LEARNED.pl EXPECTED.pl — exit 0 when both hold the same clauses, up to
+// the naming of variables, the order of body literals and the order of clauses; otherwise
+// prints the clauses each has that the other lacks and exits 1 (2 on unreadable input).
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "onlooker/logic/reader.hpp"
+#include "onlooker/logic/writer.hpp"
+
+namespace lg = onlooker::logic;
+using lg::ast::Arena;
+using lg::ast::Kind;
+using lg::ast::NodeId;
+
+namespace {
+
+// A term's text with every variable written as `V` (for ordering literals independently of
+// variable names) or by its rank of first appearance (for the final comparison).
+void text(const Arena& a, NodeId t, std::map<uint32_t, int>* ranks, std::string& out) {
+  const auto& n = a.node(t);
+  switch (n.kind) {
+    case Kind::Var:
+      if (!ranks) {
+        out += "V";
+      } else {
+        auto it = ranks->emplace(n.var, static_cast<int>(ranks->size())).first;
+        out += "V" + std::to_string(it->second);
+      }
+      return;
+    case Kind::Int: out += std::to_string(n.integer); return;
+    case Kind::Float: out += lg::format_float(n.real); return;
+    case Kind::Atom: out += lg::quote_atom_if_needed(lg::atom_name(n.atom)); return;
+    case Kind::Compound: break;
+  }
+  out += lg::quote_atom_if_needed(lg::atom_name(n.atom)) + "(";
+  for (uint32_t i = 0; i < n.arity; ++i) {
+    if (i) out += ",";
+    text(a, a.arg(t, i), ranks, out);
+  }
+  out += ")";
+}
+
+void conjuncts(const Arena& a, NodeId t, std::vector<NodeId>& out) {
+  if (a.is_compound(t, ",", 2)) {
+    conjuncts(a, a.arg(t, 0), out);
+    conjuncts(a, a.arg(t, 1), out);
+  } else {
+    out.push_back(t);
+  }
+}
+
+// Canonical text: head, then body literals sorted by their variable-blind text, variables
+// renamed by first appearance in that order.
+std::string canonical(const Arena& a, NodeId c) {
+  NodeId head = c;
+  std::vector<NodeId> body;
+  if (a.is_compound(c, ":-", 2)) {
+    head = a.arg(c, 0);
+    conjuncts(a, a.arg(c, 1), body);
+  }
+  std::stable_sort(body.begin(), body.end(), [&](NodeId x, NodeId y) {
+    std::string sx, sy;
+    text(a, x, nullptr, sx);
+    text(a, y, nullptr, sy);
+    return sx < sy;
+  });
+  std::map<uint32_t, int> ranks;
+  std::string out;
+  text(a, head, &ranks, out);
+  for (size_t i = 0; i < body.size(); ++i) {
+    out += i ? ", " : " :- ";
+    text(a, body[i], &ranks, out);
+  }
+  return out + ".";
+}
+
+bool load(const std::string& path, std::multiset<std::string>& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    std::cerr << "theory_equal: cannot read " << path << "\n";
+    return false;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  Arena a;
+  lg::OperatorTable ops;
+  lg::Diagnostics d;
+  const auto terms = lg::read_all(ss.str(), path, a, ops, d);
+  if (d.has_errors()) {
+    d.sort();
+    d.print(std::cerr);
+    return false;
+  }
+  for (const auto& t : terms)
+    if (!a.is_compound(t.term, ":-", 1)) out.insert(canonical(a, t.term));
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::cerr << "usage: theory_equal LEARNED.pl EXPECTED.pl\n";
+    return 2;
+  }
+  std::multiset<std::string> learned, expected;
+  if (!load(argv[1], learned) || !load(argv[2], expected)) return 2;
+  if (learned == expected) {
+    std::cout << "theory_equal: " << learned.size() << " clauses, as expected\n";
+    return 0;
+  }
+  for (const auto& c : learned)
+    if (!expected.count(c)) std::cout << "  learned, not expected: " << c << "\n";
+  for (const auto& c : expected)
+    if (!learned.count(c)) std::cout << "  expected, not learned: " << c << "\n";
+  return 1;
+}

@@ -1,0 +1,160 @@
+// Tests of using a learned theory: the thesis' rules as move generators checked against the
+// game models, play with them, the limits (theories that are not enough), bad input and GDL.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "onlooker/games/game.hpp"
+#include "onlooker/games/theory.hpp"
+
+using namespace onlooker::games;
+
+namespace {
+
+std::string kb() { return std::string(ONLOOKER_SOURCE_DIR) + "/kb/games.pl"; }
+
+// Writes `text` to a fresh file in the temporary folder and returns its path.
+std::string theory_file(const std::string& name, const std::string& text) {
+  const auto p = std::filesystem::temp_directory_path() / ("onlooker_test_theory_" + name + ".pl");
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+TheorySources sources(const std::string& path) {
+  TheorySources s;
+  s.theory_path = path;
+  s.kb_path = kb();
+  return s;
+}
+
+const char* kHanoi =
+    "on(A,B) :- greatersize(B,A).\n"
+    "fromto(A,B,C,D,E) :- top(C,B), top(C,E).\n";
+const char* kPeg =
+    "move(A,B,C) :- diff(B,C,-1), colour(A,blue).\n"
+    "move(A,B,C) :- diff(B,C,-2), colour(A,blue).\n"
+    "move(A,B,C) :- diff(B,C,1), colour(A,red).\n"
+    "move(A,B,C) :- diff(B,C,2), colour(A,red).\n";
+
+}  // namespace
+
+TEST_CASE("the thesis' Hanoi rules are the true legal-move relation and play optimally") {
+  for (int disks : {3, 4, 5}) {
+    GameOptions o;
+    o.disks = disks;
+    const auto g = make_game("hanoi", o);
+    LearnedRules rules(*g, sources(theory_file("hanoi", kHanoi)));
+    const CheckReport r = check_theory(*g, rules, {});
+    CHECK_FALSE(r.sampled);
+    CHECK(r.states == r.reachable);
+    CHECK(r.fp == 0);
+    CHECK(r.fn == 0);
+    CHECK(r.tp > 0);
+    CHECK(r.precision() == 1.0);
+    CHECK(r.recall() == 1.0);
+    const PlayReport p = play_with_theory(*g, rules);
+    CHECK(p.verified);
+    CHECK(p.moves.size() == (size_t(1) << disks) - 1);
+    CHECK(p.optimal == p.moves.size());
+  }
+}
+
+TEST_CASE("on/2 without the size test allows illegal moves, and check names them") {
+  const auto g = make_game("hanoi", {});
+  LearnedRules rules(*g, sources(theory_file("loose", "on(A,B) :- piece(A), piece(B).\n")));
+  const CheckReport r = check_theory(*g, rules, {});
+  CHECK(r.fp > 0);
+  CHECK(r.fn == 0);
+  CHECK(r.precision() < 1.0);
+  REQUIRE_FALSE(r.wrong.empty());
+  CHECK(r.wrong.front().theory_allows);
+  CHECK_FALSE(g->is_legal(r.wrong.front().state, r.wrong.front().move));
+  const PlayReport p = play_with_theory(*g, rules);
+  // A shortest path under the loose rules puts a larger disk on a smaller one.
+  CHECK(p.solved);
+  CHECK_FALSE(p.verified);
+  CHECK(p.verdict.find("not enough") != std::string::npos);
+}
+
+TEST_CASE("peg solitaire: the four thesis rules are exact; half of them are not enough") {
+  for (int pegs : {2, 3}) {
+    GameOptions o;
+    o.pegs = pegs;
+    const auto g = make_game("peg", o);
+    LearnedRules rules(*g, sources(theory_file("peg", kPeg)));
+    const CheckReport r = check_theory(*g, rules, {});
+    CHECK(r.precision() == 1.0);
+    CHECK(r.recall() == 1.0);
+    const PlayReport p = play_with_theory(*g, rules);
+    CHECK(p.verified);
+    CHECK(p.moves.size() == size_t(pegs * pegs + 2 * pegs));  // (n+1)^2 - 1
+  }
+  const auto g = make_game("peg", {});
+  LearnedRules blue_only(*g, sources(theory_file("blue", "move(A,B,C) :- diff(B,C,-1), colour(A,blue).\n"
+                                                         "move(A,B,C) :- diff(B,C,-2), colour(A,blue).\n")));
+  const CheckReport r = check_theory(*g, blue_only, {});
+  CHECK(r.precision() == 1.0);
+  CHECK(r.recall() < 1.0);
+  const PlayReport p = play_with_theory(*g, blue_only);
+  CHECK_FALSE(p.solved);
+  CHECK(p.verdict.find("not enough to play") != std::string::npos);
+}
+
+TEST_CASE("chess: the thesis' piece moves miss only the bishop's clear path") {
+  GameOptions o;
+  o.board = 4;
+  const auto g = make_game("chess", o);
+  LearnedRules rules(*g, sources(theory_file(
+                             "chess", "move(bishop,pos(A,B),pos(C,D)) :- xdiff(B,D,E), ydiff(A,C,E).\n"
+                                      "move(knight,pos(A,B),pos(C,D)) :- xdiff(B,D,1), ydiff(A,C,2).\n"
+                                      "move(knight,pos(A,B),pos(C,D)) :- xdiff(B,D,2), ydiff(A,C,1).\n")));
+  CheckOptions co;
+  co.max_candidates = 20000;
+  co.show = 1000;
+  const CheckReport r = check_theory(*g, rules, co);
+  CHECK(r.recall() == 1.0);
+  CHECK(r.fp > 0);
+  for (const WrongMove& w : r.wrong) {
+    CHECK(w.theory_allows);
+    CHECK(g->pieces()[w.move.piece].kind == "bishop");  // a blocked diagonal
+  }
+  const PlayReport p = play_with_theory(*g, rules);
+  CHECK_FALSE(p.solved);
+  CHECK(p.verdict.find("no goal") != std::string::npos);
+}
+
+TEST_CASE("bad theories are errors naming the file") {
+  const auto g = make_game("hanoi", {});
+  const std::string bad = theory_file("syntax", "on(A,B) :- greatersize(B,A.\n");
+  CHECK_THROWS_WITH_AS(LearnedRules(*g, sources(bad)), doctest::Contains((bad + ":1:").c_str()), GameError);
+  const std::string none = theory_file("none", "colour(a, red).\n");
+  CHECK_THROWS_WITH_AS(LearnedRules(*g, sources(none)), doctest::Contains("none of on/2"), GameError);
+  CHECK_THROWS_AS(LearnedRules(*g, sources("/nonexistent/theory.pl")), GameError);
+  TheorySources s = sources(theory_file("hanoi", kHanoi));
+  s.obs_dir = "/nonexistent/obs";
+  CHECK_THROWS_WITH_AS(LearnedRules(*g, s), doctest::Contains("/nonexistent/obs/clauses.json"), GameError);
+  // A theory that loops is stopped by the inference limit, as an error.
+  const std::string loop = theory_file("loop", "on(A,B) :- on(B,A).\n");
+  LearnedRules looping(*g, sources(loop));
+  CHECK_THROWS_AS(check_theory(*g, looping, {}), GameError);
+}
+
+TEST_CASE("GDL export: learned rules, ground background, legal and next") {
+  GameOptions o;
+  o.disks = 3;
+  const auto g = make_game("hanoi", o);
+  const std::string path = theory_file("hanoi", kHanoi);
+  LearnedRules rules(*g, sources(path));
+  const std::string gdl = theory_to_gdl(path, g.get(), &rules);
+  CHECK(gdl.find("(<= (on ?a ?b)\n    (greatersize ?b ?a))") != std::string::npos);
+  CHECK(gdl.find("(greatersize a b)") != std::string::npos);
+  CHECK(gdl.find("(greatersize b a)") == std::string::npos);
+  CHECK(gdl.find("(<= (legal player (move ?p ?f ?t))") != std::string::npos);
+  CHECK(gdl.find("(init (stack 1 (cons a (cons b (cons c nil)))))") != std::string::npos);
+  CHECK(gdl.find("(true (stack 3 (cons a (cons b (cons c nil)))))") != std::string::npos);
+  const std::string bare = theory_to_gdl(path, nullptr, nullptr);
+  CHECK(bare.find("greatersize/2") != std::string::npos);
+  CHECK(bare.find("(init") == std::string::npos);
+}
