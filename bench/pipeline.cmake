@@ -1,11 +1,6 @@
 # The full-size pipeline benchmark (included from bench/CMakeLists.txt): bench_pipeline runs
 # games render, vision extract, ilp learn, games check and games play on each game and prints
 # the time of every stage. Timings only, never pass/fail.
-if(TARGET onlooker_games)
-  # The theory commands in onlooker_games run the Prolog engine (also set in tests/e2e, for
-  # builds without benchmarks; belongs in games/CMakeLists.txt).
-  target_link_libraries(onlooker_games PRIVATE onlooker_logic)
-endif()
 if(TARGET games AND TARGET vision AND TARGET ilp)
   add_executable(bench_pipeline ${CMAKE_CURRENT_LIST_DIR}/bench_pipeline.cpp)
   target_link_libraries(bench_pipeline PRIVATE onlooker_warnings)

@@ -3,12 +3,6 @@
 # one, checked by `games check` (precision and recall 1.0) and played by `games play`.
 # Frames are 320x240 at 3x human pace to stay inside CI's budget; bench/bench_pipeline
 # runs the full-size pipeline. docs/e2e.md describes the cases and their figures.
-# The theory commands of onlooker_games (src/theory_*.cpp, src/gdl.cpp) run learned rules in
-# the Prolog engine. (This belongs in games/CMakeLists.txt; kept here until it moves there.)
-if(TARGET onlooker_games)
-  target_link_libraries(onlooker_games PRIVATE onlooker_logic)
-endif()
-
 if(NOT (TARGET games AND TARGET ilp AND TARGET vision AND TARGET onlooker_logic))
   message(STATUS "e2e suite: needs the games, vision and ilp binaries; not added")
   return()
