@@ -18,7 +18,7 @@ game=hanoi
 for a in "$@"; do
   case $a in
     --no-build) do_build=0 ;;
-    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     hanoi|peg|coloured-hanoi|chess) game=$a ;;
     *) echo "demo.sh: unknown game or option '$a' (hanoi, peg, coloured-hanoi, chess, --no-build)" >&2; exit 1 ;;
   esac

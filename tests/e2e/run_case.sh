@@ -7,7 +7,7 @@
 #   run_case.sh --tracking-error NAME GAME "GAME OPTIONS" EXPECTED.pl "RENDER OPTIONS"
 #
 # Environment (set by tests/e2e/CMakeLists.txt): GAMES VISION ILP THEORY_EQUAL SRC WORK.
-# Every stage's output is kept in $WORK/NAME for a look after a failure.
+# Every stage's output is kept in $WORK/NAME (the frames too when the case fails).
 set -u -o pipefail
 
 tracking=0
@@ -98,4 +98,5 @@ t5=$(now)
 row="| $name | $frames | $states | $places | $rules | $prec / $rec | $solution | $(secs "$t0" "$t1") | $(secs "$t1" "$t2") | $(secs "$t2" "$t3") | $(secs "$t3" "$t5") |"
 echo "$row" > "$dir/figures.md"
 echo "figures: $row"
+rm -rf "$dir/rec"  # the frames are the bulk (100+ MB); a failing case keeps them
 echo "E2E PASS [$name]"
