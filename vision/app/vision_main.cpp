@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
   ExtractOptions opt;
   std::vector<std::string> crops(3);
   std::string dir, out_dir, frames;
-  bool quiet = false, force = false;
+  bool quiet = false, force = false, verbose = false;
   auto* ex = app.add_subcommand("extract",
       "Segment every frame, track the pieces, find the game states and the board, and write\n"
       "OUT/clauses.json (for `ilp learn kb/games.pl OUT/clauses.json`), OUT/clauses.pl,\n"
@@ -100,6 +100,7 @@ int main(int argc, char** argv) {
   ex->add_flag("--force", force, "replace a non-empty output folder");
   ex->add_option("--frames", frames, "A:B use frames A (inclusive) to B (exclusive) in name order");
   ex->add_flag("-q,--quiet", quiet, "no progress bar or summary");
+  ex->add_flag("-v,--verbose", verbose, "print every track (colour, frames seen, resting, how far it moved)");
   ex->add_flag("--strict", opt.strict, "an unreadable frame is an error (default: skip it with a warning)");
   ex->add_option("-j,--threads", opt.threads, "threads segmenting frames")->capture_default_str();
   add_segment_flags(*ex, opt.segment, crops);
@@ -112,6 +113,8 @@ int main(int argc, char** argv) {
   ex->add_option("--move-distance", opt.scene.move_distance, "states: displacement that is a move, metres")->capture_default_str();
   ex->add_option("--stable-frames", opt.scene.stable_frames, "states: still resting frames in a row")->capture_default_str();
   ex->add_option("--min-track-frames", opt.scene.min_track_frames, "tracks seen in fewer frames are noise")->capture_default_str();
+  ex->add_option("--min-visible-share", opt.scene.min_visible_share,
+                 "a piece is seen in at least this share of the frames")->capture_default_str();
   ex->add_flag("--all-objects-are-pieces", opt.scene.all_objects_are_pieces,
                "every tracked object is a piece (default: only those that change place)");
   ex->add_option("--dimension-ratio", opt.board.dimension_ratio, "board: 2-D when s2/s1 exceeds this")->capture_default_str();
@@ -166,6 +169,8 @@ int main(int argc, char** argv) {
     check_output(out_dir, force);  // fail fast, before minutes of work
     const Extraction x = extract(dir, opt);
     write_output(x, out_dir, force);
+    if (verbose)
+      for (const auto& n : x.notes) std::fprintf(stderr, "%s\n", n.c_str());
     if (!quiet) {
       std::fprintf(stderr,
                    "%zu frames (%zu skipped), %zu pieces, %zu states, %zu moves, %d-D board with %zu x %zu "

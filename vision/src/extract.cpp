@@ -48,6 +48,8 @@ std::string piece_name(int i) {
 
 bool rests_on(const Object& a, const Object& b, const SceneParams& params) {
   if (!boxes_overlap(a.plane_box, b.plane_box, 0.0)) return false;
+  // The board's side faces reach down to the table: only its top counts.
+  if (b.kind == Object::Kind::Surface) return a.bottom <= b.top + params.on_tolerance;
   if (std::abs(a.bottom - b.top) > params.on_tolerance) return false;
   return a.bottom > b.bottom + 0.5 * params.on_tolerance;
 }
@@ -212,28 +214,54 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
     support[f].resize(r.objects.size());
   }
 
-  // 4. Pieces: established tracks that change place while resting.
+  // 4. Pieces: tracks seen in most frames (a duplicate or a passing fragment is not) that
+  // rest still for a while at two places more than --move-distance apart.
+  auto established = [&](const Track& t) {
+    return t.frames_seen >= opt.scene.min_track_frames &&
+           t.frames_seen >= opt.scene.min_visible_share * F;
+  };
+  auto still_runs = [&](int t) {
+    std::vector<const Object*> centres;  // one object per still, resting run
+    int start = -1;
+    for (int f = 0; f <= F; ++f) {
+      const Object* o = f < F ? obj(t, f) : nullptr;
+      const bool rest = o && support[f][tracks[t].obs[f]] &&
+                        (start < 0 || in_plane_distance(*o, *obj(t, start)) <= opt.scene.still_distance * 2);
+      if (rest && start < 0) start = f;
+      if (!rest && start >= 0) {
+        if (f - start >= opt.scene.stable_frames) centres.push_back(obj(t, (start + f - 1) / 2));
+        start = (o && support[f][tracks[t].obs[f]]) ? f : -1;
+      }
+    }
+    return centres;
+  };
   std::vector<int> piece_tracks;
   for (const auto& t : tracks) {
-    if (t.frames_seen < opt.scene.min_track_frames) continue;
+    if (!established(t)) continue;
     bool moved = opt.scene.all_objects_are_pieces;
-    const Object* first = nullptr;
-    for (int f = 0; f < F && !moved; ++f) {
-      const Object* o = obj(t.id, f);
-      if (!o || !support[f][t.obs[f]]) continue;
-      if (!first) first = o;
-      else if (in_plane_distance(*first, *o) > opt.scene.move_distance) moved = true;
-    }
-    if (!moved) {
-      // Moved relative to some later resting position, not only the first one.
-      std::vector<const Object*> rest;
-      for (int f = 0; f < F; ++f)
-        if (const Object* o = obj(t.id, f); o && support[f][t.obs[f]]) rest.push_back(o);
-      for (size_t i = 0; i < rest.size() && !moved; i += std::max<size_t>(1, rest.size() / 50))
-        for (size_t j = i + 1; j < rest.size() && !moved; j += std::max<size_t>(1, rest.size() / 50))
-          moved = in_plane_distance(*rest[i], *rest[j]) > opt.scene.move_distance;
-    }
+    const auto runs = still_runs(t.id);
+    for (size_t i = 0; i < runs.size() && !moved; ++i)
+      for (size_t j = i + 1; j < runs.size() && !moved; ++j)
+        moved = in_plane_distance(*runs[i], *runs[j]) > opt.scene.move_distance;
     if (moved) piece_tracks.push_back(t.id);
+  }
+  for (const auto& t : tracks) {
+    if (t.frames_seen < opt.scene.min_track_frames) continue;
+    double span = 0;
+    int resting = 0;
+    const Object* first = nullptr;
+    for (int f = 0; f < F; ++f)
+      if (const Object* o = obj(t.id, f); o && support[f][t.obs[f]]) {
+        ++resting;
+        if (!first) first = o;
+        span = std::max(span, in_plane_distance(*first, *o));
+      }
+    char line[200];
+    std::snprintf(line, sizeof line, "track %d %s: seen in %d frames, resting in %d, moved up to %.3f m%s",
+                  t.id, colour_names()[t.colour_class].c_str(), t.frames_seen, resting, span,
+                  std::find(piece_tracks.begin(), piece_tracks.end(), t.id) != piece_tracks.end()
+                      ? " (moves: a piece)" : "");
+    x.notes.push_back(line);
   }
 
   // Objects that never move are pieces too when a moved piece rests on them (the bottom
@@ -256,7 +284,7 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
     for (int p : piece_tracks) moved_dims.push_back(dims(p));
     const std::vector<int> moved = piece_tracks;
     for (const auto& t : tracks) {
-      if (t.frames_seen < opt.scene.min_track_frames) continue;
+      if (!established(t)) continue;
       if (std::find(moved.begin(), moved.end(), t.id) != moved.end()) continue;
       bool piece = false;
       const auto d = dims(t.id);

@@ -22,6 +22,7 @@ struct SceneParams {
   double move_distance = 0.03;     // in-plane displacement that counts as a move
   int stable_frames = 5;           // a state is this many still, resting frames in a row
   int min_track_frames = 5;        // tracks seen in fewer frames are noise
+  double min_visible_share = 0.5;  // a piece is seen in at least this share of the frames
   bool all_objects_are_pieces = false;  // else only objects that change place are pieces
 };
 
@@ -88,6 +89,7 @@ struct Extraction {
   std::vector<GameState> states;
   std::vector<Move> moves;
   Board board;
+  std::vector<std::string> notes;           // one line per established track (--verbose)
   double seconds_segment = 0, seconds_total = 0;
   logic::ClauseSet clauses;
 };
