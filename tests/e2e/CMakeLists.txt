@@ -22,7 +22,7 @@ set(E2E_EXPECTED ${CMAKE_CURRENT_SOURCE_DIR}/expected)
 set(E2E_CASES
   "hanoi3|hanoi|--disks 3|hanoi.pl|puzzle|"
   "hanoi4|hanoi|--disks 4|hanoi.pl|puzzle|"
-  "peg2|peg|--pegs 2|peg.pl|puzzle|"
+  "peg2|peg|--pegs 2|peg.pl|puzzle|--moves random:40"
   "peg3|peg|--pegs 3|peg.pl|puzzle|"
   "coloured-hanoi|coloured-hanoi|--disks 4|coloured_hanoi.pl|puzzle|"
   "chess|chess|--board 5|chess.pl|free|--moves random:40")

@@ -1,7 +1,10 @@
 // theory_equal: the end-to-end suite's assertion that a learned theory is a given one.
-// Usage: theory_equal LEARNED.pl EXPECTED.pl — exit 0 when both hold the same clauses, up to
-// the naming of variables, the order of body literals and the order of clauses; otherwise
-// prints the clauses each has that the other lacks and exits 1 (2 on unreadable input).
+// Usage: theory_equal LEARNED.pl EXPECTED.pl — exit 0 when, for every predicate EXPECTED
+// defines, both hold the same clauses, up to the naming of variables, the order of body
+// literals and the order of clauses; otherwise prints the clauses each has that the other
+// lacks and exits 1 (2 on unreadable input). Learned predicates EXPECTED does not define
+// (e.g. fromto/5 where the thesis learned only move/3) are listed, not compared: the suite
+// checks them through `games check`.
 #include <algorithm>
 #include <fstream>
 #include <iostream>
@@ -81,7 +84,9 @@ std::string canonical(const Arena& a, NodeId c) {
   return out + ".";
 }
 
-bool load(const std::string& path, std::multiset<std::string>& out) {
+using Clauses = std::map<std::string, std::multiset<std::string>>;  // per name/arity
+
+bool load(const std::string& path, Clauses& out) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     std::cerr << "theory_equal: cannot read " << path << "\n";
@@ -98,8 +103,12 @@ bool load(const std::string& path, std::multiset<std::string>& out) {
     d.print(std::cerr);
     return false;
   }
-  for (const auto& t : terms)
-    if (!a.is_compound(t.term, ":-", 1)) out.insert(canonical(a, t.term));
+  for (const auto& t : terms) {
+    if (a.is_compound(t.term, ":-", 1)) continue;
+    const NodeId h = a.is_compound(t.term, ":-", 2) ? a.arg(t.term, 0) : t.term;
+    const std::string key = std::string(lg::atom_name(a.name(h))) + "/" + std::to_string(a.node(h).arity);
+    out[key].insert(canonical(a, t.term));
+  }
   return true;
 }
 
@@ -110,15 +119,27 @@ int main(int argc, char** argv) {
     std::cerr << "usage: theory_equal LEARNED.pl EXPECTED.pl\n";
     return 2;
   }
-  std::multiset<std::string> learned, expected;
+  Clauses learned, expected;
   if (!load(argv[1], learned) || !load(argv[2], expected)) return 2;
-  if (learned == expected) {
-    std::cout << "theory_equal: " << learned.size() << " clauses, as expected\n";
-    return 0;
+  if (expected.empty()) {
+    std::cerr << "theory_equal: " << argv[2] << " defines no predicate\n";
+    return 2;
   }
-  for (const auto& c : learned)
-    if (!expected.count(c)) std::cout << "  learned, not expected: " << c << "\n";
-  for (const auto& c : expected)
-    if (!learned.count(c)) std::cout << "  expected, not learned: " << c << "\n";
-  return 1;
+  bool same = true;
+  size_t n = 0;
+  for (const auto& [pred, want] : expected) {
+    const auto& got = learned[pred];
+    n += want.size();
+    if (got == want) continue;
+    same = false;
+    for (const auto& c : got)
+      if (!want.count(c)) std::cout << "  learned, not expected: " << c << "\n";
+    for (const auto& c : want)
+      if (!got.count(c)) std::cout << "  expected, not learned: " << c << "\n";
+  }
+  for (const auto& [pred, got] : learned)
+    if (!expected.count(pred) && !got.empty())
+      std::cout << "  not compared (no expected rule): " << pred << ", " << got.size() << " clause(s)\n";
+  if (same) std::cout << "theory_equal: " << n << " expected clauses, all learned\n";
+  return same ? 0 : 1;
 }

@@ -1,4 +1,3 @@
-% Coloured Towers of Hanoi (thesis §4.3): only a red disk on a larger green one; the moved
-% piece is on top before and after (fromto/5, as in Hanoi).
+% Coloured Towers of Hanoi (thesis §4.3): only a red disk on a larger green one. (fromto/5,
+% which vision also writes, is not the thesis' rule here; `games check` tests it.)
 on(A,B) :- colour(B,green), colour(A,red), greatersize(B,A).
-fromto(A,B,C,D,E) :- top(C,B), top(C,E).
