@@ -2,6 +2,7 @@
 // its play as a synthetic RGB-D sequence (PCD frames + truth.json).
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -105,12 +106,17 @@ int run_solve(const GameArgs& a, bool json) {
   return 0;
 }
 
+extern "C" void on_interrupt(int) { cancel_recording(); }
+
 int run_render(const GameArgs& a, RecordOptions o, bool quiet) {
   const auto g = build(a);
   o.seed = a.seed;
   o.moves_spec = a.moves;
   validate(o);  // before solving: report a bad folder at once
   const auto moves = choose_moves(*g, parse_moves_spec(a.moves), a.seed);
+  // Ctrl-C or a kill stops rendering; record() then removes its temporary folder.
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
   std::function<void(size_t, size_t)> progress;
   if (!quiet)
     progress = [](size_t done, size_t total) {

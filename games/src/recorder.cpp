@@ -37,7 +37,11 @@ fs::path clean_path(const std::string& s) {
   return p;
 }
 
+std::atomic<bool> g_cancel{false};
+
 }  // namespace
+
+void cancel_recording() { g_cancel.store(true); }
 
 void validate(const RecordOptions& o) {
   check(!o.out_dir.empty(), "--out DIR is required");
@@ -127,6 +131,7 @@ RecordSummary record(const Game& g, const std::vector<Move>& moves, const Record
       std::vector<Primitive> dyn;
       try {
         for (size_t i; !failed && (i = next.fetch_add(1)) < n;) {
+          if (g_cancel.load()) throw GameError("interrupted; nothing was written");
           dyn.clear();
           dynamic_primitives(g, tl.frames[i], dyn);
           renderer.render(dyn, sensor, frame_seed(o.seed, i), fb);
@@ -160,6 +165,7 @@ RecordSummary record(const Game& g, const std::vector<Move>& moves, const Record
       for (auto& t : pool) t.join();
     }
     if (error) std::rethrow_exception(error);
+    if (g_cancel.load()) throw GameError("interrupted; nothing was written");
     {
       std::ofstream f(tmp / "truth.json", std::ios::binary);
       f << truth_json(g, tl, cam, o, &visible);

@@ -58,6 +58,10 @@ std::string truth_json(const Game& g, const Timeline& tl, const Camera& cam,
                        const RecordOptions& o,
                        const std::vector<std::vector<uint32_t>>* visible = nullptr);
 
+/// Asks a running record() to stop: it removes its temporary folder and throws GameError
+/// ("interrupted"). Async-signal-safe (a lock-free atomic store), for SIGINT handlers.
+void cancel_recording();
+
 /// Renders `moves` of `g` into o.out_dir; throws GameError (bad options, illegal move, I/O),
 /// leaving no partial output behind. `progress(done, total)` is called now and then.
 RecordSummary record(const Game& g, const std::vector<Move>& moves, const RecordOptions& o,
