@@ -194,7 +194,7 @@ std::string peg_problem(int games, uint64_t seed) {
 std::string hanoi_problem(int games, uint64_t seed) {
   // Four disks a (largest) .. d (smallest) on l1; random legal moves, 40 a game.
   std::mt19937_64 rng(seed);
-  std::set<std::string> on, fromto;
+  std::set<std::string> on, fromto, stacks;  // stack/1: the type, as facts (Aleph samples it)
   const char* names = "abcd";
   auto list = [&](const std::vector<int>& st) {
     std::string s = "[";
@@ -219,6 +219,8 @@ std::string hanoi_problem(int games, uint64_t seed) {
       peg[t].push_back(disk);
       fromto.insert("fromto(l" + std::to_string(f + 1) + ", " + before + ", " + names[disk] +
                     ", l" + std::to_string(t + 1) + ", " + list(peg[t]) + ").");
+      stacks.insert("stack(" + before + ").");
+      stacks.insert("stack(" + list(peg[t]) + ").");
     }
   }
   std::string s =
@@ -229,6 +231,7 @@ std::string hanoi_problem(int games, uint64_t seed) {
       "size(a,10). size(b,8). size(c,4). size(d,2).\n"
       "greatersize(A,B) :- piece(A), piece(B), size(A,SA), size(B,SB), SA > SB.\n"
       "top(P,[P]).\ntop(P,[_|T]) :- top(P,T).\nbottom(P,[P|_]).\n";
+  for (const auto& x : stacks) s += x + "\n";
   for (const auto& x : on) s += x + "\n";
   for (const auto& x : fromto) s += x + "\n";
   return s;

@@ -291,6 +291,7 @@ TEST_CASE("saturation: outputs feed the next layer") {
 
 TEST_CASE("search: positive-only learns on(A,B) :- greatersize(B,A) and never retests") {
   HanoiOn h;
+  h.problem.settings.table_coverage = false;  // every node through the tester
   Theory t = learn_theory(h.problem, h.prover, h.prover);
   REQUIRE(t.clauses.size() == 1);
   CHECK(t.clauses[0].text == "on(A,B) :- greatersize(B,A).");
@@ -395,4 +396,19 @@ TEST_CASE("search limits: nodes and clauselength are respected") {
   h2.problem.settings.clauselength = 1;  // head only
   Theory t2 = learn_theory(h2.problem, h2.prover, h2.prover);
   for (const auto& c : t2.clauses) CHECK(c.length == 1);
+}
+
+TEST_CASE("literal tables: same theory, fewer tester calls") {
+  HanoiOn with, without;
+  without.problem.settings.table_coverage = false;
+  Theory a = learn_theory(with.problem, with.prover, with.prover);
+  Theory b = learn_theory(without.problem, without.prover, without.prover);
+  REQUIRE(a.clauses.size() == b.clauses.size());
+  for (size_t k = 0; k < a.clauses.size(); ++k) {
+    CHECK(a.clauses[k].text == b.clauses[k].text);
+    CHECK(a.clauses[k].positives == b.clauses[k].positives);
+    CHECK(a.clauses[k].negatives == b.clauses[k].negatives);
+  }
+  CHECK(a.nodes == b.nodes);
+  CHECK(with.prover.tests < without.prover.tests);
 }

@@ -207,3 +207,10 @@ TEST_CASE("JSON clause sets alone and mixed with .pl") {
   std::string bg_pl = temp_file("peg_bg.pl", bg);
   CHECK(learned({bg_pl, obs_json}) == from_pl);
 }
+
+TEST_CASE("literal tables and engine proofs give the same theories") {
+  for (const char* p : {"hanoi.pl", "peg.pl", "coloured_hanoi.pl", "family.pl"}) {
+    CAPTURE(p);
+    CHECK(learned({kb(p)}, {"table_coverage=false"}) == learned({kb(p)}));
+  }
+}

@@ -284,6 +284,10 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
     opt.minpos = s.minpos;
     opt.searchtime = s.searchtime;
     opt.trace = trace;
+    if (s.table_coverage) {
+      opt.table_prover = &prover;
+      opt.table_bank = &problem.bank;
+    }
 
     if (trace)
       *trace << "% target " << pred_text(target) << ": " << pos.size() << " positives, "

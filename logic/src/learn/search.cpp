@@ -1,6 +1,7 @@
 // Best-first branch-and-bound over the subsets of a bottom clause's body.
 #include "onlooker/logic/learn/search.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ostream>
@@ -98,6 +99,7 @@ class Searcher {
     r.limit_proofs = limit_proofs_;
     r.node_limit = node_limit_;
     r.time_limit = time_limit_;
+    r.table_nodes = table_nodes_;
     if (best_) {
       Candidate c;
       c.literals = best_->lits;
@@ -138,7 +140,114 @@ class Searcher {
     }
   }
 
+  // --- literal tables ---------------------------------------------------------------------
+  struct Table {
+    bool built = false, usable = false;
+    std::vector<uint32_t> free_vars;                // the literal's variables not in the head
+    std::vector<uint8_t> status;                    // per example: 0 fails, 1 one answer
+    std::vector<std::vector<TermId>> values;        // values of free_vars, per example
+  };
+
+  TermId example_at(size_t e) const { return e < pos_.size() ? pos_[e] : neg_[e - pos_.size()]; }
+
+  void build_head_values() {
+    head_vals_.assign(pos_.size() + neg_.size(), {});
+    head_match_.clear();
+    for (size_t e = 0; e < head_vals_.size(); ++e) {
+      head_vals_[e].assign(b_.var_count(), UINT32_MAX);
+      head_match_.push_back(match(b_.head, example_at(e), bank_, head_vals_[e]));
+    }
+  }
+
+  Table& table(uint32_t j) {
+    Table& t = tables_[j];
+    if (t.built) return t;
+    t.built = true;
+    const BottomLiteral& l = b_.body[j];
+    if (l.depth != 1) return t;
+    std::vector<uint32_t> vars;
+    pattern_vars(l.atom, vars);
+    for (uint32_t v : vars)
+      if (!is_head_var_[v]) t.free_vars.push_back(v);
+    size_t ne = pos_.size() + neg_.size();
+    t.status.assign(ne, 0);
+    t.values.assign(ne, {});
+    for (size_t e = 0; e < ne; ++e) {
+      if (!head_match_[e]) continue;  // the head does not match: never covered
+      std::vector<uint32_t> num(b_.var_count(), UINT32_MAX);
+      for (size_t k = 0; k < t.free_vars.size(); ++k) num[t.free_vars[k]] = static_cast<uint32_t>(k);
+      Pat goal = substitute(l.atom, head_vals_[e], num);
+      CallAnswers a = o_.table_prover->call(goal, static_cast<uint32_t>(t.free_vars.size()), 2,
+                                            *o_.table_bank);
+      if (a.limit_hit || !a.error.empty() || a.rows.size() > 1) return t;  // not usable
+      if (a.rows.size() == 1) {
+        t.status[e] = 1;
+        t.values[e] = std::move(a.rows[0]);
+      }
+    }
+    t.usable = true;
+    return t;
+  }
+
+  static Pat substitute(const Pat& p, const std::vector<TermId>& head, const std::vector<uint32_t>& num) {
+    switch (p.kind) {
+      case Pat::Kind::Var:
+        return num[p.id] != UINT32_MAX ? Pat::var(num[p.id]) : Pat::constant(head[p.id]);
+      case Pat::Kind::Const: return p;
+      case Pat::Kind::Struct: {
+        std::vector<Pat> args;
+        for (const Pat& a : p.args) args.push_back(substitute(a, head, num));
+        return Pat::structure(p.name, std::move(args));
+      }
+    }
+    return p;
+  }
+
+  bool table_covers(const std::vector<uint32_t>& lits, size_t e) {
+    if (!head_match_[e]) return false;
+    bound_.clear();
+    for (uint32_t j : lits) {
+      Table& t = tables_[j];
+      if (t.status[e] == 0) return false;
+      for (size_t k = 0; k < t.free_vars.size(); ++k) {
+        uint32_t v = t.free_vars[k];
+        TermId x = t.values[e][k];
+        auto it = std::find_if(bound_.begin(), bound_.end(), [v](auto& pr) { return pr.first == v; });
+        if (it == bound_.end()) bound_.push_back({v, x});
+        else if (it->second != x) return false;
+      }
+    }
+    return true;
+  }
+
+  // True when the node was tested from the tables.
+  bool evaluate_by_tables(Node& n, const std::vector<uint32_t>& pos_idx,
+                          const std::vector<uint32_t>& neg_idx) {
+    if (!o_.table_prover || !o_.table_bank) return false;
+    if (head_vals_.empty()) {
+      build_head_values();
+      tables_.assign(b_.body.size(), Table{});
+      is_head_var_.assign(b_.var_count(), false);
+      std::vector<uint32_t> hv;
+      pattern_vars(b_.head, hv);
+      for (uint32_t v : hv) is_head_var_[v] = true;
+    }
+    for (uint32_t j : n.lits)
+      if (!table(j).usable) return false;
+    n.res = TestResult{};
+    for (uint32_t k : pos_idx)
+      if (table_covers(n.lits, k)) n.res.pos.push_back(k);
+    for (uint32_t k : neg_idx)
+      if (table_covers(n.lits, pos_.size() + k)) n.res.neg.push_back(k);
+    ++table_nodes_;
+    return true;
+  }
+
   void evaluate(Node& n, const std::vector<uint32_t>& pos_idx, const std::vector<uint32_t>& neg_idx) {
+    if (!n.lits.empty() && evaluate_by_tables(n, pos_idx, neg_idx)) {
+      finish(n);
+      return;
+    }
     Clause c = candidate_clause(b_, n.lits);
     std::vector<TermId> ex;
     ex.reserve(pos_idx.size() + neg_idx.size());
@@ -154,6 +263,10 @@ class Searcher {
       else n.res.neg.push_back(neg_idx[k - pos_idx.size()]);
     }
     limit_proofs_ += n.res.limits;
+    finish(n);
+  }
+
+  void finish(Node& n) {
     ++evaluated_;
     n.seq = evaluated_;
     size_t h = needed(n);
@@ -163,6 +276,7 @@ class Searcher {
     n.bound = refinement_bound(o_.score, n.res.p(), body, std::max<size_t>(1, h));
     n.priority = node_priority(o_.score, n.res.p(), n.res.n(), body, h);
     if (o_.trace) {
+      Clause c = candidate_clause(b_, n.lits);
       *o_.trace << "%   [" << evaluated_ << "] " << clause_text(c, bank_) << "  p=" << n.res.p()
                 << " n=" << n.res.n();
       if (n.res.limits) *o_.trace << " limits=" << n.res.limits;
@@ -235,6 +349,12 @@ class Searcher {
   std::vector<Node> nodes_;
   std::optional<Node> best_;
   std::vector<Proof> proofs_;
+  std::vector<std::vector<TermId>> head_vals_;
+  std::vector<Table> tables_;
+  std::vector<bool> is_head_var_;
+  std::vector<bool> head_match_;
+  std::vector<std::pair<uint32_t, TermId>> bound_;
+  uint64_t table_nodes_ = 0;
   uint64_t evaluated_ = 0, limit_proofs_ = 0;
   bool stop_ = false, node_limit_ = false, time_limit_ = false;
   std::chrono::steady_clock::time_point start_;

@@ -40,6 +40,8 @@ const std::vector<SettingDef>& setting_defs() {
       {"closed_world", "", "true|false", "take every type tuple that is not a positive as a negative"},
       {"max_negatives", "", "integer >= 1", "cap on closed-world negatives"},
       {"m", "", "float >= 0", "the m of the m-estimate"},
+      {"table_coverage", "", "true|false",
+       "test clauses of determinate depth-1 literals from per-literal answer tables"},
   };
   return defs;
 }
@@ -108,6 +110,7 @@ std::optional<std::string> setting_value(const Settings& s, std::string_view nam
   if (n == "closed_world") return s.closed_world ? "true" : "false";
   if (n == "max_negatives") return std::to_string(s.max_negatives);
   if (n == "m") return format_double(s.mestimate_m);
+  if (n == "table_coverage") return s.table_coverage ? "true" : "false";
   return std::nullopt;
 }
 
@@ -142,9 +145,10 @@ std::string apply_setting(Settings& s, std::string_view name, std::string_view v
   if (n == "threads") return int_in(1, 64, s.threads);
   if (n == "max_negatives") return int_in(1, big, s.max_negatives);
   if (n == "m") return float_in(0, 1e9, s.mestimate_m);
-  if (n == "closed_world") {
-    if (value == "true") s.closed_world = true;
-    else if (value == "false") s.closed_world = false;
+  if (n == "closed_world" || n == "table_coverage") {
+    bool& field = n == "closed_world" ? s.closed_world : s.table_coverage;
+    if (value == "true") field = true;
+    else if (value == "false") field = false;
     else return domain_error(n, value);
     return {};
   }

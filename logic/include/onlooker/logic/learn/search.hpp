@@ -25,6 +25,12 @@ struct SearchOptions {
   uint64_t minpos = 1;
   double searchtime = 0;       // seconds; 0 = none
   std::ostream* trace = nullptr;
+  /// When set, clauses made only of depth-1 literals that are determinate on every example
+  /// (at most one answer, no limit hit) are tested from a table of each literal's answer
+  /// per example (one background call per literal and example) instead of one proof per
+  /// clause and example. Sound for pure background predicates; others fall back to `tester`.
+  BackgroundProver* table_prover = nullptr;
+  TermBank* table_bank = nullptr;  // the bank table_prover interns answers into
 };
 
 /// A clause of the lattice: chosen bottom-clause body literals, increasing indices.
@@ -40,6 +46,7 @@ struct SearchResult {
   uint64_t limit_proofs = 0;    // proofs a limit stopped, over all nodes
   bool node_limit = false;      // stopped by `nodes`
   bool time_limit = false;      // stopped by `searchtime`
+  uint64_t table_nodes = 0;     // nodes tested from the literal tables
 };
 
 /// The clause made of the bottom clause's head and the chosen body literals.

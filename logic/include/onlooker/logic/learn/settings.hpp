@@ -36,6 +36,7 @@ struct Settings {
   bool closed_world = false;      // generate negatives: type tuples that are not positives
   uint64_t max_negatives = 20000; // cap on closed-world negatives
   double mestimate_m = 2.0;       // the m of the m-estimate
+  bool table_coverage = true;     // test determinate depth-1 clauses from literal tables
 };
 
 /// One row of the settings table.
