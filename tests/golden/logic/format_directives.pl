@@ -1,0 +1,22 @@
+% format/1,2,3 with the common directives.
+main :-
+    format("plain text~n"),
+    format("~w and ~q~n", ['a b', 'a b']),
+    format("~a~n", [atom]),
+    format("~d ~d~n", [42, -7]),
+    format("~2d~n", [1234]),
+    format("~f ~2f ~0f~n", [3.14159, 2.5, 2.5]),
+    format("~e~n", [12345.678]),
+    format("~s~n", [[104, 105]]),
+    format("~c~c~n", [0'o, 0'k]),
+    format("~8|abc~n", []),
+    format("~w~t~10|~w~n", [left, right]),
+    format("~t~w~10|~w~n", [right, next]),
+    format("~p~n", ['q u']),
+    format("~i~w~n", [skipped, shown]),
+    format("~~ tilde~n"),
+    format("~*c~n", [3, 0'x]),
+    format("~8r ~16r~n", [64, 255]),
+    format(atom(A), "~w-~w", [x, y]), writeq(A), nl,
+    format("no args: ~w~n", hello),
+    catch(format("~d~n", [notint]), error(E, _), (write(caught(E)), nl)).
