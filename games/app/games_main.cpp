@@ -13,6 +13,10 @@
 
 using namespace onlooker::games;
 
+// games check / play / export gdl (app/cmd_theory.cpp): they run from their subcommand
+// callbacks during parsing.
+void register_theory_commands(CLI::App& app);
+
 namespace {
 
 // The game parameters shared by `solve` and `render`.
@@ -185,12 +189,16 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   render->add_flag("--quiet", quiet, "no progress output");
 
+  register_theory_commands(app);
   CLI11_PARSE(app, argc, argv);
   try {
     if (app.got_subcommand("list")) return run_list();
     if (app.got_subcommand("solve")) return run_solve(solve_args, json);
-    ro.hand = !no_hand;
-    return run_render(render_args, ro, quiet);
+    if (app.got_subcommand("render")) {
+      ro.hand = !no_hand;
+      return run_render(render_args, ro, quiet);
+    }
+    return 0;  // the theory commands ran (and exited) in their callbacks
   } catch (const GameError& e) {
     std::fprintf(stderr, "games: error: %s\n", e.what());
     return 1;
