@@ -628,13 +628,18 @@ struct Path {
   const Path* parent = nullptr;
   const char* key = nullptr;  // object key, or nullptr for an array index
   size_t index = 0;
-  std::string str() const {
-    std::string s = parent ? parent->str() : std::string();
-    if (key) {
-      if (!s.empty()) s += '.';
-      s += key;
-    } else {
-      s += '[' + std::to_string(index) + ']';
+  std::string str() const {  // iterative: paths can be thousands of steps long
+    std::vector<const Path*> steps;
+    for (const Path* p = this; p; p = p->parent) steps.push_back(p);
+    std::string s;
+    for (size_t i = steps.size(); i-- > 0;) {
+      const Path* p = steps[i];
+      if (p->key) {
+        if (!s.empty()) s += '.';
+        s += p->key;
+      } else {
+        s += '[' + std::to_string(p->index) + ']';
+      }
     }
     return s;
   }
@@ -665,7 +670,7 @@ class TermDecoder {
   void new_clause() { vars_.clear(); }
 
   ast::NodeId term(const json& j, const Path& p, uint32_t depth = 0) {
-    if (depth > kMaxJsonDepth) fail_at(p, "term too deeply nested");
+    if (depth > kMaxJsonDepth || stack_exhausted()) fail_at(p, "term too deeply nested");
     switch (j.type()) {
       case json::value_t::string: return a_.atom(intern(j.get_ref<const std::string&>()));
       case json::value_t::number_integer: return a_.integer(j.get<int64_t>());
@@ -791,9 +796,9 @@ ClauseSet clause_set_from_json(std::string_view text, const std::string& file_na
       }
     }
     std::string what = e.what();
-    size_t k = what.find(": ");  // drop "[json.exception.parse_error.101] parse error at ..."
-    size_t k2 = k == std::string::npos ? k : what.find(": ", k + 2);
-    std::string msg = k2 != std::string::npos ? what.substr(k2 + 2) : what;
+    // Drop "[json.exception.parse_error.101] parse error at line L, column C: ".
+    size_t k = what.find(": ");
+    std::string msg = k != std::string::npos ? what.substr(k + 2) : what;
     size_t le = text.find('\n', line_start);
     std::string src(text.substr(line_start, le == std::string_view::npos ? std::string_view::npos : le - line_start));
     if (src.size() > 200) src.clear();

@@ -15,6 +15,8 @@
 // other nesting recurses, bounded by kMaxDepth.
 #include "onlooker/logic/reader.hpp"
 
+#include <pthread.h>
+
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -354,6 +356,15 @@ class Lexer {
       return;
     }
     t.kind = Tok::Float;
+    // SWI-Prolog's spelling of the IEEE specials, which the writer uses: 1.0Inf, 1.5NaN.
+    if (p_ + 3 <= end_ && std::memchr(s, '.', static_cast<size_t>(p_ - s)) &&
+        (std::memcmp(p_, "Inf", 3) == 0 || std::memcmp(p_, "NaN", 3) == 0) &&
+        (p_ + 3 == end_ || !is_alnum(static_cast<unsigned char>(p_[3])))) {
+      t.fval = *p_ == 'I' ? std::numeric_limits<double>::infinity()
+                          : std::numeric_limits<double>::quiet_NaN();
+      p_ += 3;
+      return;
+    }
     double v = 0;
     auto r = std::from_chars(s, p_, v);
     if (r.ec == std::errc::result_out_of_range) {
@@ -541,6 +552,7 @@ struct Reader::Impl {
   Impl(std::string_view text, std::string file, const OperatorTable& o, ReaderFlags f)
       : lex(text), file_name(std::move(file)), ops(o), flags(f) {
     lex.progol = flags.progol_queries;
+    if (text.size() >= 16384) cache.resize(kCacheSize);
   }
 
   Lexer lex;
@@ -599,12 +611,12 @@ struct Reader::Impl {
     Atom atom;
   };
   static constexpr size_t kCacheSize = 4096;
-  std::vector<CacheEntry> cache = std::vector<CacheEntry>(kCacheSize);
+  std::vector<CacheEntry> cache;  // allocated for texts long enough to repay it
 
   Atom atom_of(Token& t) {
     if (t.has_atom) return t.atom;
     std::string_view n = t.name();
-    if (!t.quoted) {
+    if (!t.quoted && !cache.empty()) {
       uint32_t h = 2166136261u;
       for (unsigned char c : n) h = (h ^ c) * 16777619u;
       CacheEntry& e = cache[h & (kCacheSize - 1)];
@@ -897,7 +909,7 @@ struct Reader::Impl {
   // and `|` end the term. `stop`: the priority of an enclosing xfy chain; xfy operators of
   // exactly that priority are left for the chain (see parse_inner).
   bool parse(uint16_t max, bool arg, ast::NodeId& out, uint16_t& prio, uint16_t stop = 0) {
-    if (++depth > kMaxDepth) {
+    if (++depth > kMaxDepth || stack_exhausted()) {
       fail("term too deeply nested", peek());
       --depth;
       return false;
@@ -1017,6 +1029,32 @@ struct Reader::Impl {
     }
   }
 };
+
+namespace {
+
+// Lowest usable address of this thread's stack (0 if unknown), found once per thread.
+uintptr_t thread_stack_low() {
+  thread_local uintptr_t low = [] {
+    pthread_attr_t attr;
+    if (pthread_getattr_np(pthread_self(), &attr) != 0) return uintptr_t(0);
+    void* addr = nullptr;
+    size_t size = 0;
+    int rc = pthread_attr_getstack(&attr, &addr, &size);
+    pthread_attr_destroy(&attr);
+    return rc == 0 ? reinterpret_cast<uintptr_t>(addr) : uintptr_t(0);
+  }();
+  return low;
+}
+
+}  // namespace
+
+bool stack_exhausted(size_t reserve) {
+  uintptr_t low = thread_stack_low();
+  if (low == 0) return false;
+  // The frame address is the real stack even when ASan moves locals to a fake stack.
+  auto here = reinterpret_cast<uintptr_t>(__builtin_frame_address(0));
+  return here < low + reserve;
+}
 
 Reader::Reader(std::string_view text, std::string file_name, const OperatorTable& ops,
                ReaderFlags flags)

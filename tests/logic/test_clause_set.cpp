@@ -231,7 +231,9 @@ TEST_CASE("clause sets: JSON errors name the path; syntax errors give line and c
   CHECK(d.all()[0].loc.file == "bad.json");
   CHECK(d.all()[0].loc.line == 4);
   CHECK(d.all()[0].loc.col == 20);
-  CHECK(d.all()[0].message.rfind("JSON syntax error: ", 0) == 0);
+  CHECK(d.all()[0].message ==
+        "JSON syntax error: syntax error while parsing value - unexpected ','; expected '[', '{', "
+        "or a literal");
   CHECK(d.all()[0].source_line == "  \"background\": [1,,2]");
   // Unknown top-level keys are warnings, and bad items do not stop the others.
   Diagnostics d2;

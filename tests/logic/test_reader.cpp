@@ -89,7 +89,10 @@ TEST_CASE("reader: numbers") {
   CHECK(canon("1.e5") == "ERROR: operator expected");
   CHECK(canon("1.0e400") == "ERROR: float too large");
   CHECK(canon("0xFFFFFFFFFFFFFFFFF") == "ERROR: integer too large");
-  CHECK(canon("1.0Inf") == "ERROR: operator expected");
+  CHECK(canon("1.0Inf") == "1.0Inf");
+  CHECK(canon("-1.0Inf") == "-1.0Inf");
+  CHECK(canon("1.5NaN") == "1.5NaN");
+  CHECK(canon("1Inf") == "ERROR: operator expected");
   CHECK(canon("007") == "7");
 }
 

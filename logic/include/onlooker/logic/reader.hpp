@@ -64,6 +64,11 @@ std::vector<ReadTerm> read_all(std::string_view text, const std::string& file_na
                                ast::Arena& arena, const OperatorTable& ops, Diagnostics& diags,
                                ReaderFlags flags = {});
 
+/// True when the calling thread has less than `reserve` bytes of stack left. Recursive
+/// code over user input (the reader, the JSON decoder) checks it to fail cleanly instead of
+/// overflowing; it adapts to small thread stacks and to sanitizer builds' larger frames.
+bool stack_exhausted(size_t reserve = 256 * 1024);
+
 /// Parses a single term (no final `.` needed) — for goals typed on a command line.
 std::optional<ReadTerm> read_one(std::string_view text, ast::Arena& arena,
                                  const OperatorTable& ops, Diagnostics& diags,

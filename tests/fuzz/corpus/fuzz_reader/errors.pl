@@ -1,0 +1,3 @@
+bad(1 2).
+worse(].
+'unterminated
