@@ -115,6 +115,8 @@ int main(int argc, char** argv) {
   ex->add_option("--min-track-frames", opt.scene.min_track_frames, "tracks seen in fewer frames are noise")->capture_default_str();
   ex->add_option("--min-visible-share", opt.scene.min_visible_share,
                  "a piece is seen in at least this share of the frames")->capture_default_str();
+  ex->add_option("--min-piece-height", opt.scene.min_piece_height,
+                 "a piece is at least this tall, metres (holes and board marks are not)")->capture_default_str();
   ex->add_flag("--all-objects-are-pieces", opt.scene.all_objects_are_pieces,
                "every tracked object is a piece (default: only those that change place)");
   ex->add_option("--dimension-ratio", opt.board.dimension_ratio, "board: 2-D when s2/s1 exceeds this")->capture_default_str();

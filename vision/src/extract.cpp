@@ -217,8 +217,14 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
   // 4. Pieces: tracks seen in most frames (a duplicate or a passing fragment is not) that
   // rest still for a while at two places more than --move-distance apart.
   auto established = [&](const Track& t) {
-    return t.frames_seen >= opt.scene.min_track_frames &&
-           t.frames_seen >= opt.scene.min_visible_share * F;
+    if (t.frames_seen < opt.scene.min_track_frames || t.frames_seen < opt.scene.min_visible_share * F)
+      return false;
+    // Pieces stand up from their support; holes, marks and squares of the board do not.
+    std::vector<double> h;
+    for (int f = 0; f < F; ++f)
+      if (const Object* o = obj(t.id, f)) h.push_back(o->top - o->bottom);
+    std::nth_element(h.begin(), h.begin() + h.size() / 2, h.end());
+    return h[h.size() / 2] >= opt.scene.min_piece_height;
   };
   auto still_runs = [&](int t) {
     std::vector<const Object*> centres;  // one object per still, resting run

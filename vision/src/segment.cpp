@@ -253,9 +253,14 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
   // short edge only. The same counts tell which clusters touch the hand.
   std::vector<int> root_of(comps.size(), -1);
   std::vector<size_t> group_size(comps.size(), 0);
+  std::vector<std::array<float, 6>> group_box(comps.size(), {1e9f, 1e9f, 1e9f, -1e9f, -1e9f, -1e9f});
   for (int k : big) {
     root_of[k] = merge.find(k);
     group_size[root_of[k]] += comps[k].pixels.size();
+    for (int d = 0; d < 3; ++d) {
+      group_box[root_of[k]][d] = std::min(group_box[root_of[k]][d], box[k][d]);
+      group_box[root_of[k]][3 + d] = std::max(group_box[root_of[k]][3 + d], box[k][3 + d]);
+    }
   }
   std::unordered_map<uint64_t, int> border;
   for (int r = 0; r < H; ++r)
@@ -277,7 +282,13 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
   if (params.mixed_colour_border > 0)
     for (const auto& [key, count] : border) {
       const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
-      if (count >= params.mixed_colour_border * std::min(group_size[a], group_size[b])) merge.unite(a, b);
+      if (count < params.mixed_colour_border * std::min(group_size[a], group_size[b])) continue;
+      // Never into something board-sized: pegs in a board's holes border it all round.
+      bool too_big = false;
+      for (int d = 0; d < 3; ++d)
+        too_big |= std::max(group_box[a][3 + d], group_box[b][3 + d]) - std::min(group_box[a][d], group_box[b][d]) >
+                   1.5 * params.surface_min_extent;
+      if (!too_big) merge.unite(a, b);
     }
   std::vector<std::vector<int>> groups(comps.size());
   for (int k : big) groups[merge.find(k)].push_back(k);
