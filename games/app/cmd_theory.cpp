@@ -31,6 +31,9 @@ void add_source_args(CLI::App* cmd, TheoryArgs& a) {
                   "a `vision extract` output folder: use its background facts and piece names "
                   "(default: the game model's own facts)");
   cmd->add_option("--kb", a.src.kb_path, "shared background knowledge")->capture_default_str();
+  cmd->add_option("--use", a.src.use,
+                  "move predicates that generate moves, e.g. --use on/2 --use fromto/5 "
+                  "(default: every one of on/2, fromto/5, move/3 the theory defines)");
   cmd->add_option("--inference-limit", a.src.inference_limit,
                   "inferences allowed per candidate move (more is an error, not a hang)")
       ->capture_default_str();

@@ -2,6 +2,7 @@
 // it): the learned clauses translated term by term, the background they use (ground facts
 // computed by the engine when a game is given), and role/init/legal/next/terminal/goal
 // built on the same move generator LearnedRules uses (see docs/e2e.md).
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <set>
@@ -119,8 +120,15 @@ std::string theory_to_gdl(const std::string& theory_path, const Game* g, Learned
     if (a.is_compound(t.term, ":-", 2)) collect_preds(a, a.arg(t.term, 1), used);
     out += k.clause(t.term) + "\n";
   }
-  const bool has_on = defined.count({"on", 2}), has_fromto = defined.count({"fromto", 5}),
-             has_move = defined.count({"move", 3});
+  bool has_on = defined.count({"on", 2}), has_fromto = defined.count({"fromto", 5}),
+       has_move = defined.count({"move", 3});
+  if (rules) {  // the move predicates the generator uses (TheorySources::use)
+    const auto used_preds = rules->move_predicates();
+    auto uses = [&](const char* p) { return std::find(used_preds.begin(), used_preds.end(), p) != used_preds.end(); };
+    has_on = uses("on/2");
+    has_fromto = uses("fromto/5");
+    has_move = uses("move/3");
+  }
   if (!has_on && !has_fromto && !has_move)
     throw GameError(theory_path + ": the theory defines none of on/2, fromto/5, move/3");
   used.insert({"top", 2});

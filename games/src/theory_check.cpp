@@ -209,7 +209,7 @@ struct LearnedRules::Impl {
     consult(":- dynamic kind/2.\n" + kinds, "<kinds of " + g.name() + ">");
   }
 
-  void load_theory(const std::string& path) {
+  void load_theory(const std::string& path, const std::vector<std::string>& use) {
     const std::string text = read_text(path, "theory");
     lg::Diagnostics d;
     lg::ast::Arena arena;
@@ -237,6 +237,24 @@ struct LearnedRules::Impl {
     if (!has_on && !has_fromto && !has_move)
       throw GameError(path + ": the theory defines none of on/2, fromto/5, move/3, so it says nothing "
                              "about moves");
+    if (!use.empty()) {
+      const std::set<std::string> want(use.begin(), use.end());
+      for (const auto& u : want) {
+        const bool defined = (u == "on/2" && has_on) || (u == "fromto/5" && has_fromto) || (u == "move/3" && has_move);
+        if (u != "on/2" && u != "fromto/5" && u != "move/3")
+          throw GameError("--use " + u + ": not a move predicate (on/2, fromto/5, move/3)");
+        if (!defined) throw GameError("--use " + u + ": " + path + " defines no " + u);
+      }
+      std::string ignored;
+      for (const char* p : {"on/2", "fromto/5", "move/3"}) {
+        bool& flag = std::string(p) == "on/2" ? has_on : std::string(p) == "fromto/5" ? has_fromto : has_move;
+        if (flag && !want.count(p)) {
+          flag = false;
+          ignored += std::string(ignored.empty() ? "" : ", ") + p;
+        }
+      }
+      if (!ignored.empty()) notes.push_back("not used (--use): " + ignored);
+    }
     lg::Diagnostics d2;
     if (!engine.consult_string(text, path, d2)) throw GameError(diagnostics_text(d2));
     if (move_by_kind) notes.push_back("move/3: first argument is the piece's kind (kind/2)");
@@ -284,7 +302,7 @@ LearnedRules::LearnedRules(const Game& g, const TheorySources& src) : impl_(std:
     I.game_facts();
   else
     I.observed_facts(src.obs_dir);
-  I.load_theory(src.theory_path);
+  I.load_theory(src.theory_path, src.use);
 }
 
 LearnedRules::~LearnedRules() = default;

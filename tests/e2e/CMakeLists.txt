@@ -18,14 +18,17 @@ set(E2E_ENV
   THEORY_EQUAL=$<TARGET_FILE:theory_equal> SRC=${PROJECT_SOURCE_DIR} WORK=${E2E_WORK})
 set(E2E_EXPECTED ${CMAKE_CURRENT_SOURCE_DIR}/expected)
 
-# name | game | game options | expected theory | puzzle or free play | extra render options
+# name | game | game options | expected theory | puzzle or free play | extra render options |
+# move predicates for games check/play (Hanoi: the thesis' on/2 + fromto/5; vision also
+# writes move/3 examples there, see docs/e2e.md)
+set(E2E_HANOI_USE "--use on/2 --use fromto/5")
 set(E2E_CASES
-  "hanoi3|hanoi|--disks 3|hanoi.pl|puzzle|"
-  "hanoi4|hanoi|--disks 4|hanoi.pl|puzzle|"
-  "peg2|peg|--pegs 2|peg.pl|puzzle|--moves random:40"
-  "peg3|peg|--pegs 3|peg.pl|puzzle|"
-  "coloured-hanoi|coloured-hanoi|--disks 4|coloured_hanoi.pl|puzzle|"
-  "chess|chess|--board 5|chess.pl|free|--moves random:40")
+  "hanoi3|hanoi|--disks 3|hanoi.pl|puzzle||${E2E_HANOI_USE}"
+  "hanoi4|hanoi|--disks 4|hanoi.pl|puzzle||${E2E_HANOI_USE}"
+  "peg2|peg|--pegs 2|peg.pl|puzzle|--moves random:40|"
+  "peg3|peg|--pegs 3|peg.pl|puzzle||"
+  "coloured-hanoi|coloured-hanoi|--disks 4|coloured_hanoi.pl|puzzle||${E2E_HANOI_USE}"
+  "chess|chess|--board 5|chess.pl|free|--moves random:40|")
 
 set(E2E_NAMES)
 foreach(spec ${E2E_CASES})
@@ -36,10 +39,11 @@ foreach(spec ${E2E_CASES})
   list(GET f 3 expected)
   list(GET f 4 kind)
   list(GET f 5 extra)
+  list(GET f 6 use)
   add_test(NAME e2e.${name}
            COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV}
                    bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh ${name} ${game} "${gopts}"
-                   ${E2E_EXPECTED}/${expected} ${kind} "${E2E_RENDER} ${extra}")
+                   ${E2E_EXPECTED}/${expected} ${kind} "${E2E_RENDER} ${extra}" "${use}")
   list(APPEND E2E_NAMES e2e.${name})
 endforeach()
 
@@ -48,7 +52,7 @@ endforeach()
 add_test(NAME e2e.tracking-error
          COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV}
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh --tracking-error tracking-error hanoi
-                 "--disks 3" ${E2E_EXPECTED}/hanoi.pl "${E2E_RENDER}")
+                 "--disks 3" ${E2E_EXPECTED}/hanoi.pl "${E2E_RENDER}" "${E2E_HANOI_USE}")
 list(APPEND E2E_NAMES e2e.tracking-error)
 
 set_tests_properties(${E2E_NAMES} PROPERTIES LABELS e2e TIMEOUT 900

@@ -3,8 +3,10 @@
 # the learned theory must be the expected one, `games check` must give precision and recall
 # 1.0, and `games play` must solve the puzzle (where the game is one). Prints a figures row.
 #
-#   run_case.sh NAME GAME "GAME OPTIONS" EXPECTED.pl puzzle|free "RENDER OPTIONS" ["LEARN OPTIONS"]
-#   run_case.sh --tracking-error NAME GAME "GAME OPTIONS" EXPECTED.pl "RENDER OPTIONS"
+#   run_case.sh NAME GAME "GAME OPTIONS" EXPECTED.pl puzzle|free "RENDER OPTIONS" ["USE"]
+#   run_case.sh --tracking-error NAME GAME "GAME OPTIONS" EXPECTED.pl "RENDER OPTIONS" ["USE"]
+# USE: the move predicates games check/play generate moves from (e.g. "--use on/2 --use
+# fromto/5", the thesis' Hanoi rules); default every one the theory defines.
 #
 # Environment (set by tests/e2e/CMakeLists.txt): GAMES VISION ILP THEORY_EQUAL SRC WORK.
 # Every stage's output is kept in $WORK/NAME (the frames too when the case fails).
@@ -16,7 +18,8 @@ if [ "${1:-}" = "--tracking-error" ]; then
   shift
 fi
 name=$1 game=$2 gopts=$3 expected=$4
-if [ $tracking = 1 ]; then kind=puzzle; ropts=$5; lopts=""; else kind=$5; ropts=$6; lopts=${7:-}; fi
+lopts=""
+if [ $tracking = 1 ]; then kind=puzzle; ropts=$5; use=${6:-}; else kind=$5; ropts=$6; use=${7:-}; fi
 for v in GAMES VISION ILP THEORY_EQUAL SRC WORK; do
   if [ -z "${!v:-}" ]; then echo "run_case.sh: $v is not set" >&2; exit 2; fi
 done
@@ -79,7 +82,7 @@ fi
 
 # shellcheck disable=SC2086
 stage "games check" "$dir/check.log" "$GAMES" check "$game" "$dir/theory.pl" $gopts --obs "$dir/obs" --kb "$kb" \
-  --min-precision 1 --min-recall 1
+  $use --min-precision 1 --min-recall 1
 t4=$(now)
 prec=$(sed -nE 's/^precision +([0-9.]+)/\1/p' "$dir/check.log")
 rec=$(sed -nE 's/^recall +([0-9.]+)/\1/p' "$dir/check.log")
@@ -89,7 +92,7 @@ echo "check: precision $prec recall $rec over $cands candidate moves"
 solution="-"
 if [ "$kind" = puzzle ]; then
   # shellcheck disable=SC2086
-  stage "games play" "$dir/play.log" "$GAMES" play "$game" "$dir/theory.pl" $gopts --obs "$dir/obs" --kb "$kb"
+  stage "games play" "$dir/play.log" "$GAMES" play "$game" "$dir/theory.pl" $gopts --obs "$dir/obs" --kb "$kb" $use
   solution=$(grep -cE '^[0-9]+\. ' "$dir/play.log")
   echo "play: $(grep -E '^% solved' "$dir/play.log")"
 fi

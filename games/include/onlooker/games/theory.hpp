@@ -21,6 +21,8 @@ struct TheorySources {
   std::string obs_dir;                 // a `vision extract` folder: its background facts and
                                        // piece names are used ("" = the game's own facts)
   uint64_t inference_limit = 1000000;  // per candidate move; exceeding it is an error
+  std::vector<std::string> use;        // move predicates to use ("on/2", "fromto/5", "move/3");
+                                       // empty = every one the theory defines
 };
 
 /// A learned theory turned into a move generator for one game.
