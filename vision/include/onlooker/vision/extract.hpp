@@ -23,7 +23,7 @@ struct SceneParams {
   int stable_frames = 5;           // a state is this many still, resting frames in a row
   int min_track_frames = 5;        // tracks seen in fewer frames are noise
   double min_visible_share = 0.5;  // a piece is seen in at least this share of the frames
-  double min_piece_height = 0.01;  // a piece is at least this tall (holes and marks are not)
+  double min_piece_height = 0.008;  // a piece is at least this tall (holes and marks are not)
   bool all_objects_are_pieces = false;  // else only objects that change place are pieces
 };
 
