@@ -208,10 +208,11 @@ std::string body_text(const ast::Arena& a, ast::NodeId b, const OperatorTable& o
   return s;
 }
 
-void end_clause(std::string& out) {
+void end_clause(std::string& out, char end = '.') {
   // A final symbol character would glue onto the end `.`.
   if (!out.empty() && std::strchr("+-*/\\^<>=~:.?@#&$", out.back())) out += ' ';
-  out += ".\n";
+  out += end;
+  out += '\n';
 }
 
 }  // namespace
@@ -450,7 +451,20 @@ std::string clause_set_to_prolog(const ClauseSet& set, const OperatorTable& ops)
     if (A.kind(d) == ast::Kind::Compound && A.node(d).arity == 2)
       wrap("determination", {A.arg(d, 0), A.arg(d, 1)}, A, ":- ");
   }
-  for (ast::NodeId d : set.directives) emit_term(d, ":- ", true);
+  for (ast::NodeId d : set.directives) {
+    auto k = pred_of(A, d);
+    if (k && heads.count(*k)) {
+      // `:- G.` would read back as a negative example; CProgol's `?` keeps it a directive.
+      namer.build(A, d);
+      ast::Arena scratch;
+      ast::NodeId c = copy_renamed(A, d, namer, scratch);
+      out += ":- ";
+      out += text_at_1199(scratch, c, ops);
+      end_clause(out, '?');
+      continue;
+    }
+    emit_term(d, ":- ", true);
+  }
   if (!set.background.empty()) out += "\n";
   std::vector<ast::NodeId> tagged_bg;
   for (ast::NodeId c : set.background) {

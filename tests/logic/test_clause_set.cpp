@@ -139,6 +139,20 @@ TEST_CASE("clause sets: .pl -> set -> .json -> set -> .pl is lossless") {
   CHECK(pl1.find("-(-).") == std::string::npos);  // a final symbol char never glues to the dot
 }
 
+TEST_CASE("clause sets: a `?` query of a modeh predicate stays a directive (found by fuzzing)") {
+  OperatorTable ops;
+  Diagnostics d;
+  ClauseSet s = clause_set_from_prolog(":- modeh(1, on(+d,+d)).\non(c,a)?\n", "q.pl", ops, d);
+  REQUIRE(s.directives.size() == 1);
+  CHECK(s.negatives.empty());
+  std::string pl = clause_set_to_prolog(s, ops);
+  CHECK(pl.find(":- on(c,a)?\n") != std::string::npos);
+  ClauseSet back = clause_set_from_prolog(pl, "q2.pl", ops, d);
+  CHECK(d.empty());
+  CHECK(back.directives.size() == 1);
+  CHECK(back.negatives.empty());
+}
+
 TEST_CASE("clause sets: JSON keeps 1 and 1.0 apart, scopes variables per clause") {
   Diagnostics d;
   ClauseSet s = clause_set_from_json(
