@@ -1,3 +1,4 @@
+cmake_policy(SET CMP0053 NEW)  # so "@CASE@" below is text, not a variable reference
 # Runs one golden case: ILP, CASE (path to case.pl). The command line is
 # `ilp run CASE -g main` unless CASE's folder has <name>.args (one argument per line,
 # @CASE@ replaced by the case path). Expected stdout+stderr and exit code: <name>.expected,

@@ -63,6 +63,7 @@ void EngineImpl::open_query(const ast::Arena& arena, ast::NodeId goal, const Lim
     query_var_names.push_back(i < arena.var_count() ? arena.var_name(i) : std::string());
   }
   m->start(g, limits);
+  query_start_inferences = m->inferences();
   open = true;
   outcome = Outcome::Failure;
   last_error_text.clear();
@@ -193,7 +194,9 @@ ast::OwnedTerm Query::error() const {
 
 std::string Query::error_text() const { return engine_ ? engine_->last_error_text : std::string(); }
 std::string Query::resource_exceeded() const { return engine_ ? engine_->last_resource : std::string(); }
-uint64_t Query::inferences() const { return engine_ ? engine_->m->inferences() : 0; }
+uint64_t Query::inferences() const {
+  return engine_ ? engine_->m->inferences() - engine_->query_start_inferences : 0;
+}
 
 void Query::close() {
   if (live(engine_, serial_)) engine_->close_query();

@@ -402,6 +402,7 @@ int bi_length(Machine& m, Cell* a, uint64_t& state) {
   if (ptr_of(l) == ptr_of(len)) m.resource_error("memory");  // length(L, L)
   // Partial list with unbound length: enumerate longer and longer lists.
   int64_t extra = static_cast<int64_t>(state);
+  m.charge(static_cast<uint64_t>(extra));
   std::vector<Cell> fresh;
   for (int64_t i = 0; i < extra; ++i) fresh.push_back(m.new_var());
   m.unify(l, m.make_list(fresh, kNil));

@@ -54,9 +54,17 @@ bool bi_asserta(Machine& m, Cell* a) {
   return true;
 }
 
-// clause/2 and retract/1 walk the clause store by position; `state` is the next position
-// biased by 2^62 so that negative (asserta) positions fit.
-constexpr int64_t kBias = int64_t(1) << 62;
+// clause/2 and retract/1 walk the clause store by position under the logical update view:
+// `state` packs the generation of the first call (high 32 bits) and the next position
+// biased by 2^31 (low 32 bits), so clauses asserted meanwhile stay invisible.
+constexpr int64_t kBias = int64_t(1) << 31;
+uint64_t pack_state(uint64_t gen, int64_t pos) {
+  return (gen << 32) | static_cast<uint64_t>(pos + kBias);
+}
+void unpack_state(uint64_t state, uint64_t& gen, int64_t& pos) {
+  gen = state >> 32;
+  pos = static_cast<int64_t>(state & 0xffffffffu) - kBias;
+}
 
 Cell clause_term(Machine& m, const Clause* c, Cell& head_out, Cell& body_out) {
   Cell* env = c->nvars ? m.alloc(c->nvars) : nullptr;
@@ -78,8 +86,9 @@ int bi_clause(Machine& m, Cell* a, uint64_t& state) {
   if (!p) return kFail;
   if (p->builtin || (p->system && !p->dynamic))
     m.permission_error("access", "private_procedure", m.indicator(f));
-  int64_t pos = state ? static_cast<int64_t>(state) - kBias : p->clauses.begin();
+  int64_t pos = p->clauses.begin();
   uint64_t gen = m.prog().generation();
+  if (state) unpack_state(state, gen, pos);
   for (; pos < p->clauses.end(); ++pos) {
     Clause* c = p->clauses.at(pos);
     if (!c->visible(gen)) continue;
@@ -89,7 +98,7 @@ int bi_clause(Machine& m, Cell* a, uint64_t& state) {
     if (m.unify_probe(head, h) && m.unify_probe(body, b)) {
       m.unify(head, h);
       m.unify(body, b);
-      state = static_cast<uint64_t>(pos + 1 + kBias);
+      state = pack_state(gen, pos + 1);
       return kMore;
     }
     (void)mark;
@@ -105,18 +114,19 @@ int bi_retract(Machine& m, Cell* a, uint64_t& state) {
   if (!p) return kFail;
   if (p->builtin || (p->system && !p->dynamic))
     m.permission_error("modify", "static_procedure", m.indicator(f));
-  int64_t pos = state ? static_cast<int64_t>(state) - kBias : p->clauses.begin();
+  int64_t pos = p->clauses.begin();
   uint64_t gen = m.prog().generation();
+  if (state) unpack_state(state, gen, pos);
   for (; pos < p->clauses.end(); ++pos) {
     Clause* c = p->clauses.at(pos);
-    if (!c->visible(gen)) continue;
+    if (!c->visible(gen) || c->erased()) continue;
     Cell h, b;
     clause_term(m, c, h, b);
     if (m.unify_probe(head, h) && m.unify_probe(body, b)) {
       m.unify(head, h);
       m.unify(body, b);
       m.prog().erase(c);
-      state = static_cast<uint64_t>(pos + 1 + kBias);
+      state = pack_state(gen, pos + 1);
       return kMore;
     }
   }

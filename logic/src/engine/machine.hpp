@@ -412,6 +412,9 @@ class Machine {
 
   const StoredTerm& error_ball() const { return error_ball_; }
   uint64_t inferences() const { return inferences_; }
+  /// Counts work a builtin does in proportion to its input as inferences, so that the
+  /// inference limit bounds it (length/2 enumerating ever longer lists).
+  void charge(uint64_t n) { inferences_ += n; }
 
   // --- loading
   bool consult_text(std::string_view text, const std::string& name, Diagnostics& diags);
@@ -547,6 +550,7 @@ class EngineImpl {
   std::string last_error_text, last_resource;
   int halted = -1;
   engine::Cell* query_heap_mark = nullptr;
+  uint64_t query_start_inferences = 0;
   void open_query(const ast::Arena& arena, ast::NodeId goal, const Limits& limits);
   void close_query();
   std::string error_text() const;

@@ -275,6 +275,8 @@ Outcome Machine::solve() {
             StoredTerm& col = collectors_[aux];
             uint32_t nv = 0;
             Cell root = store_append(t, col.cells, nv);
+            // Collected solutions count against the heap limit: they go back on it.
+            if (col.cells.size() > static_cast<size_t>(heap_end_ - h_)) resource_error("memory");
             // Each solution numbers its variables from 0; remember where its cells start.
             collector_roots_[aux].push_back(root);
             collector_roots_[aux].push_back(nv);
@@ -318,6 +320,8 @@ bool Machine::backtrack() {
       }
       case CpKind::Redo: {
         restore(cp);
+        // A retried builtin is an inference: limits must stop `length(L, N), fail`.
+        if (++inferences_ >= next_check_) check_limits();
         uint64_t state = cp.state;
         const BuiltinDef* b = cp.builtin;
         uint32_t cont = cp.cont;
@@ -530,7 +534,8 @@ bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* 
 
 bool Machine::resolve_clause(Clause* c, Cell* args, uint32_t arity, uint32_t next,
                              uint32_t cut_b, uint32_t depth) {
-  Cell* env = c->nvars ? alloc(c->nvars) : nullptr;
+  // env must not be null even without variables: a null env marks a heap goal.
+  Cell* env = c->nvars ? alloc(c->nvars) : h_;
   for (uint32_t i = 0; i < c->nvars; ++i) env[i] = make_ref(env + i);
   const Cell* base = c->cells.data();
   if (arity) {
