@@ -723,7 +723,7 @@ TEST_CASE("engine: limits apply per query and reset for the next one") {
 
 // Engine bug reported in /work/notes/requests.md: Query::inferences() is the engine's
 // running total rather than this query's count.
-TEST_CASE("engine: Query::inferences counts this query only" * doctest::skip()) {
+TEST_CASE("engine: Query::inferences counts this query only") {
   Engine e;
   load(e, "p :- p.\n");
   Limits inf;
@@ -740,7 +740,7 @@ TEST_CASE("engine: Query::inferences counts this query only" * doctest::skip()) 
 
 // Engine bug reported in /work/notes/requests.md: redoing length/2 is not counted as an
 // inference, so only a time limit stops the enumeration.
-TEST_CASE("engine: length(L, N), fail stops at the inference limit" * doctest::skip()) {
+TEST_CASE("engine: length(L, N), fail stops at the inference limit") {
   Engine e;
   Limits inf;
   inf.inferences = 200000;
@@ -752,7 +752,7 @@ TEST_CASE("engine: length(L, N), fail stops at the inference limit" * doctest::s
 
 // Engine bug reported in /work/notes/requests.md: findall/3 keeps its solutions outside
 // the heap, so the limit only bites when the result is copied back (after 300+ MB).
-TEST_CASE("engine: findall under the heap limit stops early with memory" * doctest::skip()) {
+TEST_CASE("engine: findall under the heap limit stops early with memory") {
   Engine e;
   Limits heap;
   heap.heap_cells = uint64_t(1) << 20;  // 8 MiB
