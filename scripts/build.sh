@@ -8,4 +8,6 @@ gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
 fi
-cmake --build "$build" -j "$(nproc)"
+# ONLOOKER_TARGETS limits the build to some targets (the fuzz stage of scripts/test.sh).
+targets=(); [ -n "${ONLOOKER_TARGETS:-}" ] && for t in $ONLOOKER_TARGETS; do targets+=(--target "$t"); done
+cmake --build "$build" -j "$(nproc)" "${targets[@]}"
