@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The Onlooker demo: watch a game being played, learn its rules, then play it with them.
 #
-#   scripts/demo.sh            4-disk Towers of Hanoi
-#   scripts/demo.sh peg        peg solitaire 2+2     (also: coloured-hanoi, chess, hanoi)
+#   scripts/demo.sh            3-disk Towers of Hanoi (DEMO_OPTS="--disks 4" for four)
+#   scripts/demo.sh peg        peg solitaire 3+3     (also: coloured-hanoi, chess, hanoi)
 #   scripts/demo.sh --no-build GAME   use the binaries already in $ONLOOKER_BUILD (default build/)
 #
 # Steps: build (scripts/build.sh, which installs what is missing) -> `games render` (a
@@ -23,13 +23,16 @@ for a in "$@"; do
     *) echo "demo.sh: unknown game or option '$a' (hanoi, peg, coloured-hanoi, chess, --no-build)" >&2; exit 1 ;;
   esac
 done
+# use: the move predicates games check/play use (Hanoi: the thesis' on/2 + fromto/5, as the
+# e2e suite does; see docs/e2e.md). DEMO_OPTS overrides the game options.
 case $game in
-  hanoi) opts="--disks 4"; moves="" ;;
-  peg) opts="--pegs 2"; moves="" ;;
-  coloured-hanoi) opts="--disks 4"; moves="" ;;
-  chess) opts="--board 5"; moves="--moves random:40" ;;
+  hanoi) opts="--disks 3"; moves=""; use="--use on/2 --use fromto/5" ;;
+  peg) opts="--pegs 3"; moves=""; use="" ;;
+  coloured-hanoi) opts="--disks 4"; moves=""; use="--use on/2 --use fromto/5" ;;
+  chess) opts="--board 5"; moves="--moves random:40"; use="" ;;
 esac
-render=${DEMO_RENDER:---width 320 --height 240 --pace 2}
+opts=${DEMO_OPTS:-$opts}
+render=${DEMO_RENDER:---width 320 --height 240 --pace 3}
 
 step() { printf '\n\033[1m== %s\033[0m\n' "$*"; }
 t_start=$(date +%s.%N)
@@ -58,11 +61,11 @@ step "3/5 learning the rules: ilp learn   [$(elapsed)]"
 cat "$out/theory.pl"
 step "4/5 checking the learned rules against the true ones: games check   [$(elapsed)]"
 # shellcheck disable=SC2086
-"$games" check "$game" "$out/theory.pl" $opts --obs "$out/obs" --kb "$kb" --show 5 || true
+"$games" check "$game" "$out/theory.pl" $opts $use --obs "$out/obs" --kb "$kb" --show 5 || true
 step "5/5 playing with the learned rules only: games play   [$(elapsed)]"
 set +e
 # shellcheck disable=SC2086
-"$games" play "$game" "$out/theory.pl" $opts --obs "$out/obs" --kb "$kb"
+"$games" play "$game" "$out/theory.pl" $opts $use --obs "$out/obs" --kb "$kb"
 rc=$?
 set -e
 step "done in $(elapsed); everything is in $out"
