@@ -15,7 +15,7 @@ function(onlooker_module_tests module)
                                                onlooker_warnings ${ARGN})
   target_compile_definitions(test_${module} PRIVATE
     ONLOOKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    ONLOOKER_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    ONLOOKER_CONFORMANCE_DIR="${PROJECT_SOURCE_DIR}/tests/data/inriasuite")
   add_test(NAME ${module}.unit COMMAND test_${module})
   set_tests_properties(${module}.unit PROPERTIES LABELS ${module})
 endfunction()

@@ -376,7 +376,7 @@ TEST_CASE("reader: read_one takes a term with or without the final dot") {
 }
 
 TEST_CASE("reader: every file of the ISO conformance suite reads without a syntax error") {
-  std::filesystem::path dir = std::filesystem::path(ONLOOKER_SHARED_DIR) / "conformance" / "inriasuite";
+  std::filesystem::path dir = std::filesystem::path(ONLOOKER_CONFORMANCE_DIR);
   REQUIRE(std::filesystem::is_directory(dir));
   OperatorTable ops;
   ops.add(intern("<--"), 700, OpType::xfx);  // the suite's driver declares this
