@@ -648,35 +648,22 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
     const BuiltinDef* b = pred->builtin;
     if (b->control != Control::None)
       return call_control(b->control, g, const_cast<Cell*>(sub), env, owner, next, cut_b, depth);
-    Cell* args;
-    if (env && arity) {
-      if (arity > 256) {
-        Cell h = load(base, g, env);
-        args = ptr_of(h) + 1;
-      } else {
-        for (uint32_t i = 0; i < arity; ++i) areg_[i] = load_arg(base, sub[i], env);
-        args = areg_;
-      }
-    } else {
-      args = const_cast<Cell*>(sub);
-    }
-    return call_builtin(b, args, arity, next, depth);
   }
 
+  // The goal's arguments as heap cells: stored goals are instantiated into the argument
+  // registers (or, past 256 arguments, as a whole term on the heap).
   Cell* args = nullptr;
   if (arity) {
-    if (env) {
-      if (arity > 256) {
-        Cell h = load(base, g, env);
-        args = ptr_of(h) + 1;
-      } else {
-        for (uint32_t i = 0; i < arity; ++i) areg_[i] = load_arg(base, sub[i], env);
-        args = areg_;
-      }
-    } else {
+    if (!env) {
       args = const_cast<Cell*>(sub);
+    } else if (arity > 256) {
+      args = ptr_of(load(base, g, env)) + 1;
+    } else {
+      for (uint32_t i = 0; i < arity; ++i) areg_[i] = load_arg(base, sub[i], env);
+      args = areg_;
     }
   }
+  if (pred && pred->builtin) return call_builtin(pred->builtin, args, arity, next, depth);
   if (!pred || (pred->live == 0 && !pred->defined)) {
     bool has_local = false;
     if (!local_clauses.empty()) {
