@@ -21,17 +21,3 @@ target_link_libraries(onlooker_vision
 file(GLOB ONLOOKER_VISION_APP CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(vision ${ONLOOKER_VISION_APP})
 target_link_libraries(vision PRIVATE onlooker_vision CLI11::CLI11 onlooker_warnings)
-
-# clauses.json needs logic's JSON codec; until logic defines clause_set_to_json, only
-# clauses.pl is written. (Re-run cmake after the codec lands.)
-file(GLOB_RECURSE _logic_sources ${PROJECT_SOURCE_DIR}/logic/src/*.cpp)
-set(_have_codec OFF)
-foreach(_src ${_logic_sources})
-  file(STRINGS ${_src} _hit REGEX "std::string clause_set_to_json\\(")
-  if(_hit)
-    set(_have_codec ON)
-  endif()
-endforeach()
-if(_have_codec)
-  target_compile_definitions(onlooker_vision PRIVATE ONLOOKER_VISION_HAVE_CLAUSE_JSON)
-endif()

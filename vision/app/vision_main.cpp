@@ -50,7 +50,9 @@ void add_segment_flags(CLI::App& app, SegmentParams& p, std::vector<std::string>
   app.add_option("--max-objects", p.max_objects, "more objects in a frame than this is an error")->capture_default_str();
   app.add_flag("!--keep-hand", p.remove_hand, "do not remove large clusters touching the image border");
   app.add_option("--border-margin", p.border_margin, "hand/arm: clusters within this many pixels of the border")->capture_default_str();
-  app.add_option("--hand-min-points", p.hand_min_points, "hand/arm: ... with at least this many points")->capture_default_str();
+  app.add_option("--hand-min-points", p.hand_min_points,
+                 "hand/arm: ... with at least this many points (counted at 640x480: scaled to the frame size)")->capture_default_str();
+  app.add_option("--hand-min-extent", p.hand_min_extent, "hand/arm: ... or at least this long, metres")->capture_default_str();
   app.add_option("--mixed-colour-border", p.mixed_colour_border,
                  "clusters of two colours whose border is this share of the smaller one's pixels are one "
                  "textured object (0: off)")->capture_default_str();
@@ -117,6 +119,9 @@ int main(int argc, char** argv) {
                  "a piece is seen in at least this share of the frames")->capture_default_str();
   ex->add_option("--min-piece-height", opt.scene.min_piece_height,
                  "a piece is at least this tall, metres (holes and board marks are not)")->capture_default_str();
+  ex->add_option("--min-piece-width", opt.scene.min_piece_width,
+                 "a piece is at least this wide, metres (narrower objects, like a pole above a stack, are fixtures)")
+      ->capture_default_str();
   ex->add_flag("--all-objects-are-pieces", opt.scene.all_objects_are_pieces,
                "every tracked object is a piece (default: only those that change place)");
   ex->add_option("--dimension-ratio", opt.board.dimension_ratio, "board: 2-D when s2/s1 exceeds this")->capture_default_str();

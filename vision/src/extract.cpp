@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -136,7 +137,7 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
           prior = seg.plane;
           r.plane = seg.plane;
           for (auto& o : seg.objects) {
-            if (o.kind == Object::Kind::Surface) {
+            if (o.kind == Object::Kind::Surface || o.extent < opt.scene.min_piece_width) {
               o.xyz.clear();
               r.surfaces.push_back(std::move(o));
               continue;
@@ -196,9 +197,22 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
 
   // 3. Tracking.
   Tracker tracker(opt.track);
-  for (size_t i : used) tracker.step(results[i].objects, results[i].keys);
+  for (size_t i : used) tracker.step(results[i].objects, results[i].keys, results[i].plane);
   const auto& tracks = tracker.tracks();
   const int F = static_cast<int>(used.size());
+  if (std::getenv("ONLOOKER_DEBUG_TRACKS")) {
+    for (int f = 0; f < F; ++f) {
+      std::fprintf(stderr, "%d:", f);
+      const auto& objs = results[used[f]].objects;
+      for (size_t d = 0; d < objs.size(); ++d) {
+        int tr = -1;
+        for (const auto& t : tracks) if (t.obs[f] == static_cast<int>(d)) tr = t.id;
+        std::fprintf(stderr, " %s#%d(%d %.3f %.3f %.3f b%.3f)", objs[d].colour.c_str(), tr, objs[d].points,
+                     objs[d].centroid.x, objs[d].centroid.y, objs[d].centroid.z, objs[d].bottom);
+      }
+      std::fprintf(stderr, "\n");
+    }
+  }
   auto obj = [&](int track, int f) -> const Object* {
     const int o = tracks[track].obs[f];
     return o < 0 ? nullptr : &results[used[f]].objects[o];

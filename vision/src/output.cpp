@@ -178,9 +178,7 @@ void write_output(const Extraction& x, const std::string& out_dir, bool force) {
   fs::remove_all(tmp, ec);
   try {
     fs::create_directories(tmp / "graphs");
-#ifdef ONLOOKER_VISION_HAVE_CLAUSE_JSON
     write_file(tmp / "clauses.json", logic::clause_set_to_json(x.clauses));
-#endif
     write_file(tmp / "clauses.pl", clauses_prolog_text(x.clauses));
     write_file(tmp / "states.json", states_json(x));
     for (size_t s = 0; s < x.states.size(); ++s) {

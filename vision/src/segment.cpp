@@ -44,7 +44,46 @@ int colour_class(double hue, double sat, double val, const SegmentParams& params
   return 0;  // 345..360 is red again
 }
 
+void plane_axes(const Plane& plane, Vec3& u, Vec3& v) {
+  const Vec3 n = plane.normal;
+  u = {1 - n.x * n.x, -n.x * n.y, -n.x * n.z};
+  double ul = std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
+  if (ul < 1e-6) u = {-n.y * n.x, 1 - n.y * n.y, -n.y * n.z}, ul = std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
+  u = {u.x / ul, u.y / ul, u.z / ul};
+  v = {n.y * u.z - n.z * u.y, n.z * u.x - n.x * u.z, n.x * u.y - n.y * u.x};
+}
+
+void merge_objects(Object& a, const Object& b, const Plane& plane) {
+  const double wa = a.points, wb = b.points, w = std::max(1.0, wa + wb);
+  auto mix = [&](double x, double y) { return (wa * x + wb * y) / w; };
+  a.centroid = {mix(a.centroid.x, b.centroid.x), mix(a.centroid.y, b.centroid.y), mix(a.centroid.z, b.centroid.z)};
+  a.bbox_min = {std::min(a.bbox_min.x, b.bbox_min.x), std::min(a.bbox_min.y, b.bbox_min.y),
+                std::min(a.bbox_min.z, b.bbox_min.z)};
+  a.bbox_max = {std::max(a.bbox_max.x, b.bbox_max.x), std::max(a.bbox_max.y, b.bbox_max.y),
+                std::max(a.bbox_max.z, b.bbox_max.z)};
+  for (int c = 0; c < 3; ++c) a.mean_rgb[c] = mix(a.mean_rgb[c], b.mean_rgb[c]);
+  a.mean_hsv = rgb_to_hsv(a.mean_rgb[0], a.mean_rgb[1], a.mean_rgb[2]);
+  a.bottom = std::min(a.bottom, b.bottom);
+  a.top = std::max(a.top, b.top);
+  a.plane_box = {std::min(a.plane_box[0], b.plane_box[0]), std::max(a.plane_box[1], b.plane_box[1]),
+                 std::min(a.plane_box[2], b.plane_box[2]), std::max(a.plane_box[3], b.plane_box[3])};
+  a.plane_u = 0.5 * (a.plane_box[0] + a.plane_box[1]);
+  a.plane_v = 0.5 * (a.plane_box[2] + a.plane_box[3]);
+  a.extent = std::max(a.plane_box[1] - a.plane_box[0], a.plane_box[3] - a.plane_box[2]);
+  Vec3 u, v;
+  plane_axes(plane, u, v);
+  const Vec3 n = plane.normal;
+  a.foot = {a.plane_u * u.x + a.plane_v * v.x - plane.d * n.x, a.plane_u * u.y + a.plane_v * v.y - plane.d * n.y,
+            a.plane_u * u.z + a.plane_v * v.z - plane.d * n.z};
+  a.points += b.points;
+  a.pixel_box = {std::min(a.pixel_box[0], b.pixel_box[0]), std::min(a.pixel_box[1], b.pixel_box[1]),
+                 std::max(a.pixel_box[2], b.pixel_box[2]), std::max(a.pixel_box[3], b.pixel_box[3])};
+  if (!a.xyz.empty() && !b.xyz.empty()) a.xyz.insert(a.xyz.end(), b.xyz.begin(), b.xyz.end());
+}
+
 namespace {
+
+constexpr int kFirstAchromatic = 8;  // white, grey, black in colour_names()
 
 struct UnionFind {
   std::vector<int> parent;
@@ -141,12 +180,8 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
   out.plane = *plane;
   const Vec3 nrm = plane->normal;
 
-  // In-plane axes: u along the camera's x projected on the plane, v = n x u.
-  Vec3 u{1 - nrm.x * nrm.x, -nrm.x * nrm.y, -nrm.x * nrm.z};
-  double ul = std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
-  if (ul < 1e-6) u = {-nrm.y * nrm.x, 1 - nrm.y * nrm.y, -nrm.y * nrm.z}, ul = std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
-  u = {u.x / ul, u.y / ul, u.z / ul};
-  const Vec3 v{nrm.y * u.z - nrm.z * u.y, nrm.z * u.x - nrm.x * u.z, nrm.x * u.y - nrm.y * u.x};
+  Vec3 u, v;
+  plane_axes(*plane, u, v);
   auto pu = [&](const float* p) { return u.x * p[0] + u.y * p[1] + u.z * p[2]; };
   auto pv = [&](const float* p) { return v.x * p[0] + v.y * p[1] + v.z * p[2]; };
 
@@ -279,10 +314,57 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
         ++border[(uint64_t(std::min(ra, rb)) << 32) | uint64_t(std::max(ra, rb))];
       }
     }
+  // The hand and arm, before any merging across colours (fingers gripping a disk border it
+  // closely): a large group at the image border reaches in from outside the view, and a
+  // skin-coloured group touching it (a palm beyond a sleeve, the fingers) is the hand too.
+  std::vector<char> hand_group(comps.size(), 0);
+  if (params.remove_hand) {
+    std::vector<std::array<int, 4>> pixel_box(comps.size(), {W, H, -1, -1});
+    std::vector<std::array<double, 3>> rgb_sum(comps.size(), {0, 0, 0});
+    for (int k : big)
+      for (int i : comps[k].pixels) {
+        auto& pb = pixel_box[root_of[k]];
+        const int r = i / W, c = i % W;
+        pb = {std::min(pb[0], c), std::min(pb[1], r), std::max(pb[2], c), std::max(pb[3], r)};
+        for (int ch = 0; ch < 3; ++ch) rgb_sum[root_of[k]][ch] += frame.rgb[3 * i + ch];
+      }
+    // hand_min_points is meant at 640x480: a smaller image sees the same arm in fewer points.
+    const double pixel_scale = (640.0 * 480.0) / std::max<double>(1, static_cast<double>(W) * H);
+    const int m = params.border_margin;
+    for (int k : big) {
+      const int g = root_of[k];
+      if (g != k) continue;
+      const auto& pb = pixel_box[g];
+      const bool at_border = pb[0] < m || pb[1] < m || pb[2] >= W - m || pb[3] >= H - m;
+      const auto& b = group_box[g];
+      const double diag = std::sqrt((b[3] - b[0]) * (b[3] - b[0]) + (b[4] - b[1]) * (b[4] - b[1]) +
+                                    (b[5] - b[2]) * (b[5] - b[2]));
+      hand_group[g] = at_border && (group_size[g] * pixel_scale >= params.hand_min_points ||
+                                    diag >= params.hand_min_extent);
+    }
+    auto skin = [&](int g) {
+      const double n = std::max<size_t>(1, group_size[g]);
+      const auto hsv = rgb_to_hsv(rgb_sum[g][0] / n, rgb_sum[g][1] / n, rgb_sum[g][2] / n);
+      return hsv[0] >= 5 && hsv[0] <= 45 && hsv[1] >= 0.15 && hsv[1] <= 0.6 && hsv[2] >= 0.35;
+    };
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (const auto& [key, count] : border) {
+        if (count < 3) continue;
+        const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
+        for (auto [x, y] : {std::pair{a, b}, std::pair{b, a}})
+          if (hand_group[x] && !hand_group[y] && skin(y)) hand_group[y] = 1, changed = true;
+      }
+    }
+  }
   if (params.mixed_colour_border > 0)
     for (const auto& [key, count] : border) {
       const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
+      if (hand_group[a] || hand_group[b]) continue;
       if (count < params.mixed_colour_border * std::min(group_size[a], group_size[b])) continue;
+      // A grey pole through a coloured disk borders it all round too: texture mixes hues,
+      // so an achromatic group is never merged into a chromatic one.
+      if ((comps[a].cls >= kFirstAchromatic) != (comps[b].cls >= kFirstAchromatic)) continue;
       // Never into something board-sized: pegs in a board's holes border it all round.
       bool too_big = false;
       for (int d = 0; d < 3; ++d)
@@ -295,7 +377,6 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
 
   // 7. Objects and their attributes.
   std::vector<Object> found;
-  std::vector<int> found_root;
   std::vector<char> hand;
   for (int root : big) {
     if (groups[root].empty()) continue;
@@ -348,34 +429,8 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
     o.foot = {o.plane_u * u.x + o.plane_v * v.x - plane->d * nrm.x,
               o.plane_u * u.y + o.plane_v * v.y - plane->d * nrm.y,
               o.plane_u * u.z + o.plane_v * v.z - plane->d * nrm.z};
-    const bool at_border = o.pixel_box[0] < params.border_margin ||
-                           o.pixel_box[1] < params.border_margin ||
-                           o.pixel_box[2] >= W - params.border_margin ||
-                           o.pixel_box[3] >= H - params.border_margin;
-    // The hand or arm reaches in from outside the view.
-    hand.push_back(params.remove_hand && at_border && o.points >= params.hand_min_points);
-    found_root.push_back(merge.find(root));
+    hand.push_back(hand_group[root_of[root]]);
     found.push_back(std::move(o));
-  }
-  // A skin-coloured cluster touching the arm (a palm beyond a sleeve) is the hand too.
-  if (params.remove_hand) {
-    std::unordered_map<int, int> index_of;
-    for (size_t i = 0; i < found.size(); ++i) index_of[found_root[i]] = static_cast<int>(i);
-    auto skin = [](const Object& o) {
-      const auto& h = o.mean_hsv;
-      return h[0] >= 5 && h[0] <= 45 && h[1] >= 0.15 && h[1] <= 0.6 && h[2] >= 0.35;
-    };
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (const auto& [key, count] : border) {
-        if (count < 3) continue;
-        const auto ia = index_of.find(merge.find(static_cast<int>(key >> 32)));
-        const auto ib = index_of.find(merge.find(static_cast<int>(key & 0xffffffffu)));
-        if (ia == index_of.end() || ib == index_of.end() || ia->second == ib->second) continue;
-        for (auto [x, y] : {std::pair{ia->second, ib->second}, std::pair{ib->second, ia->second}})
-          if (hand[x] && !hand[y] && skin(found[y])) hand[y] = 1, changed = true;
-      }
-    }
   }
   for (size_t i = 0; i < found.size(); ++i) {
     Object& o = found[i];

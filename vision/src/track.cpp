@@ -3,6 +3,7 @@
 // constant-velocity Kalman filter that predicts hidden or lifted pieces.
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <memory>
 
 #include <octomap/OcTree.h>
@@ -135,7 +136,38 @@ void Tracker::correct(State& s, const Vec3& z) const {
   }
 }
 
-void Tracker::step(const std::vector<Object>& objects, const std::vector<std::vector<uint64_t>>& keys) {
+namespace {
+
+// Share of `a`'s voxels that are in `b` (both sorted).
+double containment(const std::vector<uint64_t>& a, const std::vector<uint64_t>& b) {
+  if (a.empty()) return 0;
+  size_t i = 0, j = 0, common = 0;
+  while (i < a.size() && j < b.size()) {
+    if (a[i] == b[j]) ++common, ++i, ++j;
+    else if (a[i] < b[j]) ++i;
+    else ++j;
+  }
+  return double(common) / double(a.size());
+}
+
+// Gap between two axis-aligned boxes (0 when they overlap).
+double box_gap(const Object& a, const Object& b) {
+  const double dx = std::max({0.0, a.bbox_min.x - b.bbox_max.x, b.bbox_min.x - a.bbox_max.x});
+  const double dy = std::max({0.0, a.bbox_min.y - b.bbox_max.y, b.bbox_min.y - a.bbox_max.y});
+  const double dz = std::max({0.0, a.bbox_min.z - b.bbox_max.z, b.bbox_min.z - a.bbox_max.z});
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+std::vector<uint64_t> key_union(const std::vector<uint64_t>& a, const std::vector<uint64_t>& b) {
+  std::vector<uint64_t> out;
+  out.reserve(a.size() + b.size());
+  std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
+}  // namespace
+
+void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_t>>& keys, const Plane& plane) {
   const int T = static_cast<int>(tracks_.size()), D = static_cast<int>(objects.size());
   for (auto& s : states_) {
     if (s.missed > 0)
@@ -159,8 +191,78 @@ void Tracker::step(const std::vector<Object>& objects, const std::vector<std::ve
       const double g = s.missed > 0 ? params_.reacquire_gate : params_.gate;
       if (dist < g) cost[static_cast<size_t>(t) * D + d] = 1.0 + dist / g;
     }
-  const std::vector<int> assign = hungarian(cost, T, D, forbidden);
-  std::vector<char> taken(D, 0);
+  std::vector<int> assign = hungarian(cost, T, D, forbidden);
+  std::vector<int> owner(D, -1);
+  for (int t = 0; t < T; ++t)
+    if (assign[t] >= 0) owner[assign[t]] = t;
+  // Second chance before anything counts as new: the pieces of a game do not come and go,
+  // so a leftover object goes to a free track of its colour within the re-acquire gate
+  // (a piece lifted faster than the gate allows, or seen again after being hidden).
+  {
+    std::vector<int> free_tracks, left;
+    for (int t = 0; t < T; ++t)
+      if (assign[t] < 0) free_tracks.push_back(t);
+    for (int d = 0; d < D; ++d)
+      if (owner[d] < 0) left.push_back(d);
+    if (!free_tracks.empty() && !left.empty()) {
+      const int R = static_cast<int>(free_tracks.size()), C = static_cast<int>(left.size());
+      std::vector<double> second(static_cast<size_t>(R) * C, forbidden);
+      for (int i = 0; i < R; ++i)
+        for (int j = 0; j < C; ++j) {
+          const int t = free_tracks[i], d = left[j];
+          if (objects[d].colour_class != tracks_[t].colour_class) continue;
+          const State& s = states_[t];
+          const Vec3& c = objects[d].centroid;
+          const double dist = std::sqrt((s.x[0] - c.x) * (s.x[0] - c.x) + (s.x[1] - c.y) * (s.x[1] - c.y) +
+                                        (s.x[2] - c.z) * (s.x[2] - c.z));
+          // ...and of its size: a fixture's track must not take the hand, nor a disk's a pole.
+          const double e = objects[d].extent;
+          if (s.extent > 0 && (e > params_.fragment_growth * s.extent || e < s.extent / 3)) continue;
+          if (dist < params_.reacquire_gate) second[static_cast<size_t>(i) * C + j] = dist;
+        }
+      const std::vector<int> extra = hungarian(second, R, C, forbidden);
+      for (int i = 0; i < R; ++i)
+        if (extra[i] >= 0) assign[free_tracks[i]] = left[extra[i]], owner[left[extra[i]]] = free_tracks[i];
+    }
+  }
+  // Fragments: leftovers absorbed by the assigned object of a track they belong to.
+  std::vector<char> erased(D, 0);
+  for (int d = 0; d < D; ++d) {
+    if (owner[d] >= 0) continue;
+    int best = -1;
+    double best_gap = params_.fragment_gap;
+    for (int t = 0; t < T; ++t) {
+      const int o = assign[t];
+      if (o < 0 || objects[o].colour_class != objects[d].colour_class) continue;
+      const State& s = states_[t];
+      const double gap = containment(keys[d], s.keys) >= 0.3 ? 0.0 : box_gap(objects[o], objects[d]);
+      if (gap > best_gap || (gap == best_gap && best >= 0)) continue;
+      Object merged = objects[o];
+      merge_objects(merged, objects[d], plane);
+      if (s.extent > 0 && merged.extent > params_.fragment_growth * s.extent) continue;
+      best = t, best_gap = gap;
+    }
+    if (best < 0) continue;
+    merge_objects(objects[assign[best]], objects[d], plane);
+    keys[assign[best]] = key_union(keys[assign[best]], keys[d]);
+    erased[d] = 1;
+  }
+  if (std::find(erased.begin(), erased.end(), 1) != erased.end()) {
+    std::vector<int> new_index(D, -1);
+    int kept = 0;
+    for (int d = 0; d < D; ++d)
+      if (!erased[d]) {
+        new_index[d] = kept;
+        if (kept != d) objects[kept] = std::move(objects[d]), keys[kept] = std::move(keys[d]);
+        ++kept;
+      }
+    objects.resize(kept);
+    keys.resize(kept);
+    for (int t = 0; t < T; ++t)
+      if (assign[t] >= 0) assign[t] = new_index[assign[t]];
+  }
+  const int kept = static_cast<int>(objects.size());
+  std::vector<char> taken(kept, 0);
   for (int t = 0; t < T; ++t) {
     tracks_[t].obs.push_back(assign[t]);
     State& s = states_[t];
@@ -169,12 +271,14 @@ void Tracker::step(const std::vector<Object>& objects, const std::vector<std::ve
       continue;
     }
     taken[assign[t]] = 1;
-    correct(s, objects[assign[t]].centroid);
+    const Object& o = objects[assign[t]];
+    correct(s, o.centroid);
     s.keys = keys[assign[t]];
     s.missed = 0;
+    s.extent = std::max(s.extent, o.extent);
     ++tracks_[t].frames_seen;
   }
-  for (int d = 0; d < D; ++d) {
+  for (int d = 0; d < kept; ++d) {
     if (taken[d]) continue;
     Track t;
     t.id = static_cast<int>(tracks_.size());
@@ -188,6 +292,7 @@ void Tracker::step(const std::vector<Object>& objects, const std::vector<std::ve
     s.x[0] = c.x, s.x[1] = c.y, s.x[2] = c.z;
     for (auto& P : s.P) P[0][0] = params_.measurement_noise * params_.measurement_noise, P[1][1] = 1e-4;
     s.keys = keys[d];
+    s.extent = objects[d].extent;
     states_.push_back(std::move(s));
   }
   ++frames_;

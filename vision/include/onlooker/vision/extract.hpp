@@ -24,6 +24,8 @@ struct SceneParams {
   int min_track_frames = 5;        // tracks seen in fewer frames are noise
   double min_visible_share = 0.5;  // a piece is seen in at least this share of the frames
   double min_piece_height = 0.008;  // a piece is at least this tall (holes and marks are not)
+  double min_piece_width = 0.015;   // ...and this wide: narrower objects (a pole above a stack,
+                                    // a sliver of a hidden piece) are fixtures, never tracked
   bool all_objects_are_pieces = false;  // else only objects that change place are pieces
 };
 

@@ -32,7 +32,9 @@ struct SegmentParams {
   int min_points = 40;             // smaller clusters are noise
   int max_objects = 64;            // more objects than this is an error, not a game
   int border_margin = 3;           // clusters within this many pixels of the image border...
-  int hand_min_points = 300;       // ...and at least this big are the hand or arm
+  int hand_min_points = 300;       // ...and at least this many points (at 640x480; scaled by
+                                   // the pixel count) or ...
+  double hand_min_extent = 0.15;   // ...at least this long (box diagonal, metres) are the hand or arm
   bool remove_hand = true;
   double mixed_colour_border = 0.3;  // clusters of two colours whose shared border is this
                                    // share of the smaller one's pixels are one textured object (0: off)
@@ -79,6 +81,15 @@ struct Segmentation {
   int hand_clusters = 0;         // clusters removed as hand/arm
   std::array<double, 4> footprint{};  // table footprint u0,u1,v0,v1 in the in-plane frame
 };
+
+/// The in-plane frame every Object's plane_u/plane_v/plane_box is measured in: u along the
+/// camera's x projected on the plane, v = n x u.
+void plane_axes(const Plane& plane, Vec3& u, Vec3& v);
+
+/// Makes `a` the union of `a` and `b` (two fragments of one object, e.g. a disk that the
+/// hand's fingers split): points, centroid, boxes, heights, footprint, colour by weight.
+/// `b`'s point list is appended when both still have theirs.
+void merge_objects(Object& a, const Object& b, const Plane& plane);
 
 /// Segments one frame. Throws std::runtime_error naming the frame when no plane is found
 /// or there are more than params.max_objects objects. `prior` is the previous frame's plane,

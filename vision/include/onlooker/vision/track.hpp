@@ -31,6 +31,9 @@ struct TrackParams {
   double reacquire_gate = 0.6;    // distance allowed when re-finding a hidden track
   double process_noise = 0.05;    // Kalman acceleration noise, m/s^2 scale per frame
   double measurement_noise = 0.005;  // metres
+  double fragment_gap = 0.03;     // a same-coloured leftover this close to a track's object...
+  double fragment_growth = 1.35;  // ...is a fragment of it when the union is at most this much
+                                  // wider than the track's usual extent
 };
 
 /// One tracked object: its observation (index into that frame's objects) in each frame.
@@ -46,7 +49,10 @@ class Tracker {
  public:
   explicit Tracker(TrackParams params) : params_(params) {}
   /// Associates this frame's objects (with their voxel keys, same order) to the tracks.
-  void step(const std::vector<Object>& objects, const std::vector<std::vector<uint64_t>>& keys);
+  /// A leftover object of a track's colour that lies against the track's object, or inside
+  /// its voxels of the last frame, and keeps its size is a fragment of it (a disk split by
+  /// the fingers): it is merged into that object and erased from `objects` and `keys`.
+  void step(std::vector<Object>& objects, std::vector<std::vector<uint64_t>>& keys, const Plane& plane);
   const std::vector<Track>& tracks() const { return tracks_; }
   int frames() const { return frames_; }
 
@@ -56,6 +62,7 @@ class Tracker {
     double P[3][2][2] = {};      // per-axis covariance of (position, velocity)
     std::vector<uint64_t> keys;  // voxels when last seen
     int missed = 0;
+    double extent = 0;           // largest in-plane extent seen while the object was whole
   };
   void predict(State& s) const;
   void correct(State& s, const Vec3& z) const;

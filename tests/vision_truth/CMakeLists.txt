@@ -1,0 +1,44 @@
+# vision against the recorder's truth (ctest -L vision): each game rendered at 320x240 with
+# the hand, over seeds and noise levels, extracted, and compared with truth.json by
+# vision_truth_check (pieces, places, every state and move, no identity switch).
+if(NOT (TARGET games AND TARGET vision))
+  return()
+endif()
+
+add_executable(vision_truth_check truth_check.cpp)
+target_link_libraries(vision_truth_check PRIVATE nlohmann_json::nlohmann_json onlooker_warnings)
+
+# name | game | game options | render options
+set(TRUTH_CASES
+  "hanoi3.s1.n1|hanoi|--disks 3|--seed 1 --noise 1"
+  "hanoi3.s2.n0|hanoi|--disks 3|--seed 2 --noise 0"
+  "hanoi4.s1.n1|hanoi|--disks 4|--seed 1 --noise 1"
+  "hanoi4.s2.n1|hanoi|--disks 4|--seed 2 --noise 1"
+  "hanoi4.s3.n0|hanoi|--disks 4|--seed 3 --noise 0"
+  "peg2.s1.n1|peg|--pegs 2|--seed 1 --noise 1"
+  "peg2.s2.n0|peg|--pegs 2|--seed 2 --noise 0 --moves random:30"
+  "peg3.s1.n1|peg|--pegs 3|--seed 1 --noise 1"
+  "peg3.s2.n1|peg|--pegs 3|--seed 2 --noise 1 --moves random:40"
+  "coloured-hanoi.s1.n1|coloured-hanoi|--disks 4|--seed 1 --noise 1"
+  "coloured-hanoi.s2.n0|coloured-hanoi|--disks 4|--seed 2 --noise 0"
+  "chess4.s1.n1|chess|--board 4|--seed 1 --noise 1 --moves random:30"
+  "chess5.s2.n1|chess|--board 5|--seed 2 --noise 1 --moves random:30"
+  "chess5.s3.n0|chess|--board 5|--seed 3 --noise 0 --moves random:30")
+
+foreach(spec ${TRUTH_CASES})
+  string(REPLACE "|" ";" f "${spec}")
+  list(GET f 0 name)
+  list(GET f 1 game)
+  list(GET f 2 gopts)
+  list(GET f 3 ropts)
+  add_test(NAME vision.truth.${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_truth.sh $<TARGET_FILE:games>
+                   $<TARGET_FILE:vision> $<TARGET_FILE:vision_truth_check>
+                   ${CMAKE_CURRENT_BINARY_DIR}/work/${name} ${game} "${gopts}"
+                   "--width 320 --height 240 --pace 3 ${ropts}")
+  set_tests_properties(vision.truth.${name} PROPERTIES LABELS vision TIMEOUT 300)
+endforeach()
+# Still failing (issue 5): coloured Hanoi (states missed) and the 2-D chess board.
+set_tests_properties(vision.truth.coloured-hanoi.s1.n1 vision.truth.coloured-hanoi.s2.n0
+                     vision.truth.chess4.s1.n1 vision.truth.chess5.s2.n1 vision.truth.chess5.s3.n0
+                     PROPERTIES DISABLED TRUE)

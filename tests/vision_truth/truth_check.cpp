@@ -1,0 +1,285 @@
+// vision_truth_check TRUTH.json STATES.json: compares what `vision extract` found
+// (states.json) with what `games render` recorded (truth.json) — the pieces, the places,
+// every game state and every move — and exits 0 only when they are equal.
+//
+// The two sides name things differently: the recorder labels places l1.. or x1y1.. and
+// numbers them along its own axes; vision numbers its places along the axes it discovered,
+// which may point the other way (or be swapped on a square board). The checker tries each
+// symmetry of the place grid, maps vision's pieces to the recorder's through the first
+// state (same place, same height in the stack), and then requires every later state and
+// move to agree under that one mapping: an identity switch shows up as a mismatch.
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+using nlohmann::json;
+
+namespace {
+
+using Cell = std::pair<int, int>;                        // grid (x, y); y = 0 in 1-D
+using Layout = std::map<Cell, std::vector<std::string>>;  // place -> stack bottom to top
+
+json load(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot be read");
+  try {
+    return json::parse(in);
+  } catch (const json::exception& e) {
+    throw std::runtime_error(path + ": not JSON: " + e.what());
+  }
+}
+
+struct Side {
+  int dims = 1;
+  std::vector<int> xs, ys;             // the place numbers along each axis, sorted
+  std::vector<std::string> pieces;
+  std::vector<Layout> states;
+  struct Move { std::string piece; Cell from, to; };
+  std::vector<Move> moves;
+};
+
+Side read_truth(const json& t) {
+  Side s;
+  std::map<std::string, Cell> cell_of;
+  std::set<int> xs, ys;
+  for (const auto& p : t.at("places")) {
+    const auto& g = p.at("grid");
+    const Cell c{g.at(0).get<int>(), g.size() > 1 ? g.at(1).get<int>() : 0};
+    if (g.size() > 1) s.dims = 2;
+    cell_of[p.at("label").get<std::string>()] = c;
+    xs.insert(c.first);
+    ys.insert(c.second);
+  }
+  s.xs.assign(xs.begin(), xs.end());
+  if (s.dims == 2) s.ys.assign(ys.begin(), ys.end());
+  for (const auto& p : t.at("pieces"))
+    if (p.value("movable", true)) s.pieces.push_back(p.at("label").get<std::string>());
+  const auto& places = t.at("places");
+  for (const auto& st : t.at("states")) {
+    Layout l;
+    const auto& stacks = st.at("places");
+    for (size_t i = 0; i < stacks.size(); ++i) {
+      const Cell c = cell_of.at(places.at(i).at("label").get<std::string>());
+      for (const auto& nm : stacks[i]) l[c].push_back(nm.get<std::string>());
+    }
+    s.states.push_back(l);
+  }
+  for (const auto& m : t.at("moves"))
+    s.moves.push_back({m.at("piece").get<std::string>(), cell_of.at(m.at("from").get<std::string>()),
+                       cell_of.at(m.at("to").get<std::string>())});
+  return s;
+}
+
+Cell vision_cell(const json& v) {
+  if (v.is_array()) return {v.at(0).get<int>(), v.at(1).get<int>()};
+  return {v.get<int>(), 0};
+}
+
+Side read_vision(const json& j) {
+  Side s;
+  const auto& b = j.at("board");
+  s.dims = b.at("dimensions").get<int>();
+  for (const auto& p : b.at("x_places")) s.xs.push_back(p.at("number").get<int>());
+  if (s.dims == 2)
+    for (const auto& p : b.at("y_places")) s.ys.push_back(p.at("number").get<int>());
+  std::sort(s.xs.begin(), s.xs.end());
+  std::sort(s.ys.begin(), s.ys.end());
+  for (const auto& p : j.at("pieces")) s.pieces.push_back(p.at("name").get<std::string>());
+  for (const auto& st : j.at("states")) {
+    Layout l;
+    for (const auto& cell : st.at("representation")) {
+      const Cell c{cell.at("x").get<int>(), cell.value("y", 0)};
+      for (const auto& nm : cell.at("stack")) l[c].push_back(nm.get<std::string>());
+    }
+    s.states.push_back(l);
+  }
+  for (const auto& m : j.at("moves")) {
+    Cell from, to;
+    if (m.at("from").is_array()) from = vision_cell(m.at("from")), to = vision_cell(m.at("to"));
+    else from = {m.at("from").get<int>(), 0}, to = {m.at("to").get<int>(), 0};
+    s.moves.push_back({m.at("piece").get<std::string>(), from, to});
+  }
+  return s;
+}
+
+std::string cell_text(const Cell& c, int dims) {
+  return dims == 2 ? "(" + std::to_string(c.first) + "," + std::to_string(c.second) + ")"
+                   : std::to_string(c.first);
+}
+
+std::string layout_text(const Layout& l, int dims) {
+  std::string out;
+  for (const auto& [c, stack] : l) {
+    if (stack.empty()) continue;
+    if (!out.empty()) out += " ";
+    out += cell_text(c, dims) + ":";
+    for (const auto& p : stack) out += p;
+  }
+  return out.empty() ? "(empty)" : out;
+}
+
+// One way to read vision's grid in the recorder's numbers.
+struct Symmetry {
+  bool flip_x = false, flip_y = false, transpose = false;
+  std::string text() const {
+    std::string t = transpose ? "transposed" : "";
+    if (flip_x) t += std::string(t.empty() ? "" : ", ") + "x reversed";
+    if (flip_y) t += std::string(t.empty() ? "" : ", ") + "y reversed";
+    return t.empty() ? "as found" : t;
+  }
+};
+
+// Maps a vision cell to a truth cell by rank along each axis (place numbers may skip).
+bool map_cell(const Cell& v, const Side& vis, const Side& tru, const Symmetry& sym, Cell& out) {
+  auto rank = [](const std::vector<int>& axis, int value) -> int {
+    const auto it = std::find(axis.begin(), axis.end(), value);
+    return it == axis.end() ? -1 : static_cast<int>(it - axis.begin());
+  };
+  int rx = rank(vis.xs, v.first), ry = vis.dims == 2 ? rank(vis.ys, v.second) : 0;
+  if (rx < 0 || ry < 0) return false;
+  if (sym.flip_x) rx = static_cast<int>(vis.xs.size()) - 1 - rx;
+  if (sym.flip_y && vis.dims == 2) ry = static_cast<int>(vis.ys.size()) - 1 - ry;
+  if (sym.transpose) std::swap(rx, ry);
+  if (rx >= static_cast<int>(tru.xs.size())) return false;
+  if (tru.dims == 2 && ry >= static_cast<int>(tru.ys.size())) return false;
+  out = {tru.xs[rx], tru.dims == 2 ? tru.ys[ry] : 0};
+  return true;
+}
+
+struct Result {
+  Symmetry sym;
+  std::map<std::string, std::string> piece_map;  // vision name -> truth label
+  int states_equal = 0, moves_equal = 0;
+  std::vector<std::string> problems;
+};
+
+Result compare(const Side& vis, const Side& tru, const Symmetry& sym) {
+  Result r;
+  r.sym = sym;
+  auto translate = [&](const Layout& l, Layout& out) {
+    out.clear();
+    for (const auto& [c, stack] : l) {
+      Cell t;
+      if (!map_cell(c, vis, tru, sym, t)) return false;
+      for (const auto& p : stack) {
+        const auto it = r.piece_map.find(p);
+        out[t].push_back(it == r.piece_map.end() ? "?" + p : it->second);
+      }
+    }
+    return true;
+  };
+  // Pieces from the first state: same place, same height.
+  if (vis.states.empty() || tru.states.empty()) {
+    r.problems.push_back("no states to compare");
+    return r;
+  }
+  for (const auto& [c, stack] : vis.states[0]) {
+    Cell t;
+    if (!map_cell(c, vis, tru, sym, t)) {
+      r.problems.push_back("place " + cell_text(c, vis.dims) + " has no counterpart");
+      return r;
+    }
+    const auto it = tru.states[0].find(t);
+    for (size_t k = 0; k < stack.size(); ++k)
+      if (it != tru.states[0].end() && k < it->second.size()) r.piece_map[stack[k]] = it->second[k];
+  }
+  std::set<std::string> images;
+  for (const auto& [v, t] : r.piece_map) images.insert(t);
+  if (images.size() != r.piece_map.size()) r.problems.push_back("two pieces map to one");
+  const size_t n = std::min(vis.states.size(), tru.states.size());
+  for (size_t i = 0; i < n; ++i) {
+    Layout mapped;
+    Layout truth = tru.states[i];
+    for (auto it = truth.begin(); it != truth.end();) it = it->second.empty() ? truth.erase(it) : std::next(it);
+    if (translate(vis.states[i], mapped)) {
+      for (auto it = mapped.begin(); it != mapped.end();) it = it->second.empty() ? mapped.erase(it) : std::next(it);
+      if (mapped == truth) {
+        ++r.states_equal;
+        continue;
+      }
+    }
+    if (r.problems.size() < 8)
+      r.problems.push_back("state " + std::to_string(i) + ": found " + layout_text(mapped, tru.dims) +
+                           ", truth " + layout_text(truth, tru.dims));
+  }
+  const size_t m = std::min(vis.moves.size(), tru.moves.size());
+  for (size_t i = 0; i < m; ++i) {
+    const auto& a = vis.moves[i];
+    const auto& b = tru.moves[i];
+    Cell f, t;
+    const auto it = r.piece_map.find(a.piece);
+    if (it != r.piece_map.end() && it->second == b.piece && map_cell(a.from, vis, tru, sym, f) &&
+        map_cell(a.to, vis, tru, sym, t) && f == b.from && t == b.to)
+      ++r.moves_equal;
+    else if (r.problems.size() < 12)
+      r.problems.push_back("move " + std::to_string(i) + ": found " + a.piece + " " +
+                           cell_text(a.from, vis.dims) + "->" + cell_text(a.to, vis.dims) + ", truth " + b.piece +
+                           " " + cell_text(b.from, tru.dims) + "->" + cell_text(b.to, tru.dims));
+  }
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::cerr << "usage: vision_truth_check TRUTH.json STATES.json\n";
+    return 2;
+  }
+  try {
+    const Side tru = read_truth(load(argv[1]));
+    const Side vis = read_vision(load(argv[2]));
+    std::ostringstream report;
+    bool ok = true;
+    auto need = [&](bool cond, const std::string& what) {
+      if (!cond) ok = false;
+      report << (cond ? "  ok    " : "  FAIL  ") << what << "\n";
+    };
+    auto places_text = [](const Side& s) {
+      return std::to_string(s.xs.size()) + (s.dims == 2 ? " x " + std::to_string(s.ys.size()) : "");
+    };
+    need(vis.pieces.size() == tru.pieces.size(), "pieces: found " + std::to_string(vis.pieces.size()) +
+                                                     ", truth " + std::to_string(tru.pieces.size()));
+    const bool places_ok = vis.dims == tru.dims &&
+                           ((vis.xs.size() == tru.xs.size() && vis.ys.size() == tru.ys.size()) ||
+                            (vis.dims == 2 && vis.xs.size() == tru.ys.size() && vis.ys.size() == tru.xs.size()));
+    need(places_ok, "places: found " + std::to_string(vis.dims) + "-D " + places_text(vis) + ", truth " +
+                        std::to_string(tru.dims) + "-D " + places_text(tru));
+    need(vis.states.size() == tru.states.size(), "states: found " + std::to_string(vis.states.size()) +
+                                                     ", truth " + std::to_string(tru.states.size()));
+    need(vis.moves.size() == tru.moves.size(), "moves: found " + std::to_string(vis.moves.size()) +
+                                                   ", truth " + std::to_string(tru.moves.size()));
+    Result best;
+    best.states_equal = -1;
+    if (places_ok) {
+      for (int t = 0; t < (vis.dims == 2 ? 2 : 1); ++t)
+        for (int fy = 0; fy < (vis.dims == 2 ? 2 : 1); ++fy)
+          for (int fx = 0; fx < 2; ++fx) {
+            Symmetry sym{fx == 1, fy == 1, t == 1};
+            if (sym.transpose && vis.xs.size() != tru.ys.size()) continue;
+            if (!sym.transpose && vis.xs.size() != tru.xs.size()) continue;
+            Result r = compare(vis, tru, sym);
+            if (r.states_equal + r.moves_equal > best.states_equal + best.moves_equal) best = r;
+          }
+      need(best.states_equal == static_cast<int>(tru.states.size()),
+           "states equal to the truth's (pieces mapped through the first state, grid " + best.sym.text() +
+               "): " + std::to_string(std::max(0, best.states_equal)) + " of " + std::to_string(tru.states.size()));
+      need(best.moves_equal == static_cast<int>(tru.moves.size()),
+           "moves equal to the truth's: " + std::to_string(best.moves_equal) + " of " +
+               std::to_string(tru.moves.size()));
+      for (const auto& p : best.problems) report << "        " << p << "\n";
+    }
+    std::cout << (ok ? "TRUTH OK" : "TRUTH MISMATCH") << "\n" << report.str();
+    return ok ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "vision_truth_check: error: " << e.what() << "\n";
+    return 2;
+  }
+}
