@@ -58,7 +58,8 @@ bool rests_on(const Object& a, const Object& b, const SceneParams& params) {
 std::vector<bool> supported(const std::vector<Object>& objects, const SceneParams& params) {
   std::vector<bool> out(objects.size(), false);
   for (size_t i = 0; i < objects.size(); ++i) {
-    if (objects[i].bottom < params.on_tolerance) {
+    // A piece whose foot is hidden behind something nearer cannot be seen to float.
+    if (objects[i].bottom < params.on_tolerance || (objects[i].foot_hidden && objects[i].kind == Object::Kind::Piece)) {
       out[i] = true;
       continue;
     }
@@ -137,7 +138,10 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
           prior = seg.plane;
           r.plane = seg.plane;
           for (auto& o : seg.objects) {
-            if (o.kind == Object::Kind::Surface || o.extent < opt.scene.min_piece_width) {
+            // Board parts, marks, poles and slivers are fixtures: never tracked, but a
+            // piece may rest on them.
+            if (o.kind == Object::Kind::Surface || o.extent < opt.scene.min_piece_width ||
+                o.top - o.bottom < opt.scene.min_piece_height) {
               o.xyz.clear();
               r.surfaces.push_back(std::move(o));
               continue;
@@ -323,19 +327,67 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
     std::sort(piece_tracks.begin(), piece_tracks.end());
   }
 
-  // 5. Quiet frames: every piece visible, resting and still.
+  // 5. Hidden, not moved: a piece that rests at one spot before and after some frames
+  // where it was not seen (the arm passed in front of it) rested there all along; those
+  // frames see it through its last observation. seen_at[t][f]: the frame whose
+  // observation stands for piece track t in frame f, -1 when none does.
+  std::vector<std::vector<int>> seen_at(tracks.size());
+  for (int t : piece_tracks) {
+    auto& at = seen_at[t];
+    at.assign(F, -1);
+    int last = -1;  // last frame it was seen resting
+    for (int f = 0; f < F; ++f) {
+      const Object* o = obj(t, f);
+      if (!o) continue;
+      at[f] = f;
+      bool rest = support[f][tracks[t].obs[f]];
+      if (!rest && last >= 0) {
+        // Only its top is in view (the arm hides its foot): where its top has not moved,
+        // it still rests as last seen whole.
+        const Object* p = obj(t, last);
+        if (in_plane_distance(*o, *p) <= 0.5 * opt.scene.move_distance &&
+            std::abs(o->top - p->top) <= 0.5 * opt.scene.on_tolerance) {
+          at[f] = last;
+          continue;
+        }
+      }
+      if (rest && last >= 0 && f - last > 1) {
+        const Object* p = obj(t, last);
+        if (in_plane_distance(*o, *p) <= 2 * opt.scene.still_distance &&
+            std::abs(o->bottom - p->bottom) <= 0.5 * opt.scene.on_tolerance)
+          for (int g = last + 1; g < f; ++g) at[g] = last;
+      }
+      last = rest ? f : -1;
+    }
+  }
+  auto piece_at = [&](int t, int f) -> const Object* { return seen_at[t][f] < 0 ? nullptr : obj(t, seen_at[t][f]); };
+  auto rests_at = [&](int t, int f) {
+    const int g = seen_at[t][f];
+    return g >= 0 && support[g][tracks[t].obs[g]];
+  };
+
+  // Quiet frames: every piece resting and still.
   std::vector<char> quiet(F, 0);
   for (int f = 0; f < F; ++f) {
     bool ok = !piece_tracks.empty();
     for (int t : piece_tracks) {
-      const Object* o = obj(t, f);
-      if (!o || !support[f][tracks[t].obs[f]]) { ok = false; break; }
+      const Object* o = piece_at(t, f);
+      if (!o || !rests_at(t, f)) { ok = false; break; }
       if (f > 0) {
-        const Object* p = obj(t, f - 1);
+        const Object* p = piece_at(t, f - 1);
         if (!p || in_plane_distance(*o, *p) > opt.scene.still_distance) { ok = false; break; }
       }
     }
     quiet[f] = ok;
+    if (std::getenv("ONLOOKER_DEBUG_TRACKS")) {
+      std::fprintf(stderr, "quiet %d %d:", f, ok);
+      for (int t : piece_tracks) {
+        const Object* o = piece_at(t, f);
+        std::fprintf(stderr, " t%d[%s%s %.3f,%.3f b%.3f]", t, o ? (seen_at[t][f] == f ? "seen" : "hidden") : "none",
+                     o && rests_at(t, f) ? ",rest" : "", o ? o->plane_u : 0, o ? o->plane_v : 0, o ? o->bottom : 0);
+      }
+      std::fprintf(stderr, "\n");
+    }
   }
   struct Run { int first, last; };
   std::vector<Run> runs;
@@ -350,18 +402,18 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
   std::vector<Run> state_runs;
   auto same_configuration = [&](int f, int g) {
     for (int t : piece_tracks)
-      if (in_plane_distance(*obj(t, f), *obj(t, g)) > opt.scene.move_distance) return false;
+      if (in_plane_distance(*piece_at(t, f), *piece_at(t, g)) > opt.scene.move_distance) return false;
     return true;
   };
+  int last_quiet = -1;  // middle of the latest still run: every piece is seen there
   for (const Run& r : runs) {
-    if (!state_runs.empty()) {
-      const Run& prev = state_runs.back();
-      if (same_configuration((prev.first + prev.last) / 2, (r.first + r.last) / 2)) {
-        state_runs.back().last = r.last;
-        continue;
-      }
+    const int middle = (r.first + r.last) / 2;
+    if (!state_runs.empty() && same_configuration(last_quiet, middle)) {
+      state_runs.back().last = r.last;
+    } else {
+      state_runs.push_back(r);
     }
-    state_runs.push_back(r);
+    last_quiet = middle;
   }
   if (piece_tracks.empty() || state_runs.empty()) {
     x.seconds_segment = std::chrono::duration<double>(t1 - t0).count();
@@ -381,14 +433,14 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
   // 6. Board from the footprints of the pieces in every state.
   std::vector<Vec3> feet;
   for (int f : rep)
-    for (int t : piece_tracks) feet.push_back(obj(t, f)->foot);
+    for (int t : piece_tracks) feet.push_back(piece_at(t, f)->foot);
   x.board = discover_board(feet, x.plane.normal, opt.board);
 
   // 7. Names in reading order of the first state: by place, bottom to top.
   struct Key { int px, py; double z; int track; };
   std::vector<Key> order;
   for (int t : piece_tracks) {
-    const Object* o = obj(t, rep.front());
+    const Object* o = piece_at(t, rep.front());
     const Vec3 q = x.board.to_board(o->foot);
     order.push_back({x.board.x_place(q.x), x.board.y_place(q.y), o->bottom, t});
   }
@@ -405,7 +457,7 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
     info.frames_seen = tracks[order[i].track].frames_seen;
     std::vector<double> sizes, heights, rgb[3];
     for (int f : rep) {
-      const Object* o = obj(info.track, f);
+      const Object* o = piece_at(info.track, f);
       const auto& bx = o->plane_box;
       sizes.push_back(((bx[1] - bx[0]) + (bx[3] - bx[2]) + (o->top - o->bottom)) / 3.0);
       heights.push_back(o->top - o->bottom);
@@ -430,14 +482,27 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
     st.first_frame = a + static_cast<int>(used[state_runs[s].first]);
     st.last_frame = a + static_cast<int>(used[state_runs[s].last]);
     st.frame_name = x.frame_names[f];
+    // The frame's objects and surfaces, and the pieces hidden there as last seen.
     std::vector<Object> all = r.objects;
-    all.insert(all.end(), r.surfaces.begin(), r.surfaces.end());
+    std::vector<std::vector<uint64_t>> keys = r.keys;
     std::vector<std::string> names(all.size());
-    for (int t : piece_tracks) names[tracks[t].obs[f]] = name_of[t];
-    st.graph = scene_graph(all, names, r.keys, opt.scene);
+    for (int t : piece_tracks) {
+      const int g = seen_at[t][f];
+      if (g == f) {
+        names[tracks[t].obs[f]] = name_of[t];
+      } else {
+        all.push_back(*obj(t, g));
+        keys.push_back(results[used[g]].keys[tracks[t].obs[g]]);
+        names.push_back(name_of[t]);
+      }
+    }
+    all.insert(all.end(), r.surfaces.begin(), r.surfaces.end());
+    names.resize(all.size());
+    keys.resize(all.size());
+    st.graph = scene_graph(all, names, keys, opt.scene);
     std::map<std::pair<int, int>, std::vector<std::pair<double, std::string>>> stacks;
     for (const auto& p : x.pieces) {
-      const Object* o = obj(p.track, f);
+      const Object* o = piece_at(p.track, f);
       Vec3 q = x.board.to_board(o->foot);
       q.z = o->bottom;
       st.positions.push_back(q);

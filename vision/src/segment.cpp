@@ -221,67 +221,131 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
   }
 
   // 5. Connected components per colour: grid neighbours (and neighbours two pixels away,
-  // which bridges single missing returns) closer than the cluster tolerance in 3-D.
+  // which bridges single missing returns) closer than the cluster tolerance in 3-D, of one
+  // colour and one layer (see 5b).
   const float tol2 = static_cast<float>(params.cluster_tolerance * params.cluster_tolerance);
   const int W = static_cast<int>(frame.width), H = static_cast<int>(frame.height);
-  UnionFind uf(n);
-  static const int offsets[][2] = {{1, 0}, {0, 1}, {1, 1}, {-1, 1}, {2, 0}, {0, 2}};
-  for (int r = 0; r < H; ++r)
-    for (int c = 0; c < W; ++c) {
-      const int i = r * W + c;
-      if (cls[i] < 0) continue;
-      for (const auto& o : offsets) {
-        const int cc = c + o[0], rr = r + o[1];
-        if (cc < 0 || cc >= W || rr >= H) continue;
-        const int j = rr * W + cc;
-        if (cls[j] != cls[i]) continue;
-        if (dist2(&xyz[3 * i], &xyz[3 * j]) < tol2) uf.unite(i, j);
-      }
-    }
-  std::vector<int> comp_of(n, -1);
+  std::vector<uint8_t> layer(n, 0);
+  std::vector<int> comp_index(n, -1);  // component of every pixel, -1: none
   std::vector<Component> comps;
-  for (int i = 0; i < static_cast<int>(n); ++i) {
-    if (cls[i] < 0) continue;
-    const int root = uf.find(i);
-    if (comp_of[root] < 0) {
-      comp_of[root] = static_cast<int>(comps.size());
-      comps.push_back({cls[i], {}});
-    }
-    comps[comp_of[root]].pixels.push_back(i);
-  }
-
-  // 6. Merge fragments of one colour that occlusion split in the image but touch in 3-D.
-  const int min_fragment = std::max(5, params.min_points / 4);
-  std::vector<int> big;
-  for (int k = 0; k < static_cast<int>(comps.size()); ++k)
-    if (static_cast<int>(comps[k].pixels.size()) >= min_fragment) big.push_back(k);
-  if (big.size() > 4 * static_cast<size_t>(params.max_objects) + 64)
-    throw std::runtime_error(frame.name + ": " + std::to_string(big.size()) +
-                             " clusters above the table, more than makes sense for a game "
-                             "(see --max-objects, --min-points, --cluster-tolerance)");
-  std::vector<std::array<float, 6>> box(comps.size());
-  for (int k : big) {
-    std::array<float, 6> b{1e9f, 1e9f, 1e9f, -1e9f, -1e9f, -1e9f};
-    for (int i : comps[k].pixels)
-      for (int a = 0; a < 3; ++a) {
-        b[a] = std::min(b[a], xyz[3 * i + a]);
-        b[3 + a] = std::max(b[3 + a], xyz[3 * i + a]);
+  auto find_components = [&] {
+    UnionFind uf(n);
+    static const int offsets[][2] = {{1, 0}, {0, 1}, {1, 1}, {-1, 1}, {2, 0}, {0, 2}};
+    for (int r = 0; r < H; ++r)
+      for (int c = 0; c < W; ++c) {
+        const int i = r * W + c;
+        if (cls[i] < 0) continue;
+        for (const auto& o : offsets) {
+          const int cc = c + o[0], rr = r + o[1];
+          if (cc < 0 || cc >= W || rr >= H) continue;
+          const int j = rr * W + cc;
+          if (cls[j] != cls[i] || layer[j] != layer[i]) continue;
+          if (dist2(&xyz[3 * i], &xyz[3 * j]) < tol2) uf.unite(i, j);
+        }
       }
-    box[k] = b;
-  }
-  UnionFind merge(comps.size());
-  const float tol = static_cast<float>(params.cluster_tolerance);
-  for (size_t x = 0; x < big.size(); ++x)
-    for (size_t y = x + 1; y < big.size(); ++y) {
-      const int a = big[x], b = big[y];
-      if (comps[a].cls != comps[b].cls) continue;
-      bool overlap = true;
-      for (int d = 0; d < 3; ++d)
-        if (box[a][d] > box[b][3 + d] + tol || box[b][d] > box[a][3 + d] + tol) overlap = false;
-      if (!overlap) continue;
-      if (min_distance(frame, comps[a].pixels, comps[b].pixels) < 1.5 * params.cluster_tolerance)
-        merge.unite(a, b);
+    std::vector<int> comp_of(n, -1);
+    comps.clear();
+    for (int i = 0; i < static_cast<int>(n); ++i) {
+      comp_index[i] = -1;
+      if (cls[i] < 0) continue;
+      const int root = uf.find(i);
+      if (comp_of[root] < 0) {
+        comp_of[root] = static_cast<int>(comps.size());
+        comps.push_back({cls[i], {}});
+      }
+      comp_index[i] = comp_of[root];
+      comps[comp_of[root]].pixels.push_back(i);
     }
+  };
+  find_components();
+
+  // 6. Merge fragments of one colour (and layer) that occlusion split in the image but
+  // touch in 3-D.
+  const int min_fragment = std::max(5, params.min_points / 4);
+  const float tol = static_cast<float>(params.cluster_tolerance);
+  std::vector<int> big;
+  std::vector<std::array<float, 6>> box;
+  UnionFind merge(0);
+  auto merge_fragments = [&] {
+    big.clear();
+    for (int k = 0; k < static_cast<int>(comps.size()); ++k)
+      if (static_cast<int>(comps[k].pixels.size()) >= min_fragment) big.push_back(k);
+    if (big.size() > 4 * static_cast<size_t>(params.max_objects) + 64)
+      throw std::runtime_error(frame.name + ": " + std::to_string(big.size()) +
+                               " clusters above the table, more than makes sense for a game "
+                               "(see --max-objects, --min-points, --cluster-tolerance)");
+    box.assign(comps.size(), {});
+    for (int k : big) {
+      std::array<float, 6> b{1e9f, 1e9f, 1e9f, -1e9f, -1e9f, -1e9f};
+      for (int i : comps[k].pixels)
+        for (int a = 0; a < 3; ++a) {
+          b[a] = std::min(b[a], xyz[3 * i + a]);
+          b[3 + a] = std::max(b[3 + a], xyz[3 * i + a]);
+        }
+      box[k] = b;
+    }
+    merge = UnionFind(comps.size());
+    for (size_t x = 0; x < big.size(); ++x)
+      for (size_t y = x + 1; y < big.size(); ++y) {
+        const int a = big[x], b = big[y];
+        if (comps[a].cls != comps[b].cls) continue;
+        if (layer[comps[a].pixels.front()] != layer[comps[b].pixels.front()]) continue;
+        bool overlap = true;
+        for (int d = 0; d < 3; ++d)
+          if (box[a][d] > box[b][3 + d] + tol || box[b][d] > box[a][3 + d] + tol) overlap = false;
+        if (!overlap) continue;
+        if (min_distance(frame, comps[a].pixels, comps[b].pixels) < 1.5 * params.cluster_tolerance)
+          merge.unite(a, b);
+      }
+  };
+  merge_fragments();
+
+  // 6b. Board surfaces: a board-sized group whose points mostly lie at one height is (part
+  // of) a surface; whatever of it rises more than --min-height above that level stands on
+  // it in the same colour (a knight on a dark square) and is put in a layer of its own,
+  // then the components are found again.
+  {
+    std::vector<std::vector<int>> members(comps.size());
+    for (int k : big) members[merge.find(k)].push_back(k);
+    bool layered = false;
+    for (int g : big) {
+      if (members[g].empty()) continue;
+      size_t count = 0;
+      std::vector<float> us, vs;
+      for (int k : members[g]) {
+        count += comps[k].pixels.size();
+        for (size_t q = 0; q < comps[k].pixels.size(); q += 4) {
+          us.push_back(static_cast<float>(pu(&xyz[3 * comps[k].pixels[q]])));
+          vs.push_back(static_cast<float>(pv(&xyz[3 * comps[k].pixels[q]])));
+        }
+      }
+      if (static_cast<int>(count) < params.min_points * 4) continue;
+      const double extent = std::max(percentile(us, 0.98) - percentile(us, 0.02),
+                                     percentile(vs, 0.98) - percentile(vs, 0.02));
+      if (extent <= params.surface_min_extent) continue;
+      std::unordered_map<int, int> bins;  // 2 mm height bins
+      for (int k : members[g])
+        for (int i : comps[k].pixels) ++bins[static_cast<int>(std::floor(heights[i] / 0.002f))];
+      int mode = 0, best = -1;
+      for (const auto& [b, c] : bins)
+        if (c > best || (c == best && b < mode)) mode = b, best = c;
+      const float level = (mode + 1) * 0.002f;  // upper edge of the most common bin
+      size_t flat = 0, high = 0;
+      for (int k : members[g])
+        for (int i : comps[k].pixels) {
+          flat += heights[i] <= level + 0.004f;
+          high += heights[i] > level + params.min_height;
+        }
+      if (flat * 2 < count || high == 0) continue;
+      for (int k : members[g])
+        for (int i : comps[k].pixels)
+          if (heights[i] > level + params.min_height) layer[i] = 1, layered = true;
+    }
+    if (layered) {
+      find_components();
+      merge_fragments();
+    }
+  }
   // Border lengths between the groups of one colour found so far: the grid neighbours
   // (closer than the tolerance) across each pair. A textured object splits into interleaved
   // groups of several colours with long borders; pieces of different colours touch along a
@@ -302,32 +366,40 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
     for (int c = 0; c < W; ++c) {
       const int i = r * W + c;
       if (cls[i] < 0) continue;
-      const int ra = root_of[comp_of[uf.find(i)]];
+      const int ra = root_of[comp_index[i]];
       if (ra < 0) continue;
       for (int k = 0; k < 2; ++k) {
         const int cc = c + (k == 0), rr = r + (k == 1);
         if (cc >= W || rr >= H) continue;
         const int j = rr * W + cc;
         if (cls[j] < 0 || cls[j] == cls[i]) continue;
-        const int rb = root_of[comp_of[uf.find(j)]];
+        const int rb = root_of[comp_index[j]];
         if (rb < 0 || rb == ra || dist2(&xyz[3 * i], &xyz[3 * j]) >= tol2) continue;
         ++border[(uint64_t(std::min(ra, rb)) << 32) | uint64_t(std::max(ra, rb))];
       }
     }
   // The hand and arm, before any merging across colours (fingers gripping a disk border it
-  // closely): a large group at the image border reaches in from outside the view, and a
-  // skin-coloured group touching it (a palm beyond a sleeve, the fingers) is the hand too.
+  // closely): a large group at the image border reaches in from outside the view, a large
+  // skin-coloured group is a hand wherever it is, and a skin-coloured group touching either
+  // (a palm beyond a sleeve, the fingers) is the hand too.
   std::vector<char> hand_group(comps.size(), 0);
   if (params.remove_hand) {
     std::vector<std::array<int, 4>> pixel_box(comps.size(), {W, H, -1, -1});
     std::vector<std::array<double, 3>> rgb_sum(comps.size(), {0, 0, 0});
+    std::vector<size_t> raised(comps.size(), 0);  // points higher than a board surface
     for (int k : big)
       for (int i : comps[k].pixels) {
         auto& pb = pixel_box[root_of[k]];
         const int r = i / W, c = i % W;
         pb = {std::min(pb[0], c), std::min(pb[1], r), std::max(pb[2], c), std::max(pb[3], r)};
         for (int ch = 0; ch < 3; ++ch) rgb_sum[root_of[k]][ch] += frame.rgb[3 * i + ch];
+        raised[root_of[k]] += heights[i] > params.surface_max_height;
       }
+    auto skin = [&](int g) {
+      const double n = std::max<size_t>(1, group_size[g]);
+      const auto hsv = rgb_to_hsv(rgb_sum[g][0] / n, rgb_sum[g][1] / n, rgb_sum[g][2] / n);
+      return hsv[0] >= 5 && hsv[0] <= 45 && hsv[1] >= 0.15 && hsv[1] <= 0.6 && hsv[2] >= 0.35;
+    };
     // hand_min_points is meant at 640x480: a smaller image sees the same arm in fewer points.
     const double pixel_scale = (640.0 * 480.0) / std::max<double>(1, static_cast<double>(W) * H);
     const int m = params.border_margin;
@@ -339,14 +411,11 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
       const auto& b = group_box[g];
       const double diag = std::sqrt((b[3] - b[0]) * (b[3] - b[0]) + (b[4] - b[1]) * (b[4] - b[1]) +
                                     (b[5] - b[2]) * (b[5] - b[2]));
-      hand_group[g] = at_border && (group_size[g] * pixel_scale >= params.hand_min_points ||
-                                    diag >= params.hand_min_extent);
+      const bool large = group_size[g] * pixel_scale >= params.hand_min_points || diag >= params.hand_min_extent;
+      // Wooden squares or a wooden board are skin-coloured too, but flat.
+      const bool flat = raised[g] * 10 < group_size[g];
+      hand_group[g] = large && (at_border || (skin(g) && !flat));
     }
-    auto skin = [&](int g) {
-      const double n = std::max<size_t>(1, group_size[g]);
-      const auto hsv = rgb_to_hsv(rgb_sum[g][0] / n, rgb_sum[g][1] / n, rgb_sum[g][2] / n);
-      return hsv[0] >= 5 && hsv[0] <= 45 && hsv[1] >= 0.15 && hsv[1] <= 0.6 && hsv[2] >= 0.35;
-    };
     for (bool changed = true; changed;) {
       changed = false;
       for (const auto& [key, count] : border) {
@@ -426,6 +495,30 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
     o.plane_v = 0.5 * (v0 + v1);
     o.extent = std::max(u1 - u0, v1 - v0);
     o.plane_box = {u0, u1, v0, v1};
+    {
+      // Foot hidden: in most columns, the first valid pixel below the object's lowest one
+      // is more than 1 cm nearer the camera (another piece or the arm in front of it).
+      const int c0 = o.pixel_box[0], cols = o.pixel_box[2] - c0 + 1;
+      std::vector<int> low(cols, -1);
+      for (int i : px) low[i % W - c0] = std::max(low[i % W - c0], i / W);
+      int checked = 0, hidden = 0;
+      auto range = [&](int i) {
+        const float* p = &xyz[3 * i];
+        return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      };
+      for (int k = 0; k < cols; ++k) {
+        if (low[k] < 0) continue;
+        const int own = low[k] * W + c0 + k;
+        for (int rr = low[k] + 1; rr <= std::min(H - 1, low[k] + 3); ++rr) {
+          const int j = rr * W + c0 + k;
+          if (!std::isfinite(xyz[3 * j + 2])) continue;
+          ++checked;
+          hidden += range(j) < range(own) - 0.01f;
+          break;
+        }
+      }
+      o.foot_hidden = checked >= 3 && hidden * 2 >= checked;
+    }
     o.foot = {o.plane_u * u.x + o.plane_v * v.x - plane->d * nrm.x,
               o.plane_u * u.y + o.plane_v * v.y - plane->d * nrm.y,
               o.plane_u * u.z + o.plane_v * v.z - plane->d * nrm.z};

@@ -69,6 +69,8 @@ struct Object {
   Vec3 foot;                     // centre of the footprint on the plane, camera frame
   int points = 0;
   std::array<int, 4> pixel_box{};  // col0,row0,col1,row1
+  bool foot_hidden = false;      // the image just below its lowest pixels shows something
+                                 // nearer the camera: its foot is hidden, its bottom unknown
   std::vector<float> xyz;        // its points (3 per point), for voxel overlap and figures
 };
 
