@@ -426,11 +426,24 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
       }
     }
   }
+  // Height span (10th..90th percentile above the plane) of every group: texture mixes
+  // colours at the same heights, a stack puts one colour above the other.
+  std::vector<std::array<float, 2>> span(comps.size(), {0.f, 0.f});
+  if (params.mixed_colour_border > 0) {
+    std::vector<std::vector<float>> hs(comps.size());
+    for (int k : big)
+      for (size_t q = 0; q < comps[k].pixels.size(); q += 2) hs[root_of[k]].push_back(heights[comps[k].pixels[q]]);
+    for (size_t g = 0; g < comps.size(); ++g)
+      if (!hs[g].empty()) span[g] = {static_cast<float>(percentile(hs[g], 0.1)), static_cast<float>(percentile(hs[g], 0.9))};
+  }
   if (params.mixed_colour_border > 0)
     for (const auto& [key, count] : border) {
       const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
       if (hand_group[a] || hand_group[b]) continue;
       if (count < params.mixed_colour_border * std::min(group_size[a], group_size[b])) continue;
+      const float shared = std::min(span[a][1], span[b][1]) - std::max(span[a][0], span[b][0]);
+      const float smaller = std::max(0.001f, std::min(span[a][1] - span[a][0], span[b][1] - span[b][0]));
+      if (shared < 0.5f * smaller) continue;  // one above the other: a disk's rim under another
       // A grey pole through a coloured disk borders it all round too: texture mixes hues,
       // so an achromatic group is never merged into a chromatic one.
       if ((comps[a].cls >= kFirstAchromatic) != (comps[b].cls >= kFirstAchromatic)) continue;

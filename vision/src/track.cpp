@@ -174,6 +174,11 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
       for (double& v : s.v) v *= 0.7;  // hidden pieces slow down rather than fly away
     predict(s);
   }
+  // Without overlap, an object must also be of the track's size: a fixture's track must
+  // not take the hand, nor a hidden disk's track a fragment of another.
+  auto size_fits = [&](const State& s, const Object& o) {
+    return s.extent <= 0 || (o.extent <= params_.fragment_growth * s.extent && o.extent >= s.extent / 3);
+  };
   const double forbidden = 1e9;
   std::vector<double> cost(static_cast<size_t>(T) * D, forbidden);
   for (int t = 0; t < T; ++t)
@@ -185,6 +190,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
         cost[static_cast<size_t>(t) * D + d] = 1.0 - iou;
         continue;
       }
+      if (!size_fits(s, objects[d])) continue;
       const Vec3& c = objects[d].centroid;
       const double dist = std::sqrt((s.x[0] - c.x) * (s.x[0] - c.x) + (s.x[1] - c.y) * (s.x[1] - c.y) +
                                     (s.x[2] - c.z) * (s.x[2] - c.z));
@@ -195,37 +201,9 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
   std::vector<int> owner(D, -1);
   for (int t = 0; t < T; ++t)
     if (assign[t] >= 0) owner[assign[t]] = t;
-  // Second chance before anything counts as new: the pieces of a game do not come and go,
-  // so a leftover object goes to a free track of its colour within the re-acquire gate
-  // (a piece lifted faster than the gate allows, or seen again after being hidden).
-  {
-    std::vector<int> free_tracks, left;
-    for (int t = 0; t < T; ++t)
-      if (assign[t] < 0) free_tracks.push_back(t);
-    for (int d = 0; d < D; ++d)
-      if (owner[d] < 0) left.push_back(d);
-    if (!free_tracks.empty() && !left.empty()) {
-      const int R = static_cast<int>(free_tracks.size()), C = static_cast<int>(left.size());
-      std::vector<double> second(static_cast<size_t>(R) * C, forbidden);
-      for (int i = 0; i < R; ++i)
-        for (int j = 0; j < C; ++j) {
-          const int t = free_tracks[i], d = left[j];
-          if (objects[d].colour_class != tracks_[t].colour_class) continue;
-          const State& s = states_[t];
-          const Vec3& c = objects[d].centroid;
-          const double dist = std::sqrt((s.x[0] - c.x) * (s.x[0] - c.x) + (s.x[1] - c.y) * (s.x[1] - c.y) +
-                                        (s.x[2] - c.z) * (s.x[2] - c.z));
-          // ...and of its size: a fixture's track must not take the hand, nor a disk's a pole.
-          const double e = objects[d].extent;
-          if (s.extent > 0 && (e > params_.fragment_growth * s.extent || e < s.extent / 3)) continue;
-          if (dist < params_.reacquire_gate) second[static_cast<size_t>(i) * C + j] = dist;
-        }
-      const std::vector<int> extra = hungarian(second, R, C, forbidden);
-      for (int i = 0; i < R; ++i)
-        if (extra[i] >= 0) assign[free_tracks[i]] = left[extra[i]], owner[left[extra[i]]] = free_tracks[i];
-    }
-  }
-  // Fragments: leftovers absorbed by the assigned object of a track they belong to.
+  // Fragments first: a leftover against the assigned object of a track of its colour (or
+  // inside that track's last voxels), whose union with it keeps the track's size, is part
+  // of that object (a disk split by the fingers) and is merged into it.
   std::vector<char> erased(D, 0);
   for (int d = 0; d < D; ++d) {
     if (owner[d] >= 0) continue;
@@ -246,6 +224,35 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
     merge_objects(objects[assign[best]], objects[d], plane);
     keys[assign[best]] = key_union(keys[assign[best]], keys[d]);
     erased[d] = 1;
+  }
+  // Then a second chance before anything counts as new: the pieces of a game do not come
+  // and go, so a leftover goes to a free track of its colour and size within the
+  // re-acquire gate (a piece lifted faster than the gate allows, or seen again after being
+  // hidden).
+  {
+    std::vector<int> free_tracks, left;
+    for (int t = 0; t < T; ++t)
+      if (assign[t] < 0) free_tracks.push_back(t);
+    for (int d = 0; d < D; ++d)
+      if (owner[d] < 0 && !erased[d]) left.push_back(d);
+    if (!free_tracks.empty() && !left.empty()) {
+      const int R = static_cast<int>(free_tracks.size()), C = static_cast<int>(left.size());
+      std::vector<double> second(static_cast<size_t>(R) * C, forbidden);
+      for (int i = 0; i < R; ++i)
+        for (int j = 0; j < C; ++j) {
+          const int t = free_tracks[i], d = left[j];
+          if (objects[d].colour_class != tracks_[t].colour_class) continue;
+          const State& s = states_[t];
+          if (!size_fits(s, objects[d])) continue;
+          const Vec3& c = objects[d].centroid;
+          const double dist = std::sqrt((s.x[0] - c.x) * (s.x[0] - c.x) + (s.x[1] - c.y) * (s.x[1] - c.y) +
+                                        (s.x[2] - c.z) * (s.x[2] - c.z));
+          if (dist < params_.reacquire_gate) second[static_cast<size_t>(i) * C + j] = dist;
+        }
+      const std::vector<int> extra = hungarian(second, R, C, forbidden);
+      for (int i = 0; i < R; ++i)
+        if (extra[i] >= 0) assign[free_tracks[i]] = left[extra[i]], owner[left[extra[i]]] = free_tracks[i];
+    }
   }
   if (std::find(erased.begin(), erased.end(), 1) != erased.end()) {
     std::vector<int> new_index(D, -1);
