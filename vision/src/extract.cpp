@@ -137,11 +137,16 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
           Segmentation seg = segment_frame(*fr.frame, opt.segment, prior ? &*prior : nullptr);
           prior = seg.plane;
           r.plane = seg.plane;
+          // The board's top: what does not rise above it by a piece's height (its side
+          // faces, a square's edge) is part of the board.
+          double board_top = 0;
+          for (const auto& o : seg.objects)
+            if (o.kind == Object::Kind::Surface) board_top = std::max(board_top, o.top);
           for (auto& o : seg.objects) {
             // Board parts, marks, poles and slivers are fixtures: never tracked, but a
             // piece may rest on them.
             if (o.kind == Object::Kind::Surface || o.extent < opt.scene.min_piece_width ||
-                o.top - o.bottom < opt.scene.min_piece_height) {
+                o.top - o.bottom < opt.scene.min_piece_height || o.top < board_top + opt.scene.min_piece_height) {
               o.xyz.clear();
               r.surfaces.push_back(std::move(o));
               continue;

@@ -280,9 +280,16 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
     taken[assign[t]] = 1;
     const Object& o = objects[assign[t]];
     correct(s, o.centroid);
+    // Its usual size: the median extent of the recent frames where it overlapped its last
+    // voxels (at rest, seen whole); a piece carried in the hand is seen in parts.
+    if (voxel_iou(s.keys, keys[assign[t]]) >= params_.min_overlap) s.recent_extents.push_back(o.extent);
     s.keys = keys[assign[t]];
     s.missed = 0;
-    s.extent = std::max(s.extent, o.extent);
+    if (s.recent_extents.empty()) s.recent_extents.push_back(o.extent);
+    if (s.recent_extents.size() > 15) s.recent_extents.erase(s.recent_extents.begin());
+    std::vector<double> sorted = s.recent_extents;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    s.extent = sorted[sorted.size() / 2];
     ++tracks_[t].frames_seen;
   }
   for (int d = 0; d < kept; ++d) {
@@ -300,6 +307,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
     for (auto& P : s.P) P[0][0] = params_.measurement_noise * params_.measurement_noise, P[1][1] = 1e-4;
     s.keys = keys[d];
     s.extent = objects[d].extent;
+    s.recent_extents = {s.extent};
     states_.push_back(std::move(s));
   }
   ++frames_;
