@@ -38,6 +38,6 @@ foreach(spec ${TRUTH_CASES})
                    "--width 320 --height 240 --pace 3 ${ropts}")
   set_tests_properties(vision.truth.${name} PROPERTIES LABELS vision TIMEOUT 300)
 endforeach()
-# Still failing (issue 5): the 2-D chess board (states missed behind the arm, a 5x4 grid).
-set_tests_properties(vision.truth.chess4.s1.n1 vision.truth.chess5.s2.n1 vision.truth.chess5.s3.n0
-                     PROPERTIES DISABLED TRUE)
+# Still failing (issue 5): on the 4x4 board with seed 1 the arm cuts the dark square under
+# the orange knight off the board; knight and square then merge and its track is lost.
+set_tests_properties(vision.truth.chess4.s1.n1 PROPERTIES DISABLED TRUE)
