@@ -27,7 +27,7 @@ set(E2E_CASES
   "hanoi4|hanoi|--disks 4|hanoi.pl|puzzle||${E2E_HANOI_USE}"
   "peg2|peg|--pegs 2|peg.pl|puzzle|--moves random:40|"
   "peg3|peg|--pegs 3|peg.pl|puzzle||"
-  "coloured-hanoi|coloured-hanoi|--disks 4|coloured_hanoi.pl|puzzle||${E2E_HANOI_USE}"
+  "coloured-hanoi|coloured-hanoi|--disks 5|coloured_hanoi.pl|puzzle|--moves random:30|${E2E_HANOI_USE}"
   "chess|chess|--board 5|chess.pl|free|--moves random:40|")
 
 set(E2E_NAMES)
@@ -57,11 +57,11 @@ list(APPEND E2E_NAMES e2e.tracking-error)
 
 set_tests_properties(${E2E_NAMES} PROPERTIES LABELS e2e TIMEOUT 900
                      FAIL_REGULAR_EXPRESSION "E2E FAIL")
-# Known failures at the vision stage (issue 5), kept registered but disabled so ctest lists
-# them as "Not Run (Disabled)" instead of hiding them: hanoi4 (vision finds no pieces at
-# 320x240), coloured-hanoi (too few states found), chess (2-D board: a piece is lost and the
-# grid is wrong). Re-enable each as vision is fixed; the assertions are unchanged.
-set_tests_properties(e2e.hanoi4 e2e.coloured-hanoi e2e.chess PROPERTIES DISABLED TRUE)
+# Known failure, kept registered but disabled so ctest lists it as "Not Run (Disabled)":
+# chess. Vision is exact on this recording (vision_truth_check: 41 of 41 states, 40 of 40
+# moves), but the learner, from positives alone, prefers the over-general
+# `move(A,pos(B,C),pos(D,E)) :- xdiff(C,E,2).` to the knights' colour-keyed rules (issue 6).
+set_tests_properties(e2e.chess PROPERTIES DISABLED TRUE)
 
 # The figures table of every case that ran (docs/e2e.md quotes it).
 add_test(NAME e2e.figures
