@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The Onlooker demo: watch a game being played, learn its rules, then play it with them.
 #
-#   scripts/demo.sh            3-disk Towers of Hanoi (DEMO_OPTS="--disks 4" for four)
+#   scripts/demo.sh            4-disk Towers of Hanoi (DEMO_OPTS="--disks 3" for three)
 #   scripts/demo.sh peg        peg solitaire 3+3     (also: coloured-hanoi, chess, hanoi)
 #   scripts/demo.sh --no-build GAME   use the binaries already in $ONLOOKER_BUILD (default build/)
 #
@@ -26,9 +26,9 @@ done
 # use: the move predicates games check/play use (Hanoi: the thesis' on/2 + fromto/5, as the
 # e2e suite does; see docs/e2e.md). DEMO_OPTS overrides the game options.
 case $game in
-  hanoi) opts="--disks 3"; moves=""; use="--use on/2 --use fromto/5" ;;
+  hanoi) opts="--disks 4"; moves=""; use="--use on/2 --use fromto/5" ;;
   peg) opts="--pegs 3"; moves=""; use="" ;;
-  coloured-hanoi) opts="--disks 4"; moves=""; use="--use on/2 --use fromto/5" ;;
+  coloured-hanoi) opts="--disks 5"; moves="--moves random:30"; use="--use on/2 --use fromto/5" ;;
   chess) opts="--board 5"; moves="--moves random:40"; use="" ;;
 esac
 opts=${DEMO_OPTS:-$opts}
