@@ -21,7 +21,7 @@ struct Case {
 const Case kCases[] = {
     {"hanoi3", "hanoi", "--disks 3", true},          {"hanoi4", "hanoi", "--disks 4", true},
     {"peg2", "peg", "--pegs 2", true},               {"peg3", "peg", "--pegs 3", true},
-    {"coloured-hanoi", "coloured-hanoi", "--disks 4", true},
+    {"coloured-hanoi", "coloured-hanoi", "--disks 5 --moves random:30", true},
     {"chess", "chess", "--board 5 --moves random:40", false},
 };
 

@@ -1,0 +1,111 @@
+// Unit tests of the tracker's association rules on hand-made objects: a piece split into
+// fragments stays one object and one track, a hidden piece is found again where it was put
+// down, a narrow fixture never takes a piece's track, and two same-coloured neighbours are
+// never merged as fragments of one another.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "onlooker/vision/segment.hpp"
+#include "onlooker/vision/track.hpp"
+
+using namespace onlooker::vision;
+
+namespace {
+
+// The table: the plane z = 1 m seen from the camera at the origin (normal towards it).
+Plane table() {
+  Plane p;
+  p.normal = {0, 0, -1};
+  p.d = 1.0;
+  return p;
+}
+
+// A square-topped piece of colour class `cls`, side `width`, `height` tall, centred at
+// (x, y) on the table, given by the points of its top face on a 2 mm grid; x0..x1 keeps
+// only part of it (the rest hidden), in metres relative to its centre.
+Object piece(int cls, double x, double y, double width, double height, double x0 = -1, double x1 = 1) {
+  Object o;
+  o.colour_class = cls;
+  const Plane p = table();
+  Vec3 u, v;
+  plane_axes(p, u, v);
+  const double z = 1.0 - height;
+  double sx = 0, sy = 0;
+  int n = 0;
+  o.bbox_min = {1e9, 1e9, 1e9};
+  o.bbox_max = {-1e9, -1e9, -1e9};
+  double u0 = 1e9, u1 = -1e9, v0 = 1e9, v1 = -1e9;
+  for (double a = -width / 2; a <= width / 2 + 1e-9; a += 0.002)
+    for (double b = -width / 2; b <= width / 2 + 1e-9; b += 0.002) {
+      if (a < x0 * width / 2 - 1e-9 || a > x1 * width / 2 + 1e-9) continue;
+      const float px = static_cast<float>(x + a), py = static_cast<float>(y + b), pz = static_cast<float>(z);
+      o.xyz.insert(o.xyz.end(), {px, py, pz});
+      sx += px, sy += py, ++n;
+      o.bbox_min = {std::min(o.bbox_min.x, double(px)), std::min(o.bbox_min.y, double(py)), z};
+      o.bbox_max = {std::max(o.bbox_max.x, double(px)), std::max(o.bbox_max.y, double(py)), z};
+      const double pu = u.x * px + u.y * py + u.z * pz, pv = v.x * px + v.y * py + v.z * pz;
+      u0 = std::min(u0, pu), u1 = std::max(u1, pu), v0 = std::min(v0, pv), v1 = std::max(v1, pv);
+    }
+  o.points = n;
+  o.centroid = {sx / n, sy / n, z};
+  o.plane_box = {u0, u1, v0, v1};
+  o.plane_u = (u0 + u1) / 2, o.plane_v = (v0 + v1) / 2;
+  o.extent = std::max(u1 - u0, v1 - v0);
+  o.bottom = 0, o.top = height;
+  return o;
+}
+
+
+void step(Tracker& t, std::vector<Object> objects) {
+  std::vector<std::vector<uint64_t>> keys;
+  for (const auto& o : objects) keys.push_back(voxel_keys(o.xyz, 0.01));
+  t.step(objects, keys, table());
+}
+
+}  // namespace
+
+TEST_CASE("tracking: a piece split in two by the fingers is one object and one track") {
+  Tracker t{TrackParams{}};
+  for (int f = 0; f < 3; ++f) step(t, {piece(0, 0.0, 0.0, 0.08, 0.015)});
+  std::vector<Object> halves = {piece(0, 0.0, 0.0, 0.08, 0.015, -1, -0.25), piece(0, 0.0, 0.0, 0.08, 0.015, 0.25, 1)};
+  std::vector<std::vector<uint64_t>> keys;
+  for (const auto& o : halves) keys.push_back(voxel_keys(o.xyz, 0.01));
+  t.step(halves, keys, table());
+  REQUIRE(t.tracks().size() == 1);
+  CHECK(halves.size() == 1);  // the fragment was merged into the other half
+  CHECK(halves[0].extent > 0.07);
+  CHECK(t.tracks()[0].obs.back() == 0);
+  CHECK(t.tracks()[0].frames_seen == 4);
+}
+
+TEST_CASE("tracking: a hidden piece is found again where it was put down") {
+  Tracker t{TrackParams{}};
+  for (int f = 0; f < 5; ++f) step(t, {piece(2, 0.0, 0.0, 0.05, 0.015), piece(5, 0.3, 0.0, 0.05, 0.015)});
+  for (int f = 0; f < 10; ++f) step(t, {piece(5, 0.3, 0.0, 0.05, 0.015)});  // the first is carried, hidden
+  // Put down 14 cm away: beyond the gate for a visible track, inside the re-acquire gate.
+  for (int f = 0; f < 5; ++f) step(t, {piece(2, 0.14, 0.0, 0.05, 0.015), piece(5, 0.3, 0.0, 0.05, 0.015)});
+  REQUIRE(t.tracks().size() == 2);
+  CHECK(t.tracks()[0].frames_seen == 10);
+  CHECK(t.tracks()[0].obs.back() == 0);
+}
+
+TEST_CASE("tracking: a narrow fixture of a piece's colour does not take its track") {
+  Tracker t{TrackParams{}};
+  for (int f = 0; f < 5; ++f) step(t, {piece(1, 0.0, 0.0, 0.06, 0.015)});
+  // The piece is lifted away (unseen); a pole of the same colour shows 10 cm away.
+  for (int f = 0; f < 3; ++f) step(t, {piece(1, 0.1, 0.0, 0.008, 0.09)});
+  REQUIRE(t.tracks().size() == 2);
+  CHECK(t.tracks()[0].frames_seen == 5);
+  CHECK(t.tracks()[1].frames_seen == 3);
+}
+
+TEST_CASE("tracking: two same-coloured neighbours are never merged as fragments") {
+  Tracker t{TrackParams{}};
+  // Pegs 24 mm wide, 30 mm apart (6 mm gap): each keeps its own track and object.
+  for (int f = 0; f < 5; ++f) step(t, {piece(0, 0.0, 0.0, 0.024, 0.045), piece(0, 0.03, 0.0, 0.024, 0.045)});
+  REQUIRE(t.tracks().size() == 2);
+  CHECK(t.tracks()[0].frames_seen == 5);
+  CHECK(t.tracks()[1].frames_seen == 5);
+  CHECK(t.tracks()[0].obs.back() != t.tracks()[1].obs.back());
+}
