@@ -103,6 +103,10 @@ int main(int argc, char** argv) {
   ex->add_option("--frames", frames, "A:B use frames A (inclusive) to B (exclusive) in name order");
   ex->add_flag("-q,--quiet", quiet, "no progress bar or summary");
   ex->add_flag("-v,--verbose", verbose, "print every track (colour, frames seen, resting, how far it moved)");
+  bool trace = false;
+  ex->add_flag("--trace", trace,
+               "print, per frame, every object with its track and whether the frame is quiet (every piece "
+               "resting and still) and why not: for tuning thresholds on new data");
   ex->add_flag("--strict", opt.strict, "an unreadable frame is an error (default: skip it with a warning)");
   ex->add_option("-j,--threads", opt.threads, "threads segmenting frames")->capture_default_str();
   add_segment_flags(*ex, opt.segment, crops);
@@ -173,6 +177,7 @@ int main(int argc, char** argv) {
       if (tty) std::fprintf(stderr, "\r\033[K");
       std::fprintf(stderr, "vision: warning: %s\n", m.c_str());
     };
+    if (trace) opt.trace = [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); };
     check_output(out_dir, force);  // fail fast, before minutes of work
     const Extraction x = extract(dir, opt);
     write_output(x, out_dir, force);

@@ -5,7 +5,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -209,19 +208,21 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
   for (size_t i : used) tracker.step(results[i].objects, results[i].keys, results[i].plane);
   const auto& tracks = tracker.tracks();
   const int F = static_cast<int>(used.size());
-  if (std::getenv("ONLOOKER_DEBUG_TRACKS")) {
+  if (opt.trace)
     for (int f = 0; f < F; ++f) {
-      std::fprintf(stderr, "%d:", f);
+      std::string line = "frame " + x.frame_names[f] + ":";
       const auto& objs = results[used[f]].objects;
       for (size_t d = 0; d < objs.size(); ++d) {
         int tr = -1;
-        for (const auto& t : tracks) if (t.obs[f] == static_cast<int>(d)) tr = t.id;
-        std::fprintf(stderr, " %s#%d(%d %.3f %.3f %.3f b%.3f)", objs[d].colour.c_str(), tr, objs[d].points,
-                     objs[d].centroid.x, objs[d].centroid.y, objs[d].centroid.z, objs[d].bottom);
+        for (const auto& t : tracks)
+          if (t.obs[f] == static_cast<int>(d)) tr = t.id;
+        char item[160];
+        std::snprintf(item, sizeof item, " %s#%d(%d points, %.3f %.3f %.3f, bottom %.3f)", objs[d].colour.c_str(), tr,
+                      objs[d].points, objs[d].centroid.x, objs[d].centroid.y, objs[d].centroid.z, objs[d].bottom);
+        line += item;
       }
-      std::fprintf(stderr, "\n");
+      opt.trace(line);
     }
-  }
   auto obj = [&](int track, int f) -> const Object* {
     const int o = tracks[track].obs[f];
     return o < 0 ? nullptr : &results[used[f]].objects[o];
@@ -384,14 +385,17 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
       }
     }
     quiet[f] = ok;
-    if (std::getenv("ONLOOKER_DEBUG_TRACKS")) {
-      std::fprintf(stderr, "quiet %d %d:", f, ok);
+    if (opt.trace) {
+      std::string line = "quiet " + x.frame_names[f] + (ok ? " yes:" : " no:");
       for (int t : piece_tracks) {
         const Object* o = piece_at(t, f);
-        std::fprintf(stderr, " t%d[%s%s %.3f,%.3f b%.3f]", t, o ? (seen_at[t][f] == f ? "seen" : "hidden") : "none",
-                     o && rests_at(t, f) ? ",rest" : "", o ? o->plane_u : 0, o ? o->plane_v : 0, o ? o->bottom : 0);
+        char item[160];
+        std::snprintf(item, sizeof item, " track %d %s%s (%.3f, %.3f) bottom %.3f", t,
+                      o ? (seen_at[t][f] == f ? "seen" : "hidden") : "not seen", o && rests_at(t, f) ? " resting" : "",
+                      o ? o->plane_u : 0, o ? o->plane_v : 0, o ? o->bottom : 0);
+        line += item;
       }
-      std::fprintf(stderr, "\n");
+      opt.trace(line);
     }
   }
   struct Run { int first, last; };

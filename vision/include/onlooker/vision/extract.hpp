@@ -40,6 +40,8 @@ struct ExtractOptions {
   bool strict = false;             // an unreadable frame is an error, not a warning
   std::function<void(size_t done, size_t total)> progress;   // may be empty
   std::function<void(const std::string&)> warn;              // may be empty
+  /// --trace: per frame, every object with its track, and why each frame is quiet or not.
+  std::function<void(const std::string&)> trace;             // may be empty
 };
 
 /// A node-edge view of one frame: board "board" plus pieces.
