@@ -379,7 +379,7 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
       }
     }
   // The hand and arm, before any merging across colours (fingers gripping a disk border it
-  // closely): a large group at the image border reaches in from outside the view, a large
+  // closely): a large or floating group at the image border reaches in from outside the view, a large
   // skin-coloured group is a hand wherever it is, and a skin-coloured group touching either
   // (a palm beyond a sleeve, the fingers) is the hand too.
   std::vector<char> hand_group(comps.size(), 0);
@@ -411,7 +411,13 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
       const auto& b = group_box[g];
       const double diag = std::sqrt((b[3] - b[0]) * (b[3] - b[0]) + (b[4] - b[1]) * (b[4] - b[1]) +
                                     (b[5] - b[2]) * (b[5] - b[2]));
+      // At the border, also anything that floats: pieces stand on the table or board.
+      const bool afloat = raised[g] * 10 >= group_size[g] * 9;
       const bool large = group_size[g] * pixel_scale >= params.hand_min_points || diag >= params.hand_min_extent;
+      if (at_border && afloat) {
+        hand_group[g] = 1;
+        continue;
+      }
       // Wooden squares or a wooden board are skin-coloured too, but flat.
       const bool flat = raised[g] * 10 < group_size[g];
       hand_group[g] = large && (at_border || (skin(g) && !flat));
