@@ -280,16 +280,17 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
     taken[assign[t]] = 1;
     const Object& o = objects[assign[t]];
     correct(s, o.centroid);
-    // Its usual size: the median extent of the recent frames where it overlapped its last
+    // Its usual size: the largest median extent of 15 frames where it overlapped its last
     // voxels (at rest, seen whole); a piece carried in the hand is seen in parts.
     if (voxel_iou(s.keys, keys[assign[t]]) >= params_.min_overlap) s.recent_extents.push_back(o.extent);
     s.keys = keys[assign[t]];
     s.missed = 0;
     if (s.recent_extents.empty()) s.recent_extents.push_back(o.extent);
     if (s.recent_extents.size() > 15) s.recent_extents.erase(s.recent_extents.begin());
+    // It only grows: a hand closing round a piece hides part of it for many frames.
     std::vector<double> sorted = s.recent_extents;
     std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-    s.extent = sorted[sorted.size() / 2];
+    s.extent = std::max(s.extent, sorted[sorted.size() / 2]);
     ++tracks_[t].frames_seen;
   }
   for (int d = 0; d < kept; ++d) {

@@ -62,7 +62,7 @@ class Tracker {
     double P[3][2][2] = {};      // per-axis covariance of (position, velocity)
     std::vector<uint64_t> keys;  // voxels when last seen
     int missed = 0;
-    double extent = 0;           // its usual in-plane extent: the median of the last ones
+    double extent = 0;           // its usual in-plane extent (see step)
     std::vector<double> recent_extents;  // the last (up to) 15, oldest first
   };
   void predict(State& s) const;
