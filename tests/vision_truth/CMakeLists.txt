@@ -1,5 +1,5 @@
-# vision against the recorder's truth (ctest -L vision): each game rendered at 320x240 with
-# the hand, over seeds and noise levels, extracted, and compared with truth.json by
+# vision against the recorder's truth (ctest -L vision): each game rendered at 320x240 and
+# 3x pace (*.full: 640x480, human pace) with the hand, over seeds and noise levels, extracted, and compared with truth.json by
 # vision_truth_check (pieces, places, every state and move, no identity switch).
 if(NOT (TARGET games AND TARGET vision))
   return()
@@ -23,7 +23,11 @@ set(TRUTH_CASES
   "coloured-hanoi.s2.n0|coloured-hanoi|--disks 4|--seed 2 --noise 0"
   "chess4.s1.n1|chess|--board 4|--seed 1 --noise 1 --moves random:30"
   "chess5.s2.n1|chess|--board 5|--seed 2 --noise 1 --moves random:30"
-  "chess5.s3.n0|chess|--board 5|--seed 3 --noise 0 --moves random:30")
+  "chess5.s3.n0|chess|--board 5|--seed 3 --noise 0 --moves random:30"
+  # Full size (640x480) at human pace, as a Kinect records: thresholds are not tuned to the
+  # small frames alone.
+  "hanoi3.full|hanoi|--disks 3|--seed 4 --noise 1"
+  "peg2.full|peg|--pegs 2|--seed 1 --noise 1 --moves random:40")
 
 foreach(spec ${TRUTH_CASES})
   string(REPLACE "|" ";" f "${spec}")
@@ -31,11 +35,15 @@ foreach(spec ${TRUTH_CASES})
   list(GET f 1 game)
   list(GET f 2 gopts)
   list(GET f 3 ropts)
+  set(size "--width 320 --height 240 --pace 3")
+  if(name MATCHES "[.]full$")
+    set(size "--width 640 --height 480 --pace 1")
+  endif()
   add_test(NAME vision.truth.${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_truth.sh $<TARGET_FILE:games>
                    $<TARGET_FILE:vision> $<TARGET_FILE:vision_truth_check>
                    ${CMAKE_CURRENT_BINARY_DIR}/work/${name} ${game} "${gopts}"
-                   "--width 320 --height 240 --pace 3 ${ropts}")
+                   "${size} ${ropts}")
   set_tests_properties(vision.truth.${name} PROPERTIES LABELS vision TIMEOUT 300)
 endforeach()
 # Still failing (issue 5): on the 4x4 board with seed 1 the arm cuts the dark square under
