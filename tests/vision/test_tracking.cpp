@@ -109,3 +109,32 @@ TEST_CASE("tracking: two same-coloured neighbours are never merged as fragments"
   CHECK(t.tracks()[1].frames_seen == 5);
   CHECK(t.tracks()[0].obs.back() != t.tracks()[1].obs.back());
 }
+
+TEST_CASE("tracking: broken tracks are stitched, never two seen together") {
+  // Frames 0-4: a red piece at x=0 (track 0) and a blue one (track 1); frames 5-9: a red
+  // piece 10 cm away under a new track 2 (its identity lost while hidden), and from frame
+  // 7 a second red piece (track 3) while track 2 is still seen.
+  std::vector<std::vector<Object>> frames(10);
+  for (int f = 0; f < 10; ++f) {
+    frames[f].push_back(piece(0, f < 5 ? 0.0 : 0.1, 0.0, 0.05, 0.015));
+    frames[f].push_back(piece(5, 0.3, 0.0, 0.05, 0.015));
+    if (f >= 7) frames[f].push_back(piece(0, 0.2, 0.1, 0.05, 0.015));
+  }
+  std::vector<Track> tracks(4);
+  for (int t = 0; t < 4; ++t) tracks[t].id = t, tracks[t].obs.assign(10, -1);
+  tracks[0].colour_class = 0, tracks[1].colour_class = 5, tracks[2].colour_class = 0, tracks[3].colour_class = 0;
+  for (int f = 0; f < 10; ++f) {
+    (f < 5 ? tracks[0] : tracks[2]).obs[f] = 0;
+    tracks[1].obs[f] = 1;
+    if (f >= 7) tracks[3].obs[f] = 2;
+  }
+  for (auto& t : tracks)
+    for (int o : t.obs) t.frames_seen += o >= 0;
+  const auto out = stitch_tracks(tracks, [&](int f, int i) { return &frames[f][i]; }, TrackParams{});
+  REQUIRE(out.size() == 3);  // 2 continues 0; 3 is seen with 2, so it stays apart
+  CHECK(out[0].frames_seen == 10);
+  CHECK(out[0].obs[9] == 0);
+  CHECK(out[1].colour_class == 5);
+  CHECK(out[2].frames_seen == 3);
+  for (size_t t = 0; t < out.size(); ++t) CHECK(out[t].id == static_cast<int>(t));
+}

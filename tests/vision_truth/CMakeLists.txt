@@ -46,6 +46,3 @@ foreach(spec ${TRUTH_CASES})
                    "${size} ${ropts}")
   set_tests_properties(vision.truth.${name} PROPERTIES LABELS vision TIMEOUT 300)
 endforeach()
-# Still failing (issue 5): on the 4x4 board with seed 1 the arm cuts the dark square under
-# the orange knight off the board; knight and square then merge and its track is lost.
-set_tests_properties(vision.truth.chess4.s1.n1 PROPERTIES DISABLED TRUE)

@@ -206,8 +206,11 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
   // 3. Tracking.
   Tracker tracker(opt.track);
   for (size_t i : used) tracker.step(results[i].objects, results[i].keys, results[i].plane);
-  const auto& tracks = tracker.tracks();
   const int F = static_cast<int>(used.size());
+  const std::vector<Track> tracks = stitch_tracks(
+      tracker.tracks(),
+      [&](int f, int i) -> const Object* { return &results[used[f]].objects[i]; },
+      opt.track);
   if (opt.trace)
     for (int f = 0; f < F; ++f) {
       std::string line = "frame " + x.frame_names[f] + ":";

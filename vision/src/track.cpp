@@ -107,6 +107,85 @@ bool voxels_touch(const std::vector<uint64_t>& a, const std::vector<uint64_t>& b
   return false;
 }
 
+std::vector<Track> stitch_tracks(std::vector<Track> tracks,
+                                 const std::function<const Object*(int, int)>& observation,
+                                 const TrackParams& params) {
+  const int T = static_cast<int>(tracks.size());
+  // Track t's object in frame f (in the tracks as stitched so far), nullptr when not seen.
+  auto object = [&](int t, int f) -> const Object* {
+    const int o = tracks[t].obs[f];
+    return o < 0 ? nullptr : observation(f, o);
+  };
+  if (T == 0) return tracks;
+  const int F = static_cast<int>(tracks.front().obs.size());
+  auto first = [&](const Track& t) {
+    for (int f = 0; f < F; ++f)
+      if (t.obs[f] >= 0) return f;
+    return F;
+  };
+  auto last = [&](const Track& t) {
+    for (int f = F - 1; f >= 0; --f)
+      if (t.obs[f] >= 0) return f;
+    return -1;
+  };
+  auto median_extent = [&](int t) {
+    std::vector<double> e;
+    for (int f = 0; f < F; ++f)
+      if (const Object* o = object(t, f)) e.push_back(o->extent);
+    if (e.empty()) return 0.0;
+    std::nth_element(e.begin(), e.begin() + e.size() / 2, e.end());
+    return e[e.size() / 2];
+  };
+  // `into[t]`: the track t continues (itself when none).
+  std::vector<int> into(T);
+  for (int t = 0; t < T; ++t) into[t] = t;
+  std::vector<int> order(T);
+  for (int t = 0; t < T; ++t) order[t] = t;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return first(tracks[a]) < first(tracks[b]); });
+  std::vector<int> end(T), begin(T);  // first and last frame seen
+  std::vector<double> size(T);
+  for (int t = 0; t < T; ++t) end[t] = last(tracks[t]), begin[t] = first(tracks[t]), size[t] = median_extent(t);
+  for (int b : order) {
+    if (begin[b] == 0) continue;  // seen from the start: nothing to continue
+    const Object* ob = object(b, begin[b]);
+    int best = -1;
+    double best_dist = params.reacquire_gate;
+    for (int a = 0; a < T; ++a) {
+      if (a == b || into[a] != a || tracks[a].colour_class != tracks[b].colour_class) continue;
+      if (begin[a] >= begin[b]) continue;
+      bool together = false;  // seen in one frame with b: a different object
+      int before = -1;        // a's last frame before b starts
+      for (int f = 0; f < F && !together; ++f) {
+        together = tracks[a].obs[f] >= 0 && tracks[b].obs[f] >= 0;
+        if (f < begin[b] && tracks[a].obs[f] >= 0) before = f;
+      }
+      if (together || before < 0) continue;
+      if (size[a] <= 0 || size[b] <= 0 || size[b] > params.fragment_growth * size[a] ||
+          size[a] > params.fragment_growth * size[b])
+        continue;
+      const Object* oa = object(a, before);
+      const double d = std::sqrt((oa->centroid.x - ob->centroid.x) * (oa->centroid.x - ob->centroid.x) +
+                                 (oa->centroid.y - ob->centroid.y) * (oa->centroid.y - ob->centroid.y) +
+                                 (oa->centroid.z - ob->centroid.z) * (oa->centroid.z - ob->centroid.z));
+      if (d < best_dist) best = a, best_dist = d;
+    }
+    if (best < 0) continue;
+    // b continues best: the frames where b is seen are best's.
+    for (int f = begin[b]; f < F; ++f)
+      if (tracks[b].obs[f] >= 0) tracks[best].obs[f] = tracks[b].obs[f];
+    tracks[best].frames_seen += tracks[b].frames_seen;
+    end[best] = std::max(end[best], end[b]);
+    into[b] = best;
+  }
+  std::vector<Track> out;
+  for (int t = 0; t < T; ++t)
+    if (into[t] == t) {
+      out.push_back(std::move(tracks[t]));
+      out.back().id = static_cast<int>(out.size()) - 1;
+    }
+  return out;
+}
+
 void Tracker::predict(State& s) const {
   const double q = params_.process_noise * params_.process_noise;
   for (int a = 0; a < 3; ++a) {

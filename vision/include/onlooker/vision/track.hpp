@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -43,6 +44,16 @@ struct Track {
   std::vector<int> obs;            // per frame: object index, or -1 when not seen
   int frames_seen = 0;
 };
+
+/// Stitches broken tracks: a track that starts after another of its colour was last seen,
+/// near where that one was last seen (within `params.reacquire_gate`) and of its size (median
+/// extents within `params.fragment_growth` of each other), continues it — the pieces of a
+/// game do not come and go, so an identity lost while a piece was hidden (and first seen
+/// again merged with something) is taken back; two tracks seen in one frame never join.
+/// `observation(f, i)` is object i of frame f. Returns the tracks with ids renumbered 0..n-1.
+std::vector<Track> stitch_tracks(std::vector<Track> tracks,
+                                 const std::function<const Object*(int frame, int index)>& observation,
+                                 const TrackParams& params);
 
 /// Tracks objects across frames in order; feed frames with `step`.
 class Tracker {
