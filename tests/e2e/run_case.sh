@@ -8,7 +8,8 @@
 # USE: the move predicates games check/play generate moves from (e.g. "--use on/2 --use
 # fromto/5", the thesis' Hanoi rules); default every one the theory defines.
 #
-# Environment (set by tests/e2e/CMakeLists.txt): GAMES VISION ILP THEORY_EQUAL SRC WORK.
+# Environment (set by tests/e2e/CMakeLists.txt): GAMES VISION ILP THEORY_EQUAL SRC WORK, and
+# MIN_PRECISION (default 1) where the expected rule itself is less precise than the game.
 # Every stage's output is kept in $WORK/NAME (the frames too when the case fails).
 set -u -o pipefail
 
@@ -82,7 +83,7 @@ fi
 
 # shellcheck disable=SC2086
 stage "games check" "$dir/check.log" "$GAMES" check "$game" "$dir/theory.pl" $gopts --obs "$dir/obs" --kb "$kb" \
-  $use --min-precision 1 --min-recall 1
+  $use --min-precision "${MIN_PRECISION:-1}" --min-recall 1
 t4=$(now)
 prec=$(sed -nE 's/^precision +([0-9.]+)/\1/p' "$dir/check.log")
 rec=$(sed -nE 's/^recall +([0-9.]+)/\1/p' "$dir/check.log")

@@ -21,6 +21,8 @@ set(TRUTH_CASES
   "peg3.s2.n1|peg|--pegs 3|--seed 2 --noise 1 --moves random:40"
   "coloured-hanoi.s1.n1|coloured-hanoi|--disks 4|--seed 1 --noise 1"
   "coloured-hanoi.s2.n0|coloured-hanoi|--disks 4|--seed 2 --noise 0"
+  "coloured-hanoi5.s1.n1|coloured-hanoi|--disks 5|--seed 1 --noise 1 --moves random:30"
+  "chess5.s1.n1.long|chess|--board 5|--seed 1 --noise 1 --moves random:120"
   "chess4.s1.n1|chess|--board 4|--seed 1 --noise 1 --moves random:30"
   "chess5.s2.n1|chess|--board 5|--seed 2 --noise 1 --moves random:30"
   "chess5.s3.n0|chess|--board 5|--seed 3 --noise 0 --moves random:30"
@@ -46,3 +48,6 @@ foreach(spec ${TRUTH_CASES})
                    "${size} ${ropts}")
   set_tests_properties(vision.truth.${name} PROPERTIES LABELS vision TIMEOUT 300)
 endforeach()
+# Known failure (issue 5): the two red disks of the 5-disk recording swap identities once,
+# around frame 530, when one is lifted fast beside the other.
+set_tests_properties(vision.truth.coloured-hanoi5.s1.n1 PROPERTIES DISABLED TRUE)

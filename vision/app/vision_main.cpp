@@ -134,6 +134,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"elbow", "silhouette"}))->capture_default_str();
   ex->add_option("--elbow-min-drop", opt.board.elbow_min_drop, "board: least error ratio that is an elbow")->capture_default_str();
   ex->add_option("--position-noise", opt.board.noise, "board: noise of piece positions, metres")->capture_default_str();
+  ex->add_option("--min-place-gap", opt.board.min_place_gap,
+                 "board: places are at least this far apart, metres (0: 3/4 of the narrowest piece's width)")
+      ->capture_default_str();
 
   SegmentParams inspect_params;
   SceneParams inspect_scene;

@@ -65,7 +65,7 @@ std::vector<double> kmeans_1d(const std::vector<double>& values, int k, std::vec
 }
 
 KChoice choose_k(const std::vector<double>& values, int k_max, const std::string& method,
-                 double min_drop, double noise) {
+                 double min_drop, double noise, double min_gap) {
   KChoice out;
   const int n = static_cast<int>(values.size());
   std::vector<double> distinct = values;
@@ -125,6 +125,14 @@ KChoice choose_k(const std::vector<double>& values, int k_max, const std::string
     return w;
   };
   while (best < k_max && widest(best) > 5 * noise) ++best;
+  // A partly hidden piece's footprint is off its place by a few centimetres; two places
+  // closer than a piece is wide cannot both hold one: such a split is one place.
+  auto closest = [&](int k) {
+    double g = std::numeric_limits<double>::infinity();
+    for (int c = 1; c < k; ++c) g = std::min(g, centres[k][c] - centres[k][c - 1]);
+    return g;
+  };
+  while (best > 1 && min_gap > 0 && closest(best) < min_gap) --best;
   out.k = best;
   return out;
 }
@@ -237,11 +245,11 @@ Board discover_board(const std::vector<Vec3>& positions, const Vec3& normal, con
     const Vec3 q = b.to_board(positions[i]);
     xs[i] = q.x, ys[i] = q.y;
   }
-  b.x_choice = choose_k(xs, params.k_max, params.k_method, params.elbow_min_drop, params.noise);
+  b.x_choice = choose_k(xs, params.k_max, params.k_method, params.elbow_min_drop, params.noise, params.min_place_gap);
   b.x_centres = kmeans_1d(xs, b.x_choice.k);
   b.x_numbers = number_places(b.x_centres);
   if (b.dimensions == 2) {
-    b.y_choice = choose_k(ys, params.k_max, params.k_method, params.elbow_min_drop, params.noise);
+    b.y_choice = choose_k(ys, params.k_max, params.k_method, params.elbow_min_drop, params.noise, params.min_place_gap);
     b.y_centres = kmeans_1d(ys, b.y_choice.k);
     b.y_numbers = number_places(b.y_centres);
   }

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -336,10 +337,12 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
     std::sort(piece_tracks.begin(), piece_tracks.end());
   }
 
-  // 5. Hidden, not moved: a piece that rests at one spot before and after some frames
-  // where it was not seen (the arm passed in front of it) rested there all along; those
-  // frames see it through its last observation. seen_at[t][f]: the frame whose
-  // observation stands for piece track t in frame f, -1 when none does.
+  // 5. Object permanence: a piece that is not seen (the arm passes in front of it, it
+  // stands behind another piece, the hand closes round it) is where it was last seen
+  // resting until it is seen again; those frames see it through that observation. (If it
+  // was carried off unseen, those frames repeat the state before, which merges with it.)
+  // seen_at[t][f]: the frame whose observation stands for piece track t in frame f, -1
+  // when none does.
   std::vector<std::vector<int>> seen_at(tracks.size());
   for (int t : piece_tracks) {
     auto& at = seen_at[t];
@@ -347,9 +350,12 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
     int last = -1;  // last frame it was seen resting
     for (int f = 0; f < F; ++f) {
       const Object* o = obj(t, f);
-      if (!o) continue;
+      if (!o) {
+        at[f] = last;
+        continue;
+      }
       at[f] = f;
-      bool rest = support[f][tracks[t].obs[f]];
+      const bool rest = support[f][tracks[t].obs[f]];
       if (!rest && last >= 0) {
         // Only its top is in view (the arm hides its foot): where its top has not moved,
         // it still rests as last seen whole.
@@ -360,13 +366,21 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
           continue;
         }
       }
-      if (rest && last >= 0 && f - last > 1) {
-        const Object* p = obj(t, last);
-        if (in_plane_distance(*o, *p) <= 2 * opt.scene.still_distance &&
-            std::abs(o->bottom - p->bottom) <= 0.5 * opt.scene.on_tolerance)
-          for (int g = last + 1; g < f; ++g) at[g] = last;
-      }
       last = rest ? f : -1;
+    }
+    // Over each stay at one spot, its fullest view stands for every frame of the stay: a
+    // view in part (the fingers letting go, the arm in front) would shift its footprint.
+    for (int f = 0; f < F;) {
+      const int g0 = at[f];
+      if (g0 < 0 || !support[g0][tracks[t].obs[g0]]) { ++f; continue; }
+      int end = f, best = g0;
+      while (end < F && at[end] >= 0 && support[at[end]][tracks[t].obs[at[end]]] &&
+             in_plane_distance(*obj(t, at[end]), *obj(t, g0)) <= 0.5 * opt.scene.move_distance) {
+        if (obj(t, at[end])->points > obj(t, best)->points) best = at[end];
+        ++end;
+      }
+      for (int g = f; g < end; ++g) at[g] = best;
+      f = end;
     }
   }
   auto piece_at = [&](int t, int f) -> const Object* { return seen_at[t][f] < 0 ? nullptr : obj(t, seen_at[t][f]); };
@@ -446,7 +460,19 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
   std::vector<Vec3> feet;
   for (int f : rep)
     for (int t : piece_tracks) feet.push_back(piece_at(t, f)->foot);
-  x.board = discover_board(feet, x.plane.normal, opt.board);
+  BoardParams board_params = opt.board;
+  if (board_params.min_place_gap <= 0) {
+    // Places are at least 3/4 of the narrowest piece apart (pieces cannot overlap).
+    double narrowest = std::numeric_limits<double>::infinity();
+    for (int t : piece_tracks) {
+      std::vector<double> e;
+      for (int f : rep) e.push_back(piece_at(t, f)->extent);
+      std::nth_element(e.begin(), e.begin() + e.size() / 2, e.end());
+      narrowest = std::min(narrowest, e[e.size() / 2]);
+    }
+    if (std::isfinite(narrowest)) board_params.min_place_gap = 0.75 * narrowest;
+  }
+  x.board = discover_board(feet, x.plane.normal, board_params);
 
   // 7. Names in reading order of the first state: by place, bottom to top.
   struct Key { int px, py; double z; int track; };

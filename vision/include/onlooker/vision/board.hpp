@@ -26,8 +26,10 @@ struct KChoice {
 /// drop of the error, if that drop is at least `min_drop` times (else 1), with errors
 /// floored at `noise`² per point. "silhouette": the k in 2..k_max with the best mean
 /// silhouette, or 1 when none exceeds 0.5.
+/// Places closer than `min_gap` cannot both hold a piece: k is lowered until adjacent
+/// centres are at least that far apart (0: no limit).
 KChoice choose_k(const std::vector<double>& values, int k_max, const std::string& method,
-                 double min_drop = 4.0, double noise = 0.003);
+                 double min_drop = 4.0, double noise = 0.003, double min_gap = 0.0);
 
 struct BoardParams {
   double dimension_ratio = 0.25;   // 2-D when the second singular value is this large
@@ -35,6 +37,8 @@ struct BoardParams {
   std::string k_method = "elbow";  // or "silhouette"
   double elbow_min_drop = 4.0;
   double noise = 0.003;            // position noise floor, metres
+  double min_place_gap = 0.0;      // places are at least this far apart, metres (extract sets
+                                   // it from the pieces' widths unless given)
 };
 
 /// The board: its axes in camera coordinates and the places along each axis.
