@@ -29,7 +29,7 @@ case $game in
   hanoi) opts="--disks 4"; moves=""; use="--use on/2 --use fromto/5" ;;
   peg) opts="--pegs 3"; moves=""; use="" ;;
   coloured-hanoi) opts="--disks 5"; moves="--moves random:30"; use="--use on/2 --use fromto/5" ;;
-  chess) opts="--board 5"; moves="--moves random:40"; use="" ;;
+  chess) opts="--board 5"; moves="--moves random:120"; use="" ;;
 esac
 opts=${DEMO_OPTS:-$opts}
 render=${DEMO_RENDER:---width 320 --height 240 --pace 3}
