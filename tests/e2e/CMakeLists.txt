@@ -64,11 +64,6 @@ list(APPEND E2E_NAMES e2e.tracking-error)
 
 set_tests_properties(${E2E_NAMES} PROPERTIES LABELS e2e TIMEOUT 900
                      FAIL_REGULAR_EXPRESSION "E2E FAIL")
-# Known failure, registered but disabled (ctest lists it "Not Run (Disabled)"): coloured
-# Hanoi. In this 5-disk recording vision swaps the two red disks' identities once (the
-# vision.truth.coloured-hanoi5 case shows it), the wrong on/2 example makes posonly fall back
-# to `on(A,B).` for it (issue 5).
-set_tests_properties(e2e.coloured-hanoi PROPERTIES DISABLED TRUE)
 # Chess plays 120 random moves: from positives alone, each knight needs enough moves of
 # both shapes before its two colour-keyed rules beat shorter, over-general clauses (with 40
 # moves the learner settles for `move(A,pos(B,C),pos(D,E)) :- xdiff(C,E,2).`).

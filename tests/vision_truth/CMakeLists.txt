@@ -48,6 +48,3 @@ foreach(spec ${TRUTH_CASES})
                    "${size} ${ropts}")
   set_tests_properties(vision.truth.${name} PROPERTIES LABELS vision TIMEOUT 300)
 endforeach()
-# Known failure (issue 5): the two red disks of the 5-disk recording swap identities once,
-# around frame 530, when one is lifted fast beside the other.
-set_tests_properties(vision.truth.coloured-hanoi5.s1.n1 PROPERTIES DISABLED TRUE)

@@ -126,6 +126,9 @@ int main(int argc, char** argv) {
   ex->add_option("--min-piece-width", opt.scene.min_piece_width,
                  "a piece is at least this wide, metres (narrower objects, like a pole above a stack, are fixtures)")
       ->capture_default_str();
+  ex->add_option("--attribute-resolution", opt.scene.attribute_resolution_mm,
+                 "pieces' sizes and heights this close (mm) are one value: the measurement noise")
+      ->capture_default_str();
   ex->add_flag("--all-objects-are-pieces", opt.scene.all_objects_are_pieces,
                "every tracked object is a piece (default: only those that change place)");
   ex->add_option("--dimension-ratio", opt.board.dimension_ratio, "board: 2-D when s2/s1 exceeds this")->capture_default_str();

@@ -510,6 +510,25 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
     for (int c = 0; c < 3; ++c) info.mean_rgb[c] = median(rgb[c]);
     x.pieces.push_back(info);
   }
+  // Measurements closer than the attribute resolution are one value (15 mm disks measured
+  // 14-16 mm must not be "taller" than one another): sorted values split where a gap
+  // exceeds it, each run takes its median.
+  auto same_within = [&](auto member) {
+    std::vector<size_t> order(x.pieces.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](size_t p, size_t q) { return x.pieces[p].*member < x.pieces[q].*member; });
+    for (size_t i = 0; i < order.size();) {
+      size_t j = i + 1;
+      while (j < order.size() &&
+             x.pieces[order[j]].*member - x.pieces[order[j - 1]].*member <= opt.scene.attribute_resolution_mm)
+        ++j;
+      const int value = x.pieces[order[i + (j - i) / 2]].*member;
+      for (size_t k = i; k < j; ++k) x.pieces[order[k]].*member = value;
+      i = j;
+    }
+  };
+  same_within(&PieceInfo::size_mm);
+  same_within(&PieceInfo::height_mm);
 
   // 8. States: graph, positions, places, stacks.
   for (size_t s = 0; s < state_runs.size(); ++s) {

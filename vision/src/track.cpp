@@ -284,26 +284,29 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
   // inside that track's last voxels), whose union with it keeps the track's size, is part
   // of that object (a disk split by the fingers) and is merged into it.
   std::vector<char> erased(D, 0);
-  for (int d = 0; d < D; ++d) {
-    if (owner[d] >= 0) continue;
-    int best = -1;
-    double best_gap = params_.fragment_gap;
-    for (int t = 0; t < T; ++t) {
-      const int o = assign[t];
-      if (o < 0 || objects[o].colour_class != objects[d].colour_class) continue;
-      const State& s = states_[t];
-      const double gap = containment(keys[d], s.keys) >= 0.3 ? 0.0 : box_gap(objects[o], objects[d]);
-      if (gap > best_gap || (gap == best_gap && best >= 0)) continue;
-      Object merged = objects[o];
-      merge_objects(merged, objects[d], plane);
-      if (s.extent > 0 && merged.extent > params_.fragment_growth * s.extent) continue;
-      best = t, best_gap = gap;
+  auto absorb_fragments = [&] {
+    for (int d = 0; d < D; ++d) {
+      if (owner[d] >= 0 || erased[d]) continue;
+      int best = -1;
+      double best_gap = params_.fragment_gap;
+      for (int t = 0; t < T; ++t) {
+        const int o = assign[t];
+        if (o < 0 || objects[o].colour_class != objects[d].colour_class) continue;
+        const State& s = states_[t];
+        const double gap = containment(keys[d], s.keys) >= 0.3 ? 0.0 : box_gap(objects[o], objects[d]);
+        if (gap > best_gap || (gap == best_gap && best >= 0)) continue;
+        Object merged = objects[o];
+        merge_objects(merged, objects[d], plane);
+        if (s.extent > 0 && merged.extent > params_.fragment_growth * s.extent) continue;
+        best = t, best_gap = gap;
+      }
+      if (best < 0) continue;
+      merge_objects(objects[assign[best]], objects[d], plane);
+      keys[assign[best]] = key_union(keys[assign[best]], keys[d]);
+      erased[d] = 1;
     }
-    if (best < 0) continue;
-    merge_objects(objects[assign[best]], objects[d], plane);
-    keys[assign[best]] = key_union(keys[assign[best]], keys[d]);
-    erased[d] = 1;
-  }
+  };
+  absorb_fragments();
   // Then a second chance before anything counts as new: the pieces of a game do not come
   // and go, so a leftover goes to a free track of its colour and size within the
   // re-acquire gate (a piece lifted faster than the gate allows, or seen again after being
@@ -333,6 +336,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
         if (extra[i] >= 0) assign[free_tracks[i]] = left[extra[i]], owner[left[extra[i]]] = free_tracks[i];
     }
   }
+  absorb_fragments();  // the other half of a piece found again in the second chance
   if (std::find(erased.begin(), erased.end(), 1) != erased.end()) {
     std::vector<int> new_index(D, -1);
     int kept = 0;

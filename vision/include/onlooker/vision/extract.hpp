@@ -27,6 +27,7 @@ struct SceneParams {
   double min_piece_width = 0.015;   // ...and this wide: narrower objects (a pole above a stack,
                                     // a sliver of a hidden piece) are fixtures, never tracked
   bool all_objects_are_pieces = false;  // else only objects that change place are pieces
+  int attribute_resolution_mm = 2;  // sizes/heights this close are one value (measurement noise)
 };
 
 struct ExtractOptions {
