@@ -111,6 +111,16 @@ TEST_CASE("exact 1-D k-means and the choice of k") {
   CHECK(choose_k(w, 12, "elbow").k == 7);
   CHECK(choose_k(w, 12, "silhouette").k == 7);
 
+  // Three poles 14 cm apart, one footprint 2 cm off its pole (a disk seen in part): the
+  // width rule splits that pole in two; places closer than a piece is wide cannot both hold
+  // one, so with the pieces' gap the three poles come back.
+  std::vector<double> poles;
+  for (double c : {-0.14, 0.0, 0.14})
+    for (int i = 0; i < 10; ++i) poles.push_back(c + noise(rng));
+  poles.push_back(-0.16);
+  CHECK(choose_k(poles, 10, "elbow").k == 4);
+  CHECK(choose_k(poles, 10, "elbow", 4.0, 0.003, 0.03).k == 3);
+
   // One place only.
   std::vector<double> one(10, 0.3);
   CHECK(choose_k(one, 5, "elbow").k == 1);
