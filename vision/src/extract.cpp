@@ -40,6 +40,12 @@ double in_plane_distance(const Object& a, const Object& b) {
   return std::hypot(a.plane_u - b.plane_u, a.plane_v - b.plane_v);
 }
 
+// The middle value (the upper one of an even count); `v` must not be empty.
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
 std::string piece_name(int i) {
   if (i < 26) return std::string(1, static_cast<char>('a' + i));
   return "p" + std::to_string(i + 1);
@@ -251,8 +257,7 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
     std::vector<double> h;
     for (int f = 0; f < F; ++f)
       if (const Object* o = obj(t.id, f)) h.push_back(o->top - o->bottom);
-    std::nth_element(h.begin(), h.begin() + h.size() / 2, h.end());
-    return h[h.size() / 2] >= opt.scene.min_piece_height;
+    return median(h) >= opt.scene.min_piece_height;
   };
   auto still_runs = [&](int t) {
     std::vector<const Object*> centres;  // one object per still, resting run
@@ -310,9 +315,7 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
           h.push_back(o->top - o->bottom);
         }
       if (w.empty()) return std::pair<double, double>{0, 0};
-      std::nth_element(w.begin(), w.begin() + w.size() / 2, w.end());
-      std::nth_element(h.begin(), h.begin() + h.size() / 2, h.end());
-      return std::pair<double, double>{w[w.size() / 2], h[h.size() / 2]};
+      return std::pair<double, double>{median(w), median(h)};
     };
     std::vector<std::pair<double, double>> moved_dims;
     for (int p : piece_tracks) moved_dims.push_back(dims(p));
@@ -467,8 +470,7 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
     for (int t : piece_tracks) {
       std::vector<double> e;
       for (int f : rep) e.push_back(piece_at(t, f)->extent);
-      std::nth_element(e.begin(), e.begin() + e.size() / 2, e.end());
-      narrowest = std::min(narrowest, e[e.size() / 2]);
+      narrowest = std::min(narrowest, median(e));
     }
     if (std::isfinite(narrowest)) board_params.min_place_gap = 0.75 * narrowest;
   }
@@ -501,10 +503,6 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
       heights.push_back(o->top - o->bottom);
       for (int c = 0; c < 3; ++c) rgb[c].push_back(o->mean_rgb[c]);
     }
-    auto median = [](std::vector<double> v) {
-      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-      return v[v.size() / 2];
-    };
     info.size_mm = static_cast<int>(std::lround(1000 * median(sizes)));
     info.height_mm = static_cast<int>(std::lround(1000 * median(heights)));
     for (int c = 0; c < 3; ++c) info.mean_rgb[c] = median(rgb[c]);

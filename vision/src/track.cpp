@@ -81,14 +81,28 @@ std::vector<uint64_t> voxel_keys(const std::vector<float>& xyz, double resolutio
   return keys;
 }
 
-double voxel_iou(const std::vector<uint64_t>& a, const std::vector<uint64_t>& b) {
-  if (a.empty() || b.empty()) return 0;
+namespace {
+
+// Keys two sorted key sets have in common.
+size_t common_keys(const std::vector<uint64_t>& a, const std::vector<uint64_t>& b) {
   size_t i = 0, j = 0, common = 0;
   while (i < a.size() && j < b.size()) {
     if (a[i] == b[j]) ++common, ++i, ++j;
     else if (a[i] < b[j]) ++i;
     else ++j;
   }
+  return common;
+}
+
+double distance(const Vec3& a, const Vec3& b) {
+  return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+}
+
+}  // namespace
+
+double voxel_iou(const std::vector<uint64_t>& a, const std::vector<uint64_t>& b) {
+  if (a.empty() || b.empty()) return 0;
+  const size_t common = common_keys(a, b);
   return double(common) / double(a.size() + b.size() - common);
 }
 
@@ -123,11 +137,6 @@ std::vector<Track> stitch_tracks(std::vector<Track> tracks,
       if (t.obs[f] >= 0) return f;
     return F;
   };
-  auto last = [&](const Track& t) {
-    for (int f = F - 1; f >= 0; --f)
-      if (t.obs[f] >= 0) return f;
-    return -1;
-  };
   auto median_extent = [&](int t) {
     std::vector<double> e;
     for (int f = 0; f < F; ++f)
@@ -142,9 +151,9 @@ std::vector<Track> stitch_tracks(std::vector<Track> tracks,
   std::vector<int> order(T);
   for (int t = 0; t < T; ++t) order[t] = t;
   std::sort(order.begin(), order.end(), [&](int a, int b) { return first(tracks[a]) < first(tracks[b]); });
-  std::vector<int> end(T), begin(T);  // first and last frame seen
+  std::vector<int> begin(T);  // first frame seen
   std::vector<double> size(T);
-  for (int t = 0; t < T; ++t) end[t] = last(tracks[t]), begin[t] = first(tracks[t]), size[t] = median_extent(t);
+  for (int t = 0; t < T; ++t) begin[t] = first(tracks[t]), size[t] = median_extent(t);
   for (int b : order) {
     if (begin[b] == 0) continue;  // seen from the start: nothing to continue
     const Object* ob = object(b, begin[b]);
@@ -163,10 +172,7 @@ std::vector<Track> stitch_tracks(std::vector<Track> tracks,
       if (size[a] <= 0 || size[b] <= 0 || size[b] > params.fragment_growth * size[a] ||
           size[a] > params.fragment_growth * size[b])
         continue;
-      const Object* oa = object(a, before);
-      const double d = std::sqrt((oa->centroid.x - ob->centroid.x) * (oa->centroid.x - ob->centroid.x) +
-                                 (oa->centroid.y - ob->centroid.y) * (oa->centroid.y - ob->centroid.y) +
-                                 (oa->centroid.z - ob->centroid.z) * (oa->centroid.z - ob->centroid.z));
+      const double d = distance(object(a, before)->centroid, ob->centroid);
       if (d < best_dist) best = a, best_dist = d;
     }
     if (best < 0) continue;
@@ -174,7 +180,6 @@ std::vector<Track> stitch_tracks(std::vector<Track> tracks,
     for (int f = begin[b]; f < F; ++f)
       if (tracks[b].obs[f] >= 0) tracks[best].obs[f] = tracks[b].obs[f];
     tracks[best].frames_seen += tracks[b].frames_seen;
-    end[best] = std::max(end[best], end[b]);
     into[b] = best;
   }
   std::vector<Track> out;
@@ -219,14 +224,7 @@ namespace {
 
 // Share of `a`'s voxels that are in `b` (both sorted).
 double containment(const std::vector<uint64_t>& a, const std::vector<uint64_t>& b) {
-  if (a.empty()) return 0;
-  size_t i = 0, j = 0, common = 0;
-  while (i < a.size() && j < b.size()) {
-    if (a[i] == b[j]) ++common, ++i, ++j;
-    else if (a[i] < b[j]) ++i;
-    else ++j;
-  }
-  return double(common) / double(a.size());
+  return a.empty() ? 0 : double(common_keys(a, b)) / double(a.size());
 }
 
 // Gap between two axis-aligned boxes (0 when they overlap).
@@ -270,9 +268,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
         continue;
       }
       if (!size_fits(s, objects[d])) continue;
-      const Vec3& c = objects[d].centroid;
-      const double dist = std::sqrt((s.x[0] - c.x) * (s.x[0] - c.x) + (s.x[1] - c.y) * (s.x[1] - c.y) +
-                                    (s.x[2] - c.z) * (s.x[2] - c.z));
+      const double dist = distance({s.x[0], s.x[1], s.x[2]}, objects[d].centroid);
       const double g = s.missed > 0 ? params_.reacquire_gate : params_.gate;
       if (dist < g) cost[static_cast<size_t>(t) * D + d] = 1.0 + dist / g;
     }
@@ -326,9 +322,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
           if (objects[d].colour_class != tracks_[t].colour_class) continue;
           const State& s = states_[t];
           if (!size_fits(s, objects[d])) continue;
-          const Vec3& c = objects[d].centroid;
-          const double dist = std::sqrt((s.x[0] - c.x) * (s.x[0] - c.x) + (s.x[1] - c.y) * (s.x[1] - c.y) +
-                                        (s.x[2] - c.z) * (s.x[2] - c.z));
+          const double dist = distance({s.x[0], s.x[1], s.x[2]}, objects[d].centroid);
           if (dist < params_.reacquire_gate) second[static_cast<size_t>(i) * C + j] = dist;
         }
       const std::vector<int> extra = hungarian(second, R, C, forbidden);
