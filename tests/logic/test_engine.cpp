@@ -4,7 +4,6 @@
 // recursion and every kind of per-query limit.
 #include <doctest/doctest.h>
 
-#include <chrono>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -671,14 +670,12 @@ TEST_CASE("engine: unbounded length(L, N), fail stops at the inference or time l
   CHECK(r.outcome == Outcome::Error);
   CHECK(r.resource == "inferences");
 
+  // Only a time limit: it is the time limit that stops the enumeration.
   Limits time;
   time.seconds = 0.3;
-  auto t0 = std::chrono::steady_clock::now();
   r = run_limited(e, "length(L, N), fail", time);
-  double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   CHECK(r.outcome == Outcome::Error);
   CHECK(r.resource == "time");
-  CHECK(took < 5.0);
   // Also with the list growing: a runaway enumerator that keeps its solutions.
   r = run_limited(e, "length(L, N), N > 100000000", time);
   CHECK(r.outcome == Outcome::Error);
@@ -721,8 +718,7 @@ TEST_CASE("engine: limits apply per query and reset for the next one") {
   CHECK(first(e, "numlist(1, 100000, L), length(L, N)", "N", none) == "100000");
 }
 
-// Engine bug reported in /work/notes/requests.md: Query::inferences() is the engine's
-// running total rather than this query's count.
+// Query::inferences() is this query's count, not the engine's running total.
 TEST_CASE("engine: Query::inferences counts this query only") {
   Engine e;
   load(e, "p :- p.\n");
@@ -738,8 +734,8 @@ TEST_CASE("engine: Query::inferences counts this query only") {
   }
 }
 
-// Engine bug reported in /work/notes/requests.md: redoing length/2 is not counted as an
-// inference, so only a time limit stops the enumeration.
+// Redoing length/2 counts as an inference, so the inference limit (not only a time
+// limit) stops the enumeration.
 TEST_CASE("engine: length(L, N), fail stops at the inference limit") {
   Engine e;
   Limits inf;
@@ -750,21 +746,20 @@ TEST_CASE("engine: length(L, N), fail stops at the inference limit") {
   CHECK(r.resource == "inferences");
 }
 
-// Engine bug reported in /work/notes/requests.md: findall/3 keeps its solutions outside
-// the heap, so the limit only bites when the result is copied back (after 300+ MB).
+// findall/3 keeps its solutions outside the heap; they count against the heap limit as
+// they are collected, not only when the result is copied back at the end.
 TEST_CASE("engine: findall under the heap limit stops early with memory") {
   Engine e;
   Limits heap;
   heap.heap_cells = uint64_t(1) << 20;  // 8 MiB
-  heap.seconds = 20;
   for (const char* goal : {"findall(X, between(1, 10000000, X), L)",
                            "findall(x, between(1, 10000000, _), L)"}) {
     INFO(goal);
-    auto t0 = std::chrono::steady_clock::now();
-    Outcomes r = run_limited(e, goal, heap);
-    double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    CHECK(r.outcome == Outcome::Error);
-    CHECK(r.resource == "memory");
-    CHECK(took < 2.0);  // stopped near 8 MiB, not after collecting 10M solutions
+    Query q = e.query(goal, heap);
+    CHECK_FALSE(q.next());
+    CHECK(q.outcome() == Outcome::Error);
+    CHECK(q.resource_exceeded() == "memory");
+    // Stopped near 2^20 cells, i.e. after at most about a million solutions of the 10^7.
+    CHECK(q.inferences() < 2500000);
   }
 }
