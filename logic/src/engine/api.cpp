@@ -20,9 +20,11 @@ Program::Program() : impl_(std::make_unique<ProgramImpl>()) {
   // Load the system library with a throw-away machine.
   Machine m(impl_.get());
   Diagnostics diags;
+  impl_->register_machine(&m);
   impl_->loading_system = true;
   m.consult_text(system_library_text(), "<system>", diags);
   impl_->loading_system = false;
+  impl_->unregister_machine(&m);
   if (diags.has_errors()) {
     diags.print(std::cerr);
     throw std::logic_error("system library does not load");
@@ -33,12 +35,17 @@ Program::~Program() = default;
 OperatorTable& Program::ops() { return impl_->ops; }
 const OperatorTable& Program::ops() const { return impl_->ops; }
 size_t Program::clause_count() const { return impl_->user_clause_count; }
+Program::StoreStats Program::store_stats() const {
+  ProgramImpl::Stats s = impl_->stats();
+  return StoreStats{s.live, s.stored, s.retired, s.compactions};
+}
 
 // ---------------------------------------------------------------------------------------
 // EngineImpl
 
 EngineImpl::EngineImpl(std::shared_ptr<Program> p) : program(std::move(p)) {
   m = std::make_unique<Machine>(program->impl_.get());
+  program->impl_->register_machine(m.get());
 }
 
 void EngineImpl::close_query() {
@@ -48,6 +55,7 @@ void EngineImpl::close_query() {
   open = false;
   query_vars.clear();
   query_var_names.clear();
+  program->impl_->release_retired();
 }
 
 void EngineImpl::open_query(const ast::Arena& arena, ast::NodeId goal, const Limits& limits) {
@@ -209,7 +217,10 @@ void Query::close() {
 Engine::Engine() : Engine(std::make_shared<Program>()) {}
 Engine::Engine(std::shared_ptr<Program> program)
     : impl_(std::make_unique<EngineImpl>(std::move(program))) {}
-Engine::~Engine() { impl_->close_query(); }
+Engine::~Engine() {
+  impl_->close_query();
+  impl_->program->impl_->unregister_machine(impl_->m.get());
+}
 
 Program& Engine::program() { return *impl_->program; }
 std::shared_ptr<Program> Engine::shared_program() { return impl_->program; }
@@ -279,6 +290,8 @@ bool Engine::remove_clause(ClauseId id) {
   Clause* c = p.by_id(id.value);
   if (!c) return false;
   p.erase(c);
+  p.maybe_compact(c->pred);
+  p.release_retired();
   return true;
 }
 

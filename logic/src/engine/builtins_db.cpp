@@ -54,16 +54,17 @@ bool bi_asserta(Machine& m, Cell* a) {
   return true;
 }
 
-// clause/2 and retract/1 walk the clause store by position under the logical update view:
-// `state` packs the generation of the first call (high 32 bits) and the next position
-// biased by 2^31 (low 32 bits), so clauses asserted meanwhile stay invisible.
-constexpr int64_t kBias = int64_t(1) << 31;
-uint64_t pack_state(uint64_t gen, int64_t pos) {
-  return (gen << 32) | static_cast<uint64_t>(pos + kBias);
-}
-void unpack_state(uint64_t state, uint64_t& gen, int64_t& pos) {
-  gen = state >> 32;
-  pos = static_cast<int64_t>(state & 0xffffffffu) - kBias;
+// clause/2, retract/1 and retractall/1 walk the candidate clauses of the head the way a
+// call does (a ClauseCursor: first-argument key, index on the first bound argument among
+// the first four, the logical update view). clause/2 and retract/1 keep their cursor in
+// their choicepoint, where compaction sees it; every candidate looked at is an inference.
+
+void open_head_cursor(Machine& m, ClauseCursor& cur, Predicate* p, Cell head) {
+  head = deref(head);
+  if (is_compound(head))
+    m.prog().open_cursor(cur, p, ptr_of(head) + 1, compound_arity(head));
+  else
+    m.prog().open_cursor(cur, p, nullptr, 0);
 }
 
 Cell clause_term(Machine& m, const Clause* c, Cell& head_out, Cell& body_out) {
@@ -73,6 +74,25 @@ Cell clause_term(Machine& m, const Clause* c, Cell& head_out, Cell& body_out) {
   body_out = m.load(c->cells.data(), c->body, env);
   Cell pair[2] = {head_out, body_out};
   return m.make_compound(functors::neck2, pair);
+}
+
+// The next clause of `cur` whose head and body unify with `head` and `body` (bound then),
+// or nullptr. `live_only`: skip clauses retracted since the cursor opened.
+Clause* next_matching(Machine& m, ClauseCursor& cur, Cell head, Cell body, bool live_only) {
+  while (Clause* c = cur.next()) {
+    m.charge(1);
+    if (live_only && c->erased()) continue;
+    Cell* mark = m.top();
+    Cell h, b;
+    clause_term(m, c, h, b);
+    if (m.unify_probe(head, h) && m.unify_probe(body, b)) {
+      m.unify(head, h);
+      m.unify(body, b);
+      return c;
+    }
+    m.h_ = mark;  // the copy is garbage: nothing points to it
+  }
+  return nullptr;
 }
 
 int bi_clause(Machine& m, Cell* a, uint64_t& state) {
@@ -86,24 +106,14 @@ int bi_clause(Machine& m, Cell* a, uint64_t& state) {
   if (!p) return kFail;
   if (p->builtin || (p->system && !p->dynamic))
     m.permission_error("access", "private_procedure", m.indicator(f));
-  int64_t pos = p->clauses.begin();
-  uint64_t gen = m.prog().generation();
-  if (state) unpack_state(state, gen, pos);
-  for (; pos < p->clauses.end(); ++pos) {
-    Clause* c = p->clauses.at(pos);
-    if (!c->visible(gen)) continue;
-    Cell h, b;
-    Cell* mark = m.top();
-    clause_term(m, c, h, b);
-    if (m.unify_probe(head, h) && m.unify_probe(body, b)) {
-      m.unify(head, h);
-      m.unify(body, b);
-      state = pack_state(gen, pos + 1);
-      return kMore;
-    }
-    (void)mark;
+  ClauseCursor& cur = m.redo_cursor();
+  if (!state) {
+    open_head_cursor(m, cur, p, head);
+    state = 1;
   }
-  return kFail;
+  if (!next_matching(m, cur, head, body, false)) return kFail;
+  ClauseCursor probe = cur;
+  return probe.next() ? kMore : kLast;
 }
 
 int bi_retract(Machine& m, Cell* a, uint64_t& state) {
@@ -114,23 +124,17 @@ int bi_retract(Machine& m, Cell* a, uint64_t& state) {
   if (!p) return kFail;
   if (p->builtin || (p->system && !p->dynamic))
     m.permission_error("modify", "static_procedure", m.indicator(f));
-  int64_t pos = p->clauses.begin();
-  uint64_t gen = m.prog().generation();
-  if (state) unpack_state(state, gen, pos);
-  for (; pos < p->clauses.end(); ++pos) {
-    Clause* c = p->clauses.at(pos);
-    if (!c->visible(gen) || c->erased()) continue;
-    Cell h, b;
-    clause_term(m, c, h, b);
-    if (m.unify_probe(head, h) && m.unify_probe(body, b)) {
-      m.unify(head, h);
-      m.unify(body, b);
-      m.prog().erase(c);
-      state = pack_state(gen, pos + 1);
-      return kMore;
-    }
+  ClauseCursor& cur = m.redo_cursor();
+  if (!state) {
+    m.prog().maybe_compact(p);  // before this call's own cursor exists
+    open_head_cursor(m, cur, p, head);
+    state = 1;
   }
-  return kFail;
+  Clause* c = next_matching(m, cur, head, body, true);
+  if (!c) return kFail;
+  m.prog().erase(c);
+  ClauseCursor probe = cur;
+  return probe.next() ? kMore : kLast;
 }
 
 bool bi_retractall(Machine& m, Cell* a) {
@@ -145,14 +149,18 @@ bool bi_retractall(Machine& m, Cell* a) {
   }
   if (p->builtin || (p->system && !p->dynamic))
     m.permission_error("modify", "static_procedure", m.indicator(f));
-  uint64_t gen = m.prog().generation();
-  for (int64_t pos = p->clauses.begin(); pos < p->clauses.end(); ++pos) {
-    Clause* c = p->clauses.at(pos);
-    if (!c->visible(gen)) continue;
+  ClauseCursor cur;
+  open_head_cursor(m, cur, p, head);
+  while (Clause* c = cur.next()) {
+    m.charge(1);
+    if (c->erased()) continue;
+    Cell* mark = m.top();
     Cell h, b;
     clause_term(m, c, h, b);
     if (m.unify_probe(head, h)) m.prog().erase(c);
+    m.h_ = mark;
   }
+  m.prog().maybe_compact(p);  // this call's cursor is done with
   if (p->live == 0) {
     p->dynamic = true;
     p->defined = true;

@@ -32,6 +32,7 @@ namespace onlooker::logic {
 namespace engine {
 class Machine;
 struct Predicate;
+struct ClauseCursor;
 }  // namespace engine
 
 namespace engine {
@@ -60,34 +61,53 @@ struct Clause {
   uint64_t born = 0;           // generation it became visible
   uint64_t died = UINT64_MAX;  // generation it was retracted
   uint64_t id = 0;
+  int64_t pos = 0;             // position in its predicate's ClauseStore
   Predicate* pred = nullptr;
   bool local = false;          // engine-local (candidate) clause
   bool erased() const { return died != UINT64_MAX; }
   bool visible(uint64_t gen) const { return born <= gen && gen < died; }
 };
 
-/// Clauses in order, growing at both ends (asserta/assertz) so that positions stay valid
-/// while calls iterate: position p < 0 is front_[-p-1], p >= 0 is back_[p].
-class ClauseStore {
+/// A sequence growing at both ends (asserta/assertz) whose positions stay valid while it
+/// grows: position p < 0 is front_[-p-1], p >= 0 is back_[p]. Positions increase in
+/// sequence order.
+template <typename T>
+class TwoEnded {
  public:
   int64_t begin() const { return -static_cast<int64_t>(front_.size()); }
   int64_t end() const { return static_cast<int64_t>(back_.size()); }
-  Clause* at(int64_t p) const { return p < 0 ? front_[-p - 1] : back_[p]; }
-  int64_t push_back(Clause* c) { back_.push_back(c); return end() - 1; }
-  int64_t push_front(Clause* c) { front_.push_back(c); return begin(); }
+  T at(int64_t p) const { return p < 0 ? front_[static_cast<size_t>(-p - 1)] : back_[static_cast<size_t>(p)]; }
+  int64_t push_back(T v) { back_.push_back(v); return end() - 1; }
+  int64_t push_front(T v) { front_.push_back(v); return begin(); }
   size_t size() const { return front_.size() + back_.size(); }
-  void clear() { front_.clear(); back_.clear(); }
+  bool empty() const { return front_.empty() && back_.empty(); }
+  void clear() { front_ = {}; back_ = {}; }  // and gives the memory back
+  void reserve_back(size_t n) { back_.reserve(n); }
 
  private:
-  std::vector<Clause*> front_, back_;
+  std::vector<T> front_, back_;
 };
 
-/// Index of a predicate's clauses on one argument position: for each key the positions
-/// of the clauses whose argument has that key or is a variable, in order.
+/// A predicate's clauses in order. Retracted clauses stay (invisible to calls of later
+/// generations) until the predicate is compacted, which happens only while no call holds a
+/// cursor into it; `skip` is a position before which every clause is retracted, where new
+/// calls start.
+struct ClauseStore : TwoEnded<Clause*> {
+  int64_t skip = 0;
+};
+
+/// Positions of clauses (into the ClauseStore) in order, with the same `skip` rule.
+struct PosList : TwoEnded<int64_t> {
+  int64_t skip = 0;
+};
+
+/// Index of a predicate's clauses on one argument position, kept up to date by every
+/// assert: for each key the positions of the clauses whose argument has that key, and the
+/// positions of the clauses whose argument is a variable (they match every key). A call
+/// merges the two lists by position, so clause order is kept.
 struct ArgIndex {
-  uint64_t built_at = 0;  // Predicate::mod_count when built
-  std::unordered_map<Cell, std::vector<int64_t>> by_key;
-  std::vector<int64_t> var_only;  // for keys no clause names
+  std::unordered_map<Cell, PosList> by_key;
+  PosList vars;
 };
 
 enum class Control : uint8_t {
@@ -115,17 +135,17 @@ struct Predicate {
   Functor functor;
   ClauseStore clauses;
   size_t live = 0;              // clauses not erased
+  size_t dead = 0;              // erased clauses still in `clauses`
+  size_t compact_floor = 0;     // no compaction attempt before `dead` reaches this
   bool dynamic = false;
   bool defined = false;         // declared or has had clauses: calling it never raises
   bool system = false;          // part of the system library: not listed, not redefinable
   bool discontiguous = false;
   const BuiltinDef* builtin = nullptr;
-  uint64_t mod_count = 0;       // bumped by every change of `clauses`
-  std::atomic<uint32_t> calls_since_mod{0};
   static constexpr int kIndexedArgs = 4;
-  std::mutex index_mutex;
+  std::mutex index_mutex;       // building an index (readers build them lazily)
   std::atomic<ArgIndex*> index[kIndexedArgs] = {};
-  std::vector<std::unique_ptr<ArgIndex>> indexes;  // owned: current and retired ones
+  std::unique_ptr<ArgIndex> owned_index[kIndexedArgs];
 };
 
 struct Flags {
@@ -157,8 +177,28 @@ class ProgramImpl {
   Clause* by_id(uint64_t id) const;
   static Functor functor_of_head(const Clause* c);
 
-  /// The index of `p` on argument `arg`, built if worth it; nullptr when not.
+  /// The index of `p` on argument `arg`, built on first use.
   const ArgIndex* index_for(Predicate* p, int arg);
+  /// Sets up `cur` for a call of `p` (may be nullptr) with heap arguments `args`: the
+  /// current generation, the first argument's key, and the index list of the first bound
+  /// argument among the first four when `p` has enough clauses.
+  void open_cursor(ClauseCursor& cur, Predicate* p, const Cell* args, uint32_t arity);
+  /// Compacts `p` (drops its retracted clauses, rebuilds its indexes) when enough of them
+  /// have accumulated and no call of any registered machine holds a cursor into it. Only
+  /// called where no cursor of the caller is on the C++ stack.
+  void maybe_compact(Predicate* p);
+  /// Frees retracted rules once no registered machine is running (frames may point into
+  /// their bodies until then).
+  void release_retired();
+  void register_machine(Machine* m);
+  void unregister_machine(Machine* m);
+  struct Stats {
+    size_t live = 0;     // clauses
+    size_t stored = 0;   // store entries: live clauses and retracted ones not yet dropped
+    size_t retired = 0;  // retracted rules dropped from their stores, awaiting release
+    uint64_t compactions = 0;
+  };
+  Stats stats() const;
 
   uint64_t generation() const { return generation_.load(std::memory_order_acquire); }
 
@@ -174,10 +214,19 @@ class ProgramImpl {
   std::vector<Predicate*> by_functor_;
   std::vector<Predicate*> by_atom_;  // arity-0 predicates by atom id
   std::vector<std::unique_ptr<Predicate>> owned_preds_;
-  std::vector<std::unique_ptr<Clause>> owned_clauses_;
   std::unordered_map<uint64_t, Clause*> clause_by_id_;
   std::atomic<uint64_t> generation_{1};
+  // Clauses are owned by their predicate's store; retracted rules move here at compaction.
+  std::vector<Clause*> retired_;
+  uint64_t compactions_ = 0;
+  mutable std::mutex machines_mutex_;
+  std::vector<Machine*> machines_;
+  void compact(Predicate* p);
+  void rebuild_index(Predicate* p, int arg);
 };
+
+/// The index key of a heap term (0 for an unbound variable).
+Cell heap_index_key(Cell t);
 
 /// The index key of a clause's argument `arg` (0 when it is a variable).
 Cell clause_arg_key(const Clause* c, int arg);
@@ -213,13 +262,16 @@ struct Frame {
 
 enum class CpKind : uint8_t { Barrier, Clauses, Alt, Redo, Catch, Findall, Disabled };
 
-/// Where a call stands in its candidate clauses: the program's (an index list or the whole
-/// store) and then the engine-local ones.
+/// Where a call stands in its candidate clauses: the program's (the whole store, or an
+/// index's key list merged by position with its variable list) and then the engine-local
+/// ones. Positions stay valid while clauses are added; a predicate is compacted only while
+/// no cursor into it exists.
 struct ClauseCursor {
   Predicate* pred = nullptr;
-  const std::vector<int64_t>* list = nullptr;  // index list, or nullptr for the whole store
-  int64_t pos = 0;
-  int64_t end = 0;
+  const PosList* keyed = nullptr;  // indexed: clauses with the call's key (may be nullptr)
+  const PosList* vars = nullptr;   // indexed: clauses with a variable there; nullptr: store
+  int64_t pos = 0, end = 0;        // the store, or `keyed`
+  int64_t vpos = 0, vend = 0;      // `vars`
   const std::vector<Clause*>* local = nullptr;
   uint32_t local_pos = 0;
   uint64_t gen = 0;  // the call's generation (logical update view)
@@ -228,13 +280,34 @@ struct ClauseCursor {
   /// The next clause that may match, or nullptr.
   Clause* next() {
     if (pred) {
-      while (pos < end) {
-        int64_t p = list ? (*list)[static_cast<size_t>(pos)] : pos;
-        ++pos;
-        Clause* c = pred->clauses.at(p);
-        if (!c->visible(gen)) continue;
-        if (key && c->key0 && c->key0 != key) continue;
-        return c;
+      if (!vars) {
+        while (pos < end) {
+          Clause* c = pred->clauses.at(pos++);
+          if (!c->visible(gen)) continue;
+          if (key && c->key0 && c->key0 != key) continue;
+          return c;
+        }
+      } else {
+        for (;;) {
+          int64_t p;
+          if (pos < end) {
+            p = keyed->at(pos);
+            if (vpos < vend) {
+              int64_t q = vars->at(vpos);
+              if (q < p) { p = q; ++vpos; } else { ++pos; }
+            } else {
+              ++pos;
+            }
+          } else if (vpos < vend) {
+            p = vars->at(vpos++);
+          } else {
+            break;
+          }
+          Clause* c = pred->clauses.at(p);
+          if (!c->visible(gen)) continue;
+          if (key && c->key0 && c->key0 != key) continue;
+          return c;
+        }
       }
     }
     if (local) {
@@ -407,6 +480,11 @@ class Machine {
   /// consult): a nested run with its own barrier; bindings are kept on success.
   Outcome run_nested(Cell goal, const Limits& limits);
   bool running() const { return !runs_.empty(); }
+  /// The cursor of the newest choicepoint: a nondeterministic builtin iterating clauses
+  /// (retract/1, clause/2) keeps its position there, where compaction can see it.
+  ClauseCursor& redo_cursor();
+  /// Does a choicepoint hold a cursor into `p`? `cps` receives the number scanned.
+  bool holds_cursor(const Predicate* p, size_t& cps) const;
   Cell* h_ = nullptr;  // heap top (public to the API layer for scratch marks)
   StoredTerm error_ball_;
 

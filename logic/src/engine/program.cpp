@@ -15,7 +15,11 @@ ProgramImpl::ProgramImpl() {
   }
 }
 
-ProgramImpl::~ProgramImpl() = default;
+ProgramImpl::~ProgramImpl() {
+  for (auto& p : owned_preds_)
+    for (int64_t i = p->clauses.begin(); i < p->clauses.end(); ++i) delete p->clauses.at(i);
+  for (Clause* c : retired_) delete c;
+}
 
 Predicate* ProgramImpl::get_or_create(Functor f) {
   if (Predicate* p = lookup(f)) return p;
@@ -39,30 +43,64 @@ void ProgramImpl::add(std::unique_ptr<Clause> c, bool front) {
   c->pred = p;
   c->id = next_clause_id.fetch_add(1);
   c->born = generation_.fetch_add(1) + 1;
-  Clause* raw = c.get();
-  if (front) p->clauses.push_front(raw); else p->clauses.push_back(raw);
+  Clause* raw = c.release();
+  ClauseStore& st = p->clauses;
+  if (front) {
+    raw->pos = st.push_front(raw);
+    st.skip = raw->pos;
+  } else {
+    raw->pos = st.push_back(raw);
+  }
+  for (int arg = 0; arg < Predicate::kIndexedArgs; ++arg) {
+    ArgIndex* ix = p->index[arg].load(std::memory_order_relaxed);
+    if (!ix) continue;
+    Cell key = arg == 0 ? raw->key0 : clause_arg_key(raw, arg);
+    PosList& list = key ? ix->by_key[key] : ix->vars;
+    if (front) list.skip = list.push_front(raw->pos); else list.push_back(raw->pos);
+  }
   p->live++;
-  p->mod_count++;
-  p->calls_since_mod.store(0, std::memory_order_relaxed);
   p->defined = true;
   if (!loading_system) user_clause_count++;
   clause_by_id_.emplace(raw->id, raw);
-  owned_clauses_.push_back(std::move(c));
+  maybe_compact(p);
 }
+
+namespace {
+// Moves `list.skip` past the retracted clauses at its front.
+template <typename List, typename At>
+void advance_skip(List& list, At clause_at) {
+  while (list.skip < list.end() && clause_at(list.at(list.skip))->erased()) ++list.skip;
+}
+}  // namespace
 
 void ProgramImpl::erase(Clause* c) {
   if (c->erased()) return;
   c->died = generation_.fetch_add(1) + 1;
   Predicate* p = c->pred;
   p->live--;
-  p->mod_count++;
-  p->calls_since_mod.store(0, std::memory_order_relaxed);
+  p->dead++;
   if (!p->system && user_clause_count) user_clause_count--;
   clause_by_id_.erase(c->id);
+  ClauseStore& st = p->clauses;
+  if (st.skip == c->pos) advance_skip(st, [](Clause* x) { return x; });
+  for (int arg = 0; arg < Predicate::kIndexedArgs; ++arg) {
+    ArgIndex* ix = p->index[arg].load(std::memory_order_relaxed);
+    if (!ix) continue;
+    Cell key = arg == 0 ? c->key0 : clause_arg_key(c, arg);
+    PosList* list = &ix->vars;
+    if (key) {
+      auto it = ix->by_key.find(key);
+      if (it == ix->by_key.end()) continue;
+      list = &it->second;
+    }
+    if (list->skip < list->end() && list->at(list->skip) == c->pos)
+      advance_skip(*list, [&](int64_t pos) { return st.at(pos); });
+  }
 }
 
 void ProgramImpl::wipe(Predicate* p) {
   for (int64_t i = p->clauses.begin(); i < p->clauses.end(); ++i) erase(p->clauses.at(i));
+  maybe_compact(p);
 }
 
 Clause* ProgramImpl::by_id(uint64_t id) const {
@@ -95,36 +133,163 @@ Cell clause_arg_key(const Clause* c, int arg) {
   return stored_key(c, hp[1 + arg]);
 }
 
-const ArgIndex* ProgramImpl::index_for(Predicate* p, int arg) {
-  ArgIndex* ix = p->index[arg].load(std::memory_order_acquire);
-  if (ix && ix->built_at == p->mod_count) return ix;
-  // A predicate that is changing all the time is scanned, not re-indexed at every call.
-  if (p->dynamic && p->calls_since_mod.fetch_add(1, std::memory_order_relaxed) < 16) return nullptr;
-  std::lock_guard lock(p->index_mutex);
-  ix = p->index[arg].load(std::memory_order_acquire);
-  if (ix && ix->built_at == p->mod_count) return ix;
+void ProgramImpl::rebuild_index(Predicate* p, int arg) {
   auto fresh = std::make_unique<ArgIndex>();
-  fresh->built_at = p->mod_count;
-  std::vector<std::pair<int64_t, Cell>> entries;
   for (int64_t i = p->clauses.begin(); i < p->clauses.end(); ++i) {
     Clause* c = p->clauses.at(i);
     if (c->erased()) continue;
-    entries.emplace_back(i, clause_arg_key(c, arg));
+    Cell key = arg == 0 ? c->key0 : clause_arg_key(c, arg);
+    (key ? fresh->by_key[key] : fresh->vars).push_back(i);
   }
-  for (auto& [pos, key] : entries)
-    if (key) fresh->by_key.try_emplace(key);
-  for (auto& [pos, key] : entries) {
-    if (key) {
-      fresh->by_key[key].push_back(pos);
+  p->index[arg].store(fresh.get(), std::memory_order_release);
+  p->owned_index[arg] = std::move(fresh);
+}
+
+const ArgIndex* ProgramImpl::index_for(Predicate* p, int arg) {
+  ArgIndex* ix = p->index[arg].load(std::memory_order_acquire);
+  if (ix) return ix;
+  std::lock_guard lock(p->index_mutex);
+  ix = p->index[arg].load(std::memory_order_acquire);
+  if (ix) return ix;
+  rebuild_index(p, arg);
+  return p->index[arg].load(std::memory_order_acquire);
+}
+
+Cell heap_index_key(Cell a) {
+  a = deref(a);
+  switch (tag_of(a)) {
+    case kAtm: case kInt: return a;
+    case kStr: return *ptr_of(a);
+    case kFlt: case kBig: return (*ptr_of(a) & ~kTagMask) | tag_of(a);
+    default: return 0;
+  }
+}
+
+void ProgramImpl::open_cursor(ClauseCursor& cur, Predicate* pred, const Cell* args,
+                              uint32_t arity) {
+  cur = ClauseCursor{};
+  cur.pred = pred;
+  cur.gen = generation();
+  cur.key = arity ? heap_index_key(args[0]) : 0;
+  if (!pred) return;
+  const ClauseStore& st = pred->clauses;
+  cur.pos = std::max(st.begin(), st.skip);
+  cur.end = st.end();
+  if (pred->live < 8 || !arity) return;
+  int limit = std::min<int>(static_cast<int>(arity), Predicate::kIndexedArgs);
+  for (int k = 0; k < limit; ++k) {
+    Cell key = k == 0 ? cur.key : heap_index_key(args[k]);
+    if (!key) continue;
+    const ArgIndex* ix = index_for(pred, k);
+    auto it = ix->by_key.find(key);
+    cur.keyed = it == ix->by_key.end() ? nullptr : &it->second;
+    cur.vars = &ix->vars;
+    if (cur.keyed) {
+      cur.pos = std::max(cur.keyed->begin(), cur.keyed->skip);
+      cur.end = cur.keyed->end();
     } else {
-      fresh->var_only.push_back(pos);
-      for (auto& [k, list] : fresh->by_key) list.push_back(pos);
+      cur.pos = cur.end = 0;
+    }
+    cur.vpos = std::max(cur.vars->begin(), cur.vars->skip);
+    cur.vend = cur.vars->end();
+    return;
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// reclaiming retracted clauses
+
+void ProgramImpl::register_machine(Machine* m) {
+  std::lock_guard lock(machines_mutex_);
+  machines_.push_back(m);
+}
+
+void ProgramImpl::unregister_machine(Machine* m) {
+  {
+    std::lock_guard lock(machines_mutex_);
+    machines_.erase(std::remove(machines_.begin(), machines_.end(), m), machines_.end());
+  }
+  release_retired();
+}
+
+void ProgramImpl::maybe_compact(Predicate* p) {
+  // Amortised: a compaction costs O(clauses stored) and is attempted only once the
+  // retracted ones are at least as many as the live ones.
+  if (p->dead < 32 || p->dead < p->live || p->dead < p->compact_floor) return;
+  bool held = false;
+  size_t cps = 0;
+  {
+    std::lock_guard lock(machines_mutex_);
+    for (Machine* m : machines_) {
+      size_t n = 0;
+      held = held || m->holds_cursor(p, n);
+      cps += n;
+      if (held) break;
     }
   }
-  ix = fresh.get();
-  p->indexes.push_back(std::move(fresh));
-  p->index[arg].store(ix, std::memory_order_release);
-  return ix;
+  if (held) {
+    // A running call still walks the clauses: try again when twice as many are dead.
+    p->compact_floor = p->dead * 2;
+    return;
+  }
+  compact(p);
+  // The scan of the choicepoints is paid for by the clauses dropped: with many
+  // choicepoints, wait for correspondingly more dead clauses next time.
+  p->compact_floor = cps / 4;
+}
+
+void ProgramImpl::compact(Predicate* p) {
+  std::vector<Clause*> keep;
+  keep.reserve(p->live);
+  for (int64_t i = p->clauses.begin(); i < p->clauses.end(); ++i) {
+    Clause* c = p->clauses.at(i);
+    if (!c->erased()) {
+      keep.push_back(c);
+    } else if (c->goals.empty()) {
+      delete c;  // a fact: nothing but cursors ever points to it
+    } else {
+      retired_.push_back(c);  // a rule: frames may still run its body
+    }
+  }
+  p->clauses.clear();
+  p->clauses.reserve_back(keep.size());
+  for (Clause* c : keep) c->pos = p->clauses.push_back(c);
+  p->clauses.skip = 0;
+  p->dead = 0;
+  for (int arg = 0; arg < Predicate::kIndexedArgs; ++arg)
+    if (p->index[arg].load(std::memory_order_relaxed)) rebuild_index(p, arg);
+  ++compactions_;
+}
+
+void ProgramImpl::release_retired() {
+  if (retired_.empty()) return;
+  {
+    std::lock_guard lock(machines_mutex_);
+    for (Machine* m : machines_)
+      if (m->running()) return;
+  }
+  for (Clause* c : retired_) delete c;
+  retired_.clear();
+}
+
+ProgramImpl::Stats ProgramImpl::stats() const {
+  Stats s;
+  for (auto& p : owned_preds_) {
+    s.live += p->live;
+    s.stored += p->clauses.size();
+  }
+  s.retired = retired_.size();
+  s.compactions = compactions_;
+  return s;
+}
+
+ClauseCursor& Machine::redo_cursor() { return cps_.back().cur; }
+
+bool Machine::holds_cursor(const Predicate* p, size_t& cps) const {
+  cps = cps_.size();
+  for (const ChoicePoint& cp : cps_)
+    if (cp.cur.pred == p) return true;
+  return false;
 }
 
 // ---------------------------------------------------------------------------------------

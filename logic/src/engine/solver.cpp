@@ -16,17 +16,6 @@ namespace {
 constexpr size_t kDefaultReserveCells = size_t(1) << 30;  // 8 GiB of address space
 constexpr size_t kErrorMargin = 1 << 16;                  // cells kept back to build errors
 constexpr uint64_t kCheckEvery = 1 << 12;
-
-Cell key_of(Cell a) {
-  a = deref(a);
-  switch (tag_of(a)) {
-    case kRef: return 0;
-    case kAtm: case kInt: return a;
-    case kStr: return *ptr_of(a);
-    case kFlt: case kBig: return (*ptr_of(a) & ~kTagMask) | tag_of(a);
-    default: return 0;
-  }
-}
 }  // namespace
 
 Machine::Machine(ProgramImpl* prog) : prog_(prog) {
@@ -467,33 +456,7 @@ bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* 
   if (!retry) {
     uint32_t cut_b = static_cast<uint32_t>(cps_.size());
     ClauseCursor cur;
-    cur.pred = pred;
-    cur.gen = prog_->generation();
-    cur.key = arity ? key_of(args[0]) : 0;
-    if (pred) {
-      cur.pos = pred->clauses.begin();
-      cur.end = pred->clauses.end();
-      if (pred->live >= 8 && arity) {
-        int arg = -1;
-        Cell key = 0;
-        int limit = std::min<int>(static_cast<int>(arity), Predicate::kIndexedArgs);
-        for (int k = 0; k < limit; ++k) {
-          key = k == 0 ? cur.key : key_of(args[k]);
-          if (key) {
-            arg = k;
-            break;
-          }
-        }
-        if (arg >= 0) {
-          if (const ArgIndex* ix = prog_->index_for(pred, arg)) {
-            auto it = ix->by_key.find(key);
-            cur.list = it == ix->by_key.end() ? &ix->var_only : &it->second;
-            cur.pos = 0;
-            cur.end = static_cast<int64_t>(cur.list->size());
-          }
-        }
-      }
-    }
+    prog_->open_cursor(cur, pred, args, arity);
     if (!local_clauses.empty()) {
       auto it = local_clauses.find(f.id);
       if (it != local_clauses.end()) cur.local = &it->second;

@@ -65,6 +65,14 @@ class Program {
   const OperatorTable& ops() const;
   /// Number of user clauses (all predicates).
   size_t clause_count() const;
+  /// Clause storage, all predicates: `live` clauses; `stored` entries of the clause stores
+  /// (live ones plus retracted ones not yet reclaimed); `retired` retracted rules taken out
+  /// of their stores, freed once no engine runs a query; `compactions` so far.
+  struct StoreStats {
+    size_t live = 0, stored = 0, retired = 0;
+    uint64_t compactions = 0;
+  };
+  StoreStats store_stats() const;
 
  private:
   friend class Engine;
