@@ -137,6 +137,7 @@ struct Predicate {
   size_t live = 0;              // clauses not erased
   size_t dead = 0;              // erased clauses still in `clauses`
   size_t compact_floor = 0;     // no compaction attempt before `dead` reaches this
+  bool compact_pending = false; // a compaction was blocked by a cursor: retried when idle
   bool dynamic = false;
   bool defined = false;         // declared or has had clauses: calling it never raises
   bool system = false;          // part of the system library: not listed, not redefinable
@@ -187,8 +188,9 @@ class ProgramImpl {
   /// have accumulated and no call of any registered machine holds a cursor into it. Only
   /// called where no cursor of the caller is on the C++ stack.
   void maybe_compact(Predicate* p);
-  /// Frees retracted rules once no registered machine is running (frames may point into
-  /// their bodies until then).
+  /// Once no registered machine is running: compacts the predicates whose compaction a
+  /// cursor blocked, and frees retracted rules (frames may point into their bodies until
+  /// then).
   void release_retired();
   void register_machine(Machine* m);
   void unregister_machine(Machine* m);
@@ -218,6 +220,7 @@ class ProgramImpl {
   std::atomic<uint64_t> generation_{1};
   // Clauses are owned by their predicate's store; retracted rules move here at compaction.
   std::vector<Clause*> retired_;
+  std::vector<Predicate*> pending_;  // compaction blocked by a cursor
   uint64_t compactions_ = 0;
   mutable std::mutex machines_mutex_;
   std::vector<Machine*> machines_;

@@ -228,8 +228,13 @@ void ProgramImpl::maybe_compact(Predicate* p) {
     }
   }
   if (held) {
-    // A running call still walks the clauses: try again when twice as many are dead.
+    // A running call still walks the clauses: try again when twice as many are dead, or
+    // when no engine runs a query any more.
     p->compact_floor = p->dead * 2;
+    if (!p->compact_pending) {
+      p->compact_pending = true;
+      pending_.push_back(p);
+    }
     return;
   }
   compact(p);
@@ -256,17 +261,26 @@ void ProgramImpl::compact(Predicate* p) {
   for (Clause* c : keep) c->pos = p->clauses.push_back(c);
   p->clauses.skip = 0;
   p->dead = 0;
+  p->compact_floor = 0;
   for (int arg = 0; arg < Predicate::kIndexedArgs; ++arg)
     if (p->index[arg].load(std::memory_order_relaxed)) rebuild_index(p, arg);
   ++compactions_;
 }
 
 void ProgramImpl::release_retired() {
-  if (retired_.empty()) return;
+  if (retired_.empty() && pending_.empty()) return;
   {
     std::lock_guard lock(machines_mutex_);
     for (Machine* m : machines_)
       if (m->running()) return;
+  }
+  // No query runs: no cursor exists, no frame runs a clause body.
+  std::vector<Predicate*> pending;
+  pending.swap(pending_);
+  for (Predicate* p : pending) {
+    p->compact_pending = false;
+    if (p->dead) compact(p);
+    p->compact_floor = 0;
   }
   for (Clause* c : retired_) delete c;
   retired_.clear();
