@@ -1,6 +1,7 @@
 // bench_prolog: the engine's speed and memory against SWI-Prolog, in one run.
 //
-// Runs the classic programs of bench/programs/ (nrev, queens, tak, zebra, crypt, deriv)
+// Runs the classic programs of bench/programs/ (nrev, queens, tak, zebra, crypt, deriv;
+// dbupdate and sieve for the dynamic database)
 // with our engine in-process (Engine::query on bench(N)) and with `swipl` as a child
 // process on the same files and the same N, then prints a Markdown table: seconds per
 // system, the ratio ours/SWI, the geometric mean of the non-nrev ratios, LIPS on nrev30
@@ -270,11 +271,12 @@ int main(int argc, char** argv) {
   app.add_option("--repeat", o.repeat, "timed runs per program and system; the least counts")
       ->check(CLI::PositiveNumber);
   app.add_option("--only", o.only, "run just these programs (repeatable)")
-      ->check(CLI::IsMember({"nrev", "queens", "tak", "zebra", "crypt", "deriv"}));
+      ->check(CLI::IsMember({"nrev", "queens", "tak", "zebra", "crypt", "deriv", "dbupdate", "sieve"}));
   app.add_flag("--no-memory", o.no_memory, "skip the memory measurement");
   CLI11_PARSE(app, argc, argv);
 
-  std::vector<std::string> names = {"nrev", "queens", "tak", "zebra", "crypt", "deriv"};
+  std::vector<std::string> names = {"nrev", "queens", "tak", "zebra", "crypt", "deriv",
+                                    "dbupdate", "sieve"};  // the last two: assert/retract
   if (!o.only.empty()) names = o.only;
 
   // Memory first, while the process has not yet touched much heap.
@@ -302,7 +304,7 @@ int main(int argc, char** argv) {
     if (r.swi) {
       double ratio = r.ours / r.swi->run;
       std::cout << fixed(r.swi->run, 3) << " | " << fixed(ratio, 2) << " |\n";
-      if (r.name != "nrev") {
+      if (r.name != "nrev" && r.name != "dbupdate" && r.name != "sieve") {  // the classic five
         log_sum += std::log(ratio);
         ++log_n;
       }
