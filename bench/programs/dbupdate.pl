@@ -18,17 +18,17 @@ run(N) :- retractall(f(_, _)), fill(N), upd(N), upd(N).
 % items looked up by their second argument.
 queue(N, K) :-
     retractall(q(_, _)),
-    forall(between(1, N, I), assertz(q(I, item(I)))),
+    forall(between(1, N, I), assertz(q(I, I))),
     drain(N, 0, K).
 drain(N, K0, K) :-
-    (   retract(q(_, item(X)))
+    (   retract(q(_, X))
     ->  (   X > 0, X < N, X mod 3 =:= 0
-        ->  J is X + N, assertz(q(J, item(J)))
+        ->  J is X + N, assertz(q(J, J))
         ;   X > 0, X < N, X mod 5 =:= 0
-        ->  J is -X, asserta(q(J, item(J)))
+        ->  J is -X, asserta(q(J, J))
         ;   true
         ),
-        (   X mod 7 =:= 0, Y is X + 1, q(_, item(Y)) -> true ; true ),
+        (   X mod 7 =:= 0, Y is X + 1, q(_, Y) -> true ; true ),
         K1 is K0 + 1,
         drain(N, K1, K)
     ;   K = K0

@@ -9,6 +9,7 @@
 // computation: the solver is one loop over frames.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -68,24 +69,47 @@ struct Clause {
   bool visible(uint64_t gen) const { return born <= gen && gen < died; }
 };
 
-/// A sequence growing at both ends (asserta/assertz) whose positions stay valid while it
-/// grows: position p < 0 is front_[-p-1], p >= 0 is back_[p]. Positions increase in
-/// sequence order.
+/// A sequence growing at both ends (asserta/assertz) and shrinking at the front, whose
+/// positions stay valid meanwhile: position p is data_[p - base_], and positions increase
+/// in sequence order. The storage moves (growing at the front, giving back a consumed
+/// front) but positions never change.
 template <typename T>
 class TwoEnded {
  public:
-  int64_t begin() const { return -static_cast<int64_t>(front_.size()); }
-  int64_t end() const { return static_cast<int64_t>(back_.size()); }
-  T at(int64_t p) const { return p < 0 ? front_[static_cast<size_t>(-p - 1)] : back_[static_cast<size_t>(p)]; }
-  int64_t push_back(T v) { back_.push_back(v); return end() - 1; }
-  int64_t push_front(T v) { front_.push_back(v); return begin(); }
-  size_t size() const { return front_.size() + back_.size(); }
-  bool empty() const { return front_.empty() && back_.empty(); }
-  void clear() { front_ = {}; back_ = {}; }  // and gives the memory back
-  void reserve_back(size_t n) { back_.reserve(n); }
+  int64_t begin() const { return base_ + static_cast<int64_t>(head_); }
+  int64_t end() const { return base_ + static_cast<int64_t>(data_.size()); }
+  T at(int64_t p) const { return data_[static_cast<size_t>(p - base_)]; }
+  int64_t push_back(T v) { data_.push_back(v); return end() - 1; }
+  int64_t push_front(T v) {
+    if (head_ == 0) grow_front();
+    data_[--head_] = v;
+    return begin();
+  }
+  void pop_front() {
+    ++head_;
+    if (head_ >= 64 && head_ * 2 >= data_.size()) {
+      data_.erase(data_.begin(), data_.begin() + static_cast<std::ptrdiff_t>(head_));
+      base_ += static_cast<int64_t>(head_);
+      head_ = 0;
+    }
+  }
+  size_t size() const { return data_.size() - head_; }
+  bool empty() const { return size() == 0; }
+  void clear() { data_ = {}; base_ = 0; head_ = 0; }  // and gives the memory back
+  void reserve_back(size_t n) { data_.reserve(n); }
 
  private:
-  std::vector<T> front_, back_;
+  void grow_front() {
+    size_t extra = std::max<size_t>(4, data_.size());
+    std::vector<T> d(extra + data_.size());
+    std::copy(data_.begin(), data_.end(), d.begin() + static_cast<std::ptrdiff_t>(extra));
+    data_.swap(d);
+    head_ = extra;
+    base_ -= static_cast<int64_t>(extra);
+  }
+  std::vector<T> data_;
+  int64_t base_ = 0;
+  size_t head_ = 0;
 };
 
 /// A predicate's clauses in order. Retracted clauses stay (invisible to calls of later
@@ -138,6 +162,7 @@ struct Predicate {
   size_t dead = 0;              // erased clauses still in `clauses`
   size_t compact_floor = 0;     // no compaction attempt before `dead` reaches this
   bool compact_pending = false; // a compaction was blocked by a cursor: retried when idle
+  size_t trim_floor = 0;        // no attempt to drop the retracted front before this many
   bool dynamic = false;
   bool defined = false;         // declared or has had clauses: calling it never raises
   bool system = false;          // part of the system library: not listed, not redefinable
@@ -185,8 +210,9 @@ class ProgramImpl {
   /// argument among the first four when `p` has enough clauses.
   void open_cursor(ClauseCursor& cur, Predicate* p, const Cell* args, uint32_t arity);
   /// Compacts `p` (drops its retracted clauses, rebuilds its indexes) when enough of them
-  /// have accumulated and no call of any registered machine holds a cursor into it. Only
-  /// called where no cursor of the caller is on the C++ stack.
+  /// have accumulated, or drops the retracted clauses at its front (a queue), when no call
+  /// of any registered machine holds a cursor into it. Only called where no cursor of the
+  /// caller is on the C++ stack.
   void maybe_compact(Predicate* p);
   /// Once no registered machine is running: compacts the predicates whose compaction a
   /// cursor blocked, and frees retracted rules (frames may point into their bodies until
@@ -225,6 +251,8 @@ class ProgramImpl {
   mutable std::mutex machines_mutex_;
   std::vector<Machine*> machines_;
   void compact(Predicate* p);
+  void trim_front(Predicate* p);
+  void drop(Clause* c);
   void rebuild_index(Predicate* p, int arg);
 };
 

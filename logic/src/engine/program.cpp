@@ -40,6 +40,7 @@ Predicate* ProgramImpl::get_or_create(Functor f) {
 
 void ProgramImpl::add(std::unique_ptr<Clause> c, bool front) {
   Predicate* p = get_or_create(functor_of_head(c.get()));
+  if (front) maybe_compact(p);  // a retracted front is dropped before a new one hides it
   c->pred = p;
   c->id = next_clause_id.fetch_add(1);
   c->born = generation_.fetch_add(1) + 1;
@@ -214,8 +215,13 @@ void ProgramImpl::unregister_machine(Machine* m) {
 
 void ProgramImpl::maybe_compact(Predicate* p) {
   // Amortised: a compaction costs O(clauses stored) and is attempted only once the
-  // retracted ones are at least as many as the live ones.
-  if (p->dead < 32 || p->dead < p->live || p->dead < p->compact_floor) return;
+  // retracted ones are at least as many as the live ones; dropping the retracted front
+  // costs what it drops.
+  ClauseStore& st = p->clauses;
+  size_t prefix = static_cast<size_t>(st.skip - st.begin());
+  bool compact_due = p->dead >= 32 && p->dead >= p->live && p->dead >= p->compact_floor;
+  bool trim_due = prefix >= 16 && prefix >= p->trim_floor;
+  if (!compact_due && !trim_due) return;
   bool held = false;
   size_t cps = 0;
   {
@@ -230,17 +236,47 @@ void ProgramImpl::maybe_compact(Predicate* p) {
   if (held) {
     // A running call still walks the clauses: try again when twice as many are dead, or
     // when no engine runs a query any more.
-    p->compact_floor = p->dead * 2;
+    if (compact_due) p->compact_floor = p->dead * 2;
+    if (trim_due) p->trim_floor = prefix * 2;
     if (!p->compact_pending) {
       p->compact_pending = true;
       pending_.push_back(p);
     }
     return;
   }
-  compact(p);
+  if (compact_due) compact(p); else trim_front(p);
   // The scan of the choicepoints is paid for by the clauses dropped: with many
   // choicepoints, wait for correspondingly more dead clauses next time.
   p->compact_floor = cps / 4;
+  p->trim_floor = cps / 4;
+}
+
+void ProgramImpl::drop(Clause* c) {
+  if (c->goals.empty()) delete c;  // a fact: nothing but cursors ever points to it
+  else retired_.push_back(c);      // a rule: frames may still run its body
+}
+
+void ProgramImpl::trim_front(Predicate* p) {
+  ClauseStore& st = p->clauses;
+  while (!st.empty() && st.at(st.begin())->erased()) {
+    Clause* c = st.at(st.begin());
+    // Its index entries are at the fronts of their lists (lists are in store order).
+    for (int arg = 0; arg < Predicate::kIndexedArgs; ++arg) {
+      ArgIndex* ix = p->index[arg].load(std::memory_order_relaxed);
+      if (!ix) continue;
+      Cell key = arg == 0 ? c->key0 : clause_arg_key(c, arg);
+      auto it = key ? ix->by_key.find(key) : ix->by_key.end();
+      PosList* list = key ? (it == ix->by_key.end() ? nullptr : &it->second) : &ix->vars;
+      if (!list || list->empty() || list->at(list->begin()) != c->pos) continue;
+      list->pop_front();
+      list->skip = std::max(list->skip, list->begin());
+      if (key && list->empty()) ix->by_key.erase(it);
+    }
+    st.pop_front();
+    p->dead--;
+    drop(c);
+  }
+  st.skip = std::max(st.skip, st.begin());
 }
 
 void ProgramImpl::compact(Predicate* p) {
@@ -248,13 +284,7 @@ void ProgramImpl::compact(Predicate* p) {
   keep.reserve(p->live);
   for (int64_t i = p->clauses.begin(); i < p->clauses.end(); ++i) {
     Clause* c = p->clauses.at(i);
-    if (!c->erased()) {
-      keep.push_back(c);
-    } else if (c->goals.empty()) {
-      delete c;  // a fact: nothing but cursors ever points to it
-    } else {
-      retired_.push_back(c);  // a rule: frames may still run its body
-    }
+    if (!c->erased()) keep.push_back(c); else drop(c);
   }
   p->clauses.clear();
   p->clauses.reserve_back(keep.size());
@@ -262,6 +292,7 @@ void ProgramImpl::compact(Predicate* p) {
   p->clauses.skip = 0;
   p->dead = 0;
   p->compact_floor = 0;
+  p->trim_floor = 0;
   for (int arg = 0; arg < Predicate::kIndexedArgs; ++arg)
     if (p->index[arg].load(std::memory_order_relaxed)) rebuild_index(p, arg);
   ++compactions_;
