@@ -55,7 +55,7 @@ void EngineImpl::close_query() {
   open = false;
   query_vars.clear();
   query_var_names.clear();
-  program->impl_->release_retired();
+  program->impl_->query_closed();
 }
 
 void EngineImpl::open_query(const ast::Arena& arena, ast::NodeId goal, const Limits& limits) {
@@ -70,6 +70,7 @@ void EngineImpl::open_query(const ast::Arena& arena, ast::NodeId goal, const Lim
     query_vars.push_back(vars[i] ? ptr_of(vars[i]) : nullptr);
     query_var_names.push_back(i < arena.var_count() ? arena.var_name(i) : std::string());
   }
+  program->impl_->query_opened();
   m->start(g, limits);
   query_start_inferences = m->inferences();
   open = true;

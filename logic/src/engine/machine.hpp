@@ -214,10 +214,12 @@ class ProgramImpl {
   /// of any registered machine holds a cursor into it. Only called where no cursor of the
   /// caller is on the C++ stack.
   void maybe_compact(Predicate* p);
-  /// Once no registered machine is running: compacts the predicates whose compaction a
-  /// cursor blocked, and frees retracted rules (frames may point into their bodies until
-  /// then).
+  /// Once no query is open: compacts the predicates whose compaction a cursor blocked,
+  /// and frees retracted rules (frames may point into their bodies until then). The API
+  /// reports queries opening and closing; the last one closing does this.
   void release_retired();
+  void query_opened();
+  void query_closed();
   void register_machine(Machine* m);
   void unregister_machine(Machine* m);
   struct Stats {
@@ -247,6 +249,8 @@ class ProgramImpl {
   // Clauses are owned by their predicate's store; retracted rules move here at compaction.
   std::vector<Clause*> retired_;
   std::vector<Predicate*> pending_;  // compaction blocked by a cursor
+  size_t open_queries_ = 0;          // API queries open, all engines (machines_mutex_)
+  void idle_cleanup();               // with machines_mutex_ held
   uint64_t compactions_ = 0;
   mutable std::mutex machines_mutex_;
   std::vector<Machine*> machines_;

@@ -298,20 +298,33 @@ void ProgramImpl::compact(Predicate* p) {
   ++compactions_;
 }
 
+void ProgramImpl::query_opened() {
+  std::lock_guard lock(machines_mutex_);
+  ++open_queries_;
+}
+
+void ProgramImpl::query_closed() {
+  std::lock_guard lock(machines_mutex_);
+  if (open_queries_) --open_queries_;
+  if (!open_queries_) idle_cleanup();
+}
+
 void ProgramImpl::release_retired() {
+  std::lock_guard lock(machines_mutex_);
+  if (!open_queries_) idle_cleanup();
+}
+
+void ProgramImpl::idle_cleanup() {
+  // No query is open (and none can open meanwhile: machines_mutex_ is held), so no
+  // cursor exists and no frame runs a clause body.
   if (retired_.empty() && pending_.empty()) return;
-  {
-    std::lock_guard lock(machines_mutex_);
-    for (Machine* m : machines_)
-      if (m->running()) return;
-  }
-  // No query runs: no cursor exists, no frame runs a clause body.
+  for (Machine* m : machines_)
+    if (m->running()) return;  // a consult's directive: not a query, but running
   std::vector<Predicate*> pending;
   pending.swap(pending_);
   for (Predicate* p : pending) {
     p->compact_pending = false;
     if (p->dead) compact(p);
-    p->compact_floor = 0;
   }
   for (Clause* c : retired_) delete c;
   retired_.clear();
