@@ -208,7 +208,8 @@ class ProgramImpl {
   /// Sets up `cur` for a call of `p` (may be nullptr) with heap arguments `args`: the
   /// current generation, the first argument's key, and the index list of the first bound
   /// argument among the first four when `p` has enough clauses.
-  void open_cursor(ClauseCursor& cur, Predicate* p, const Cell* args, uint32_t arity);
+  inline void open_cursor(ClauseCursor& cur, Predicate* p, const Cell* args, uint32_t arity);
+  void open_indexed(ClauseCursor& cur, Predicate* p, const Cell* args, uint32_t arity);
   /// Compacts `p` (drops its retracted clauses, rebuilds its indexes) when enough of them
   /// have accumulated, or drops the retracted clauses at its front (a queue), when no call
   /// of any registered machine holds a cursor into it. Only called where no cursor of the
@@ -261,7 +262,15 @@ class ProgramImpl {
 };
 
 /// The index key of a heap term (0 for an unbound variable).
-Cell heap_index_key(Cell t);
+inline Cell heap_index_key(Cell a) {
+  a = deref(a);
+  switch (tag_of(a)) {
+    case kAtm: case kInt: return a;
+    case kStr: return *ptr_of(a);
+    case kFlt: case kBig: return (*ptr_of(a) & ~kTagMask) | tag_of(a);
+    default: return 0;
+  }
+}
 
 /// The index key of a clause's argument `arg` (0 when it is a variable).
 Cell clause_arg_key(const Clause* c, int arg);
@@ -356,6 +365,19 @@ struct ClauseCursor {
     return nullptr;
   }
 };
+
+inline void ProgramImpl::open_cursor(ClauseCursor& cur, Predicate* pred, const Cell* args,
+                                     uint32_t arity) {
+  cur = ClauseCursor{};
+  cur.pred = pred;
+  cur.gen = generation();
+  cur.key = arity ? heap_index_key(args[0]) : 0;
+  if (!pred) return;
+  const ClauseStore& st = pred->clauses;
+  cur.pos = std::max(st.begin(), st.skip);
+  cur.end = st.end();
+  if (pred->live >= 8 && arity) open_indexed(cur, pred, args, arity);
+}
 
 struct ChoicePoint {
   CpKind kind = CpKind::Barrier;

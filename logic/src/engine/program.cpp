@@ -156,27 +156,8 @@ const ArgIndex* ProgramImpl::index_for(Predicate* p, int arg) {
   return p->index[arg].load(std::memory_order_acquire);
 }
 
-Cell heap_index_key(Cell a) {
-  a = deref(a);
-  switch (tag_of(a)) {
-    case kAtm: case kInt: return a;
-    case kStr: return *ptr_of(a);
-    case kFlt: case kBig: return (*ptr_of(a) & ~kTagMask) | tag_of(a);
-    default: return 0;
-  }
-}
-
-void ProgramImpl::open_cursor(ClauseCursor& cur, Predicate* pred, const Cell* args,
-                              uint32_t arity) {
-  cur = ClauseCursor{};
-  cur.pred = pred;
-  cur.gen = generation();
-  cur.key = arity ? heap_index_key(args[0]) : 0;
-  if (!pred) return;
-  const ClauseStore& st = pred->clauses;
-  cur.pos = std::max(st.begin(), st.skip);
-  cur.end = st.end();
-  if (pred->live < 8 || !arity) return;
+void ProgramImpl::open_indexed(ClauseCursor& cur, Predicate* pred, const Cell* args,
+                               uint32_t arity) {
   int limit = std::min<int>(static_cast<int>(arity), Predicate::kIndexedArgs);
   for (int k = 0; k < limit; ++k) {
     Cell key = k == 0 ? cur.key : heap_index_key(args[k]);
