@@ -9,6 +9,7 @@
 // computation: the solver is one loop over frames.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -32,6 +33,7 @@ namespace onlooker::logic {
 namespace engine {
 class Machine;
 struct Predicate;
+struct ClauseCursor;
 }  // namespace engine
 
 namespace engine {
@@ -60,34 +62,76 @@ struct Clause {
   uint64_t born = 0;           // generation it became visible
   uint64_t died = UINT64_MAX;  // generation it was retracted
   uint64_t id = 0;
+  int64_t pos = 0;             // position in its predicate's ClauseStore
   Predicate* pred = nullptr;
   bool local = false;          // engine-local (candidate) clause
   bool erased() const { return died != UINT64_MAX; }
   bool visible(uint64_t gen) const { return born <= gen && gen < died; }
 };
 
-/// Clauses in order, growing at both ends (asserta/assertz) so that positions stay valid
-/// while calls iterate: position p < 0 is front_[-p-1], p >= 0 is back_[p].
-class ClauseStore {
+/// A sequence growing at both ends (asserta/assertz) and shrinking at the front, whose
+/// positions stay valid meanwhile: position p is data_[p - base_], and positions increase
+/// in sequence order. The storage moves (growing at the front, giving back a consumed
+/// front) but positions never change.
+template <typename T>
+class TwoEnded {
  public:
-  int64_t begin() const { return -static_cast<int64_t>(front_.size()); }
-  int64_t end() const { return static_cast<int64_t>(back_.size()); }
-  Clause* at(int64_t p) const { return p < 0 ? front_[-p - 1] : back_[p]; }
-  int64_t push_back(Clause* c) { back_.push_back(c); return end() - 1; }
-  int64_t push_front(Clause* c) { front_.push_back(c); return begin(); }
-  size_t size() const { return front_.size() + back_.size(); }
-  void clear() { front_.clear(); back_.clear(); }
+  int64_t begin() const { return base_ + static_cast<int64_t>(head_); }
+  int64_t end() const { return base_ + static_cast<int64_t>(data_.size()); }
+  T at(int64_t p) const { return data_[static_cast<size_t>(p - base_)]; }
+  int64_t push_back(T v) { data_.push_back(v); return end() - 1; }
+  int64_t push_front(T v) {
+    if (head_ == 0) grow_front();
+    data_[--head_] = v;
+    return begin();
+  }
+  void pop_front() {
+    ++head_;
+    if (head_ >= 64 && head_ * 2 >= data_.size()) {
+      data_.erase(data_.begin(), data_.begin() + static_cast<std::ptrdiff_t>(head_));
+      base_ += static_cast<int64_t>(head_);
+      head_ = 0;
+    }
+  }
+  size_t size() const { return data_.size() - head_; }
+  bool empty() const { return size() == 0; }
+  void clear() { data_ = {}; base_ = 0; head_ = 0; }  // and gives the memory back
+  void reserve_back(size_t n) { data_.reserve(n); }
 
  private:
-  std::vector<Clause*> front_, back_;
+  void grow_front() {
+    size_t extra = std::max<size_t>(4, data_.size());
+    std::vector<T> d(extra + data_.size());
+    std::copy(data_.begin(), data_.end(), d.begin() + static_cast<std::ptrdiff_t>(extra));
+    data_.swap(d);
+    head_ = extra;
+    base_ -= static_cast<int64_t>(extra);
+  }
+  std::vector<T> data_;
+  int64_t base_ = 0;
+  size_t head_ = 0;
 };
 
-/// Index of a predicate's clauses on one argument position: for each key the positions
-/// of the clauses whose argument has that key or is a variable, in order.
+/// A predicate's clauses in order. Retracted clauses stay (invisible to calls of later
+/// generations) until the predicate is compacted, which happens only while no call holds a
+/// cursor into it; `skip` is a position before which every clause is retracted, where new
+/// calls start.
+struct ClauseStore : TwoEnded<Clause*> {
+  int64_t skip = 0;
+};
+
+/// Positions of clauses (into the ClauseStore) in order, with the same `skip` rule.
+struct PosList : TwoEnded<int64_t> {
+  int64_t skip = 0;
+};
+
+/// Index of a predicate's clauses on one argument position, kept up to date by every
+/// assert: for each key the positions of the clauses whose argument has that key, and the
+/// positions of the clauses whose argument is a variable (they match every key). A call
+/// merges the two lists by position, so clause order is kept.
 struct ArgIndex {
-  uint64_t built_at = 0;  // Predicate::mod_count when built
-  std::unordered_map<Cell, std::vector<int64_t>> by_key;
-  std::vector<int64_t> var_only;  // for keys no clause names
+  std::unordered_map<Cell, PosList> by_key;
+  PosList vars;
 };
 
 enum class Control : uint8_t {
@@ -115,17 +159,19 @@ struct Predicate {
   Functor functor;
   ClauseStore clauses;
   size_t live = 0;              // clauses not erased
+  size_t dead = 0;              // erased clauses still in `clauses`
+  size_t compact_floor = 0;     // no compaction attempt before `dead` reaches this
+  bool compact_pending = false; // a compaction was blocked by a cursor: retried when idle
+  size_t trim_floor = 0;        // no attempt to drop the retracted front before this many
   bool dynamic = false;
   bool defined = false;         // declared or has had clauses: calling it never raises
   bool system = false;          // part of the system library: not listed, not redefinable
   bool discontiguous = false;
   const BuiltinDef* builtin = nullptr;
-  uint64_t mod_count = 0;       // bumped by every change of `clauses`
-  std::atomic<uint32_t> calls_since_mod{0};
   static constexpr int kIndexedArgs = 4;
-  std::mutex index_mutex;
+  std::mutex index_mutex;       // building an index (readers build them lazily)
   std::atomic<ArgIndex*> index[kIndexedArgs] = {};
-  std::vector<std::unique_ptr<ArgIndex>> indexes;  // owned: current and retired ones
+  std::unique_ptr<ArgIndex> owned_index[kIndexedArgs];
 };
 
 struct Flags {
@@ -157,8 +203,33 @@ class ProgramImpl {
   Clause* by_id(uint64_t id) const;
   static Functor functor_of_head(const Clause* c);
 
-  /// The index of `p` on argument `arg`, built if worth it; nullptr when not.
+  /// The index of `p` on argument `arg`, built on first use.
   const ArgIndex* index_for(Predicate* p, int arg);
+  /// Sets up `cur` for a call of `p` (may be nullptr) with heap arguments `args`: the
+  /// current generation, the first argument's key, and the index list of the first bound
+  /// argument among the first four when `p` has enough clauses.
+  inline void open_cursor(ClauseCursor& cur, Predicate* p, const Cell* args, uint32_t arity);
+  void open_indexed(ClauseCursor& cur, Predicate* p, const Cell* args, uint32_t arity);
+  /// Compacts `p` (drops its retracted clauses, rebuilds its indexes) when enough of them
+  /// have accumulated, or drops the retracted clauses at its front (a queue), when no call
+  /// of any registered machine holds a cursor into it. Only called where no cursor of the
+  /// caller is on the C++ stack.
+  void maybe_compact(Predicate* p);
+  /// Once no query is open: compacts the predicates whose compaction a cursor blocked,
+  /// and frees retracted rules (frames may point into their bodies until then). The API
+  /// reports queries opening and closing; the last one closing does this.
+  void release_retired();
+  void query_opened();
+  void query_closed();
+  void register_machine(Machine* m);
+  void unregister_machine(Machine* m);
+  struct Stats {
+    size_t live = 0;     // clauses
+    size_t stored = 0;   // store entries: live clauses and retracted ones not yet dropped
+    size_t retired = 0;  // retracted rules dropped from their stores, awaiting release
+    uint64_t compactions = 0;
+  };
+  Stats stats() const;
 
   uint64_t generation() const { return generation_.load(std::memory_order_acquire); }
 
@@ -174,10 +245,32 @@ class ProgramImpl {
   std::vector<Predicate*> by_functor_;
   std::vector<Predicate*> by_atom_;  // arity-0 predicates by atom id
   std::vector<std::unique_ptr<Predicate>> owned_preds_;
-  std::vector<std::unique_ptr<Clause>> owned_clauses_;
   std::unordered_map<uint64_t, Clause*> clause_by_id_;
   std::atomic<uint64_t> generation_{1};
+  // Clauses are owned by their predicate's store; retracted rules move here at compaction.
+  std::vector<Clause*> retired_;
+  std::vector<Predicate*> pending_;  // compaction blocked by a cursor
+  size_t open_queries_ = 0;          // API queries open, all engines (machines_mutex_)
+  void idle_cleanup();               // with machines_mutex_ held
+  uint64_t compactions_ = 0;
+  mutable std::mutex machines_mutex_;
+  std::vector<Machine*> machines_;
+  void compact(Predicate* p);
+  void trim_front(Predicate* p);
+  void drop(Clause* c);
+  void rebuild_index(Predicate* p, int arg);
 };
+
+/// The index key of a heap term (0 for an unbound variable).
+inline Cell heap_index_key(Cell a) {
+  a = deref(a);
+  switch (tag_of(a)) {
+    case kAtm: case kInt: return a;
+    case kStr: return *ptr_of(a);
+    case kFlt: case kBig: return (*ptr_of(a) & ~kTagMask) | tag_of(a);
+    default: return 0;
+  }
+}
 
 /// The index key of a clause's argument `arg` (0 when it is a variable).
 Cell clause_arg_key(const Clause* c, int arg);
@@ -213,13 +306,16 @@ struct Frame {
 
 enum class CpKind : uint8_t { Barrier, Clauses, Alt, Redo, Catch, Findall, Disabled };
 
-/// Where a call stands in its candidate clauses: the program's (an index list or the whole
-/// store) and then the engine-local ones.
+/// Where a call stands in its candidate clauses: the program's (the whole store, or an
+/// index's key list merged by position with its variable list) and then the engine-local
+/// ones. Positions stay valid while clauses are added; a predicate is compacted only while
+/// no cursor into it exists.
 struct ClauseCursor {
   Predicate* pred = nullptr;
-  const std::vector<int64_t>* list = nullptr;  // index list, or nullptr for the whole store
-  int64_t pos = 0;
-  int64_t end = 0;
+  const PosList* keyed = nullptr;  // indexed: clauses with the call's key (may be nullptr)
+  const PosList* vars = nullptr;   // indexed: clauses with a variable there; nullptr: store
+  int64_t pos = 0, end = 0;        // the store, or `keyed`
+  int64_t vpos = 0, vend = 0;      // `vars`
   const std::vector<Clause*>* local = nullptr;
   uint32_t local_pos = 0;
   uint64_t gen = 0;  // the call's generation (logical update view)
@@ -228,13 +324,34 @@ struct ClauseCursor {
   /// The next clause that may match, or nullptr.
   Clause* next() {
     if (pred) {
-      while (pos < end) {
-        int64_t p = list ? (*list)[static_cast<size_t>(pos)] : pos;
-        ++pos;
-        Clause* c = pred->clauses.at(p);
-        if (!c->visible(gen)) continue;
-        if (key && c->key0 && c->key0 != key) continue;
-        return c;
+      if (!vars) {
+        while (pos < end) {
+          Clause* c = pred->clauses.at(pos++);
+          if (!c->visible(gen)) continue;
+          if (key && c->key0 && c->key0 != key) continue;
+          return c;
+        }
+      } else {
+        for (;;) {
+          int64_t p;
+          if (pos < end) {
+            p = keyed->at(pos);
+            if (vpos < vend) {
+              int64_t q = vars->at(vpos);
+              if (q < p) { p = q; ++vpos; } else { ++pos; }
+            } else {
+              ++pos;
+            }
+          } else if (vpos < vend) {
+            p = vars->at(vpos++);
+          } else {
+            break;
+          }
+          Clause* c = pred->clauses.at(p);
+          if (!c->visible(gen)) continue;
+          if (key && c->key0 && c->key0 != key) continue;
+          return c;
+        }
       }
     }
     if (local) {
@@ -248,6 +365,19 @@ struct ClauseCursor {
     return nullptr;
   }
 };
+
+inline void ProgramImpl::open_cursor(ClauseCursor& cur, Predicate* pred, const Cell* args,
+                                     uint32_t arity) {
+  cur = ClauseCursor{};
+  cur.pred = pred;
+  cur.gen = generation();
+  cur.key = arity ? heap_index_key(args[0]) : 0;
+  if (!pred) return;
+  const ClauseStore& st = pred->clauses;
+  cur.pos = std::max(st.begin(), st.skip);
+  cur.end = st.end();
+  if (pred->live >= 8 && arity) open_indexed(cur, pred, args, arity);
+}
 
 struct ChoicePoint {
   CpKind kind = CpKind::Barrier;
@@ -407,6 +537,11 @@ class Machine {
   /// consult): a nested run with its own barrier; bindings are kept on success.
   Outcome run_nested(Cell goal, const Limits& limits);
   bool running() const { return !runs_.empty(); }
+  /// The cursor of the newest choicepoint: a nondeterministic builtin iterating clauses
+  /// (retract/1, clause/2) keeps its position there, where compaction can see it.
+  ClauseCursor& redo_cursor();
+  /// Does a choicepoint hold a cursor into `p`? `cps` receives the number scanned.
+  bool holds_cursor(const Predicate* p, size_t& cps) const;
   Cell* h_ = nullptr;  // heap top (public to the API layer for scratch marks)
   StoredTerm error_ball_;
 
