@@ -45,6 +45,8 @@ void EngineImpl::close_query() {
   if (!open) return;
   while (m->running()) m->stop();
   m->h_ = query_heap_mark;  // the goal itself was built below the query's barrier
+  m->gc_root_cells = nullptr;
+  m->gc_heap_mark = nullptr;
   open = false;
   query_vars.clear();
   query_var_names.clear();
@@ -62,6 +64,11 @@ void EngineImpl::open_query(const ast::Arena& arena, ast::NodeId goal, const Lim
     query_vars.push_back(vars[i] ? ptr_of(vars[i]) : nullptr);
     query_var_names.push_back(i < arena.var_count() ? arena.var_name(i) : std::string());
   }
+  // The collector may run during this query: it keeps the variables alive and moves them.
+  m->gc_root_cells = &query_vars;
+  m->gc_heap_mark = &query_heap_mark;
+  m->gc_stats = {};
+  m->note_peak();
   m->start(g, limits);
   query_start_inferences = m->inferences();
   open = true;
@@ -194,6 +201,16 @@ ast::OwnedTerm Query::error() const {
 
 std::string Query::error_text() const { return engine_ ? engine_->last_error_text : std::string(); }
 std::string Query::resource_exceeded() const { return engine_ ? engine_->last_resource : std::string(); }
+MemoryStats Query::memory_stats() const {
+  MemoryStats s;
+  if (!engine_) return s;
+  const auto& g = engine_->m->gc_stats;
+  s.collections = g.collections;
+  s.reclaimed_cells = g.reclaimed_cells;
+  s.peak_heap_cells = g.peak_heap_cells;
+  return s;
+}
+
 uint64_t Query::inferences() const {
   return engine_ ? engine_->m->inferences() - engine_->query_start_inferences : 0;
 }
@@ -355,6 +372,14 @@ std::string Engine::last_resource_exceeded() const { return impl_->last_resource
 void Engine::set_output(std::ostream* out) { impl_->m->user_out = out; }
 void Engine::set_error_output(std::ostream* err) { impl_->m->user_err = err; }
 void Engine::set_default_heap_cap(uint64_t cells) { impl_->m->default_heap_cap = cells; }
+uint64_t Engine::default_heap_cap() const { return impl_->m->default_heap_cap; }
+void Engine::set_gc(const GcSettings& settings) {
+  impl_->close_query();
+  auto& c = impl_->m->gc_config;
+  c.enabled = settings.enabled;
+  c.min_growth = settings.min_growth_cells ? settings.min_growth_cells : 1;
+  c.proportional = settings.proportional;
+}
 uint64_t Engine::total_inferences() const { return impl_->m->inferences(); }
 std::optional<int> Engine::halt_requested() const {
   if (impl_->halted < 0) return std::nullopt;

@@ -446,6 +446,29 @@ class Machine {
   std::vector<Cell> scratch;  // reusable by builtins (not across calls that can re-enter)
   uint64_t default_heap_cap = 0;
 
+  // --- garbage collection (gc.cpp)
+  struct GcConfig {
+    bool enabled = true;
+    uint64_t min_growth = uint64_t(1) << 18;  // cells allocated between collections, at least
+    bool proportional = true;  // also wait for as many cells as were live after the last one
+  };
+  struct GcStats {
+    uint64_t collections = 0;
+    uint64_t reclaimed_cells = 0;
+    uint64_t peak_heap_cells = 0;  // sampled at collections, limit checks and solutions
+  };
+  GcConfig gc_config;
+  GcStats gc_stats;
+  /// Heap cells the API layer holds (the query's variables): kept alive and forwarded.
+  /// Collection only happens while this is set (a top-level query is running).
+  std::vector<Cell*>* gc_root_cells = nullptr;
+  /// A heap address the API layer holds (where the query's goal starts): forwarded.
+  Cell** gc_heap_mark = nullptr;
+  void note_peak();
+  /// Memory in use, in cells: heap, frames, choicepoints, trail, saved arguments and
+  /// findall collectors — what the memory limit bounds.
+  size_t memory_used() const;
+
 
  private:
   friend class onlooker::logic::EngineImpl;
@@ -474,6 +497,9 @@ class Machine {
   bool resolve_clause(Clause* c, Cell* args, uint32_t arity, uint32_t next, uint32_t cut_b,
                       uint32_t depth);
   void restore(const ChoicePoint& cp);
+  void maybe_collect();
+  void collect();
+  void schedule_gc(size_t live);
 
   ProgramImpl* prog_;
   // heap region (reserved once; never moves)
@@ -504,6 +530,11 @@ class Machine {
   uint64_t next_check_ = 0;
   std::vector<std::pair<Cell, Cell>> work_;       // unify / compare work stack
   std::vector<std::pair<Cell*, Cell>> load_work_;  // load work stack
+  // garbage collection
+  Cell* gc_next_ = nullptr;  // collect at the next safe point once h_ reaches this
+  std::vector<uint64_t> gc_bits_, gc_raw_, gc_rank_, gc_frame_seen_;
+  std::vector<Cell*> gc_stack_;
+  std::vector<uint32_t> gc_trail_map_;
 };
 
 /// A sentence describing an error term ("unknown procedure foo/1", ...).

@@ -16,6 +16,7 @@ namespace {
 constexpr size_t kDefaultReserveCells = size_t(1) << 30;  // 8 GiB of address space
 constexpr size_t kErrorMargin = 1 << 16;                  // cells kept back to build errors
 constexpr uint64_t kCheckEvery = 1 << 12;
+constexpr size_t kDefaultCapCells = size_t(1) << 27;  // 1 GiB: the memory limit by default
 
 Cell key_of(Cell a) {
   a = deref(a);
@@ -42,9 +43,10 @@ Machine::Machine(ProgramImpl* prog) : prog_(prog) {
   heap_base_ = static_cast<Cell*>(mem);
   reserved_cells_ = cells;
   heap_reserve_end_ = heap_base_ + cells;
-  default_heap_cap = cells / 2;
+  default_heap_cap = std::min(kDefaultCapCells, cells / 2);
   heap_end_ = heap_base_ + default_heap_cap;
   h_ = hb_ = heap_base_;
+  gc_next_ = heap_reserve_end_;
   frames_.reserve(1024);
   cps_.reserve(256);
   trail_.reserve(1024);
@@ -133,10 +135,16 @@ void Machine::check_limits() {
     next_check_ = std::min(next_check_, runs_.back().start_inferences + l.max_inferences + 1);
   }
   if (l.has_deadline && std::chrono::steady_clock::now() > l.deadline) resource_error("time");
-  size_t used = static_cast<size_t>(h_ - heap_base_) +
-                (frames_.size() * sizeof(Frame) + cps_.size() * sizeof(ChoicePoint) +
-                 trail_.size() * sizeof(Cell*)) / sizeof(Cell);
-  if (used > static_cast<size_t>(heap_end_ - heap_base_)) resource_error("memory");
+  note_peak();
+  if (memory_used() > static_cast<size_t>(heap_end_ - heap_base_)) resource_error("memory");
+}
+
+size_t Machine::memory_used() const {
+  size_t bytes = frames_.size() * sizeof(Frame) + cps_.size() * sizeof(ChoicePoint) +
+                 trail_.size() * sizeof(Cell*) + args_stack_.size() * sizeof(Cell);
+  for (size_t i = 0; i < collectors_.size(); ++i)
+    bytes += (collectors_[i].cells.size() + collector_roots_[i].size()) * sizeof(Cell);
+  return static_cast<size_t>(h_ - heap_base_) + bytes / sizeof(Cell);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -156,6 +164,7 @@ void Machine::start(Cell goal, const Limits& limits) {
   heap_end_ = heap_base_ + cap;
   r.start_inferences = inferences_;
   next_check_ = inferences_ + 1;
+  if (runs_.empty()) schedule_gc(0);
   push_cp(CpKind::Barrier, 0);
   r.barrier = static_cast<uint32_t>(cps_.size() - 1);
   r.done_frame = push_frame(0, nullptr, nullptr, 0, 0, 0, FrameKind::Done);
@@ -176,6 +185,7 @@ Outcome Machine::resume() {
   }
   Outcome o = solve();
   solved_ = o == Outcome::Success;
+  note_peak();
   return o;
 }
 
@@ -230,6 +240,9 @@ Outcome Machine::solve() {
           case FrameKind::Done:
             return Outcome::Success;
           case FrameKind::Goal: {
+            // A safe point: no C++ local holds a heap cell. (Collection updates the
+            // frames in place; `fr` stays valid.)
+            if (h_ >= gc_next_) maybe_collect();
             Cell goal = fr.goal;
             Cell* env = fr.env;
             const Clause* owner = fr.clause;
@@ -275,8 +288,10 @@ Outcome Machine::solve() {
             StoredTerm& col = collectors_[aux];
             uint32_t nv = 0;
             Cell root = store_append(t, col.cells, nv);
-            // Collected solutions count against the heap limit: they go back on it.
-            if (col.cells.size() > static_cast<size_t>(heap_end_ - h_)) resource_error("memory");
+            // Collected solutions count against the memory limit (and go back on the heap).
+            if (memory_used() > static_cast<size_t>(heap_end_ - heap_base_) ||
+                col.cells.size() > static_cast<size_t>(heap_end_ - h_))
+              resource_error("memory");
             // Each solution numbers its variables from 0; remember where its cells start.
             collector_roots_[aux].push_back(root);
             collector_roots_[aux].push_back(nv);

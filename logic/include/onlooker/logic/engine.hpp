@@ -27,8 +27,30 @@ namespace onlooker::logic {
 struct Limits {
   uint64_t inferences = 0;   // calls made; 0 = unlimited
   uint32_t depth = 0;        // nesting of calls (recursion depth); 0 = unlimited
-  uint64_t heap_cells = 0;   // term storage, in 8-byte cells; 0 = the engine's cap
+  /// Memory, in 8-byte cells: the heap plus frames, choicepoints, trail and findall
+  /// solutions being collected. 0 = the engine's default cap (1 GiB unless changed
+  /// with Engine::set_default_heap_cap).
+  uint64_t heap_cells = 0;
   double seconds = 0;        // wall time; 0 = unlimited
+};
+
+/// What the heap's garbage collector did during a query.
+struct MemoryStats {
+  uint64_t collections = 0;
+  uint64_t reclaimed_cells = 0;
+  /// Highest heap use seen, in cells (sampled at collections, limit checks — every few
+  /// thousand inferences — and solutions).
+  uint64_t peak_heap_cells = 0;
+};
+
+/// When the heap's garbage collector runs. It reclaims what finished deterministic work
+/// left on the heap (backtracking already reclaims the rest), at the next call once the
+/// heap has grown by min_growth_cells, or, if `proportional`, by as many cells as were
+/// live after the previous collection when that is more.
+struct GcSettings {
+  bool enabled = true;
+  uint64_t min_growth_cells = uint64_t(1) << 18;
+  bool proportional = true;
 };
 
 enum class Outcome { Success, Failure, Error };
@@ -99,6 +121,8 @@ class Query {
   std::string resource_exceeded() const;
   /// Inferences this query has used so far.
   uint64_t inferences() const;
+  /// Garbage collections during this query, cells reclaimed, peak heap use.
+  MemoryStats memory_stats() const;
   /// Closes the query, discarding its choicepoints and its bindings.
   void close();
 
@@ -151,6 +175,10 @@ class Engine {
   void set_error_output(std::ostream* err);
   /// The cap on term storage, in cells, when a query sets no heap limit.
   void set_default_heap_cap(uint64_t cells);
+  uint64_t default_heap_cap() const;
+  /// Garbage collector settings for the following queries (tests force it to run often or
+  /// turn it off).
+  void set_gc(const GcSettings& settings);
   /// Total inferences this engine has run.
   uint64_t total_inferences() const;
   /// Set once the program has called halt/0,1: the exit code it asked for.
