@@ -18,7 +18,7 @@ struct RunOptions {
   uint64_t inferences = 0;
   uint32_t depth = 0;
   double seconds = 0;
-  uint64_t heap_mb = 0;
+  uint64_t memory_mb = 0;
   bool quiet = false;
 };
 
@@ -27,7 +27,7 @@ Limits limits_of(const RunOptions& o) {
   l.inferences = o.inferences;
   l.depth = o.depth;
   l.seconds = o.seconds;
-  l.heap_cells = o.heap_mb * (1024 * 1024 / 8);
+  l.heap_cells = o.memory_mb * (1024 * 1024 / 8);
   return l;
 }
 
@@ -109,7 +109,10 @@ void register_run_command(CLI::App& app) {
   cmd->add_option("--inferences", opts->inferences, "stop a goal after this many calls (0: no limit)");
   cmd->add_option("--depth", opts->depth, "stop a goal past this call depth (0: no limit)");
   cmd->add_option("--time", opts->seconds, "stop a goal after this many seconds (0: no limit)");
-  cmd->add_option("--heap-mb", opts->heap_mb, "term storage limit per goal in MiB (0: default)");
+  cmd->add_option("-m,--memory,--heap-mb", opts->memory_mb,
+                  "memory limit per goal in MiB: terms, frames, choicepoints, trail and "
+                  "findall solutions (0: the default, 1024); past it the goal raises "
+                  "resource_error(memory)");
   cmd->callback([opts]() {
     Engine engine;
     int status = 0;

@@ -38,18 +38,20 @@ void Machine::maybe_collect() {
   collect();
 }
 
-void Machine::schedule_gc(size_t live) {
+void Machine::schedule_gc(size_t live, size_t scanned) {
   uint64_t growth = std::max<uint64_t>(gc_config.min_growth, 1);
   if (gc_config.proportional) growth = std::max<uint64_t>(growth, live);
-  // Near the cap, collect again when half the remaining room is used; stop collecting
-  // once that room is a small fraction of the usual growth (the limit is then near).
+  // Near the cap: collect again when half the remaining room is used, as long as
+  // collections still reclaim a good part of the heap; a heap that is mostly live is not
+  // scanned over and over on its way to the limit.
   size_t room = static_cast<size_t>(heap_end_ > h_ ? heap_end_ - h_ : 0);
   if (growth > room / 2) {
-    growth = room / 2;
-    if (gc_config.proportional && growth < gc_config.min_growth / 8) {
+    bool worth = !gc_config.proportional || scanned == 0 || (scanned - live) * 4 >= scanned;
+    if (!worth || room / 2 < gc_config.min_growth / 8) {
       gc_next_ = heap_reserve_end_;
       return;
     }
+    growth = room / 2;
   }
   gc_next_ = h_ + std::max<uint64_t>(growth, 1);
 }
@@ -233,7 +235,7 @@ void Machine::collect() {
 
   gc_stats.collections++;
   gc_stats.reclaimed_cells += n - dst;
-  schedule_gc(dst);
+  schedule_gc(dst, n);
 }
 
 }  // namespace onlooker::logic::engine
