@@ -38,20 +38,20 @@ void Machine::maybe_collect() {
   collect();
 }
 
-void Machine::schedule_gc(size_t live, size_t scanned) {
+void Machine::schedule_gc(size_t live) {
   uint64_t growth = std::max<uint64_t>(gc_config.min_growth, 1);
   if (gc_config.proportional) growth = std::max<uint64_t>(growth, live);
-  // Near the cap: collect again when half the remaining room is used, as long as
-  // collections still reclaim a good part of the heap; a heap that is mostly live is not
-  // scanned over and over on its way to the limit.
   size_t room = static_cast<size_t>(heap_end_ > h_ ? heap_end_ - h_ : 0);
-  if (growth > room / 2) {
-    bool worth = !gc_config.proportional || scanned == 0 || (scanned - live) * 4 >= scanned;
-    if (!worth || room / 2 < gc_config.min_growth / 8) {
+  // Near the cap: collect once more just below it, as long as the room a collection
+  // leaves is worth it (an eighth of the live cells at least, so that the cost of marking
+  // stays bounded per allocated cell); else let the limit come.
+  size_t reserve = std::min<size_t>(std::max<uint64_t>(gc_config.min_growth / 4, 1), room / 2);
+  if (growth + reserve > room) {
+    if (gc_config.proportional && room < live / 8 + 2 * reserve) {
       gc_next_ = heap_reserve_end_;
       return;
     }
-    growth = room / 2;
+    growth = room - reserve;
   }
   gc_next_ = h_ + std::max<uint64_t>(growth, 1);
 }
@@ -235,7 +235,7 @@ void Machine::collect() {
 
   gc_stats.collections++;
   gc_stats.reclaimed_cells += n - dst;
-  schedule_gc(dst, n);
+  schedule_gc(dst);
 }
 
 }  // namespace onlooker::logic::engine
