@@ -9,8 +9,6 @@ namespace onlooker::logic::engine {
 
 namespace {
 
-constexpr int kMaxEvalDepth = 100000;
-
 [[noreturn]] void not_evaluable(Machine& m, Atom name, uint32_t arity) {
   Cell pi[2] = {make_atom(name), make_small(arity)};
   m.type_error("evaluable", m.make_compound(functors::slash2, pi));
@@ -251,7 +249,9 @@ Number eval_binary(Machine& m, Atom name, const Number& x, const Number& y) {
     return less ? y : x;
   }
   if (n == "**") {
-    if (ints) return mk_int(ipow(m, x.i, y.i));
+    // As SWI-Prolog (prefer_rationals false): integers to a natural power stay integers,
+    // to a negative power give a float (2 ** -1 =:= 0.5) except for the bases 1 and -1.
+    if (ints && (y.i >= 0 || x.i == 1 || x.i == -1)) return mk_int(ipow(m, x.i, y.i));
     double b = as_double(x), e = as_double(y);
     if (b == 0.0 && e < 0) m.evaluation_error("zero_divisor");
     if (b < 0 && e != std::floor(e)) m.evaluation_error("undefined");
@@ -304,43 +304,107 @@ Number eval_binary(Machine& m, Atom name, const Number& x, const Number& y) {
   not_evaluable(m, name, 2);
 }
 
-Number eval(Machine& m, Cell t, int depth) {
-  if (depth > kMaxEvalDepth) m.resource_error("depth");
-  t = deref(t);
+// The integer + - * of two small integers without the by-name dispatch: the common case.
+inline bool quick_binary(Functor f, const Number& x, const Number& y, Number& out) {
+  if (x.is_float || y.is_float) return false;
+  static const Functor kMul = intern_functor(intern("*"), 2);
+  int64_t r;
+  if (f == functors::plus2) {
+    if (__builtin_add_overflow(x.i, y.i, &r)) return false;
+  } else if (f == functors::minus2) {
+    if (__builtin_sub_overflow(x.i, y.i, &r)) return false;
+  } else if (f == kMul) {
+    if (__builtin_mul_overflow(x.i, y.i, &r)) return false;
+  } else {
+    return false;
+  }
+  out = mk_int(r);
+  return true;
+}
+
+// A leaf of an expression, or false for a compound.
+inline bool eval_leaf(Machine& m, Cell t, Number& out) {
   switch (tag_of(t)) {
     case kRef: m.instantiation_error();
-    case kInt: return mk_int(small_value(t));
-    case kBig: return mk_int(static_cast<int64_t>(*ptr_of(t)));
-    case kFlt: return Number{true, 0, m.float_value(t)};
-    case kAtm: return eval_atom(m, atom_of(t));
-    case kStr: {
-      Functor f = compound_functor(t);
-      uint32_t n = functor_arity(f);
-      Atom name = functor_name(f);
-      if (f == functors::dot2 && deref(arg_of(t, 2)) == kNil) return eval(m, arg_of(t, 1), depth + 1);
-      if (n == 1) return eval_unary(m, name, eval(m, arg_of(t, 1), depth + 1));
-      if (n == 2) {
-        Number x = eval(m, arg_of(t, 1), depth + 1);
-        Number y = eval(m, arg_of(t, 2), depth + 1);
-        // Integer + - * without the by-name dispatch: the common case in loops.
-        if (!x.is_float && !y.is_float) {
-          static const Functor kMul = intern_functor(intern("*"), 2);
-          int64_t r;
-          if (f == functors::plus2) {
-            if (!__builtin_add_overflow(x.i, y.i, &r)) return mk_int(r);
-          } else if (f == functors::minus2) {
-            if (!__builtin_sub_overflow(x.i, y.i, &r)) return mk_int(r);
-          } else if (f == kMul) {
-            if (!__builtin_mul_overflow(x.i, y.i, &r)) return mk_int(r);
-          }
-        }
-        return eval_binary(m, name, x, y);
-      }
-      not_evaluable(m, name, n);
-    }
-    default:
-      m.type_error("evaluable", t);
+    case kInt: out = mk_int(small_value(t)); return true;
+    case kBig: out = mk_int(static_cast<int64_t>(*ptr_of(t))); return true;
+    case kFlt: out = Number{true, 0, m.float_value(t)}; return true;
+    case kAtm: out = eval_atom(m, atom_of(t)); return true;
+    case kStr: return false;
+    default: m.type_error("evaluable", t);
   }
+}
+
+// Evaluation runs on an explicit stack (no C++ recursion with the expression's depth):
+// items are subterms to evaluate or operators to apply to the values on top of `vals`.
+// Past a few thousand compounds the expression is checked once for a cycle (X = X+1):
+// a cyclic expression raises type_error(expression, E) as in SWI-Prolog. Work is charged
+// as inferences, so a small expression that shares subterms a lot cannot run unbounded.
+Number eval(Machine& m, Cell t, int /*depth*/) {
+  t = deref(t);
+  Number leaf;
+  if (eval_leaf(m, t, leaf)) return leaf;
+  if (compound_arity(t) == 2) {
+    Cell a = deref(arg_of(t, 1)), b = deref(arg_of(t, 2));
+    if (tag_of(a) == kInt && tag_of(b) == kInt &&
+        quick_binary(compound_functor(t), mk_int(small_value(a)), mk_int(small_value(b)), leaf))
+      return leaf;
+  }
+  struct Item {
+    Cell t;     // 0: apply `f`
+    Functor f;
+  };
+  thread_local std::vector<Item> todo;
+  thread_local std::vector<Number> vals;
+  todo.clear();
+  vals.clear();
+  todo.push_back({t, Functor{}});
+  size_t steps = 0;
+  while (!todo.empty()) {
+    Item it = todo.back();
+    todo.pop_back();
+    if (it.t == 0) {
+      uint32_t n = functor_arity(it.f);
+      Atom name = functor_name(it.f);
+      if (n == 1) {
+        vals.back() = eval_unary(m, name, vals.back());
+      } else {
+        Number y = vals.back();
+        vals.pop_back();
+        Number x = vals.back();
+        if (!quick_binary(it.f, x, y, vals.back())) vals.back() = eval_binary(m, name, x, y);
+      }
+      continue;
+    }
+    Cell x = deref(it.t);
+    if (eval_leaf(m, x, leaf)) {
+      vals.push_back(leaf);
+      continue;
+    }
+    if ((++steps & 4095) == 0) {
+      if (steps == 4096 && !m.is_acyclic(t)) m.type_error("expression", t);
+      m.charge_checked(256);  // an inference per 16 compounds
+    }
+    Functor f = compound_functor(x);
+    uint32_t n = functor_arity(f);
+    if (f == functors::dot2 && deref(arg_of(x, 2)) == kNil) {
+      todo.push_back({arg_of(x, 1), Functor{}});
+      continue;
+    }
+    if (n == 1) {
+      todo.push_back({0, f});
+      todo.push_back({arg_of(x, 1), Functor{}});
+      continue;
+    }
+    if (n == 2) {
+      todo.push_back({0, f});
+      todo.push_back({arg_of(x, 2), Functor{}});
+      todo.push_back({arg_of(x, 1), Functor{}});
+      continue;
+    }
+    not_evaluable(m, functor_name(f), n);
+  }
+  return vals.back();
 }
 
 int num_compare(const Number& x, const Number& y) {

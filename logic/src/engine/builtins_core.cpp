@@ -130,17 +130,13 @@ bool bi_atomic(Machine&, Cell* a) { return is_atomic(deref(a[0])); }
 bool bi_compound(Machine&, Cell* a) { return is_compound(deref(a[0])); }
 bool bi_callable(Machine&, Cell* a) { return is_callable(deref(a[0])); }
 bool bi_is_list(Machine&, Cell* a) { return proper_list(a[0]); }
-bool bi_ground(Machine&, Cell* a) {
-  std::vector<Cell> todo{a[0]};
-  while (!todo.empty()) {
-    Cell t = deref(todo.back());
-    todo.pop_back();
-    if (is_var(t)) return false;
-    if (is_compound(t))
-      for (uint32_t i = compound_arity(t); i > 0; --i) todo.push_back(arg_of(t, i));
-  }
-  return true;
+bool bi_ground(Machine& m, Cell* a) {
+  std::vector<Cell> vars;
+  m.term_vars(a[0], vars, true);
+  return vars.empty();
 }
+bool bi_acyclic_term(Machine& m, Cell* a) { return m.is_acyclic(a[0]); }
+bool bi_cyclic_term(Machine& m, Cell* a) { return !m.is_acyclic(a[0]); }
 
 // ---------------------------------------------------------------------------------------
 // unification and comparison
@@ -259,20 +255,7 @@ bool bi_copy_term(Machine& m, Cell* a) { return m.unify(a[1], m.copy_term(a[0]))
 
 bool bi_term_variables(Machine& m, Cell* a) {
   std::vector<Cell> vars;
-  std::vector<Cell> todo{a[0]};
-  std::vector<Cell*> marked;
-  while (!todo.empty()) {
-    Cell t = deref(todo.back());
-    todo.pop_back();
-    if (is_var(t)) {
-      if (std::find(marked.begin(), marked.end(), ptr_of(t)) == marked.end()) {
-        marked.push_back(ptr_of(t));
-        vars.push_back(t);
-      }
-    } else if (is_compound(t)) {
-      for (uint32_t i = compound_arity(t); i > 0; --i) todo.push_back(arg_of(t, i));
-    }
-  }
+  m.term_vars(a[0], vars);
   return m.unify(a[1], m.make_list(vars, kNil));
 }
 
@@ -297,7 +280,9 @@ bool sort_impl(Machine& m, Cell in, Cell out, bool dedup, bool by_key, bool desc
   }
   std::vector<size_t> order(items.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  uint64_t comparisons = 0;
   std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) {
+    if ((++comparisons & 4095) == 0) m.charge_checked(16);
     int c = m.compare(keys[x], keys[y]);
     return descending ? c > 0 : c < 0;
   });
@@ -331,7 +316,9 @@ bool bi_sort4(Machine& m, Cell* a) {
   if (!desc && !dedup && order != "@=<") m.domain_error("order", deref(a[1]));
   std::vector<size_t> idx(items.size());
   for (size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  uint64_t comparisons = 0;
   std::stable_sort(idx.begin(), idx.end(), [&](size_t x, size_t y) {
+    if ((++comparisons & 4095) == 0) m.charge_checked(16);
     int c = m.compare(keys[x], keys[y]);
     return desc ? c > 0 : c < 0;
   });
@@ -378,11 +365,9 @@ int bi_between(Machine& m, Cell* a, uint64_t& state) {
 int bi_length(Machine& m, Cell* a, uint64_t& state) {
   // Count the list's cells up to its tail.
   int64_t n = 0;
-  Cell l = deref(a[0]);
-  while (is_functor(l, functors::dot2)) {
-    ++n;
-    l = deref(arg_of(l, 2));
-  }
+  Cell l = for_each_list(a[0], [&](Cell) { ++n; });
+  if (is_functor(l, functors::dot2)) m.type_error("list", deref(a[0]));  // cyclic
+  m.charge(static_cast<uint64_t>(n) >> 8);
   Cell len = deref(a[1]);
   if (!is_var(len)) {
     if (!is_int(len)) m.type_error("integer", len);
@@ -392,6 +377,7 @@ int bi_length(Machine& m, Cell* a, uint64_t& state) {
     if (l == kNil) return want == n ? kLast : kFail;
     if (!is_var(l)) return kFail;
     if (want < n) return kFail;
+    m.charge_checked(static_cast<uint64_t>(want - n) >> 4);
     std::vector<Cell> fresh;
     fresh.reserve(static_cast<size_t>(want - n));
     for (int64_t i = n; i < want; ++i) fresh.push_back(m.new_var());
@@ -467,6 +453,8 @@ void register_term_builtins(std::vector<BuiltinDef>& t) {
   det("callable", 1, bi_callable, "@term", "True for atoms and compound terms.");
   det("is_list", 1, bi_is_list, "@term", "True for proper lists.");
   det("ground", 1, bi_ground, "@term", "True if the term has no variables.");
+  det("acyclic_term", 1, bi_acyclic_term, "@term", "True if the term is finite (not a rational tree).");
+  det("cyclic_term", 1, bi_cyclic_term, "@term", "True if the term is a rational tree (has a cycle).");
   det("=", 2, bi_unify, "?term, ?term", "Unification (occurs check per the occurs_check flag).");
   det("\\=", 2, bi_not_unify, "?term, ?term", "True if the terms do not unify.");
   det("unify_with_occurs_check", 2, bi_unify_oc, "?term, ?term", "Unification with occurs check.");

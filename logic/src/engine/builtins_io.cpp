@@ -516,22 +516,7 @@ bool read_impl(Machine& m, int idx, Cell term, Cell options) {
     std::string_view name = atom_name(functor_name(compound_functor(o)));
     std::vector<Cell> items;
     if (name == "variables") {
-      Cell args[2] = {value, 0};
-      (void)args;
-      std::vector<Cell> todo{value};
-      std::vector<Cell*> seen;
-      while (!todo.empty()) {
-        Cell t = deref(todo.back());
-        todo.pop_back();
-        if (is_var(t)) {
-          if (std::find(seen.begin(), seen.end(), ptr_of(t)) == seen.end()) {
-            seen.push_back(ptr_of(t));
-            items.push_back(t);
-          }
-        } else if (is_compound(t)) {
-          for (uint32_t i = compound_arity(t); i > 0; --i) todo.push_back(arg_of(t, i));
-        }
-      }
+      m.term_vars(value, items);
     } else if (name == "variable_names" || name == "singletons") {
       for (auto& [vname, index] : rt.var_names) {
         if (name == "singletons" &&

@@ -45,6 +45,7 @@ struct StoredTerm {
   std::vector<Cell> cells;
   Cell root = 0;
   uint32_t nvars = 0;
+  bool shared = false;  // compounds shared or cyclic: load() keeps them so
 };
 
 // ---------------------------------------------------------------------------------------
@@ -350,6 +351,11 @@ class Machine {
   }
   bool unify(Cell a, Cell b);
   bool unify_occurs_check(Cell a, Cell b);
+  /// False if the term is a rational tree (has a cycle). Linear in its distinct compounds.
+  bool is_acyclic(Cell t);
+  /// The term's variables in depth-first order (only the first with stop_at_first); safe on
+  /// cyclic and shared terms.
+  void term_vars(Cell t, std::vector<Cell>& out, bool stop_at_first = false);
   /// Would a and b unify? Leaves no bindings.
   bool unify_probe(Cell a, Cell b);
   bool occurs_in(Cell* var, Cell term);
@@ -363,13 +369,18 @@ class Machine {
   void store(Cell term, StoredTerm& out, std::vector<Cell*>* vars = nullptr);
   /// Appends a heap term to `out` (same numbering rules, numbering continuing from
   /// out.nvars) and returns its stored root cell.
-  Cell store_append(Cell term, std::vector<Cell>& cells, uint32_t& nvars);
+  /// With `shared`, sharing and cycles are kept (*shared set when the stored cells refer
+  /// back; load such cells with load_shared); without, a cyclic term raises
+  /// representation_error(cyclic_term).
+  Cell store_append(Cell term, std::vector<Cell>& cells, uint32_t& nvars, bool* shared = nullptr);
   /// Instantiates a stored cell on the heap; VAR n maps to env[n] (fresh cells supplied by
   /// the caller, initialised unbound).
   Cell load(const Cell* base, Cell stored, Cell* env);
   Cell load(const StoredTerm& t);
   Cell load_shallow(const Cell* base, Cell stored, Cell* env, int budget);
   Cell load_deep(const Cell* base, Cell stored, Cell* env);
+  /// Instantiates stored cells that may share compounds or contain cycles.
+  Cell load_shared(const Cell* base, Cell stored, Cell* env);
   Cell copy_term(Cell t);
 
   // --- conversions
@@ -415,6 +426,12 @@ class Machine {
   /// Counts work a builtin does in proportion to its input as inferences, so that the
   /// inference limit bounds it (length/2 enumerating ever longer lists).
   void charge(uint64_t n) { inferences_ += n; }
+  /// charge(), and inside a run the limits are checked when due (raises resource_error):
+  /// for builtins whose work can outgrow the term sizes (a shared expression evaluated).
+  void charge_checked(uint64_t n) {
+    inferences_ += n;
+    if (inferences_ >= next_check_ && !runs_.empty()) check_limits();
+  }
 
   // --- loading
   bool consult_text(std::string_view text, const std::string& name, Diagnostics& diags);
@@ -452,6 +469,11 @@ class Machine {
   friend class onlooker::logic::Query;
   friend class onlooker::logic::Engine;
   [[noreturn]] void heap_overflow();
+  bool unify_work(Cell a, Cell b, bool occurs_check);
+  Cell store_impl(Cell term, std::vector<Cell>& cells, uint32_t& nvars, bool* shared,
+                  std::vector<Cell*>* vars);
+  ast::NodeId to_ast_cut(Cell t, ast::Arena& arena, std::unordered_map<Cell*, uint32_t>& names,
+                         const std::unordered_map<Cell*, ast::NodeId>* cut, size_t& budget);
   Outcome solve();
   bool backtrack();   // false when the current run's barrier was reached
   void cut_to(uint32_t height);
@@ -464,7 +486,7 @@ class Machine {
                  uint32_t depth);
   bool try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* args, uint32_t arity,
                    uint32_t next, uint32_t depth);
-  bool unify_head(const Cell* base, Cell tmpl, Cell arg, Cell* env);
+  bool unify_head(const Cell* base, Cell tmpl, Cell arg, Cell* env, int budget = 256);
   Cell load_arg(const Cell* base, Cell tmpl, Cell* env);
   void check_callable_body(Cell goal);
   bool call_builtin(const BuiltinDef* b, Cell* args, uint32_t arity, uint32_t next,
@@ -522,14 +544,25 @@ void register_io_builtins(std::vector<BuiltinDef>& t);
 std::string_view system_library_text();
 
 /// Iterates a proper or partial list: calls f(element) for each element; returns the tail.
+/// A cyclic list ([a|L] with L the list itself) stops where a list cell comes back (Brent's
+/// cycle finding): the returned "tail" is then a list cell, neither [] nor a variable, so
+/// callers raise type_error(list, ...) as for any other non-list.
 template <typename F>
 Cell for_each_list(Cell list, F&& f) {
   Cell l = deref(list);
+  Cell mark = l;
+  uint64_t power = 1, lam = 0;
   while (tag_of(l) == kStr) {
     Cell* p = ptr_of(l);
     if (p[0] != kDotFun) break;
     f(deref(p[1]));
     l = deref(p[2]);
+    if (l == mark) break;
+    if (++lam == power) {
+      mark = l;
+      power <<= 1;
+      lam = 0;
+    }
   }
   return l;
 }

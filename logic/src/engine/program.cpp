@@ -154,6 +154,7 @@ Cell wrap_body_vars(Machine& m, Cell body) {
 }  // namespace
 
 std::unique_ptr<Clause> compile_clause(Machine& m, Cell term, bool local) {
+  if (!m.is_acyclic(term)) m.representation_error("cyclic_term");  // as SWI-Prolog
   Cell t = deref(term);
   Cell head = t, body = kTrue;
   if (tag_of(t) == kStr && *ptr_of(t) == make_fun(functors::neck2, 2)) {

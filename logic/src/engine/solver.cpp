@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <unordered_set>
 
 #include "engine/machine.hpp"
 
@@ -274,12 +275,13 @@ Outcome Machine::solve() {
             Cell t = fr.goal;
             StoredTerm& col = collectors_[aux];
             uint32_t nv = 0;
-            Cell root = store_append(t, col.cells, nv);
+            bool shared = false;
+            Cell root = store_append(t, col.cells, nv, &shared);
             // Collected solutions count against the heap limit: they go back on it.
             if (col.cells.size() > static_cast<size_t>(heap_end_ - h_)) resource_error("memory");
             // Each solution numbers its variables from 0; remember where its cells start.
             collector_roots_[aux].push_back(root);
-            collector_roots_[aux].push_back(nv);
+            collector_roots_[aux].push_back(nv | (shared ? Cell(1) << 32 : 0));
             if (!backtrack()) return Outcome::Failure;
             break;
           }
@@ -352,7 +354,8 @@ bool Machine::backtrack() {
           uint32_t nv = static_cast<uint32_t>(roots[i + 1]);
           Cell* env = nv ? alloc(nv) : nullptr;
           for (uint32_t k = 0; k < nv; ++k) env[k] = make_ref(env + k);
-          items.push_back(load(col.cells.data(), roots[i], env));
+          items.push_back(roots[i + 1] >> 32 ? load_shared(col.cells.data(), roots[i], env)
+                                             : load(col.cells.data(), roots[i], env));
         }
         Cell list = make_list(items, kNil);
         if (unify(c.goal2, list)) {
@@ -409,7 +412,10 @@ Cell Machine::load_arg(const Cell* base, Cell t, Cell* env) {
   }
 }
 
-bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env) {
+bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env, int budget) {
+  // Deeply nested non-last arguments: past `budget` levels, build the rest of the template
+  // and unify it iteratively (no C++ recursion with the term's depth).
+  if (budget <= 0) return unify(load(base, t, env), a);
   for (;;) {
     switch (tag_of(t)) {
       case kVar: {
@@ -451,7 +457,7 @@ bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env) {
         if (dp[0] != tp[0]) return false;
         uint32_t n = arity_of(tp[0]);
         for (uint32_t i = 1; i < n; ++i)
-          if (!unify_head(base, tp[i], dp[i], env)) return false;
+          if (!unify_head(base, tp[i], dp[i], env, budget - 1)) return false;
         t = tp[n];
         a = dp[n];
         continue;
@@ -564,6 +570,8 @@ bool Machine::resolve_clause(Clause* c, Cell* args, uint32_t arity, uint32_t nex
 
 void Machine::check_callable_body(Cell goal) {
   std::vector<Cell> todo{goal};
+  std::unordered_set<Cell*> seen;  // a cyclic control structure is checked once round
+  size_t steps = 0;
   while (!todo.empty()) {
     Cell g = deref(todo.back());
     todo.pop_back();
@@ -571,6 +579,7 @@ void Machine::check_callable_body(Cell goal) {
       case kRef: case kAtm: break;
       case kStr: {
         Cell* p = ptr_of(g);
+        if (++steps > 4096 && !seen.insert(p).second) break;
         if (p[0] == make_fun(functors::comma2, 2) || p[0] == make_fun(functors::semicolon2, 2) ||
             p[0] == make_fun(functors::arrow2, 2) || p[0] == make_fun(functors::soft_arrow2, 2)) {
           todo.push_back(p[1]);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <unordered_set>
 
 #include "engine/machine.hpp"
 
@@ -21,7 +22,118 @@ struct MarkedVars {
     for (Cell* p : cells) *p = make_ref(p);
   }
 };
+
+// Cycle-safe walks. A FUN header's top bits are free (arities stay below 2^21), so a walker
+// over one term marks the compounds it has entered there and clears every mark on every
+// exit path. Walks over two terms (unify, compare, variant) run plainly for the first
+// kPlainSteps compound pairs, which is all that ordinary terms need, and only then switch
+// to a mode that remembers the pairs already taken: a rational tree or a heavily shared
+// term then costs time linear in its distinct compounds instead of never ending.
+constexpr Cell kGrey = Cell(1) << 63;   // entered, arguments being walked
+constexpr Cell kBlack = Cell(1) << 62;  // walked completely
+constexpr Cell kTarget = Cell(1) << 61; // a cycle comes back to it (to_ast)
+constexpr Cell kMarks = kGrey | kBlack | kTarget;
+constexpr size_t kPlainSteps = 1 << 12;
+
+struct FunMarks {
+  std::vector<Cell*> cells;
+  void mark(Cell* p, Cell bits) {
+    if (!(p[0] & kMarks)) cells.push_back(p);
+    p[0] |= bits;
+  }
+  ~FunMarks() {
+    for (Cell* p : cells) p[0] &= ~kMarks;
+  }
+};
+
+// Heap compounds already copied by store (sharing-preserving mode): the header holds
+// kGrey | offset of the copy; the original header is the copy's first cell.
+struct StoredMarks {
+  std::vector<Cell*> cells;
+  const std::vector<Cell>* out = nullptr;
+  ~StoredMarks() {
+    for (Cell* p : cells) p[0] = (*out)[(p[0] & ~kGrey) >> 3];
+  }
+};
+
+struct PtrPairHash {
+  size_t operator()(const std::pair<Cell*, Cell*>& p) const {
+    uint64_t a = reinterpret_cast<uintptr_t>(p.first), b = reinterpret_cast<uintptr_t>(p.second);
+    return static_cast<size_t>((a * 0x9E3779B97F4A7C15ull) ^ (b + (b >> 17)));
+  }
+};
+using PairSet = std::unordered_set<std::pair<Cell*, Cell*>, PtrPairHash>;
+
+// Walks a term depth-first marking compounds grey while their arguments are walked and
+// black after; calls on_back(p) for a compound reached again while grey (a cycle).
+template <typename F>
+void walk_cycles(Cell t, FunMarks& marks, F&& on_back) {
+  t = deref(t);
+  if (tag_of(t) != kStr) return;
+  struct Entered {
+    Cell* p;
+    uint32_t i, n;
+  };
+  std::vector<Entered> stack;
+  auto enter = [&](Cell* p) {
+    Cell h = p[0];
+    if (h & kBlack) return;
+    if (h & kGrey) {
+      on_back(p);
+      return;
+    }
+    marks.mark(p, kGrey);
+    stack.push_back({p, 1, arity_of(h & ~kMarks)});
+  };
+  enter(ptr_of(t));
+  while (!stack.empty()) {
+    Entered& e = stack.back();
+    if (e.i > e.n) {
+      e.p[0] = (e.p[0] & ~kGrey) | kBlack;
+      stack.pop_back();
+      continue;
+    }
+    Cell a = deref(e.p[e.i++]);
+    if (tag_of(a) == kStr) enter(ptr_of(a));
+  }
+}
 }  // namespace
+
+// Depth-first, left to right; past kPlainSteps compounds each is entered once (marked).
+// Variables found are marked too (bound to a VAR cell) until the walk ends.
+void Machine::term_vars(Cell t, std::vector<Cell>& out, bool stop_at_first) {
+  MarkedVars vars;
+  FunMarks marks;
+  std::vector<Cell> todo{t};
+  size_t steps = 0;
+  while (!todo.empty()) {
+    Cell x = deref(todo.back());
+    todo.pop_back();
+    if (tag_of(x) == kRef) {
+      out.push_back(x);
+      if (stop_at_first) break;
+      *ptr_of(x) = make_var(0);
+      vars.cells.push_back(ptr_of(x));
+    } else if (tag_of(x) == kStr) {
+      Cell* p = ptr_of(x);
+      if (++steps > kPlainSteps) {
+        if (p[0] & kGrey) continue;
+        marks.mark(p, kGrey);
+      }
+      for (uint32_t i = arity_of(p[0] & ~kMarks); i > 0; --i) todo.push_back(p[i]);
+    }
+  }
+  charge(steps >> 10);
+}
+
+bool Machine::is_acyclic(Cell t) {
+  Cell d = deref(t);
+  if (tag_of(d) != kStr) return true;
+  FunMarks marks;
+  bool cyclic = false;
+  walk_cycles(d, marks, [&](Cell*) { cyclic = true; });
+  return !cyclic;
+}
 
 // ---------------------------------------------------------------------------------------
 // construction
@@ -98,8 +210,18 @@ bool Machine::unify(Cell a, Cell b) {
     if (tag_of(a) == kFlt || tag_of(a) == kBig) return *ptr_of(a) == *ptr_of(b);
     return false;
   }
+  return unify_work(a, b, false);
+}
+
+// The general case. Plain for the first kPlainSteps compound pairs; then a compound's
+// header is forwarded to the compound it is being unified with (and put back at the end),
+// so meeting the pair again — a rational tree, or a shared subterm — costs nothing.
+bool Machine::unify_work(Cell a, Cell b, bool occurs_check) {
   size_t base = work_.size();
   work_.emplace_back(a, b);
+  size_t steps = 0;
+  std::vector<std::pair<Cell*, Cell>> linked;
+  bool ok = true;
   while (work_.size() > base) {
     auto [x, y] = work_.back();
     work_.pop_back();
@@ -108,39 +230,59 @@ bool Machine::unify(Cell a, Cell b) {
     if (x == y) continue;
     Tag tx = tag_of(x), ty = tag_of(y);
     if (tx == kRef) {
-      if (ty == kRef && ptr_of(y) > ptr_of(x)) {
-        bind(ptr_of(y), x);  // younger points to older
-      } else {
-        bind(ptr_of(x), y);
+      if (ty == kRef) {
+        if (ptr_of(y) > ptr_of(x)) bind(ptr_of(y), x);  // younger points to older
+        else bind(ptr_of(x), y);
+        continue;
       }
+      if (occurs_check && occurs_in(ptr_of(x), y)) {
+        ok = false;
+        break;
+      }
+      bind(ptr_of(x), y);
       continue;
     }
     if (ty == kRef) {
+      if (occurs_check && occurs_in(ptr_of(y), x)) {
+        ok = false;
+        break;
+      }
       bind(ptr_of(y), x);
       continue;
     }
-    if (tx != ty) goto fail;
-    switch (tx) {
-      case kStr: {
-        Cell* px = ptr_of(x);
-        Cell* py = ptr_of(y);
-        if (px[0] != py[0]) goto fail;
-        uint32_t n = arity_of(px[0]);
-        for (uint32_t i = n; i > 0; --i) work_.emplace_back(px[i], py[i]);
+    if (tx != ty) {
+      ok = false;
+      break;
+    }
+    if (tx == kStr) {
+      Cell* px = ptr_of(x);
+      Cell* py = ptr_of(y);
+      if (++steps > kPlainSteps) {
+        while (tag_of(px[0]) == kRef) px = ptr_of(px[0]);
+        while (tag_of(py[0]) == kRef) py = ptr_of(py[0]);
+        if (px == py) continue;
+        if (px[0] != py[0]) {
+          ok = false;
+          break;
+        }
+        linked.emplace_back(px, px[0]);
+        px[0] = make_ref(py);
+      } else if (px[0] != py[0]) {
+        ok = false;
         break;
       }
-      case kFlt:
-      case kBig:
-        if (*ptr_of(x) != *ptr_of(y)) goto fail;
-        break;
-      default:
-        goto fail;
+      uint32_t n = arity_of(py[0]);
+      for (uint32_t i = n; i > 0; --i) work_.emplace_back(px[i], py[i]);
+      continue;
     }
+    if ((tx == kFlt || tx == kBig) && *ptr_of(x) == *ptr_of(y)) continue;
+    ok = false;
+    break;
   }
-  return true;
-fail:
-  work_.resize(base);
-  return false;
+  for (size_t i = linked.size(); i > 0; --i) linked[i - 1].first[0] = linked[i - 1].second;
+  if (!ok) work_.resize(base);
+  inferences_ += steps >> 10;  // big unifications count as work
+  return ok;
 }
 
 bool Machine::unify_probe(Cell a, Cell b) {
@@ -155,7 +297,12 @@ bool Machine::unify_probe(Cell a, Cell b) {
 }
 
 bool Machine::occurs_in(Cell* var, Cell term) {
+  // Past kPlainSteps compounds, each is walked once (cyclic and shared terms). A header
+  // forwarded by a unification in progress leads to the real one; the arguments are the
+  // compound's own.
   std::vector<Cell> todo{term};
+  std::unordered_set<Cell*> seen;
+  size_t steps = 0;
   while (!todo.empty()) {
     Cell t = deref(todo.back());
     todo.pop_back();
@@ -163,49 +310,16 @@ bool Machine::occurs_in(Cell* var, Cell term) {
       if (ptr_of(t) == var) return true;
     } else if (tag_of(t) == kStr) {
       Cell* p = ptr_of(t);
-      for (uint32_t i = arity_of(p[0]); i > 0; --i) todo.push_back(p[i]);
+      if (++steps > kPlainSteps && !seen.insert(p).second) continue;
+      Cell h = p[0];
+      while (tag_of(h) == kRef) h = *ptr_of(h);
+      for (uint32_t i = arity_of(h); i > 0; --i) todo.push_back(p[i]);
     }
   }
   return false;
 }
 
-bool Machine::unify_occurs_check(Cell a, Cell b) {
-  std::vector<std::pair<Cell, Cell>> todo{{a, b}};
-  while (!todo.empty()) {
-    auto [x, y] = todo.back();
-    todo.pop_back();
-    x = deref(x);
-    y = deref(y);
-    if (x == y) continue;
-    Tag tx = tag_of(x), ty = tag_of(y);
-    if (tx == kRef && ty == kRef) {
-      if (ptr_of(y) > ptr_of(x)) bind(ptr_of(y), x); else bind(ptr_of(x), y);
-      continue;
-    }
-    if (tx == kRef) {
-      if (occurs_in(ptr_of(x), y)) return false;
-      bind(ptr_of(x), y);
-      continue;
-    }
-    if (ty == kRef) {
-      if (occurs_in(ptr_of(y), x)) return false;
-      bind(ptr_of(y), x);
-      continue;
-    }
-    if (tx != ty) return false;
-    if (tx == kStr) {
-      Cell* px = ptr_of(x);
-      Cell* py = ptr_of(y);
-      if (px[0] != py[0]) return false;
-      for (uint32_t i = arity_of(px[0]); i > 0; --i) todo.emplace_back(px[i], py[i]);
-    } else if (tx == kFlt || tx == kBig) {
-      if (*ptr_of(x) != *ptr_of(y)) return false;
-    } else {
-      return false;
-    }
-  }
-  return true;
-}
+bool Machine::unify_occurs_check(Cell a, Cell b) { return unify_work(a, b, true); }
 
 // ---------------------------------------------------------------------------------------
 // standard order of terms: Var < Number < Atom < Compound
@@ -229,6 +343,15 @@ int compare_atoms(Atom a, Atom b) {
 
 int Machine::compare(Cell a, Cell b) {
   std::vector<std::pair<Cell, Cell>> todo{{a, b}};
+  // Past kPlainSteps compound pairs, a pair met again counts as equal: it is being (or has
+  // been) compared already. Rational trees compare in finite time.
+  PairSet seen;
+  size_t steps = 0;
+  struct Charge {
+    Machine& m;
+    size_t& steps;
+    ~Charge() { m.charge(steps >> 10); }
+  } charge{*this, steps};
   while (!todo.empty()) {
     auto [x, y] = todo.back();
     todo.pop_back();
@@ -276,6 +399,7 @@ int Machine::compare(Cell a, Cell b) {
           int c = compare_atoms(functor_name(functor_of(px[0])), functor_name(functor_of(py[0])));
           if (c) return c;
         }
+        if (++steps > kPlainSteps && !seen.emplace(px, py).second) break;
         for (uint32_t i = nx; i > 0; --i) todo.emplace_back(px[i], py[i]);
       }
     }
@@ -286,6 +410,8 @@ int Machine::compare(Cell a, Cell b) {
 bool Machine::variant(Cell a, Cell b) {
   std::unordered_map<Cell*, Cell*> ab, ba;
   std::vector<std::pair<Cell, Cell>> todo{{a, b}};
+  PairSet seen;  // as in compare: pairs met again past kPlainSteps are not walked again
+  size_t steps = 0;
   while (!todo.empty()) {
     auto [x, y] = todo.back();
     todo.pop_back();
@@ -308,6 +434,7 @@ bool Machine::variant(Cell a, Cell b) {
       Cell* px = ptr_of(x);
       Cell* py = ptr_of(y);
       if (px[0] != py[0]) return false;
+      if (++steps > kPlainSteps && !seen.emplace(px, py).second) continue;
       for (uint32_t k = arity_of(px[0]); k > 0; --k) todo.emplace_back(px[k], py[k]);
     } else if (tx == kFlt || tx == kBig) {
       if (*ptr_of(x) != *ptr_of(y)) return false;
@@ -321,11 +448,25 @@ bool Machine::variant(Cell a, Cell b) {
 // ---------------------------------------------------------------------------------------
 // stored terms
 
-Cell Machine::store_append(Cell term, std::vector<Cell>& cells, uint32_t& nvars) {
+Cell Machine::store_append(Cell term, std::vector<Cell>& cells, uint32_t& nvars, bool* shared) {
+  return store_impl(term, cells, nvars, shared, nullptr);
+}
+
+// Two modes. With `shared`, every heap compound is copied once: a compound met again (a
+// shared subterm or a cycle) becomes a reference to its copy and *shared is set, so cyclic
+// terms are copied with their cycles (copy_term, findall, throw, global variables). Without
+// it (clauses), a cyclic term raises representation_error(cyclic_term), as SWI-Prolog does;
+// shared subterms are copied out in full, within the heap's size.
+Cell Machine::store_impl(Cell term, std::vector<Cell>& cells, uint32_t& nvars, bool* shared,
+                         std::vector<Cell*>* vars) {
   MarkedVars marked;
+  StoredMarks copied;
+  copied.out = &cells;
   size_t root = cells.size();
   cells.push_back(0);
   std::vector<std::pair<size_t, Cell>> todo{{root, term}};
+  size_t compounds = 0;
+  size_t cap = static_cast<size_t>(heap_end_ - heap_base_);
   while (!todo.empty()) {
     auto [idx, t] = todo.back();
     todo.pop_back();
@@ -350,11 +491,27 @@ Cell Machine::store_append(Cell term, std::vector<Cell>& cells, uint32_t& nvars)
       }
       case kStr: {
         Cell* p = ptr_of(t);
-        uint32_t n = arity_of(p[0]);
+        Cell h = p[0];
+        if (h & kGrey) {  // copied already (sharing-preserving mode)
+          cells[idx] = make_offset(kStr, (h & ~kGrey) >> 3);
+          *shared = true;
+          break;
+        }
+        if ((++compounds & 4095) == 0) {
+          if (compounds == 4096 && !shared && !is_acyclic(term))
+            representation_error("cyclic_term");
+          if (cells.size() > cap) resource_error("memory");
+          charge(4);
+        }
+        uint32_t n = arity_of(h);
         size_t off = cells.size();
         cells.resize(off + 1 + n);
-        cells[off] = p[0];
+        cells[off] = h;
         cells[idx] = make_offset(kStr, off);
+        if (shared) {
+          p[0] = kGrey | (static_cast<Cell>(off) << 3) | kFun;
+          copied.cells.push_back(p);
+        }
         for (uint32_t i = n; i > 0; --i) todo.emplace_back(off + i, p[i]);
         break;
       }
@@ -362,30 +519,52 @@ Cell Machine::store_append(Cell term, std::vector<Cell>& cells, uint32_t& nvars)
         cells[idx] = t;
     }
   }
+  if (vars) *vars = marked.cells;
   return cells[root];
 }
 
 void Machine::store(Cell term, StoredTerm& out, std::vector<Cell*>* vars) {
   out.cells.clear();
   out.nvars = 0;
-  if (vars) {
-    // Record the variables in numbering order before they are unmarked.
-    std::vector<Cell*> found;
-    std::vector<Cell> todo{term};
-    std::unordered_map<Cell*, bool> seen;
-    while (!todo.empty()) {
-      Cell t = deref(todo.back());
-      todo.pop_back();
-      if (tag_of(t) == kRef) {
-        if (seen.emplace(ptr_of(t), true).second) found.push_back(ptr_of(t));
-      } else if (tag_of(t) == kStr) {
-        Cell* p = ptr_of(t);
-        for (uint32_t i = arity_of(p[0]); i > 0; --i) todo.push_back(p[i]);
+  out.shared = false;
+  out.root = store_impl(term, out.cells, out.nvars, &out.shared, vars);
+}
+
+Cell Machine::load_shared(const Cell* base, Cell s, Cell* env) {
+  std::unordered_map<uint64_t, Cell> made;  // stored compound offset -> its heap copy
+  Cell result = 0;
+  std::vector<std::pair<Cell*, Cell>> todo{{&result, s}};
+  while (!todo.empty()) {
+    auto [dest, t] = todo.back();
+    todo.pop_back();
+    switch (tag_of(t)) {
+      case kVar: *dest = env[payload(t)]; break;
+      case kFlt: case kBig: {
+        Cell* p = alloc(1);
+        *p = base[payload(t)];
+        *dest = reinterpret_cast<Cell>(p) | tag_of(t);
+        break;
       }
+      case kStr: {
+        auto it = made.find(payload(t));
+        if (it != made.end()) {
+          *dest = it->second;
+          break;
+        }
+        const Cell* sp = base + payload(t);
+        uint32_t n = arity_of(sp[0]);
+        Cell* p = alloc(n + 1);
+        p[0] = sp[0];
+        for (uint32_t i = 1; i <= n; ++i) p[i] = kNil;
+        *dest = make_str(p);
+        made.emplace(payload(t), *dest);
+        for (uint32_t i = n; i > 0; --i) todo.emplace_back(p + i, sp[i]);
+        break;
+      }
+      default: *dest = t;
     }
-    *vars = std::move(found);
   }
-  out.root = store_append(term, out.cells, out.nvars);
+  return result;
 }
 
 // Recursive instantiation for the common shallow case; the last argument is a loop, so
@@ -477,6 +656,7 @@ Cell Machine::load_deep(const Cell* base, Cell s, Cell* env) {
 Cell Machine::load(const StoredTerm& t) {
   Cell* env = t.nvars ? alloc(t.nvars) : nullptr;
   for (uint32_t i = 0; i < t.nvars; ++i) env[i] = make_ref(env + i);
+  if (t.shared) return load_shared(t.cells.data(), t.root, env);
   return load(t.cells.data(), t.root, env);
 }
 
@@ -521,8 +701,50 @@ Cell Machine::from_ast(const ast::Arena& arena, ast::NodeId root, std::vector<Ce
   return result;
 }
 
+// A cyclic term comes out as SWI-Prolog writes it: @(Term, [_S1 = Def, ...]), where each
+// _Sk stands for a compound that a cycle returns to. The conversion is bounded by the heap
+// in use, so a small term with much sharing cannot unfold without end: past the bound,
+// subterms come out as '...'.
 ast::NodeId Machine::to_ast(Cell root, ast::Arena& arena,
                             std::unordered_map<Cell*, uint32_t>& names) {
+  std::vector<Cell*> targets;
+  {
+    FunMarks marks;
+    walk_cycles(root, marks, [&](Cell* p) {
+      if (!(p[0] & kTarget)) {
+        p[0] |= kTarget;
+        targets.push_back(p);
+      }
+    });
+  }
+  size_t budget = static_cast<size_t>(h_ - heap_base_) + (size_t(1) << 20);
+  if (targets.empty()) return to_ast_cut(root, arena, names, nullptr, budget);
+  std::unordered_map<Cell*, ast::NodeId> cut;
+  for (size_t k = 0; k < targets.size(); ++k)
+    cut.emplace(targets[k], arena.new_var("_S" + std::to_string(k + 1)));
+  ast::NodeId body = to_ast_cut(root, arena, names, &cut, budget);
+  std::vector<ast::NodeId> defs;
+  for (Cell* p : targets) {
+    uint32_t n = arity_of(p[0]);
+    std::vector<ast::NodeId> args;
+    for (uint32_t i = 1; i <= n; ++i) args.push_back(to_ast_cut(p[i], arena, names, &cut, budget));
+    ast::NodeId def = arena.compound(functor_name(functor_of(p[0])), args);
+    ast::NodeId eq[2] = {arena.var(arena.node(cut[p]).var), def};
+    defs.push_back(arena.compound(atoms::eq, eq));
+  }
+  ast::NodeId list = arena.atom(atoms::nil);
+  for (size_t k = defs.size(); k > 0; --k) {
+    ast::NodeId cell[2] = {defs[k - 1], list};
+    list = arena.compound(atoms::dot, cell);
+  }
+  ast::NodeId at[2] = {body, list};
+  return arena.compound(intern("@"), at);
+}
+
+ast::NodeId Machine::to_ast_cut(Cell root, ast::Arena& arena,
+                                std::unordered_map<Cell*, uint32_t>& names,
+                                const std::unordered_map<Cell*, ast::NodeId>* cut,
+                                size_t& budget) {
   struct Item {
     Cell t;
     bool expanded;
@@ -554,6 +776,18 @@ ast::NodeId Machine::to_ast(Cell root, ast::Arena& arena,
         Cell* p = ptr_of(t);
         uint32_t n = arity_of(p[0]);
         if (!it.expanded) {
+          if (cut) {
+            auto c = cut->find(p);
+            if (c != cut->end()) {
+              results.push_back(arena.var(arena.node(c->second).var));
+              break;
+            }
+          }
+          if (budget <= n) {
+            results.push_back(arena.atom(intern("...")));
+            break;
+          }
+          budget -= n + 1;
           todo.push_back({t, true});
           for (uint32_t i = n; i > 0; --i) todo.push_back({p[i], false});
         } else {
