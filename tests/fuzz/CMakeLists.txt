@@ -1,7 +1,8 @@
-# libFuzzer targets for the reader and the JSON clause-set loader (clang only):
+# libFuzzer targets for the reader, the JSON clause-set loader and the solver (clang only):
 #   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang -DONLOOKER_FUZZ=ON
 #   cmake --build build-fuzz --target fuzz_reader fuzz_clause_set_json
 #   build-fuzz/tests/fuzz/fuzz_reader -max_total_time=120 tests/fuzz/corpus/fuzz_reader
+#   build-fuzz/tests/fuzz/fuzz_solver -max_total_time=300 -timeout=30 tests/fuzz/corpus/fuzz_solver
 # Each target also gets a ctest that replays its seed corpus (bounded: -runs=0 executes
 # every corpus file once and stops).
 if(NOT ONLOOKER_FUZZ)
@@ -36,3 +37,19 @@ foreach(target fuzz_reader fuzz_clause_set_json)
            COMMAND ${target} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
   set_tests_properties(logic.fuzz_replay.${target} PROPERTIES LABELS logic)
 endforeach()
+
+# The solver target needs the whole engine, instrumented the same way.
+file(GLOB ONLOOKER_ENGINE_FUZZ_SRC CONFIGURE_DEPENDS ${ONLOOKER_LOGIC_SRC}/engine/*.cpp)
+add_library(onlooker_engine_fuzzlib STATIC ${ONLOOKER_ENGINE_FUZZ_SRC})
+target_include_directories(onlooker_engine_fuzzlib PUBLIC ${PROJECT_SOURCE_DIR}/logic/include
+                           PRIVATE ${ONLOOKER_LOGIC_SRC})
+target_compile_options(onlooker_engine_fuzzlib PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                       -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
+target_link_libraries(onlooker_engine_fuzzlib PUBLIC onlooker_syntax_fuzzlib Threads::Threads)
+add_executable(fuzz_solver ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_solver.cpp)
+target_compile_options(fuzz_solver PRIVATE ${ONLOOKER_FUZZ_FLAGS})
+target_link_options(fuzz_solver PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(fuzz_solver PRIVATE onlooker_engine_fuzzlib)
+add_test(NAME logic.fuzz_replay.fuzz_solver
+         COMMAND fuzz_solver -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/fuzz_solver)
+set_tests_properties(logic.fuzz_replay.fuzz_solver PROPERTIES LABELS logic)

@@ -190,7 +190,14 @@ TEST_CASE("deep: a million-deep term through every walk") {
     deep(N, A, T) :- N1 is N - 1, deep(N1, f(A), T).
     left(0, T, T) :- !.
     left(N, A, T) :- N1 is N - 1, left(N1, A + 1, T).
+    conj(0, true) :- !.
+    conj(N, (true, B)) :- N1 is N - 1, conj(N1, B).
+    lconj(0, true) :- !.
+    lconj(N, (B, true)) :- N1 is N - 1, lconj(N1, B).
     :- dynamic(stored/1).
+    :- dynamic(q/0).
+    :- dynamic(q2/0).
+    :- dynamic(q3/0).
   )");
   Limits l;
   l.inferences = 20'000'000;
@@ -211,6 +218,10 @@ TEST_CASE("deep: a million-deep term through every walk") {
   CHECK(first(e, "left(200000, 0, T), format(atom(A), \"~w\", [T]), atom_length(A, N)", "N",
               l) == "400001");
   CHECK(run(e, "deep(1000000, a, T), catch(throw(T), B, true), B == T", l) == "true");
+  // Bodies a million goals deep, nested either way, are asserted and run.
+  CHECK(run(e, "conj(1000000, B), assertz((q :- B)), q", l) == "true");
+  CHECK(run(e, "lconj(1000000, B), assertz((q2 :- B)), q2", l) == "true");
+  CHECK(iso_error(e, "lconj(1000, B), assertz((q3 :- X, B)), q3") == "instantiation_error");
 }
 
 TEST_CASE("limits: long builtins count their work and the limits stop them") {

@@ -136,20 +136,46 @@ bool is_control(Cell fun) {
          fun == make_fun(functors::arrow2, 2) || fun == make_fun(functors::soft_arrow2, 2);
 }
 
-// ISO 7.6.2: a variable in a control position of a body stands for call(V).
+// ISO 7.6.2: a variable in a control position of a body stands for call(V). Post-order
+// over the control constructs on a work stack (bodies may be a million goals deep);
+// only what changes is rebuilt.
 Cell wrap_body_vars(Machine& m, Cell body) {
-  Cell b = deref(body);
-  if (tag_of(b) == kRef) {
-    Cell arg[1] = {b};
-    return m.make_compound(functors::call1, arg);
+  struct Item {
+    Cell t;
+    bool built;  // arguments done: rebuild from the two results on `out`
+  };
+  std::vector<Item> todo{{body, false}};
+  std::vector<Cell> out;
+  while (!todo.empty()) {
+    Item it = todo.back();
+    todo.pop_back();
+    Cell b = deref(it.t);
+    if (!it.built) {
+      if (tag_of(b) == kRef) {
+        Cell arg[1] = {b};
+        out.push_back(m.make_compound(functors::call1, arg));
+      } else if (tag_of(b) != kStr || !is_control(*ptr_of(b))) {
+        out.push_back(b);
+      } else {
+        todo.push_back({b, true});
+        todo.push_back({ptr_of(b)[2], false});
+        todo.push_back({ptr_of(b)[1], false});
+      }
+      continue;
+    }
+    Cell* p = ptr_of(b);
+    Cell r = out.back();
+    out.pop_back();
+    Cell l = out.back();
+    out.pop_back();
+    if (l == p[1] && r == p[2]) {
+      out.push_back(b);
+    } else {
+      Cell args[2] = {l, r};
+      out.push_back(m.make_compound(functor_of(p[0]), args));
+    }
   }
-  if (tag_of(b) != kStr || !is_control(*ptr_of(b))) return b;
-  Cell* p = ptr_of(b);
-  Cell l = wrap_body_vars(m, p[1]);
-  Cell r = wrap_body_vars(m, p[2]);
-  if (l == p[1] && r == p[2]) return b;
-  Cell args[2] = {l, r};
-  return m.make_compound(functor_of(p[0]), args);
+  return out.back();
 }
 }  // namespace
 
