@@ -343,15 +343,20 @@ int compare_atoms(Atom a, Atom b) {
 
 int Machine::compare(Cell a, Cell b) {
   std::vector<std::pair<Cell, Cell>> todo{{a, b}};
-  // Past kPlainSteps compound pairs, a pair met again counts as equal: it is being (or has
-  // been) compared already. Rational trees compare in finite time.
-  PairSet seen;
+  // Past kPlainSteps compound pairs, a compound's header is forwarded to the one it is
+  // compared with, as in unify: meeting it again compares that one instead. For finite
+  // terms this is exact (a compound met again was found equal to its partner, or the walk
+  // would have stopped); rational trees compare in finite time.
   size_t steps = 0;
-  struct Charge {
+  struct Linked {
     Machine& m;
     size_t& steps;
-    ~Charge() { m.charge(steps >> 10); }
-  } charge{*this, steps};
+    std::vector<std::pair<Cell*, Cell>> cells;
+    ~Linked() {
+      for (size_t i = cells.size(); i > 0; --i) cells[i - 1].first[0] = cells[i - 1].second;
+      m.charge(steps >> 10);
+    }
+  } linked{*this, steps, {}};
   while (!todo.empty()) {
     auto [x, y] = todo.back();
     todo.pop_back();
@@ -393,13 +398,21 @@ int Machine::compare(Cell a, Cell b) {
       default: {
         Cell* px = ptr_of(x);
         Cell* py = ptr_of(y);
+        if (!linked.cells.empty()) {
+          while (tag_of(px[0]) == kRef) px = ptr_of(px[0]);
+          while (tag_of(py[0]) == kRef) py = ptr_of(py[0]);
+          if (px == py) break;
+        }
         uint32_t nx = arity_of(px[0]), ny = arity_of(py[0]);
         if (nx != ny) return nx < ny ? -1 : 1;
         if (px[0] != py[0]) {
           int c = compare_atoms(functor_name(functor_of(px[0])), functor_name(functor_of(py[0])));
           if (c) return c;
         }
-        if (++steps > kPlainSteps && !seen.emplace(px, py).second) break;
+        if (++steps > kPlainSteps) {
+          linked.cells.emplace_back(px, px[0]);
+          px[0] = make_ref(py);
+        }
         for (uint32_t i = nx; i > 0; --i) todo.emplace_back(px[i], py[i]);
       }
     }
@@ -717,7 +730,7 @@ ast::NodeId Machine::to_ast(Cell root, ast::Arena& arena,
       }
     });
   }
-  size_t budget = static_cast<size_t>(h_ - heap_base_) + (size_t(1) << 20);
+  size_t budget = static_cast<size_t>(h_ - heap_base_) + (size_t(1) << 16);
   if (targets.empty()) return to_ast_cut(root, arena, names, nullptr, budget);
   std::unordered_map<Cell*, ast::NodeId> cut;
   for (size_t k = 0; k < targets.size(); ++k)
