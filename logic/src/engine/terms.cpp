@@ -510,9 +510,10 @@ Cell Machine::store_impl(Cell term, std::vector<Cell>& cells, uint32_t& nvars, b
           *shared = true;
           break;
         }
-        if ((++compounds & 4095) == 0) {
-          if (compounds == 4096 && !shared && !is_acyclic(term))
-            representation_error("cyclic_term");
+        if (!shared && (++compounds & 4095) == 0) {
+          // Only here can the copy outgrow the heap (shared subterms copied out in full);
+          // with `shared` it is linear in the heap term, and never raises (handle_throw).
+          if (compounds == 4096 && !is_acyclic(term)) representation_error("cyclic_term");
           if (cells.size() > cap) resource_error("memory");
           charge(4);
         }
@@ -533,6 +534,7 @@ Cell Machine::store_impl(Cell term, std::vector<Cell>& cells, uint32_t& nvars, b
     }
   }
   if (vars) *vars = marked.cells;
+  if (shared) charge((cells.size() - root) >> 10);
   return cells[root];
 }
 
