@@ -22,6 +22,7 @@ Program::Program() : impl_(std::make_unique<ProgramImpl>()) {
   Diagnostics diags;
   impl_->loading_system = true;
   m.consult_text(system_library_text(), "<system>", diags);
+  m.consult_text(compat_library_text(), "<system>", diags);
   impl_->loading_system = false;
   if (diags.has_errors()) {
     diags.print(std::cerr);

@@ -22,6 +22,8 @@ const std::vector<BuiltinDef>& builtin_table() {
     register_atom_builtins(t);
     register_db_builtins(t);
     register_io_builtins(t);
+    register_stream_builtins(t);
+    register_compat_builtins(t);
     return t;
   }();
   return table;

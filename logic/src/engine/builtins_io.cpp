@@ -54,6 +54,8 @@ void Machine::write_out(int stream, std::string_view text) {
   if (st.is_std) os = stream == 2 ? (user_err ? user_err : &std::cerr) : (user_out ? user_out : &std::cout);
   if (!os) return;
   os->write(text.data(), static_cast<std::streamsize>(text.size()));
+  st.bytes_out += text.size();
+  st.chars_out += utf8_length(text);
   for (char c : text) {
     if (c == '\n') {
       st.line++;
@@ -370,6 +372,8 @@ bool open_impl(Machine& m, Cell* a, Cell options) {
   std::string path(atom_name(atom_of(src)));
   auto st = std::make_unique<Stream>();
   st->path = path;
+  st->mode = std::string(md);
+  st->reposition = true;  // files can be repositioned unless reposition(false) is given
   // Options: alias(A), type(text|binary), eof_action(...), reposition(B).
   for (Cell o : need_list(m, options)) {
     o = deref(o);
@@ -422,8 +426,7 @@ bool open_impl(Machine& m, Cell* a, Cell options) {
 
 bool bi_open3(Machine& m, Cell* a) { return open_impl(m, a, kNil); }
 bool bi_open4(Machine& m, Cell* a) {
-  Cell args[3] = {a[0], a[1], a[3]};
-  return open_impl(m, args, a[2]);
+  return open_impl(m, a, a[3]);  // open(Source, Mode, Stream, Options)
 }
 
 bool close_impl(Machine& m, Cell s) {

@@ -177,8 +177,18 @@ numbervars(T, S, E) :- term_variables(T, Vs), '$numbervars'(Vs, S, E).
 '$numbervars'(['$VAR'(N)|Vs], N, E) :- N1 is N + 1, '$numbervars'(Vs, N1, E).
 
 % --- DCG
+'$dcg_rule'((H, PB --> B), (H1 :- B1)) :- !,
+    '$dcg_head'(H), '$dcg_pushback'(PB),
+    '$dcg_nonterminal'(H, S0, S, H1), '$dcg_body'(B, S0, S1, B0),
+    append(PB, S1, L), B1 = (B0, S = L).
 '$dcg_rule'((H --> B), (H1 :- B1)) :-
-    '$dcg_nonterminal'(H, S0, S, H1), '$dcg_body'(B, S0, S, B1).
+    '$dcg_head'(H), '$dcg_nonterminal'(H, S0, S, H1), '$dcg_body'(B, S0, S, B1).
+'$dcg_head'(H) :- var(H), !, throw(error(instantiation_error, _)).
+'$dcg_head'(H) :- callable(H), !.
+'$dcg_head'(H) :- throw(error(type_error(callable, H), _)).
+'$dcg_pushback'(PB) :- is_list(PB), !.
+'$dcg_pushback'(PB) :- '$partial_list'(PB), throw(error(instantiation_error, _)).
+'$dcg_pushback'(PB) :- throw(error(type_error(list, PB), _)).
 '$dcg_body'(V, S0, S, phrase(V, S0, S)) :- var(V), !.
 '$dcg_body'((A, B), S0, S, (A1, B1)) :- !, '$dcg_body'(A, S0, S1, A1), '$dcg_body'(B, S1, S, B1).
 '$dcg_body'((A ; B), S0, S, (A1 ; B1)) :- !, '$dcg_body'(A, S0, S, A1), '$dcg_body'(B, S0, S, B1).
@@ -191,7 +201,7 @@ numbervars(T, S, E) :- term_variables(T, Vs), '$numbervars'(Vs, S, E).
 '$dcg_body'(call(G), S0, S, call(G, S0, S)) :- !.
 '$dcg_body'(NT, S0, S, G) :- '$dcg_nonterminal'(NT, S0, S, G).
 '$dcg_nonterminal'(NT, S0, S, G) :-
-    callable(NT), NT =.. L, append(L, [S0, S], L2), G =.. L2.
+    '$dcg_head'(NT), NT =.. L, append(L, [S0, S], L2), G =.. L2.
 phrase(G, L) :- phrase(G, L, []).
 phrase(G, L, R) :- '$dcg_body'(G, S0, S, Goal), S0 = L, S = R, call(Goal).
 

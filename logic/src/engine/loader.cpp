@@ -25,7 +25,73 @@ std::string source_line(std::string_view text, uint32_t line) {
   return std::string(text.substr(start, end == std::string_view::npos ? text.size() - start : end - start));
 }
 
+// Libraries whose predicates the engine provides (system and compatibility libraries):
+// loading one of them is a no-op.
+bool provided_library(std::string_view name) {
+  static const char* known[] = {"lists",  "apply",  "apply_macros", "between", "ordsets",
+                                "pairs",  "aggregate", "error",     "debug",   "random",
+                                "listing", "statistics", "system",  "sort",    "occurs",
+                                "terms"};
+  for (const char* k : known)
+    if (name == k) return true;
+  return false;
+}
+
+std::string library_name(Machine& m, Cell spec) {
+  Cell s = deref(spec);
+  if (is_atom(s)) return std::string(atom_name(atom_of(s)));
+  return m.format_q(s);
+}
+
 }  // namespace
+
+/// Directives for the module system and SWI-Prolog's libraries, which this engine does
+/// not have as such: accepted (with a warning when something is not provided) so that
+/// background files written for SWI-Prolog load. Returns true when `goal` was handled.
+bool Machine::compat_directive(Cell goal, const Location& loc, Diagnostics& diags,
+                               std::vector<StoredTerm>& initialization) {
+  Cell g = deref(goal);
+  if (!is_compound(g)) return false;
+  std::string_view name = atom_name(functor_name(compound_functor(g)));
+  uint32_t n = compound_arity(g);
+  Cell a1 = deref(arg_of(g, 1));
+  if (((name == "use_module" && (n == 1 || n == 2)) || (name == "ensure_loaded" && n == 1)) &&
+      is_functor(a1, intern_functor(intern("library"), 1))) {
+    std::string lib = library_name(*this, arg_of(a1, 1));
+    if (!provided_library(lib))
+      diags.warning(loc, "library(" + lib + ") is not provided by this engine: directive " +
+                             format_q(g) + " ignored; its predicates stay undefined");
+    return true;
+  }
+  if (name == "module" && n == 2) {
+    diags.warning(loc, "modules are not supported: module " + format_q(a1) +
+                           " is loaded into the one namespace");
+    return true;
+  }
+  if (name == "table" && n == 1) {
+    diags.warning(loc, "tabling is not supported: " + format_q(g) + " ignored");
+    return true;
+  }
+  if (name == "initialization" && n == 2) {
+    Cell when = deref(arg_of(g, 2));
+    if (is_atom(when) && atom_name(atom_of(when)) == "now") {
+      Outcome o = run_nested(a1, Limits{});
+      if (o == Outcome::Failure) diags.warning(loc, "initialization goal failed: " + format_q(a1));
+      if (o == Outcome::Error)
+        diags.error(loc, "initialization goal " + format_q(a1) + " raised: " +
+                             describe_error(*this, load(error_ball_)));
+      return true;
+    }
+    initialization.emplace_back();
+    // initialization(G, main): run G after loading, then halt (1 when G fails or raises).
+    Cell run = is_atom(when) && atom_name(atom_of(when)) == "main"
+                   ? make_compound("$initialization_main", {a1})
+                   : a1;
+    store(run, initialization.back());
+    return true;
+  }
+  return false;
+}
 
 /// A sentence describing an error term, for diagnostics and the CLI.
 std::string describe_error(Machine& m, Cell ball) {
@@ -81,6 +147,7 @@ void Machine::load_clause(Cell term, const std::string& file, SourcePos pos, Dia
   Location loc{file, pos.line, pos.col};
   if (is_functor(t, functors::neck1) || is_functor(t, functors::query1)) {
     Cell goal = deref(arg_of(t, 1));
+    if (compat_directive(goal, loc, diags, initialization)) return;
     if (is_compound(goal) && atom_name(functor_name(compound_functor(goal))) == "initialization") {
       initialization.emplace_back();
       store(arg_of(goal, 1), initialization.back());
@@ -99,8 +166,10 @@ void Machine::load_clause(Cell term, const std::string& file, SourcePos pos, Dia
     if (is_functor(t, functors::dcg2)) {
       Cell out = new_var();
       Cell goal = make_compound("$dcg_rule", {t, out});
-      if (run_nested(goal, Limits{}) != Outcome::Success) {
-        diags.error(loc, "cannot translate grammar rule " + format_q(t));
+      Outcome o = run_nested(goal, Limits{});
+      if (o != Outcome::Success) {
+        std::string why = o == Outcome::Error ? ": " + describe_error(*this, load(error_ball_)) : "";
+        diags.error(loc, "cannot translate grammar rule " + format_q(t) + why);
         return;
       }
       t = deref(out);

@@ -301,6 +301,9 @@ struct Stream {
   uint32_t col = 0;
   bool open = true;
   bool binary = false;
+  std::string mode;          // read, write or append ("" for the standard streams)
+  uint64_t chars_out = 0;    // output: characters and bytes written (stream positions)
+  uint64_t bytes_out = 0;
 };
 
 struct Limits2 {
@@ -423,6 +426,9 @@ class Machine {
   void load_clause(Cell term, const std::string& file, SourcePos pos, Diagnostics& diags,
                    std::vector<StoredTerm>& initialization);
   void add_clause_term(Cell term, bool front);
+  /// use_module/ensure_loaded of a library, module/2, table/1, initialization/2.
+  bool compat_directive(Cell goal, const Location& loc, Diagnostics& diags,
+                        std::vector<StoredTerm>& initialization);
 
   // --- local clauses
   std::unordered_map<uint32_t, std::vector<Clause*>> local_clauses;
@@ -445,6 +451,12 @@ class Machine {
   std::string consult_dir;  // directory of the file being consulted
   std::vector<Cell> scratch;  // reusable by builtins (not across calls that can re-enter)
   uint64_t default_heap_cap = 0;
+  std::unordered_map<uint32_t, uint32_t> char_conversions;  // char_conversion/2 table
+
+  // --- where an uncaught error arose (for messages naming the user predicate)
+  /// "p/1 (file.pl:3)" for the user clause running when the last uncaught error was
+  /// raised, or "" when it arose outside any user clause.
+  std::string error_where;
 
 
  private:
@@ -518,8 +530,12 @@ void register_arith_builtins(std::vector<BuiltinDef>& t);
 void register_atom_builtins(std::vector<BuiltinDef>& t);
 void register_db_builtins(std::vector<BuiltinDef>& t);
 void register_io_builtins(std::vector<BuiltinDef>& t);
+void register_stream_builtins(std::vector<BuiltinDef>& t);   // builtins_streams.cpp
+void register_compat_builtins(std::vector<BuiltinDef>& t);   // builtins_compat.cpp
 /// The system library written in Prolog (lists, bagof/setof, ...).
 std::string_view system_library_text();
+/// The compatibility library (SWI-style predicates: ordsets, pairs, writeln, ...).
+std::string_view compat_library_text();
 
 /// Iterates a proper or partial list: calls f(element) for each element; returns the tail.
 template <typename F>
