@@ -18,6 +18,10 @@ namespace fs = std::filesystem;
 namespace {
 
 bool read_file(const std::string& path, std::string& text, Diagnostics& diags) {
+  if (fs::is_directory(path)) {
+    diags.error(Location{path, 0, 0}, "is a folder, not a file (name the .pl or .json files in it)");
+    return false;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     diags.error(Location{path, 0, 0}, fs::exists(path) ? "cannot read file" : "no such file");

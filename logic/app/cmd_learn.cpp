@@ -43,7 +43,26 @@ bool write_atomically(const std::string& path, const std::string& text) {
   return !ec;
 }
 
+// Inputs are files or Aleph stems; a folder is neither. Names the folder and, when it holds
+// an onlooker clause set, suggests it.
+bool check_inputs(const std::vector<std::string>& inputs) {
+  bool ok = true;
+  for (const std::string& in : inputs) {
+    if (!std::filesystem::is_directory(in)) continue;
+    ok = false;
+    std::string msg = in + ": error: is a folder, not an input file";
+    std::filesystem::path json = std::filesystem::path(in) / "clauses.json";
+    if (std::filesystem::exists(json)) msg += " (did you mean " + json.lexically_normal().string() + "?)";
+    std::cerr << msg << "\n";
+  }
+  return ok;
+}
+
 int run_learn(const LearnArgs& a) {
+  if (!check_inputs(a.inputs)) {
+    std::cerr << "ilp learn: nothing learned\n";
+    return 1;
+  }
   LearnRequest req;
   req.inputs = a.inputs;
   req.overrides = a.sets;
@@ -91,7 +110,8 @@ void register_learn_commands(CLI::App& app) {
       "  ilp learn kb/peg.pl --set i=2 --set nodes=2000 --trace\n"
       "See `ilp settings` for every setting, its domain and its default.");
   learn->add_option("inputs", args->inputs, "input files or Aleph stems")->required();
-  learn->add_option("-s,--set", args->sets, "override a setting, NAME=VALUE (repeatable)");
+  learn->add_option("-s,--set", args->sets, "override a setting, NAME=VALUE (repeatable)")
+      ->allow_extra_args(false);
   learn->add_option("-o,--output", args->output, "write the theory here (atomically) instead of stdout");
   learn->add_flag("--json", args->json, "print the theory as JSON");
   learn->add_flag("--trace", args->trace, "show bottom clauses and the search on stderr");

@@ -1,6 +1,7 @@
 // `ilp run`: consult Prolog files and run a goal (or an interactive top level).
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -103,7 +104,9 @@ void register_run_command(CLI::App& app) {
       "Exit code: 0 if every goal succeeded, 1 if one failed or raised, 2 if a file had\n"
       "errors; halt(N) exits with N.");
   cmd->add_option("files", opts->files, "Prolog source files (.pl) to consult, in order");
-  cmd->add_option("-g,--goal", opts->goals, "goal to run after loading (repeatable)");
+  // One goal per -g (repeat -g for more), so `ilp run -g main prog.pl` consults prog.pl.
+  cmd->add_option("-g,--goal", opts->goals, "goal to run after loading (repeatable)")
+      ->allow_extra_args(false);
   cmd->add_flag("-a,--all", opts->all, "print every solution, not just the first");
   cmd->add_flag("-q,--quiet", opts->quiet, "do not print bindings or false.");
   cmd->add_option("--inferences", opts->inferences, "stop a goal after this many calls (0: no limit)");
@@ -114,6 +117,11 @@ void register_run_command(CLI::App& app) {
     Engine engine;
     int status = 0;
     for (const std::string& f : opts->files) {
+      if (std::filesystem::is_directory(f)) {
+        std::cerr << f << ": error: is a folder, not a Prolog file\n";
+        status = 2;
+        continue;
+      }
       Diagnostics diags;
       bool ok = engine.consult_file(f, diags);
       diags.print(std::cerr);

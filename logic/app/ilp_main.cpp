@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "output.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -16,6 +17,14 @@ int main(int argc, char** argv) {
   register_check_convert_commands(app);
   register_learn_commands(app);
   register_builtins_command(app);
-  CLI11_PARSE(app, argc, argv);
-  return 0;
+  install_output_buffer();
+  int rc = 0;
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    std::cout.flush();
+    rc = app.exit(e);
+  }
+  finish_output_buffer();
+  return rc;
 }

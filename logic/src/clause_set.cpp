@@ -642,12 +642,20 @@ struct Path {
   const Path* parent = nullptr;
   const char* key = nullptr;  // object key, or nullptr for an array index
   size_t index = 0;
+  static constexpr size_t kShownSteps = 8;  // at each end of a long path
   std::string str() const {  // iterative: paths can be thousands of steps long
     std::vector<const Path*> steps;
     for (const Path* p = this; p; p = p->parent) steps.push_back(p);
     std::string s;
     for (size_t i = steps.size(); i-- > 0;) {
       const Path* p = steps[i];
+      // A deep path prints its first and last steps only.
+      size_t from_start = steps.size() - 1 - i;
+      if (steps.size() > 2 * kShownSteps + 1 && from_start == kShownSteps) {
+        s += "...(" + std::to_string(steps.size() - 2 * kShownSteps) + " more steps)...";
+        i = kShownSteps;
+        continue;
+      }
       if (p->key) {
         if (!s.empty()) s += '.';
         s += p->key;

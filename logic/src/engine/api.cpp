@@ -76,6 +76,7 @@ std::string EngineImpl::error_text() const {
   Cell* mark = m->top();
   Cell b = m->load(m->error_ball());
   std::string s = describe_error(*m, b);
+  if (!m->error_where.empty()) s += ", called from " + m->error_where;
   m->h_ = mark;
   return s;
 }

@@ -93,8 +93,31 @@ bool Machine::compat_directive(Cell goal, const Location& loc, Diagnostics& diag
   return false;
 }
 
-/// A sentence describing an error term, for diagnostics and the CLI.
+namespace {
+std::string describe_formal(Machine& m, Cell ball);
+}  // namespace
+
+/// A sentence describing an error term, for diagnostics and the CLI; names the builtin
+/// that raised it when the error's context says so.
 std::string describe_error(Machine& m, Cell ball) {
+  std::string s = describe_formal(m, ball);
+  Cell b = deref(ball);
+  if (is_functor(b, functors::error2)) {
+    Cell ctx = deref(arg_of(b, 2));
+    if (is_compound(ctx) && compound_arity(ctx) == 2 &&
+        atom_name(functor_name(compound_functor(ctx))) == "context") {
+      Cell pi = deref(arg_of(ctx, 1));
+      if (is_functor(pi, functors::slash2) && is_atom(deref(arg_of(pi, 1))))
+        s += " in " + m.format_q(deref(arg_of(pi, 1))) + "/" + m.format_q(arg_of(pi, 2));
+      else if (!is_var(pi))
+        s += " in " + m.format_q(pi);
+    }
+  }
+  return s;
+}
+
+namespace {
+std::string describe_formal(Machine& m, Cell ball) {
   Cell b = deref(ball);
   if (is_functor(b, functors::error2)) {
     Cell formal = deref(arg_of(b, 1));
@@ -127,9 +150,14 @@ std::string describe_error(Machine& m, Cell ball) {
   }
   return "unhandled exception: " + m.format_q(b);
 }
+}  // namespace
 
-void Machine::add_clause_term(Cell term, bool front) {
+void Machine::add_clause_term(Cell term, bool front, const std::string* file, uint32_t line) {
   auto c = compile_clause(*this, term, false);
+  if (file) {
+    c->file = intern(*file);
+    c->line = line;
+  }
   Functor f = ProgramImpl::functor_of_head(c.get());
   Predicate* p = prog_->lookup(f);
   if (p && p->system && !prog_->loading_system) {
@@ -158,7 +186,8 @@ void Machine::load_clause(Cell term, const std::string& file, SourcePos pos, Dia
       diags.warning(loc, "directive failed: " + format_q(goal));
     } else if (o == Outcome::Error) {
       Cell ball = load(error_ball_);
-      diags.error(loc, "directive " + format_q(goal) + " raised: " + describe_error(*this, ball));
+      std::string where = error_where.empty() ? "" : ", called from " + error_where;
+      diags.error(loc, "directive " + format_q(goal) + " raised: " + describe_error(*this, ball) + where);
     }
     return;
   }
@@ -174,7 +203,7 @@ void Machine::load_clause(Cell term, const std::string& file, SourcePos pos, Dia
       }
       t = deref(out);
     }
-    add_clause_term(t, false);
+    add_clause_term(t, false, &file, pos.line);
   } catch (PrologThrow& e) {
     diags.error(loc, describe_error(*this, e.ball));
   }

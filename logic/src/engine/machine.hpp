@@ -62,6 +62,8 @@ struct Clause {
   uint64_t id = 0;
   Predicate* pred = nullptr;
   bool local = false;          // engine-local (candidate) clause
+  Atom file{};                 // source file and line when consulted (line 0: unknown)
+  uint32_t line = 0;
   bool erased() const { return died != UINT64_MAX; }
   bool visible(uint64_t gen) const { return born <= gen && gen < died; }
 };
@@ -425,7 +427,8 @@ class Machine {
   /// Handles one read clause: directive or clause to add.
   void load_clause(Cell term, const std::string& file, SourcePos pos, Diagnostics& diags,
                    std::vector<StoredTerm>& initialization);
-  void add_clause_term(Cell term, bool front);
+  void add_clause_term(Cell term, bool front, const std::string* file = nullptr,
+                       uint32_t line = 0);
   /// use_module/ensure_loaded of a library, module/2, table/1, initialization/2.
   bool compat_directive(Cell goal, const Location& loc, Diagnostics& diags,
                         std::vector<StoredTerm>& initialization);
@@ -457,6 +460,15 @@ class Machine {
   /// "p/1 (file.pl:3)" for the user clause running when the last uncaught error was
   /// raised, or "" when it arose outside any user clause.
   std::string error_where;
+  /// Binds an unbound Context of error(Formal, Context) to context(Name/Arity, _) for the
+  /// builtin that raised it.
+  void fill_error_context(const BuiltinDef* b, Cell ball);
+  /// Remembers the user clause in which a ball is being thrown (cheap; see error_where).
+  void note_throw_site();
+  std::string throw_site_text() const;
+  const Clause* last_owner_ = nullptr;  // owner and continuation of the last call
+  uint32_t last_next_ = 0;
+  const Clause* throw_clause_ = nullptr;
 
 
  private:

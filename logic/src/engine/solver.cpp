@@ -368,10 +368,12 @@ bool Machine::backtrack() {
 bool Machine::handle_throw(Cell ball) {
   StoredTerm saved;
   store(ball, saved);
+  note_throw_site();
   for (;;) {
     ChoicePoint& cp = cps_.back();
     if (cp.kind == CpKind::Barrier) {
       restore(cp);
+      error_where = throw_site_text();
       error_ball_ = std::move(saved);
       return false;
     }
@@ -587,6 +589,8 @@ void Machine::check_callable_body(Cell goal) {
 bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next, uint32_t cut_b,
                         uint32_t depth) {
   if (++inferences_ >= next_check_) check_limits();
+  last_owner_ = owner;  // for error messages: where a raised error arose
+  last_next_ = next;
   const Run& run = runs_.back();
   if (run.limits.max_depth && depth >= run.limits.max_depth) resource_error("depth");
 
@@ -682,7 +686,12 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
 bool Machine::call_builtin(const BuiltinDef* b, Cell* args, uint32_t arity, uint32_t next,
                            uint32_t /*depth*/) {
   if (b->det) {
-    if (!b->det(*this, args)) return false;
+    try {
+      if (!b->det(*this, args)) return false;
+    } catch (PrologThrow& e) {
+      fill_error_context(b, e.ball);
+      throw;
+    }
     cont_ = next;
     return true;
   }
@@ -694,7 +703,13 @@ bool Machine::call_builtin(const BuiltinDef* b, Cell* args, uint32_t arity, uint
   cp.arity = arity;
   args_stack_.insert(args_stack_.end(), args, args + arity);
   uint64_t state = 0;
-  int r = b->nondet(*this, args_stack_.data() + cps_.back().args_base, state);
+  int r;
+  try {
+    r = b->nondet(*this, args_stack_.data() + cps_.back().args_base, state);
+  } catch (PrologThrow& e) {
+    fill_error_context(b, e.ball);
+    throw;
+  }
   if (r == kFail) {
     restore(cps_.back());
     cut_to(static_cast<uint32_t>(cps_.size() - 1));
