@@ -77,7 +77,7 @@ int xdigit_weight(uint32_t c) {
 bool has_type(uint32_t c, CT t, int64_t& out) {
   switch (t) {
     case CT::Alnum: return c_letter(c) || c_digit(c);
-    case CT::Alpha: return c_letter(c) || c_digit(c) || c == '_';  // as SWI: csym
+    case CT::Alpha: return c_letter(c);
     case CT::Csym: return c_letter(c) || c_digit(c) || c == '_';
     case CT::Csymf: return c_letter(c) || c == '_';
     case CT::Ascii: return c < 128;

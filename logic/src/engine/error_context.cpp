@@ -29,8 +29,12 @@ void Machine::note_throw_site() {
     throw_clause_ = last_owner_;
     return;
   }
-  // Raised in a library predicate or a called goal: the nearest user clause on the
-  // continuation.
+  // Raised in a library predicate or a called goal: the user clause that last called a
+  // goal (the one that called into the library), else the nearest one on the continuation.
+  if (last_user_) {
+    throw_clause_ = last_user_;
+    return;
+  }
   uint32_t steps = 0;
   for (uint32_t i = last_next_; i && i < frames_.size() && steps < kMaxWalk; i = frames_[i].next, ++steps) {
     const Frame& f = frames_[i];

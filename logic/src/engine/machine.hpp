@@ -468,6 +468,7 @@ class Machine {
   std::string throw_site_text() const;
   const Clause* last_owner_ = nullptr;  // owner and continuation of the last call
   uint32_t last_next_ = 0;
+  const Clause* last_user_ = nullptr;   // user clause of the last goal called from one
   const Clause* throw_clause_ = nullptr;
 
 

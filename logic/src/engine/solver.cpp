@@ -156,6 +156,7 @@ void Machine::start(Cell goal, const Limits& limits) {
   heap_end_ = heap_base_ + cap;
   r.start_inferences = inferences_;
   next_check_ = inferences_ + 1;
+  if (runs_.empty()) last_user_ = nullptr;
   push_cp(CpKind::Barrier, 0);
   r.barrier = static_cast<uint32_t>(cps_.size() - 1);
   r.done_frame = push_frame(0, nullptr, nullptr, 0, 0, 0, FrameKind::Done);
@@ -591,6 +592,7 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
   if (++inferences_ >= next_check_) check_limits();
   last_owner_ = owner;  // for error messages: where a raised error arose
   last_next_ = next;
+  if (owner && !(owner->pred && owner->pred->system)) last_user_ = owner;
   const Run& run = runs_.back();
   if (run.limits.max_depth && depth >= run.limits.max_depth) resource_error("depth");
 

@@ -1,0 +1,1 @@
+% `ilp run FOLDER`: an error naming the folder; the goal still runs, exit code 2.
