@@ -208,6 +208,7 @@ bool bi_name(Machine& m, Cell* a) {
   }
   Cell l = deref(a[1]);
   if (is_var(l)) m.instantiation_error();
+  if (l == kNil) return m.unify(x, make_atom(intern("")));  // the empty code list
   std::string text = text_of(m, l, "list");
   // A list that reads as a number gives the number (as SWI and DEC-10 Prolog do).
   if (!text.empty()) {
