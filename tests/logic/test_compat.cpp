@@ -234,6 +234,18 @@ TEST_CASE("compat: library(ordsets) and library(pairs)") {
   CHECK(first(e, "pairs_keys_values(P, [a, b], [1, 2])", "P") == "[a-1,b-2]");
 }
 
+TEST_CASE("compat: SWI string predicates work on text, giving atoms") {
+  Engine e;
+  CHECK(first(e, "string_concat(\"ab\", cd, X)", "X") == "abcd");
+  CHECK(first(e, "string_length(\"abc\", N)", "N") == "3");
+  CHECK(first(e, "string_codes(S, [104, 105])", "S") == "hi");
+  CHECK(first(e, "string_chars(hi, C)", "C") == "[h,i]");
+  CHECK(first(e, "number_string(N, \"42\")", "N") == "42");
+  CHECK(first(e, "sub_string(hello, 1, 3, _, S)", "S") == "ell");
+  CHECK(first(e, "string_lower('AbC', S)", "S") == "abc");
+  CHECK(all(e, "string_concat(P, Q, ab), X = P+Q", "X") == "''+ab,a+b,ab+''");
+}
+
 TEST_CASE("compat: a user file may define names the compatibility library provides") {
   Engine e;
   load(e, "name(X, Y) :- Y = my(X).\nwriteln(_).\nis_set(yes).\n");

@@ -32,6 +32,7 @@ writeln(S, X) :- write(S, X), nl(S).
 put(C) :- put_code(C).
 put(S, C) :- put_code(S, C).
 print_message(silent, _) :- !.
+print_message(Kind, format(F, A)) :- !, format(user_error, '~w: ', [Kind]), format(user_error, F, A), nl(user_error).
 print_message(Kind, Msg) :- format(user_error, '~w: ~q~n', [Kind, Msg]).
 with_output_to(Sink, Goal) :-
     '$output_sink'(Sink),
@@ -93,6 +94,33 @@ random_member(X, L) :- length(L, N), N > 0, I is random(N), nth0(I, L, X).
 random_select(X, L, R) :- length(L, N), N > 0, I is random(N), nth0(I, L, X), '$del_nth0'(I, L, R).
 '$del_nth0'(0, [_|T], T) :- !.
 '$del_nth0'(I, [H|T], [H|R]) :- I1 is I - 1, '$del_nth0'(I1, T, R).
+
+% --- SWI-Prolog strings: there is no string type here, so a string is an atom (results)
+% or any text (arguments: atom, number, code or char list)
+string(_) :- fail.
+'$text_atom'(T, A) :- atom(T), !, A = T.
+'$text_atom'(T, A) :- number(T), !, atom_number(A, T).
+'$text_atom'(T, A) :- atom_codes(A, T).
+string_concat(A, B, C) :- (var(A) ; var(B)), !, '$text_atom'(C, C1), atom_concat(A, B, C1).
+string_concat(A, B, C) :- '$text_atom'(A, A1), '$text_atom'(B, B1), atom_concat(A1, B1, C).
+string_to_atom(S, A) :- var(S), !, atom_codes(A, S).
+string_to_atom(S, A) :- '$text_atom'(S, A).
+string_codes(S, C) :- var(S), !, atom_codes(S, C).
+string_codes(S, C) :- '$text_atom'(S, A), atom_codes(A, C).
+string_chars(S, C) :- var(S), !, atom_chars(S, C).
+string_chars(S, C) :- '$text_atom'(S, A), atom_chars(A, C).
+string_code(I, S, C) :- '$text_atom'(S, A), sub_atom(A, I0, 1, _, Ch), I is I0 + 1, char_code(Ch, C).
+string_length(S, N) :- '$text_atom'(S, A), atom_length(A, N).
+string_lower(S, L) :- '$text_atom'(S, A), downcase_atom(A, L).
+string_upper(S, U) :- '$text_atom'(S, A), upcase_atom(A, U).
+number_string(N, S) :- var(N), !, '$text_atom'(S, A), atom_number(A, N).
+number_string(N, S) :- atom_number(S, N).
+atom_string(A, S) :- var(A), !, '$text_atom'(S, A).
+atom_string(A, S) :- '$text_atom'(A, S).
+term_string(T, S) :- var(T), !, '$text_atom'(S, A), term_to_atom(T, A).
+term_string(T, S) :- term_to_atom(T, S).
+sub_string(S, B, L, A, Sub) :- '$text_atom'(S, S1), sub_atom(S1, B, L, A, Sub).
+text_concat(A, B, C) :- string_concat(A, B, C).
 
 % --- library(pairs)
 transpose_pairs(Pairs, Transposed) :- '$flip_pairs'(Pairs, Flipped), keysort(Flipped, Transposed).
