@@ -317,7 +317,8 @@ bool bi_atom_to_term(Machine& m, Cell* a) {
   Diagnostics diags;
   ReaderFlags flags;
   flags.double_quotes = m.prog().flags.double_quotes;
-  Reader reader(text + " .", "atom_to_term", m.prog().ops, flags);
+  std::string source = text + " .";  // the reader keeps a view of it
+  Reader reader(source, "atom_to_term", m.prog().ops, flags);
   ReadTerm rt;
   ReadStatus st = reader.next(arena, rt, diags);
   if (st == ReadStatus::Error || diags.has_errors())
