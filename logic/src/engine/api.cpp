@@ -23,6 +23,7 @@ Program::Program() : impl_(std::make_unique<ProgramImpl>()) {
   impl_->register_machine(&m);
   impl_->loading_system = true;
   m.consult_text(system_library_text(), "<system>", diags);
+  m.consult_text(compat_library_text(), "<system>", diags);
   impl_->loading_system = false;
   impl_->unregister_machine(&m);
   if (diags.has_errors()) {
@@ -91,6 +92,7 @@ std::string EngineImpl::error_text() const {
   Cell* mark = m->top();
   Cell b = m->load(m->error_ball());
   std::string s = describe_error(*m, b);
+  if (!m->error_where.empty()) s += ", called from " + m->error_where;
   m->h_ = mark;
   return s;
 }

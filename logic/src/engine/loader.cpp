@@ -25,10 +25,99 @@ std::string source_line(std::string_view text, uint32_t line) {
   return std::string(text.substr(start, end == std::string_view::npos ? text.size() - start : end - start));
 }
 
+// Libraries whose predicates the engine provides (system and compatibility libraries):
+// loading one of them is a no-op.
+bool provided_library(std::string_view name) {
+  static const char* known[] = {"lists",  "apply",  "apply_macros", "between", "ordsets",
+                                "pairs",  "aggregate", "error",     "debug",   "random",
+                                "listing", "statistics", "system",  "sort",    "occurs",
+                                "terms"};
+  for (const char* k : known)
+    if (name == k) return true;
+  return false;
+}
+
+std::string library_name(Machine& m, Cell spec) {
+  Cell s = deref(spec);
+  if (is_atom(s)) return std::string(atom_name(atom_of(s)));
+  return m.format_q(s);
+}
+
 }  // namespace
 
-/// A sentence describing an error term, for diagnostics and the CLI.
+/// Directives for the module system and SWI-Prolog's libraries, which this engine does
+/// not have as such: accepted (with a warning when something is not provided) so that
+/// background files written for SWI-Prolog load. Returns true when `goal` was handled.
+bool Machine::compat_directive(Cell goal, const Location& loc, Diagnostics& diags,
+                               std::vector<StoredTerm>& initialization) {
+  Cell g = deref(goal);
+  if (!is_compound(g)) return false;
+  std::string_view name = atom_name(functor_name(compound_functor(g)));
+  uint32_t n = compound_arity(g);
+  Cell a1 = deref(arg_of(g, 1));
+  if (((name == "use_module" && (n == 1 || n == 2)) || (name == "ensure_loaded" && n == 1)) &&
+      is_functor(a1, intern_functor(intern("library"), 1))) {
+    std::string lib = library_name(*this, arg_of(a1, 1));
+    if (!provided_library(lib))
+      diags.warning(loc, "library(" + lib + ") is not provided by this engine: directive " +
+                             format_q(g) + " ignored; its predicates stay undefined");
+    return true;
+  }
+  if (name == "module" && n == 2) {
+    diags.warning(loc, "modules are not supported: module " + format_q(a1) +
+                           " is loaded into the one namespace");
+    return true;
+  }
+  if (name == "table" && n == 1) {
+    diags.warning(loc, "tabling is not supported: " + format_q(g) + " ignored");
+    return true;
+  }
+  if (name == "initialization" && n == 2) {
+    Cell when = deref(arg_of(g, 2));
+    if (is_atom(when) && atom_name(atom_of(when)) == "now") {
+      Outcome o = run_nested(a1, Limits{});
+      if (o == Outcome::Failure) diags.warning(loc, "initialization goal failed: " + format_q(a1));
+      if (o == Outcome::Error)
+        diags.error(loc, "initialization goal " + format_q(a1) + " raised: " +
+                             describe_error(*this, load(error_ball_)));
+      return true;
+    }
+    initialization.emplace_back();
+    // initialization(G, main): run G after loading, then halt (1 when G fails or raises).
+    Cell run = is_atom(when) && atom_name(atom_of(when)) == "main"
+                   ? make_compound("$initialization_main", {a1})
+                   : a1;
+    store(run, initialization.back());
+    return true;
+  }
+  return false;
+}
+
+namespace {
+std::string describe_formal(Machine& m, Cell ball);
+}  // namespace
+
+/// A sentence describing an error term, for diagnostics and the CLI; names the builtin
+/// that raised it when the error's context says so.
 std::string describe_error(Machine& m, Cell ball) {
+  std::string s = describe_formal(m, ball);
+  Cell b = deref(ball);
+  if (is_functor(b, functors::error2)) {
+    Cell ctx = deref(arg_of(b, 2));
+    if (is_compound(ctx) && compound_arity(ctx) == 2 &&
+        atom_name(functor_name(compound_functor(ctx))) == "context") {
+      Cell pi = deref(arg_of(ctx, 1));
+      if (is_functor(pi, functors::slash2) && is_atom(deref(arg_of(pi, 1))))
+        s += " in " + m.format_q(deref(arg_of(pi, 1))) + "/" + m.format_q(arg_of(pi, 2));
+      else if (!is_var(pi))
+        s += " in " + m.format_q(pi);
+    }
+  }
+  return s;
+}
+
+namespace {
+std::string describe_formal(Machine& m, Cell ball) {
   Cell b = deref(ball);
   if (is_functor(b, functors::error2)) {
     Cell formal = deref(arg_of(b, 1));
@@ -61,9 +150,14 @@ std::string describe_error(Machine& m, Cell ball) {
   }
   return "unhandled exception: " + m.format_q(b);
 }
+}  // namespace
 
-void Machine::add_clause_term(Cell term, bool front) {
+void Machine::add_clause_term(Cell term, bool front, const std::string* file, uint32_t line) {
   auto c = compile_clause(*this, term, false);
+  if (file) {
+    c->file = intern(*file);
+    c->line = line;
+  }
   Functor f = ProgramImpl::functor_of_head(c.get());
   Predicate* p = prog_->lookup(f);
   if (p && p->system && !prog_->loading_system) {
@@ -81,6 +175,7 @@ void Machine::load_clause(Cell term, const std::string& file, SourcePos pos, Dia
   Location loc{file, pos.line, pos.col};
   if (is_functor(t, functors::neck1) || is_functor(t, functors::query1)) {
     Cell goal = deref(arg_of(t, 1));
+    if (compat_directive(goal, loc, diags, initialization)) return;
     if (is_compound(goal) && atom_name(functor_name(compound_functor(goal))) == "initialization") {
       initialization.emplace_back();
       store(arg_of(goal, 1), initialization.back());
@@ -91,7 +186,8 @@ void Machine::load_clause(Cell term, const std::string& file, SourcePos pos, Dia
       diags.warning(loc, "directive failed: " + format_q(goal));
     } else if (o == Outcome::Error) {
       Cell ball = load(error_ball_);
-      diags.error(loc, "directive " + format_q(goal) + " raised: " + describe_error(*this, ball));
+      std::string where = error_where.empty() ? "" : ", called from " + error_where;
+      diags.error(loc, "directive " + format_q(goal) + " raised: " + describe_error(*this, ball) + where);
     }
     return;
   }
@@ -99,13 +195,15 @@ void Machine::load_clause(Cell term, const std::string& file, SourcePos pos, Dia
     if (is_functor(t, functors::dcg2)) {
       Cell out = new_var();
       Cell goal = make_compound("$dcg_rule", {t, out});
-      if (run_nested(goal, Limits{}) != Outcome::Success) {
-        diags.error(loc, "cannot translate grammar rule " + format_q(t));
+      Outcome o = run_nested(goal, Limits{});
+      if (o != Outcome::Success) {
+        std::string why = o == Outcome::Error ? ": " + describe_error(*this, load(error_ball_)) : "";
+        diags.error(loc, "cannot translate grammar rule " + format_q(t) + why);
         return;
       }
       t = deref(out);
     }
-    add_clause_term(t, false);
+    add_clause_term(t, false, &file, pos.line);
   } catch (PrologThrow& e) {
     diags.error(loc, describe_error(*this, e.ball));
   }

@@ -66,6 +66,8 @@ struct Clause {
   int64_t pos = 0;             // position in its predicate's ClauseStore
   Predicate* pred = nullptr;
   bool local = false;          // engine-local (candidate) clause
+  Atom file{};                 // source file and line when consulted (line 0: unknown)
+  uint32_t line = 0;
   bool erased() const { return died != UINT64_MAX; }
   bool visible(uint64_t gen) const { return born <= gen && gen < died; }
 };
@@ -432,6 +434,9 @@ struct Stream {
   uint32_t col = 0;
   bool open = true;
   bool binary = false;
+  std::string mode;          // read, write or append ("" for the standard streams)
+  uint64_t chars_out = 0;    // output: characters and bytes written (stream positions)
+  uint64_t bytes_out = 0;
 };
 
 struct Limits2 {
@@ -574,7 +579,11 @@ class Machine {
   /// Handles one read clause: directive or clause to add.
   void load_clause(Cell term, const std::string& file, SourcePos pos, Diagnostics& diags,
                    std::vector<StoredTerm>& initialization);
-  void add_clause_term(Cell term, bool front);
+  void add_clause_term(Cell term, bool front, const std::string* file = nullptr,
+                       uint32_t line = 0);
+  /// use_module/ensure_loaded of a library, module/2, table/1, initialization/2.
+  bool compat_directive(Cell goal, const Location& loc, Diagnostics& diags,
+                        std::vector<StoredTerm>& initialization);
 
   // --- local clauses
   std::unordered_map<uint32_t, std::vector<Clause*>> local_clauses;
@@ -597,6 +606,22 @@ class Machine {
   std::string consult_dir;  // directory of the file being consulted
   std::vector<Cell> scratch;  // reusable by builtins (not across calls that can re-enter)
   uint64_t default_heap_cap = 0;
+  std::unordered_map<uint32_t, uint32_t> char_conversions;  // char_conversion/2 table
+
+  // --- where an uncaught error arose (for messages naming the user predicate)
+  /// "p/1 (file.pl:3)" for the user clause running when the last uncaught error was
+  /// raised, or "" when it arose outside any user clause.
+  std::string error_where;
+  /// Binds an unbound Context of error(Formal, Context) to context(Name/Arity, _) for the
+  /// builtin that raised it.
+  void fill_error_context(const BuiltinDef* b, Cell ball);
+  /// Remembers the user clause in which a ball is being thrown (cheap; see error_where).
+  void note_throw_site();
+  std::string throw_site_text() const;
+  const Clause* last_owner_ = nullptr;  // owner and continuation of the last call
+  uint32_t last_next_ = 0;
+  const Clause* last_user_ = nullptr;   // user clause of the last goal called from one
+  const Clause* throw_clause_ = nullptr;
 
   // --- garbage collection (gc.cpp)
   struct GcConfig {
@@ -706,8 +731,12 @@ void register_arith_builtins(std::vector<BuiltinDef>& t);
 void register_atom_builtins(std::vector<BuiltinDef>& t);
 void register_db_builtins(std::vector<BuiltinDef>& t);
 void register_io_builtins(std::vector<BuiltinDef>& t);
+void register_stream_builtins(std::vector<BuiltinDef>& t);   // builtins_streams.cpp
+void register_compat_builtins(std::vector<BuiltinDef>& t);   // builtins_compat.cpp
 /// The system library written in Prolog (lists, bagof/setof, ...).
 std::string_view system_library_text();
+/// The compatibility library (SWI-style predicates: ordsets, pairs, writeln, ...).
+std::string_view compat_library_text();
 
 /// Iterates a proper or partial list: calls f(element) for each element; returns the tail.
 /// A cyclic list ([a|L] with L the list itself) stops where a list cell comes back (Brent's
