@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "onlooker/logic/engine.hpp"
+#include "swi_suite.hpp"
 
 using namespace onlooker::logic;
 
@@ -244,6 +245,30 @@ std::string fixed(double v, int digits) {
 
 std::string mlips(double lips) { return fixed(lips / 1e6, 1) + " M"; }
 
+#ifndef ONLOOKER_BENCH_ILP
+#define ONLOOKER_BENCH_ILP "ilp"
+#endif
+
+// The options of the SWI-Prolog suite run (bench_prolog --swi-bench DIR, swi_suite.cpp).
+void add_swi_suite_options(CLI::App& app, onlooker::bench::SwiSuiteOptions& s) {
+  s.ilp = ONLOOKER_BENCH_ILP;
+  app.add_option("--swi-bench", s.dir,
+                 "run SWI-Prolog's benchmark suite from this checkout of "
+                 "github:SWI-Prolog/bench (or its programs/ folder) instead, each program "
+                 "in a child process of `ilp run` and of swipl; CPU time and peak memory");
+  app.add_option("--factor", s.factor, "--swi-bench: scale the suite's iteration counts")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--ilp", s.ilp, "--swi-bench: our engine's `ilp` program");
+  app.add_option("--timeout", s.timeout, "--swi-bench: wall seconds per child process")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--budget", s.budget,
+                 "--swi-bench: CPU seconds of timed runs per program on our engine; a program "
+                 "whose first run says it would take longer runs fewer iterations, on both systems")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--swi-only", s.only, "--swi-bench: run just these programs (repeatable)")
+      ->check(CLI::IsMember(onlooker::bench::swi_suite_programs()));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -261,7 +286,9 @@ int main(int argc, char** argv) {
       "SWI's by statistics(globalused).\n"
       "Example:\n"
       "  bench_prolog --seconds 2\n"
-      "  bench_prolog --only nrev --no-swipl     just our LIPS");
+      "  bench_prolog --only nrev --no-swipl     just our LIPS\n"
+      "  bench_prolog --swi-bench bench          SWI-Prolog's suite from a clone of\n"
+      "                                          github:SWI-Prolog/bench (docs/bench-prolog.md)");
   app.add_option("--programs", o.programs_dir, "folder of the benchmark .pl files");
   app.add_option("--swipl", o.swipl, "the SWI-Prolog executable");
   app.add_flag("--no-swipl", o.no_swipl, "run our engine only");
@@ -272,7 +299,16 @@ int main(int argc, char** argv) {
   app.add_option("--only", o.only, "run just these programs (repeatable)")
       ->check(CLI::IsMember({"nrev", "queens", "tak", "zebra", "crypt", "deriv"}));
   app.add_flag("--no-memory", o.no_memory, "skip the memory measurement");
+  onlooker::bench::SwiSuiteOptions swi;
+  add_swi_suite_options(app, swi);
   CLI11_PARSE(app, argc, argv);
+  if (!swi.dir.empty()) {
+    swi.programs_dir = o.programs_dir;
+    swi.swipl = o.swipl;
+    swi.no_swipl = o.no_swipl;
+    swi.repeat = o.repeat;
+    return onlooker::bench::run_swi_suite(swi);
+  }
 
   std::vector<std::string> names = {"nrev", "queens", "tak", "zebra", "crypt", "deriv"};
   if (!o.only.empty()) names = o.only;
