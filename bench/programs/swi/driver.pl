@@ -9,9 +9,9 @@
 % ob_bench(+Clock, +N, +Repeats, +Budget) checks that top/0 succeeds (timing that first
 % call), then times both loops Repeats times and prints
 %     ob_result(Iterations, TopSeconds, EmptySeconds)
-% the least CPU time of each loop. Iterations is N, or fewer when Budget > 0 and the first
-% call says that Repeats runs of N iterations would take more than Budget CPU seconds (the
-% harness then runs the other system with that count). Clock names the CPU clock: `cputime`
+% the least CPU time of each loop. Iterations is N, or fewer when Budget > 0 and Repeats
+% runs of N iterations would take more than Budget CPU seconds (the harness then runs the
+% other system with that count). Clock names the CPU clock: `cputime`
 % (the `cputime` arithmetic function) or `process_cputime` (SWI's statistics/2 key, user +
 % system time). If top/0 fails or raises, it prints ob_failed(Reason) and fails.
 
@@ -24,13 +24,34 @@ ob_bench(Clock, N0, Repeats, Budget) :-
     ;   writeq(ob_failed(Check)), nl, fail
     ),
     First is T1 - T0,
-    (   Budget > 0, First * N0 * Repeats > Budget
-    ->  N is max(1, floor(Budget / (First * Repeats)))
-    ;   N = N0
-    ),
+    ob_iterations(Clock, First, N0, Repeats, Budget, N),
     ob_best(Clock, top, N, Repeats, Top),
     ob_best(Clock, ob_nothing, N, Repeats, Empty),
     writeq(ob_result(N, Top, Empty)), nl.
+
+% ob_iterations(+Clock, +First, +N0, +Repeats, +Budget, -N): N0, or fewer iterations when
+% Repeats runs of N0 would take more than Budget seconds. The first call's time alone can
+% be far above a warm call's, so a slow-looking program is timed again over 1, 2, 4, ...
+% iterations until that takes 0.2 s or reaches N0.
+ob_iterations(_, First, N0, Repeats, Budget, N0) :-
+    ( Budget =< 0 ; First * N0 * Repeats =< Budget ), !.
+ob_iterations(Clock, _, N0, Repeats, Budget, N) :-
+    ob_probe(Clock, 1, N0, PerCall),
+    (   PerCall * N0 * Repeats =< Budget
+    ->  N = N0
+    ;   N is max(1, floor(Budget / (PerCall * Repeats)))
+    ).
+
+ob_probe(Clock, K, N0, PerCall) :-
+    ob_clock(Clock, T0),
+    ob_ntimes(top, K),
+    ob_clock(Clock, T1),
+    T is T1 - T0,
+    (   ( T >= 0.2 ; K >= N0 )
+    ->  PerCall is T / K
+    ;   K2 is 2 * K,
+        ob_probe(Clock, K2, N0, PerCall)
+    ).
 
 % ob_best(+Clock, +Goal, +N, +Repeats, -Least): the least CPU seconds of Repeats runs of the
 % N-times loop over Goal. findall/3 backtracks between the runs, so each starts afresh.
