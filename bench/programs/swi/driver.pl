@@ -1,11 +1,18 @@
 % Driver for SWI-Prolog's benchmark suite (github:SWI-Prolog/bench, programs/*.pl; not part
 % of this repository), loaded by `bench_prolog --swi-bench DIR` into our engine and into
 % swipl alike, beside one program of the suite. Each program defines top/0; this file runs
-% it N times the way the suite's run.pl does: a loop of N calls of \+ \+ top (every call's
-% bindings and terms are undone before the next), minus the same loop over a goal that does
-% nothing. Only standard builtins are used (and a CPU clock each system has), so the same
-% file runs on both systems.
+% it N times as the suite's run.pl does: N calls of \+ \+ top (every call's bindings and
+% terms are undone before the next), minus the same loop over a goal that does nothing.
+% Only standard builtins are used (and a CPU clock each system has), so the same file runs
+% on both systems.
 %
+% One difference from run.pl: the loop is failure-driven (between/3 ... fail) where run.pl
+% counts down N in a deterministic recursion. Both cost the same per iteration and the
+% empty loop is subtracted either way, but without a garbage collector (ours, today) the
+% countdown leaves each iteration's N - 1 and environment on the heap, so the peak memory
+% would be the driver's rather than the program's. The count program of the table shows
+% that cost of a deterministic loop on its own.
+
 % ob_bench(+Clock, +N, +Repeats, +Budget) checks that top/0 succeeds (timing that first
 % call), then times both loops Repeats times and prints
 %     ob_result(Iterations, TopSeconds, EmptySeconds)
@@ -17,7 +24,7 @@
 
 ob_bench(Clock, N0, Repeats, Budget) :-
     ob_clock(Clock, T0),
-    catch(( top -> Check = ok ; Check = failed ), Error, Check = raised(Error)),
+    findall(C, ob_check(C), [Check]),    % findall/3 undoes top's terms afterwards
     ob_clock(Clock, T1),
     (   Check == ok
     ->  true
@@ -28,6 +35,9 @@ ob_bench(Clock, N0, Repeats, Budget) :-
     ob_best(Clock, top, N, Repeats, Top),
     ob_best(Clock, ob_nothing, N, Repeats, Empty),
     writeq(ob_result(N, Top, Empty)), nl.
+
+ob_check(Check) :-
+    catch(( top -> Check = ok ; Check = failed ), Error, Check = raised(Error)).
 
 % ob_iterations(+Clock, +First, +N0, +Repeats, +Budget, -N): N0, or fewer iterations when
 % Repeats runs of N0 would take more than Budget seconds. The first call's time alone can
@@ -73,20 +83,12 @@ ob_clock(cputime, T) :-
 ob_clock(process_cputime, T) :-
     statistics(process_cputime, T).
 
-% The loop of run.pl: deterministic, each call of Goal in \+ \+.
-ob_ntimes(_, N) :-
-    N =:= 0, !.
+% The loop: N calls of Goal, each in \+ \+, failure-driven (see the head of this file).
 ob_ntimes(Goal, N) :-
-    ob_not_not(Goal), !,
-    N1 is N - 1,
-    ob_ntimes(Goal, N1).
-
-ob_not_not(Goal) :-
-    ob_not(Goal), !, fail.
-ob_not_not(_).
-
-ob_not(Goal) :-
-    call(Goal), !, fail.
-ob_not(_).
+    (   between(1, N, _),
+        \+ \+ call(Goal),
+        fail
+    ;   true
+    ).
 
 ob_nothing.
