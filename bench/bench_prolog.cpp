@@ -263,7 +263,8 @@ void add_swi_suite_options(CLI::App& app, onlooker::bench::SwiSuiteOptions& s) {
       ->check(CLI::PositiveNumber);
   app.add_option("--budget", s.budget,
                  "--swi-bench: CPU seconds of timed runs per program on our engine; a program "
-                 "whose first run says it would take longer runs fewer iterations, on both systems")
+                 "estimated (over a probe loop) to take longer runs fewer iterations, on both "
+                 "systems; 0: no limit")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--swi-only", s.only, "--swi-bench: run just these programs (repeatable)")
       ->check(CLI::IsMember(onlooker::bench::swi_suite_programs()));
