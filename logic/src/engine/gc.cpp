@@ -38,9 +38,12 @@ void Machine::maybe_collect() {
   collect();
 }
 
-void Machine::schedule_gc(size_t live) {
+void Machine::schedule_gc(size_t live, size_t scanned) {
   uint64_t growth = std::max<uint64_t>(gc_config.min_growth, 1);
-  if (gc_config.proportional) growth = std::max<uint64_t>(growth, live);
+  // Wait for as many new cells as are live (amortised marking: one cell per allocated
+  // one), for three times as many when the heap was mostly live (a growing structure).
+  if (gc_config.proportional)
+    growth = std::max<uint64_t>(growth, (scanned - live) * 4 < scanned ? 3 * live : live);
   size_t room = static_cast<size_t>(heap_end_ > h_ ? heap_end_ - h_ : 0);
   // Near the cap: collect once more just below it, as long as the room a collection
   // leaves is worth it (an eighth of the live cells at least, so that the cost of marking
@@ -235,7 +238,7 @@ void Machine::collect() {
 
   gc_stats.collections++;
   gc_stats.reclaimed_cells += n - dst;
-  schedule_gc(dst);
+  schedule_gc(dst, n);
 }
 
 }  // namespace onlooker::logic::engine

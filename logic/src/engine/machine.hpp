@@ -499,7 +499,7 @@ class Machine {
   void restore(const ChoicePoint& cp);
   void maybe_collect();
   void collect();
-  void schedule_gc(size_t live);
+  void schedule_gc(size_t live, size_t scanned);
 
   ProgramImpl* prog_;
   // heap region (reserved once; never moves)

@@ -164,7 +164,7 @@ void Machine::start(Cell goal, const Limits& limits) {
   heap_end_ = heap_base_ + cap;
   r.start_inferences = inferences_;
   next_check_ = inferences_ + 1;
-  if (runs_.empty()) schedule_gc(0);
+  if (runs_.empty()) schedule_gc(0, 0);
   push_cp(CpKind::Barrier, 0);
   r.barrier = static_cast<uint32_t>(cps_.size() - 1);
   r.done_frame = push_frame(0, nullptr, nullptr, 0, 0, 0, FrameKind::Done);
