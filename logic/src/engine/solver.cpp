@@ -155,7 +155,7 @@ void Machine::start(Cell goal, const Limits& limits) {
   r.start_inferences = inferences_;
   next_check_ = inferences_ + 1;
   if (runs_.empty()) {
-    schedule_gc(0);
+    schedule_gc(0, 0);
     last_user_ = nullptr;
   }
   push_cp(CpKind::Barrier, 0);
