@@ -204,23 +204,19 @@ bool bi_functor(Machine& m, Cell* a) {
   return m.unify(t, make_str(p));
 }
 
-int bi_arg(Machine& m, Cell* a, uint64_t& state) {
+// Deterministic: N must be bound (ISO; SWI enumerates), so no choicepoint is ever needed.
+bool bi_arg(Machine& m, Cell* a) {
   Cell n = deref(a[0]);
   Cell t = deref(a[1]);
   if (is_var(t)) m.instantiation_error();
   if (!is_compound(t)) m.type_error("compound", t);
-  uint32_t arity = compound_arity(t);
-  if (!is_var(n)) {
-    if (!is_int(n)) m.type_error("integer", n);
-    int64_t i;
-    m.get_integer(n, i);
-    if (i < 0) m.domain_error("not_less_than_zero", n);
-    if (i < 1 || i > arity) return kFail;
-    return m.unify(a[2], arg_of(t, static_cast<uint32_t>(i))) ? kLast : kFail;
-  }
-  (void)arity;
-  (void)state;
-  m.instantiation_error();  // ISO: N must be bound (SWI enumerates; ISO wins here)
+  if (is_var(n)) m.instantiation_error();
+  if (!is_int(n)) m.type_error("integer", n);
+  int64_t i;
+  m.get_integer(n, i);
+  if (i < 0) m.domain_error("not_less_than_zero", n);
+  if (i < 1 || i > compound_arity(t)) return false;
+  return m.unify(a[2], arg_of(t, static_cast<uint32_t>(i)));
 }
 
 bool bi_univ(Machine& m, Cell* a) {
@@ -469,7 +465,7 @@ void register_term_builtins(std::vector<BuiltinDef>& t) {
   det("compare", 3, bi_compare, "?atom, @term, @term", "Order is <, = or >.");
   det("=@=", 2, bi_variant, "@term, @term", "The terms are variants of each other.");
   det("functor", 3, bi_functor, "?term, ?atomic, ?integer", "Name and arity of a term, or a new term.");
-  nondet("arg", 3, bi_arg, "?integer, +compound, ?term", "The N-th argument of a compound term.");
+  det("arg", 3, bi_arg, "+integer, +compound, ?term", "The N-th argument of a compound term.");
   det("=..", 2, bi_univ, "?term, ?list", "Term to and from [Name|Args].");
   det("copy_term", 2, bi_copy_term, "+term, -term", "A copy with fresh variables.");
   det("term_variables", 2, bi_term_variables, "@term, -list", "Variables in depth-first order.");

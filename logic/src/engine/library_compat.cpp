@@ -227,6 +227,7 @@ encoding(_).
     ;   format(user_error, 'error: initialization goal failed: ~q~n', [G]), halt(1)
     ).
 meta_predicate(_).
+mode(_).  % DEC-10 mode declarations (`:- mode p(+, -).`) are hints: accepted, not checked
 module_transparent(_).
 style_check(_).
 license(_).
