@@ -13,6 +13,9 @@ namespace onlooker::logic::engine {
 /// The max_arity flag: compound terms up to this arity.
 inline constexpr int64_t kMaxArity = 1 << 20;
 
+/// Input stream `idx`, its text ready (user_input is read whole on first use).
+Stream& input_stream(Machine& m, int idx);
+
 // --- classification (argument already dereferenced)
 inline bool is_var(Cell c) { return tag_of(c) == kRef; }
 inline bool is_atom(Cell c) { return tag_of(c) == kAtm; }

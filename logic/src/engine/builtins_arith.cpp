@@ -354,15 +354,15 @@ Number eval(Machine& m, Cell t, int /*depth*/) {
     Cell t;     // 0: apply `f`
     Functor f;
   };
-  thread_local std::vector<Item> todo;
+  thread_local std::vector<Item> pending;
   thread_local std::vector<Number> vals;
-  todo.clear();
+  pending.clear();
   vals.clear();
-  todo.push_back({t, Functor{}});
+  pending.push_back({t, Functor{}});
   size_t steps = 0;
-  while (!todo.empty()) {
-    Item it = todo.back();
-    todo.pop_back();
+  while (!pending.empty()) {
+    Item it = pending.back();
+    pending.pop_back();
     if (it.t == 0) {
       uint32_t n = functor_arity(it.f);
       Atom name = functor_name(it.f);
@@ -388,18 +388,18 @@ Number eval(Machine& m, Cell t, int /*depth*/) {
     Functor f = compound_functor(x);
     uint32_t n = functor_arity(f);
     if (f == functors::dot2 && deref(arg_of(x, 2)) == kNil) {
-      todo.push_back({arg_of(x, 1), Functor{}});
+      pending.push_back({arg_of(x, 1), Functor{}});
       continue;
     }
     if (n == 1) {
-      todo.push_back({0, f});
-      todo.push_back({arg_of(x, 1), Functor{}});
+      pending.push_back({0, f});
+      pending.push_back({arg_of(x, 1), Functor{}});
       continue;
     }
     if (n == 2) {
-      todo.push_back({0, f});
-      todo.push_back({arg_of(x, 2), Functor{}});
-      todo.push_back({arg_of(x, 1), Functor{}});
+      pending.push_back({0, f});
+      pending.push_back({arg_of(x, 2), Functor{}});
+      pending.push_back({arg_of(x, 1), Functor{}});
       continue;
     }
     not_evaluable(m, functor_name(f), n);

@@ -66,8 +66,7 @@ void Machine::write_out(int stream, std::string_view text) {
   }
 }
 
-namespace {
-
+// user_input is read whole on first use; every input builtin reads a stream through this.
 Stream& input_stream(Machine& m, int idx) {
   Stream& st = *m.streams[idx];
   if (idx == 0 && !st.eof_seen && st.text.empty()) {
@@ -79,6 +78,8 @@ Stream& input_stream(Machine& m, int idx) {
   }
   return st;
 }
+
+namespace {
 
 // ---------------------------------------------------------------------------------------
 // write family

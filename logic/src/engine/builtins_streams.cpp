@@ -44,16 +44,6 @@ Cell stream_name(Machine& m, int idx) {
   return m.stream_term(idx);
 }
 
-Stream& input_text(Machine& m, int idx) {
-  Stream& st = *m.streams[idx];
-  if (idx == 0 && !st.eof_seen && st.text.empty()) {
-    std::ostringstream ss;
-    ss << std::cin.rdbuf();
-    st.text = ss.str();
-    st.eof_seen = true;
-  }
-  return st;
-}
 
 // Characters, line and column at a byte offset of an input stream's text.
 Cell input_position(Machine& m, const Stream& st) {
@@ -207,7 +197,7 @@ int output_of(Machine& m, Cell s, bool binary) {
 }
 
 int64_t next_byte(Machine& m, int idx, bool consume) {
-  Stream& st = input_text(m, idx);
+  Stream& st = input_stream(m, idx);
   if (st.offset >= st.text.size()) {
     if (st.past_eof && st.eof_action_error)
       m.permission_error("input", "past_end_of_stream", stream_name(m, idx));
