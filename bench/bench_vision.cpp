@@ -1,6 +1,7 @@
 // bench_vision: frames per second of `vision extract` over a recording (end to end:
 // reading, segmentation on N threads, tracking, states, board, clauses; output writing
-// excluded), plus the per-frame cost of reading and of segmenting alone, single-threaded.
+// excluded), plus the per-frame cost of reading (vision's reader and PCL's) and of
+// segmenting alone, single-threaded.
 // Usage: bench_vision RECORDING_DIR [--threads N] [--frames N]
 #include <chrono>
 #include <cstdio>
@@ -33,14 +34,17 @@ int main(int argc, char** argv) {
     const auto files = list_frames(dir);
     // Per-frame stages on the first frames, one thread.
     const size_t sample = std::min<size_t>(files.size(), 30);
-    double read_s = 0, seg_s = 0;
+    double read_s = 0, pcl_s = 0, seg_s = 0;
     size_t objects = 0;
     SegmentParams params;
     std::optional<Plane> prior;
     for (size_t i = 0; i < sample; ++i) {
+      const auto tp = clock_type::now();
+      (void)read_frame_pcl(files[i]);  // the reference reader, for comparison
       const auto t0 = clock_type::now();
       FrameRead r = read_frame(files[i]);
       const auto t1 = clock_type::now();
+      pcl_s += std::chrono::duration<double>(t0 - tp).count();
       if (!r.frame) continue;
       const Segmentation s = segment_frame(*r.frame, params, prior ? &*prior : nullptr);
       prior = s.plane;
@@ -49,8 +53,10 @@ int main(int argc, char** argv) {
       seg_s += std::chrono::duration<double>(t2 - t1).count();
       objects += s.objects.size();
     }
-    std::printf("per frame, 1 thread, first %zu frames: read %.1f ms, segment %.1f ms (%.1f objects)\n",
-                sample, 1000 * read_s / sample, 1000 * seg_s / sample, double(objects) / sample);
+    std::printf("per frame, 1 thread, first %zu frames: read %.2f ms (PCL's reader %.2f ms), segment %.2f ms "
+                "(%.1f objects)\n",
+                sample, 1000 * read_s / sample, 1000 * pcl_s / sample, 1000 * seg_s / sample,
+                double(objects) / sample);
     ExtractOptions opt;
     opt.threads = threads;
     if (frames > 0) opt.last_frame = frames;

@@ -48,3 +48,11 @@ foreach(spec ${TRUTH_CASES})
                    "${size} ${ropts}")
   set_tests_properties(vision.truth.${name} PROPERTIES LABELS vision TIMEOUT 300)
 endforeach()
+
+# The CLI on a rendered recording: -j 1/2/3 give byte-identical output; -o equal to, inside
+# or around the recording is refused even with --force; --force replaces only earlier output.
+add_test(NAME vision.cli.determinism_and_safety
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_checks.sh $<TARGET_FILE:games>
+                 $<TARGET_FILE:vision> ${CMAKE_CURRENT_BINARY_DIR}/work/cli_checks)
+set_tests_properties(vision.cli.determinism_and_safety PROPERTIES LABELS vision TIMEOUT 300
+                     FAIL_REGULAR_EXPRESSION "FAIL:")

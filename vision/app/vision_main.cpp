@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
       "Example: vision extract recordings/hanoi3 -o obs/hanoi3 --frames 0:600");
   ex->add_option("dir", dir, "folder of .pcd frames (names sort in frame order)")->required();
   ex->add_option("-o,--out", out_dir, "output folder (written whole or not at all)")->required();
-  ex->add_flag("--force", force, "replace a non-empty output folder");
+  ex->add_flag("--force", force, "replace an earlier output folder of vision extract (never the recording)");
   ex->add_option("--frames", frames, "A:B use frames A (inclusive) to B (exclusive) in name order");
   ex->add_flag("-q,--quiet", quiet, "no progress bar or summary");
   ex->add_flag("-v,--verbose", verbose, "print every track (colour, frames seen, resting, how far it moved)");
@@ -184,9 +184,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "vision: warning: %s\n", m.c_str());
     };
     if (trace) opt.trace = [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); };
-    check_output(out_dir, force);  // fail fast, before minutes of work
+    check_output(out_dir, force, dir);  // fail fast, before minutes of work
     const Extraction x = extract(dir, opt);
-    write_output(x, out_dir, force);
+    write_output(x, out_dir, force, dir);
     if (verbose)
       for (const auto& n : x.notes) std::fprintf(stderr, "%s\n", n.c_str());
     if (!quiet) {

@@ -1,9 +1,10 @@
-// The sequence pipeline: frames segmented in parallel (each worker keeps its own plane
-// prior), tracked in order, then semantic graphs, game states (still, resting runs of
+// The sequence pipeline: frames segmented in parallel (the plane prior passed on in frame
+// order, so any number of threads gives the same result), tracked in order, then semantic graphs, game states (still, resting runs of
 // frames after a change), board discovery, stacks per place, moves.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -27,8 +28,8 @@ bool boxes_overlap(const std::array<double, 4>& a, const std::array<double, 4>& 
 }
 
 struct FrameResult {
-  std::string read_error;    // unreadable: skipped
-  std::string fatal;         // no plane, too many objects: the run stops
+  std::string read_error;    // unreadable or unusable (no valid point, no plane): skipped
+  std::string fatal;         // too many objects: the run stops
   uint32_t width = 0, height = 0;
   Plane plane;
   std::vector<Object> objects;   // pieces (tracked), xyz dropped
@@ -110,7 +111,10 @@ SceneGraph scene_graph(const std::vector<Object>& objects, const std::vector<std
 
 Extraction extract(const std::string& dir, const ExtractOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::string> files = list_frames(dir);
+  std::vector<std::string> listing_notes;
+  std::vector<std::string> files = list_frames(dir, &listing_notes);
+  if (opt.warn)
+    for (const auto& note : listing_notes) opt.warn(note);
   const int total_files = static_cast<int>(files.size());
   const int a = std::max(0, opt.first_frame);
   const int b = opt.last_frame < 0 ? total_files : std::min(total_files, opt.last_frame);
@@ -121,27 +125,63 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
   files = std::vector<std::string>(files.begin() + a, files.begin() + b);
   const size_t n = files.size();
 
-  // 1. Per frame, in parallel.
+  // 1. Per frame, on `threads` workers. The one state carried from frame to frame, the
+  // table plane, is passed on in frame order: a worker reads and masks its frame in
+  // parallel, waits for the previous frame's plane, chooses its own (cheap while the prior
+  // holds) and passes it on, then segments in parallel. So the result is the same for any
+  // number of threads and any scheduling: frame i's plane comes from frame i-1's, exactly
+  // as on one thread.
   std::vector<FrameResult> results(n);
   std::atomic<size_t> next{0}, done{0};
   std::atomic<bool> stop{false};
-  std::mutex progress_mutex;
+  std::mutex progress_mutex, chain_mutex;
+  std::condition_variable chain_turn;
+  size_t chain_next = 0;          // the frame whose turn it is to choose its plane
+  std::optional<Plane> prior;     // the plane of the latest frame that had one
   auto worker = [&] {
-    std::optional<Plane> prior;
     for (;;) {
       if (stop) return;
       const size_t i = next++;
       if (i >= n) return;
       FrameResult& r = results[i];
       FrameRead fr = read_frame(files[i]);
+      std::vector<uint8_t> mask;
+      Segmentation base;
+      std::string unusable;
       if (!fr.frame) {
         r.read_error = fr.error;
       } else {
+        try {
+          base.valid_points = pass_through(*fr.frame, opt.segment, mask);
+        } catch (const UnusableFrame& e) {
+          unusable = e.what();
+        }
+      }
+      {
+        // This frame's turn in the plane chain.
+        std::unique_lock<std::mutex> lock(chain_mutex);
+        chain_turn.wait(lock, [&] { return chain_next == i || stop; });
+        if (stop) return;
+        if (fr.frame && unusable.empty()) {
+          std::optional<Plane> from = prior;
+          lock.unlock();  // nobody else may take the next turn before this one is done
+          try {
+            base.plane = table_plane(*fr.frame, mask, opt.segment, from ? &*from : nullptr, &base.plane_inliers);
+          } catch (const UnusableFrame& e) {
+            unusable = e.what();
+          }
+          lock.lock();
+          if (unusable.empty()) prior = base.plane;
+        }
+        chain_next = i + 1;
+      }
+      chain_turn.notify_all();
+      if (!unusable.empty()) r.read_error = unusable;
+      if (fr.frame && unusable.empty()) {
         r.width = fr.frame->width;
         r.height = fr.frame->height;
         try {
-          Segmentation seg = segment_frame(*fr.frame, opt.segment, prior ? &*prior : nullptr);
-          prior = seg.plane;
+          Segmentation seg = segment_on_plane(*fr.frame, opt.segment, mask, std::move(base));
           r.plane = seg.plane;
           // The board's top: what does not rise above it by a piece's height (its side
           // faces, a square's edge) is part of the board.
@@ -164,7 +204,11 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
           }
         } catch (const std::exception& e) {
           r.fatal = e.what();
-          stop = true;
+          {
+            std::lock_guard<std::mutex> lock(chain_mutex);
+            stop = true;
+          }
+          chain_turn.notify_all();
         }
       }
       const size_t d = ++done;
@@ -208,7 +252,8 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
     x.frame_names.push_back(name);
   }
   if (used.empty())
-    throw std::runtime_error(dir + ": none of the " + std::to_string(n) + " frames could be read");
+    throw std::runtime_error(dir + ": none of the " + std::to_string(n) + " frames could be used (" +
+                             x.skipped.front() + ")");
 
   // 3. Tracking.
   Tracker tracker(opt.track);

@@ -1,6 +1,8 @@
 // Reading and writing organized PCD frames with PCL's reader and writer; the only place
-// that sees pcl::PCLPointCloud2. Field layout is decoded here so that XYZRGB and XYZRGBA
-// files (packed float `rgb` or uint32 `rgba`) load alike.
+// that sees pcl::PCLPointCloud2. `vision` reads with its own reader (pcd_reader.cpp);
+// PCL's stays as read_frame_pcl, the reference the tests compare ours with. Field layout is
+// decoded here so that XYZRGB and XYZRGBA files (packed float `rgb` or uint32 `rgba`) load
+// alike.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -15,6 +17,7 @@
 #include <pcl/point_types.h>
 
 #include "onlooker/vision/frame.hpp"
+#include "pcd_internal.hpp"
 
 namespace onlooker::vision {
 namespace fs = std::filesystem;
@@ -88,17 +91,12 @@ std::string check_pcd_sizes(const std::string& path) {
 
 }  // namespace
 
-FrameRead read_frame(const std::string& path) {
+FrameRead read_frame_pcl(const std::string& path) {
   quiet_pcl();
   FrameRead out;
   const std::string name = fs::path(path).filename().string();
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
-    out.error = name + ": not a readable file";
-    return out;
-  }
-  if (fs::file_size(path, ec) == 0) {
-    out.error = name + ": empty file";
+  if (std::string bad = detail::frame_file_problem(path); !bad.empty()) {
+    out.error = name + ": " + bad;
     return out;
   }
   if (std::string bad = check_pcd_sizes(path); !bad.empty()) {
@@ -179,7 +177,9 @@ FrameRead read_frame(const std::string& path) {
   return out;
 }
 
-std::string write_frame(const Frame& frame, const std::string& path) {
+std::string write_frame(const Frame& frame, const std::string& path, const std::string& data) {
+  if (data != "ascii" && data != "binary" && data != "binary_compressed")
+    return path + ": unknown PCD data kind '" + data + "'";
   quiet_pcl();
   pcl::PointCloud<pcl::PointXYZRGB> cloud;
   cloud.width = frame.width;
@@ -198,27 +198,38 @@ std::string write_frame(const Frame& frame, const std::string& path) {
     p.b = frame.rgb[3 * i + 2];
   }
   try {
-    if (pcl::io::savePCDFileBinaryCompressed(path, cloud) != 0) return path + ": cannot write";
+    const int rc = data == "ascii"    ? pcl::io::savePCDFileASCII(path, cloud)
+                   : data == "binary" ? pcl::io::savePCDFileBinary(path, cloud)
+                                      : pcl::io::savePCDFileBinaryCompressed(path, cloud);
+    if (rc != 0) return path + ": cannot write";
   } catch (const std::exception& e) {
     return path + ": cannot write (" + e.what() + ")";
   }
   return {};
 }
 
-std::vector<std::string> list_frames(const std::string& dir) {
+std::vector<std::string> list_frames(const std::string& dir, std::vector<std::string>* notes) {
   std::error_code ec;
   if (!fs::exists(dir, ec)) throw std::runtime_error(dir + ": no such folder");
   if (!fs::is_directory(dir, ec)) throw std::runtime_error(dir + ": not a folder");
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
-    if (!e.is_regular_file()) continue;
     std::string ext = e.path().extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    if (ext == ".pcd") files.push_back(e.path().string());
+    std::error_code ec2;
+    if (ext == ".pcd") {
+      // Every *.pcd entry is a frame in name order; one that is not a file (a dangling
+      // link, a folder) is reported when read, like any other unreadable frame.
+      files.push_back(e.path().string());
+    } else if (notes && e.is_symlink(ec2) && !fs::exists(e.path(), ec2)) {
+      notes->push_back(e.path().filename().string() + ": dangling symbolic link to " +
+                       fs::read_symlink(e.path(), ec2).string() + " in " + dir + " (ignored: not a .pcd name)");
+    }
   }
   if (ec) throw std::runtime_error(dir + ": cannot list (" + ec.message() + ")");
   if (files.empty()) throw std::runtime_error(dir + ": no .pcd frames in this folder");
   std::sort(files.begin(), files.end());
+  if (notes) std::sort(notes->begin(), notes->end());
   return files;
 }
 

@@ -146,38 +146,78 @@ std::string states_json(const Extraction& x) {
   return j.dump(2) + "\n";
 }
 
-void check_output(const std::string& out_dir, bool force) {
+namespace {
+
+// The output folder as one clean path ("obs/" and "obs" alike).
+fs::path clean_out(const std::string& out_dir) {
   fs::path out = fs::path(out_dir).lexically_normal();
   if (out.filename().empty()) out = out.parent_path();
+  return out;
+}
+
+// Whether `inner` is `outer` or lies inside it (both absolute and canonical).
+bool within(const fs::path& inner, const fs::path& outer) {
+  auto i = inner.begin();
+  for (auto o = outer.begin(); o != outer.end(); ++o, ++i) {
+    if (o->empty()) continue;  // a trailing separator
+    if (i == inner.end() || *i != *o) return false;
+  }
+  return true;
+}
+
+// The path with every symbolic link and ".." resolved, as far as it exists.
+fs::path resolved(const fs::path& p) {
+  std::error_code ec;
+  fs::path r = fs::weakly_canonical(fs::absolute(p, ec), ec);
+  if (ec) r = fs::absolute(p, ec).lexically_normal();
+  if (r.filename().empty()) r = r.parent_path();
+  return r;
+}
+
+}  // namespace
+
+const char* const kOutputMarker = ".onlooker-vision-extract";
+
+void check_output(const std::string& out_dir, bool force, const std::string& input_dir) {
+  const fs::path out = clean_out(out_dir);
   const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
   std::error_code ec;
+  if (!input_dir.empty()) {
+    // Never write over, into or around the recording: --force would delete it.
+    const fs::path in = resolved(input_dir), o = resolved(out);
+    const char* how = nullptr;
+    if (within(o, in) && within(in, o)) how = "is the recording ";
+    else if (within(o, in)) how = "lies inside the recording ";
+    else if (within(in, o)) how = "contains the recording ";
+    if (how)
+      throw std::runtime_error("output folder " + out_dir + " " + how + input_dir +
+                               " (refused, also with --force: choose an output folder outside the recording)");
+  }
   if (!fs::is_directory(parent, ec))
     throw std::runtime_error(out_dir + ": the folder " + parent.string() + " does not exist");
   if (fs::exists(out, ec)) {
     if (!fs::is_directory(out, ec)) throw std::runtime_error(out_dir + ": exists and is not a folder");
-    if (!fs::is_empty(out, ec) && !force)
-      throw std::runtime_error(out_dir + ": exists and is not empty (use --force to replace it)");
+    if (!fs::is_empty(out, ec)) {
+      if (!force) throw std::runtime_error(out_dir + ": exists and is not empty (use --force to replace it)");
+      if (!fs::is_regular_file(out / kOutputMarker, ec))
+        throw std::runtime_error(out_dir + ": exists and was not written by vision extract (no " +
+                                 std::string(kOutputMarker) +
+                                 " file in it); --force only replaces earlier output, so remove it yourself");
+    }
   }
 }
 
-void write_output(const Extraction& x, const std::string& out_dir, bool force) {
-  check_output(out_dir, force);
-  fs::path out = fs::path(out_dir).lexically_normal();
-  if (out.filename().empty()) out = out.parent_path();
-  fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+void write_output(const Extraction& x, const std::string& out_dir, bool force, const std::string& input_dir) {
+  check_output(out_dir, force, input_dir);
+  const fs::path out = clean_out(out_dir);
+  const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
   std::error_code ec;
-  if (!fs::is_directory(parent, ec))
-    throw std::runtime_error(out_dir + ": the folder " + parent.string() + " does not exist");
-  if (fs::exists(out, ec)) {
-    if (!fs::is_directory(out, ec)) throw std::runtime_error(out_dir + ": exists and is not a folder");
-    if (!fs::is_empty(out, ec) && !force)
-      throw std::runtime_error(out_dir + ": exists and is not empty (use --force to replace it)");
-  }
   const std::string tag = std::to_string(::getpid());
   const fs::path tmp = parent / ("." + out.filename().string() + ".tmp-" + tag);
   fs::remove_all(tmp, ec);
   try {
     fs::create_directories(tmp / "graphs");
+    write_file(tmp / kOutputMarker, "written by vision extract: --force may replace this folder\n");
     write_file(tmp / "clauses.json", logic::clause_set_to_json(x.clauses));
     write_file(tmp / "clauses.pl", clauses_prolog_text(x.clauses));
     write_file(tmp / "states.json", states_json(x));
@@ -190,7 +230,12 @@ void write_output(const Extraction& x, const std::string& out_dir, bool force) {
     if (fs::exists(out)) {
       const fs::path old = parent / ("." + out.filename().string() + ".old-" + tag);
       fs::rename(out, old);
-      fs::rename(tmp, out);
+      try {
+        fs::rename(tmp, out);
+      } catch (...) {
+        fs::rename(old, out, ec);  // put the earlier output back
+        throw;
+      }
       fs::remove_all(old, ec);
     } else {
       fs::rename(tmp, out);

@@ -128,29 +128,35 @@ double min_distance(const Frame& f, const std::vector<int>& a, const std::vector
 
 }  // namespace
 
-Segmentation segment_frame(const Frame& frame, const SegmentParams& params, const Plane* prior) {
+size_t pass_through(const Frame& frame, const SegmentParams& params, std::vector<uint8_t>& mask) {
   const size_t n = frame.size();
   const float* xyz = frame.xyz.data();
-  Segmentation out;
-
-  // 1. Pass-through: finite points in the depth range and the manual box.
-  std::vector<uint8_t> mask(n, 0);
+  // Farther off the optical axis than this no camera sees: coordinates such as 1e30 are
+  // sensor garbage, not points.
+  const double lateral = 10 * params.max_depth;
+  mask.assign(n, 0);
+  size_t valid = 0;
   for (size_t i = 0; i < n; ++i) {
     const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) continue;
     if (z < params.min_depth || z > params.max_depth) continue;
+    if (std::abs(x) > lateral || std::abs(y) > lateral) continue;
     if (params.crop_x && (x < (*params.crop_x)[0] || x > (*params.crop_x)[1])) continue;
     if (params.crop_y && (y < (*params.crop_y)[0] || y > (*params.crop_y)[1])) continue;
     if (params.crop_z && (z < (*params.crop_z)[0] || z > (*params.crop_z)[1])) continue;
     mask[i] = 1;
-    ++out.valid_points;
+    ++valid;
   }
-  if (out.valid_points == 0)
-    throw std::runtime_error(frame.name + ": no valid points (all NaN or outside the depth range " +
-                             std::to_string(params.min_depth) + ".." +
-                             std::to_string(params.max_depth) + " m)");
+  if (valid == 0)
+    throw UnusableFrame(frame.name + ": no valid points (all NaN or outside the depth range " +
+                        std::to_string(params.min_depth) + ".." + std::to_string(params.max_depth) + " m)");
+  return valid;
+}
 
-  // 2. The table plane: keep the previous one while it still explains the table.
+Plane table_plane(const Frame& frame, const std::vector<uint8_t>& mask, const SegmentParams& params,
+                  const Plane* prior, size_t* inliers) {
+  const float* xyz = frame.xyz.data();
+  // Keep the previous plane while it still explains the table.
   const int stride = std::max(1, params.plane_stride);
   auto sample_fit = [&](const Plane& p) {
     size_t total = 0, in = 0;
@@ -164,20 +170,39 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
       }
     return std::pair<size_t, size_t>{in, total};
   };
+  size_t found = 0;
   std::optional<Plane> plane;
   if (prior) {
     auto [in, total] = sample_fit(*prior);
     if (total > 0 && in >= (params.min_plane_fraction + 0.1) * total) {
       plane = *prior;
-      out.plane_inliers = in;
+      found = in;
     }
   }
-  if (!plane) plane = fit_plane(frame, mask, params, &out.plane_inliers);
+  if (!plane) plane = fit_plane(frame, mask, params, &found);
   if (!plane)
-    throw std::runtime_error(frame.name + ": no plane found (RANSAC found no plane holding " +
-                             std::to_string(static_cast<int>(params.min_plane_fraction * 100)) +
-                             "% of the points; is the table in view? see --plane-distance)");
-  out.plane = *plane;
+    throw UnusableFrame(frame.name + ": no plane found (RANSAC found no plane holding " +
+                        std::to_string(static_cast<int>(params.min_plane_fraction * 100)) +
+                        "% of the points; is the table in view? see --plane-distance)");
+  if (inliers) *inliers = found;
+  return *plane;
+}
+
+Segmentation segment_frame(const Frame& frame, const SegmentParams& params, const Plane* prior) {
+  std::vector<uint8_t> mask;
+  Segmentation base;
+  base.valid_points = pass_through(frame, params, mask);
+  base.plane = table_plane(frame, mask, params, prior, &base.plane_inliers);
+  return segment_on_plane(frame, params, mask, std::move(base));
+}
+
+Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, const std::vector<uint8_t>& mask,
+                              Segmentation base) {
+  const size_t n = frame.size();
+  const float* xyz = frame.xyz.data();
+  Segmentation out = std::move(base);
+  const int stride = std::max(1, params.plane_stride);
+  const Plane* plane = &out.plane;
   const Vec3 nrm = plane->normal;
 
   Vec3 u, v;

@@ -30,17 +30,24 @@ struct FrameRead {
   std::string error;  // "frame_000012.pcd: ..." when frame is empty
 };
 
-/// Reads an organized XYZRGB or XYZRGBA .pcd file (ascii, binary or binary_compressed).
-/// Errors (unreadable, truncated, no x/y/z or no colour field, unorganized) are returned,
-/// never thrown.
+/// Reads an organized XYZRGB or XYZRGBA .pcd file (ascii, binary or binary_compressed) with
+/// vision's own reader. Errors (unreadable, truncated, corrupt, no x/y/z or no colour field,
+/// unorganized) are returned, never thrown.
 FrameRead read_frame(const std::string& path);
 
-/// Writes a frame as a binary_compressed organized XYZRGB .pcd (tests and fixtures).
-/// Returns an error message, empty on success.
-std::string write_frame(const Frame& frame, const std::string& path);
+/// The same with PCL's reader (pcl::PCDReader): the reference read_frame is tested against.
+FrameRead read_frame_pcl(const std::string& path);
 
-/// The .pcd files of `dir` in name order. Throws std::runtime_error naming the folder when
-/// it is missing, not a folder, or holds no .pcd file; other files are ignored.
-std::vector<std::string> list_frames(const std::string& dir);
+/// Writes a frame as an organized XYZRGB .pcd with PCL's writer (tests and fixtures);
+/// `data` is "binary_compressed", "binary" or "ascii". Returns an error message, empty on
+/// success.
+std::string write_frame(const Frame& frame, const std::string& path,
+                        const std::string& data = "binary_compressed");
+
+/// The *.pcd entries of `dir` in name order: files, and also entries that are not (a
+/// dangling symbolic link, a folder), which read_frame then reports. Throws
+/// std::runtime_error naming the folder when it is missing, not a folder, or holds no .pcd
+/// entry; other files are ignored, but a dangling link among them is noted in `notes`.
+std::vector<std::string> list_frames(const std::string& dir, std::vector<std::string>* notes = nullptr);
 
 }  // namespace onlooker::vision

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -93,11 +94,31 @@ void plane_axes(const Plane& plane, Vec3& u, Vec3& v);
 /// `b`'s point list is appended when both still have theirs.
 void merge_objects(Object& a, const Object& b, const Plane& plane);
 
-/// Segments one frame. Throws std::runtime_error naming the frame when no plane is found
-/// or there are more than params.max_objects objects. `prior` is the previous frame's plane,
+/// A frame that cannot be used (no valid point, no table plane): `vision extract` skips it
+/// with this message (an error with --strict), unlike errors that stop the run.
+struct UnusableFrame : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Segments one frame: pass_through, table_plane, segment_on_plane. Throws UnusableFrame
+/// naming the frame when no point is valid or no plane is found, std::runtime_error when
+/// there are more than params.max_objects objects. `prior` is the previous frame's plane,
 /// tried first (a static camera sees the same table); RANSAC runs when it no longer fits.
 Segmentation segment_frame(const Frame& frame, const SegmentParams& params,
                            const Plane* prior = nullptr);
+
+/// Step 1: the pass-through mask (finite points in the depth range and the manual box;
+/// coordinates beyond 10 x --max-depth off the axis are garbage). Returns the number of
+/// valid points; throws UnusableFrame when there is none.
+size_t pass_through(const Frame& frame, const SegmentParams& params, std::vector<uint8_t>& mask);
+/// Step 2: the table plane, `prior` kept while it still holds the table, else RANSAC.
+/// Pure given its inputs (RANSAC's seed is fixed). Throws UnusableFrame when there is none.
+Plane table_plane(const Frame& frame, const std::vector<uint8_t>& mask, const SegmentParams& params,
+                  const Plane* prior, size_t* inliers = nullptr);
+/// Steps 3 on: everything else, on the plane in `base` (its valid_points and plane_inliers
+/// are passed through).
+Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, const std::vector<uint8_t>& mask,
+                              Segmentation base);
 
 /// Finds the dominant plane with PCL's RANSAC on every `stride`-th pixel (those with finite
 /// xyz inside the crop mask). Returns nothing when PCL finds no plane or too few inliers.

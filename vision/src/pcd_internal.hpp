@@ -1,0 +1,19 @@
+// Internal to vision/: what both PCD readers (ours in pcd_reader.cpp, PCL's in
+// frame_io.cpp) share, and the LZF decoder of binary_compressed data.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace onlooker::vision::detail {
+
+/// Why `path` cannot be a frame before its bytes are looked at ("dangling symbolic link to
+/// X", "a folder, not a frame", "empty file", ...), or "" when it is a non-empty file.
+std::string frame_file_problem(const std::string& path);
+
+/// Decodes LZF data in[0, size) into exactly n bytes at out. Returns false on malformed
+/// input (a match reaching before the start, a run past either end) or any other length.
+bool lzf_decode(const uint8_t* in, size_t size, uint8_t* out, size_t n);
+
+}  // namespace onlooker::vision::detail
