@@ -2,7 +2,8 @@
 // reading, segmentation on N threads, tracking, states, board, clauses; output writing
 // excluded), plus the per-frame cost of reading (vision's reader and PCL's) and of
 // segmenting alone, single-threaded.
-// Usage: bench_vision RECORDING_DIR [--threads N] [--frames N]
+// Usage: bench_vision RECORDING_DIR [--threads N] [--frames N] [--pcl 1] (--pcl 1: also time
+// PCL's reader on the sample frames, for comparison).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -15,16 +16,17 @@ using clock_type = std::chrono::steady_clock;
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_vision RECORDING_DIR [--threads N] [--frames N]\n"
+    std::fprintf(stderr, "usage: bench_vision RECORDING_DIR [--threads N] [--frames N] [--pcl 1]\n"
                          "  e.g. games render hanoi --disks 3 --out /tmp/h3 && bench_vision /tmp/h3\n");
     return 2;
   }
   const std::string dir = argv[1];
-  int threads = 2, frames = -1;
+  int threads = 2, frames = -1, pcl = 0;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--threads") threads = std::atoi(argv[i + 1]);
     else if (flag == "--frames") frames = std::atoi(argv[i + 1]);
+    else if (flag == "--pcl") pcl = std::atoi(argv[i + 1]);
     else {
       std::fprintf(stderr, "bench_vision: unknown flag %s\n", argv[i]);
       return 2;
@@ -40,7 +42,7 @@ int main(int argc, char** argv) {
     std::optional<Plane> prior;
     for (size_t i = 0; i < sample; ++i) {
       const auto tp = clock_type::now();
-      (void)read_frame_pcl(files[i]);  // the reference reader, for comparison
+      if (pcl) (void)read_frame_pcl(files[i]);  // the reference reader, for comparison
       const auto t0 = clock_type::now();
       FrameRead r = read_frame(files[i]);
       const auto t1 = clock_type::now();
@@ -53,10 +55,9 @@ int main(int argc, char** argv) {
       seg_s += std::chrono::duration<double>(t2 - t1).count();
       objects += s.objects.size();
     }
-    std::printf("per frame, 1 thread, first %zu frames: read %.2f ms (PCL's reader %.2f ms), segment %.2f ms "
-                "(%.1f objects)\n",
-                sample, 1000 * read_s / sample, 1000 * pcl_s / sample, 1000 * seg_s / sample,
-                double(objects) / sample);
+    std::printf("per frame, 1 thread, first %zu frames: read %.2f ms, segment %.2f ms (%.1f objects)\n", sample,
+                1000 * read_s / sample, 1000 * seg_s / sample, double(objects) / sample);
+    if (pcl) std::printf("  PCL's reader on the same frames: %.2f ms\n", 1000 * pcl_s / sample);
     ExtractOptions opt;
     opt.threads = threads;
     if (frames > 0) opt.last_frame = frames;

@@ -1,5 +1,7 @@
 # vision/: PCD sequences to observations. PCL is confined to two sources (frame_io.cpp,
-# plane.cpp) because its headers compile slowly; OctoMap keys only in track.cpp.
+# plane.cpp) because its headers compile slowly; OctoMap keys only in track.cpp. Frames are
+# read by vision's own reader (pcd_reader.cpp); PCL's reader and writer (frame_io.cpp) serve
+# the tests and benchmarks.
 find_package(PCL 1.13 REQUIRED COMPONENTS common io filters segmentation search kdtree
              sample_consensus features octree)
 find_package(octomap REQUIRED)
@@ -21,3 +23,8 @@ target_link_libraries(onlooker_vision
 file(GLOB ONLOOKER_VISION_APP CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(vision ${ONLOOKER_VISION_APP})
 target_link_libraries(vision PRIVATE onlooker_vision CLI11::CLI11 onlooker_warnings)
+# The CLI uses nothing of PCL's I/O library, which loads some 60 shared libraries (VTK, Qt):
+# leaving out the unused ones saves a fifth of a second at every start.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
+  target_link_options(vision PRIVATE "LINKER:--as-needed")
+endif()

@@ -139,20 +139,22 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
   size_t chain_next = 0;          // the frame whose turn it is to choose its plane
   std::optional<Plane> prior;     // the plane of the latest frame that had one
   auto worker = [&] {
+    Frame frame;                 // reused: one allocation per worker, not per frame
+    std::vector<uint8_t> mask;
     for (;;) {
       if (stop) return;
       const size_t i = next++;
       if (i >= n) return;
       FrameResult& r = results[i];
-      FrameRead fr = read_frame(files[i]);
-      std::vector<uint8_t> mask;
+      const std::string read_error = read_frame_into(files[i], frame);
+      const bool readable = read_error.empty();
       Segmentation base;
       std::string unusable;
-      if (!fr.frame) {
-        r.read_error = fr.error;
+      if (!readable) {
+        r.read_error = read_error;
       } else {
         try {
-          base.valid_points = pass_through(*fr.frame, opt.segment, mask);
+          base.valid_points = pass_through(frame, opt.segment, mask);
         } catch (const UnusableFrame& e) {
           unusable = e.what();
         }
@@ -162,11 +164,11 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
         std::unique_lock<std::mutex> lock(chain_mutex);
         chain_turn.wait(lock, [&] { return chain_next == i || stop; });
         if (stop) return;
-        if (fr.frame && unusable.empty()) {
+        if (readable && unusable.empty()) {
           std::optional<Plane> from = prior;
           lock.unlock();  // nobody else may take the next turn before this one is done
           try {
-            base.plane = table_plane(*fr.frame, mask, opt.segment, from ? &*from : nullptr, &base.plane_inliers);
+            base.plane = table_plane(frame, mask, opt.segment, from ? &*from : nullptr, &base.plane_inliers);
           } catch (const UnusableFrame& e) {
             unusable = e.what();
           }
@@ -177,11 +179,11 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
       }
       chain_turn.notify_all();
       if (!unusable.empty()) r.read_error = unusable;
-      if (fr.frame && unusable.empty()) {
-        r.width = fr.frame->width;
-        r.height = fr.frame->height;
+      if (readable && unusable.empty()) {
+        r.width = frame.width;
+        r.height = frame.height;
         try {
-          Segmentation seg = segment_on_plane(*fr.frame, opt.segment, mask, std::move(base));
+          Segmentation seg = segment_on_plane(frame, opt.segment, mask, std::move(base));
           r.plane = seg.plane;
           // The board's top: what does not rise above it by a piece's height (its side
           // faces, a square's edge) is part of the board.

@@ -208,29 +208,4 @@ std::string write_frame(const Frame& frame, const std::string& path, const std::
   return {};
 }
 
-std::vector<std::string> list_frames(const std::string& dir, std::vector<std::string>* notes) {
-  std::error_code ec;
-  if (!fs::exists(dir, ec)) throw std::runtime_error(dir + ": no such folder");
-  if (!fs::is_directory(dir, ec)) throw std::runtime_error(dir + ": not a folder");
-  std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    std::string ext = e.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    std::error_code ec2;
-    if (ext == ".pcd") {
-      // Every *.pcd entry is a frame in name order; one that is not a file (a dangling
-      // link, a folder) is reported when read, like any other unreadable frame.
-      files.push_back(e.path().string());
-    } else if (notes && e.is_symlink(ec2) && !fs::exists(e.path(), ec2)) {
-      notes->push_back(e.path().filename().string() + ": dangling symbolic link to " +
-                       fs::read_symlink(e.path(), ec2).string() + " in " + dir + " (ignored: not a .pcd name)");
-    }
-  }
-  if (ec) throw std::runtime_error(dir + ": cannot list (" + ec.message() + ")");
-  if (files.empty()) throw std::runtime_error(dir + ": no .pcd frames in this folder");
-  std::sort(files.begin(), files.end());
-  if (notes) std::sort(notes->begin(), notes->end());
-  return files;
-}
-
 }  // namespace onlooker::vision

@@ -2,7 +2,8 @@
 // binary_compressed data (uint32 compressed size, uint32 raw size, LZF-compressed fields one
 // after another: all x, all y, ...). Organized XYZRGB(A) clouds go straight into a Frame;
 // every size is checked against the file before it is trusted. PCL's reader (frame_io.cpp,
-// read_frame_pcl) reads the same files alike; tests compare both.
+// read_frame_pcl) reads the same files alike; tests compare both. Listing a recording is
+// here too, so that `vision` itself needs nothing of PCL's I/O library.
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <stdexcept>
 #include <string_view>
 #include <vector>
 
@@ -40,7 +42,11 @@ bool lzf_decode(const uint8_t* in, size_t size, uint8_t* out, size_t n) {
     if (ctrl < 32) {  // a run of ctrl + 1 literal bytes
       const size_t run = ctrl + 1;
       if (run > size - ip || run > n - op) return false;
-      std::memcpy(out + op, in + ip, run);
+      if (size - ip >= 32 && n - op >= 32) {
+        std::memcpy(out + op, in + ip, 32);  // fixed size: two vector moves, the excess rewritten later
+      } else {
+        std::memcpy(out + op, in + ip, run);
+      }
       ip += run;
       op += run;
       continue;
@@ -58,10 +64,14 @@ bool lzf_decode(const uint8_t* in, size_t size, uint8_t* out, size_t n) {
     if (off > op || len > n - op) return false;
     uint8_t* dst = out + op;
     const uint8_t* src = dst - off;
-    if (off >= len) {
-      std::memcpy(dst, src, len);
+    if (off >= 16 && n - op >= len + 16) {
+      // 16 bytes at a time, past the end by up to 15 (rewritten later): each chunk's source
+      // lies at least 16 bytes back, so it is already written.
+      for (size_t k = 0; k < len; k += 16) std::memcpy(dst + k, src + k, 16);
+    } else if (off >= 8 && n - op >= len + 8) {
+      for (size_t k = 0; k < len; k += 8) std::memcpy(dst + k, src + k, 8);
     } else {
-      for (size_t k = 0; k < len; ++k) dst[k] = src[k];  // overlapping: a repeated pattern
+      for (size_t k = 0; k < len; ++k) dst[k] = src[k];  // near the end, or a short repeated pattern
     }
     op += len;
   }
@@ -235,11 +245,15 @@ bool ascii_value(const char*& p, const char* end, const Field& f, uint8_t* out) 
 
 FrameRead read_frame(const std::string& path) {
   FrameRead out;
+  Frame f;
+  out.error = read_frame_into(path, f);
+  if (out.error.empty()) out.frame = std::move(f);
+  return out;
+}
+
+std::string read_frame_into(const std::string& path, Frame& f) {
   const std::string name = fs::path(path).filename().string();
-  auto fail = [&](const std::string& why) {
-    out.error = name + ": " + why;
-    return out;
-  };
+  auto fail = [&](const std::string& why) { return name + ": " + why; };
   if (std::string bad = detail::frame_file_problem(path); !bad.empty()) return fail(bad);
   thread_local std::vector<uint8_t> buf, raw;  // reused: frames of a recording are alike
   if (std::string bad = slurp(path, buf); !bad.empty()) return fail(bad);
@@ -296,7 +310,6 @@ FrameRead read_frame(const std::string& path) {
   if (h.height <= 1)
     return fail("cloud is unorganized (height " + std::to_string(h.height) +
                 "); an organized cloud (width x height image) is needed");
-  Frame f;
   f.name = name;
   f.width = static_cast<uint32_t>(h.width);
   f.height = static_cast<uint32_t>(h.height);
@@ -334,8 +347,32 @@ FrameRead read_frame(const std::string& path) {
       rgb[3 * i + 2] = static_cast<uint8_t>(packed);
     }
   }
-  out.frame = std::move(f);
-  return out;
+  return {};
+}
+
+std::vector<std::string> list_frames(const std::string& dir, std::vector<std::string>* notes) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) throw std::runtime_error(dir + ": no such folder");
+  if (!fs::is_directory(dir, ec)) throw std::runtime_error(dir + ": not a folder");
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    std::string ext = e.path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::error_code ec2;
+    if (ext == ".pcd") {
+      // Every *.pcd entry is a frame in name order; one that is not a file (a dangling
+      // link, a folder) is reported when read, like any other unreadable frame.
+      files.push_back(e.path().string());
+    } else if (notes && e.is_symlink(ec2) && !fs::exists(e.path(), ec2)) {
+      notes->push_back(e.path().filename().string() + ": dangling symbolic link to " +
+                       fs::read_symlink(e.path(), ec2).string() + " in " + dir + " (ignored: not a .pcd name)");
+    }
+  }
+  if (ec) throw std::runtime_error(dir + ": cannot list (" + ec.message() + ")");
+  if (files.empty()) throw std::runtime_error(dir + ": no .pcd frames in this folder");
+  std::sort(files.begin(), files.end());
+  if (notes) std::sort(notes->begin(), notes->end());
+  return files;
 }
 
 }  // namespace onlooker::vision

@@ -134,18 +134,22 @@ size_t pass_through(const Frame& frame, const SegmentParams& params, std::vector
   // Farther off the optical axis than this no camera sees: coordinates such as 1e30 are
   // sensor garbage, not points.
   const double lateral = 10 * params.max_depth;
-  mask.assign(n, 0);
+  mask.resize(n);
   size_t valid = 0;
+  // Without a manual box, branch-free: every comparison with NaN or infinity is false, so
+  // the range tests also drop non-finite coordinates.
+  const double z0 = params.min_depth, z1 = params.max_depth;
+  const bool box = params.crop_x || params.crop_y || params.crop_z;
   for (size_t i = 0; i < n; ++i) {
-    const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
-    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) continue;
-    if (z < params.min_depth || z > params.max_depth) continue;
-    if (std::abs(x) > lateral || std::abs(y) > lateral) continue;
-    if (params.crop_x && (x < (*params.crop_x)[0] || x > (*params.crop_x)[1])) continue;
-    if (params.crop_y && (y < (*params.crop_y)[0] || y > (*params.crop_y)[1])) continue;
-    if (params.crop_z && (z < (*params.crop_z)[0] || z > (*params.crop_z)[1])) continue;
-    mask[i] = 1;
-    ++valid;
+    const double x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
+    bool ok = (z >= z0) & (z <= z1) & (std::abs(x) <= lateral) & (std::abs(y) <= lateral);
+    if (box && ok) {
+      if (params.crop_x && (x < (*params.crop_x)[0] || x > (*params.crop_x)[1])) ok = false;
+      if (params.crop_y && (y < (*params.crop_y)[0] || y > (*params.crop_y)[1])) ok = false;
+      if (params.crop_z && (z < (*params.crop_z)[0] || z > (*params.crop_z)[1])) ok = false;
+    }
+    mask[i] = ok;
+    valid += ok;
   }
   if (valid == 0)
     throw UnusableFrame(frame.name + ": no valid points (all NaN or outside the depth range " +
@@ -232,9 +236,19 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
     out.footprint = {fu0, fu1, fv0, fv1};
   }
 
-  // 4. Colour class of every point above the table (-1: none).
+  // 4. Colour class of every point above the table (-1: none). `above` lists those pixels
+  // in row-major order: every later pass over the image visits only them. Per-pixel arrays
+  // that are read only at those pixels (heights, component of a pixel, union-find parents)
+  // are scratch kept by the thread and never cleared: a 640x480 frame would otherwise clear
+  // megabytes it never reads.
   std::vector<int8_t> cls(n, -1);
-  std::vector<float> heights(n, 0.f);
+  thread_local std::vector<float> heights_scratch;
+  thread_local std::vector<int> comp_index_scratch, parent_scratch, comp_of_scratch;
+  for (auto* v : {&comp_index_scratch, &parent_scratch, &comp_of_scratch})
+    if (v->size() < n) v->resize(n);
+  if (heights_scratch.size() < n) heights_scratch.resize(n);
+  float* heights = heights_scratch.data();
+  std::vector<int> above;
   for (size_t i = 0; i < n; ++i) {
     if (!mask[i]) continue;
     const float* p = &xyz[3 * i];
@@ -243,6 +257,7 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
     const auto hsv = rgb_to_hsv(frame.rgb[3 * i], frame.rgb[3 * i + 1], frame.rgb[3 * i + 2]);
     cls[i] = static_cast<int8_t>(colour_class(hsv[0], hsv[1], hsv[2], params));
     heights[i] = static_cast<float>(h);
+    above.push_back(static_cast<int>(i));
   }
 
   // 5. Connected components per colour: grid neighbours (and neighbours two pixels away,
@@ -251,29 +266,36 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
   const float tol2 = static_cast<float>(params.cluster_tolerance * params.cluster_tolerance);
   const int W = static_cast<int>(frame.width), H = static_cast<int>(frame.height);
   std::vector<uint8_t> layer(n, 0);
-  std::vector<int> comp_index(n, -1);  // component of every pixel, -1: none
+  int* comp_index = comp_index_scratch.data();  // component of every pixel of `above`
   std::vector<Component> comps;
   auto find_components = [&] {
-    UnionFind uf(n);
+    // Union-find over the pixels of `above` (the others are never joined), the root of a
+    // set its smallest pixel.
+    int* parent = parent_scratch.data();
+    auto find = [parent](int x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for (int i : above) parent[i] = i;
     static const int offsets[][2] = {{1, 0}, {0, 1}, {1, 1}, {-1, 1}, {2, 0}, {0, 2}};
-    for (int r = 0; r < H; ++r)
-      for (int c = 0; c < W; ++c) {
-        const int i = r * W + c;
-        if (cls[i] < 0) continue;
-        for (const auto& o : offsets) {
-          const int cc = c + o[0], rr = r + o[1];
-          if (cc < 0 || cc >= W || rr >= H) continue;
-          const int j = rr * W + cc;
-          if (cls[j] != cls[i] || layer[j] != layer[i]) continue;
-          if (dist2(&xyz[3 * i], &xyz[3 * j]) < tol2) uf.unite(i, j);
+    for (int i : above) {
+      const int r = i / W, c = i - r * W;
+      for (const auto& o : offsets) {
+        const int cc = c + o[0], rr = r + o[1];
+        if (cc < 0 || cc >= W || rr >= H) continue;
+        const int j = rr * W + cc;
+        if (cls[j] != cls[i] || layer[j] != layer[i]) continue;
+        if (dist2(&xyz[3 * i], &xyz[3 * j]) < tol2) {
+          const int a = find(i), b = find(j);
+          if (a != b) parent[std::max(a, b)] = std::min(a, b);
         }
       }
-    std::vector<int> comp_of(n, -1);
+    }
+    int* comp_of = comp_of_scratch.data();
+    for (int i : above) comp_of[i] = -1;
     comps.clear();
-    for (int i = 0; i < static_cast<int>(n); ++i) {
-      comp_index[i] = -1;
-      if (cls[i] < 0) continue;
-      const int root = uf.find(i);
+    for (int i : above) {
+      const int root = find(i);
       if (comp_of[root] < 0) {
         comp_of[root] = static_cast<int>(comps.size());
         comps.push_back({cls[i], {}});
@@ -387,22 +409,20 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
     }
   }
   std::unordered_map<uint64_t, int> border;
-  for (int r = 0; r < H; ++r)
-    for (int c = 0; c < W; ++c) {
-      const int i = r * W + c;
-      if (cls[i] < 0) continue;
-      const int ra = root_of[comp_index[i]];
-      if (ra < 0) continue;
-      for (int k = 0; k < 2; ++k) {
-        const int cc = c + (k == 0), rr = r + (k == 1);
-        if (cc >= W || rr >= H) continue;
-        const int j = rr * W + cc;
-        if (cls[j] < 0 || cls[j] == cls[i]) continue;
-        const int rb = root_of[comp_index[j]];
-        if (rb < 0 || rb == ra || dist2(&xyz[3 * i], &xyz[3 * j]) >= tol2) continue;
-        ++border[(uint64_t(std::min(ra, rb)) << 32) | uint64_t(std::max(ra, rb))];
-      }
+  for (int i : above) {
+    const int r = i / W, c = i - r * W;
+    const int ra = root_of[comp_index[i]];
+    if (ra < 0) continue;
+    for (int k = 0; k < 2; ++k) {
+      const int cc = c + (k == 0), rr = r + (k == 1);
+      if (cc >= W || rr >= H) continue;
+      const int j = rr * W + cc;
+      if (cls[j] < 0 || cls[j] == cls[i]) continue;
+      const int rb = root_of[comp_index[j]];
+      if (rb < 0 || rb == ra || dist2(&xyz[3 * i], &xyz[3 * j]) >= tol2) continue;
+      ++border[(uint64_t(std::min(ra, rb)) << 32) | uint64_t(std::max(ra, rb))];
     }
+  }
   // The hand and arm, before any merging across colours (fingers gripping a disk border it
   // closely): a large or floating group at the image border reaches in from outside the view, a large
   // skin-coloured group is a hand wherever it is, and a skin-coloured group touching either

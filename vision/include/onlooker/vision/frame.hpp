@@ -35,6 +35,10 @@ struct FrameRead {
 /// unorganized) are returned, never thrown.
 FrameRead read_frame(const std::string& path);
 
+/// read_frame into `frame`, reusing its buffers (a reader of many frames of one size
+/// allocates once). Returns "" or the error message; on error `frame` holds no valid frame.
+std::string read_frame_into(const std::string& path, Frame& frame);
+
 /// The same with PCL's reader (pcl::PCDReader): the reference read_frame is tested against.
 FrameRead read_frame_pcl(const std::string& path);
 
