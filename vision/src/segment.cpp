@@ -4,7 +4,9 @@
 // kd-tree), merging of same-colour fragments split by occlusion, hand removal, attributes.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <tuple>
 #include <unordered_map>
 #include <stdexcept>
 
@@ -103,11 +105,17 @@ float dist2(const float* a, const float* b) {
   return dx * dx + dy * dy + dz * dz;
 }
 
-double percentile(std::vector<float>& v, double q) {
-  if (v.empty()) return 0;
-  const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5));
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[k];
+// Two percentiles q_lo <= q_hi of one vector (the value at rank q (n-1), rounded), the
+// second found only among the values above the first, where nth_element leaves them.
+std::pair<double, double> percentiles(std::vector<float>& v, double q_lo, double q_hi) {
+  if (v.empty()) return {0, 0};
+  const size_t lo = std::min(v.size() - 1, static_cast<size_t>(q_lo * (v.size() - 1) + 0.5));
+  const size_t hi = std::min(v.size() - 1, static_cast<size_t>(q_hi * (v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + lo, v.end());
+  const double low = v[lo];
+  if (hi <= lo) return {low, low};
+  std::nth_element(v.begin() + lo + 1, v.begin() + hi, v.end());
+  return {low, v[hi]};
 }
 
 // One connected component while it is being measured.
@@ -137,12 +145,21 @@ size_t pass_through(const Frame& frame, const SegmentParams& params, std::vector
   mask.resize(n);
   size_t valid = 0;
   // Without a manual box, branch-free: every comparison with NaN or infinity is false, so
-  // the range tests also drop non-finite coordinates.
-  const double z0 = params.min_depth, z1 = params.max_depth;
+  // the range tests also drop non-finite coordinates. The bounds as the nearest floats
+  // inside them compare a float exactly as the double bounds do.
+  auto at_least = [](double t) {
+    float f = static_cast<float>(t);
+    return static_cast<double>(f) < t ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+  };
+  auto at_most = [](double t) {
+    float f = static_cast<float>(t);
+    return static_cast<double>(f) > t ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+  };
+  const float z0 = at_least(params.min_depth), z1 = at_most(params.max_depth), side = at_most(lateral);
   const bool box = params.crop_x || params.crop_y || params.crop_z;
   for (size_t i = 0; i < n; ++i) {
-    const double x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
-    bool ok = (z >= z0) & (z <= z1) & (std::abs(x) <= lateral) & (std::abs(y) <= lateral);
+    const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
+    bool ok = (z >= z0) & (z <= z1) & (std::abs(x) <= side) & (std::abs(y) <= side);
     if (box && ok) {
       if (params.crop_x && (x < (*params.crop_x)[0] || x > (*params.crop_x)[1])) ok = false;
       if (params.crop_y && (y < (*params.crop_y)[0] || y > (*params.crop_y)[1])) ok = false;
@@ -228,10 +245,12 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
         vs.push_back(static_cast<float>(pv(p)));
       }
     if (params.auto_work_area && us.size() > 20) {
-      fu0 = percentile(us, 0.005) - params.work_area_margin;
-      fu1 = percentile(us, 0.995) + params.work_area_margin;
-      fv0 = percentile(vs, 0.005) - params.work_area_margin;
-      fv1 = percentile(vs, 0.995) + params.work_area_margin;
+      const auto [u_lo, u_hi] = percentiles(us, 0.005, 0.995);
+      const auto [v_lo, v_hi] = percentiles(vs, 0.005, 0.995);
+      fu0 = u_lo - params.work_area_margin;
+      fu1 = u_hi + params.work_area_margin;
+      fv0 = v_lo - params.work_area_margin;
+      fv1 = v_hi + params.work_area_margin;
     }
     out.footprint = {fu0, fu1, fv0, fv1};
   }
@@ -367,8 +386,9 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
         }
       }
       if (static_cast<int>(count) < params.min_points * 4) continue;
-      const double extent = std::max(percentile(us, 0.98) - percentile(us, 0.02),
-                                     percentile(vs, 0.98) - percentile(vs, 0.02));
+      const auto [u_lo, u_hi] = percentiles(us, 0.02, 0.98);
+      const auto [v_lo, v_hi] = percentiles(vs, 0.02, 0.98);
+      const double extent = std::max(u_hi - u_lo, v_hi - v_lo);
       if (extent <= params.surface_min_extent) continue;
       std::unordered_map<int, int> bins;  // 2 mm height bins
       for (int k : members[g])
@@ -485,7 +505,10 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
     for (int k : big)
       for (size_t q = 0; q < comps[k].pixels.size(); q += 2) hs[root_of[k]].push_back(heights[comps[k].pixels[q]]);
     for (size_t g = 0; g < comps.size(); ++g)
-      if (!hs[g].empty()) span[g] = {static_cast<float>(percentile(hs[g], 0.1)), static_cast<float>(percentile(hs[g], 0.9))};
+      if (!hs[g].empty()) {
+        const auto [lo, hi] = percentiles(hs[g], 0.1, 0.9);
+        span[g] = {static_cast<float>(lo), static_cast<float>(hi)};
+      }
   }
   if (params.mixed_colour_border > 0)
     for (const auto& [key, count] : border) {
@@ -551,10 +574,9 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
     o.mean_rgb = {sr / m, sg / m, sb / m};
     o.mean_hsv = rgb_to_hsv(o.mean_rgb[0], o.mean_rgb[1], o.mean_rgb[2]);
     o.colour = colour_names()[colour_class(o.mean_hsv[0], o.mean_hsv[1], o.mean_hsv[2], params)];
-    o.bottom = percentile(hs, 0.02);
-    o.top = percentile(hs, 0.98);
-    const double u0 = percentile(us, 0.02), u1 = percentile(us, 0.98);
-    const double v0 = percentile(vs, 0.02), v1 = percentile(vs, 0.98);
+    std::tie(o.bottom, o.top) = percentiles(hs, 0.02, 0.98);
+    const auto [u0, u1] = percentiles(us, 0.02, 0.98);
+    const auto [v0, v1] = percentiles(vs, 0.02, 0.98);
     o.plane_u = 0.5 * (u0 + u1);
     o.plane_v = 0.5 * (v0 + v1);
     o.extent = std::max(u1 - u0, v1 - v0);
