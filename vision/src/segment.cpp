@@ -297,16 +297,27 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
     };
     for (int i : above) parent[i] = i;
     static const int offsets[][2] = {{1, 0}, {0, 1}, {1, 1}, {-1, 1}, {2, 0}, {0, 2}};
+    const int steps[6] = {1, W, W + 1, W - 1, 2, 2 * W};  // the same neighbours as indices
     for (int i : above) {
       const int r = i / W, c = i - r * W;
-      for (const auto& o : offsets) {
-        const int cc = c + o[0], rr = r + o[1];
-        if (cc < 0 || cc >= W || rr >= H) continue;
-        const int j = rr * W + cc;
-        if (cls[j] != cls[i] || layer[j] != layer[i]) continue;
+      const bool inside = c >= 1 && c + 2 < W && r + 2 < H;  // every neighbour in the image
+      const int8_t ci = cls[i];
+      const uint8_t li = layer[i];
+      int ri = -1;  // root of i's set, found at the first join
+      for (int k = 0; k < 6; ++k) {
+        if (!inside) {
+          const int cc = c + offsets[k][0], rr = r + offsets[k][1];
+          if (cc < 0 || cc >= W || rr >= H) continue;
+        }
+        const int j = i + steps[k];
+        if (cls[j] != ci || layer[j] != li) continue;
         if (dist2(&xyz[3 * i], &xyz[3 * j]) < tol2) {
-          const int a = find(i), b = find(j);
-          if (a != b) parent[std::max(a, b)] = std::min(a, b);
+          if (ri < 0) ri = find(i);
+          const int rj = find(j);
+          if (ri != rj) {
+            parent[std::max(ri, rj)] = std::min(ri, rj);
+            ri = std::min(ri, rj);
+          }
         }
       }
     }
