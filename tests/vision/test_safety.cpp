@@ -184,14 +184,15 @@ TEST_CASE("degenerate frames are skipped with a warning naming frame and cause, 
 
 TEST_CASE("determinism: the same states and clauses for 1, 2 and 3 threads") {
   // A disk jumps between two places on a noisy table: each frame's RANSAC plane differs a
-  // little, so a plane prior kept per thread would show in the output.
+  // little, so a plane prior kept per thread (each thread's first frame fitting its own)
+  // shows in the output; this test fails with one.
   const fs::path rec = temp_dir("threads");
   int frame = 0;
   for (double x : {-0.1, 0.1, -0.1, 0.1})
     for (int i = 0; i < 9; ++i) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%06d.pcd", frame);
-      // Every third frame tilts the table so far that the prior no longer holds it.
+      // Every seventh frame the table is seen slightly tilted.
       Frame f = table_frame(name, x, 0.004, static_cast<uint64_t>(frame));
       if (frame % 7 == 3)
         for (size_t p = 0; p < f.size(); ++p) f.xyz[3 * p + 2] += 0.02f * f.xyz[3 * p + 1];
