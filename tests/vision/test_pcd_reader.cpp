@@ -193,3 +193,51 @@ TEST_CASE("LZF decoder: literal runs, overlapping and long matches, malformed in
   CHECK_FALSE(lzf_decode(short_run, sizeof short_run, out.data(), 6));
   CHECK(lzf_decode(nullptr, 0, out.data(), 0));
 }
+
+TEST_CASE("LZF decoder: long streams (the unchecked fast loop) agree with a byte-by-byte decoder") {
+  using onlooker::vision::detail::lzf_decode;
+  // A stream of literal runs and references of every kind of offset and length.
+  std::vector<uint8_t> in;
+  uint64_t state = 3;
+  auto next = [&] { return state = state * 6364136223846793005ull + 1442695040888963407ull, state >> 33; };
+  size_t produced = 0;
+  for (int t = 0; t < 4000; ++t) {
+    if (produced < 32 || next() % 3 == 0) {
+      const size_t run = 1 + next() % 32;
+      in.push_back(static_cast<uint8_t>(run - 1));
+      for (size_t k = 0; k < run; ++k) in.push_back(static_cast<uint8_t>(next()));
+      produced += run;
+    } else {
+      static const size_t offsets[] = {1, 2, 3, 4, 7, 8, 9, 15, 16, 17, 31, 100, 4000};
+      const size_t off = std::min(produced, offsets[next() % 13]);
+      const size_t len = 3 + next() % (next() % 4 == 0 ? 262 : 12);
+      const size_t l = len - 2;
+      in.push_back(static_cast<uint8_t>((std::min<size_t>(l, 7) << 5) | ((off - 1) >> 8)));
+      if (l >= 7) in.push_back(static_cast<uint8_t>(l - 7));
+      in.push_back(static_cast<uint8_t>((off - 1) & 0xff));
+      produced += len;
+    }
+  }
+  // The reference: every byte on its own.
+  std::vector<uint8_t> expected;
+  for (size_t ip = 0; ip < in.size();) {
+    const unsigned ctrl = in[ip++];
+    if (ctrl < 32) {
+      for (unsigned k = 0; k <= ctrl; ++k) expected.push_back(in[ip++]);
+      continue;
+    }
+    size_t len = ctrl >> 5;
+    if (len == 7) len += in[ip++];
+    const size_t off = ((ctrl & 0x1f) << 8 | in[ip++]) + 1;
+    for (size_t k = 0; k < len + 2; ++k) expected.push_back(expected[expected.size() - off]);
+  }
+  REQUIRE(expected.size() == produced);
+  std::vector<uint8_t> out(produced);
+  REQUIRE(lzf_decode(in.data(), in.size(), out.data(), out.size()));
+  CHECK(out == expected);
+  // Damage deep inside: a reference before the start is refused in the fast loop too.
+  std::vector<uint8_t> bad = {0x00, 'x', (1 << 5) | 0x1f, 0xff};
+  bad.insert(bad.end(), in.begin(), in.end());
+  CHECK_FALSE(lzf_decode(bad.data(), bad.size(), out.data(), out.size()));
+  CHECK_FALSE(lzf_decode(in.data(), in.size() - 100, out.data(), out.size()));  // cut short
+}

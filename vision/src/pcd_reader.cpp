@@ -37,6 +37,36 @@ std::string frame_file_problem(const std::string& path) {
 
 bool lzf_decode(const uint8_t* in, size_t size, uint8_t* out, size_t n) {
   size_t ip = 0, op = 0;
+  // Fast loop while no token can reach either end (a token reads at most 3 + 32 bytes and
+  // writes at most 264 + 16): only a reference before the start needs checking.
+  if (size > 40 && n > 300) {
+    const size_t in_end = size - 40, out_end = n - 300;
+    while (ip < in_end && op < out_end) {
+      const unsigned ctrl = in[ip++];
+      if (ctrl < 32) {
+        std::memcpy(out + op, in + ip, 32);
+        ip += ctrl + 1;
+        op += ctrl + 1;
+        continue;
+      }
+      size_t len = ctrl >> 5;
+      if (len == 7) len += in[ip++];
+      const size_t off = (static_cast<size_t>(ctrl & 0x1f) << 8 | in[ip++]) + 1;
+      len += 2;
+      if (off > op) return false;
+      uint8_t* dst = out + op;
+      const uint8_t* src = dst - off;
+      if (off >= 16) {
+        for (size_t k = 0; k < len; k += 16) std::memcpy(dst + k, src + k, 16);
+      } else if (off >= 8) {
+        for (size_t k = 0; k < len; k += 8) std::memcpy(dst + k, src + k, 8);
+      } else {
+        for (size_t k = 0; k < len; ++k) dst[k] = src[k];
+      }
+      op += len;
+    }
+  }
+  // The rest, every bound checked.
   while (ip < size) {
     const unsigned ctrl = in[ip++];
     if (ctrl < 32) {  // a run of ctrl + 1 literal bytes
