@@ -4,7 +4,9 @@
 // kd-tree), merging of same-colour fragments split by occlusion, hand removal, attributes.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <tuple>
 #include <unordered_map>
 #include <stdexcept>
 
@@ -103,11 +105,17 @@ float dist2(const float* a, const float* b) {
   return dx * dx + dy * dy + dz * dz;
 }
 
-double percentile(std::vector<float>& v, double q) {
-  if (v.empty()) return 0;
-  const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5));
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[k];
+// Two percentiles q_lo <= q_hi of one vector (the value at rank q (n-1), rounded), the
+// second found only among the values above the first, where nth_element leaves them.
+std::pair<double, double> percentiles(std::vector<float>& v, double q_lo, double q_hi) {
+  if (v.empty()) return {0, 0};
+  const size_t lo = std::min(v.size() - 1, static_cast<size_t>(q_lo * (v.size() - 1) + 0.5));
+  const size_t hi = std::min(v.size() - 1, static_cast<size_t>(q_hi * (v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + lo, v.end());
+  const double low = v[lo];
+  if (hi <= lo) return {low, low};
+  std::nth_element(v.begin() + lo + 1, v.begin() + hi, v.end());
+  return {low, v[hi]};
 }
 
 // One connected component while it is being measured.
@@ -128,29 +136,48 @@ double min_distance(const Frame& f, const std::vector<int>& a, const std::vector
 
 }  // namespace
 
-Segmentation segment_frame(const Frame& frame, const SegmentParams& params, const Plane* prior) {
+size_t pass_through(const Frame& frame, const SegmentParams& params, std::vector<uint8_t>& mask) {
   const size_t n = frame.size();
   const float* xyz = frame.xyz.data();
-  Segmentation out;
-
-  // 1. Pass-through: finite points in the depth range and the manual box.
-  std::vector<uint8_t> mask(n, 0);
+  // Farther off the optical axis than this no camera sees: coordinates such as 1e30 are
+  // sensor garbage, not points.
+  const double lateral = 10 * params.max_depth;
+  mask.resize(n);
+  size_t valid = 0;
+  // Without a manual box, branch-free: every comparison with NaN or infinity is false, so
+  // the range tests also drop non-finite coordinates. The bounds as the nearest floats
+  // inside them compare a float exactly as the double bounds do.
+  auto at_least = [](double t) {
+    float f = static_cast<float>(t);
+    return static_cast<double>(f) < t ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+  };
+  auto at_most = [](double t) {
+    float f = static_cast<float>(t);
+    return static_cast<double>(f) > t ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+  };
+  const float z0 = at_least(params.min_depth), z1 = at_most(params.max_depth), side = at_most(lateral);
+  const bool box = params.crop_x || params.crop_y || params.crop_z;
   for (size_t i = 0; i < n; ++i) {
     const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
-    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) continue;
-    if (z < params.min_depth || z > params.max_depth) continue;
-    if (params.crop_x && (x < (*params.crop_x)[0] || x > (*params.crop_x)[1])) continue;
-    if (params.crop_y && (y < (*params.crop_y)[0] || y > (*params.crop_y)[1])) continue;
-    if (params.crop_z && (z < (*params.crop_z)[0] || z > (*params.crop_z)[1])) continue;
-    mask[i] = 1;
-    ++out.valid_points;
+    bool ok = (z >= z0) & (z <= z1) & (std::abs(x) <= side) & (std::abs(y) <= side);
+    if (box && ok) {
+      if (params.crop_x && (x < (*params.crop_x)[0] || x > (*params.crop_x)[1])) ok = false;
+      if (params.crop_y && (y < (*params.crop_y)[0] || y > (*params.crop_y)[1])) ok = false;
+      if (params.crop_z && (z < (*params.crop_z)[0] || z > (*params.crop_z)[1])) ok = false;
+    }
+    mask[i] = ok;
+    valid += ok;
   }
-  if (out.valid_points == 0)
-    throw std::runtime_error(frame.name + ": no valid points (all NaN or outside the depth range " +
-                             std::to_string(params.min_depth) + ".." +
-                             std::to_string(params.max_depth) + " m)");
+  if (valid == 0)
+    throw UnusableFrame(frame.name + ": no valid points (all NaN or outside the depth range " +
+                        std::to_string(params.min_depth) + ".." + std::to_string(params.max_depth) + " m)");
+  return valid;
+}
 
-  // 2. The table plane: keep the previous one while it still explains the table.
+Plane table_plane(const Frame& frame, const std::vector<uint8_t>& mask, const SegmentParams& params,
+                  const Plane* prior, size_t* inliers) {
+  const float* xyz = frame.xyz.data();
+  // Keep the previous plane while it still explains the table.
   const int stride = std::max(1, params.plane_stride);
   auto sample_fit = [&](const Plane& p) {
     size_t total = 0, in = 0;
@@ -164,20 +191,39 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
       }
     return std::pair<size_t, size_t>{in, total};
   };
+  size_t found = 0;
   std::optional<Plane> plane;
   if (prior) {
     auto [in, total] = sample_fit(*prior);
     if (total > 0 && in >= (params.min_plane_fraction + 0.1) * total) {
       plane = *prior;
-      out.plane_inliers = in;
+      found = in;
     }
   }
-  if (!plane) plane = fit_plane(frame, mask, params, &out.plane_inliers);
+  if (!plane) plane = fit_plane(frame, mask, params, &found);
   if (!plane)
-    throw std::runtime_error(frame.name + ": no plane found (RANSAC found no plane holding " +
-                             std::to_string(static_cast<int>(params.min_plane_fraction * 100)) +
-                             "% of the points; is the table in view? see --plane-distance)");
-  out.plane = *plane;
+    throw UnusableFrame(frame.name + ": no plane found (RANSAC found no plane holding " +
+                        std::to_string(static_cast<int>(params.min_plane_fraction * 100)) +
+                        "% of the points; is the table in view? see --plane-distance)");
+  if (inliers) *inliers = found;
+  return *plane;
+}
+
+Segmentation segment_frame(const Frame& frame, const SegmentParams& params, const Plane* prior) {
+  std::vector<uint8_t> mask;
+  Segmentation base;
+  base.valid_points = pass_through(frame, params, mask);
+  base.plane = table_plane(frame, mask, params, prior, &base.plane_inliers);
+  return segment_on_plane(frame, params, mask, std::move(base));
+}
+
+Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, const std::vector<uint8_t>& mask,
+                              Segmentation base) {
+  const size_t n = frame.size();
+  const float* xyz = frame.xyz.data();
+  Segmentation out = std::move(base);
+  const int stride = std::max(1, params.plane_stride);
+  const Plane* plane = &out.plane;
   const Vec3 nrm = plane->normal;
 
   Vec3 u, v;
@@ -199,17 +245,29 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
         vs.push_back(static_cast<float>(pv(p)));
       }
     if (params.auto_work_area && us.size() > 20) {
-      fu0 = percentile(us, 0.005) - params.work_area_margin;
-      fu1 = percentile(us, 0.995) + params.work_area_margin;
-      fv0 = percentile(vs, 0.005) - params.work_area_margin;
-      fv1 = percentile(vs, 0.995) + params.work_area_margin;
+      const auto [u_lo, u_hi] = percentiles(us, 0.005, 0.995);
+      const auto [v_lo, v_hi] = percentiles(vs, 0.005, 0.995);
+      fu0 = u_lo - params.work_area_margin;
+      fu1 = u_hi + params.work_area_margin;
+      fv0 = v_lo - params.work_area_margin;
+      fv1 = v_hi + params.work_area_margin;
     }
     out.footprint = {fu0, fu1, fv0, fv1};
   }
 
-  // 4. Colour class of every point above the table (-1: none).
+  // 4. Colour class of every point above the table (-1: none). `above` lists those pixels
+  // in row-major order: every later pass over the image visits only them. Per-pixel arrays
+  // that are read only at those pixels (heights, component of a pixel, union-find parents)
+  // are scratch kept by the thread and never cleared: a 640x480 frame would otherwise clear
+  // megabytes it never reads.
   std::vector<int8_t> cls(n, -1);
-  std::vector<float> heights(n, 0.f);
+  thread_local std::vector<float> heights_scratch;
+  thread_local std::vector<int> comp_index_scratch, parent_scratch, comp_of_scratch;
+  for (auto* v : {&comp_index_scratch, &parent_scratch, &comp_of_scratch})
+    if (v->size() < n) v->resize(n);
+  if (heights_scratch.size() < n) heights_scratch.resize(n);
+  float* heights = heights_scratch.data();
+  std::vector<int> above;
   for (size_t i = 0; i < n; ++i) {
     if (!mask[i]) continue;
     const float* p = &xyz[3 * i];
@@ -218,6 +276,7 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
     const auto hsv = rgb_to_hsv(frame.rgb[3 * i], frame.rgb[3 * i + 1], frame.rgb[3 * i + 2]);
     cls[i] = static_cast<int8_t>(colour_class(hsv[0], hsv[1], hsv[2], params));
     heights[i] = static_cast<float>(h);
+    above.push_back(static_cast<int>(i));
   }
 
   // 5. Connected components per colour: grid neighbours (and neighbours two pixels away,
@@ -226,29 +285,47 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
   const float tol2 = static_cast<float>(params.cluster_tolerance * params.cluster_tolerance);
   const int W = static_cast<int>(frame.width), H = static_cast<int>(frame.height);
   std::vector<uint8_t> layer(n, 0);
-  std::vector<int> comp_index(n, -1);  // component of every pixel, -1: none
+  int* comp_index = comp_index_scratch.data();  // component of every pixel of `above`
   std::vector<Component> comps;
   auto find_components = [&] {
-    UnionFind uf(n);
+    // Union-find over the pixels of `above` (the others are never joined), the root of a
+    // set its smallest pixel.
+    int* parent = parent_scratch.data();
+    auto find = [parent](int x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for (int i : above) parent[i] = i;
     static const int offsets[][2] = {{1, 0}, {0, 1}, {1, 1}, {-1, 1}, {2, 0}, {0, 2}};
-    for (int r = 0; r < H; ++r)
-      for (int c = 0; c < W; ++c) {
-        const int i = r * W + c;
-        if (cls[i] < 0) continue;
-        for (const auto& o : offsets) {
-          const int cc = c + o[0], rr = r + o[1];
+    const int steps[6] = {1, W, W + 1, W - 1, 2, 2 * W};  // the same neighbours as indices
+    for (int i : above) {
+      const int r = i / W, c = i - r * W;
+      const bool inside = c >= 1 && c + 2 < W && r + 2 < H;  // every neighbour in the image
+      const int8_t ci = cls[i];
+      const uint8_t li = layer[i];
+      int ri = -1;  // root of i's set, found at the first join
+      for (int k = 0; k < 6; ++k) {
+        if (!inside) {
+          const int cc = c + offsets[k][0], rr = r + offsets[k][1];
           if (cc < 0 || cc >= W || rr >= H) continue;
-          const int j = rr * W + cc;
-          if (cls[j] != cls[i] || layer[j] != layer[i]) continue;
-          if (dist2(&xyz[3 * i], &xyz[3 * j]) < tol2) uf.unite(i, j);
+        }
+        const int j = i + steps[k];
+        if (cls[j] != ci || layer[j] != li) continue;
+        if (dist2(&xyz[3 * i], &xyz[3 * j]) < tol2) {
+          if (ri < 0) ri = find(i);
+          const int rj = find(j);
+          if (ri != rj) {
+            parent[std::max(ri, rj)] = std::min(ri, rj);
+            ri = std::min(ri, rj);
+          }
         }
       }
-    std::vector<int> comp_of(n, -1);
+    }
+    int* comp_of = comp_of_scratch.data();
+    for (int i : above) comp_of[i] = -1;
     comps.clear();
-    for (int i = 0; i < static_cast<int>(n); ++i) {
-      comp_index[i] = -1;
-      if (cls[i] < 0) continue;
-      const int root = uf.find(i);
+    for (int i : above) {
+      const int root = find(i);
       if (comp_of[root] < 0) {
         comp_of[root] = static_cast<int>(comps.size());
         comps.push_back({cls[i], {}});
@@ -320,8 +397,9 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
         }
       }
       if (static_cast<int>(count) < params.min_points * 4) continue;
-      const double extent = std::max(percentile(us, 0.98) - percentile(us, 0.02),
-                                     percentile(vs, 0.98) - percentile(vs, 0.02));
+      const auto [u_lo, u_hi] = percentiles(us, 0.02, 0.98);
+      const auto [v_lo, v_hi] = percentiles(vs, 0.02, 0.98);
+      const double extent = std::max(u_hi - u_lo, v_hi - v_lo);
       if (extent <= params.surface_min_extent) continue;
       std::unordered_map<int, int> bins;  // 2 mm height bins
       for (int k : members[g])
@@ -362,22 +440,20 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
     }
   }
   std::unordered_map<uint64_t, int> border;
-  for (int r = 0; r < H; ++r)
-    for (int c = 0; c < W; ++c) {
-      const int i = r * W + c;
-      if (cls[i] < 0) continue;
-      const int ra = root_of[comp_index[i]];
-      if (ra < 0) continue;
-      for (int k = 0; k < 2; ++k) {
-        const int cc = c + (k == 0), rr = r + (k == 1);
-        if (cc >= W || rr >= H) continue;
-        const int j = rr * W + cc;
-        if (cls[j] < 0 || cls[j] == cls[i]) continue;
-        const int rb = root_of[comp_index[j]];
-        if (rb < 0 || rb == ra || dist2(&xyz[3 * i], &xyz[3 * j]) >= tol2) continue;
-        ++border[(uint64_t(std::min(ra, rb)) << 32) | uint64_t(std::max(ra, rb))];
-      }
+  for (int i : above) {
+    const int r = i / W, c = i - r * W;
+    const int ra = root_of[comp_index[i]];
+    if (ra < 0) continue;
+    for (int k = 0; k < 2; ++k) {
+      const int cc = c + (k == 0), rr = r + (k == 1);
+      if (cc >= W || rr >= H) continue;
+      const int j = rr * W + cc;
+      if (cls[j] < 0 || cls[j] == cls[i]) continue;
+      const int rb = root_of[comp_index[j]];
+      if (rb < 0 || rb == ra || dist2(&xyz[3 * i], &xyz[3 * j]) >= tol2) continue;
+      ++border[(uint64_t(std::min(ra, rb)) << 32) | uint64_t(std::max(ra, rb))];
     }
+  }
   // The hand and arm, before any merging across colours (fingers gripping a disk border it
   // closely): a large or floating group at the image border reaches in from outside the view, a large
   // skin-coloured group is a hand wherever it is, and a skin-coloured group touching either
@@ -440,7 +516,10 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
     for (int k : big)
       for (size_t q = 0; q < comps[k].pixels.size(); q += 2) hs[root_of[k]].push_back(heights[comps[k].pixels[q]]);
     for (size_t g = 0; g < comps.size(); ++g)
-      if (!hs[g].empty()) span[g] = {static_cast<float>(percentile(hs[g], 0.1)), static_cast<float>(percentile(hs[g], 0.9))};
+      if (!hs[g].empty()) {
+        const auto [lo, hi] = percentiles(hs[g], 0.1, 0.9);
+        span[g] = {static_cast<float>(lo), static_cast<float>(hi)};
+      }
   }
   if (params.mixed_colour_border > 0)
     for (const auto& [key, count] : border) {
@@ -506,10 +585,9 @@ Segmentation segment_frame(const Frame& frame, const SegmentParams& params, cons
     o.mean_rgb = {sr / m, sg / m, sb / m};
     o.mean_hsv = rgb_to_hsv(o.mean_rgb[0], o.mean_rgb[1], o.mean_rgb[2]);
     o.colour = colour_names()[colour_class(o.mean_hsv[0], o.mean_hsv[1], o.mean_hsv[2], params)];
-    o.bottom = percentile(hs, 0.02);
-    o.top = percentile(hs, 0.98);
-    const double u0 = percentile(us, 0.02), u1 = percentile(us, 0.98);
-    const double v0 = percentile(vs, 0.02), v1 = percentile(vs, 0.98);
+    std::tie(o.bottom, o.top) = percentiles(hs, 0.02, 0.98);
+    const auto [u0, u1] = percentiles(us, 0.02, 0.98);
+    const auto [v0, v1] = percentiles(vs, 0.02, 0.98);
     o.plane_u = 0.5 * (u0 + u1);
     o.plane_v = 0.5 * (v0 + v1);
     o.extent = std::max(u1 - u0, v1 - v0);
