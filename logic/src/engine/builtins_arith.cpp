@@ -473,6 +473,66 @@ void register_arith_builtins(std::vector<BuiltinDef>& t) {
   det(">", 2, bi_gt, "+evaluable, +evaluable", "Arithmetic greater than.");
   det("=<", 2, bi_le, "+evaluable, +evaluable", "Arithmetic less or equal.");
   det(">=", 2, bi_ge, "+evaluable, +evaluable", "Arithmetic greater or equal.");
+  uint8_t kind = 1;
+  for (size_t i = t.size() - 7; i < t.size(); ++i) t[i].arith = kind++;
+}
+
+namespace {
+// A stored operand that is a small integer, or a clause variable bound to one.
+inline bool quick_leaf(Cell s, Cell* env, int64_t& out) {
+  if (tag_of(s) == kVar) s = deref(env[payload(s)]);
+  if (tag_of(s) != kInt) return false;
+  out = small_value(s);
+  return true;
+}
+
+// A stored expression: a small-integer leaf, or X+Y, X-Y, X*Y of two leaves whose result
+// fits a small integer. Anything else (floats, bigger terms, overflow, errors) is left to
+// the general evaluator, so results and errors are the same either way.
+inline bool quick_value(const Cell* base, Cell s, Cell* env, int64_t& out) {
+  if (tag_of(s) != kStr) return quick_leaf(s, env, out);
+  const Cell* p = base + payload(s);
+  if (arity_of(p[0]) != 2) return false;
+  int64_t x, y;
+  if (!quick_leaf(p[1], env, x) || !quick_leaf(p[2], env, y)) return false;
+  static const Functor kMul = intern_functor(intern("*"), 2);
+  Functor f = functor_of(p[0]);
+  bool overflow;
+  if (f == functors::plus2) overflow = __builtin_add_overflow(x, y, &out);
+  else if (f == functors::minus2) overflow = __builtin_sub_overflow(x, y, &out);
+  else if (f == kMul) overflow = __builtin_mul_overflow(x, y, &out);
+  else return false;
+  return !overflow && fits_small(out);
+}
+}  // namespace
+
+bool Machine::quick_arith(const BuiltinDef* b, const Cell* base, const Cell* sub, Cell* env,
+                          bool& result) {
+  int64_t x, y;
+  if (b->arith == 1) {
+    if (!quick_value(base, sub[1], env, y)) return false;
+    Cell v = make_small(y);
+    Cell lhs = tag_of(sub[0]) == kVar ? deref(env[payload(sub[0])]) : sub[0];
+    if (tag_of(lhs) == kRef) {
+      bind(ptr_of(lhs), v);
+      result = true;
+    } else if (tag_of(lhs) == kInt || tag_of(lhs) == kAtm) {
+      result = lhs == v;
+    } else {
+      return false;  // a compound, float or big integer on the left: the general path
+    }
+    return true;
+  }
+  if (!quick_value(base, sub[0], env, x) || !quick_value(base, sub[1], env, y)) return false;
+  switch (b->arith) {
+    case 2: result = x == y; break;
+    case 3: result = x != y; break;
+    case 4: result = x < y; break;
+    case 5: result = x > y; break;
+    case 6: result = x <= y; break;
+    default: result = x >= y; break;
+  }
+  return true;
 }
 
 }  // namespace onlooker::logic::engine

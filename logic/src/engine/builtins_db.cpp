@@ -112,8 +112,7 @@ int bi_clause(Machine& m, Cell* a, uint64_t& state) {
     state = 1;
   }
   if (!next_matching(m, cur, head, body, false)) return kFail;
-  ClauseCursor probe = cur;
-  return probe.next() ? kMore : kLast;
+  return cur.has_next() ? kMore : kLast;
 }
 
 int bi_retract(Machine& m, Cell* a, uint64_t& state) {
@@ -133,8 +132,7 @@ int bi_retract(Machine& m, Cell* a, uint64_t& state) {
   Clause* c = next_matching(m, cur, head, body, true);
   if (!c) return kFail;
   m.prog().erase(c);
-  ClauseCursor probe = cur;
-  return probe.next() ? kMore : kLast;
+  return cur.has_next() ? kMore : kLast;
 }
 
 bool bi_retractall(Machine& m, Cell* a) {

@@ -156,6 +156,10 @@ struct BuiltinDef {
   Control control;
   const char* mode;  // e.g. "+atom, -integer"
   const char* doc;
+  /// is/2 (1) or an arithmetic comparison (=:= 2, =\= 3, < 4, > 5, =< 6, >= 7): a call
+  /// from a clause body whose operands are small integers is evaluated from the clause's
+  /// cells, without building the expression on the heap (Machine::quick_arith).
+  uint8_t arith = 0;
 };
 
 struct Predicate {
@@ -324,8 +328,22 @@ struct ClauseCursor {
   uint64_t gen = 0;  // the call's generation (logical update view)
   Cell key = 0;      // first-argument key of the call (0: unbound)
 
-  /// The next clause that may match, or nullptr.
+  /// The next clause that may match, or nullptr. The cursor looks one candidate ahead, so
+  /// after next() `has_next()` says whether another one follows (a call that has no other
+  /// candidate leaves no choicepoint) without scanning twice.
   Clause* next() {
+    Clause* c = primed ? ahead : scan();
+    ahead = c ? scan() : nullptr;
+    primed = true;
+    return c;
+  }
+  /// After next(): is there another candidate?
+  bool has_next() const { return ahead != nullptr; }
+
+ private:
+  Clause* ahead = nullptr;
+  bool primed = false;
+  Clause* scan() {
     if (pred) {
       if (!vars) {
         while (pos < end) {
@@ -670,6 +688,13 @@ class Machine {
   bool try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* args, uint32_t arity,
                    uint32_t next, uint32_t depth);
   bool unify_head(const Cell* base, Cell tmpl, Cell arg, Cell* env, int budget = 256);
+  bool unify_head_arg(const Cell* base, Cell tmpl, Cell arg, Cell* env);
+  /// A body goal of an arithmetic builtin (BuiltinDef::arith) on small integers, evaluated
+  /// from its stored arguments: false when the operands are anything else (the general
+  /// builtin then runs); otherwise `result` is whether the goal succeeded.
+  bool quick_arith(const BuiltinDef* b, const Cell* base, const Cell* sub, Cell* env,
+                   bool& result);
+  Cell build_stored(const Cell* base, const Cell* fun, Cell* env);
   Cell load_arg(const Cell* base, Cell tmpl, Cell* env);
   void check_callable_body(Cell goal);
   bool call_builtin(const BuiltinDef* b, Cell* args, uint32_t arity, uint32_t next,

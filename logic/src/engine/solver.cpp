@@ -481,6 +481,42 @@ bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* 
                           uint32_t arity, uint32_t next, uint32_t depth) {
   if (!retry) {
     uint32_t cut_b = static_cast<uint32_t>(cps_.size());
+    if (pred && pred->live < 8 && local_clauses.empty()) {
+      // A few clauses, no index (as open_cursor would decide): scan the store here; a
+      // cursor is only built when a second candidate needs a choicepoint.
+      const ClauseStore& st = pred->clauses;
+      int64_t pos = std::max(st.begin(), st.skip), end = st.end();
+      uint64_t gen = prog_->generation();
+      Cell key = arity ? heap_index_key(args[0]) : 0;
+      auto candidate = [gen, key](const Clause* k) {
+        return k->visible(gen) && !(key && k->key0 && k->key0 != key);
+      };
+      Clause* c = nullptr;
+      while (pos < end) {
+        Clause* k = st.at(pos++);
+        if (candidate(k)) {
+          c = k;
+          break;
+        }
+      }
+      if (!c) return false;
+      for (; pos < end; ++pos) {
+        if (!candidate(st.at(pos))) continue;
+        push_cp(CpKind::Clauses, next);
+        ChoicePoint& cp = cps_.back();
+        cp.cur.pred = pred;
+        cp.cur.gen = gen;
+        cp.cur.key = key;
+        cp.cur.pos = pos;  // the cursor's next() returns this candidate
+        cp.cur.end = end;
+        cp.arity = arity;
+        cp.depth = depth;
+        cp.cut_b = cut_b;
+        args_stack_.insert(args_stack_.end(), args, args + arity);
+        break;
+      }
+      return resolve_clause(c, args, arity, next, cut_b, depth);
+    }
     ClauseCursor cur;
     prog_->open_cursor(cur, pred, args, arity);
     if (!local_clauses.empty()) {
@@ -489,8 +525,7 @@ bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* 
     }
     Clause* c = cur.next();
     if (!c) return false;
-    ClauseCursor probe = cur;
-    if (probe.next()) {
+    if (cur.has_next()) {
       // Leave a choicepoint that resumes with the next candidate.
       push_cp(CpKind::Clauses, next);
       ChoicePoint& cp = cps_.back();
@@ -511,8 +546,7 @@ bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* 
     cut_to(cut_b);
     return false;
   }
-  ClauseCursor probe = cp.cur;
-  if (!probe.next()) {
+  if (!cp.cur.has_next()) {
     // Last alternative: drop the choicepoint before resolving.
     std::copy(saved, saved + arity, areg_);
     cut_to(cut_b);
@@ -521,28 +555,100 @@ bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* 
   return resolve_clause(c, saved, arity, next, cut_b, depth);
 }
 
+// A compound of a clause's cells (its FUN header at `tp`) built on the heap. Arguments that
+// are variables or atomic are copied in place (the common flat case: [H|T], f(X, a));
+// deeper ones go through load(), which loops on last arguments.
+Cell Machine::build_stored(const Cell* base, const Cell* tp, Cell* env) {
+  uint32_t n = arity_of(tp[0]);
+  Cell* p = alloc(n + 1);
+  p[0] = tp[0];
+  for (uint32_t i = 1; i <= n; ++i) {
+    Cell s = tp[i];
+    switch (tag_of(s)) {
+      case kVar: p[i] = env[payload(s)]; break;
+      case kAtm: case kInt: p[i] = s; break;
+      default: p[i] = load(base, s, env);
+    }
+  }
+  return make_str(p);
+}
+
+// One head argument: the cases of a clause head that need no recursion are done here
+// (variables, constants, compounds whose arguments are variables or constants); anything
+// deeper goes to unify_head().
+inline bool Machine::unify_head_arg(const Cell* base, Cell t, Cell a, Cell* env) {
+  switch (tag_of(t)) {
+    case kVar: {
+      Cell* slot = env + payload(t);
+      if (*slot == make_ref(slot)) {
+        *slot = a;  // first occurrence: the slot is newer than every choicepoint
+        return true;
+      }
+      return unify(*slot, a);
+    }
+    case kAtm:
+    case kInt: {
+      Cell d = deref(a);
+      if (d == t) return true;
+      if (tag_of(d) == kRef) {
+        bind(ptr_of(d), t);
+        return true;
+      }
+      return false;
+    }
+    case kStr: {
+      Cell d = deref(a);
+      const Cell* tp = base + payload(t);
+      if (tag_of(d) == kRef) {
+        bind(ptr_of(d), build_stored(base, tp, env));
+        return true;
+      }
+      if (tag_of(d) != kStr) return false;
+      Cell* dp = ptr_of(d);
+      if (dp[0] != tp[0]) return false;
+      uint32_t n = arity_of(tp[0]);
+      for (uint32_t i = 1; i <= n; ++i) {
+        Cell s = tp[i];
+        switch (tag_of(s)) {
+          case kVar: {
+            Cell* slot = env + payload(s);
+            if (*slot == make_ref(slot)) {
+              *slot = dp[i];
+            } else if (!unify(*slot, dp[i])) {
+              return false;
+            }
+            break;
+          }
+          case kAtm:
+          case kInt: {
+            Cell e = deref(dp[i]);
+            if (e == s) break;
+            if (tag_of(e) != kRef) return false;
+            bind(ptr_of(e), s);
+            break;
+          }
+          default:
+            if (!unify_head(base, s, dp[i], env)) return false;
+        }
+      }
+      return true;
+    }
+    default:
+      return unify_head(base, t, a, env);
+  }
+}
+
 bool Machine::resolve_clause(Clause* c, Cell* args, uint32_t arity, uint32_t next,
                              uint32_t cut_b, uint32_t depth) {
   // env must not be null even without variables: a null env marks a heap goal.
-  Cell* env = c->nvars ? alloc(c->nvars) : h_;
-  for (uint32_t i = 0; i < c->nvars; ++i) env[i] = make_ref(env + i);
+  uint32_t nv = c->nvars;
+  Cell* env = nv ? alloc(nv) : h_;
+  for (uint32_t i = 0; i < nv; ++i) env[i] = make_ref(env + i);
   const Cell* base = c->cells.data();
   if (arity) {
-    const Cell* hp = base + payload(c->head);
-    for (uint32_t i = 0; i < arity; ++i) {
-      Cell t = hp[1 + i];
-      if (tag_of(t) == kVar) {
-        // The common case inline: a head variable's first occurrence takes the argument.
-        Cell* slot = env + payload(t);
-        if (*slot == make_ref(slot)) {
-          *slot = args[i];
-        } else if (!unify(*slot, args[i])) {
-          return false;
-        }
-      } else if (!unify_head(base, t, args[i], env)) {
-        return false;
-      }
-    }
+    const Cell* hp = base + payload(c->head) + 1;
+    for (uint32_t i = 0; i < arity; ++i)
+      if (!unify_head_arg(base, hp[i], args[i], env)) return false;
   }
   uint32_t nxt = next;
   for (size_t i = c->goals.size(); i > 0; --i)
@@ -643,6 +749,14 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
     const BuiltinDef* b = pred->builtin;
     if (b->control != Control::None)
       return call_control(b->control, g, const_cast<Cell*>(sub), env, owner, next, cut_b, depth);
+    if (b->arith && env) {
+      bool ok;
+      if (quick_arith(b, base, sub, env, ok)) {
+        if (!ok) return false;
+        cont_ = next;
+        return true;
+      }
+    }
   }
 
   // The goal's arguments as heap cells: stored goals are instantiated into the argument

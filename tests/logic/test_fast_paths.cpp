@@ -1,0 +1,154 @@
+// The solver's fast paths give the answers of its general paths:
+// - arithmetic called from a clause body on small integers (evaluated from the clause's
+//   cells) against the same goal called as a term (evaluated by the general evaluator), on
+//   random operands including the edges of the small-integer range, floats, unbound and
+//   non-numeric operands (each raises the same error either way);
+// - clause selection without a cursor (predicates with a few clauses) finds the same
+//   clauses and keeps the logical update view when clauses are added or retracted while a
+//   call is open.
+#include <doctest/doctest.h>
+
+#include <cstdint>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "onlooker/logic/engine.hpp"
+
+using namespace onlooker::logic;
+
+namespace {
+
+void load(Engine& e, std::string_view text) {
+  Diagnostics d;
+  bool ok = e.consult_string(text, "fast.pl", d);
+  std::ostringstream msg;
+  d.print(msg);
+  INFO(msg.str());
+  REQUIRE(ok);
+}
+
+// Every solution's bindings, then the error text if it raised.
+std::string solutions(Engine& e, const std::string& goal) {
+  Limits lim;
+  lim.inferences = 100000;
+  Query q = e.query(goal, lim);
+  std::string out;
+  while (q.next()) {
+    out += "{";
+    for (auto& [name, value] : q.bindings()) out += name + "=" + value + ";";
+    out += "}";
+  }
+  if (q.outcome() == Outcome::Error) {
+    // Where the error arose ("called from b_add/3 at fast.pl:2") differs by design: the
+    // general path here runs from the query, not from a clause.
+    std::string text = q.error_text();
+    text = text.substr(0, text.find(", called from"));
+    out += "<error: " + text + ">";
+  }
+  return out;
+}
+
+// body_OP(X, Y, R) runs the goal from a clause body; the same goal through call/1 is a heap
+// term, which takes the general path.
+const char* kArith = R"(
+  b_add(X, Y, R) :- R is X + Y.
+  b_sub(X, Y, R) :- R is X - Y.
+  b_mul(X, Y, R) :- R is X * Y.
+  b_is(X, R) :- R is X.
+  b_lt(X, Y) :- X < Y.
+  b_gt(X, Y) :- X > Y.
+  b_le(X, Y) :- X =< Y.
+  b_ge(X, Y) :- X >= Y.
+  b_eq(X, Y) :- X =:= Y.
+  b_ne(X, Y) :- X =\= Y.
+  b_const(R) :- R is 2 + 3.
+  b_const_lhs(X) :- 5 is X + 1.
+  b_nested(X, Y, R) :- R is (X + Y) * 2.
+)";
+
+std::string operand(std::mt19937_64& rng) {
+  static const std::vector<std::string> edges = {
+      "0", "1", "-1", "1152921504606846975", "-1152921504606846976", "1152921504606846976",
+      "9223372036854775807", "-9223372036854775808", "4294967296", "2.5", "-0.0", "a",
+      "_", "f(1)", "3"};
+  if (rng() % 3 == 0) return edges[rng() % edges.size()];
+  int64_t v = static_cast<int64_t>(rng() % 2001) - 1000;
+  return std::to_string(v);
+}
+
+}  // namespace
+
+TEST_CASE("fast paths: body arithmetic on small integers equals the general evaluator") {
+  Engine e;
+  load(e, kArith);
+  std::mt19937_64 rng(20261216);
+  const std::vector<std::pair<std::string, std::string>> binary = {
+      {"b_add", "R is X + Y"}, {"b_sub", "R is X - Y"}, {"b_mul", "R is X * Y"},
+      {"b_nested", "R is (X + Y) * 2"}};
+  const std::vector<std::pair<std::string, std::string>> compare = {
+      {"b_lt", "X < Y"}, {"b_gt", "X > Y"},    {"b_le", "X =< Y"},
+      {"b_ge", "X >= Y"}, {"b_eq", "X =:= Y"}, {"b_ne", "X =\\= Y"}};
+  int checked = 0;
+  for (int round = 0; round < 400; ++round) {
+    std::string x = operand(rng), y = operand(rng);
+    std::string bind = "X = " + x + ", Y = " + y + ", ";
+    for (auto& [name, goal] : binary) {
+      std::string fast = solutions(e, bind + name + "(X, Y, R)");
+      std::string slow = solutions(e, bind + "call((" + goal + "))");
+      INFO(name << " X=" << x << " Y=" << y);
+      CHECK(fast == slow);
+      ++checked;
+    }
+    for (auto& [name, goal] : compare) {
+      std::string fast = solutions(e, bind + name + "(X, Y)");
+      std::string slow = solutions(e, bind + "call((" + goal + "))");
+      INFO(name << " X=" << x << " Y=" << y);
+      CHECK(fast == slow);
+      ++checked;
+    }
+    // The left side of is/2 bound already: an integer, a float, an atom or a compound.
+    std::string lhs = operand(rng);
+    std::string fast = solutions(e, "X = " + x + ", R = " + lhs + ", b_is(X, R)");
+    std::string slow = solutions(e, "X = " + x + ", R = " + lhs + ", call((R is X))");
+    INFO("is/2 X=" << x << " R=" << lhs);
+    CHECK(fast == slow);
+  }
+  CHECK(checked == 4000);
+  CHECK(solutions(e, "b_const(R)") == "{R=5;}");
+  CHECK(solutions(e, "b_const_lhs(4)") == "{}");
+  CHECK(solutions(e, "b_const_lhs(5)") == "");
+  // Overflow of the small range goes on to big integers, as the general path does.
+  CHECK(solutions(e, "b_add(1152921504606846975, 1, R)") == "{R=1152921504606846976;}");
+  CHECK(solutions(e, "b_mul(4294967296, 4294967296, R)") ==
+        solutions(e, "call((R is 4294967296 * 4294967296))"));
+  // Errors name the builtin, whichever path raised them.
+  CHECK(solutions(e, "b_add(_, 1, R)").find("not sufficiently instantiated") != std::string::npos);
+  CHECK(solutions(e, "b_lt(a, 1)").find("evaluable") != std::string::npos);
+}
+
+TEST_CASE("fast paths: clause selection without a cursor") {
+  Engine e;
+  load(e, R"(
+    app([], L, L).
+    app([H|T], L, [H|R]) :- app(T, L, R).
+    :- dynamic(q/1).
+    q(1). q(2). q(3).
+    grow(X) :- q(X), X < 3, Y is X + 10, assertz(q(Y)).
+    shrink(X) :- q(X), retract(q(3)).
+    kinds(X, a) :- atom(X).
+    kinds(X, i) :- integer(X).
+    kinds(_, any).
+  )");
+  // First-argument keys tell the clauses apart; with an unbound first argument both match.
+  CHECK(solutions(e, "app([1,2], [3], L)") == "{L=[1,2,3];}");
+  CHECK(solutions(e, "app(X, Y, [1,2])") == "{X=[];Y=[1,2];}{X=[1];Y=[2];}{X=[1,2];Y=[];}");
+  // Logical update view: the call sees the clauses as they were when it started.
+  CHECK(solutions(e, "findall(X, grow(X), L)") == "{L=[1,2];}");
+  CHECK(solutions(e, "findall(X, q(X), L)") == "{L=[1,2,3,11,12];}");
+  CHECK(solutions(e, "findall(X, shrink(X), L)") == "{L=[1];}");
+  CHECK(solutions(e, "findall(X, q(X), L)") == "{L=[1,2,11,12];}");
+  CHECK(solutions(e, "findall(K, kinds(a, K), L)") == "{L=[a,any];}");
+  CHECK(solutions(e, "findall(K, kinds(7, K), L)") == "{L=[i,any];}");
+}
