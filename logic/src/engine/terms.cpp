@@ -217,67 +217,72 @@ bool Machine::unify(Cell a, Cell b) {
 // header is forwarded to the compound it is being unified with (and put back at the end),
 // so meeting the pair again — a rational tree, or a shared subterm — costs nothing.
 bool Machine::unify_work(Cell a, Cell b, bool occurs_check) {
+  // One pair at a time: a compound's first arguments are unified next without going through
+  // the work stack, the others wait there (identical cells are not pushed).
   size_t base = work_.size();
-  work_.emplace_back(a, b);
   size_t steps = 0;
   std::vector<std::pair<Cell*, Cell>> linked;
   bool ok = true;
-  while (work_.size() > base) {
-    auto [x, y] = work_.back();
-    work_.pop_back();
-    x = deref(x);
-    y = deref(y);
-    if (x == y) continue;
-    Tag tx = tag_of(x), ty = tag_of(y);
-    if (tx == kRef) {
-      if (ty == kRef) {
-        if (ptr_of(y) > ptr_of(x)) bind(ptr_of(y), x);  // younger points to older
-        else bind(ptr_of(x), y);
-        continue;
-      }
-      if (occurs_check && occurs_in(ptr_of(x), y)) {
-        ok = false;
-        break;
-      }
-      bind(ptr_of(x), y);
-      continue;
-    }
-    if (ty == kRef) {
-      if (occurs_check && occurs_in(ptr_of(y), x)) {
-        ok = false;
-        break;
-      }
-      bind(ptr_of(y), x);
-      continue;
-    }
-    if (tx != ty) {
-      ok = false;
-      break;
-    }
-    if (tx == kStr) {
-      Cell* px = ptr_of(x);
-      Cell* py = ptr_of(y);
-      if (++steps > kPlainSteps) {
-        while (tag_of(px[0]) == kRef) px = ptr_of(px[0]);
-        while (tag_of(py[0]) == kRef) py = ptr_of(py[0]);
-        if (px == py) continue;
-        if (px[0] != py[0]) {
+  for (;;) {
+    Cell x = deref(a), y = deref(b);
+    if (x != y) {
+      Tag tx = tag_of(x), ty = tag_of(y);
+      if (tx == kRef) {
+        if (ty == kRef) {
+          if (ptr_of(y) > ptr_of(x)) bind(ptr_of(y), x);  // younger points to older
+          else bind(ptr_of(x), y);
+        } else if (occurs_check && occurs_in(ptr_of(x), y)) {
+          ok = false;
+          break;
+        } else {
+          bind(ptr_of(x), y);
+        }
+      } else if (ty == kRef) {
+        if (occurs_check && occurs_in(ptr_of(y), x)) {
           ok = false;
           break;
         }
-        linked.emplace_back(px, px[0]);
-        px[0] = make_ref(py);
-      } else if (px[0] != py[0]) {
+        bind(ptr_of(y), x);
+      } else if (tx != ty) {
+        ok = false;
+        break;
+      } else if (tx == kStr) {
+        Cell* px = ptr_of(x);
+        Cell* py = ptr_of(y);
+        bool same = false;
+        if (++steps > kPlainSteps) {
+          while (tag_of(px[0]) == kRef) px = ptr_of(px[0]);
+          while (tag_of(py[0]) == kRef) py = ptr_of(py[0]);
+          if (px == py) {
+            same = true;
+          } else if (px[0] != py[0]) {
+            ok = false;
+            break;
+          } else {
+            linked.emplace_back(px, px[0]);
+            px[0] = make_ref(py);
+          }
+        } else if (px[0] != py[0]) {
+          ok = false;
+          break;
+        }
+        if (!same) {
+          uint32_t n = arity_of(py[0]);
+          for (uint32_t i = n; i > 1; --i)
+            if (px[i] != py[i]) work_.emplace_back(px[i], py[i]);
+          a = px[1];
+          b = py[1];
+          continue;
+        }
+      } else if (!((tx == kFlt || tx == kBig) && *ptr_of(x) == *ptr_of(y))) {
         ok = false;
         break;
       }
-      uint32_t n = arity_of(py[0]);
-      for (uint32_t i = n; i > 0; --i) work_.emplace_back(px[i], py[i]);
-      continue;
     }
-    if ((tx == kFlt || tx == kBig) && *ptr_of(x) == *ptr_of(y)) continue;
-    ok = false;
-    break;
+    if (work_.size() == base) break;
+    a = work_.back().first;
+    b = work_.back().second;
+    work_.pop_back();
   }
   for (size_t i = linked.size(); i > 0; --i) linked[i - 1].first[0] = linked[i - 1].second;
   if (!ok) work_.resize(base);
