@@ -157,6 +157,7 @@ void Machine::start(Cell goal, const Limits& limits) {
   if (runs_.empty()) {
     schedule_gc(0, 0);
     last_user_ = nullptr;
+    last_owner_ = nullptr;
   }
   push_cp(CpKind::Barrier, 0);
   r.barrier = static_cast<uint32_t>(cps_.size() - 1);
@@ -685,9 +686,13 @@ void Machine::check_callable_body(Cell goal) {
 bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next, uint32_t cut_b,
                         uint32_t depth) {
   if (++inferences_ >= next_check_) check_limits();
-  last_owner_ = owner;  // for error messages: where a raised error arose
+  // For error messages: where a raised error arose (the same owner as the last call, as in
+  // a recursion, changes nothing).
   last_next_ = next;
-  if (owner && !(owner->pred && owner->pred->system)) last_user_ = owner;
+  if (owner != last_owner_) {
+    last_owner_ = owner;
+    if (owner && !(owner->pred && owner->pred->system)) last_user_ = owner;
+  }
   const Run& run = runs_.back();
   if (run.limits.max_depth && depth >= run.limits.max_depth) resource_error("depth");
 
