@@ -296,9 +296,11 @@ ClauseId Engine::add_clause(const ast::Arena& arena, ast::NodeId clause, bool at
   Functor f = ProgramImpl::functor_of_head(raw);
   ProgramImpl& p = *impl_->program->impl_;
   Predicate* pred = p.lookup(f);
-  if (pred && pred->system) {
-    p.wipe(pred);
-    pred->system = false;
+  if (pred && !p.yield_to_user(pred)) {
+    impl_->last_error_text = "no permission to modify static procedure " +
+                             std::string(atom_name(functor_name(f))) + "/" +
+                             std::to_string(functor_arity(f));
+    return ClauseId{};
   }
   p.add(std::move(c), !at_end);
   return ClauseId{raw->id};

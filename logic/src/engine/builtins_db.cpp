@@ -36,8 +36,8 @@ void assert_impl(Machine& m, Cell term, bool front) {
   split_clause(m, term, head, body);
   Functor f = head_functor(m, head);
   Predicate* p = m.prog().lookup(f);
-  if (p && (p->builtin || (p->system && !m.prog().loading_system) ||
-            (!p->dynamic && p->live > 0 && !m.prog().loading_system)))
+  if (p && !m.prog().yield_to_user(p)) m.permission_error("modify", "static_procedure", m.indicator(f));
+  if (p && (p->builtin || (!p->dynamic && p->live > 0 && !m.prog().loading_system)))
     m.permission_error("modify", "static_procedure", m.indicator(f));
   auto c = compile_clause(m, term, false);
   p = m.prog().get_or_create(f);
@@ -214,7 +214,9 @@ void declare_each(Machine& m, Cell spec, void (*fn)(Machine&, Predicate*)) {
 }
 
 bool bi_dynamic(Machine& m, Cell* a) {
-  declare_each(m, a[0], [](Machine&, Predicate* p) {
+  declare_each(m, a[0], [](Machine& m, Predicate* p) {
+    // The user's dynamic predicate replaces a library one of the same name.
+    if (!m.prog().yield_to_user(p)) m.permission_error("modify", "static_procedure", m.indicator(p->functor));
     p->dynamic = true;
     p->defined = true;
   });

@@ -160,11 +160,9 @@ void Machine::add_clause_term(Cell term, bool front, const std::string* file, ui
   }
   Functor f = ProgramImpl::functor_of_head(c.get());
   Predicate* p = prog_->lookup(f);
-  if (p && p->system && !prog_->loading_system) {
-    // A user definition replaces a library one (as SWI's autoloaded libraries allow).
-    prog_->wipe(p);
-    p->system = false;
-  }
+  // A user definition replaces a library one (as SWI's autoloaded libraries allow), except
+  // for the predicates ISO defines.
+  if (p && !prog_->yield_to_user(p)) permission_error("modify", "static_procedure", indicator(f));
   prog_->add(std::move(c), front);
   if (prog_->loading_system) prog_->get_or_create(f)->system = true;
 }

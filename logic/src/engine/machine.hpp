@@ -203,6 +203,11 @@ class ProgramImpl {
   void erase(Clause* c);
   /// Removes every clause of a predicate (abolish / reconsult).
   void wipe(Predicate* p);
+  /// Before a user's clause or declaration for `p`: a library predicate ISO does not
+  /// define yields (its library clauses are dropped and it becomes the user's, as SWI's
+  /// library predicates do). False, nothing changed, for a builtin or an ISO predicate
+  /// of the library (the caller raises permission_error).
+  bool yield_to_user(Predicate* p);
   Clause* by_id(uint64_t id) const;
   static Functor functor_of_head(const Clause* c);
 

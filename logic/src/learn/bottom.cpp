@@ -2,6 +2,7 @@
 // i layers of modeb calls whose + places take terms already known with the right type.
 #include "onlooker/logic/learn/bottom.hpp"
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -85,12 +86,12 @@ std::optional<BottomClause> saturate(TermId example, const Mode& head,
     if (b.var_depth[v] == UINT32_MAX) b.var_depth[v] = 0;
 
   std::set<std::vector<uint32_t>> done_calls;  // mode index + input variables
-  std::set<std::string> seen_literals;
+  std::map<std::string, size_t> seen_literals;  // literal text -> body index (head: SIZE_MAX)
   auto literal_key = [&](const Pat& p) {
     std::vector<std::string> names;
     return pattern_text(p, bank, names);
   };
-  seen_literals.insert(literal_key(b.head));
+  seen_literals.emplace(literal_key(b.head), SIZE_MAX);
 
   for (uint32_t depth = 1; depth <= options.i; ++depth) {
     // Terms known at the start of this layer, per type: the head's inputs and every output
@@ -157,7 +158,22 @@ std::optional<BottomClause> saturate(TermId example, const Mode& head,
               lit.outputs.push_back(v);
               return Pat::var(v);
             });
-            if (!seen_literals.insert(literal_key(atom)).second) continue;
+            auto [seen, fresh] = seen_literals.emplace(literal_key(atom), b.body.size());
+            if (!fresh) {
+              // The same literal from another mode: keep the one with fewer inputs (a
+              // subset), usable in more clauses, whichever mode was declared first.
+              if (seen->second == SIZE_MAX) continue;
+              BottomLiteral& old = b.body[seen->second];
+              std::set<uint32_t> a(lit.inputs.begin(), lit.inputs.end());
+              std::set<uint32_t> o(old.inputs.begin(), old.inputs.end());
+              if (a.size() < o.size() && std::includes(o.begin(), o.end(), a.begin(), a.end())) {
+                old.inputs = std::move(lit.inputs);
+                old.outputs = std::move(lit.outputs);
+                old.mode = lit.mode;
+                old.depth = std::min(old.depth, lit.depth);
+              }
+              continue;
+            }
             lit.atom = std::move(atom);
             b.body.push_back(std::move(lit));
           }

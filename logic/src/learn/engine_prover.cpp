@@ -7,6 +7,8 @@
 #include <thread>
 #include <unordered_map>
 
+#include "onlooker/logic/learn/search.hpp"
+
 namespace onlooker::logic::learn {
 
 ast::NodeId clause_to_ast(const Clause& clause, const TermBank& bank, ast::Arena& arena) {
@@ -31,6 +33,10 @@ struct EngineProver::Impl {
   // Examples converted to parse-time terms once; read by all workers during a test.
   ast::Arena example_arena;
   std::unordered_map<TermId, ast::NodeId> example_nodes;
+  // Facts assumed for saturation: local clauses of engine 0.
+  std::vector<ClauseId> assumed;
+  // Clauses add_to_background added, by their text.
+  std::vector<std::pair<std::string, ClauseId>> added;
 
   // Pool: workers 1..n-1 wait for a new generation, run job(worker), report back.
   std::vector<std::thread> workers;
@@ -155,7 +161,45 @@ bool EngineProver::defined(PredKey pred) {
 void EngineProver::add_to_background(const Clause& clause, const TermBank& bank) {
   ast::Arena a;
   ast::NodeId c = clause_to_ast(clause, bank, a);
-  engine().add_clause(a, c, true);
+  ClauseId id = engine().add_clause(a, c, true);
+  if (id) impl_->added.push_back({clause_text(clause, bank), id});
+}
+
+bool EngineProver::remove_from_background(const Clause& clause, const TermBank& bank) {
+  std::string text = clause_text(clause, bank);
+  for (auto it = impl_->added.begin(); it != impl_->added.end(); ++it) {
+    if (it->first != text) continue;
+    bool ok = engine().remove_clause(it->second);
+    impl_->added.erase(it);
+    return ok;
+  }
+  return false;
+}
+
+std::string EngineProver::claim_target(PredKey pred) {
+  // dynamic(Name/Arity): a library predicate of that name yields to the user's; a builtin
+  // raises permission_error.
+  ast::Arena a;
+  ast::NodeId pi[2] = {a.atom(pred.name), a.integer(pred.arity)};
+  ast::NodeId ind = a.compound(atoms::slash, pi);
+  ast::NodeId g = a.compound(intern("dynamic"), std::span<const ast::NodeId>(&ind, 1));
+  Outcome o = engine().prove(a, g, impl_->limits);
+  if (o == Outcome::Success) return "";
+  return o == Outcome::Error ? engine().last_error_text() : "dynamic/1 failed";
+}
+
+void EngineProver::assume_facts(std::span<const TermId> facts, const TermBank& bank) {
+  for (TermId f : facts) {
+    ast::Arena a;
+    ast::NodeId n = bank.to_ast(a, f);
+    ClauseId id = engine().add_local_clause(a, n);
+    if (id) impl_->assumed.push_back(id);
+  }
+}
+
+void EngineProver::withdraw_facts() {
+  for (ClauseId id : impl_->assumed) engine().remove_local_clause(id);
+  impl_->assumed.clear();
 }
 
 void EngineProver::test(const Clause& clause, std::span<const TermId> examples,

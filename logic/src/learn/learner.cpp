@@ -12,14 +12,53 @@ namespace onlooker::logic::learn {
 
 namespace {
 
+// Body modes `target` may use: all of them, or those its determinations name.
+std::vector<const Mode*> body_modes(const Problem& problem, PredKey target) {
+  std::vector<const Mode*> body;
+  bool restricted = std::any_of(problem.determinations.begin(), problem.determinations.end(),
+                                [&](const Determination& d) { return d.target == target; });
+  for (const Mode& m : problem.modes) {
+    if (m.head) continue;
+    if (restricted &&
+        std::none_of(problem.determinations.begin(), problem.determinations.end(),
+                     [&](const Determination& d) { return d.target == target && d.body == m.pred; }))
+      continue;
+    body.push_back(&m);
+  }
+  return body;
+}
+
+// The targets in modeh order, except that a target whose body modes name another target
+// comes after it (what is learned for one target is background for the next); a cycle
+// keeps modeh order.
 std::vector<PredKey> target_preds(const Problem& p) {
-  std::vector<PredKey> out;
+  std::vector<PredKey> heads;
   for (const Mode& m : p.modes) {
     if (!m.head) continue;
-    if (std::find(out.begin(), out.end(), m.pred) != out.end()) continue;
+    if (std::find(heads.begin(), heads.end(), m.pred) != heads.end()) continue;
     if (!p.targets.empty() && std::find(p.targets.begin(), p.targets.end(), m.pred) == p.targets.end())
       continue;
-    out.push_back(m.pred);
+    heads.push_back(m.pred);
+  }
+  std::vector<std::vector<size_t>> uses(heads.size());
+  for (size_t k = 0; k < heads.size(); ++k)
+    for (const Mode* m : body_modes(p, heads[k]))
+      for (size_t j = 0; j < heads.size(); ++j)
+        if (j != k && m->pred == heads[j]) uses[k].push_back(j);
+  std::vector<PredKey> out;
+  std::vector<bool> done(heads.size(), false);
+  while (out.size() < heads.size()) {
+    size_t pick = heads.size();
+    for (size_t k = 0; k < heads.size() && pick == heads.size(); ++k) {
+      if (done[k]) continue;
+      bool ready = std::all_of(uses[k].begin(), uses[k].end(), [&](size_t j) { return done[j]; });
+      if (ready) pick = k;
+    }
+    if (pick == heads.size())  // a cycle: the first one left
+      for (size_t k = 0; k < heads.size() && pick == heads.size(); ++k)
+        if (!done[k]) pick = k;
+    done[pick] = true;
+    out.push_back(heads[pick]);
   }
   return out;
 }
@@ -113,15 +152,67 @@ void reduce_theory(Theory& th, size_t first, const std::vector<TermId>& pos, Cov
   th.clauses = std::move(out);
 }
 
+// Theory reduction for a recursive target, whose clauses are in the background and call
+// each other: a clause is dropped when the others (in their order) still prove every
+// positive the whole theory proves.
+void reduce_recursive_theory(Theory& th, size_t first, const std::vector<TermId>& pos,
+                             BackgroundProver& prover, CoverageTester& tester,
+                             const TermBank& bank, std::ostream* trace) {
+  size_t n = th.clauses.size() - first;
+  if (n < 2) return;
+  Clause none;  // a hypothesis that proves nothing: the background alone is tested
+  none.head = th.clauses[first].clause.head;
+  none.body.push_back(Pat::structure(intern("fail"), {}));
+  std::vector<Proof> proofs;
+  tester.test(none, pos, bank, proofs);
+  std::vector<TermId> covered;
+  for (size_t j = 0; j < pos.size(); ++j)
+    if (proofs[j] == Proof::Proved) covered.push_back(pos[j]);
+  for (size_t k = 0; k < n; ++k) prover.remove_from_background(th.clauses[first + k].clause, bank);
+  std::vector<bool> kept(n, true);
+  for (size_t k = 0; k < n; ++k) {
+    for (size_t m = 0; m < n; ++m)
+      if (m != k && kept[m]) prover.add_to_background(th.clauses[first + m].clause, bank);
+    tester.test(none, covered, bank, proofs);
+    bool still = std::all_of(proofs.begin(), proofs.end(), [](Proof p) { return p == Proof::Proved; });
+    for (size_t m = 0; m < n; ++m)
+      if (m != k && kept[m]) prover.remove_from_background(th.clauses[first + m].clause, bank);
+    if (still) {
+      kept[k] = false;
+      if (trace) *trace << "% reduction: dropped " << th.clauses[first + k].text
+                        << " (the other clauses prove its positives)\n";
+    }
+  }
+  std::vector<LearnedClause> out(th.clauses.begin(), th.clauses.begin() + static_cast<long>(first));
+  for (size_t k = 0; k < n; ++k) {
+    if (!kept[k]) continue;
+    prover.add_to_background(th.clauses[first + k].clause, bank);
+    out.push_back(std::move(th.clauses[first + k]));
+  }
+  th.clauses = std::move(out);
+}
+
 }  // namespace
 
 bool check_problem(const Problem& problem, BackgroundProver& prover, Diagnostics& diags) {
   size_t errors_before = diags.error_count();
   bool any_head = false;
   std::set<uint32_t> warned_types;
+  std::vector<PredKey> heads;
+  for (const Mode& m : problem.modes)
+    if (m.head && std::find(heads.begin(), heads.end(), m.pred) == heads.end()) heads.push_back(m.pred);
+  // Targets are the user's predicates: a library predicate of the same name yields (the
+  // examples, not the library, say what the target is); a builtin cannot be learned.
+  for (PredKey t : heads) {
+    std::string why = prover.claim_target(t);
+    if (!why.empty())
+      diags.error({}, "cannot learn " + pred_text(t) + ", a builtin predicate: " + why);
+  }
+  auto is_head = [&](PredKey k) { return std::find(heads.begin(), heads.end(), k) != heads.end(); };
   for (const Mode& m : problem.modes) {
     any_head = any_head || m.head;
-    if (!m.head && !prover.defined(m.pred))
+    // A body mode may name a target (recursion, or a target learned earlier).
+    if (!m.head && !is_head(m.pred) && !prover.defined(m.pred))
       diags.error(m.loc, "mode " + m.text + " names " + pred_text(m.pred) +
                              ", which the background knowledge does not define");
     if (!m.head) continue;
@@ -255,20 +346,9 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
       th.negatives += neg.size();
     }
 
-    std::vector<const Mode*> heads, body;
-    bool restricted = std::any_of(problem.determinations.begin(), problem.determinations.end(),
-                                  [&](const Determination& d) { return d.target == target; });
-    for (const Mode& m : problem.modes) {
-      if (m.head) {
-        if (m.pred == target) heads.push_back(&m);
-        continue;
-      }
-      if (restricted &&
-          std::none_of(problem.determinations.begin(), problem.determinations.end(),
-                       [&](const Determination& d) { return d.target == target && d.body == m.pred; }))
-        continue;
-      body.push_back(&m);
-    }
+    std::vector<const Mode*> heads, body = body_modes(problem, target);
+    for (const Mode& m : problem.modes)
+      if (m.head && m.pred == target) heads.push_back(&m);
     bool recursive = std::any_of(body.begin(), body.end(), [&](const Mode* m) { return m->pred == target; });
 
     SearchOptions opt;
@@ -288,6 +368,7 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
       opt.table_prover = &prover;
       opt.table_bank = &problem.bank;
     }
+    if (recursive) opt.recursive.push_back(target);
 
     if (trace)
       *trace << "% target " << pred_text(target) << ": " << pos.size() << " positives, "
@@ -296,74 +377,103 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
 
     std::vector<TermId> remaining = pos;
     const size_t first_clause = th.clauses.size();
-    while (!remaining.empty()) {
-      TermId seed = remaining.front();
-      std::optional<BottomClause> bottom;
-      for (const Mode* h : heads) {
-        bottom = saturate(seed, *h, body, prover, problem.bank, so);
-        if (bottom) break;
+    std::vector<TermId> given_up;  // seeds no clause covered (yet)
+    while (true) {  // passes over the seeds (one unless the target is recursive)
+      const size_t clauses_before_pass = th.clauses.size();
+      while (!remaining.empty()) {
+        TermId seed = remaining.front();
+        std::optional<BottomClause> bottom;
+        // A recursive call in the bottom clause is answered by the other positives (never by
+        // the seed itself, which would make the clause a tautology) and the clauses learned
+        // so far; coverage is then tested against the background and the hypothesis only.
+        if (recursive) {
+          std::vector<TermId> others;
+          for (TermId e : pos)
+            if (e != seed) others.push_back(e);
+          prover.assume_facts(others, problem.bank);
+        }
+        for (const Mode* h : heads) {
+          bottom = saturate(seed, *h, body, prover, problem.bank, so);
+          if (bottom) break;
+        }
+        if (recursive) prover.withdraw_facts();
+        if (!bottom) {
+          given_up.push_back(seed);
+          remaining.erase(remaining.begin());
+          continue;
+        }
+        th.background_calls += bottom->calls;
+        if (bottom->truncated)
+          th.notes.push_back("bottom clause of " + problem.bank.text(seed) +
+                             " truncated at " + std::to_string(bottom->body.size()) + " literals");
+        if (bottom->limit_hits)
+          th.notes.push_back(std::to_string(bottom->limit_hits) + " background calls for " +
+                             problem.bank.text(seed) + " stopped at a proof limit");
+        for (const auto& e : bottom->errors)
+          th.notes.push_back("a background call for " + problem.bank.text(seed) + " raised " + e);
+        if (trace)
+          *trace << "% seed " << problem.bank.text(seed) << ", bottom clause ("
+                 << bottom->body.size() << " literals, " << bottom->calls << " calls):\n% "
+                 << [&] {
+                      std::string t = bottom_text(*bottom, problem.bank), o;
+                      for (char c : t) { o += c; if (c == '\n') o += "% "; }
+                      return o;
+                    }()
+                 << "\n";
+        SearchResult r = search_clause(*bottom, remaining, neg, tester, problem.bank, opt);
+        th.nodes += r.nodes;
+        th.limit_proofs += r.limit_proofs;
+        if (r.node_limit)
+          th.notes.push_back("search from " + problem.bank.text(seed) + " stopped at nodes=" +
+                             std::to_string(s.nodes));
+        if (r.time_limit)
+          th.notes.push_back("search from " + problem.bank.text(seed) + " stopped at searchtime");
+        bool seed_covered = false;
+        if (r.best)
+          for (uint32_t k : r.best->result.pos) seed_covered = seed_covered || k == 0;
+        if (!r.best || !seed_covered) {
+          given_up.push_back(seed);
+          remaining.erase(remaining.begin());
+          continue;
+        }
+        LearnedClause lc;
+        lc.clause = candidate_clause(*bottom, r.best->literals);
+        lc.text = clause_text(lc.clause, problem.bank);
+        lc.target = target;
+        lc.positives = r.best->result.p();
+        lc.negatives = r.best->result.n();
+        lc.length = r.best->literals.size() + 1;
+        lc.score = r.best->score;
+        lc.seed = problem.bank.text(seed);
+        lc.nodes = r.nodes;
+        lc.bottom_literals = bottom->body.size();
+        if (trace) *trace << "% accepted: " << lc.text << "\n";
+        std::vector<bool> drop(remaining.size(), false);
+        for (uint32_t k : r.best->result.pos) drop[k] = true;
+        std::vector<TermId> next;
+        for (size_t k = 0; k < remaining.size(); ++k)
+          if (!drop[k]) next.push_back(remaining[k]);
+        remaining = std::move(next);
+        if (recursive) prover.add_to_background(lc.clause, problem.bank);
+        th.clauses.push_back(std::move(lc));
       }
-      if (!bottom) {
-        th.uncovered.push_back(seed);
-        remaining.erase(remaining.begin());
-        continue;
-      }
-      th.background_calls += bottom->calls;
-      if (bottom->truncated)
-        th.notes.push_back("bottom clause of " + problem.bank.text(seed) +
-                           " truncated at " + std::to_string(bottom->body.size()) + " literals");
-      if (bottom->limit_hits)
-        th.notes.push_back(std::to_string(bottom->limit_hits) + " background calls for " +
-                           problem.bank.text(seed) + " stopped at a proof limit");
-      for (const auto& e : bottom->errors)
-        th.notes.push_back("a background call for " + problem.bank.text(seed) + " raised " + e);
-      if (trace)
-        *trace << "% seed " << problem.bank.text(seed) << ", bottom clause ("
-               << bottom->body.size() << " literals, " << bottom->calls << " calls):\n% "
-               << [&] {
-                    std::string t = bottom_text(*bottom, problem.bank), o;
-                    for (char c : t) { o += c; if (c == '\n') o += "% "; }
-                    return o;
-                  }()
-               << "\n";
-      SearchResult r = search_clause(*bottom, remaining, neg, tester, problem.bank, opt);
-      th.nodes += r.nodes;
-      th.limit_proofs += r.limit_proofs;
-      if (r.node_limit)
-        th.notes.push_back("search from " + problem.bank.text(seed) + " stopped at nodes=" +
-                           std::to_string(s.nodes));
-      if (r.time_limit)
-        th.notes.push_back("search from " + problem.bank.text(seed) + " stopped at searchtime");
-      bool seed_covered = false;
-      if (r.best)
-        for (uint32_t k : r.best->result.pos) seed_covered = seed_covered || k == 0;
-      if (!r.best || !seed_covered) {
-        th.uncovered.push_back(seed);
-        remaining.erase(remaining.begin());
-        continue;
-      }
-      LearnedClause lc;
-      lc.clause = candidate_clause(*bottom, r.best->literals);
-      lc.text = clause_text(lc.clause, problem.bank);
-      lc.target = target;
-      lc.positives = r.best->result.p();
-      lc.negatives = r.best->result.n();
-      lc.length = r.best->literals.size() + 1;
-      lc.score = r.best->score;
-      lc.seed = problem.bank.text(seed);
-      lc.nodes = r.nodes;
-      lc.bottom_literals = bottom->body.size();
-      if (trace) *trace << "% accepted: " << lc.text << "\n";
-      std::vector<bool> drop(remaining.size(), false);
-      for (uint32_t k : r.best->result.pos) drop[k] = true;
-      std::vector<TermId> next;
-      for (size_t k = 0; k < remaining.size(); ++k)
-        if (!drop[k]) next.push_back(remaining[k]);
-      remaining = std::move(next);
-      if (recursive) prover.add_to_background(lc.clause, problem.bank);
-      th.clauses.push_back(std::move(lc));
+      // A recursive clause found later can cover a seed given up earlier (its base case was
+      // missing then): while a pass adds clauses, retry the seeds the theory still misses.
+      if (!recursive || given_up.empty() || th.clauses.size() == clauses_before_pass) break;
+      std::vector<Proof> proofs;
+      tester.test(th.clauses.back().clause, given_up, problem.bank, proofs);
+      for (size_t k = 0; k < given_up.size(); ++k)
+        if (proofs[k] != Proof::Proved) remaining.push_back(given_up[k]);
+      given_up.clear();
+      if (remaining.empty()) break;
     }
+    for (TermId e : given_up) th.uncovered.push_back(e);
     if (!recursive) reduce_theory(th, first_clause, pos, tester, problem.bank, trace);
+    else reduce_recursive_theory(th, first_clause, pos, prover, tester, problem.bank, trace);
+    // What is learned for one target is background for the next.
+    if (!recursive)
+      for (size_t k = first_clause; k < th.clauses.size(); ++k)
+        prover.add_to_background(th.clauses[k].clause, problem.bank);
   }
   th.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return th;

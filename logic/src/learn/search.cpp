@@ -46,23 +46,53 @@ struct Node {
   double score = 0, bound = 0, priority = 0;
   uint64_t seq = 0;
   std::vector<bool> bound_vars;
+  std::vector<uint32_t> key;  // the literals' ranks (see literal_rank_), sorted
+  size_t h = 0;               // fewest further literals that bind the head's outputs
   bool acceptable = false;
 };
 
 // True when a is a better clause than b: higher score, then fewer literals, then the
-// lexicographically smaller literal list (earlier bottom-clause literals).
+// smaller sorted list of literal ranks. Ranks order literals by their text, head variables
+// named by their place in the head and the others by the seed term and type they stand
+// for, so the choice among equally good clauses does not depend on the order of the mode
+// declarations.
 bool better(const Node& a, const Node& b) {
   if (a.score > b.score + kEps) return true;
   if (a.score < b.score - kEps) return false;
   if (a.lits.size() != b.lits.size()) return a.lits.size() < b.lits.size();
-  return a.lits < b.lits;
+  return a.key < b.key;
 }
 
 class Searcher {
  public:
   Searcher(const BottomClause& b, std::span<const TermId> pos, std::span<const TermId> neg,
            CoverageTester& tester, const TermBank& bank, const SearchOptions& o)
-      : b_(b), pos_(pos), neg_(neg), tester_(tester), bank_(bank), o_(o) {}
+      : b_(b), pos_(pos), neg_(neg), tester_(tester), bank_(bank), o_(o) {
+    // Head variables are named A, B, ... by their place in the head, body variables by the
+    // seed term and type they stand for, after "_" (which sorts after the letters, so a
+    // literal on head variables comes first).
+    std::vector<std::string> names(b_.var_count());
+    std::vector<uint32_t> head_order;
+    pattern_vars(b_.head, head_order);
+    for (uint32_t v = 0; v < b_.var_count(); ++v)
+      names[v] = "_" + bank_.text(b_.var_term[v]) + "/" + std::string(atom_name(b_.var_type[v]));
+    for (size_t k = 0; k < head_order.size(); ++k)
+      names[head_order[k]] = var_letter_name(static_cast<uint32_t>(k));
+    std::vector<std::pair<std::string, uint32_t>> texts;
+    for (uint32_t j = 0; j < b_.body.size(); ++j)
+      texts.push_back({pattern_text(b_.body[j].atom, bank_, names), j});
+    std::sort(texts.begin(), texts.end());
+    literal_rank_.assign(b_.body.size(), 0);
+    for (uint32_t r = 0; r < texts.size(); ++r) literal_rank_[texts[r].second] = r;
+    std::vector<uint32_t> hv;
+    pattern_vars(b_.head, hv);
+    head_var_.assign(b_.var_count(), false);
+    for (uint32_t v : hv) head_var_[v] = true;
+    recursive_lit_.assign(b_.body.size(), false);
+    for (uint32_t j = 0; j < b_.body.size(); ++j)
+      for (const PredKey& t : o_.recursive)
+        if (pred_of(b_.body[j].atom, bank_) == t) recursive_lit_[j] = true;
+  }
 
   SearchResult run() {
     start_ = std::chrono::steady_clock::now();
@@ -91,7 +121,7 @@ class Searcher {
     while (!open.empty() && !stop_) {
       uint32_t ni = open.top();
       open.pop();
-      if (best_ && nodes_[ni].bound <= best_->score + kEps) continue;
+      if (!promising(nodes_[ni])) continue;
       expand(ni, open);
     }
     SearchResult r;
@@ -114,7 +144,65 @@ class Searcher {
   bool expandable(const Node& n) const {
     if (n.res.p() == 0) return false;
     if (n.lits.size() + 2 > o_.clauselength) return false;
-    return !best_ || n.bound > best_->score + kEps;
+    return promising(n);
+  }
+
+  // Whether some refinement of `n` could be better than the best clause so far: every
+  // refinement has at least max(1, h) more literals and scores at most n.bound.
+  bool promising(const Node& n) const {
+    if (!best_) return true;
+    if (n.bound > best_->score + kEps) return true;
+    if (n.bound < best_->score - kEps) return false;
+    return n.lits.size() + std::max<size_t>(1, n.h) <= best_->lits.size();  // a tie, shorter or as long
+  }
+
+  // Whether `lits` plus `extra`, minus `skip` (UINT32_MAX: none), is a clause of the lattice:
+  // some order of its literals has each literal's inputs bound by the head or earlier ones.
+  bool valid_set(const std::vector<uint32_t>& lits, uint32_t extra, uint32_t skip) {
+    scratch_bound_.assign(b_.var_count(), false);
+    for (uint32_t v : b_.head_inputs) scratch_bound_[v] = true;
+    scratch_todo_.clear();
+    for (uint32_t j : lits)
+      if (j != skip) scratch_todo_.push_back(j);
+    if (extra != skip) scratch_todo_.push_back(extra);
+    bool grew = true;
+    while (!scratch_todo_.empty() && grew) {
+      grew = false;
+      for (size_t k = 0; k < scratch_todo_.size();) {
+        const BottomLiteral& l = b_.body[scratch_todo_[k]];
+        bool ok = true;
+        for (uint32_t v : l.inputs) ok = ok && scratch_bound_[v];
+        if (!ok) { ++k; continue; }
+        for (uint32_t v : l.outputs) scratch_bound_[v] = true;
+        scratch_todo_[k] = scratch_todo_.back();
+        scratch_todo_.pop_back();
+        grew = true;
+      }
+    }
+    return scratch_todo_.empty();
+  }
+
+  // The order a clause's literals are tested and printed in: repeatedly the earliest
+  // bottom-clause literal whose inputs are bound (for a bottom clause built layer by layer
+  // this is increasing literal order).
+  std::vector<uint32_t> clause_order(std::vector<uint32_t> set) {
+    std::sort(set.begin(), set.end());
+    std::vector<uint32_t> out;
+    scratch_bound_.assign(b_.var_count(), false);
+    for (uint32_t v : b_.head_inputs) scratch_bound_[v] = true;
+    while (!set.empty()) {
+      size_t pick = set.size();
+      for (size_t k = 0; k < set.size() && pick == set.size(); ++k) {
+        bool ok = true;
+        for (uint32_t v : b_.body[set[k]].inputs) ok = ok && scratch_bound_[v];
+        if (ok) pick = k;
+      }
+      if (pick == set.size()) pick = 0;  // not reached for a set of the lattice
+      for (uint32_t v : b_.body[set[pick]].outputs) scratch_bound_[v] = true;
+      out.push_back(set[pick]);
+      set.erase(set.begin() + static_cast<long>(pick));
+    }
+    return out;
   }
 
   // Progol's h: the fewest further literals needed to bind every head output.
@@ -164,7 +252,7 @@ class Searcher {
     if (t.built) return t;
     t.built = true;
     const BottomLiteral& l = b_.body[j];
-    if (l.depth != 1) return t;
+    if (l.depth != 1 || recursive_lit_[j]) return t;
     std::vector<uint32_t> vars;
     pattern_vars(l.atom, vars);
     for (uint32_t v : vars)
@@ -270,6 +358,7 @@ class Searcher {
     ++evaluated_;
     n.seq = evaluated_;
     size_t h = needed(n);
+    n.h = h;
     n.acceptable = h == 0;
     size_t body = n.lits.size();
     n.score = clause_score(o_.score, n.res.p(), n.res.n(), body);
@@ -307,33 +396,54 @@ class Searcher {
     return s > o_.searchtime;
   }
 
+  // The lattice is searched as a tree: each clause (a set of bottom-clause literals that
+  // has a valid order) has one parent, the clause without its highest-numbered literal
+  // whose removal leaves a valid clause. So every clause within clauselength is reachable
+  // and generated once, whatever order its literals' inputs force.
   template <typename Q>
   void expand(uint32_t ni, Q& open) {
-    uint32_t first = nodes_[ni].lits.empty() ? 0 : nodes_[ni].lits.back() + 1;
-    for (uint32_t j = first; j < b_.body.size(); ++j) {
+    for (uint32_t j = 0; j < b_.body.size(); ++j) {
       const Node& parent = nodes_[ni];
+      if (std::find(parent.lits.begin(), parent.lits.end(), j) != parent.lits.end()) continue;
       const BottomLiteral& l = b_.body[j];
       bool ok = true;
       for (uint32_t v : l.inputs) ok = ok && parent.bound_vars[v];
       if (!ok) continue;
+      // j must be the highest removable literal of parent + j.
+      for (uint32_t m : parent.lits)
+        if (m > j && valid_set(parent.lits, j, m)) { ok = false; break; }
+      if (!ok) continue;
       if (evaluated_ >= o_.nodes) { node_limit_ = stop_ = true; return; }
       if (out_of_time()) { time_limit_ = stop_ = true; return; }
       Node child;
-      child.lits = parent.lits;
-      child.lits.push_back(j);
+      std::vector<uint32_t> set = parent.lits;
+      set.push_back(j);
+      child.lits = clause_order(set);
+      child.key.reserve(set.size());
+      for (uint32_t x : set) child.key.push_back(literal_rank_[x]);
+      std::sort(child.key.begin(), child.key.end());
       child.bound_vars = parent.bound_vars;
       for (uint32_t v : l.outputs) child.bound_vars[v] = true;
       // A refinement covers a subset of what its parent covers: test only those.
       std::vector<uint32_t> pos_idx = parent.res.pos, neg_idx = parent.res.neg;
       evaluate(child, pos_idx, neg_idx);
       consider(child);
-      // A test literal (no new variables) that rejects nothing adds length and nothing else:
-      // its refinements are the parent's, longer. Do not expand it.
-      bool new_vars = false;
-      for (uint32_t v : l.outputs) new_vars = new_vars || !nodes_[ni].bound_vars[v];
-      bool same = child.res.pos.size() == nodes_[ni].res.pos.size() &&
-                  child.res.neg.size() == nodes_[ni].res.neg.size();
-      if (!new_vars && same) continue;
+      // A literal over head variables only, binding nothing new, that rejects none of the
+      // parent's examples holds on every example any refinement covers (its truth depends
+      // on the example alone): each refinement of the child covers what the same
+      // refinement without it covers, with one literal more. Those are in the tree, so the
+      // child is not expanded. (A literal with a body variable is not such a test: in
+      // has_car(A,B), short(B) the B of a later literal is restricted to short cars.)
+      const Node& par = nodes_[ni];
+      if (!recursive_lit_[j] && child.res.pos.size() == par.res.pos.size() &&
+          child.res.neg.size() == par.res.neg.size()) {
+        bool head_only = true, new_vars = false;
+        std::vector<uint32_t> vars;
+        pattern_vars(l.atom, vars);
+        for (uint32_t v : vars) head_only = head_only && head_var_[v];
+        for (uint32_t v : l.outputs) new_vars = new_vars || !par.bound_vars[v];
+        if (head_only && !new_vars) continue;
+      }
       if (expandable(child)) {
         nodes_.push_back(std::move(child));
         open.push(static_cast<uint32_t>(nodes_.size() - 1));
@@ -354,6 +464,10 @@ class Searcher {
   std::vector<bool> is_head_var_;
   std::vector<bool> head_match_;
   std::vector<std::pair<uint32_t, TermId>> bound_;
+  std::vector<uint32_t> literal_rank_;
+  std::vector<bool> head_var_, recursive_lit_;
+  std::vector<bool> scratch_bound_;
+  std::vector<uint32_t> scratch_todo_;
   uint64_t table_nodes_ = 0;
   uint64_t evaluated_ = 0, limit_proofs_ = 0;
   bool stop_ = false, node_limit_ = false, time_limit_ = false;

@@ -22,6 +22,10 @@ class EngineProver final : public BackgroundProver, public CoverageTester {
   CallAnswers call(const Pat& goal, uint32_t nvars, uint64_t max, TermBank& bank) override;
   bool defined(PredKey pred) override;
   void add_to_background(const Clause& clause, const TermBank& bank) override;
+  bool remove_from_background(const Clause& clause, const TermBank& bank) override;
+  std::string claim_target(PredKey pred) override;
+  void assume_facts(std::span<const TermId> facts, const TermBank& bank) override;
+  void withdraw_facts() override;
   void test(const Clause& clause, std::span<const TermId> examples, const TermBank& bank,
             std::vector<Proof>& out) override;
 

@@ -46,6 +46,24 @@ class BackgroundProver {
   virtual bool defined(PredKey pred) = 0;
   /// Adds a learned clause to the background, so later clauses may use it.
   virtual void add_to_background(const Clause& clause, const TermBank& bank) = 0;
+  /// Removes a clause add_to_background added (the same clause); false if there is none.
+  virtual bool remove_from_background(const Clause& clause, const TermBank& bank) {
+    (void)clause;
+    (void)bank;
+    return false;
+  }
+  /// Makes `pred`, a target, the user's predicate: declared dynamic (so calling it before
+  /// it has clauses fails), a library definition of the same name dropped. Returns "" or
+  /// why it cannot be learned (a builtin).
+  virtual std::string claim_target(PredKey pred) { (void)pred; return ""; }
+  /// Ground facts call() sees until withdraw_facts(): a recursive target's other positives
+  /// while its seed is saturated, so recursive calls enter the bottom clause (as in Aleph).
+  /// Coverage tests never see them.
+  virtual void assume_facts(std::span<const TermId> facts, const TermBank& bank) {
+    (void)facts;
+    (void)bank;
+  }
+  virtual void withdraw_facts() {}
 };
 
 class CoverageTester {

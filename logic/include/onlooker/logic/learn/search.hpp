@@ -31,6 +31,9 @@ struct SearchOptions {
   /// clause and example. Sound for pure background predicates; others fall back to `tester`.
   BackgroundProver* table_prover = nullptr;
   TermBank* table_bank = nullptr;  // the bank table_prover interns answers into
+  /// Predicates whose literals call the clause being searched for (the target, when its
+  /// body modes name it): never tested from tables, never pruned as redundant tests.
+  std::vector<PredKey> recursive;
 };
 
 /// A clause of the lattice: chosen bottom-clause body literals, increasing indices.
