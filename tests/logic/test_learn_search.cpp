@@ -262,3 +262,11 @@ TEST_CASE("several targets: one learned from another, whatever the modeh order")
                                         "grandparent(A,B) :- parent(A,C), parent(C,B)."});
   CHECK(s->theory.uncovered.empty());
 }
+
+TEST_CASE("several targets: a grammar, each nonterminal background for the next") {
+  auto s = run_learner({data("grammar.pl")});
+  CHECK(texts(*s) == std::vector<std::string>{"np(A,B) :- det(A,C), noun(C,B).",
+                                              "vp(A,B) :- verb(A,C), np(C,B).",
+                                              "s(A,B) :- np(A,C), vp(C,B)."});
+  CHECK(s->theory.uncovered.empty());
+}

@@ -1,7 +1,10 @@
-// The search for the best clause: the lattice of ordered subsets of a bottom clause's body
-// (each literal's + inputs bound by the head or an earlier literal), explored best-first
-// with branch-and-bound on the refinement bound of score.hpp, under the nodes,
-// clauselength and searchtime limits, ties broken by score, then length, then literal order.
+// The search for the best clause: the lattice of subsets of a bottom clause's body that
+// have an order binding each literal's + inputs by the head or an earlier literal, walked
+// as a tree (each clause once, every clause reachable), best-first with branch-and-bound on
+// the refinement bound of score.hpp, under the nodes, clauselength and searchtime limits.
+// Without those limits the clause found has the best score of the whole lattice; ties are
+// broken by length, then by the literals' texts over head places and seed terms (not by
+// the order of the modes).
 #pragma once
 
 #include <cstdint>
@@ -36,7 +39,8 @@ struct SearchOptions {
   std::vector<PredKey> recursive;
 };
 
-/// A clause of the lattice: chosen bottom-clause body literals, increasing indices.
+/// A clause of the lattice: chosen bottom-clause body literals, in the order they are
+/// tested and printed (each literal's inputs bound by the head or an earlier literal).
 struct Candidate {
   std::vector<uint32_t> literals;
   TestResult result;
