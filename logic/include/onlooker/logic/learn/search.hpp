@@ -1,7 +1,10 @@
-// The search for the best clause: the lattice of ordered subsets of a bottom clause's body
-// (each literal's + inputs bound by the head or an earlier literal), explored best-first
-// with branch-and-bound on the refinement bound of score.hpp, under the nodes,
-// clauselength and searchtime limits, ties broken by score, then length, then literal order.
+// The search for the best clause: the lattice of subsets of a bottom clause's body that
+// have an order binding each literal's + inputs by the head or an earlier literal, walked
+// as a tree (each clause once, every clause reachable), best-first with branch-and-bound on
+// the refinement bound of score.hpp, under the nodes, clauselength and searchtime limits.
+// Without those limits the clause found has the best score of the whole lattice; ties are
+// broken by length, then by the literals' texts over head places and seed terms (not by
+// the order of the modes).
 #pragma once
 
 #include <cstdint>
@@ -31,9 +34,13 @@ struct SearchOptions {
   /// clause and example. Sound for pure background predicates; others fall back to `tester`.
   BackgroundProver* table_prover = nullptr;
   TermBank* table_bank = nullptr;  // the bank table_prover interns answers into
+  /// Predicates whose literals call the clause being searched for (the target, when its
+  /// body modes name it): never tested from tables, never pruned as redundant tests.
+  std::vector<PredKey> recursive;
 };
 
-/// A clause of the lattice: chosen bottom-clause body literals, increasing indices.
+/// A clause of the lattice: chosen bottom-clause body literals, in the order they are
+/// tested and printed (each literal's inputs bound by the head or an earlier literal).
 struct Candidate {
   std::vector<uint32_t> literals;
   TestResult result;
