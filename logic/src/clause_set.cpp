@@ -227,7 +227,7 @@ ClauseSet clause_set_from_prolog(std::string_view text, const std::string& file_
   Reader reader(text, file_name, ops, flags);
 
   struct Pending {
-    enum Kind { Fact, Rule, NegCandidate } kind;
+    enum Kind { Fact, Rule, NegCandidate, BgFact } kind;
     ast::NodeId term;
     SourcePos pos;
   };
@@ -256,6 +256,157 @@ ClauseSet clause_set_from_prolog(std::string_view text, const std::string& file_
         ops.add(A.name(x), static_cast<uint16_t>(pri), *type);
   };
 
+  // Aleph's single-file sections (:- begin_bg. ... :- end_bg., :- begin_in_pos. ...,
+  // :- begin_in_neg. ...): what a section holds is background, positives or negatives
+  // whatever its predicate, so a negative is never taken for a positive.
+  enum class Section { None, Bg, Pos, Neg };
+  Section section = Section::None;
+  SourcePos section_start{};
+  static const Atom a_begin_bg = intern("begin_bg"), a_end_bg = intern("end_bg"),
+                    a_begin_pos = intern("begin_in_pos"), a_end_pos = intern("end_in_pos"),
+                    a_begin_neg = intern("begin_in_neg"), a_end_neg = intern("end_in_neg"),
+                    a_aleph_set = intern("aleph_set"), a_mode = intern("mode"),
+                    a_if = intern("if"), a_elif = intern("elif"), a_else = intern("else"),
+                    a_endif = intern("endif");
+  auto section_name = [](Section s) {
+    return s == Section::Bg ? "begin_bg" : s == Section::Pos ? "begin_in_pos" : "begin_in_neg";
+  };
+
+  // Conditional compilation (:- if(C). ... :- elif(C). ... :- else. ... :- endif.), with
+  // conditions decided while reading: true, fail/false, \+, ',', ';', and
+  // current_predicate(Name/Arity) for what this file defined above. Anything else is false,
+  // with a warning (Aleph's examples guard SWI-Prolog's rendering directives this way).
+  struct Cond {
+    bool parent_active, active, taken;
+    bool seen_else = false;
+  };
+  std::vector<Cond> conds;
+  std::unordered_set<PredKey, PredKeyHash> defined_here;
+  auto active = [&] { return conds.empty() || conds.back().active; };
+  auto eval_cond = [&](ast::NodeId c, SourcePos where) {
+    // Iterative evaluation over an explicit stack (conditions are small, but no recursion).
+    struct Item { ast::NodeId t; bool expanded; };
+    std::vector<Item> st{{c, false}};
+    std::vector<bool> vals;
+    while (!st.empty()) {
+      Item it = st.back();
+      st.pop_back();
+      ast::NodeId t = it.t;
+      bool conj = A.is_compound(t, ",", 2), disj = A.is_compound(t, ";", 2);
+      bool neg = A.is_compound(t, "\\+", 1) || A.is_compound(t, "not", 1);
+      if (conj || disj || neg) {
+        if (!it.expanded) {
+          st.push_back({t, true});
+          for (uint32_t k = A.node(t).arity; k-- > 0;) st.push_back({A.arg(t, k), false});
+          continue;
+        }
+        if (neg) {
+          vals.back() = !vals.back();
+        } else {
+          bool y = vals.back();
+          vals.pop_back();
+          bool x = vals.back();
+          vals.back() = conj ? (x && y) : (x || y);
+        }
+        continue;
+      }
+      if (A.is_atom(t, intern("true")) || A.is_atom(t, intern("otherwise"))) {
+        vals.push_back(true);
+      } else if (A.is_atom(t, intern("fail")) || A.is_atom(t, intern("false"))) {
+        vals.push_back(false);
+      } else if (A.is_compound(t, "current_predicate", 1) &&
+                 A.is_compound(A.arg(t, 0), "/", 2) &&
+                 A.kind(A.arg(A.arg(t, 0), 0)) == ast::Kind::Atom &&
+                 A.kind(A.arg(A.arg(t, 0), 1)) == ast::Kind::Int) {
+        ast::NodeId pi = A.arg(t, 0);
+        PredKey k{A.name(A.arg(pi, 0)), static_cast<uint32_t>(A.node(A.arg(pi, 1)).integer)};
+        vals.push_back(defined_here.count(k) > 0);
+      } else {
+        WriteOptions q;
+        q.quoted = true;
+        diags.warning(loc_of(file_name, where),
+                      "condition " + term_to_string(A, t, ops, q) +
+                          " of a conditional directive is not decided when reading; taken as false");
+        vals.push_back(false);
+      }
+    }
+    return !vals.empty() && vals.back();
+  };
+  // Returns true when the directive `goal` was a conditional-compilation directive.
+  auto conditional = [&](ast::NodeId goal, SourcePos where) {
+    const ast::Node& g = A.node(goal);
+    Atom name = g.kind == ast::Kind::Compound || g.kind == ast::Kind::Atom ? g.atom : Atom{};
+    uint32_t ar = g.kind == ast::Kind::Compound ? g.arity : 0;
+    if (name == a_if && ar == 1) {
+      bool parent = active();
+      bool v = parent && eval_cond(A.arg(goal, 0), where);
+      conds.push_back({parent, v, v});
+      return true;
+    }
+    if ((name == a_elif && ar == 1) || (name == a_else && ar == 0) || (name == a_endif && ar == 0)) {
+      if (conds.empty() || conds.back().seen_else) {
+        diags.error(loc_of(file_name, where), std::string(atom_name(name)) +
+                                                  (conds.empty() ? " without a matching if" : " after else"));
+        return true;
+      }
+      Cond& c = conds.back();
+      if (name == a_endif) {
+        conds.pop_back();
+      } else if (name == a_else) {
+        c.seen_else = true;
+        c.active = c.parent_active && !c.taken;
+        c.taken = true;
+      } else {
+        bool v = c.parent_active && !c.taken && eval_cond(A.arg(goal, 0), where);
+        c.active = v;
+        c.taken = c.taken || v;
+      }
+      return true;
+    }
+    return false;
+  };
+
+  // Directives the learner reads itself; their conjunctions (CProgol's
+  // `:- set(i,2), set(c,2)?`) are split into single directives.
+  auto learner_goal = [&](ast::NodeId goal) {
+    const ast::Node& g = A.node(goal);
+    if (g.kind != ast::Kind::Compound) return false;
+    Atom n = g.atom;
+    return ((n == a_modeh || n == a_modeb || n == a_mode || n == a_determination ||
+             n == a_aleph_set) && g.arity == 2) ||
+           (n == a_set && (g.arity == 1 || g.arity == 2));
+  };
+
+  auto add_mode = [&](ast::NodeId goal, Atom gname, SourcePos where) {
+    ast::NodeId r = A.arg(goal, 0);
+    ast::NodeId tmpl = A.arg(goal, 1);
+    ModeDecl m;
+    m.head = gname == a_modeh || gname == a_mode;
+    m.atom = tmpl;
+    m.pos = where;
+    if (A.is_atom(r, atoms::star)) {
+      m.recall = -1;
+    } else if (A.kind(r) == ast::Kind::Int && A.node(r).integer >= 1) {
+      m.recall = A.node(r).integer;
+    } else {
+      diags.error(loc_of(file_name, A.node(r).pos.line ? A.node(r).pos : where),
+                  std::string(atom_name(gname)) + ": recall must be a positive integer or `*`",
+                  {});
+      return;
+    }
+    if (A.kind(tmpl) != ast::Kind::Atom && A.kind(tmpl) != ast::Kind::Compound) {
+      diags.error(loc_of(file_name, where),
+                  std::string(atom_name(gname)) + ": the template must be an atom or compound term");
+      return;
+    }
+    if (m.head) heads.insert(*pred_of(A, tmpl));
+    set.modes.push_back(m);
+    if (gname == a_mode) {  // Aleph's mode/2: the same declaration for head and body
+      m.head = false;
+      set.modes.push_back(m);
+    }
+  };
+
   ReadTerm rt;
   for (;;) {
     ReadStatus st = reader.next(A, rt, diags);
@@ -264,42 +415,87 @@ ClauseSet clause_set_from_prolog(std::string_view text, const std::string& file_
     ast::NodeId t = rt.term;
     bool directive = rt.ended_with_question || is_neck(A, t, 1) ||
                      A.is_compound(t, "?-", 1);
+    if (directive) {
+      ast::NodeId goal0 = (is_neck(A, t, 1) || A.is_compound(t, "?-", 1)) ? A.arg(t, 0) : t;
+      if (conditional(goal0, rt.start)) continue;
+    }
+    if (!active()) continue;
     if (!directive) {
-      if (is_neck(A, t, 2) || A.is_compound(t, "-->", 2)) {
-        pending.push_back({Pending::Rule, t, rt.start});
+      bool rule = is_neck(A, t, 2) || A.is_compound(t, "-->", 2);
+      if (auto k = pred_of(A, rule ? A.arg(t, 0) : t)) {
+        if (A.is_compound(t, "-->", 2)) k->arity += 2;
+        defined_here.insert(*k);
+      }
+      if (section == Section::Pos || section == Section::Neg) {
+        if (rule) {
+          diags.error(loc_of(file_name, rt.start),
+                      std::string("an example must be a fact; a rule cannot stand in the ") +
+                          section_name(section) + " section");
+          continue;
+        }
+        (section == Section::Pos ? set.positives : set.negatives).push_back(t);
+        continue;
+      }
+      if (section == Section::Bg) {
+        pending.push_back({Pending::BgFact, t, rt.start});
       } else {
-        pending.push_back({Pending::Fact, t, rt.start});
+        pending.push_back({rule ? Pending::Rule : Pending::Fact, t, rt.start});
       }
       continue;
     }
     ast::NodeId goal = (is_neck(A, t, 1) || A.is_compound(t, "?-", 1)) ? A.arg(t, 0) : t;
+    // Aleph's sections.
+    {
+      const ast::Node& g = A.node(goal);
+      if (g.kind == ast::Kind::Atom) {
+        Section opens = g.atom == a_begin_bg ? Section::Bg
+                        : g.atom == a_begin_pos ? Section::Pos
+                        : g.atom == a_begin_neg ? Section::Neg
+                                                : Section::None;
+        Section closes = g.atom == a_end_bg ? Section::Bg
+                         : g.atom == a_end_pos ? Section::Pos
+                         : g.atom == a_end_neg ? Section::Neg
+                                               : Section::None;
+        if (opens != Section::None) {
+          if (section != Section::None)
+            diags.warning(loc_of(file_name, rt.start),
+                          std::string(atom_name(g.atom)) + " inside the " + section_name(section) +
+                              " section that began at line " + std::to_string(section_start.line) +
+                              "; that section ends here");
+          section = opens;
+          section_start = rt.start;
+          continue;
+        }
+        if (closes != Section::None) {
+          if (section != closes)
+            diags.warning(loc_of(file_name, rt.start),
+                          std::string(atom_name(g.atom)) + " does not close an open " +
+                              section_name(closes) + " section");
+          section = Section::None;
+          continue;
+        }
+      }
+    }
+    // A conjunction of learner directives: each conjunct on its own.
+    std::vector<ast::NodeId> goals;
+    {
+      std::vector<ast::NodeId> parts;
+      ast::NodeId g = goal;
+      while (A.is_compound(g, ",", 2)) {
+        parts.push_back(A.arg(g, 0));
+        g = A.arg(g, 1);
+      }
+      parts.push_back(g);
+      bool split = parts.size() > 1 && std::any_of(parts.begin(), parts.end(), learner_goal);
+      if (split) goals = parts;
+      else goals.push_back(goal);
+    }
+    for (ast::NodeId goal : goals) {
     const ast::Node& g = A.node(goal);
     Atom gname = g.kind == ast::Kind::Compound || g.kind == ast::Kind::Atom ? g.atom : Atom{};
     uint32_t gar = g.kind == ast::Kind::Compound ? g.arity : 0;
-    if ((gname == a_modeh || gname == a_modeb) && gar == 2) {
-      ast::NodeId r = A.arg(goal, 0);
-      ast::NodeId tmpl = A.arg(goal, 1);
-      ModeDecl m;
-      m.head = gname == a_modeh;
-      m.atom = tmpl;
-      m.pos = rt.start;
-      if (A.is_atom(r, atoms::star)) {
-        m.recall = -1;
-      } else if (A.kind(r) == ast::Kind::Int && A.node(r).integer >= 1) {
-        m.recall = A.node(r).integer;
-      } else {
-        diags.error(loc_of(file_name, A.node(r).pos.line ? A.node(r).pos : rt.start),
-                    std::string(atom_name(gname)) + ": recall must be a positive integer or `*`",
-                    {});
-        continue;
-      }
-      if (A.kind(tmpl) != ast::Kind::Atom && A.kind(tmpl) != ast::Kind::Compound) {
-        diags.error(loc_of(file_name, rt.start),
-                    std::string(atom_name(gname)) + ": the template must be an atom or compound term");
-        continue;
-      }
-      if (m.head) heads.insert(*pred_of(A, tmpl));
-      set.modes.push_back(m);
+    if ((gname == a_modeh || gname == a_modeb || gname == a_mode) && gar == 2) {
+      add_mode(goal, gname, rt.start);
       continue;
     }
     if (gname == a_determination && gar == 2) {
@@ -318,7 +514,8 @@ ClauseSet clause_set_from_prolog(std::string_view text, const std::string& file_
       set.determinations.push_back(goal);
       continue;
     }
-    if (gname == a_set && gar == 2 && A.kind(A.arg(goal, 0)) == ast::Kind::Atom) {
+    if ((gname == a_set || gname == a_aleph_set) && gar == 2 &&
+        A.kind(A.arg(goal, 0)) == ast::Kind::Atom) {
       set.settings.emplace_back(std::string(atom_name(A.name(A.arg(goal, 0)))), A.arg(goal, 1));
       continue;
     }
@@ -333,12 +530,17 @@ ClauseSet clause_set_from_prolog(std::string_view text, const std::string& file_
       continue;
     }
     if (gname == a_op && gar == 3) apply_op(goal);
-    if (!rt.ended_with_question && is_neck(A, t, 1)) {
+    if (!rt.ended_with_question && is_neck(A, t, 1) && goals.size() == 1) {
       pending.push_back({Pending::NegCandidate, goal, rt.start});
       continue;
     }
     set.directives.push_back(goal);
+    }
   }
+  if (section != Section::None)
+    diags.warning(loc_of(file_name, section_start),
+                  std::string("the ") + section_name(section) + " section is not closed");
+  if (!conds.empty()) diags.error(loc_of(file_name, rt.start), "if/1 without a matching endif");
 
   // Classify now that every modeh is known (a mode may follow its examples).
   // Explicitly tagged examples (example/2, background/1) were placed above; keep the file
@@ -358,6 +560,7 @@ ClauseSet clause_set_from_prolog(std::string_view text, const std::string& file_
         }
         break;
       case Pending::Rule:
+      case Pending::BgFact:
         bg.push_back(p.term);
         bg_pos.push_back(p.pos);
         break;

@@ -298,7 +298,7 @@ TEST_CASE("search: positive-only learns on(A,B) :- greatersize(B,A) and never re
   CHECK(t.clauses[0].positives == 12);
   CHECK(t.uncovered.empty());
   CHECK(t.evalfn == EvalFn::PosOnly);
-  CHECK(t.random == 100);
+  CHECK(t.random == 64);  // the generality is counted over the whole universe: 8 x 8 pairs
   // Each node is tested once (one test call per node evaluated), plus one test per clause
   // in the final theory reduction.
   CHECK(static_cast<uint64_t>(h.prover.tests) == t.nodes + t.clauses.size());

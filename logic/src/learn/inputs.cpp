@@ -36,15 +36,28 @@ Location loc_of(const ast::Arena& a, ast::NodeId id, const std::string& file) {
 
 Location loc_at(SourcePos p, const std::string& file) { return {file, p.line, p.col}; }
 
+std::optional<PredKey> head_pred(const ast::Arena& a, ast::NodeId t) {
+  const ast::Node& n = a.node(t);
+  if (n.kind == ast::Kind::Atom) return PredKey{n.atom, 0};
+  if (n.kind == ast::Kind::Compound) return PredKey{n.atom, n.arity};
+  return std::nullopt;
+}
+
 void merge(const ClauseSet& cs, const std::string& file, InputSet& into) {
   auto imp = [&](ast::NodeId id) {
     std::vector<int64_t> map;
     return into.arena.import(cs.arena, id, map);
   };
+  std::set<PredKey> heads;  // this file's own modeh predicates
+  for (const ModeDecl& m : cs.modes)
+    if (m.head)
+      if (auto k = head_pred(cs.arena, m.atom)) heads.insert(*k);
   for (size_t k = 0; k < cs.background.size(); ++k) {
     Location loc = k < cs.background_pos.size() ? loc_at(cs.background_pos[k], file)
                                                 : loc_of(cs.arena, cs.background[k], file);
-    into.background.push_back({imp(cs.background[k]), loc});
+    auto key = head_pred(cs.arena, cs.background[k]);
+    bool pinned = key && heads.count(*key) && !cs.arena.is_compound(cs.background[k], ":-", 2);
+    into.background.push_back({imp(cs.background[k]), loc, pinned});
   }
   for (ast::NodeId p : cs.positives) into.positives.push_back({imp(p), loc_of(cs.arena, p, file)});
   for (ast::NodeId n : cs.negatives) into.negatives.push_back({imp(n), loc_of(cs.arena, n, file)});
@@ -57,14 +70,88 @@ void merge(const ClauseSet& cs, const std::string& file, InputSet& into) {
   for (ast::NodeId d : cs.directives) into.directives.push_back({imp(d), loc_of(cs.arena, d, file)});
 }
 
+// The files a consult directive names: CProgol's `:- [a, b]?`, `consult(F)`,
+// `ensure_loaded(F)` and `reconsult(F)` with atoms (library(...) is the engine's business).
+// Empty when `goal` is no such directive.
+std::vector<std::string> consulted_files(const ast::Arena& a, ast::NodeId goal) {
+  std::vector<std::string> out;
+  ast::NodeId list = goal;
+  if (a.is_compound(goal, "consult", 1) || a.is_compound(goal, "ensure_loaded", 1) ||
+      a.is_compound(goal, "reconsult", 1)) {
+    list = a.arg(goal, 0);
+    if (a.kind(list) == ast::Kind::Atom && a.name(list) != atoms::nil)
+      return {std::string(atom_name(a.name(list)))};
+  }
+  if (!a.is_compound(list, ".", 2)) return {};
+  while (a.is_compound(list, ".", 2)) {
+    ast::NodeId f = a.arg(list, 0);
+    if (a.kind(f) != ast::Kind::Atom) return {};
+    out.push_back(std::string(atom_name(a.name(f))));
+    list = a.arg(list, 1);
+  }
+  if (!a.is_atom(list, atoms::nil)) return {};
+  return out;
+}
+
+bool read_examples(const std::string& path, bool positive, const OperatorTable& ops,
+                   InputSet& into, Diagnostics& diags);
+
+// Reads a Prolog file and, in turn, the files its consult directives name (a worklist, so
+// nesting depth costs no stack). A file already read is not read again.
 bool read_prolog(const std::string& path, const OperatorTable& ops, InputSet& into,
                  Diagnostics& diags) {
-  std::string text;
-  if (!read_text(path, text, diags)) return false;
+  namespace fs = std::filesystem;
   size_t before = diags.error_count();
-  ClauseSet cs = clause_set_from_prolog(text, path, ops, diags);
-  merge(cs, path, into);
-  into.files.push_back(path);
+  std::vector<std::string> todo{path};
+  std::set<std::string> seen;
+  bool first = true;
+  while (!todo.empty()) {
+    std::string file = todo.front();
+    todo.erase(todo.begin());
+    std::error_code ec;
+    std::string canon = fs::weakly_canonical(file, ec).string();
+    if (!seen.insert(ec ? file : canon).second) continue;
+    if (!first && ends_with(file, ".json")) {
+      std::string text;
+      if (!read_text(file, text, diags)) continue;
+      ClauseSet cs = clause_set_from_json(text, file, diags);
+      merge(cs, file, into);
+      into.files.push_back(file);
+      continue;
+    }
+    if (!first && (ends_with(file, ".f") || ends_with(file, ".n"))) {
+      read_examples(file, ends_with(file, ".f"), ops, into, diags);
+      continue;
+    }
+    first = false;
+    std::string text;
+    if (!read_text(file, text, diags)) continue;
+    ClauseSet cs = clause_set_from_prolog(text, file, ops, diags);
+    std::vector<ast::NodeId> kept;
+    fs::path dir = fs::path(file).parent_path();
+    for (ast::NodeId d : cs.directives) {
+      std::vector<std::string> names = consulted_files(cs.arena, d);
+      if (names.empty()) {
+        kept.push_back(d);
+        continue;
+      }
+      for (const std::string& n : names) {
+        fs::path p(n);
+        if (p.is_relative()) p = dir / p;
+        std::string found;
+        for (const std::string& cand : {p.string(), p.string() + ".pl"})
+          if (fs::is_regular_file(cand, ec)) { found = cand; break; }
+        if (found.empty())
+          diags.error(loc_of(cs.arena, d, file), "consulted file '" + n + "' not found (looked for " +
+                                                     p.string() + " and " + p.string() + ".pl)");
+        else
+          todo.push_back(found);
+      }
+    }
+    cs.directives = std::move(kept);
+    merge(cs, file, into);
+    into.files.push_back(file);
+  }
   return diags.error_count() == before;
 }
 
@@ -95,13 +182,6 @@ bool read_examples(const std::string& path, bool positive, const OperatorTable& 
   return diags.error_count() == before;
 }
 
-std::optional<PredKey> head_pred(const ast::Arena& a, ast::NodeId t) {
-  const ast::Node& n = a.node(t);
-  if (n.kind == ast::Kind::Atom) return PredKey{n.atom, 0};
-  if (n.kind == ast::Kind::Compound) return PredKey{n.atom, n.arity};
-  return std::nullopt;
-}
-
 std::string value_text(const ast::Arena& a, ast::NodeId v) {
   const ast::Node& n = a.node(v);
   switch (n.kind) {
@@ -116,14 +196,49 @@ std::string value_text(const ast::Arena& a, ast::NodeId v) {
   }
 }
 
-// Directives the learner interprets itself rather than running.
-bool is_learner_directive(const ast::Arena& a, ast::NodeId g) {
-  for (auto [name, arity] : std::initializer_list<std::pair<const char*, uint32_t>>{
-           {"set", 1}, {"set", 2}, {"unset", 1}, {"generalise", 1}, {"generalize", 1},
-           {"observable", 1}, {"commutative", 1}, {"modeh", 2}, {"modeb", 2},
-           {"determination", 2}, {"induce", 0}, {"aleph", 0}})
-    if (arity == 0 ? a.is_atom(g, intern(name)) : a.is_compound(g, name, arity)) return true;
-  return false;
+// How the learner treats a directive that is not run in the engine.
+enum class DirectiveUse {
+  Run,      // an ordinary directive: run after the background is loaded
+  Learner,  // read by build_problem (set/1, generalise/1)
+  Silent,   // Aleph's and CProgol's commands whose work ilp learn does anyway
+  Ignored,  // ignored with a warning that says why (note)
+};
+
+DirectiveUse directive_use(const ast::Arena& a, ast::NodeId g, std::string* note = nullptr) {
+  auto is = [&](const char* name, uint32_t arity) {
+    return arity == 0 ? a.is_atom(g, intern(name)) : a.is_compound(g, name, arity);
+  };
+  auto say = [&](std::string text) {
+    if (note) *note = std::move(text);
+    return DirectiveUse::Ignored;
+  };
+  if (is("set", 1) || is("set", 2) || is("generalise", 1) || is("generalize", 1) ||
+      is("modeh", 2) || is("modeb", 2) || is("mode", 2) || is("determination", 2) ||
+      is("aleph_set", 2))
+    return DirectiveUse::Learner;
+  // The learning itself, seeding (runs are reproducible from the `seed` setting), Aleph
+  // loading itself and SWI-Prolog's rendering hooks.
+  if (is("aleph", 0) || is("aleph_read_all", 0) || is("induce", 0) || is("fixedseed", 0) ||
+      is("set_random", 1) || is("use_rendering", 1) || is("use_rendering", 2))
+    return DirectiveUse::Silent;
+  if ((is("use_module", 1) || is("use_module", 2)) && a.is_compound(a.arg(g, 0), "library", 1) &&
+      a.is_atom(a.arg(a.arg(g, 0), 0), intern("aleph")))
+    return DirectiveUse::Silent;
+  if (is("induce_tree", 0)) return say("tree learning (Aleph's induce_tree) is out of scope; ilp learn learns clauses");
+  if (is("induce_features", 0)) return say("feature construction (Aleph's induce_features) is out of scope");
+  if (is("induce_constraints", 0)) return say("learning integrity constraints (Aleph's induce_constraints) is out of scope");
+  if (is("induce_modes", 0)) return say("learning mode declarations (Aleph's induce_modes) is out of scope");
+  for (const char* v : {"induce_cover", "induce_max", "induce_incremental", "induce_theory",
+                        "induce_clauses"})
+    if (is(v, 0)) return say(std::string(v) + " is not implemented; ilp learn runs Progol's covering loop (Aleph's induce)");
+  if (is("abducible", 1)) return say("abduction (Aleph's abducible/1) is out of scope");
+  if (is("constraint", 1)) return say("CProgol's constraint/1 (constraint and invented predicates) is out of scope");
+  if (is("lazy_evaluate", 1)) return say("lazy evaluation (Aleph's lazy_evaluate/1) is not implemented");
+  if (is("read_all", 1)) return say("ilp learn reads Aleph's STEM.b, STEM.f and STEM.n itself (`ilp learn STEM`)");
+  for (const char* v : {"unset", "observable", "commutative", "sat", "reduce", "hide",
+                        "man", "positive_only", "example_saturated"})
+    if (a.is_compound(g, v, 1) || is(v, 0)) return say("not used by ilp learn");
+  return DirectiveUse::Run;
 }
 
 }  // namespace
@@ -165,7 +280,7 @@ void classify_examples(InputSet& in) {
   for (const auto& b : in.background) {
     auto k = head_pred(in.arena, b.term);
     bool is_rule = in.arena.is_compound(b.term, ":-", 2);
-    if (!is_rule && k && heads.count(*k)) in.positives.push_back(b);
+    if (!is_rule && !b.pinned && k && heads.count(*k)) in.positives.push_back(b);
     else keep.push_back(b);
   }
   in.background = std::move(keep);
@@ -188,7 +303,7 @@ bool load_background(const InputSet& in, Engine& engine, Diagnostics& diags) {
   lim.inferences = 10'000'000;
   lim.seconds = 10;
   for (const auto& d : in.directives) {
-    if (is_learner_directive(in.arena, d.term)) continue;
+    if (directive_use(in.arena, d.term) != DirectiveUse::Run) continue;
     Query q = engine.query(in.arena, d.term, lim);
     bool ok = q.next();
     if (q.outcome() == Outcome::Error)
@@ -204,7 +319,18 @@ bool build_problem(const InputSet& in, const std::vector<std::string>& overrides
                    Problem& problem, Diagnostics& diags) {
   size_t before = diags.error_count();
   for (const auto& [name, item] : in.settings) {
+    if (!setting_value(problem.settings, name)) {
+      // Not ours: Aleph and CProgol have many more settings. A warning names it.
+      auto why = foreign_setting(name);
+      diags.warning(item.loc, "setting '" + name + "' ignored: " +
+                                  (why ? *why : std::string("neither ilp learn, Aleph nor CProgol has it (see `ilp settings`)")));
+      continue;
+    }
     std::string v = value_text(in.arena, item.term);
+    if (auto why = foreign_value(name, v)) {
+      diags.warning(item.loc, "setting '" + name + "' ignored: " + *why);
+      continue;
+    }
     std::string err = v.empty() ? "the value of setting '" + name + "' must be an atom or a number"
                                 : apply_setting(problem.settings, name, v);
     if (!err.empty()) diags.error(item.loc, err);
@@ -222,15 +348,29 @@ bool build_problem(const InputSet& in, const std::vector<std::string>& overrides
         problem.targets.push_back({a.name(a.arg(pi, 0)),
                                    static_cast<uint32_t>(a.node(a.arg(pi, 1)).integer)});
       else diags.error(d.loc, "generalise/1 takes a predicate indicator Name/Arity");
-    } else if (is_learner_directive(a, d.term) && !a.is_compound(d.term, "set", 2)) {
-      diags.warning(d.loc, "directive is not used by ilp learn; ignored");
+    } else {
+      std::string note;
+      if (directive_use(a, d.term, &note) == DirectiveUse::Ignored)
+        diags.warning(d.loc, "directive ignored: " + note);
     }
   }
   for (const std::string& o : overrides) {
     size_t eq = o.find('=');
-    std::string err = eq == std::string::npos
-                          ? "expected NAME=VALUE, not '" + o + "'"
-                          : apply_setting(problem.settings, o.substr(0, eq), o.substr(eq + 1));
+    if (eq == std::string::npos) {
+      diags.error({"--set", 0, 0}, "expected NAME=VALUE, not '" + o + "'");
+      continue;
+    }
+    std::string name = o.substr(0, eq), value = o.substr(eq + 1);
+    if (!setting_value(problem.settings, name)) {
+      if (auto why = foreign_setting(name)) {
+        diags.warning({"--set", 0, 0}, "setting '" + name + "' ignored: " + *why);
+        continue;
+      }
+    } else if (auto why = foreign_value(name, value)) {
+      diags.warning({"--set", 0, 0}, "setting '" + name + "' ignored: " + *why);
+      continue;
+    }
+    std::string err = apply_setting(problem.settings, name, value);
     if (!err.empty()) diags.error({"--set", 0, 0}, err);
   }
   for (const auto& m : in.modes) {
@@ -240,6 +380,11 @@ bool build_problem(const InputSet& in, const std::vector<std::string>& overrides
     mode.loc = m.loc;
     if (m.recall == 0) {
       diags.error(m.loc, "a mode's recall must be a positive integer or *");
+      continue;
+    }
+    if (m.head && in.arena.is_atom(m.atom, intern("false"))) {
+      diags.warning(m.loc, "modeh with head false asks for integrity constraints (CProgol, "
+                           "Aleph's induce_constraints), which are out of scope; ignored");
       continue;
     }
     std::string err = parse_mode_template(in.arena, m.atom, problem.bank, mode);

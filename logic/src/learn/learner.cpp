@@ -1,6 +1,8 @@
 // Problem checks, example sampling, the covering loop and the theory's text form.
 #include "onlooker/logic/learn/learner.hpp"
 
+#include "onlooker/logic/learn/generality.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -138,8 +140,8 @@ bool check_problem(const Problem& problem, BackgroundProver& prover, Diagnostics
     if (!prover.defined(d.body) &&
         std::none_of(problem.modes.begin(), problem.modes.end(),
                      [&](const Mode& m) { return m.head && m.pred == d.body; }))
-      diags.error(d.loc, "determination names " + pred_text(d.body) +
-                             ", which the background knowledge does not define");
+      diags.warning(d.loc, "determination names " + pred_text(d.body) +
+                               ", which the background knowledge does not define; it adds nothing");
   std::set<TermId> pos(problem.positives.begin(), problem.positives.end());
   for (size_t k = 0; k < problem.negatives.size(); ++k)
     if (pos.count(problem.negatives[k]))
@@ -242,9 +244,14 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
     th.positives += pos.size();
 
     std::vector<TermId> neg;
+    double universe = 0;
     if (th.evalfn == EvalFn::PosOnly) {
-      neg = random_examples(problem, target, s.gsamplesize, s.seed, prover);
+      GeneralitySample g = generality_sample(problem, target, prover);
+      neg = std::move(g.examples);
+      universe = g.universe;
       th.random += neg.size();
+      if (g.exact) th.exact_targets.push_back(target);
+      else th.sampled_targets.push_back(target);
     } else {
       std::set<TermId> nseen;
       for (TermId e : problem.negatives)
@@ -274,6 +281,11 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
     SearchOptions opt;
     opt.score.fn = th.evalfn;
     opt.score.random_total = static_cast<double>(neg.size());
+    if (th.evalfn == EvalFn::PosOnly) {
+      opt.score.random_total = static_cast<double>(s.gsamplesize);
+      opt.score.tested = static_cast<double>(neg.size());
+      opt.score.universe = universe;
+    }
     double total = static_cast<double>(pos.size() + neg.size());
     opt.score.prior = total > 0 ? static_cast<double>(pos.size()) / total : 0.5;
     opt.score.m = s.mestimate_m;
@@ -371,9 +383,12 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
 
 std::string theory_to_prolog(const Theory& t, const Problem& problem) {
   std::string out = "% learned by ilp learn: evalfn " + std::string(evalfn_name(t.evalfn));
-  if (t.evalfn == EvalFn::PosOnly)
+  if (t.evalfn == EvalFn::PosOnly && t.sampled_targets.empty())
+    out += ", generality counted exactly over all " + std::to_string(t.random) + " head tuples";
+  else if (t.evalfn == EvalFn::PosOnly)
     out += ", " + std::to_string(t.random) + " random examples (seed " +
-           std::to_string(problem.settings.seed) + ")";
+           std::to_string(problem.settings.seed) + ")" +
+           (t.exact_targets.empty() ? "" : " and exact universes");
   else
     out += ", " + std::to_string(t.negatives) + " negative examples";
   size_t covered = t.positives - std::min(t.positives, t.uncovered.size());

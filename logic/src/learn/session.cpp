@@ -10,6 +10,8 @@ namespace onlooker::logic::learn {
 OperatorTable learner_operators() {
   OperatorTable ops;
   if (!ops.prefix(intern("#"))) ops.add(intern("#"), 500, OpType::fy);
+  // CProgol's table has `not` as a prefix operator: `modeb(1, not has_milk(+animal))`.
+  if (!ops.prefix(intern("not"))) ops.add(intern("not"), 900, OpType::fy);
   return ops;
 }
 

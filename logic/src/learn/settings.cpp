@@ -28,12 +28,17 @@ const std::vector<SettingDef>& setting_defs() {
       {"noise", "", "integer >= 0", "most negative examples an accepted clause may cover"},
       {"minacc", "", "float 0..1", "least accuracy p/(p+n) of an accepted clause"},
       {"minpos", "", "integer >= 1", "least positive examples an accepted clause must cover"},
-      {"depth", "h", "integer 1..100000", "proof depth limit for background calls and coverage"},
+      {"depth", "h", "integer 1..1000000000", "proof depth limit for background calls and coverage"},
       {"resolutions", "r", "integer >= 1", "inference limit of one proof (a loop counts as a failed proof)"},
       {"searchtime", "", "float >= 0", "seconds allowed for one clause search; 0 = unlimited"},
       {"evalfn", "", "coverage|compression|posonly|laplace|mestimate|auto",
        "clause score; auto = posonly when there are no negatives, else compression"},
-      {"gsamplesize", "", "integer 1..1000000", "random examples drawn from the head modes' types for posonly"},
+      {"gsamplesize", "", "integer 1..1000000",
+       "posonly: the sample size R its score assumes (covered fraction times R stands for n)"},
+      {"exact_generality", "", "integer 0..100000000",
+       "posonly counts generality exactly over every head tuple when there are at most this many"},
+      {"gsample_epsilon", "", "float 0.0001..0.5", "posonly sample: generality within this of the truth ..."},
+      {"gsample_delta", "", "float 0.000001..0.5", "... with probability at least 1 - this (Hoeffding)"},
       {"seed", "", "integer >= 0", "seed of the random example generator (runs are reproducible)"},
       {"recall_star", "", "integer >= 1", "answers taken from a call whose mode recall is *"},
       {"threads", "", "integer 1..64", "threads testing coverage, one engine each"},
@@ -104,6 +109,9 @@ std::optional<std::string> setting_value(const Settings& s, std::string_view nam
   if (n == "searchtime") return format_double(s.searchtime);
   if (n == "evalfn") return s.evalfn ? std::string(evalfn_name(*s.evalfn)) : std::string("auto");
   if (n == "gsamplesize") return std::to_string(s.gsamplesize);
+  if (n == "exact_generality") return std::to_string(s.exact_generality);
+  if (n == "gsample_epsilon") return format_double(s.gsample_epsilon);
+  if (n == "gsample_delta") return format_double(s.gsample_delta);
   if (n == "seed") return std::to_string(s.seed);
   if (n == "recall_star") return std::to_string(s.recall_star);
   if (n == "threads") return std::to_string(s.threads);
@@ -136,10 +144,13 @@ std::string apply_setting(Settings& s, std::string_view name, std::string_view v
   if (n == "noise") return int_in(0, big, s.noise);
   if (n == "minacc") return float_in(0, 1, s.minacc);
   if (n == "minpos") return int_in(1, big, s.minpos);
-  if (n == "depth") return int_in(1, 100000, s.depth);
+  if (n == "depth") return int_in(1, 1000000000, s.depth);
   if (n == "resolutions") return int_in(1, big, s.resolutions);
   if (n == "searchtime") return float_in(0, 1e9, s.searchtime);
   if (n == "gsamplesize") return int_in(1, 1000000, s.gsamplesize);
+  if (n == "exact_generality") return int_in(0, 100000000, s.exact_generality);
+  if (n == "gsample_epsilon") return float_in(0.0001, 0.5, s.gsample_epsilon);
+  if (n == "gsample_delta") return float_in(0.000001, 0.5, s.gsample_delta);
   if (n == "seed") return int_in(0, big, s.seed);
   if (n == "recall_star") return int_in(1, big, s.recall_star);
   if (n == "threads") return int_in(1, 64, s.threads);
@@ -161,6 +172,57 @@ std::string apply_setting(Settings& s, std::string_view name, std::string_view v
     return domain_error(n, value);
   }
   return domain_error(n, value);
+}
+
+std::optional<std::string> foreign_setting(std::string_view name) {
+  // Aleph 5's set_def/4 names and CProgol 4.4's set/2 parameters that ilp learn does not
+  // read, grouped by why. Names ilp learn does read are in setting_defs().
+  struct Group {
+    std::initializer_list<std::string_view> names;
+    std::string_view why;
+  };
+  static const Group groups[] = {
+      {{"abduce", "max_abducibles"}, "abduction is out of scope for ilp learn"},
+      {{"tree_type", "classes", "prune_tree", "confidence", "mingain"},
+       "tree learning (Aleph's induce_tree) is out of scope for ilp learn"},
+      {{"max_features"}, "feature construction (Aleph's induce_features) is out of scope for ilp learn"},
+      {{"search", "searchstrat", "openlist", "explore", "rls_type", "tries", "moves",
+        "temperature", "walk", "scs_percentile", "scs_prob", "scs_sample", "refineop",
+        "refine", "lookahead"},
+       "ilp learn's search is its own best-first branch and bound"},
+      {{"best", "cache_clauselength", "caching", "check_redundant", "check_good",
+        "check_useless", "clauselength_distribution", "clauses", "condition",
+        "construct_bottom", "good", "goodfile", "interactive", "language", "lazy_negs",
+        "lazy_on_contradiction", "lazy_on_cost", "minposfrac", "minscore", "newvars",
+        "nreduce_bottom", "optimise_clauses", "permute_bottom", "portray_examples",
+        "portray_hypothesis", "portray_literals", "portray_search", "print", "prior",
+        "proof_strategy", "prooftime", "recordfile", "record", "resample", "rulefile",
+        "samplesize", "skolemvars", "splitvars", "stage", "store_bottom", "subsample",
+        "subsamplesize", "test_neg", "test_pos", "train_neg", "train_pos", "typeoverlap",
+        "uniform_sample", "updateback", "verbosity", "version"},
+       "an Aleph setting that ilp learn does not use"},
+      {{"inflate", "verbose", "memoing", "cover", "searching", "splitting", "reductive",
+        "stats", "sample"},
+       "a CProgol setting that ilp learn does not use"},
+  };
+  for (const Group& g : groups)
+    for (std::string_view n : g.names)
+      if (n == name) return std::string(g.why);
+  return std::nullopt;
+}
+
+std::optional<std::string> foreign_value(std::string_view name, std::string_view value) {
+  if (canonical_name(name) != "evalfn") return std::nullopt;
+  for (std::string_view v : {"entropy", "gini", "sd", "mse"})
+    if (v == value)
+      return "evalfn " + std::string(value) +
+             " scores trees (Aleph's induce_tree), which are out of scope; evalfn stays as it was";
+  for (std::string_view v : {"pbayes", "accuracy", "auto_m", "wracc", "user"})
+    if (v == value)
+      return "Aleph's evalfn " + std::string(value) +
+             " is not implemented by ilp learn (it has coverage, compression, posonly, laplace, "
+             "mestimate); evalfn stays as it was";
+  return std::nullopt;
 }
 
 std::string format_settings_table(const Settings& s) {

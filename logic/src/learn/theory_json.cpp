@@ -40,6 +40,8 @@ std::string theory_to_json(const Theory& t, const Problem& problem) {
   s["covered"] = t.positives - std::min(t.positives, t.uncovered.size());
   s["negatives"] = t.negatives;
   s["random"] = t.random;
+  if (t.evalfn == EvalFn::PosOnly)
+    s["generality"] = t.sampled_targets.empty() ? "exact" : t.exact_targets.empty() ? "sample" : "mixed";
   s["seed"] = problem.settings.seed;
   s["nodes"] = t.nodes;
   s["limit_proofs"] = t.limit_proofs;

@@ -19,6 +19,9 @@ struct InputSet {
   struct Item {
     ast::NodeId term = 0;
     Location loc;
+    // A background fact of a modeh predicate that its own file placed in the background
+    // (Aleph's begin_bg section, a JSON background, `:- background(F).`): never an example.
+    bool pinned = false;
   };
   struct ModeItem {
     bool head = false;
@@ -35,7 +38,10 @@ struct InputSet {
 
 /// Reads one input: `path` ending in .json is a clause set; .f / .n are Aleph positives /
 /// negatives; any other existing file is Prolog text; a path that does not exist but
-/// whose STEM.b does is an Aleph triple (STEM.b, STEM.f, optional STEM.n).
+/// whose STEM.b does is an Aleph triple (STEM.b, STEM.f, optional STEM.n). Prolog text is
+/// read with Aleph's single-file sections (begin_bg, begin_in_pos, begin_in_neg) and
+/// CProgol's consult lists (`:- [file]?`, `:- consult(file).`), whose files are read as
+/// further inputs, relative to the file that names them.
 bool read_input(const std::string& path, const OperatorTable& ops, InputSet& into,
                 Diagnostics& diags);
 

@@ -49,6 +49,8 @@ struct Theory {
   std::vector<TermId> uncovered;  // positives no clause covers
   EvalFn evalfn = EvalFn::PosOnly;
   size_t positives = 0, negatives = 0, random = 0;
+  // posonly: targets whose generality was counted over their whole universe / sampled
+  std::vector<PredKey> exact_targets, sampled_targets;
   uint64_t nodes = 0, limit_proofs = 0, background_calls = 0;
   double seconds = 0;
   std::vector<std::string> notes;  // limits hit, truncations: shown to the user

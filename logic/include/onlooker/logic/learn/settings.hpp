@@ -29,7 +29,10 @@ struct Settings {
   uint64_t resolutions = 400;     // inference limit of one proof (Progol's r)
   double searchtime = 0;          // seconds for one clause search; 0 = no limit
   std::optional<EvalFn> evalfn;   // unset: posonly without negatives, else compression
-  uint64_t gsamplesize = 100;     // random examples drawn for posonly
+  uint64_t gsamplesize = 100;     // posonly: the random sample size R its score assumes
+  uint64_t exact_generality = 100000;   // largest head universe whose tuples posonly counts exactly
+  double gsample_epsilon = 0.01;  // Hoeffding bound of the sample: error eps ...
+  double gsample_delta = 0.05;    // ... with probability at least 1 - delta
   uint64_t seed = 0;              // seed of the random example generator
   uint64_t recall_star = 1000;    // what recall `*` means when saturating
   uint32_t threads = 2;           // coverage-testing threads
@@ -56,6 +59,14 @@ std::optional<std::string> setting_value(const Settings& s, std::string_view nam
 /// Sets `name` (or its alias) from the text of a value (an atom, integer or float as Prolog
 /// writes it). Returns "" on success, else an error message naming the setting and its domain.
 std::string apply_setting(Settings& s, std::string_view name, std::string_view value);
+
+/// For a name ilp learn does not read: why it is ignored when it is one of Aleph's or
+/// CProgol's settings (out of scope, or not used), nullopt when no system knows it.
+std::optional<std::string> foreign_setting(std::string_view name);
+
+/// For a value of one of our settings that Aleph accepts and ilp learn does not (evalfn
+/// entropy, pbayes, ...): why it is ignored; nullopt otherwise.
+std::optional<std::string> foreign_value(std::string_view name, std::string_view value);
 
 /// The table as aligned text (name, value, domain, description), with current values.
 std::string format_settings_table(const Settings& s);

@@ -1,0 +1,34 @@
+// The examples a posonly score measures a clause's generality on (Muggleton 1996): the
+// whole universe of a target's head tuples when it is finite and small enough, so the
+// generality is counted exactly and the theory does not depend on a seed; otherwise a
+// seeded random sample whose size follows from Hoeffding's bound.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "onlooker/logic/learn/learner.hpp"
+
+namespace onlooker::logic::learn {
+
+struct GeneralitySample {
+  std::vector<TermId> examples;  // every tuple (exact) or the random sample, no duplicates when exact
+  bool exact = false;            // examples are the whole universe
+  double universe = 0;           // number of tuples of the universe; 0 when a domain is not finite
+  std::string why_sampled;       // when not exact: the reason, for the theory's header
+};
+
+/// Smallest sample size n with 2 exp(-2 n eps^2) <= delta: with probability at least
+/// 1 - delta the sampled fraction of the universe a clause covers is within eps of the true
+/// fraction (Hoeffding), for any one clause.
+uint64_t hoeffding_sample_size(double eps, double delta);
+
+/// The universe of `target`: for each of its head modes the product of its places' domains
+/// (the type predicate's answers, when it has finitely many, plus the terms the positives
+/// hold there). Exact when every domain is finite and the universe has at most
+/// `exact_generality` tuples; else hoeffding_sample_size(gsample_epsilon, gsample_delta)
+/// random tuples, from splitmix64 seeded by `seed`.
+GeneralitySample generality_sample(Problem& problem, PredKey target, BackgroundProver& prover);
+
+}  // namespace onlooker::logic::learn

@@ -1,0 +1,150 @@
+// The universe (or a sample of it) a posonly score measures generality on.
+#include "onlooker/logic/learn/generality.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace onlooker::logic::learn {
+
+namespace {
+
+// Answers taken from a type predicate: more means the domain counts as not finite.
+constexpr uint64_t kTypeAnswers = 100000;
+
+struct Mix64 {  // splitmix64: the same stream on every platform
+  uint64_t s;
+  uint64_t next() {
+    uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  // Uniform in [0, n) without modulo bias.
+  uint64_t below(uint64_t n) {
+    uint64_t lim = UINT64_MAX - UINT64_MAX % n;
+    for (;;) {
+      uint64_t x = next();
+      if (x < lim) return x % n;
+    }
+  }
+};
+
+struct TypeDomain {
+  std::vector<TermId> terms;
+  bool finite = true;
+};
+
+struct HeadUniverse {
+  const Mode* mode = nullptr;
+  std::vector<std::vector<TermId>> dom;  // per place
+  bool finite = true;
+  double size = 1;
+};
+
+}  // namespace
+
+uint64_t hoeffding_sample_size(double eps, double delta) {
+  if (!(eps > 0) || !(delta > 0) || delta >= 1) return 1;
+  return static_cast<uint64_t>(std::ceil(std::log(2.0 / delta) / (2.0 * eps * eps)));
+}
+
+GeneralitySample generality_sample(Problem& problem, PredKey target, BackgroundProver& prover) {
+  const Settings& s = problem.settings;
+  GeneralitySample out;
+  std::map<uint32_t, TypeDomain> types;
+  std::vector<HeadUniverse> heads;
+  for (const Mode& m : problem.modes) {
+    if (!m.head || !(m.pred == target)) continue;
+    HeadUniverse h;
+    h.mode = &m;
+    h.dom.resize(m.places.size());
+    for (size_t k = 0; k < m.places.size(); ++k) {
+      Atom type = m.places[k].type;
+      auto it = types.find(type.id);
+      if (it == types.end()) {
+        TypeDomain d;
+        if (prover.defined({type, 1})) {
+          CallAnswers a = prover.call(Pat::structure(type, {Pat::var(0)}), 1, kTypeAnswers + 1,
+                                      problem.bank);
+          for (const auto& row : a.rows) d.terms.push_back(row[0]);
+          d.finite = !a.limit_hit && a.error.empty() && a.rows.size() <= kTypeAnswers;
+        }
+        it = types.emplace(type.id, std::move(d)).first;
+      }
+      h.dom[k] = it->second.terms;
+      h.finite = h.finite && it->second.finite;
+    }
+    for (TermId e : problem.positives) {
+      std::vector<TermId> vals(m.places.size(), UINT32_MAX);
+      if (!match(m.templ, e, problem.bank, vals)) continue;
+      for (size_t k = 0; k < vals.size(); ++k) h.dom[k].push_back(vals[k]);
+    }
+    for (auto& d : h.dom) {
+      std::sort(d.begin(), d.end(),
+                [&](TermId a, TermId b) { return problem.bank.compare(a, b) < 0; });
+      d.erase(std::unique(d.begin(), d.end()), d.end());
+      h.size *= static_cast<double>(d.size());
+    }
+    if (h.size == 0) continue;  // a place with no value: no tuple
+    heads.push_back(std::move(h));
+  }
+  if (heads.empty()) return out;
+  bool finite = std::all_of(heads.begin(), heads.end(), [](const HeadUniverse& h) { return h.finite; });
+  double total = 0;
+  for (const HeadUniverse& h : heads) total += h.size;
+  out.universe = finite ? total : 0;
+
+  if (finite && total <= static_cast<double>(s.exact_generality)) {
+    out.exact = true;
+    std::set<TermId> seen;
+    for (const HeadUniverse& h : heads) {
+      std::vector<size_t> idx(h.dom.size(), 0);
+      std::vector<TermId> vals(h.dom.size());
+      for (;;) {
+        for (size_t k = 0; k < vals.size(); ++k) vals[k] = h.dom[k][idx[k]];
+        TermId e = instantiate(h.mode->templ, vals, problem.bank);
+        if (seen.insert(e).second) out.examples.push_back(e);
+        size_t q = idx.size();
+        bool done = true;
+        while (q > 0) {
+          --q;
+          if (++idx[q] < h.dom[q].size()) { done = false; break; }
+          idx[q] = 0;
+        }
+        if (done) break;
+      }
+    }
+    // Several head modes may share tuples: the universe is what was enumerated.
+    out.universe = static_cast<double>(out.examples.size());
+    return out;
+  }
+
+  uint64_t n = hoeffding_sample_size(s.gsample_epsilon, s.gsample_delta);
+  out.why_sampled = !finite ? "a head type has more than " + std::to_string(kTypeAnswers) +
+                                  " values or is not finite"
+                            : "the universe has more than exact_generality=" +
+                                  std::to_string(s.exact_generality) + " tuples";
+  Mix64 rng{s.seed ^ 0x6f6e6c6f6f6b6572ULL};
+  out.examples.reserve(n);
+  for (uint64_t j = 0; j < n; ++j) {
+    // A head mode with probability proportional to its tuples (uniform when not finite).
+    size_t hi = 0;
+    if (heads.size() > 1) {
+      if (finite) {
+        double r = static_cast<double>(rng.next() >> 11) * 0x1.0p-53 * total;
+        while (hi + 1 < heads.size() && r >= heads[hi].size) r -= heads[hi++].size;
+      } else {
+        hi = rng.below(heads.size());
+      }
+    }
+    const HeadUniverse& h = heads[hi];
+    std::vector<TermId> vals(h.dom.size());
+    for (size_t k = 0; k < vals.size(); ++k) vals[k] = h.dom[k][rng.below(h.dom[k].size())];
+    out.examples.push_back(instantiate(h.mode->templ, vals, problem.bank));
+  }
+  return out;
+}
+
+}  // namespace onlooker::logic::learn
