@@ -344,7 +344,7 @@ ClauseSet clause_set_from_prolog(std::string_view text, const std::string& file_
       return true;
     }
     if ((name == a_elif && ar == 1) || (name == a_else && ar == 0) || (name == a_endif && ar == 0)) {
-      if (conds.empty() || conds.back().seen_else) {
+      if (conds.empty() || (name != a_endif && conds.back().seen_else)) {
         diags.error(loc_of(file_name, where), std::string(atom_name(name)) +
                                                   (conds.empty() ? " without a matching if" : " after else"));
         return true;

@@ -73,20 +73,36 @@ void merge(const ClauseSet& cs, const std::string& file, InputSet& into) {
 // The files a consult directive names: CProgol's `:- [a, b]?`, `consult(F)`,
 // `ensure_loaded(F)` and `reconsult(F)` with atoms (library(...) is the engine's business).
 // Empty when `goal` is no such directive.
+// A file name as a consult directive writes it: an atom, or a path of atoms joined by `/`
+// (`dir/file`, read as an operator term). Empty when it is neither.
+std::string file_name_of(const ast::Arena& a, ast::NodeId f) {
+  std::vector<std::string> parts;
+  while (a.is_compound(f, "/", 2)) {
+    ast::NodeId r = a.arg(f, 1);
+    if (a.kind(r) != ast::Kind::Atom) return {};
+    parts.push_back(std::string(atom_name(a.name(r))));
+    f = a.arg(f, 0);
+  }
+  if (a.kind(f) != ast::Kind::Atom || a.name(f) == atoms::nil) return {};
+  std::string out(atom_name(a.name(f)));
+  for (size_t k = parts.size(); k-- > 0;) out += "/" + parts[k];
+  return out;
+}
+
 std::vector<std::string> consulted_files(const ast::Arena& a, ast::NodeId goal) {
   std::vector<std::string> out;
   ast::NodeId list = goal;
   if (a.is_compound(goal, "consult", 1) || a.is_compound(goal, "ensure_loaded", 1) ||
       a.is_compound(goal, "reconsult", 1)) {
     list = a.arg(goal, 0);
-    if (a.kind(list) == ast::Kind::Atom && a.name(list) != atoms::nil)
-      return {std::string(atom_name(a.name(list)))};
+    std::string n = file_name_of(a, list);
+    if (!n.empty()) return {n};
   }
   if (!a.is_compound(list, ".", 2)) return {};
   while (a.is_compound(list, ".", 2)) {
-    ast::NodeId f = a.arg(list, 0);
-    if (a.kind(f) != ast::Kind::Atom) return {};
-    out.push_back(std::string(atom_name(a.name(f))));
+    std::string n = file_name_of(a, a.arg(list, 0));
+    if (n.empty()) return {};
+    out.push_back(n);
     list = a.arg(list, 1);
   }
   if (!a.is_atom(list, atoms::nil)) return {};

@@ -295,7 +295,7 @@ class Searcher {
       if (acc + kEps < o_.minacc) return;
     }
     if (!std::isfinite(n.score)) return;
-    if (n.lits.empty() && !empty_body_acceptable(o_.score, n.res.p(), n.res.n())) return;
+    if (!empty_body_acceptable(o_.score, n.res.p(), n.res.n(), n.lits.size())) return;
     if (!best_ || better(n, *best_)) {
       best_ = n;
       if (o_.trace) *o_.trace << "%   best so far: [" << n.seq << "] score=" << n.score << "\n";

@@ -34,8 +34,10 @@ double refinement_bound(const ScoreContext& ctx, size_t p, size_t body, size_t e
 /// Posonly: whether a clause with an empty body covering p positives and n random examples
 /// beats the bare positives — the p facts themselves, each one literal, covering (in
 /// expectation) p R / universe of the R random examples — by the same score. Progol's
-/// compression asks the same of every clause (p - n - c >= 0). True for other scores.
-bool empty_body_acceptable(const ScoreContext& ctx, size_t p, size_t n);
+/// compression asks the same of every clause (p - n - c >= 0). A clause with a body that
+/// covers every generality example is judged like the empty body; other clauses, and
+/// other scores, are always acceptable here.
+bool empty_body_acceptable(const ScoreContext& ctx, size_t p, size_t n, size_t body = 0);
 
 /// Progol's A* value f = p - (n + c + h) used to order nodes by compression-like scores;
 /// for other functions the node's refinement bound.

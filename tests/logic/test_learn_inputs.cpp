@@ -1,0 +1,320 @@
+// The learner's inputs (Aleph single-file programs, CProgol 4.4's dialect, settings other
+// systems have) and the posonly generality estimate (exact over small universes, a
+// Hoeffding-sized sample otherwise, the same theory for every seed).
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "onlooker/logic/learn/generality.hpp"
+#include "onlooker/logic/learn/score.hpp"
+#include "onlooker/logic/learn/session.hpp"
+
+using namespace onlooker::logic;
+using namespace onlooker::logic::learn;
+
+namespace {
+
+std::string kb(const char* name) { return std::string(ONLOOKER_SOURCE_DIR) + "/kb/" + name; }
+
+std::string temp_file(const std::string& name, const std::string& text) {
+  auto dir = std::filesystem::temp_directory_path() / "onlooker_test_learn_inputs";
+  std::filesystem::create_directories(dir);
+  std::string path = (dir / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+struct Run {
+  std::unique_ptr<LearnSession> s;
+  std::string diags;
+  std::set<std::string> clauses;
+};
+
+Run run(const std::vector<std::string>& inputs, const std::vector<std::string>& overrides = {}) {
+  LearnRequest r;
+  r.inputs = inputs;
+  r.overrides = overrides;
+  Run out;
+  out.s = learn_from_files(r);
+  std::ostringstream os;
+  out.s->diags.print(os);
+  out.diags = os.str();
+  for (const auto& c : out.s->theory.clauses) out.clauses.insert(c.text);
+  return out;
+}
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+const char* kAlephFamily =
+    ":- use_module(library(aleph)).\n"
+    ":- aleph.\n"
+    ":- aleph_set(i, 2).\n"
+    ":- aleph_set(verbosity, 0).\n"
+    ":- modeh(1, daughter(+person, +person)).\n"
+    ":- modeb(*, parent(-person, +person)).\n"
+    ":- modeb(1, female(+person)).\n"
+    ":- determination(daughter/2, parent/2).\n"
+    ":- determination(daughter/2, female/1).\n"
+    ":- begin_bg.\n"
+    "person(h). person(m). person(t). person(g). person(e). person(n).\n"
+    "parent(h,m). parent(h,t). parent(g,m). parent(t,e). parent(n,e).\n"
+    "female(h). female(m). female(n). female(e).\n"
+    ":- end_bg.\n"
+    ":- begin_in_pos.\n"
+    "daughter(m,h).\n"
+    "daughter(e,t).\n"
+    ":- end_in_pos.\n"
+    ":- begin_in_neg.\n"
+    "daughter(t,h).\n"
+    "daughter(h,m).\n"
+    "daughter(n,e).\n"
+    ":- end_in_neg.\n"
+    ":- aleph_read_all.\n"
+    ":- induce.\n";
+
+}  // namespace
+
+TEST_CASE("Aleph single file: the negatives section holds negatives, never positives") {
+  Run r = run({temp_file("aleph_family.pl", kAlephFamily)});
+  INFO(r.diags);
+  REQUIRE(r.s->ok);
+  CHECK(r.s->problem.positives.size() == 2);
+  CHECK(r.s->problem.negatives.size() == 3);
+  CHECK(r.s->theory.negatives == 3);
+  CHECK(r.s->theory.evalfn == EvalFn::Compression);  // negatives exist, so not posonly
+  CHECK(r.clauses == std::set<std::string>{"daughter(A,B) :- parent(B,A), female(A)."});
+  std::string text = theory_to_prolog(r.s->theory, r.s->problem);
+  CHECK(has(text, "3 negative examples; 2 of 2 positives covered"));
+  CHECK(has(theory_summary(r.s->theory), "2/2 positives covered"));
+  CHECK(has(r.diags, "setting 'verbosity' ignored"));
+  CHECK(!has(r.diags, "error"));
+}
+
+TEST_CASE("Aleph single file: a target fact in the background section stays background") {
+  std::string text = kAlephFamily;
+  text.replace(text.find(":- end_bg."), 0, "daughter(z,y).\n");
+  Run r = run({temp_file("aleph_bgtarget.pl", text)});
+  INFO(r.diags);
+  REQUIRE(r.s->ok);
+  CHECK(r.s->problem.positives.size() == 2);
+  CHECK(r.s->problem.negatives.size() == 3);
+}
+
+TEST_CASE("Aleph single file: a rule in an examples section is an error; an open section warns") {
+  Run r = run({temp_file("aleph_bad.pl",
+                         ":- modeh(1, p(+t)).\n:- begin_in_pos.\np(X) :- t(X).\np(a).\n")});
+  CHECK(!r.s->ok);
+  CHECK(has(r.diags, "an example must be a fact"));
+  CHECK(has(r.diags, "the begin_in_pos section is not closed"));
+}
+
+TEST_CASE("Aleph's mode/2 declares both a head and a body mode") {
+  Run r = run({temp_file("aleph_mode.pl",
+                         ":- mode(1, p(+t)).\n:- mode(1, q(+t)).\nt(a). t(b). q(a).\np(a).\n")});
+  // (Whether a target may stand in a body mode is the recursion check's business.)
+  size_t heads = 0, bodies = 0;
+  for (const Mode& m : r.s->problem.modes) (m.head ? heads : bodies)++;
+  CHECK(heads == 2);
+  CHECK(bodies == 2);
+}
+
+TEST_CASE("settings other systems have are warnings that name them; unknown --set is an error") {
+  std::string f = temp_file("settings.pl",
+                            ":- set(portray_literals, true).\n"
+                            ":- set(tree_type, classification).\n"
+                            ":- set(no_such_setting, 3).\n"
+                            ":- set(evalfn, entropy).\n"
+                            ":- set(nodes, 300).\n"
+                            ":- induce_tree.\n"
+                            ":- modeh(*, p(+t)).\n:- modeb(1, q(+t)).\n"
+                            "t(a). t(b). t(c). q(a). q(b).\np(a). p(b).\n");
+  Run r = run({f}, {"verbosity=1"});
+  INFO(r.diags);
+  REQUIRE(r.s->ok);
+  CHECK(r.s->problem.settings.nodes == 300);
+  CHECK(!r.s->problem.settings.evalfn.has_value());
+  CHECK(has(r.diags, "warning: setting 'portray_literals' ignored: an Aleph setting"));
+  CHECK(has(r.diags, "warning: setting 'tree_type' ignored: tree learning"));
+  CHECK(has(r.diags, "warning: setting 'no_such_setting' ignored: neither ilp learn, Aleph nor CProgol"));
+  CHECK(has(r.diags, "warning: setting 'evalfn' ignored: evalfn entropy"));
+  CHECK(has(r.diags, "warning: setting 'verbosity' ignored"));
+  CHECK(has(r.diags, "directive ignored: tree learning (Aleph's induce_tree) is out of scope"));
+  Run bad = run({f}, {"no_such_setting=1"});
+  CHECK(!bad.s->ok);
+  CHECK(has(bad.diags, "error: unknown setting 'no_such_setting'"));
+}
+
+TEST_CASE("a determination naming an undefined predicate is a warning") {
+  Run r = run({temp_file("det.pl", ":- modeh(*, p(+t)).\n:- modeb(1, q(+t)).\n"
+                                   ":- determination(p/1, q/1).\n:- determination(p/1, nowhere/2).\n"
+                                   "t(a). t(b). t(c). t(d). t(e). t(f). q(a). q(b).\np(a). p(b).\n")});
+  INFO(r.diags);
+  REQUIRE(r.s->ok);
+  CHECK(has(r.diags, "warning: determination names nowhere/2"));
+  CHECK(r.clauses == std::set<std::string>{"p(A) :- q(A)."});
+}
+
+TEST_CASE("CProgol dialect: conjunctions of settings, large h, not in modes, consult lists") {
+  auto dir = std::filesystem::temp_directory_path() / "onlooker_test_learn_inputs" / "progol";
+  std::filesystem::create_directories(dir / "data");
+  std::ofstream(dir / "data" / "ex.pl") << "class(dog,mammal). class(cat,mammal).\n"
+                                           "class(eagle,bird). class(ostrich,bird).\n";
+  std::string main = (dir / "animals.pl").string();
+  std::ofstream(main) << ":- set(i,2), set(c,3)?\n:- set(h,10000000)?\n:- set(posonly)?\n"
+                         ":- modeh(1,class(+animal,#class))?\n"
+                         ":- modeb(1,has_covering(+animal,#covering))?\n"
+                         ":- modeb(1,not has_milk(+animal))?\n"
+                         "animal(dog).  animal(cat).  animal(eagle).  animal(ostrich).\n"
+                         "class(mammal).  class(bird).\n"
+                         "has_covering(dog,hair). has_covering(cat,hair). "
+                         "has_covering(eagle,feathers). has_covering(ostrich,feathers).\n"
+                         "has_milk(dog).  has_milk(cat).\n"
+                         ":- [data/ex]?\n";
+  Run r = run({main});
+  INFO(r.diags);
+  REQUIRE(r.s->ok);
+  const Settings& s = r.s->problem.settings;
+  CHECK(s.i == 2);
+  CHECK(s.clauselength == 3);
+  CHECK(s.depth == 10000000);
+  CHECK(r.s->problem.positives.size() == 4);
+  bool negated_mode = false;
+  for (const Mode& m : r.s->problem.modes) negated_mode = negated_mode || m.text == "modeb(1,not(has_milk(+animal)))";
+  CHECK(negated_mode);
+  CHECK(r.clauses.size() == 2);
+  Run missing = run({temp_file("consult_missing.pl", ":- modeh(1,p(+t))?\n:- [no_such_file]?\np(a).\n")});
+  CHECK(!missing.s->ok);
+  CHECK(has(missing.diags, "consulted file 'no_such_file' not found"));
+}
+
+TEST_CASE("conditional compilation picks one branch") {
+  Run r = run({temp_file("cond.pl",
+                         ":- if(current_predicate(use_rendering/1)).\n:- use_rendering(prolog).\n"
+                         ":- else.\nq(a). q(b).\n:- endif.\n"
+                         ":- if(fail).\nq(c).\n:- elif(true).\nq(d).\n:- endif.\n"
+                         ":- modeh(*, p(+t)).\n:- modeb(1, q(+t)).\n"
+                         "t(a). t(b). t(c). t(d). t(e). t(f). t(g). t(h).\np(a). p(b). p(d).\n")});
+  INFO(r.diags);
+  REQUIRE(r.s->ok);
+  CHECK(r.clauses == std::set<std::string>{"p(A) :- q(A)."});
+  CHECK(r.s->theory.uncovered.empty());
+  CHECK(!has(r.diags, "warning"));
+}
+
+// ---- posonly generality ---------------------------------------------------------------
+
+TEST_CASE("Hoeffding's sample size") {
+  CHECK(hoeffding_sample_size(0.01, 0.05) == 18445);
+  CHECK(hoeffding_sample_size(0.05, 0.05) == 738);
+}
+
+TEST_CASE("peg solitaire in CProgol's format: the thesis' four rules for every seed") {
+  std::string f = temp_file("peg_progol.pl",
+                            ":- set(posonly)?\n"
+                            ":- modeh(*,move(+peg,+hole,+hole))?\n"
+                            ":- modeb(1,absdiff(+hole,+hole,#int))?\n"
+                            ":- modeb(1,diff(+hole,+hole,#int))?\n"
+                            ":- modeb(1,colour(+peg,#colour))?\n"
+                            "peg(p1). peg(p2). peg(p3). peg(p4).\n"
+                            "hole(l1). hole(l2). hole(l3). hole(l4). hole(l5).\n"
+                            "project(l1,1). project(l2,2). project(l3,3). project(l4,4). project(l5,5).\n"
+                            "diff(X1,X2,D) :- project(X1,N1), project(X2,N2), D is N1-N2.\n"
+                            "absdiff(X1,X2,D) :- diff(X1,X2,D0), D is abs(D0).\n"
+                            "colour(p1,blue). colour(p2,blue). colour(p3,red). colour(p4,red).\n"
+                            "move(p1,l1,l2). move(p1,l1,l3). move(p1,l2,l4). move(p1,l2,l3).\n"
+                            "move(p1,l3,l4). move(p1,l3,l5). move(p1,l4,l5).\n"
+                            "move(p2,l2,l3). move(p2,l2,l4). move(p2,l3,l4). move(p2,l3,l5). move(p2,l4,l5).\n"
+                            "move(p3,l4,l3). move(p3,l4,l2). move(p3,l3,l1). move(p3,l3,l2). move(p3,l2,l1).\n"
+                            "move(p4,l2,l1). move(p4,l3,l1). move(p4,l3,l2). move(p4,l4,l3). move(p4,l4,l2).\n"
+                            "move(p4,l5,l3). move(p4,l5,l4).\n");
+  const std::set<std::string> thesis{"move(A,B,C) :- diff(B,C,-1), colour(A,blue).",
+                                     "move(A,B,C) :- diff(B,C,-2), colour(A,blue).",
+                                     "move(A,B,C) :- diff(B,C,1), colour(A,red).",
+                                     "move(A,B,C) :- diff(B,C,2), colour(A,red)."};
+  std::string first;
+  for (const char* seed : {"seed=0", "seed=1", "seed=2", "seed=3", "seed=17"}) {
+    CAPTURE(seed);
+    Run r = run({f}, {seed});
+    INFO(r.diags);
+    REQUIRE(r.s->ok);
+    CHECK(r.s->theory.sampled_targets.empty());  // 4 x 5 x 5 tuples: counted exactly
+    CHECK(r.s->theory.random == 100);
+    CHECK(r.clauses == thesis);
+    std::string text = theory_to_prolog(r.s->theory, r.s->problem);
+    if (first.empty()) first = text;
+    CHECK(text == first);  // the whole output, scores included, is seed-free
+  }
+  // Forced to sample (no universe counted exactly): the Hoeffding-sized sample still gives
+  // the thesis rules, whatever the seed.
+  for (const char* seed : {"seed=0", "seed=1", "seed=2"}) {
+    CAPTURE(seed);
+    Run r = run({f}, {seed, "exact_generality=0"});
+    REQUIRE(r.s->ok);
+    CHECK(r.s->theory.exact_targets.empty());
+    CHECK(r.s->theory.random == hoeffding_sample_size(0.01, 0.05));
+    CHECK(r.clauses == thesis);
+  }
+}
+
+TEST_CASE("kb/peg.pl and kb/hanoi.pl: the same theory for every seed") {
+  for (const char* file : {"peg.pl", "hanoi.pl"}) {
+    CAPTURE(file);
+    std::string first;
+    for (const char* seed : {"seed=0", "seed=5", "seed=99"}) {
+      Run r = run({kb(file)}, {seed});
+      REQUIRE(r.s->ok);
+      std::string text = theory_to_prolog(r.s->theory, r.s->problem);
+      if (first.empty()) first = text;
+      CHECK(text == first);
+    }
+  }
+}
+
+TEST_CASE("posonly: an empty body is accepted only when it beats the bare positives") {
+  // No useful literal: ancestor(A,B). would cover all 36 tuples for 8 positives.
+  Run none = run({temp_file("anc.pl", ":- modeh(*, ancestor(+person, +person)).\n"
+                                      ":- modeb(1, tall(+person)).\n"
+                                      "person(a). person(b). person(c). person(d). person(e). person(f).\n"
+                                      "tall(a). tall(b). tall(c). tall(d). tall(e). tall(f).\n"
+                                      "ancestor(a,b). ancestor(b,c). ancestor(a,c). ancestor(c,d).\n"
+                                      "ancestor(b,d). ancestor(a,d). ancestor(d,f). ancestor(e,f).\n")});
+  INFO(none.diags);
+  REQUIRE(none.s->ok);
+  CHECK(none.clauses.count("ancestor(A,B).") == 0);
+  CHECK(none.s->theory.uncovered.size() == 8);
+  // Positives that are 8 of the 9 tuples: the empty body is the best theory.
+  Run most = run({temp_file("most.pl", ":- modeh(*, linked(+node, +node)).\n"
+                                       ":- modeb(1, red(+node)).\n"
+                                       "node(a). node(b). node(c).\nred(a).\n"
+                                       "linked(a,a). linked(a,b). linked(a,c). linked(b,a).\n"
+                                       "linked(b,b). linked(b,c). linked(c,a). linked(c,b).\n")});
+  REQUIRE(most.s->ok);
+  CHECK(most.clauses == std::set<std::string>{"linked(A,B)."});
+  // The rule itself, on counts.
+  ScoreContext ctx;
+  ctx.fn = EvalFn::PosOnly;
+  ctx.random_total = 100;
+  ctx.tested = 36;
+  ctx.universe = 36;
+  CHECK(!empty_body_acceptable(ctx, 8, 36));
+  ctx.tested = ctx.universe = 9;
+  CHECK(empty_body_acceptable(ctx, 8, 9));
+  ctx.fn = EvalFn::Compression;
+  CHECK(empty_body_acceptable(ctx, 8, 36));  // compression has its own p - n - c >= 0
+}
+
+TEST_CASE("generality sample: the whole universe when small, without duplicates") {
+  std::string f = temp_file("univ.pl", ":- modeh(*, p(+t, +u)).\n:- modeh(*, p(+t, +t)).\n"
+                                       ":- modeb(1, q(+t)).\n"
+                                       "t(a). t(b). t(c). u(a). u(x).\nq(a).\np(a,a). p(b,x).\n");
+  LearnRequest r;
+  r.inputs = {f};
+  auto s = learn_from_files(r);
+  REQUIRE(s->ok);
+  // p(+t,+u): 3 x 2; p(+t,+t): 3 x 3; shared tuples p(a,a), p(b,a), p(c,a) count once.
+  CHECK(s->theory.random == 12);
+  CHECK(s->theory.sampled_targets.empty());
+}
