@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <ostream>
+#include <map>
 #include <queue>
 
 namespace onlooker::logic::learn {
@@ -172,10 +173,24 @@ class Searcher {
     size_t ne = pos_.size() + neg_.size();
     t.status.assign(ne, 0);
     t.values.assign(ne, {});
+    // The call depends only on the literal's head variables: examples that agree on them
+    // (many, when posonly counts a whole universe) share one call.
+    std::vector<uint32_t> head_vars;
+    for (uint32_t v : vars)
+      if (is_head_var_[v]) head_vars.push_back(v);
+    std::map<std::vector<TermId>, size_t> done;  // head values -> an example already called
+    std::vector<uint32_t> num(b_.var_count(), UINT32_MAX);
+    for (size_t k = 0; k < t.free_vars.size(); ++k) num[t.free_vars[k]] = static_cast<uint32_t>(k);
+    std::vector<TermId> key(head_vars.size());
     for (size_t e = 0; e < ne; ++e) {
       if (!head_match_[e]) continue;  // the head does not match: never covered
-      std::vector<uint32_t> num(b_.var_count(), UINT32_MAX);
-      for (size_t k = 0; k < t.free_vars.size(); ++k) num[t.free_vars[k]] = static_cast<uint32_t>(k);
+      for (size_t k = 0; k < head_vars.size(); ++k) key[k] = head_vals_[e][head_vars[k]];
+      if (auto d = done.find(key); d != done.end()) {
+        t.status[e] = t.status[d->second];
+        t.values[e] = t.values[d->second];
+        continue;
+      }
+      done.emplace(key, e);
       Pat goal = substitute(l.atom, head_vals_[e], num);
       CallAnswers a = o_.table_prover->call(goal, static_cast<uint32_t>(t.free_vars.size()), 2,
                                             *o_.table_bank);
