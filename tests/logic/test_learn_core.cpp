@@ -304,7 +304,7 @@ TEST_CASE("search: positive-only learns on(A,B) :- greatersize(B,A) and never re
   CHECK(static_cast<uint64_t>(h.prover.tests) == t.nodes + t.clauses.size());
   std::string text = theory_to_prolog(t, h.problem);
   CHECK(text.find("on(A,B) :- greatersize(B,A).") != std::string::npos);
-  CHECK(text.find("% pos 12, random ") != std::string::npos);
+  CHECK(text.find("% pos 12, tuples ") != std::string::npos);  // covered tuples of the exact universe
 }
 
 TEST_CASE("random examples are seeded and reproducible") {

@@ -396,7 +396,11 @@ std::string theory_to_prolog(const Theory& t, const Problem& problem) {
          " positives covered\n";
   for (const LearnedClause& c : t.clauses) {
     out += "% pos " + std::to_string(c.positives) + ", " +
-           (t.evalfn == EvalFn::PosOnly ? "random " : "neg ") + std::to_string(c.negatives) +
+           (t.evalfn != EvalFn::PosOnly ? "neg "
+            : std::find(t.exact_targets.begin(), t.exact_targets.end(), c.target) != t.exact_targets.end()
+                ? "tuples "
+                : "random ") +
+           std::to_string(c.negatives) +
            ", length " + std::to_string(c.length) + ", score " + fmt(c.score) + ", nodes " +
            std::to_string(c.nodes) + ", seed " + c.seed + "\n";
     out += c.text + "\n";
