@@ -96,8 +96,9 @@ void register_learn_commands(CLI::App& app) {
       "learn",
       "Induce rules (a Progol-style ILP learner). Positives are the facts of the modeh "
       "predicates; negatives are Progol's `:- atom.` lines or an Aleph .n file. Without "
-      "negatives it learns from positives alone (Muggleton's posonly score over a seeded random "
-      "sample).");
+      "negatives it learns from positives alone (Muggleton's posonly score, the generality counted "
+      "over every tuple of the head types when there are at most exact_generality, else over a "
+      "seeded sample).");
   learn->footer(
       "Inputs, mixed freely:\n"
       "  FILE.pl    Prolog text: background, :- modeh/modeb(Recall, Template), determination/2,\n"

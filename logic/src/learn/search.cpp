@@ -259,7 +259,7 @@ class Searcher {
   }
 
   void evaluate(Node& n, const std::vector<uint32_t>& pos_idx, const std::vector<uint32_t>& neg_idx) {
-    if (!n.lits.empty() && evaluate_by_tables(n, pos_idx, neg_idx)) {
+    if (evaluate_by_tables(n, pos_idx, neg_idx)) {  // the empty body too: the head alone decides
       finish(n);
       return;
     }

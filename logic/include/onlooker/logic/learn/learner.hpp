@@ -1,7 +1,8 @@
 // The covering loop (Progol's): take the first positive not yet covered, saturate it,
 // search, keep the best clause, drop the positives it covers, repeat — per target
-// predicate, in modeh order. Under posonly (the default without negatives) a seeded random
-// sample drawn from the head modes' types stands in for the negatives (Muggleton 1996).
+// predicate, in modeh order. Under posonly (the default without negatives) the head modes'
+// universe of type tuples (all of it when small, else a seeded sample; generality.hpp)
+// stands in for the negatives (Muggleton 1996).
 #pragma once
 
 #include <cstdint>
