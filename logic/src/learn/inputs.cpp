@@ -311,9 +311,15 @@ void classify_examples(InputSet& in) {
 
 bool load_background(const InputSet& in, Engine& engine, Diagnostics& diags) {
   size_t before = diags.error_count();
+  std::set<PredKey> refused;  // one error per predicate, naming it
   for (const auto& b : in.background) {
-    if (!engine.add_clause(in.arena, b.term, true))
-      diags.error(b.loc, "this clause cannot be added to the background knowledge");
+    if (engine.add_clause(in.arena, b.term, true)) continue;
+    ast::NodeId head = in.arena.is_compound(b.term, ":-", 2) ? in.arena.arg(b.term, 0) : b.term;
+    auto k = head_pred(in.arena, head);
+    if (k && !refused.insert(*k).second) continue;
+    diags.error(b.loc, k ? "the engine refuses clauses for " + pred_text(*k) +
+                               " (a builtin it does not let a program redefine)"
+                         : std::string("this clause cannot be added to the background knowledge"));
   }
   Limits lim;
   lim.inferences = 10'000'000;
