@@ -183,7 +183,7 @@ std::optional<std::string> foreign_setting(std::string_view name) {
   };
   static const Group groups[] = {
       {{"abduce", "max_abducibles"}, "abduction is out of scope for ilp learn"},
-      {{"tree_type", "classes", "prune_tree", "confidence", "mingain"},
+      {{"tree_type", "classes", "prune_tree", "confidence", "mingain", "dependent"},
        "tree learning (Aleph's induce_tree) is out of scope for ilp learn"},
       {{"max_features"}, "feature construction (Aleph's induce_features) is out of scope for ilp learn"},
       {{"search", "searchstrat", "openlist", "explore", "rls_type", "tries", "moves",
