@@ -1,7 +1,8 @@
 // The covering loop (Progol's): take the first positive not yet covered, saturate it,
 // search, keep the best clause, drop the positives it covers, repeat — per target
-// predicate, in modeh order. Under posonly (the default without negatives) a seeded random
-// sample drawn from the head modes' types stands in for the negatives (Muggleton 1996).
+// predicate, in modeh order. Under posonly (the default without negatives) the head modes'
+// universe of type tuples (all of it when small, else a seeded sample; generality.hpp)
+// stands in for the negatives (Muggleton 1996).
 #pragma once
 
 #include <cstdint>
@@ -49,6 +50,8 @@ struct Theory {
   std::vector<TermId> uncovered;  // positives no clause covers
   EvalFn evalfn = EvalFn::PosOnly;
   size_t positives = 0, negatives = 0, random = 0;
+  // posonly: targets whose generality was counted over their whole universe / sampled
+  std::vector<PredKey> exact_targets, sampled_targets;
   uint64_t nodes = 0, limit_proofs = 0, background_calls = 0;
   double seconds = 0;
   std::vector<std::string> notes;  // limits hit, truncations: shown to the user
