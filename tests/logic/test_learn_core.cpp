@@ -292,6 +292,7 @@ TEST_CASE("saturation: outputs feed the next layer") {
 TEST_CASE("search: positive-only learns on(A,B) :- greatersize(B,A) and never retests") {
   HanoiOn h;
   h.problem.settings.table_coverage = false;  // every node through the tester
+  h.problem.settings.exact_generality = 100000;  // count the 8 x 8 universe
   Theory t = learn_theory(h.problem, h.prover, h.prover);
   REQUIRE(t.clauses.size() == 1);
   CHECK(t.clauses[0].text == "on(A,B) :- greatersize(B,A).");

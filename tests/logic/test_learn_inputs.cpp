@@ -211,7 +211,7 @@ TEST_CASE("Hoeffding's sample size") {
   CHECK(hoeffding_sample_size(0.05, 0.05) == 738);
 }
 
-TEST_CASE("peg solitaire in CProgol's format: the thesis' four rules for every seed") {
+TEST_CASE("peg solitaire in CProgol's format: the thesis' four rules for every seed (exact generality)") {
   std::string f = temp_file("peg_progol.pl",
                             ":- set(posonly)?\n"
                             ":- modeh(*,move(+peg,+hole,+hole))?\n"
@@ -237,7 +237,7 @@ TEST_CASE("peg solitaire in CProgol's format: the thesis' four rules for every s
   std::string first;
   for (const char* seed : {"seed=0", "seed=1", "seed=2", "seed=3", "seed=17"}) {
     CAPTURE(seed);
-    Run r = run({f}, {seed});
+    Run r = run({f}, {seed, "exact_generality=100000"});
     INFO(r.diags);
     REQUIRE(r.s->ok);
     CHECK(r.s->theory.sampled_targets.empty());  // 4 x 5 x 5 tuples: counted exactly
@@ -251,7 +251,7 @@ TEST_CASE("peg solitaire in CProgol's format: the thesis' four rules for every s
   // the thesis rules, whatever the seed.
   for (const char* seed : {"seed=0", "seed=1", "seed=2"}) {
     CAPTURE(seed);
-    Run r = run({f}, {seed, "exact_generality=0"});
+    Run r = run({f}, {seed, "exact_generality=0", "gsample_epsilon=0.01"});
     REQUIRE(r.s->ok);
     CHECK(r.s->theory.exact_targets.empty());
     CHECK(r.s->theory.random == hoeffding_sample_size(0.01, 0.05));
@@ -259,12 +259,12 @@ TEST_CASE("peg solitaire in CProgol's format: the thesis' four rules for every s
   }
 }
 
-TEST_CASE("kb/peg.pl and kb/hanoi.pl: the same theory for every seed") {
+TEST_CASE("kb/peg.pl and kb/hanoi.pl: the same theory for every seed (exact generality)") {
   for (const char* file : {"peg.pl", "hanoi.pl"}) {
     CAPTURE(file);
     std::string first;
     for (const char* seed : {"seed=0", "seed=5", "seed=99"}) {
-      Run r = run({kb(file)}, {seed});
+      Run r = run({kb(file)}, {seed, "exact_generality=100000"});
       REQUIRE(r.s->ok);
       std::string text = theory_to_prolog(r.s->theory, r.s->problem);
       if (first.empty()) first = text;
@@ -280,7 +280,8 @@ TEST_CASE("posonly: an empty body is accepted only when it beats the bare positi
                                       "person(a). person(b). person(c). person(d). person(e). person(f).\n"
                                       "tall(a). tall(b). tall(c). tall(d). tall(e). tall(f).\n"
                                       "ancestor(a,b). ancestor(b,c). ancestor(a,c). ancestor(c,d).\n"
-                                      "ancestor(b,d). ancestor(a,d). ancestor(d,f). ancestor(e,f).\n")});
+                                      "ancestor(b,d). ancestor(a,d). ancestor(d,f). ancestor(e,f).\n")},
+                 {"exact_generality=100000"});
   INFO(none.diags);
   REQUIRE(none.s->ok);
   CHECK(none.clauses.count("ancestor(A,B).") == 0);
@@ -290,7 +291,8 @@ TEST_CASE("posonly: an empty body is accepted only when it beats the bare positi
                                        ":- modeb(1, red(+node)).\n"
                                        "node(a). node(b). node(c).\nred(a).\n"
                                        "linked(a,a). linked(a,b). linked(a,c). linked(b,a).\n"
-                                       "linked(b,b). linked(b,c). linked(c,a). linked(c,b).\n")});
+                                       "linked(b,b). linked(b,c). linked(c,a). linked(c,b).\n")},
+                 {"exact_generality=100000"});
   REQUIRE(most.s->ok);
   CHECK(most.clauses == std::set<std::string>{"linked(A,B)."});
   // The rule itself, on counts.
@@ -312,6 +314,7 @@ TEST_CASE("generality sample: the whole universe when small, without duplicates"
                                        "t(a). t(b). t(c). u(a). u(x).\nq(a).\np(a,a). p(b,x).\n");
   LearnRequest r;
   r.inputs = {f};
+  r.overrides = {"exact_generality=100000"};
   auto s = learn_from_files(r);
   REQUIRE(s->ok);
   // p(+t,+u): 3 x 2; p(+t,+t): 3 x 3; shared tuples p(a,a), p(b,a), p(c,a) count once.

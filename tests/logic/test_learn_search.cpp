@@ -143,7 +143,9 @@ TEST_CASE("library-named targets: append/3 is learned from the examples, not the
                             "append([1], [2], [1,2]).\n"
                             "append([1,2], [3], [1,2,3]).\n"
                             "append([], [2,3], [2,3]).\n");
-  auto s = run_learner({f});
+  // Coverage scoring (no negatives): under posonly an empty body must beat the bare
+  // positives, which append(A,B,B) covering 3 of 5 does not, so nothing would be learned.
+  auto s = run_learner({f}, {"evalfn=coverage"});
   // The library's append/3 would prove every positive with append(A,B,C). or
   // append(A,B,B).; from the examples alone append(A,B,B) covers the three with [] first.
   REQUIRE(s->theory.clauses.size() == 1);

@@ -219,6 +219,8 @@ Exhaustive exhaustive(const BottomClause& b, const std::vector<TermId>& pos,
       if (proofs[k] == Proof::Proved) (k < pos.size() ? p : n)++;
     double s = clause_score(o.score, p, n, set.size());
     bool ok = binds_outputs(b, set) && p >= o.minpos && p > 0 && std::isfinite(s);
+    // Under posonly a body rejecting no generality example must beat the bare positives.
+    if (o.score.fn == EvalFn::PosOnly) ok = ok && empty_body_acceptable(o.score, p, n, set.size());
     if (o.score.fn != EvalFn::PosOnly) {
       ok = ok && n <= o.noise;
       if (o.score.fn == EvalFn::Compression) ok = ok && s >= -1e-9;

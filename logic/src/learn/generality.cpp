@@ -121,7 +121,11 @@ GeneralitySample generality_sample(Problem& problem, PredKey target, BackgroundP
     return out;
   }
 
-  uint64_t n = hoeffding_sample_size(s.gsample_epsilon, s.gsample_delta);
+  // Progol's and Aleph's default: gsamplesize random tuples (which makes the estimate, and
+  // possibly the theory, depend on the seed); with gsample_epsilon > 0 a sample sized by
+  // Hoeffding's bound instead.
+  uint64_t n = s.gsample_epsilon > 0 ? hoeffding_sample_size(s.gsample_epsilon, s.gsample_delta)
+                                     : static_cast<uint64_t>(s.gsamplesize);
   out.why_sampled = !finite ? "a head type has more than " + std::to_string(kTypeAnswers) +
                                   " values or is not finite"
                             : "the universe has more than exact_generality=" +

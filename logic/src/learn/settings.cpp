@@ -37,7 +37,7 @@ const std::vector<SettingDef>& setting_defs() {
        "posonly: the sample size R its score assumes (covered fraction times R stands for n)"},
       {"exact_generality", "", "integer 0..100000000",
        "posonly counts generality exactly over every head tuple when there are at most this many"},
-      {"gsample_epsilon", "", "float 0.0001..0.5", "posonly sample: generality within this of the truth ..."},
+      {"gsample_epsilon", "", "0 or float 0.0001..0.5", "posonly sample: generality within this of the truth ... (0: a sample of gsamplesize tuples, as Progol and Aleph draw)"},
       {"gsample_delta", "", "float 0.000001..0.5", "... with probability at least 1 - this (Hoeffding)"},
       {"seed", "", "integer >= 0", "seed of the random example generator (runs are reproducible)"},
       {"recall_star", "", "integer >= 1", "answers taken from a call whose mode recall is *"},
@@ -149,7 +149,13 @@ std::string apply_setting(Settings& s, std::string_view name, std::string_view v
   if (n == "searchtime") return float_in(0, 1e9, s.searchtime);
   if (n == "gsamplesize") return int_in(1, 1000000, s.gsamplesize);
   if (n == "exact_generality") return int_in(0, 100000000, s.exact_generality);
-  if (n == "gsample_epsilon") return float_in(0.0001, 0.5, s.gsample_epsilon);
+  if (n == "gsample_epsilon") {
+    if (auto v = parse_float(value); v && *v == 0) {
+      s.gsample_epsilon = 0;
+      return {};
+    }
+    return float_in(0.0001, 0.5, s.gsample_epsilon);
+  }
   if (n == "gsample_delta") return float_in(0.000001, 0.5, s.gsample_delta);
   if (n == "seed") return int_in(0, big, s.seed);
   if (n == "recall_star") return int_in(1, big, s.recall_star);
