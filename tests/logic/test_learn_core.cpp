@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "onlooker/logic/learn/bottom.hpp"
+#include "onlooker/logic/learn/generality.hpp"
 #include "onlooker/logic/learn/learner.hpp"
 #include "onlooker/logic/learn/modes.hpp"
 #include "onlooker/logic/learn/score.hpp"
@@ -311,9 +312,15 @@ TEST_CASE("search: positive-only learns on(A,B) :- greatersize(B,A) and never re
 TEST_CASE("random examples are seeded and reproducible") {
   HanoiOn h;
   PredKey on{intern("on"), 2};
-  auto a = random_examples(h.problem, on, 50, 7, h.prover);
-  auto b = random_examples(h.problem, on, 50, 7, h.prover);
-  auto c = random_examples(h.problem, on, 50, 8, h.prover);
+  h.problem.settings.exact_generality = 0;  // sample, do not count the 8 x 8 universe
+  h.problem.settings.gsamplesize = 50;
+  auto draw = [&](uint64_t seed) {
+    h.problem.settings.seed = seed;
+    GeneralitySample g = generality_sample(h.problem, on, h.prover);
+    CHECK_FALSE(g.exact);
+    return g.examples;
+  };
+  auto a = draw(7), b = draw(7), c = draw(8);
   CHECK(a.size() == 50);
   CHECK(a == b);
   CHECK(a != c);

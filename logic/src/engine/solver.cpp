@@ -422,30 +422,35 @@ Cell Machine::load_arg(const Cell* base, Cell t, Cell* env) {
   }
 }
 
+// The two head cases every head-unification path shares: a clause variable (its first
+// occurrence takes the argument; the slot is newer than every choicepoint) and an atom or
+// small integer.
+namespace {
+[[gnu::always_inline]] inline bool head_var(Machine& m, Cell* slot, Cell a) {
+  if (*slot == make_ref(slot)) {
+    *slot = a;
+    return true;
+  }
+  return m.unify(*slot, a);
+}
+[[gnu::always_inline]] inline bool head_const(Machine& m, Cell t, Cell a) {
+  Cell d = deref(a);
+  if (d == t) return true;
+  if (tag_of(d) != kRef) return false;
+  m.bind(ptr_of(d), t);
+  return true;
+}
+}  // namespace
+
 bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env, int budget) {
   // Deeply nested non-last arguments: past `budget` levels, build the rest of the template
   // and unify it iteratively (no C++ recursion with the term's depth).
   if (budget <= 0) return unify(load(base, t, env), a);
   for (;;) {
     switch (tag_of(t)) {
-      case kVar: {
-        Cell* slot = env + payload(t);
-        if (*slot == make_ref(slot)) {
-          *slot = a;  // first occurrence: the slot is newer than every choicepoint
-          return true;
-        }
-        return unify(*slot, a);
-      }
+      case kVar: return head_var(*this, env + payload(t), a);
       case kAtm:
-      case kInt: {
-        Cell d = deref(a);
-        if (d == t) return true;
-        if (tag_of(d) == kRef) {
-          bind(ptr_of(d), t);
-          return true;
-        }
-        return false;
-      }
+      case kInt: return head_const(*this, t, a);
       case kFlt:
       case kBig: {
         Cell d = deref(a);
@@ -579,24 +584,9 @@ Cell Machine::build_stored(const Cell* base, const Cell* tp, Cell* env) {
 // deeper goes to unify_head().
 inline bool Machine::unify_head_arg(const Cell* base, Cell t, Cell a, Cell* env) {
   switch (tag_of(t)) {
-    case kVar: {
-      Cell* slot = env + payload(t);
-      if (*slot == make_ref(slot)) {
-        *slot = a;  // first occurrence: the slot is newer than every choicepoint
-        return true;
-      }
-      return unify(*slot, a);
-    }
+    case kVar: return head_var(*this, env + payload(t), a);
     case kAtm:
-    case kInt: {
-      Cell d = deref(a);
-      if (d == t) return true;
-      if (tag_of(d) == kRef) {
-        bind(ptr_of(d), t);
-        return true;
-      }
-      return false;
-    }
+    case kInt: return head_const(*this, t, a);
     case kStr: {
       Cell d = deref(a);
       const Cell* tp = base + payload(t);
@@ -610,27 +600,11 @@ inline bool Machine::unify_head_arg(const Cell* base, Cell t, Cell a, Cell* env)
       uint32_t n = arity_of(tp[0]);
       for (uint32_t i = 1; i <= n; ++i) {
         Cell s = tp[i];
-        switch (tag_of(s)) {
-          case kVar: {
-            Cell* slot = env + payload(s);
-            if (*slot == make_ref(slot)) {
-              *slot = dp[i];
-            } else if (!unify(*slot, dp[i])) {
-              return false;
-            }
-            break;
-          }
-          case kAtm:
-          case kInt: {
-            Cell e = deref(dp[i]);
-            if (e == s) break;
-            if (tag_of(e) != kRef) return false;
-            bind(ptr_of(e), s);
-            break;
-          }
-          default:
-            if (!unify_head(base, s, dp[i], env)) return false;
-        }
+        Tag ts = tag_of(s);
+        if (!(ts == kVar   ? head_var(*this, env + payload(s), dp[i])
+              : ts == kAtm || ts == kInt ? head_const(*this, s, dp[i])
+                                         : unify_head(base, s, dp[i], env)))
+          return false;
       }
       return true;
     }

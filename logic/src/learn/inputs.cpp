@@ -118,12 +118,12 @@ bool read_prolog(const std::string& path, const OperatorTable& ops, InputSet& in
                  Diagnostics& diags) {
   namespace fs = std::filesystem;
   size_t before = diags.error_count();
-  std::vector<std::string> todo{path};
+  std::vector<std::string> pending{path};
   std::set<std::string> seen;
   bool first = true;
-  while (!todo.empty()) {
-    std::string file = todo.front();
-    todo.erase(todo.begin());
+  while (!pending.empty()) {
+    std::string file = pending.front();
+    pending.erase(pending.begin());
     std::error_code ec;
     std::string canon = fs::weakly_canonical(file, ec).string();
     if (!seen.insert(ec ? file : canon).second) continue;
@@ -161,7 +161,7 @@ bool read_prolog(const std::string& path, const OperatorTable& ops, InputSet& in
           diags.error(loc_of(cs.arena, d, file), "consulted file '" + n + "' not found (looked for " +
                                                      p.string() + " and " + p.string() + ".pl)");
         else
-          todo.push_back(found);
+          pending.push_back(found);
       }
     }
     cs.directives = std::move(kept);

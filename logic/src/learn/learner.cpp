@@ -65,18 +65,6 @@ std::vector<PredKey> target_preds(const Problem& p) {
   return out;
 }
 
-// splitmix64: a tiny generator whose output is the same on every platform and library.
-struct SplitMix {
-  uint64_t s;
-  uint64_t next() {
-    uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  size_t below(size_t n) { return static_cast<size_t>(next() % n); }
-};
-
 void sort_unique(std::vector<TermId>& v, const TermBank& bank) {
   std::sort(v.begin(), v.end(), [&](TermId a, TermId b) { return bank.compare(a, b) < 0; });
   v.erase(std::unique(v.begin(), v.end()), v.end());
@@ -258,31 +246,6 @@ bool check_problem(const Problem& problem, BackgroundProver& prover, Diagnostics
                     "positive example " + problem.bank.text(e) + " matches no modeh template");
   }
   return diags.error_count() == errors_before;
-}
-
-std::vector<TermId> random_examples(Problem& problem, PredKey target, uint64_t count,
-                                    uint64_t seed, BackgroundProver& prover) {
-  std::vector<const Mode*> heads;
-  for (const Mode& m : problem.modes)
-    if (m.head && m.pred == target) heads.push_back(&m);
-  std::vector<TermId> out;
-  if (heads.empty()) return out;
-  std::map<uint32_t, std::vector<TermId>> cache;
-  std::vector<std::vector<std::vector<TermId>>> doms;
-  for (const Mode* m : heads) doms.push_back(place_domains(problem, *m, prover, cache));
-  SplitMix rng{seed ^ 0x6f6e6c6f6f6b6572ULL};
-  for (uint64_t n = 0; n < count; ++n) {
-    size_t h = heads.size() == 1 ? 0 : rng.below(heads.size());
-    std::vector<TermId> vals(heads[h]->places.size());
-    bool ok = true;
-    for (size_t k = 0; k < vals.size(); ++k) {
-      if (doms[h][k].empty()) { ok = false; break; }
-      vals[k] = doms[h][k][rng.below(doms[h][k].size())];
-    }
-    if (!ok) break;
-    out.push_back(instantiate(heads[h]->templ, vals, problem.bank));
-  }
-  return out;
 }
 
 std::vector<TermId> closed_world_negatives(Problem& problem, PredKey target, size_t cap,

@@ -1,7 +1,7 @@
 // The examples a posonly score measures a clause's generality on (Muggleton 1996): the
 // whole universe of a target's head tuples when it is finite and small enough, so the
 // generality is counted exactly and the theory does not depend on a seed; otherwise a
-// seeded random sample whose size follows from Hoeffding's bound.
+// seeded random sample (Progol's size, or one that follows from Hoeffding's bound).
 #pragma once
 
 #include <cstdint>
@@ -27,8 +27,8 @@ uint64_t hoeffding_sample_size(double eps, double delta);
 /// The universe of `target`: for each of its head modes the product of its places' domains
 /// (the type predicate's answers, when it has finitely many, plus the terms the positives
 /// hold there). Exact when every domain is finite and the universe has at most
-/// `exact_generality` tuples; else hoeffding_sample_size(gsample_epsilon, gsample_delta)
-/// random tuples, from splitmix64 seeded by `seed`.
+/// `exact_generality` tuples; else `gsamplesize` random tuples (or, with gsample_epsilon > 0,
+/// hoeffding_sample_size(gsample_epsilon, gsample_delta)), from splitmix64 seeded by `seed`.
 GeneralitySample generality_sample(Problem& problem, PredKey target, BackgroundProver& prover);
 
 }  // namespace onlooker::logic::learn

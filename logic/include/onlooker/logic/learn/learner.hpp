@@ -61,12 +61,6 @@ struct Theory {
 /// modeh, contradictory examples, ...). Errors make learning impossible; warnings do not.
 bool check_problem(const Problem& problem, BackgroundProver& prover, Diagnostics& diags);
 
-/// Draws the posonly random sample for `target`: `count` atoms from its head modes, each
-/// place filled from its type's domain (type predicate answers plus the terms the positives
-/// hold there), with a splitmix64 generator seeded by `seed`.
-std::vector<TermId> random_examples(Problem& problem, PredKey target, uint64_t count,
-                                    uint64_t seed, BackgroundProver& prover);
-
 /// Closed-world negatives for `target`: every tuple of its head modes' type domains that is
 /// not a positive, up to `cap`, in a fixed order.
 std::vector<TermId> closed_world_negatives(Problem& problem, PredKey target, size_t cap,
