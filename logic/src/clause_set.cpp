@@ -266,6 +266,7 @@ ClauseSet clause_set_from_prolog(std::string_view text, const std::string& file_
                     a_begin_pos = intern("begin_in_pos"), a_end_pos = intern("end_in_pos"),
                     a_begin_neg = intern("begin_in_neg"), a_end_neg = intern("end_in_neg"),
                     a_aleph_set = intern("aleph_set"), a_mode = intern("mode"),
+                    a_aleph = intern("aleph"), a_use_module = intern("use_module"),
                     a_if = intern("if"), a_elif = intern("elif"), a_else = intern("else"),
                     a_endif = intern("endif");
   auto section_name = [](Section s) {
@@ -402,6 +403,7 @@ ClauseSet clause_set_from_prolog(std::string_view text, const std::string& file_
     if (m.head && gname != a_mode) heads.insert(*pred_of(A, tmpl));
     set.modes.push_back(m);
     if (gname == a_mode) {  // Aleph's mode/2: the same declaration for head and body
+      set.aleph_syntax = true;
       set.modes.back().aleph_mode = true;
       m.head = false;
       m.aleph_mode = true;
@@ -466,6 +468,7 @@ ClauseSet clause_set_from_prolog(std::string_view text, const std::string& file_
                               "; that section ends here");
           section = opens;
           section_start = rt.start;
+          set.aleph_syntax = true;
           continue;
         }
         if (closes != Section::None) {
@@ -518,6 +521,7 @@ ClauseSet clause_set_from_prolog(std::string_view text, const std::string& file_
     }
     if ((gname == a_set || gname == a_aleph_set) && gar == 2 &&
         A.kind(A.arg(goal, 0)) == ast::Kind::Atom) {
+      if (gname == a_aleph_set) set.aleph_syntax = true;
       set.settings.emplace_back(std::string(atom_name(A.name(A.arg(goal, 0)))), A.arg(goal, 1));
       continue;
     }
@@ -536,6 +540,10 @@ ClauseSet clause_set_from_prolog(std::string_view text, const std::string& file_
       pending.push_back({Pending::NegCandidate, goal, rt.start});
       continue;
     }
+    if ((gname == a_aleph && gar == 0) ||
+        (gname == a_use_module && gar >= 1 && A.is_compound(A.arg(goal, 0), "library", 1) &&
+         A.is_atom(A.arg(A.arg(goal, 0), 0), a_aleph)))
+      set.aleph_syntax = true;
     set.directives.push_back(goal);
     }
   }

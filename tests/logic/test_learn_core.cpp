@@ -343,7 +343,8 @@ TEST_CASE("closed-world negatives: without noise the size rule is rejected; nois
   HanoiOn h2;
   h2.problem.settings.closed_world = true;
   h2.problem.settings.noise = 30;
-  h2.problem.settings.evalfn = EvalFn::Coverage;
+  // Laplace: coverage would ask p - n > 1, which no clause reaches here.
+  h2.problem.settings.evalfn = EvalFn::Laplace;
   Theory loose = learn_theory(h2.problem, h2.prover, h2.prover);
   REQUIRE(!loose.clauses.empty());
   size_t covered = 0;

@@ -66,13 +66,57 @@ TEST_CASE("Aleph single file: the negatives section holds negatives, never posit
   CHECK(r.s->problem.positives.size() == 2);
   CHECK(r.s->problem.negatives.size() == 3);
   CHECK(r.s->theory.negatives == 3);
-  CHECK(r.s->theory.evalfn == EvalFn::Compression);  // negatives exist, so not posonly
+  CHECK(r.s->theory.evalfn == EvalFn::Coverage);  // Aleph's own default for its files
   CHECK(r.clauses == std::set<std::string>{"daughter(A,B) :- parent(B,A), female(A)."});
   std::string text = theory_to_prolog(r.s->theory, r.s->problem);
   CHECK(has(text, "3 negative examples; 2 of 2 positives covered"));
   CHECK(has(theory_summary(r.s->theory), "2/2 positives covered"));
   CHECK(has(r.diags, "setting 'verbosity' ignored"));
   CHECK(!has(r.diags, "error"));
+}
+
+TEST_CASE("Aleph's inputs take Aleph's default score, coverage; Progol's text does not") {
+  // The same IGGP-style problem without negatives: as an Aleph triple it learns what Aleph
+  // learns (the most general clause covers every positive and no negative); as Progol text
+  // it is a positives-only problem.
+  const std::string bg =
+      ":- modeh(1, legal(+role, +act)).\n"
+      ":- modeb(1, role(+role)).\n"
+      ":- determination(legal/2, role/1).\n"
+      "role(p1). role(p2). act(up). act(down).\n";
+  const std::string pos = "legal(p1, up).\nlegal(p1, down).\nlegal(p2, up).\nlegal(p2, down).\n";
+  temp_file("legal_task.b", bg);
+  std::string stem = temp_file("legal_task.f", pos);
+  stem.resize(stem.size() - 2);
+  Run aleph = run({stem});
+  INFO(aleph.diags);
+  REQUIRE(aleph.s->ok);
+  CHECK(aleph.s->theory.evalfn == EvalFn::Coverage);
+  CHECK(aleph.clauses == std::set<std::string>{"legal(A,B)."});
+  Run progol = run({temp_file("legal_task.pl", bg + pos)});
+  REQUIRE(progol.s->ok);
+  CHECK(progol.s->theory.evalfn == EvalFn::PosOnly);
+  // An explicit setting wins over the dialect's default.
+  Run set = run({stem}, {"evalfn=compression"});
+  REQUIRE(set.s->ok);
+  CHECK(set.s->theory.evalfn == EvalFn::Compression);
+}
+
+TEST_CASE("coverage: a clause that covers only its seed is no better than the seed as a fact") {
+  // As in Aleph, a clause must score p - n > 1. Here the only rule that excludes the
+  // negative, q(A) :- r(A,a)., covers one positive; the other positive stays a fact.
+  const std::string text =
+      ":- modeh(1, q(+t)).\n"
+      ":- modeb(1, r(+t, #c)).\n"
+      ":- set(evalfn, coverage).\n"
+      "t(1). t(2). t(3).\n"
+      "r(1, a). r(2, b). r(3, b).\n"
+      "q(1). q(2).\n"
+      ":- q(3).\n";
+  Run r = run({temp_file("coverage_seed.pl", text)});
+  INFO(r.diags);
+  REQUIRE(r.s->ok);
+  CHECK(r.clauses.empty());
 }
 
 TEST_CASE("Aleph single file: a target fact in the background section stays background") {

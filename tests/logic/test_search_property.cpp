@@ -228,7 +228,7 @@ Exhaustive exhaustive(const BottomClause& b, const std::vector<TermId>& pos,
     if (o.score.fn != EvalFn::PosOnly) {
       ok = ok && n <= o.noise;
       if (o.score.fn == EvalFn::Compression) ok = ok && s >= -1e-9;
-      if (o.score.fn == EvalFn::Coverage) ok = ok && p > n;
+      if (o.score.fn == EvalFn::Coverage) ok = ok && p > n + 1;
     }
     if (ok && (!best.found || s > best.score)) {
       best.found = true;

@@ -69,6 +69,7 @@ void merge(const ClauseSet& cs, const std::string& file, InputSet& into) {
   for (const auto& [name, v] : cs.settings)
     into.settings.push_back({name, {imp(v), loc_of(cs.arena, v, file)}});
   for (ast::NodeId d : cs.directives) into.directives.push_back({imp(d), loc_of(cs.arena, d, file)});
+  if (cs.aleph_syntax) into.aleph = true;
 }
 
 // The files a consult directive names: CProgol's `:- [a, b]?`, `consult(F)`,
@@ -278,10 +279,13 @@ bool read_input(const std::string& path, const OperatorTable& ops, InputSet& int
                 Diagnostics& diags) {
   namespace fs = std::filesystem;
   if (ends_with(path, ".json")) return read_prolog(path, ops, into, diags, true);
-  if (ends_with(path, ".f")) return read_examples(path, true, ops, into, diags);
-  if (ends_with(path, ".n")) return read_examples(path, false, ops, into, diags);
+  if (ends_with(path, ".f") || ends_with(path, ".n")) {
+    into.aleph = true;
+    return read_examples(path, ends_with(path, ".f"), ops, into, diags);
+  }
   std::error_code ec;
   if (!fs::exists(path, ec) && fs::exists(path + ".b", ec)) {
+    into.aleph = true;
     bool ok = read_prolog(path + ".b", ops, into, diags);
     if (fs::exists(path + ".f", ec)) ok = read_examples(path + ".f", true, ops, into, diags) && ok;
     else {
@@ -407,6 +411,9 @@ bool build_problem(const InputSet& in, const std::vector<std::string>& overrides
     std::string err = apply_setting(problem.settings, name, value);
     if (!err.empty()) diags.error({"--set", 0, 0}, err);
   }
+  // Aleph scores clauses by coverage (p - n) unless told otherwise; its users' files
+  // (whose settings are tuned for that) get the same default.
+  if (in.aleph && !problem.settings.evalfn) problem.settings.evalfn = EvalFn::Coverage;
   std::set<PredKey> with_examples;
   for (const auto& e : in.positives)
     if (auto k = head_pred(in.arena, e.term)) with_examples.insert(*k);

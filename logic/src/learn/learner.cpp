@@ -740,9 +740,23 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
           open.push_back(pos[k]);
       given_up = std::move(open);
     }
-    for (TermId e : given_up) th.uncovered.push_back(e);
     if (!recursive) reduce_theory(th, first_clause, pos, tester, problem.bank, trace);
     else reduce_recursive_theory(th, first_clause, pos, prover, tester, problem.bank, trace);
+    // A seed given up early (its own clauses scored too little) may be covered by a clause
+    // found from a later seed, which was scored on the open positives only: the theory
+    // covers it, so it is not reported as uncovered.
+    if (!revising && !given_up.empty() && th.clauses.size() > first_clause) {
+      std::vector<bool> hit(given_up.size(), false);
+      std::vector<Proof> proofs;
+      for (size_t c = first_clause; c < th.clauses.size(); ++c) {
+        tester.test(th.clauses[c].clause, given_up, problem.bank, proofs);
+        for (size_t k = 0; k < given_up.size(); ++k) hit[k] = hit[k] || proofs[k] == Proof::Proved;
+      }
+      for (size_t k = 0; k < given_up.size(); ++k)
+        if (!hit[k]) th.uncovered.push_back(given_up[k]);
+    } else {
+      for (TermId e : given_up) th.uncovered.push_back(e);
+    }
     // What is learned for one target is background for the next.
     if (!recursive)
       for (size_t k = first_clause; k < th.clauses.size(); ++k)

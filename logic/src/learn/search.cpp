@@ -403,7 +403,9 @@ class Searcher {
       if (n.res.n() > o_.noise) return;
       // As in Progol, a clause must compress (p - n - c >= 0) to be worth more than facts.
       if (o_.score.fn == EvalFn::Compression && n.score < -kEps) return;
-      if (o_.score.fn == EvalFn::Coverage && n.res.p() <= n.res.n()) return;
+      // As in Aleph, whose search starts from the seed kept as a ground fact (p = 1, n = 0):
+      // a clause must score more than that seed, p - n > 1.
+      if (o_.score.fn == EvalFn::Coverage && n.res.p() <= n.res.n() + 1) return;
       double acc = static_cast<double>(n.res.p()) / static_cast<double>(n.res.p() + n.res.n());
       if (acc + kEps < o_.minacc) return;
     }

@@ -32,7 +32,7 @@ const std::vector<SettingDef>& setting_defs() {
       {"resolutions", "r", "integer >= 1", "inference limit of one proof (a loop counts as a failed proof)"},
       {"searchtime", "", "float >= 0", "seconds allowed for one clause search; 0 = unlimited"},
       {"evalfn", "", "coverage|compression|posonly|laplace|mestimate|auto",
-       "clause score; auto = posonly when there are no negatives, else compression"},
+       "clause score; auto = coverage for Aleph's inputs (Aleph's default), else posonly when there are no negatives, else compression"},
       {"gsamplesize", "", "integer 1..1000000",
        "posonly with gsample_epsilon=0: random tuples drawn when a universe is not counted"},
       {"exact_generality", "", "integer 0..100000000",

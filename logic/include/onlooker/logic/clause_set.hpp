@@ -36,6 +36,10 @@ struct ClauseSet {
   std::vector<std::pair<std::string, ast::NodeId>> settings;  // set(Name, Value), in order
   std::vector<ast::NodeId> directives;     // any other directive's goal, in order
   std::vector<SourcePos> background_pos;   // parallel to background, when read from text
+  // Read from text that uses Aleph's own constructs (its sections, aleph_set/2, mode/2,
+  // `:- aleph.`, `:- use_module(library(aleph))`): the learner then takes Aleph's defaults.
+  // Not part of either encoding.
+  bool aleph_syntax = false;
 };
 
 /// Parses Prolog text with Progol's conventions: facts of modeh predicates are positives,

@@ -35,6 +35,9 @@ struct InputSet {
   std::vector<ModeItem> modes;
   std::vector<std::pair<std::string, Item>> settings;
   std::vector<std::string> files;  // as read, in order
+  // Some input is in Aleph's dialect (a STEM.b/.f/.n triple, an .f or .n file, or text with
+  // Aleph's own constructs): evalfn `auto` then means Aleph's default, coverage.
+  bool aleph = false;
 };
 
 /// Reads one input: `path` ending in .json is a clause set; .f / .n are Aleph positives /
