@@ -4,6 +4,8 @@
 // clause with exactly the score of the best clause an exhaustive enumeration of every
 // subset of the bottom clause finds (within clauselength, no node limit), with and without
 // the literal tables; and the clause it picks must not depend on the order of the modes.
+// Posonly's score is checked on every clause of the lattice against the theory's code
+// length computed from the covered sets themselves.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -197,6 +199,31 @@ bool binds_outputs(const BottomClause& b, const std::vector<uint32_t>& set) {
   return std::all_of(b.head_outputs.begin(), b.head_outputs.end(), [&](uint32_t v) { return bound[v]; });
 }
 
+double ln_choose(double n, double k) {
+  return std::lgamma(n + 1) - std::lgamma(k + 1) - std::lgamma(n - k + 1);
+}
+
+// Posonly's gain from its definition (score.hpp), from the sets themselves: the theory's
+// code length ln C(|T|, m_T) + ln C(|U| - |T|, m_F) + its literals before and after the
+// clause, T the tuples its clauses cover. The generality examples hold the positives, and
+// the theory so far covers `theory_cover` of them and 2 positives of its own (2 tuples of
+// U outside the lists): |U| = generality examples + 2.
+double posonly_reference(const SearchOptions& o, const std::vector<Proof>& proofs, size_t npos,
+                         size_t body) {
+  const std::vector<bool>& before = *o.theory_cover;
+  double u = static_cast<double>(before.size()) + 2, t0 = 2, t1 = 2, m_t1 = 2;
+  for (size_t k = 0; k < before.size(); ++k) {
+    bool proved = proofs[npos + k] == Proof::Proved;
+    t0 += before[k] ? 1 : 0;
+    t1 += before[k] || proved ? 1 : 0;
+  }
+  for (size_t k = 0; k < npos; ++k) m_t1 += proofs[k] == Proof::Proved ? 1 : 0;
+  const double m = 2 + static_cast<double>(npos);
+  const double l0 = ln_choose(t0, 2) + ln_choose(u - t0, m - 2);
+  const double l1 = ln_choose(t1, m_t1) + ln_choose(u - t1, m - m_t1) + static_cast<double>(body + 1);
+  return l0 - l1;
+}
+
 Exhaustive exhaustive(const BottomClause& b, const std::vector<TermId>& pos,
                       const std::vector<TermId>& neg, CoverageTester& tester, const TermBank& bank,
                       const SearchOptions& o) {
@@ -222,6 +249,7 @@ Exhaustive exhaustive(const BottomClause& b, const std::vector<TermId>& pos,
       else if (!o.theory_cover || !(*o.theory_cover)[k - pos.size()]) ++n;
     }
     double s = clause_score(o.score, p, n, set.size());
+    if (o.score.fn == EvalFn::PosOnly && p > 0) CHECK(s == doctest::Approx(posonly_reference(o, proofs, pos.size(), set.size())));
     bool ok = binds_outputs(b, set) && p >= o.minpos && p > 0 && std::isfinite(s);
     // Under posonly a clause must beat the bare positives.
     if (o.score.fn == EvalFn::PosOnly) ok = ok && beats_bare_positives(o.score, p, n, set.size());
@@ -277,14 +305,17 @@ TEST_CASE("search property: branch-and-bound finds the exhaustive optimum on ran
 
     SearchOptions o;
     o.score.fn = rp.fn;
-    // Posonly: the negatives are the generality examples (a universe holding the
-    // positives), a third of them covered by a theory learned before, which holds 2
-    // positives of its own.
-    std::vector<bool> cover(neg.size(), false);
+    // Posonly: the generality examples are the negatives and the positives (a universe
+    // holding the positives, as the learner's), a third of the negatives covered by a
+    // theory learned before, which holds 2 positives of its own.
+    std::vector<bool> cover;
     if (rp.fn == EvalFn::PosOnly) {
+      cover.assign(neg.size(), false);
       for (size_t k = 0; k < neg.size(); k += 3) cover[k] = true;
+      neg.insert(neg.end(), pos.begin(), pos.end());
+      cover.resize(neg.size(), false);
       o.theory_cover = &cover;
-      o.score.tested = o.score.universe = static_cast<double>(neg.size() + pos.size() + 2);
+      o.score.tested = o.score.universe = static_cast<double>(neg.size() + 2);
       o.score.theory_tuples = static_cast<double>(std::count(cover.begin(), cover.end(), true)) + 2;
       o.score.theory_positives = 2;
       o.score.open_positives = static_cast<double>(pos.size());
