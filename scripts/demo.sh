@@ -68,5 +68,13 @@ set +e
 "$games" play "$game" "$out/theory.pl" $opts $use --obs "$out/obs" --kb "$kb"
 rc=$?
 set -e
+# The report: one web page of all of the above (pictures inline, it opens offline).
+# shellcheck disable=SC2086
+"$games" check "$game" "$out/theory.pl" $opts $use --obs "$out/obs" --kb "$kb" --json > "$out/check.json" || true
+# shellcheck disable=SC2086
+"$games" play "$game" "$out/theory.pl" $opts $use --obs "$out/obs" --kb "$kb" --json > "$out/play.json" || true
+"$vision" report "$out/obs" -o "$out/report.html" --recording "$out/rec" --theory "$out/theory.pl" --kb "$kb" \
+  --check "$out/check.json" --play "$out/play.json"
 step "done in $(elapsed); everything is in $out"
+echo "report: $out/report.html (open it in a browser; it needs no network)"
 [ $rc = 0 ] || [ "$game" = chess ] || exit $rc

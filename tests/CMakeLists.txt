@@ -28,7 +28,20 @@ if(TARGET onlooker_games)
   onlooker_module_tests(games onlooker_obs)
 endif()
 if(TARGET onlooker_vision)
-  onlooker_module_tests(vision)
+  onlooker_module_tests(vision onlooker_obs)
+endif()
+
+# `vision report` in headless Chromium (tests/vision/report_browser.sh): a rendered Hanoi
+# recording through extract, learn, check and play, its report opened, screenshotted and
+# checked (no console messages, nothing fetched, a picture per state, every rule). Skipped
+# where Chromium is missing (scripts/deps.sh installs it).
+if(TARGET games AND TARGET vision AND TARGET ilp)
+  add_test(NAME vision.report.browser
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vision/report_browser.sh $<TARGET_FILE:games>
+                   $<TARGET_FILE:vision> $<TARGET_FILE:ilp> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/work/report_browser)
+  set_tests_properties(vision.report.browser PROPERTIES LABELS vision TIMEOUT 300 SKIP_RETURN_CODE 77
+                       FAIL_REGULAR_EXPRESSION "FAIL:")
 endif()
 
 # `ilp run` flushes standard output on SIGTERM and SIGINT (a separate binary: it runs the

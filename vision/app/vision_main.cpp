@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "onlooker/vision/extract.hpp"
+#include "onlooker/vision/report.hpp"
 
 using namespace onlooker::vision;
 
@@ -98,7 +99,8 @@ int main(int argc, char** argv) {
   CLI::App app{"vision: watch RGB-D recordings of a game and write what was seen as clauses.\n"
                "  vision extract clouds/ -o observations/   a recording (organized .pcd frames, or TUM RGB-D)\n"
                "  vision inspect clouds/frame_000000.pcd    one frame: plane, objects, graph\n"
-               "  vision inspect tum_folder/ --frame 10     frame 10 of a recording"};
+               "  vision inspect tum_folder/ --frame 10     frame 10 of a recording\n"
+               "  vision report observations/ -o report.html  what was seen and learned, as one web page"};
   app.require_subcommand(1);
 
   ExtractOptions opt;
@@ -172,12 +174,50 @@ int main(int argc, char** argv) {
   add_segment_flags(*in, inspect_params, inspect_crops);
   add_scene_flags(*in, inspect_scene);
 
+  ReportOptions report_opt;
+  std::string report_out;
+  bool report_quiet = false;
+  auto* rep = app.add_subcommand("report",
+      "Write one self-contained HTML page (pictures and styles inline; it opens offline) of what\n"
+      "vision extract saw and, when given, what ilp learn made of it and how games check and\n"
+      "games play judged it: the timeline, every state's frame with its pieces outlined, its\n"
+      "semantic graph and board, the board's discovery, the rules, the check, the warnings.\n"
+      "Example: vision report obs/ -o report.html --recording rec/ --theory theory.pl --check check.json");
+  rep->add_option("obs", report_opt.obs_dir, "the output folder of vision extract")->required();
+  rep->add_option("-o,--out", report_out, "the HTML file (written whole or not at all)")->required();
+  rep->add_option("--theory", report_opt.theory_path, "the theory ilp learn wrote (.pl, or its --json)");
+  rep->add_option("--kb", report_opt.kb_path,
+                  "the shared background the theory was learned with (kb/games.pl): list the examples each "
+                  "rule proves");
+  rep->add_option("--recording", report_opt.recording_dir, "the recording, for the states' pictures");
+  add_source_flags(*rep, report_opt.source);
+  rep->add_option("--check", report_opt.check_path, "the output of games check ... --json");
+  rep->add_option("--play", report_opt.play_path, "the output of games play ... --json");
+  rep->add_option("--picture-width", report_opt.picture_width,
+                  "pictures wider than this many pixels are scaled down by a whole factor")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  rep->add_flag("-q,--quiet", report_quiet, "no summary line");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (in->parsed()) {
       if (!apply_crops(inspect_crops, inspect_params)) return 2;
       std::cout << inspect_frame(frame_path, inspect_params, inspect_scene, 0.01, inspect_source, inspect_index);
+      return 0;
+    }
+    if (rep->parsed()) {
+      ReportSummary r;
+      try {
+        r = write_report(report_opt, report_out);
+      } catch (const std::exception& e) {  // messages of bad input already say "FILE: error: ..."
+        const std::string what = e.what();
+        std::cerr << (what.find(": error: ") != std::string::npos ? what : "vision: error: " + what) << "\n";
+        return 1;
+      }
+      if (!report_quiet)
+        std::fprintf(stderr, "%s: %zu states (%zu pictures), %zu rules, %zu warnings, %.1f KB\n", report_out.c_str(),
+                     r.states, r.pictures, r.rules, r.warnings, r.bytes / 1024.0);
       return 0;
     }
     if (!apply_crops(crops, opt.segment)) return 2;

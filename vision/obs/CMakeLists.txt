@@ -4,7 +4,8 @@
 # games/ (theory checking, the recorder) and the test tools use it without linking vision;
 # the top-level CMakeLists.txt adds it whenever games/ or vision/ is built. It lives in
 # vision/ because vision is the writer of the observations the others read.
-add_library(onlooker_obs STATIC src/json_read.cpp src/states.cpp src/truth.cpp src/bias.cpp)
+add_library(onlooker_obs STATIC src/json_read.cpp src/states.cpp src/truth.cpp src/bias.cpp
+                         src/results.cpp)
 target_include_directories(onlooker_obs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(onlooker_obs PRIVATE nlohmann_json::nlohmann_json onlooker_warnings)

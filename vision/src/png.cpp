@@ -5,6 +5,8 @@
 
 #include <png.h>
 
+#include <algorithm>
+
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
@@ -94,18 +96,21 @@ std::string read_png(const std::string& path, PngImage& image) {
   return {};
 }
 
-std::string write_png(const std::string& path, const PngImage& image, bool fast) {
+namespace {
+
+void append_bytes(png_structp png, png_bytep data, png_size_t length) {
+  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), length);
+}
+void flush_nothing(png_structp) {}
+
+// Encodes `image` through libpng into a FILE (when `file` is set) or a byte string (through a
+// write callback) at zlib `level` (-1: libpng's default). Returns "" or why not.
+std::string encode(const PngImage& image, int level, std::FILE* file, std::string* bytes) {
   static const int types[] = {-1, PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA,
                               PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGB_ALPHA};
-  if (image.channels < 1 || image.channels > 4 || (image.bit_depth != 8 && image.bit_depth != 16))
-    return "cannot write a " + image.describe() + " image";
+  ErrorSink sink;
   const size_t row_bytes =
       static_cast<size_t>(image.width) * image.channels * (image.bit_depth / 8);
-  if (image.width == 0 || image.height == 0 || image.pixels.size() != row_bytes * image.height)
-    return "image buffer does not match its size";
-  std::FILE* out = std::fopen(path.c_str(), "wb");
-  if (!out) return std::string("cannot create (") + std::strerror(errno) + ")";
-  ErrorSink sink;
   std::vector<png_bytep> rows(image.height);
   for (uint32_t r = 0; r < image.height; ++r)
     rows[r] = const_cast<png_bytep>(image.pixels.data() + r * row_bytes);  // libpng only reads them
@@ -113,16 +118,15 @@ std::string write_png(const std::string& path, const PngImage& image, bool fast)
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
     png_destroy_write_struct(&png, nullptr);
-    std::fclose(out);
     return "out of memory";
   }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    std::fclose(out);
     return std::string("cannot write PNG (") + sink.message + ")";
   }
-  png_init_io(png, out);
-  if (fast) png_set_compression_level(png, 1);
+  if (file) png_init_io(png, file);
+  else png_set_write_fn(png, bytes, append_bytes, flush_nothing);
+  if (level >= 0) png_set_compression_level(png, level);
   png_set_IHDR(png, info, image.width, image.height, image.bit_depth, types[image.channels],
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
@@ -130,8 +134,34 @@ std::string write_png(const std::string& path, const PngImage& image, bool fast)
   png_write_image(png, rows.data());
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fclose(out) != 0) return std::string("write failed (") + std::strerror(errno) + ")";
   return {};
+}
+
+std::string check_writable(const PngImage& image) {
+  if (image.channels < 1 || image.channels > 4 || (image.bit_depth != 8 && image.bit_depth != 16))
+    return "cannot write a " + image.describe() + " image";
+  const size_t row_bytes =
+      static_cast<size_t>(image.width) * image.channels * (image.bit_depth / 8);
+  if (image.width == 0 || image.height == 0 || image.pixels.size() != row_bytes * image.height)
+    return "image buffer does not match its size";
+  return {};
+}
+
+}  // namespace
+
+std::string write_png(const std::string& path, const PngImage& image, bool fast) {
+  if (std::string why = check_writable(image); !why.empty()) return why;
+  std::FILE* out = std::fopen(path.c_str(), "wb");
+  if (!out) return std::string("cannot create (") + std::strerror(errno) + ")";
+  const std::string why = encode(image, fast ? 1 : -1, out, nullptr);
+  if (std::fclose(out) != 0 && why.empty()) return std::string("write failed (") + std::strerror(errno) + ")";
+  return why;
+}
+
+std::string encode_png(const PngImage& image, std::string& bytes, int level) {
+  bytes.clear();
+  if (std::string why = check_writable(image); !why.empty()) return why;
+  return encode(image, std::clamp(level, 0, 9), nullptr, &bytes);
 }
 
 }  // namespace onlooker::vision

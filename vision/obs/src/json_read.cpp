@@ -1,6 +1,7 @@
 // Checked JSON navigation for the observation readers (see json_read.hpp).
 #include "json_read.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -105,6 +106,24 @@ std::vector<int64_t> Node::integers() const {
   std::vector<int64_t> out;
   for (const Node& n : items()) out.push_back(n.integer());
   return out;
+}
+
+nlohmann::ordered_json parse_json(const std::string& text, const std::string& file) {
+  try {
+    return nlohmann::ordered_json::parse(text);
+  } catch (const nlohmann::ordered_json::parse_error& e) {
+    // e.byte is the 1-based offset of the character the parser stopped at.
+    const size_t at = std::min(text.size(), e.byte > 0 ? e.byte - 1 : 0);
+    size_t line = 1, col = 1;
+    for (size_t i = 0; i < at; ++i) {
+      if (text[i] == '\n') ++line, col = 1;
+      else ++col;
+    }
+    std::string why = e.what();
+    if (const size_t colon = why.find(": "); colon != std::string::npos) why = why.substr(colon + 2);
+    throw ObsError(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: not JSON (" +
+                   why + ")");
+  }
 }
 
 nlohmann::ordered_json parse_document(const std::string& text, const std::string& file, const char* format,

@@ -52,6 +52,10 @@ class Node {
   std::string path_;
 };
 
+/// Parses `text` as JSON of any shape. A syntax error throws ObsError
+/// "FILE:LINE:COL: error: not JSON (WHY)".
+nlohmann::ordered_json parse_json(const std::string& text, const std::string& file);
+
 /// Parses `text` as a document of `format`, version `version`: an object whose "format" is
 /// that string and whose "version" is that integer. A syntax error, another format or
 /// another version throws ObsError naming the file.

@@ -34,4 +34,8 @@ std::string read_png(const std::string& path, PngImage& image);
 /// Returns "" or why it could not be written (without the file name).
 std::string write_png(const std::string& path, const PngImage& image, bool fast = true);
 
+/// Encodes `image` as PNG bytes into `bytes` at zlib compression `level` (0-9). Returns "" or
+/// why it could not be encoded.
+std::string encode_png(const PngImage& image, std::string& bytes, int level = 6);
+
 }  // namespace onlooker::vision
