@@ -72,7 +72,7 @@ h3{font-size:15px;margin:14px 0 6px}nav a{margin-right:12px}code,pre{font:13px u
 pre{background:#fff;border:1px solid #ddd;padding:6px 8px;white-space:pre-wrap;margin:4px 0}
 table{border-collapse:collapse;margin:6px 0}td,th{border:1px solid #ddd;padding:2px 8px;text-align:left}
 th{background:#eee}.swatch{display:inline-block;width:12px;height:12px;border:1px solid #555;vertical-align:middle}
-.problems{background:#fff4e5;border:1px solid #f0b45a;padding:6px 12px}.ok{color:#2a7a2a}.bad{color:#b42318}
+.problems{background:#fff4e5;border:1px solid #f0b45a;padding:6px 12px 6px 30px}.ok{color:#2a7a2a}.bad{color:#b42318}
 .state{background:#fff;border:1px solid #ddd;padding:6px 10px;margin:10px 0}
 .row{display:flex;flex-wrap:wrap;gap:12px;align-items:flex-start}figure{margin:0}
 figcaption{font-size:12px;color:#555}svg{max-width:100%;height:auto}
@@ -430,7 +430,8 @@ std::string report_html(const ReportOptions& opt, ReportSummary* summary) {
   }
   if (play) {
     page.h2("play", "Playing with the learned rules");
-    page.p(play->verdict + (play->optimal ? " (a shortest solution has " + std::to_string(*play->optimal) + " moves)" : ""),
+    const bool said = play->verdict.find("optimal") != std::string::npos;
+    page.p(play->verdict + (play->optimal && !said ? " (a shortest solution has " + std::to_string(*play->optimal) + " moves)" : ""),
            play->verified ? "ok" : "bad");
     h += "<ol class=\"solution\">";
     for (const auto& m : play->moves) h += "<li><code>" + html_escape(m) + "</code></li>";
