@@ -5,14 +5,10 @@
 # and the page as it parsed it. The page must log nothing to the console (it has no script,
 # so any message is an error: a resource that failed, a parse problem), fetch nothing (every
 # src and href is inline data or an anchor), show one picture per state of states.json and
-# every rule of the theory. Exits 77 (ctest's SKIP_RETURN_CODE) where Chromium is missing.
+# every rule of the theory. Bad input to the CLI is checked first. Exits 77 (ctest's
+# SKIP_RETURN_CODE) where Chromium is missing.
 set -u -o pipefail
 games=$1 vision=$2 ilp=$3 src=$4 work=$5
-browser=$(command -v chromium || command -v chromium-browser || true)
-if [ -z "$browser" ]; then
-  echo "SKIP: Chromium is not installed (scripts/deps.sh installs Debian's chromium package)"
-  exit 77
-fi
 fail() { echo "FAIL: $*"; exit 1; }
 rm -rf "$work" && mkdir -p "$work" || exit 2
 kb=$src/kb/games.pl
@@ -31,6 +27,20 @@ use="--use on/2 --use fromto/5"
 "$vision" report "$work/obs" -o "$work/report.html" --recording "$work/rec" --theory "$work/theory.pl" --kb "$kb" \
   --check "$work/check.json" --play "$work/play.json" || fail "vision report"
 
+# Bad input through the CLI: exit 1, the file (and line:column) named, no report written.
+printf '{"game": "hanoi",\n  "tp": }\n' > "$work/bad.json"
+"$vision" report "$work/obs" -o "$work/bad.html" --check "$work/bad.json" 2> "$work/bad.log"
+[ $? = 1 ] || fail "vision report on a malformed check file does not exit 1"
+grep -q "^$work/bad.json:2:9: error: not JSON" "$work/bad.log" || fail "the error does not name bad.json:2:9: $(cat "$work/bad.log")"
+[ ! -e "$work/bad.html" ] || fail "a report was written from bad input"
+"$vision" report "$work/none" -o "$work/bad.html" 2> "$work/bad.log"
+[ $? = 1 ] && grep -q "$work/none" "$work/bad.log" || fail "a missing folder is not named: $(cat "$work/bad.log")"
+
+browser=$(command -v chromium || command -v chromium-browser || true)
+if [ -z "$browser" ]; then
+  echo "SKIP: Chromium is not installed (scripts/deps.sh installs Debian's chromium package)"
+  exit 77
+fi
 # Chromium: no sandbox (ctest may run as root), no GPU, every host unresolvable (a page that
 # fetched anything would fail to load it and say so on the console).
 run_browser() {  # run_browser LOG ARGS... URL

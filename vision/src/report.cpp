@@ -87,6 +87,7 @@ svg text{font-family:system-ui,sans-serif}
 .b-cell{stroke:#b9a77e;stroke-dasharray:3 3}.b-piece,.s-piece{stroke:#222}.b-dot{opacity:.6}
 .d-bar{fill:#6b8fc9}.d-curve{fill:none;stroke:#6b8fc9;stroke-width:1.5}.d-point{fill:#6b8fc9}.d-pick{fill:#b42318}
 .d-chosen{fill:#b42318;font-weight:600}.s-base{stroke:#8a7b5a;stroke-width:3}
+.s-light{fill:#f3ead6;stroke:#b9a77e}.s-dark{fill:#d9c9a3;stroke:#b9a77e}
 .p-box{fill:none}.p-label{fill:#111;stroke:#fff;paint-order:stroke;font-weight:600}
 )";
 
@@ -420,8 +421,8 @@ std::string report_html(const ReportOptions& opt, ReportSummary* summary) {
            html_escape(std::string(w.theory_allows ? "false positive: the rules allow the illegal move "
                                                    : "false negative: the rules miss the legal move ") +
                        w.move) +
-           "</p>" + report::stacks_svg(s, places, columns ? columns : places.size()) + "<p><small>" +
-           html_escape(w.state) + "</small></p></div>";
+           "</p>" + report::stacks_svg(s, places, columns ? columns : places.size()) + "<p><small>the game's " +
+           (columns ? "squares (column, row)" : "places") + ": " + html_escape(w.state) + "</small></p></div>";
     }
     if (static_cast<int64_t>(check->wrong.size()) < check->fp + check->fn)
       page.p(std::to_string(check->fp + check->fn - static_cast<int64_t>(check->wrong.size())) +

@@ -316,6 +316,26 @@ std::string stacks_svg(const States& s, const std::vector<std::vector<std::strin
   columns = std::max<size_t>(1, std::min(columns, places.size()));
   size_t tallest = 1;
   for (const auto& p : places) tallest = std::max(tallest, p.size());
+  if (columns < places.size() && tallest == 1) {
+    // A grid of squares in the game's order, row by row from the bottom: (column, row).
+    const double cell = 40;
+    const size_t rows = (places.size() + columns - 1) / columns;
+    std::string out = open_svg(columns * cell + 8, rows * cell + 8, "stacks", "a game state, square by square");
+    for (size_t i = 0; i < places.size(); ++i) {
+      const double x = 4 + (i % columns) * cell, y = 4 + (rows - 1 - i / columns) * cell;
+      out += "<rect x=\"" + num(x) + "\" y=\"" + num(y) + "\" width=\"" + num(cell) + "\" height=\"" + num(cell) +
+             "\" class=\"" + ((i % columns + i / columns) % 2 ? "s-light" : "s-dark") + "\"/>";
+      out += text_el(x + 3, y + 10, std::to_string(i % columns + 1) + "," + std::to_string(i / columns + 1), "s-place",
+                     "start");
+      if (places[i].empty()) continue;
+      const std::string& name = places[i][0];
+      const States::Piece* p = find_piece(s, name);
+      out += "<circle cx=\"" + num(x + cell / 2) + "\" cy=\"" + num(y + cell / 2 + 4) + "\" r=\"12\" fill=\"" +
+             piece_colour(s, name) + "\" class=\"s-piece\"/>";
+      out += text_el(x + cell / 2, y + cell / 2 + 8, name, p && !is_light(p->rgb) ? "s-label light" : "s-label");
+    }
+    return out + "</svg>";
+  }
   const double cw = 64, bh = 16, rows = static_cast<double>((places.size() + columns - 1) / columns);
   const double cell_h = tallest * bh + 22, w = columns * cw + 8, h = rows * cell_h + 4;
   std::string out = open_svg(w, h, "stacks", "a game state, place by place");
