@@ -17,10 +17,12 @@ using namespace onlooker::vision;
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr,
-                 "usage: bench_report OBS_DIR RECORDING_DIR [--theory T] [--check C] [--runs N] [--out FILE]\n"
-                 "  e.g. games render chess --board 5 --moves random:120 --width 320 --height 240 --pace 3 "
-                 "--seed 1 --out rec && vision extract rec -o obs && bench_report obs rec\n");
+    std::fprintf(
+        stderr,
+        "usage: bench_report OBS_DIR RECORDING_DIR [--theory T] [--check C] [--runs N] [--out "
+        "FILE]\n"
+        "  e.g. games render chess --board 5 --moves random:120 --width 320 --height 240 --pace 3 "
+        "--seed 1 --out rec && vision extract rec -o obs && bench_report obs rec\n");
     return 2;
   }
   ReportOptions opt;
@@ -30,10 +32,14 @@ int main(int argc, char** argv) {
   std::string out = (std::filesystem::temp_directory_path() / "bench_report.html").string();
   for (int i = 3; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
-    if (flag == "--theory") opt.theory_path = argv[i + 1];
-    else if (flag == "--check") opt.check_path = argv[i + 1];
-    else if (flag == "--runs") runs = std::max(1, std::atoi(argv[i + 1]));
-    else if (flag == "--out") out = argv[i + 1];
+    if (flag == "--theory")
+      opt.theory_path = argv[i + 1];
+    else if (flag == "--check")
+      opt.check_path = argv[i + 1];
+    else if (flag == "--runs")
+      runs = std::max(1, std::atoi(argv[i + 1]));
+    else if (flag == "--out")
+      out = argv[i + 1];
     else {
       std::fprintf(stderr, "bench_report: unknown flag %s\n", argv[i]);
       return 2;
@@ -50,9 +56,12 @@ int main(int argc, char** argv) {
     }
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
-    std::printf("report of %zu states (%zu pictures, %zu rules): %.2f MB written in %.3f s (best of %d; mean "
-                "%.3f s); peak memory %.1f MB\n",
-                sum.states, sum.pictures, sum.rules, sum.bytes / 1e6, best, runs, total / runs, ru.ru_maxrss / 1024.0);
+    std::printf(
+        "report of %zu states (%zu pictures, %zu rules): %.2f MB written in %.3f s (best of %d; "
+        "mean "
+        "%.3f s); peak memory %.1f MB\n",
+        sum.states, sum.pictures, sum.rules, sum.bytes / 1e6, best, runs, total / runs,
+        ru.ru_maxrss / 1024.0);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_report: %s\n", e.what());
     return 1;

@@ -3,10 +3,10 @@
 // input (errors naming the file and line, an earlier report left whole).
 #include <doctest/doctest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <unistd.h>
 
 #include "onlooker/obs/results.hpp"
 #include "onlooker/obs/states.hpp"
@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path temp_dir(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("onlooker_report_test_" + name + "_" + std::to_string(::getpid()));
+  fs::path p = fs::temp_directory_path() /
+               ("onlooker_report_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
@@ -32,7 +33,9 @@ void write(const fs::path& p, const std::string& text) {
 
 size_t count(const std::string& hay, const std::string& needle) {
   size_t n = 0;
-  for (size_t at = hay.find(needle); at != std::string::npos; at = hay.find(needle, at + needle.size())) ++n;
+  for (size_t at = hay.find(needle); at != std::string::npos;
+       at = hay.find(needle, at + needle.size()))
+    ++n;
   return n;
 }
 
@@ -56,7 +59,9 @@ struct Still {
     s.cylinders.push_back({0.12, 0.05, 0.03, 0, 0.02, {30, 60, 220}});
     for (int i = 0; i < 8; ++i) {
       const std::string name = "frame_00000" + std::to_string(i) + ".pcd";
-      REQUIRE(write_frame(synthetic::render(s, synthetic::Camera{}, name, 89), (rec / name).string()).empty());
+      REQUIRE(
+          write_frame(synthetic::render(s, synthetic::Camera{}, name, 89), (rec / name).string())
+              .empty());
     }
     ExtractOptions opt;
     opt.scene.all_objects_are_pieces = true;
@@ -69,7 +74,8 @@ struct Still {
 };
 
 const char* const kTheory =
-    "% learned by ilp learn: evalfn posonly, generality counted exactly over all 9 head tuples; 3 of 4 "
+    "% learned by ilp learn: evalfn posonly, generality counted exactly over all 9 head tuples; 3 "
+    "of 4 "
     "positives covered\n"
     "% pos 3, tuples 4, length 2, score 1.25, nodes 17, seed on(b,a)\n"
     "on(A,B) :- greatersize(B,A).\n"
@@ -111,12 +117,14 @@ TEST_CASE("report: the theory ilp learn prints, with its statistics") {
   CHECK(t.rules[1].line == 5);
   CHECK(t.uncovered == std::vector<std::string>{"on(a,b)."});
   CHECK(t.notes == std::vector<std::string>{"search limit hit"});
-  CHECK(error_of([] { onlooker::obs::theory_from_prolog("% hi\np(a) :- q(a)\n% end\n", "bad.pl"); }) ==
-        "bad.pl:2: error: the clause is not ended by '.'");
+  CHECK(error_of([] {
+          onlooker::obs::theory_from_prolog("% hi\np(a) :- q(a)\n% end\n", "bad.pl");
+        }) == "bad.pl:2: error: the clause is not ended by '.'");
 }
 
 TEST_CASE("report: games check --json, and its errors with line and column or JSON path") {
-  const std::string good = R"({"game": "hanoi", "params": {"disks": 2}, "theory": "t.pl", "states": 9,
+  const std::string good =
+      R"({"game": "hanoi", "params": {"disks": 2}, "theory": "t.pl", "states": 9,
     "sampled": false, "candidates": 20, "tp": 8, "fp": 1, "fn": 0, "tn": 11, "precision": 0.888, "recall": 1,
     "wrong": [{"state": "{{d1,d2},{},{}}", "move": "b: 1 -> 2", "theory": "allows"}], "seconds": 0.1})";
   const auto c = onlooker::obs::check_from_json(good, "c.json");
@@ -125,21 +133,24 @@ TEST_CASE("report: games check --json, and its errors with line and column or JS
   CHECK(c.wrong[0].theory_allows);
   CHECK(onlooker::obs::parse_state_text(c.wrong[0].state, "x") ==
         std::vector<std::vector<std::string>>{{"d1", "d2"}, {}, {}});
-  CHECK(error_of([] { onlooker::obs::check_from_json("{\"game\": \"hanoi\",\n  \"states\": x}", "c.json"); })
-            .rfind("c.json:2:13: error: not JSON", 0) == 0);
+  CHECK(error_of([] {
+          onlooker::obs::check_from_json("{\"game\": \"hanoi\",\n  \"states\": x}", "c.json");
+        }).rfind("c.json:2:13: error: not JSON", 0) == 0);
   std::string wrong_kind = good;
   wrong_kind.replace(wrong_kind.find("\"tp\": 8"), 7, "\"tp\": \"8\"");
   CHECK(error_of([&] { onlooker::obs::check_from_json(wrong_kind, "c.json"); }) ==
         "c.json: error: tp: expected an integer, found a string");
-  CHECK(error_of([] { onlooker::obs::parse_state_text("{{a},b}", "c.json"); }).rfind("c.json: expected a state", 0) ==
-        0);
+  CHECK(error_of([] {
+          onlooker::obs::parse_state_text("{{a},b}", "c.json");
+        }).rfind("c.json: expected a state", 0) == 0);
 }
 
 TEST_CASE("report: a real extraction with its recording, theory and check") {
   Still still;
   const fs::path theory = still.dir / "theory.pl", check = still.dir / "check.json";
   write(theory, kTheory);
-  write(check, R"({"game": "hanoi", "theory": "t.pl", "states": 9, "sampled": false, "candidates": 20,
+  write(check,
+        R"({"game": "hanoi", "theory": "t.pl", "states": 9, "sampled": false, "candidates": 20,
     "tp": 8, "fp": 1, "fn": 1, "tn": 10, "precision": 0.888, "recall": 0.888,
     "wrong": [{"state": "{{a,b},{},{}}", "move": "b: 1 -> 2", "theory": "allows"},
               {"state": "{{a},{b},{}}", "move": "a: 1 -> 3", "theory": "forbids"}], "seconds": 0.1})");
@@ -166,7 +177,8 @@ TEST_CASE("report: a real extraction with its recording, theory and check") {
   CHECK(html.find("'<red>'") == std::string::npos);
   CHECK(count(html, "class=\"stacks\"") == 2);
   CHECK(count(html, "observed examples on its own") == 2);  // each rule's own, proved with the kb
-  CHECK(html.find("false negative: the rules miss the legal move a: 1 -&gt; 3") != std::string::npos);
+  CHECK(html.find("false negative: the rules miss the legal move a: 1 -&gt; 3") !=
+        std::string::npos);
   CHECK(html.find("http://") == std::string::npos);  // nothing to fetch
   CHECK(html.find("<script") == std::string::npos);
 
@@ -186,21 +198,25 @@ TEST_CASE("report: bad input names the file; an earlier report stays whole") {
   opt.obs_dir = still.obs.string();
   opt.check_path = (still.dir / "check.json").string();
   write(still.dir / "check.json", "{\"game\": \"hanoi\",\n\n   \"tp\": ]}");
-  CHECK(error_of([&] { write_report(opt, out.string()); }).rfind(opt.check_path + ":3:10: error: not JSON", 0) ==
-        0);
+  CHECK(error_of([&] {
+          write_report(opt, out.string());
+        }).rfind(opt.check_path + ":3:10: error: not JSON", 0) == 0);
   opt.check_path.clear();
   opt.theory_path = (still.dir / "t.pl").string();
   write(still.dir / "t.pl", "on(A,B) :- greatersize(B,A.\n");
   CHECK(error_of([&] { write_report(opt, out.string()); }).rfind(opt.theory_path + ":1:", 0) == 0);
   opt.theory_path = (still.dir / "missing.pl").string();
-  CHECK(error_of([&] { write_report(opt, out.string()); }) == opt.theory_path + ": error: cannot read the file");
+  CHECK(error_of([&] { write_report(opt, out.string()); }) ==
+        opt.theory_path + ": error: cannot read the file");
   opt.theory_path.clear();
   write(still.obs / "states.json", "{\"format\": \"onlooker-states\", \"version\": 1}");
-  CHECK(error_of([&] { write_report(opt, out.string()); }).find("states.json: error: ") != std::string::npos);
+  CHECK(error_of([&] { write_report(opt, out.string()); }).find("states.json: error: ") !=
+        std::string::npos);
   std::ifstream in(out);
   std::string kept((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   CHECK(kept == "earlier");
   size_t files = 0;
-  for (const auto& e : fs::directory_iterator(still.dir)) files += e.path().filename().string().find(".tmp") != std::string::npos;
+  for (const auto& e : fs::directory_iterator(still.dir))
+    files += e.path().filename().string().find(".tmp") != std::string::npos;
   CHECK(files == 0);
 }

@@ -12,23 +12,29 @@ namespace onlooker::vision::report {
 std::string first_error(const logic::Diagnostics& diags) {
   for (const auto& d : diags.all())
     if (d.severity == logic::Severity::Error)
-      return d.loc.file + ":" + std::to_string(d.loc.line) + ":" + std::to_string(d.loc.col) + ": error: " + d.message;
+      return d.loc.file + ":" + std::to_string(d.loc.line) + ":" + std::to_string(d.loc.col) +
+             ": error: " + d.message;
   return "error";
 }
 
-std::vector<std::vector<size_t>> rule_cover(const std::string& kb_path, const logic::ClauseSet& observed,
+std::vector<std::vector<size_t>> rule_cover(const std::string& kb_path,
+                                            const logic::ClauseSet& observed,
                                             const std::vector<std::string>& example_targets,
-                                            const logic::ClauseSet& theory, const std::vector<std::string>& targets,
+                                            const logic::ClauseSet& theory,
+                                            const std::vector<std::string>& targets,
                                             uint64_t inference_limit) {
   logic::Engine engine;
   logic::Diagnostics diags;
   if (!engine.consult_file(kb_path, diags) || diags.has_errors())
-    throw std::runtime_error(diags.has_errors() ? first_error(diags) : kb_path + ": error: cannot consult the file");
+    throw std::runtime_error(diags.has_errors() ? first_error(diags)
+                                                : kb_path + ": error: cannot consult the file");
   for (logic::ast::NodeId c : observed.background) engine.add_clause(observed.arena, c);
   std::vector<logic::ClauseId> ids;
   for (logic::ast::NodeId c : theory.background) {
     ids.push_back(engine.add_clause(theory.arena, c));
-    if (!ids.back()) throw std::runtime_error("the theory has a clause the engine rejects: " + engine.last_error_text());
+    if (!ids.back())
+      throw std::runtime_error("the theory has a clause the engine rejects: " +
+                               engine.last_error_text());
   }
   logic::Limits limits;
   limits.inferences = inference_limit;
@@ -41,7 +47,8 @@ std::vector<std::vector<size_t>> rule_cover(const std::string& kb_path, const lo
           engine.prove(observed.arena, observed.positives[e], limits) == logic::Outcome::Success)
         cover[i].push_back(e);
     for (size_t k = 0; k < ids.size(); ++k)
-      if (k != i && targets[k] == targets[i]) ids[k] = engine.add_clause(theory.arena, theory.background[k]);
+      if (k != i && targets[k] == targets[i])
+        ids[k] = engine.add_clause(theory.arena, theory.background[k]);
   }
   return cover;
 }

@@ -19,9 +19,11 @@ std::string first_error(const logic::Diagnostics& diags);
 /// `kb_path`, `observed`'s facts and the theory's rules for other targets, within
 /// `inference_limit` inferences each. `example_targets[e]` is positive e's name/arity.
 /// Throws std::runtime_error naming the file when the background cannot be consulted.
-std::vector<std::vector<size_t>> rule_cover(const std::string& kb_path, const logic::ClauseSet& observed,
+std::vector<std::vector<size_t>> rule_cover(const std::string& kb_path,
+                                            const logic::ClauseSet& observed,
                                             const std::vector<std::string>& example_targets,
-                                            const logic::ClauseSet& theory, const std::vector<std::string>& targets,
+                                            const logic::ClauseSet& theory,
+                                            const std::vector<std::string>& targets,
                                             uint64_t inference_limit = 100000);
 
 }  // namespace onlooker::vision::report

@@ -36,7 +36,7 @@ std::string stacks_svg(const obs::States& s, const std::vector<std::vector<std::
 /// labels every piece with its name and attributes.
 struct Picture {
   std::string svg;
-  size_t outlined = 0;           // pieces found in the frame
+  size_t outlined = 0;               // pieces found in the frame
   std::vector<std::string> missing;  // pieces of the state not found in it
 };
 Picture state_picture(const obs::States& s, const obs::States::State& st, const Frame& frame,

@@ -33,7 +33,8 @@ std::string clause_head_signature(const std::string& clause) {
     for (i = 1; i < clause.size() && clause[i] != '\''; ++i) name += clause[i];
     ++i;
   } else {
-    while (i < clause.size() && (std::isalnum(static_cast<unsigned char>(clause[i])) || clause[i] == '_'))
+    while (i < clause.size() &&
+           (std::isalnum(static_cast<unsigned char>(clause[i])) || clause[i] == '_'))
       name += clause[i++];
   }
   if (i >= clause.size() || clause[i] != '(') return name + "/0";
@@ -45,11 +46,14 @@ std::string clause_head_signature(const std::string& clause) {
       if (c == quote) quote = 0;
       continue;
     }
-    if (c == '\'' || c == '"') quote = c;
-    else if (c == '(' || c == '[' || c == '{') ++depth;
+    if (c == '\'' || c == '"')
+      quote = c;
+    else if (c == '(' || c == '[' || c == '{')
+      ++depth;
     else if (c == ')' || c == ']' || c == '}') {
       if (--depth == 0) break;
-    } else if (c == ',' && depth == 1) ++arity;
+    } else if (c == ',' && depth == 1)
+      ++arity;
   }
   return name + "/" + std::to_string(arity);
 }
@@ -70,11 +74,16 @@ bool read_stats(const std::string& body, LearnedTheory::Rule& r) {
     std::string k;
     double v = 0;
     if (!(kv >> k >> v)) return false;
-    if (k == "pos") r.positives = static_cast<int64_t>(v), ++seen;
-    else if (k == "neg" || k == "random" || k == "tuples") r.negatives = static_cast<int64_t>(v), r.negatives_kind = k;
-    else if (k == "length") r.length = static_cast<int64_t>(v);
-    else if (k == "score") r.score = v;
-    else if (k == "nodes") r.nodes = static_cast<int64_t>(v);
+    if (k == "pos")
+      r.positives = static_cast<int64_t>(v), ++seen;
+    else if (k == "neg" || k == "random" || k == "tuples")
+      r.negatives = static_cast<int64_t>(v), r.negatives_kind = k;
+    else if (k == "length")
+      r.length = static_cast<int64_t>(v);
+    else if (k == "score")
+      r.score = v;
+    else if (k == "nodes")
+      r.nodes = static_cast<int64_t>(v);
   }
   return seen == 1;
 }
@@ -92,8 +101,10 @@ LearnedTheory::Rule rule_of(const Node& c) {
   r.target = c.at("target").string();
   r.has_stats = true;
   r.positives = c.at("positives").integer();
-  if (auto n = c.find("negatives")) r.negatives = n->integer(), r.negatives_kind = "neg";
-  else r.negatives = c.at("random").integer(), r.negatives_kind = "random";
+  if (auto n = c.find("negatives"))
+    r.negatives = n->integer(), r.negatives_kind = "neg";
+  else
+    r.negatives = c.at("random").integer(), r.negatives_kind = "random";
   r.length = c.at("length").integer();
   r.score = c.at("score").number();
   r.nodes = c.at("nodes").integer();
@@ -145,7 +156,8 @@ LearnedTheory theory_from_prolog(const std::string& text, const std::string& fil
           std::sscanf(rest.c_str() + semi + 1, " %lld of %lld positives covered", &cov, &all) == 2)
         t.covered = cov, t.positives = all;
     } else if (c.rfind("pos ", 0) == 0) {
-      if (!read_stats(c, next)) fail_at(file, line, "cannot read the statistics comment '" + s + "'");
+      if (!read_stats(c, next))
+        fail_at(file, line, "cannot read the statistics comment '" + s + "'");
       pending_stats = true;
     } else if (c.rfind("uncovered positives", 0) == 0) {
       in_uncovered = true;
@@ -215,14 +227,17 @@ CheckResult check_from_json(const std::string& text, const std::string& file) {
     e.move = w.at("move").string();
     const Node verdict = w.at("theory");
     const std::string v = verdict.string();
-    if (v != "allows" && v != "forbids") verdict.fail("expected \"allows\" or \"forbids\", found \"" + v + "\"");
+    if (v != "allows" && v != "forbids")
+      verdict.fail("expected \"allows\" or \"forbids\", found \"" + v + "\"");
     e.theory_allows = v == "allows";
     r.wrong.push_back(std::move(e));
   }
   return r;
 }
 
-CheckResult read_check(const std::string& path) { return check_from_json(read_text_file(path), path); }
+CheckResult read_check(const std::string& path) {
+  return check_from_json(read_text_file(path), path);
+}
 
 PlayResult play_from_json(const std::string& text, const std::string& file) {
   const auto j = detail::parse_json(text, file);
@@ -231,15 +246,19 @@ PlayResult play_from_json(const std::string& text, const std::string& file) {
   p.game = top.at("game").string();
   p.solved = top.at("solved").boolean();
   p.verified = top.at("verified").boolean();
-  if (auto o = top.find("optimal"); o && !o->is_null() && o->integer() > 0) p.optimal = o->integer();  // 0: unknown
+  if (auto o = top.find("optimal"); o && !o->is_null() && o->integer() > 0)
+    p.optimal = o->integer();  // 0: unknown
   p.moves = top.at("moves").strings();
   p.verdict = top.at("verdict").string();
   return p;
 }
 
-PlayResult read_play(const std::string& path) { return play_from_json(read_text_file(path), path); }
+PlayResult read_play(const std::string& path) {
+  return play_from_json(read_text_file(path), path);
+}
 
-std::vector<std::vector<std::string>> parse_state_text(const std::string& text, const std::string& what) {
+std::vector<std::vector<std::string>> parse_state_text(const std::string& text,
+                                                       const std::string& what) {
   auto bad = [&]() -> void {
     throw ObsError(what + ": expected a state {{a,b},{},...}, found \"" + text + "\"");
   };

@@ -17,15 +17,15 @@ namespace onlooker::vision {
 
 /// What the report is made of; only `obs_dir` is required.
 struct ReportOptions {
-  std::string obs_dir;          // a `vision extract` output folder (states.json, clauses.json)
-  std::string theory_path;      // `ilp learn` output, .pl or --json ("" = none)
-  std::string kb_path;          // the shared background (kb/games.pl): with it, the examples
-                                // each rule proves are listed ("" = not)
-  std::string recording_dir;    // the recording, for the states' pictures ("" = none)
-  SourceOptions source;         // how to open the recording
-  std::string check_path;       // `games check --json` output ("" = none)
-  std::string play_path;        // `games play --json` output ("" = none)
-  uint32_t picture_width = 320; // pictures wider than this are scaled down by a whole factor
+  std::string obs_dir;           // a `vision extract` output folder (states.json, clauses.json)
+  std::string theory_path;       // `ilp learn` output, .pl or --json ("" = none)
+  std::string kb_path;           // the shared background (kb/games.pl): with it, the examples
+                                 // each rule proves are listed ("" = not)
+  std::string recording_dir;     // the recording, for the states' pictures ("" = none)
+  SourceOptions source;          // how to open the recording
+  std::string check_path;        // `games check --json` output ("" = none)
+  std::string play_path;         // `games play --json` output ("" = none)
+  uint32_t picture_width = 320;  // pictures wider than this are scaled down by a whole factor
 };
 
 /// What a report holds, for the caller to print.

@@ -18,22 +18,22 @@ namespace onlooker::obs {
 /// A learned theory with the statistics `ilp learn` prints beside its clauses.
 struct LearnedTheory {
   struct Rule {
-    std::string clause;                  // Prolog text, one clause ending with '.'
-    std::string target;                  // name/arity of its head
-    int line = 0;                        // where the clause starts in the file (1-based; JSON: 0)
-    bool has_stats = false;              // false for a clause without a statistics comment
-    int64_t positives = 0;               // positives it covered when it was found
-    int64_t negatives = 0;               // negatives (posonly: random examples; exact: tuples)
-    std::string negatives_kind;          // "neg", "random" or "tuples"
+    std::string clause;          // Prolog text, one clause ending with '.'
+    std::string target;          // name/arity of its head
+    int line = 0;                // where the clause starts in the file (1-based; JSON: 0)
+    bool has_stats = false;      // false for a clause without a statistics comment
+    int64_t positives = 0;       // positives it covered when it was found
+    int64_t negatives = 0;       // negatives (posonly: random examples; exact: tuples)
+    std::string negatives_kind;  // "neg", "random" or "tuples"
     int64_t length = 0, nodes = 0;
     double score = 0;
-    std::string seed;                    // the example its bottom clause came from
+    std::string seed;  // the example its bottom clause came from
   };
-  std::string evalfn;                    // "posonly", "coverage", ... ("" when not stated)
-  std::string setting;                   // the header's description of the setting
+  std::string evalfn;                         // "posonly", "coverage", ... ("" when not stated)
+  std::string setting;                        // the header's description of the setting
   std::optional<int64_t> covered, positives;  // positives covered of all, when stated
   std::vector<Rule> rules;
-  std::vector<std::string> uncovered;    // positives no rule covers, as text ending with '.'
+  std::vector<std::string> uncovered;  // positives no rule covers, as text ending with '.'
   std::vector<std::string> notes;
 };
 
@@ -50,9 +50,9 @@ LearnedTheory read_theory(const std::string& path);
 /// `games check --json`: the learned rules against the true legal moves.
 struct CheckResult {
   struct Wrong {
-    std::string state;                   // the game's state text: {{a,b},{},{c}} per place
-    std::string move;                    // "piece: from -> to" in the theory's vocabulary
-    bool theory_allows = false;          // true: a false positive; false: a missed legal move
+    std::string state;           // the game's state text: {{a,b},{},{c}} per place
+    std::string move;            // "piece: from -> to" in the theory's vocabulary
+    bool theory_allows = false;  // true: a false positive; false: a missed legal move
   };
   std::string game, theory;
   std::vector<std::pair<std::string, int64_t>> params;
@@ -70,7 +70,7 @@ CheckResult read_check(const std::string& path);
 struct PlayResult {
   std::string game, verdict;
   bool solved = false, verified = false;
-  std::optional<int64_t> optimal;        // the length of a shortest solution, when known
+  std::optional<int64_t> optimal;  // the length of a shortest solution, when known
   std::vector<std::string> moves;
 };
 
