@@ -166,8 +166,13 @@ struct HanoiOn {
 TEST_CASE("settings table: defaults, aliases, domains and errors") {
   Settings s;
   CHECK(setting_value(s, "clauselength") == "4");
+  // CProgol's c bounds the body's atoms: set(c,3) allows three body literals.
   CHECK(apply_setting(s, "c", "3") == "");
-  CHECK(s.clauselength == 3);
+  CHECK(s.clauselength == 4);
+  CHECK(setting_value(s, "c") == "3");
+  CHECK(apply_setting(s, "c", "1") == "");
+  CHECK(s.clauselength == 2);
+  CHECK(apply_setting(s, "c", "20") != "");
   CHECK(apply_setting(s, "h", "12") == "");
   CHECK(s.depth == 12);
   CHECK(apply_setting(s, "r", "1000") == "");

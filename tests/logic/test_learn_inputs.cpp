@@ -224,7 +224,7 @@ TEST_CASE("CProgol dialect: conjunctions of settings, large h, not in modes, con
   REQUIRE(r.s->ok);
   const Settings& s = r.s->problem.settings;
   CHECK(s.i == 2);
-  CHECK(s.clauselength == 3);
+  CHECK(s.clauselength == 4);  // c = 3 body atoms
   CHECK(s.depth == 10000000);
   CHECK(r.s->problem.positives.size() == 6);
   bool negated_mode = false;
@@ -234,6 +234,34 @@ TEST_CASE("CProgol dialect: conjunctions of settings, large h, not in modes, con
   Run missing = run({temp_file("consult_missing.pl", ":- modeh(1,p(+t))?\n:- [no_such_file]?\np(a).\n")});
   CHECK(!missing.s->ok);
   CHECK(has(missing.diags, "consulted file 'no_such_file' not found"));
+}
+
+TEST_CASE("CProgol dialect: set(c,1) allows one body atom, enough for a recursive append") {
+  // CProgol's c counts the body's atoms (our clauselength counts the head too). From
+  // positives alone, with a recursive type for lists, the two clauses of append/3 come out.
+  std::string text =
+      ":- set(c,1)?\n"
+      ":- modeh(1,append([+elem|+list],+list,[-elem|-list]))?\n"
+      ":- modeh(1,append(+list,+list,-list))?\n"
+      ":- modeb(1,+list = [])?\n"
+      ":- modeb(1,append(+list,+list,-list))?\n"
+      "list([]).\nlist([H|T]) :- elem(H), list(T).\n"
+      "elem(p). elem(q). elem(r). elem(s). elem(t).\n";
+  const char* lists[] = {"[]", "[p]", "[q,r]", "[s]", "[t,p,q]", "[r,r]", "[q]", "[p,s,t]"};
+  auto cat = [](std::string a, std::string b) {
+    if (a == "[]") return b;
+    if (b == "[]") return a;
+    return a.substr(0, a.size() - 1) + "," + b.substr(1);
+  };
+  for (const char* a : lists)
+    for (const char* b : {"[]", "[s]", "[p,q]", "[t]"}) text += "append(" + std::string(a) + "," + b + "," + cat(a, b) + ").\n";
+  Run r = run({temp_file("append_cprogol.pl", text)});
+  INFO(r.diags);
+  REQUIRE(r.s->ok);
+  CHECK(r.s->problem.settings.clauselength == 2);
+  CHECK(r.clauses == std::set<std::string>{"append(A,B,B) :- =(A,[]).",
+                                           "append([A|B],C,[A|D]) :- append(B,C,D)."});
+  CHECK(r.s->theory.uncovered.empty());
 }
 
 TEST_CASE("conditional compilation picks one branch") {

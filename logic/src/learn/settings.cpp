@@ -23,7 +23,8 @@ std::string_view evalfn_name(EvalFn f) {
 const std::vector<SettingDef>& setting_defs() {
   static const std::vector<SettingDef> defs = {
       {"i", "", "integer 0..10", "variable depth: layers of modeb calls in the bottom clause"},
-      {"clauselength", "c", "integer 1..20", "most literals in a clause, head included"},
+      {"clauselength", "c", "integer 1..20",
+       "most literals in a clause, head included (CProgol's c counts body atoms: c = clauselength - 1)"},
       {"nodes", "", "integer >= 1", "most candidate clauses evaluated in one search"},
       {"noise", "", "integer >= 0", "most negative examples an accepted clause may cover"},
       {"minacc", "", "float 0..1", "least accuracy p/(p+n) of an accepted clause"},
@@ -98,6 +99,7 @@ std::string domain_error(std::string_view name, std::string_view value) {
 std::optional<std::string> setting_value(const Settings& s, std::string_view name) {
   std::string n = canonical_name(name);
   if (n.empty()) return std::nullopt;
+  if (name == "c") return std::to_string(s.clauselength - 1);
   if (n == "i") return std::to_string(s.i);
   if (n == "clauselength") return std::to_string(s.clauselength);
   if (n == "nodes") return std::to_string(s.nodes);
@@ -138,6 +140,12 @@ std::string apply_setting(Settings& s, std::string_view name, std::string_view v
     return {};
   };
   constexpr int64_t big = INT64_MAX;
+  if (name == "c") {  // CProgol's c bounds the body's atoms; clauselength counts the head too
+    auto v = parse_int(value);
+    if (!v || *v < 0 || *v > 19) return "setting 'c' (CProgol's body atoms) must be an integer 0..19, not '" + std::string(value) + "'";
+    s.clauselength = static_cast<uint32_t>(*v + 1);
+    return {};
+  }
   if (n == "i") return int_in(0, 10, s.i);
   if (n == "clauselength") return int_in(1, 20, s.clauselength);
   if (n == "nodes") return int_in(1, big, s.nodes);
