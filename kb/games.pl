@@ -42,3 +42,53 @@ top(P, [P]).
 top(P, [_|T]) :- top(P, T).
 % bottom(P, L): P is the first element of L (the piece at the bottom).
 bottom(P, [P|_]).
+
+% --- game states (what stands where in one state of a recording) -----------------------
+% A recording's states are named by state/1 (s1, s2, ... in order of first observation) and
+% described by the facts vision writes for each of them:
+%   at(S, P, L, H).      in state S, piece P stands at place L, H-th from the bottom (1 = bottom)
+% Places are numbers 1, 2, ... along a 1D board (x/1), or squares pos(Row, Col) of a 2D board
+% (Row from y/1, Col from x/1). Nothing here is one game's rule: what stands where, what is
+% empty or on top, and which places lie between two others on a row, column or diagonal.
+:- dynamic state/1, at/4, x/1, y/1.
+
+% place(L): L is a place of the board.
+place(L) :- \+ y(_), x(L).
+place(pos(R, C)) :- y(R), x(C).
+
+% at(S, P, L): piece P stands at place L in state S (at any height).
+at(S, P, L) :- at(S, P, L, _).
+% top_at(S, P, L): P is the top piece of the stack at L in S.
+top_at(S, P, L) :- at(S, P, L, H), H1 is H + 1, \+ at(S, _, L, H1).
+% occupied(S, L): something stands at L in S; empty(S, L): L is a place where nothing stands.
+occupied(S, L) :- place(L), \+ \+ at(S, _, L, _).
+empty(S, L) :- place(L), \+ at(S, _, L, _).
+
+% place_coords(L, Row, Col): a square's row and column; a 1D place is column L of row 0.
+place_coords(pos(R, C), R, C).
+place_coords(L, 0, L) :- number(L).
+% unit_step(D, U): U is the sign of the integer D (-1, 0 or 1).
+unit_step(D, 1) :- D > 0.
+unit_step(0, 0).
+unit_step(D, -1) :- D < 0.
+% line_step(A, B, SR, SC): A and B are different places on one row, column or diagonal, and
+% (SR, SC) is the unit step from A toward B.
+line_step(A, B, SR, SC) :-
+    place_coords(A, RA, CA), place_coords(B, RB, CB),
+    DR is RB - RA, DC is CB - CA, \+ (DR =:= 0, DC =:= 0),
+    ( DR =:= 0 ; DC =:= 0 ; abs(DR) =:= abs(DC) ),
+    unit_step(DR, SR), unit_step(DC, SC).
+% strictly_between(A, B, M): M is a place strictly between A and B on their row, column or
+% diagonal (none when A and B are not on one line, or are neighbours).
+strictly_between(A, B, M) :-
+    line_step(A, B, SR, SC), place_coords(A, RA, CA), place_coords(B, RB, CB),
+    N is max(abs(RB - RA), abs(CB - CA)) - 1, N >= 1,
+    between(1, N, K), R is RA + K * SR, C is CA + K * SC, same_kind_place(A, R, C, M).
+same_kind_place(pos(_, _), R, C, pos(R, C)).
+same_kind_place(L, _, C, C) :- number(L).
+% path_clear(S, A, B): no piece stands at a place strictly between A and B in S (true when
+% nothing lies between them: neighbours, or places on no common line).
+path_clear(S, A, B) :- \+ (strictly_between(A, B, M), at(S, _, M, _)).
+% adjacent(A, B): A and B are different places next to each other on a row, column or
+% diagonal (1D: one apart; 2D: the eight neighbours of a square).
+adjacent(A, B) :- place(A), place(B), line_step(A, B, _, _), \+ strictly_between(A, B, _).

@@ -33,8 +33,9 @@ void add_source_args(CLI::App* cmd, TheoryArgs& a) {
                   "(default: the game model's own facts)");
   cmd->add_option("--kb", a.src.kb_path, "shared background knowledge")->capture_default_str();
   cmd->add_option("--use", a.src.use,
-                  "move predicates that generate moves, e.g. --use on/2 --use fromto/5 "
-                  "(default: every one of on/2, fromto/5, move/3 the theory defines)");
+                  "move predicates that generate moves: --use legal/4 (reads the state), or e.g. "
+                  "--use on/2 --use fromto/5 (default: legal/4 when the theory defines it, else "
+                  "every one of on/2, fromto/5, move/3 it defines)");
   cmd->add_option("--inference-limit", a.src.inference_limit,
                   "inferences allowed per candidate move (more is an error, not a hang)")
       ->capture_default_str();
@@ -87,9 +88,11 @@ void register_theory_commands(CLI::App& app) {
   static double min_p = 0, min_r = 0;
   CLI::App* check = app.add_subcommand(
       "check",
-      "run a learned theory against the game's true legal moves: every candidate move (a top "
-      "piece to another place) of every reachable state, or a seeded sample when there are more "
-      "than --max-candidates; prints precision, recall and the moves it gets wrong.\n"
+      "run a learned theory against the game's true legal moves: every candidate move of every "
+      "reachable state, or a seeded sample when there are more than --max-candidates; prints "
+      "precision, recall and the moves it gets wrong. A theory that defines legal/4 reads the "
+      "state: every (piece, from, to) is a candidate, with no filter; otherwise a candidate is a "
+      "top piece to another place (the state-free path).\n"
       "  games check hanoi theory.pl --disks 4 --obs obs/hanoi4");
   check->add_option("game", ca.game, GameFlags::game_names())->required();
   check->add_option("theory", ca.src.theory_path, "the learned theory (.pl, as `ilp learn` prints it)")
@@ -113,6 +116,8 @@ void register_theory_commands(CLI::App& app) {
         j["game"] = g->name();
         for (const auto& [k, v] : g->params()) j["params"][k] = v;
         j["theory"] = ca.src.theory_path;
+        j["moves"] = r.reads_state ? "legal/4: reads the state, every (piece, from, to), no filter"
+                                   : "state-free: a top piece to another place (the model's filter)";
         j["states"] = r.states;
         j["sampled"] = r.sampled;
         j["candidates"] = r.candidates;
@@ -176,6 +181,7 @@ void register_theory_commands(CLI::App& app) {
         j["verified"] = r.verified;
         j["length"] = r.moves.size();
         j["optimal"] = r.optimal;
+        j["impossible"] = r.impossible;
         j["expanded"] = r.expanded;
         j["moves"] = nlohmann::ordered_json::array();
         for (const Move& m : r.moves) j["moves"].push_back(rules.move_text(m));

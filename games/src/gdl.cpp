@@ -113,16 +113,25 @@ std::string theory_to_gdl(const std::string& theory_path, const Game* g, Learned
   std::set<std::pair<std::string, uint32_t>> defined, used;
   std::string out = ";; GDL (KIF) from the learned theory " + theory_path + "\n";
   out += ";; Lists are cons/nil terms; stacks run bottom to top.\n\n;; --- the learned rules\n";
+  bool skipped_legal = false;
   for (const auto& t : terms) {
     if (a.is_compound(t.term, ":-", 1)) continue;
     const NodeId h = a.is_compound(t.term, ":-", 2) ? a.arg(t.term, 0) : t.term;
+    if (std::string(lg::atom_name(a.name(h))) == "legal" && a.node(h).arity == 4) {
+      // The state-reading legal/4 would clash with GDL's legal/2; not exported (yet).
+      skipped_legal = true;
+      continue;
+    }
     defined.insert({std::string(lg::atom_name(a.name(h))), a.node(h).arity});
     if (a.is_compound(t.term, ":-", 2)) collect_preds(a, a.arg(t.term, 1), used);
     out += k.clause(t.term) + "\n";
   }
   bool has_on = defined.count({"on", 2}), has_fromto = defined.count({"fromto", 5}),
        has_move = defined.count({"move", 3});
-  if (rules) {  // the move predicates the generator uses (TheorySources::use)
+  if (skipped_legal)
+    out += ";; (the theory's state-reading legal/4 is not exported: legal below is built from its\n"
+           ";; state-free rules)\n";
+  if (rules && !rules->reads_state()) {  // the move predicates the generator uses (TheorySources::use)
     const auto used_preds = rules->move_predicates();
     auto uses = [&](const char* p) { return std::find(used_preds.begin(), used_preds.end(), p) != used_preds.end(); };
     has_on = uses("on/2");

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -67,7 +68,9 @@ struct LearnedRules::Impl {
   std::vector<std::string> clauses;
   std::vector<std::string> notes;
   bool has_on = false, has_fromto = false, has_move = false;
+  bool has_legal = false;     // legal/4 reads the state: it alone generates the moves
   bool move_by_kind = false;  // move/3's first argument is the piece's kind (thesis chess)
+  std::optional<State> asserted;  // the state whose at/4 facts are in the engine now
 
   explicit Impl(const Game& game) : g(game) {}
 
@@ -86,12 +89,21 @@ struct LearnedRules::Impl {
     }
   }
 
-  // The game's own facts, places as numbers (no project/2 or square/3 needed).
+  // The game's own facts, places as numbers (no project/2 or square/3 needed), and the
+  // board's coordinates as vision writes them (x/1, and y/1 on a 2D board: kb/games.pl's
+  // place/1 reads them).
   void game_facts() {
     for (const Piece& p : g.pieces()) piece_names.push_back(p.label);
     std::string facts;
     for (const std::string& line : split_lines(prolog_facts(g)))
       if (line.rfind("project(", 0) != 0 && line.rfind("square(", 0) != 0) facts += line + "\n";
+    std::set<int> xs, ys;
+    for (size_t i = 0; i < g.places().size(); ++i) {
+      xs.insert(g.places()[i].gx ? g.places()[i].gx : static_cast<int>(i) + 1);
+      if (g.places()[i].gy) ys.insert(g.places()[i].gy);
+    }
+    for (int x : xs) facts += "x(" + std::to_string(x) + ").\n";
+    for (int y : ys) facts += "y(" + std::to_string(y) + ").\n";
     consult(facts, "<facts of " + g.name() + ">");
     notes.push_back("facts: the game model's (piece/1, size/2, colour/2, shape/2, kind/2)");
   }
@@ -221,6 +233,7 @@ struct LearnedRules::Impl {
       const std::string ind = indicator(arena, h);
       if (ind == "on/2") has_on = true;
       if (ind == "fromto/5") has_fromto = true;
+      if (ind == "legal/4") has_legal = true;
       if (ind == "move/3") {
         has_move = true;
         const auto a0 = arena.arg(h, 0);
@@ -229,26 +242,44 @@ struct LearnedRules::Impl {
       }
       clauses.push_back(lg::term_to_string(arena, t.term, ops, q));
     }
-    if (!has_on && !has_fromto && !has_move)
-      throw GameError(path + ": the theory defines none of on/2, fromto/5, move/3, so it says nothing "
-                             "about moves");
+    if (!has_on && !has_fromto && !has_move && !has_legal)
+      throw GameError(path + ": the theory defines none of legal/4, on/2, fromto/5, move/3, so it says "
+                             "nothing about moves");
+    auto flag_of = [&](const std::string& p) -> bool& {
+      return p == "legal/4" ? has_legal : p == "on/2" ? has_on : p == "fromto/5" ? has_fromto : has_move;
+    };
+    static const char* const kPredicates[] = {"legal/4", "on/2", "fromto/5", "move/3"};
     if (!use.empty()) {
       const std::set<std::string> want(use.begin(), use.end());
       for (const auto& u : want) {
-        const bool defined = (u == "on/2" && has_on) || (u == "fromto/5" && has_fromto) || (u == "move/3" && has_move);
-        if (u != "on/2" && u != "fromto/5" && u != "move/3")
-          throw GameError("--use " + u + ": not a move predicate (on/2, fromto/5, move/3)");
-        if (!defined) throw GameError("--use " + u + ": " + path + " defines no " + u);
+        if (u != "legal/4" && u != "on/2" && u != "fromto/5" && u != "move/3")
+          throw GameError("--use " + u + ": not a move predicate (legal/4, on/2, fromto/5, move/3)");
+        if (!flag_of(u)) throw GameError("--use " + u + ": " + path + " defines no " + u);
       }
+      if (want.count("legal/4") && want.size() > 1)
+        throw GameError("--use legal/4 reads the state and generates the moves alone; it does not "
+                        "combine with the state-free on/2, fromto/5, move/3");
       std::string ignored;
-      for (const char* p : {"on/2", "fromto/5", "move/3"}) {
-        bool& flag = std::string(p) == "on/2" ? has_on : std::string(p) == "fromto/5" ? has_fromto : has_move;
-        if (flag && !want.count(p)) {
+      for (const char* p : kPredicates) {
+        bool& flag = flag_of(p);
+        if (flag && !want.count(p) && !want.count("legal/4")) {  // legal/4 may call the others
           flag = false;
           ignored += std::string(ignored.empty() ? "" : ", ") + p;
         }
       }
       if (!ignored.empty()) notes.push_back("not used (--use): " + ignored);
+    }
+    if (has_legal) {
+      // legal/4 alone generates the moves (it may call the other predicates itself).
+      std::string ignored;
+      for (const char* p : {"on/2", "fromto/5", "move/3"})
+        if (flag_of(p)) ignored += std::string(ignored.empty() ? "" : ", ") + p;
+      has_on = has_fromto = has_move = false;
+      notes.push_back("moves: legal/4 reads the state; every (piece, from, to) is asked, no filter" +
+                      (ignored.empty() ? std::string() : " (" + ignored + " only where legal/4 calls them)"));
+    } else {
+      notes.push_back("moves: state-free rules; candidates are a top piece to another place (the "
+                      "model's filter)");
     }
     lg::Diagnostics d2;
     if (!engine.consult_string(text, path, d2)) throw GameError(diagnostics_text(d2));
@@ -262,8 +293,27 @@ struct LearnedRules::Impl {
     return list_text(names);
   }
 
-  std::string goal(const State& s, const Move& m) const {
+  // The state as at/4 facts of the state `game_state` (kb/games.pl's vocabulary).
+  void assert_state(const State& s) {
+    if (asserted && *asserted == s) return;
+    std::string goal = "retractall(at(game_state,_,_,_))";
+    for (size_t i = 0; i < s.places.size(); ++i)
+      for (size_t k = 0; k < s.places[i].size(); ++k)
+        goal += ", assertz(at(game_state," + piece_names[s.places[i][k]] + "," + place_terms[i] + "," +
+                std::to_string(k + 1) + "))";
+    lg::Query q = engine.query(goal, limits);
+    if (!q.next())
+      throw GameError("cannot put the state into the engine (" + goal + "): " +
+                      (q.outcome() == lg::Outcome::Error ? q.error_text() : std::string("failed")));
+    asserted = s;
+  }
+
+  std::string goal(const State& s, const Move& m) {
     const std::string P = piece_names[m.piece], F = place_terms[m.from], T = place_terms[m.to];
+    if (has_legal) {
+      assert_state(s);
+      return "legal(game_state," + P + "," + F + "," + T + ")";
+    }
     const auto& to_stack = s.places[m.to];
     std::vector<std::string> parts;
     if (!to_stack.empty()) {
@@ -304,6 +354,15 @@ LearnedRules::~LearnedRules() = default;
 
 std::vector<Move> LearnedRules::candidates(const State& s) const {
   std::vector<Move> out;
+  if (impl_->has_legal) {
+    // No filter: every piece, from every place, to every place.
+    const int pieces = static_cast<int>(impl_->g.pieces().size());
+    const int places = static_cast<int>(s.places.size());
+    for (int p = 0; p < pieces; ++p)
+      for (int f = 0; f < places; ++f)
+        for (int t = 0; t < places; ++t) out.push_back({p, f, t});
+    return out;
+  }
   for (int f = 0; f < static_cast<int>(s.places.size()); ++f) {
     if (s.places[f].empty()) continue;
     const int p = s.places[f].back();
@@ -337,8 +396,11 @@ const std::string& LearnedRules::place_term(int i) const { return impl_->place_t
 const std::vector<std::string>& LearnedRules::clauses() const { return impl_->clauses; }
 const std::vector<std::string>& LearnedRules::notes() const { return impl_->notes; }
 
+bool LearnedRules::reads_state() const { return impl_->has_legal; }
+
 std::vector<std::string> LearnedRules::move_predicates() const {
   std::vector<std::string> out;
+  if (impl_->has_legal) out.push_back("legal/4");
   if (impl_->has_on) out.push_back("on/2");
   if (impl_->has_fromto) out.push_back("fromto/5");
   if (impl_->has_move) out.push_back("move/3");
@@ -409,6 +471,7 @@ CheckReport check_theory(const Game& g, LearnedRules& rules, const CheckOptions&
     }
   }
   r.states = states.size();
+  r.reads_state = rules.reads_state();
   for (const State& s : states) {
     const auto legal = g.legal_moves(s);
     for (const Move& m : rules.candidates(s)) {

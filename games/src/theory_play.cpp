@@ -2,6 +2,8 @@
 // the theory allows (the goal test is the game's), then a check of the solution against
 // the true rules, and a verdict saying plainly when the theory is not enough to play.
 #include <chrono>
+#include <optional>
+#include <utility>
 
 #include "onlooker/games/play.hpp"
 #include "onlooker/games/theory.hpp"
@@ -11,7 +13,12 @@ namespace onlooker::games {
 PlayReport play_with_theory(const Game& g, LearnedRules& rules, size_t max_states) {
   const auto t0 = std::chrono::steady_clock::now();
   PlayReport r;
+  std::optional<std::pair<State, Move>> first_impossible;
   auto done = [&](std::string verdict) {
+    if (r.impossible)
+      verdict += "; the theory also allows " + std::to_string(r.impossible) + " move" +
+                 (r.impossible == 1 ? "" : "s") + " no hand can make, e.g. " +
+                 rules.move_text(first_impossible->second) + " in " + state_text(g, first_impossible->first);
     r.verdict = std::move(verdict);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
@@ -21,8 +28,21 @@ PlayReport play_with_theory(const Game& g, LearnedRules& rules, size_t max_state
                            "measures the theory's moves instead");
   if (const auto best = solve_optimal(g)) r.optimal = best->size();
 
-  // BFS over the theory's moves; the goal test is the game's.
-  BreadthFirst bfs(g, g.start(), [&](const State& s) { return rules.moves(s); });
+  // BFS over the theory's moves; the goal test is the game's. A state-reading theory is asked
+  // about every (piece, from, to): a move no hand can make (a piece that is not on top of
+  // `from`, or from == to) is left out and counted.
+  BreadthFirst bfs(g, g.start(), [&](const State& s) {
+    std::vector<Move> out;
+    for (const Move& m : rules.moves(s)) {
+      if (m.from != m.to && !s.places[m.from].empty() && s.places[m.from].back() == m.piece) {
+        out.push_back(m);
+        continue;
+      }
+      ++r.impossible;
+      if (!first_impossible) first_impossible = {s, m};
+    }
+    return out;
+  });
   const auto goal = bfs.run([&](const State& s) { return g.is_goal(s); }, max_states);
   r.expanded = bfs.expanded();
   if (!goal && bfs.stopped())

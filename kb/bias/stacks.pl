@@ -6,3 +6,11 @@
 :- dynamic piece/1.
 
 :- modeh(*, on(+piece, +piece)).
+
+% The learned on/2 may be used by legal/4 (the top piece of the target place); on/2 itself
+% keeps the thesis' vocabulary (no recursion).
+:- modeb(*, on(+piece, +piece)).
+:- determination(on/2, colour/2).
+:- determination(on/2, greatersize/2).
+:- determination(on/2, greaterheight/2).
+:- determination(legal/4, on/2).

@@ -8,6 +8,6 @@ if [ -z "$rows" ]; then
   echo "figures.sh: no figures under $work (run ctest -L e2e)" >&2
   exit 1
 fi
-echo "| case | frames | states | places | rules | precision / recall | solution | render s | extract s | learn s | check+play s |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|"
+echo "| case | frames | states | places | rules | precision / recall (state-free, filter) | precision / recall (legal/4, no filter) | solution | render s | extract s | learn s | check+play s |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 echo "$rows"

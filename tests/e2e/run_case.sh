@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # One end-to-end case: render a game (hand + sensor noise) -> vision extract -> ilp learn ->
 # the learned theory must be the expected one, `games check` must give precision and recall
-# 1.0, and `games play` must solve the puzzle (where the game is one). Prints a figures row.
+# 1.0, and `games play` must solve the puzzle (where the game is one) — first with the
+# state-free rules (USE, the model's filter of candidates), then with the state-reading
+# legal/4 alone (`--use legal/4`: every (piece, from, to), no filter). Prints a figures row.
 #
 #   run_case.sh NAME GAME "GAME OPTIONS" EXPECTED.pl puzzle|free "RENDER OPTIONS" ["USE"]
 #   run_case.sh --tracking-error NAME GAME "GAME OPTIONS" EXPECTED.pl "RENDER OPTIONS" ["USE"]
@@ -90,16 +92,36 @@ rec=$(sed -nE 's/^recall +([0-9.]+)/\1/p' "$dir/check.log")
 cands=$(sed -nE 's/^candidates +([0-9]+) .*/\1/p' "$dir/check.log")
 echo "check: precision $prec recall $rec over $cands candidate moves"
 
+# The state-reading theory: legal/4 alone, no filter, exact.
+# shellcheck disable=SC2086
+stage "games check (legal/4)" "$dir/check_legal.log" "$GAMES" check "$game" "$dir/theory.pl" $gopts --obs "$dir/obs" \
+  --kb "$kb" --use legal/4 --max-candidates 1000000 --min-precision 1 --min-recall 1
+grep -q '^% moves: legal/4 reads the state' "$dir/check_legal.log" || fail "games check did not read the state"
+# Deterministic: a second run prints the same (but for its time).
+# shellcheck disable=SC2086
+"$GAMES" check "$game" "$dir/theory.pl" $gopts --obs "$dir/obs" --kb "$kb" --use legal/4 --max-candidates 1000000 > "$dir/check_legal2.log" 2>&1
+diff <(grep -v ' s$' "$dir/check_legal.log") <(grep -v ' s$' "$dir/check_legal2.log") > /dev/null ||
+  fail "games check --use legal/4 printed something else the second time"
+lprec=$(sed -nE 's/^precision +([0-9.]+)/\1/p' "$dir/check_legal.log")
+lrec=$(sed -nE 's/^recall +([0-9.]+)/\1/p' "$dir/check_legal.log")
+lcands=$(sed -nE 's/^candidates +([0-9]+) .*/\1/p' "$dir/check_legal.log")
+echo "check (legal/4, no filter): precision $lprec recall $lrec over $lcands candidate moves"
+
 solution="-"
 if [ "$kind" = puzzle ]; then
   # shellcheck disable=SC2086
   stage "games play" "$dir/play.log" "$GAMES" play "$game" "$dir/theory.pl" $gopts --obs "$dir/obs" --kb "$kb" $use
   solution=$(grep -cE '^[0-9]+\. ' "$dir/play.log")
   echo "play: $(grep -E '^% solved' "$dir/play.log")"
+  # shellcheck disable=SC2086
+  stage "games play (legal/4)" "$dir/play_legal.log" "$GAMES" play "$game" "$dir/theory.pl" $gopts --obs "$dir/obs" \
+    --kb "$kb" --use legal/4
+  [ "$(grep -cE '^[0-9]+\. ' "$dir/play_legal.log")" = "$solution" ] || fail "legal/4 plays a different length"
+  echo "play (legal/4): $(grep -E '^% solved' "$dir/play_legal.log")"
 fi
 t5=$(now)
 
-row="| $name | $frames | $states | $places | $rules | $prec / $rec | $solution | $(secs "$t0" "$t1") | $(secs "$t1" "$t2") | $(secs "$t2" "$t3") | $(secs "$t3" "$t5") |"
+row="| $name | $frames | $states | $places | $rules | $prec / $rec | $lprec / $lrec | $solution | $(secs "$t0" "$t1") | $(secs "$t1" "$t2") | $(secs "$t2" "$t3") | $(secs "$t3" "$t5") |"
 echo "$row" > "$dir/figures.md"
 echo "figures: $row"
 rm -rf "$dir/rec"  # the frames are the bulk (100+ MB); a failing case keeps them

@@ -90,6 +90,15 @@ TEST_CASE("peg solitaire: the four thesis rules are exact; half of them are not 
     const PlayReport p = play_with_theory(*g, rules);
     CHECK(p.verified);
     CHECK(p.moves.size() == size_t(pegs * pegs + 2 * pegs));  // (n+1)^2 - 1
+    // legal/4 built on them (as learned from peg 3+3): exact with no filter, and plays the same.
+    LearnedRules states(*g, sources(theory_file(
+                                "peg_states", std::string(kPeg) + "legal(A,B,C,D) :- at(A,B,C), empty(A,D), move(B,C,D).\n")));
+    const CheckReport rs = check_theory(*g, states, {});
+    CHECK(rs.reads_state);
+    CHECK(rs.tp == r.tp);
+    CHECK(rs.fp == 0);
+    CHECK(rs.fn == 0);
+    CHECK(play_with_theory(*g, states).moves == p.moves);
   }
   const auto g = make_game("peg", {});
   LearnedRules blue_only(*g, sources(theory_file("blue", "move(A,B,C) :- diff(B,C,-1), colour(A,blue).\n"
@@ -125,12 +134,100 @@ TEST_CASE("chess: the thesis' piece moves miss only the bishop's clear path") {
   CHECK(p.verdict.find("no goal") != std::string::npos);
 }
 
+// State-reading theories (legal/4 over the state's at/4 facts, kb/games.pl), in the form
+// `ilp learn kb/games.pl obs/clauses.json` learns them from the e2e recordings.
+const char* kHanoiStates =
+    "on(A,B) :- greatersize(B,A).\n"
+    "legal(A,B,C,D) :- top_at(A,B,C), empty(A,D).\n"
+    "legal(A,B,C,D) :- top_at(A,B,C), top_at(A,E,D), greatersize(E,B).\n";
+
+TEST_CASE("a state-reading theory generates the moves alone: every (piece, from, to), no filter") {
+  for (int disks : {3, 4}) {
+    GameOptions o;
+    o.disks = disks;
+    const auto g = make_game("hanoi", o);
+    LearnedRules rules(*g, sources(theory_file("hanoi_states", kHanoiStates)));
+    CHECK(rules.reads_state());
+    CHECK(rules.move_predicates() == std::vector<std::string>{"legal/4"});
+    const CheckReport r = check_theory(*g, rules, {});
+    CHECK(r.reads_state);
+    CHECK_FALSE(r.sampled);
+    // Every piece from every place to every place, in every reachable state.
+    CHECK(r.candidates == r.states * size_t(disks) * 9);
+    CHECK(r.tp > 0);
+    CHECK(r.fp == 0);
+    CHECK(r.fn == 0);
+    const PlayReport p = play_with_theory(*g, rules);
+    CHECK(p.verified);
+    CHECK(p.impossible == 0);
+    CHECK(p.moves.size() == (size_t(1) << disks) - 1);
+  }
+  // The same theory restricted to its state-free on/2 goes the old way (the model's filter).
+  const auto g = make_game("hanoi", {});
+  TheorySources s = sources(theory_file("hanoi_states", kHanoiStates));
+  s.use = {"on/2"};
+  LearnedRules old_way(*g, s);
+  CHECK_FALSE(old_way.reads_state());
+  CHECK_FALSE(check_theory(*g, old_way, {}).reads_state);
+  s.use = {"on/2", "legal/4"};
+  CHECK_THROWS_WITH_AS(LearnedRules(*g, s), doctest::Contains("does not combine"), GameError);
+}
+
+TEST_CASE("a state-reading theory is checked with nothing left out: a missing condition shows") {
+  // Without top_at/3 the piece need not stand at `from`, nor be on top there.
+  const auto g = make_game("hanoi", {});
+  LearnedRules loose(*g, sources(theory_file("hanoi_loose", "legal(A,B,C,D) :- empty(A,D).\n")));
+  const CheckReport r = check_theory(*g, loose, {});
+  CHECK(r.recall() < 1.0);  // moves onto a larger disk are missed
+  CHECK(r.precision() < 0.5);
+  const PlayReport p = play_with_theory(*g, loose);
+  CHECK(p.impossible > 0);  // moves no hand can make are skipped and counted
+  CHECK(p.verdict.find("no hand can make") != std::string::npos);
+}
+
+TEST_CASE("chess: legal/4 with path_clear/3 is exact, bishops blocked by pieces included") {
+  GameOptions o;
+  o.board = 4;
+  const auto g = make_game("chess", o);
+  // The model's colours: knights orange and yellow, bishops violet and blue.
+  const std::string moves =
+      "move(A,pos(B,C),pos(D,E)) :- colour(A,orange), xdiff(C,E,1), ydiff(B,D,2).\n"
+      "move(A,pos(B,C),pos(D,E)) :- colour(A,orange), xdiff(C,E,2), ydiff(B,D,1).\n"
+      "move(A,pos(B,C),pos(D,E)) :- colour(A,yellow), xdiff(C,E,1), ydiff(B,D,2).\n"
+      "move(A,pos(B,C),pos(D,E)) :- colour(A,yellow), xdiff(C,E,2), ydiff(B,D,1).\n"
+      "move(A,pos(B,C),pos(D,E)) :- colour(A,violet), xdiff(C,E,F), ydiff(B,D,F).\n"
+      "move(A,pos(B,C),pos(D,E)) :- colour(A,blue), xdiff(C,E,F), ydiff(B,D,F).\n";
+  const std::string clear =
+      "legal(A,B,pos(C,D),pos(E,F)) :- at(A,B,pos(C,D)), empty(A,pos(E,F)), "
+      "path_clear(A,pos(C,D),pos(E,F)), move(B,pos(C,D),pos(E,F)).\n";
+  const std::string unclear =
+      "legal(A,B,pos(C,D),pos(E,F)) :- at(A,B,pos(C,D)), empty(A,pos(E,F)), move(B,pos(C,D),pos(E,F)).\n";
+  CheckOptions co;
+  co.max_candidates = 100000;
+  co.show = 1000;
+  LearnedRules exact(*g, sources(theory_file("chess_clear", moves + clear)));
+  const CheckReport r = check_theory(*g, exact, co);
+  CHECK(r.reads_state);
+  CHECK(r.tp > 0);
+  CHECK(r.fp == 0);
+  CHECK(r.fn == 0);
+  LearnedRules blind(*g, sources(theory_file("chess_unclear", moves + unclear)));
+  const CheckReport b = check_theory(*g, blind, co);
+  CHECK(b.states == r.states);  // the same seeded sample
+  CHECK(b.recall() == 1.0);
+  CHECK(b.fp > 0);
+  for (const WrongMove& w : b.wrong) {
+    CHECK(w.theory_allows);
+    CHECK(g->pieces()[w.move.piece].kind == "bishop");  // a blocked diagonal
+  }
+}
+
 TEST_CASE("bad theories are errors naming the file") {
   const auto g = make_game("hanoi", {});
   const std::string bad = theory_file("syntax", "on(A,B) :- greatersize(B,A.\n");
   CHECK_THROWS_WITH_AS(LearnedRules(*g, sources(bad)), doctest::Contains((bad + ":1:").c_str()), GameError);
   const std::string none = theory_file("none", "colour(a, red).\n");
-  CHECK_THROWS_WITH_AS(LearnedRules(*g, sources(none)), doctest::Contains("none of on/2"), GameError);
+  CHECK_THROWS_WITH_AS(LearnedRules(*g, sources(none)), doctest::Contains("none of legal/4, on/2"), GameError);
   CHECK_THROWS_AS(LearnedRules(*g, sources("/nonexistent/theory.pl")), GameError);
   TheorySources s = sources(theory_file("hanoi", kHanoi));
   s.obs_dir = "/nonexistent/obs";

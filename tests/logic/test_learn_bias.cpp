@@ -78,8 +78,9 @@ TEST_CASE("a Prolog clause set's bias directives find kb/bias/ beside kb/games.p
   CHECK_FALSE(r.s->diags.has_errors());
   CHECK(r.learned("on(A,B) :- greatersize(B,A)."));
   CHECK_FALSE(has(r.diags, "type predicate"));
-  // Both bias files were read, each once: one on/2 head mode and board_1d's eight modes.
-  CHECK(r.s->problem.modes.size() == 9);
+  // Both bias files were read, each once: stacks' on/2 head and body modes and board_1d's
+  // sixteen (eight of the thesis' targets, eight of the state-reading legal/4).
+  CHECK(r.s->problem.modes.size() == 18);
 }
 
 TEST_CASE("a JSON clause set's bias directives are followed too, and modes come in bias order") {
@@ -103,10 +104,11 @@ TEST_CASE("a JSON clause set's bias directives are followed too, and modes come 
   CHECK_FALSE(r.s->diags.has_errors());
   CHECK_FALSE(has(r.diags, "type predicate"));
   const auto& modes = r.s->problem.modes;
-  REQUIRE(modes.size() >= 3);
+  REQUIRE(modes.size() >= 4);
   CHECK(modes[0].text == "modeh(*,on(+piece,+piece))");
-  CHECK(modes[1].text == "modeh(*,move(+piece,+loc,+loc))");
-  CHECK(modes[2].text == "modeh(*,fromto(+loc,+stack,+piece,+loc,+stack))");
+  CHECK(modes[1].text == "modeb(*,on(+piece,+piece))");  // for legal/4 (stacks.pl)
+  CHECK(modes[2].text == "modeh(*,move(+piece,+loc,+loc))");
+  CHECK(modes[3].text == "modeh(*,fromto(+loc,+stack,+piece,+loc,+stack))");
 }
 
 TEST_CASE("a bias file that is nowhere to be found is an error naming where it was looked for") {

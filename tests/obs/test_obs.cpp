@@ -265,8 +265,8 @@ TEST_CASE("reading a file: a missing file names it; a written file reads back") 
 }
 
 TEST_CASE("the bias files follow what vision discovered") {
-  CHECK(bias_files({1, false}) == std::vector<std::string>{"board_1d"});
-  CHECK(bias_files({2, false}) == std::vector<std::string>{"board_2d"});
+  CHECK(bias_files({1, false}) == std::vector<std::string>{"board_1d", "moves"});
+  CHECK(bias_files({2, false}) == std::vector<std::string>{"board_2d", "moves"});
   CHECK(bias_files({1, true}) == std::vector<std::string>{"stacks", "board_1d"});
   CHECK(bias_files({2, true}) == std::vector<std::string>{"stacks", "board_2d"});
   // Each named file exists in kb/bias/.

@@ -147,7 +147,14 @@ TEST_CASE("extract: two disks, three places, a hand; states, board, moves and cl
   const auto pos = all_text(cs, cs.positives);
   CHECK(pos == std::vector<std::string>{"on(b,a)", "move(b,1,2)", "move(a,1,3)", "move(b,2,3)",
                                         "fromto(1,[a,b],b,2,[b])", "fromto(1,[a],a,3,[a])",
-                                        "fromto(2,[b],b,3,[a,b])"});
+                                        "fromto(2,[b],b,3,[a,b])", "legal(s1,b,1,2)", "legal(s2,a,1,3)",
+                                        "legal(s3,b,2,3)"});
+  // The states: one id each, at/4 per piece (level 1 at the bottom).
+  CHECK(contains(bg, "state(s4)"));
+  CHECK_FALSE(contains(bg, "state(s5)"));
+  CHECK(contains(bg, "at(s1,a,1,1)"));
+  CHECK(contains(bg, "at(s1,b,1,2)"));
+  CHECK(contains(bg, "at(s4,b,3,2)"));
   // The bias: pieces were seen on pieces, on a 1-D board.
   CHECK(cs.modes.empty());
   CHECK(all_text(cs, cs.directives) ==

@@ -1,10 +1,14 @@
 // Clause generation (thesis §3.3) into a logic::ClauseSet: background facts piece/1, x/1
-// (y/1), colour/2, size/2, height/2 and stack/1; positive examples on/2, move/3 and fromto/5
-// (thesis order, as kb/ uses); and the directives that name the learning bias in kb/bias/
+// (y/1), colour/2, size/2, height/2, stack/1, and the states (state/1, at/4); positive
+// examples on/2, move/3 and fromto/5 (thesis order, as kb/ uses) and legal/4 (each move in
+// the state it was made in); and the directives that name the learning bias in kb/bias/
 // for what was discovered (obs::bias_files). Vision writes facts and examples only: the
 // modes, the type predicates over x/1 and y/1, and the comparators (kb/games.pl) are kb/'s.
 // Also its Prolog text.
+#include <algorithm>
+#include <map>
 #include <set>
+#include <tuple>
 
 #include "onlooker/obs/bias.hpp"
 
@@ -58,9 +62,31 @@ logic::ClauseSet make_clauses(const Extraction& x) {
     for (const auto* st : {&m.from_before, &m.to_after})
       if (stacks_seen.insert(*st).second) cs.background.push_back(B.f("stack", {B.list(*st)}));
 
-  // Positive examples, each once, in order of first observation.
   // 2-D squares are pos(Row, Col) as in kb/games.pl: row = y place, column = x place.
   auto place = [&](int px, int py) { return two_d ? B.f("pos", {B.num(py), B.num(px)}) : B.num(px); };
+
+  // The states: one id per distinct configuration (s1, s2, ... in order of first
+  // observation; a configuration seen again keeps its id), state/1 and, per piece,
+  // at(State, Piece, Place, Level) with level 1 at the bottom of its stack.
+  using Config = std::vector<std::pair<std::pair<int, int>, std::vector<std::string>>>;
+  std::map<Config, std::string> state_ids;
+  std::vector<std::string> id_of_state;  // per x.states entry
+  std::vector<size_t> first_of_id;       // x.states index that introduced each id
+  for (size_t i = 0; i < x.states.size(); ++i) {
+    Config c = x.states[i].stacks;
+    std::sort(c.begin(), c.end());
+    auto [it, fresh] = state_ids.emplace(c, "s" + std::to_string(state_ids.size() + 1));
+    if (fresh) first_of_id.push_back(i);
+    id_of_state.push_back(it->second);
+  }
+  for (size_t i : first_of_id) cs.background.push_back(B.f("state", {B.atom(id_of_state[i])}));
+  for (size_t i : first_of_id)
+    for (const auto& [xy, names] : x.states[i].stacks)
+      for (size_t level = 0; level < names.size(); ++level)
+        cs.background.push_back(B.f("at", {B.atom(id_of_state[i]), B.atom(names[level]),
+                                           place(xy.first, xy.second), B.num(static_cast<int64_t>(level) + 1)}));
+
+  // Positive examples, each once, in order of first observation.
   std::set<std::pair<std::string, std::string>> on_seen;
   for (const auto& st : x.states)
     for (const auto& e : st.graph.edges)
@@ -81,6 +107,16 @@ logic::ClauseSet make_clauses(const Extraction& x) {
     // fromto(From, StackBefore, Piece, To, StackAfter), the order of thesis §3.3.2 and kb/.
     cs.positives.push_back(B.f("fromto", {place(m.from_x, m.from_y), B.list(m.from_before), B.atom(m.piece),
                                           place(m.to_x, m.to_y), B.list(m.to_after)}));
+  }
+
+  // legal(State, Piece, From, To): the move in the state before it.
+  std::set<std::tuple<std::string, std::string, int, int, int, int>> legal_seen;
+  for (const auto& m : x.moves) {
+    if (m.state < 1 || static_cast<size_t>(m.state) > id_of_state.size()) continue;
+    const std::string& sid = id_of_state[m.state - 1];
+    if (legal_seen.insert({sid, m.piece, m.from_x, m.from_y, m.to_x, m.to_y}).second)
+      cs.positives.push_back(B.f("legal", {B.atom(sid), B.atom(m.piece), place(m.from_x, m.from_y),
+                                           place(m.to_x, m.to_y)}));
   }
 
   // The bias: `:- ensure_loaded(bias/NAME).` for each file of kb/bias/ that applies.

@@ -21,8 +21,9 @@ struct TheorySources {
   std::string obs_dir;                 // a `vision extract` folder: its background facts and
                                        // piece names are used ("" = the game's own facts)
   uint64_t inference_limit = 1000000;  // per candidate move; exceeding it is an error
-  std::vector<std::string> use;        // move predicates to use ("on/2", "fromto/5", "move/3");
-                                       // empty = every one the theory defines
+  std::vector<std::string> use;        // move predicates to use ("legal/4", or some of "on/2",
+                                       // "fromto/5", "move/3"); empty = every one the theory
+                                       // defines (legal/4 alone when it defines legal/4)
 };
 
 /// A learned theory turned into a move generator for one game.
@@ -30,25 +31,30 @@ class LearnedRules {
  public:
   /// Loads kb, facts and theory into a fresh engine; throws GameError naming the file (and
   /// line:column) on unreadable or malformed input, or when the theory defines none of
-  /// on/2, move/3, fromto/5.
+  /// legal/4, on/2, move/3, fromto/5. A theory that defines legal/4 (and is not restricted
+  /// by `use` to the others) reads the state: legal(State, Piece, From, To) over the state's
+  /// at/4 facts (kb/games.pl) decides alone, and every (piece, from, to) is a candidate.
   LearnedRules(const Game& g, const TheorySources& src);
   ~LearnedRules();
   LearnedRules(const LearnedRules&) = delete;
   LearnedRules& operator=(const LearnedRules&) = delete;
 
-  /// Whether the theory allows moving the top piece of m.from onto place m.to in `s`.
+  /// Whether the theory allows moving piece m.piece from place m.from to place m.to in `s`.
   /// Throws GameError when the engine raises an error (e.g. the inference limit).
   bool allows(const State& s, const Move& m);
   /// Every move the theory allows in `s` (candidates in legal_moves() order).
   std::vector<Move> moves(const State& s);
-  /// Every physically possible move in `s`: a top piece to any other place.
+  /// The moves asked about in `s`: reading the state, every (piece, from, to), none left
+  /// out; state-free, the physically possible ones (a top piece to any other place).
   std::vector<Move> candidates(const State& s) const;
+  /// True when legal/4 generates the moves from the state (no filter).
+  bool reads_state() const;
 
   /// The name piece `i` has in the theory's vocabulary (the game label, or vision's name).
   const std::string& piece_name(int i) const;
   /// Place `i` as the theory sees it: 1D a number along the board, 2D pos(Row,Col).
   const std::string& place_term(int i) const;
-  /// "on/2", "fromto/5", "move/3" — the move predicates the theory defines, in that order.
+  /// "legal/4", or "on/2", "fromto/5", "move/3" — the move predicates in use, in that order.
   std::vector<std::string> move_predicates() const;
   /// The learned clauses as read (writeq text, one per clause).
   const std::vector<std::string>& clauses() const;
@@ -81,6 +87,7 @@ struct WrongMove {
 
 /// The confusion matrix of the learned legal-move relation against the true one.
 struct CheckReport {
+  bool reads_state = false;   // legal/4 generated the moves, with no filter
   size_t states = 0;          // states examined
   size_t reachable = 0;       // reachable states (0 = not counted: too many)
   bool sampled = false;       // states were a seeded sample
@@ -94,7 +101,8 @@ struct CheckReport {
   double recall() const;
 };
 
-/// Runs the theory on every candidate move of every reachable state (or a seeded sample).
+/// Runs the theory on every candidate move (LearnedRules::candidates: with legal/4 every
+/// (piece, from, to), no filter) of every reachable state (or a seeded sample).
 CheckReport check_theory(const Game& g, LearnedRules& rules, const CheckOptions& o);
 
 /// What play found.
@@ -104,12 +112,13 @@ struct PlayReport {
   std::vector<Move> moves;         // the solution
   size_t expanded = 0;             // states expanded by the search
   size_t optimal = 0;              // length of a true shortest solution (0 = unknown)
+  size_t impossible = 0;           // moves the theory allowed that no hand can make (skipped)
   std::string verdict;             // one line for the user: solved, or why not
   double seconds = 0;
 };
 
-/// Breadth-first search from the start state with the theory's moves only; the goal test is
-/// the game's. Verifies the solution with the true rules. Never throws for an unsolvable
+/// Breadth-first search from the start state with the theory's moves only (a state-reading
+/// theory's moves that no hand can make are skipped and counted); the goal test is the game's. Verifies the solution with the true rules. Never throws for an unsolvable
 /// theory: the verdict says why it is not enough to play.
 PlayReport play_with_theory(const Game& g, LearnedRules& rules, size_t max_states = 500000);
 

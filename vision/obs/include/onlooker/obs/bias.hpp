@@ -20,7 +20,8 @@ struct Discovery {
 
 /// The bias files (names in kb/bias/, without `.pl`), in the order they are loaded:
 /// `stacks` when pieces were seen on pieces (on/2 is then a target, learned first), then
-/// `board_1d` or `board_2d` for the moves.
+/// `board_1d` or `board_2d` for the moves, then, when no piece was seen on another, `moves`
+/// (the state-reading legal/4 may build on the learned move/3).
 std::vector<std::string> bias_files(const Discovery& d);
 
 }  // namespace onlooker::obs
