@@ -19,17 +19,20 @@ set(E2E_ENV
 set(E2E_EXPECTED ${CMAKE_CURRENT_SOURCE_DIR}/expected)
 
 # name | game | game options | expected theory | puzzle or free play | extra render options |
-# move predicates for games check/play (Hanoi: the thesis' on/2 + fromto/5; vision also
-# writes move/3 examples there, see docs/e2e.md) | least precision of games check (default
-# 1; chess 0.96: the thesis' bishop rule has no clear-path condition, so it allows moves
-# through other pieces — observations of legal play never show that condition)
+# the state-free move predicates for the first games check/play (Hanoi: the thesis' on/2 +
+# fromto/5; vision also writes move/3 examples there, see docs/e2e.md; elsewhere move/3 +
+# fromto/5) | least precision of that check (default 1; chess 0.96: the thesis' bishop rule
+# has no clear-path condition, so it allows moves through other pieces — move/3 examples
+# never show that condition). run_case.sh then checks and plays with legal/4 alone (reads the
+# state, no filter), precision and recall 1 for every case.
 set(E2E_HANOI_USE "--use on/2 --use fromto/5")
+set(E2E_FLAT_USE "--use move/3 --use fromto/5")
 set(E2E_CASES
   "hanoi3|hanoi|--disks 3|hanoi.pl|puzzle||${E2E_HANOI_USE}"
   "hanoi4|hanoi|--disks 4|hanoi.pl|puzzle||${E2E_HANOI_USE}"
-  "peg3|peg|--pegs 3|peg.pl|puzzle||"
+  "peg3|peg|--pegs 3|peg.pl|puzzle||${E2E_FLAT_USE}"
   "coloured-hanoi|coloured-hanoi|--disks 5|coloured_hanoi.pl|puzzle|--moves random:30|${E2E_HANOI_USE}"
-  "chess|chess|--board 5|chess.pl|free|--moves random:120||0.96")
+  "chess|chess|--board 5|chess.pl|free|--moves random:120|${E2E_FLAT_USE}|0.96")
 
 set(E2E_NAMES)
 foreach(spec ${E2E_CASES})
