@@ -64,6 +64,22 @@ add_test(NAME e2e.tracking-error
                  "--disks 3" ${E2E_EXPECTED}/hanoi.pl "${E2E_RENDER}" "${E2E_HANOI_USE}")
 list(APPEND E2E_NAMES e2e.tracking-error)
 
+# The state-reading theory from stored recordings (vision's output of the hanoi3 and peg3
+# cases, tests/data/games/states/): learned, compared with the expected rules and checked
+# with no filter, without rendering.
+foreach(spec "hanoi3|hanoi|--disks 3|hanoi.pl" "peg3|peg|--pegs 3|peg.pl")
+  string(REPLACE "|" ";" f "${spec}")
+  list(GET f 0 name)
+  list(GET f 1 game)
+  list(GET f 2 gopts)
+  list(GET f 3 expected)
+  add_test(NAME e2e.states.${name}
+           COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV}
+                   bash ${CMAKE_CURRENT_SOURCE_DIR}/learn_states.sh ${name} ${game} "${gopts}"
+                   ${E2E_EXPECTED}/${expected})
+  list(APPEND E2E_NAMES e2e.states.${name})
+endforeach()
+
 set_tests_properties(${E2E_NAMES} PROPERTIES LABELS e2e TIMEOUT 900
                      FAIL_REGULAR_EXPRESSION "E2E FAIL")
 # Chess plays 120 random moves: from positives alone, each knight needs enough moves of
