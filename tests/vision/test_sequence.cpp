@@ -195,6 +195,22 @@ TEST_CASE("extract without a hand: pieces teleport between still runs") {
   CHECK(x.moves[0].piece == "b");
   CHECK(x.moves[0].to_x == 3);
   CHECK(x.moves[1].to_x == 2);
+  // The camera scale came from the points (a PCD folder has no intrinsics): the test
+  // camera's focal length, and no hand seen, so two quiet frames make a state.
+  CHECK(x.scale.focal == doctest::Approx(262).epsilon(0.005));
+  CHECK(x.stable_frames == 2);
+
+  // A piece seen in fewer points than --min-piece-points is refused, not guessed at.
+  ExtractOptions strict;
+  strict.scene.min_piece_points = 100000;
+  CHECK_THROWS_WITH_AS(extract(dir.string(), strict), doctest::Contains("refused: a "), Refused);
+  // With --no-world-scale the thresholds are the fixed ones: the same game is found.
+  ExtractOptions fixed;
+  fixed.scale.world_scale = false;
+  const Extraction y = extract(dir.string(), fixed);
+  CHECK(y.scale.focal == 0);
+  CHECK(y.pieces.size() == 2);
+  CHECK(y.moves.size() == 2);
   fs::remove_all(dir);
 }
 

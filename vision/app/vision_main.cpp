@@ -37,21 +37,27 @@ void add_segment_flags(CLI::App& app, SegmentParams& p, std::vector<std::string>
   app.add_flag("!--no-auto-crop", p.auto_work_area,
                "keep every object above the plane, not only those over the table's footprint");
   app.add_option("--work-area-margin", p.work_area_margin, "margin around the table footprint, metres")->capture_default_str();
-  app.add_option("--plane-distance", p.plane_distance, "RANSAC inlier distance to the table plane, metres")->capture_default_str();
+  app.add_option("--plane-distance", p.plane_distance, "RANSAC inlier distance to the table plane, metres (at least: with the camera scale, "
+                 "3 sigma of the depth noise at the table's far end)")->capture_default_str();
   app.add_option("--plane-stride", p.plane_stride, "RANSAC uses every n-th pixel in each direction")->capture_default_str();
   app.add_option("--plane-iterations", p.plane_iterations, "RANSAC iterations")->capture_default_str();
   app.add_option("--min-plane-fraction", p.min_plane_fraction, "least share of sampled points on the plane")->capture_default_str();
-  app.add_option("--min-height", p.min_height, "object points are at least this high above the plane, metres")->capture_default_str();
+  app.add_option("--min-height", p.min_height, "object points are at least this high above the plane, metres (and, with the camera "
+                 "scale, 3 sigma(z) of the depth noise at their depth z)")->capture_default_str();
   app.add_option("--max-height", p.max_height, "... and at most this high, metres")->capture_default_str();
   app.add_option("--min-saturation", p.min_saturation, "HSV: below this saturation a colour is white/grey/black")->capture_default_str();
   app.add_option("--min-value", p.min_value, "HSV: below this value a colour is black")->capture_default_str();
-  app.add_option("--cluster-tolerance", p.cluster_tolerance, "largest 3-D gap inside one cluster, metres")->capture_default_str();
-  app.add_option("--min-points", p.min_points, "smallest cluster kept, points")->capture_default_str();
+  app.add_option("--cluster-tolerance", p.cluster_tolerance, "largest 3-D gap inside one cluster, metres (at least: with the camera scale, 2.5 pixel "
+                 "widths plus 4 sigma(z) at the point's depth z)")->capture_default_str();
+  app.add_option("--min-points", p.min_points,
+                 "smallest cluster kept, points (0: the points 5.8 cm^2 at the table's distance show, 40 at most and "
+                 "20 at least: 40 at 320x240 and 262 px a metre away; 40 with --no-world-scale)")->capture_default_str();
   app.add_option("--max-objects", p.max_objects, "more objects in a frame than this is an error")->capture_default_str();
   app.add_flag("!--keep-hand", p.remove_hand, "do not remove large clusters touching the image border");
   app.add_option("--border-margin", p.border_margin, "hand/arm: clusters within this many pixels of the border")->capture_default_str();
   app.add_option("--hand-min-points", p.hand_min_points,
-                 "hand/arm: ... with at least this many points (counted at 640x480: scaled to the frame size)")->capture_default_str();
+                 "hand/arm: ... with at least this many points, counted for a 525 px camera 1 m away (11 cm^2; "
+                 "scaled by (focal / distance)^2 to the camera, by the frame size with --no-world-scale)")->capture_default_str();
   app.add_option("--hand-min-extent", p.hand_min_extent, "hand/arm: ... or at least this long, metres")->capture_default_str();
   app.add_option("--mixed-colour-border", p.mixed_colour_border,
                  "clusters of two colours whose border is this share of the smaller one's pixels are one "
@@ -73,7 +79,8 @@ void add_source_flags(CLI::App& app, SourceOptions& o) {
 }
 
 void add_scene_flags(CLI::App& app, SceneParams& s) {
-  app.add_option("--on-tolerance", s.on_tolerance, "A is on B when A's bottom is this close to B's top, metres")->capture_default_str();
+  app.add_option("--on-tolerance", s.on_tolerance, "A is on B when A's bottom is this close to B's top, metres (at least: extract raises it to 2 "
+                 "pixel widths at the table plus 3 sigma of the depth noise)")->capture_default_str();
 }
 
 bool apply_crops(const std::vector<std::string>& crops, SegmentParams& p) {
@@ -130,19 +137,44 @@ int main(int argc, char** argv) {
   ex->add_option("--min-overlap", opt.track.min_overlap, "tracking: IoU below this is no overlap")->capture_default_str();
   ex->add_option("--gate", opt.track.gate, "tracking: centroid distance allowed without overlap, metres")->capture_default_str();
   ex->add_option("--reacquire-gate", opt.track.reacquire_gate, "tracking: distance allowed to re-find a hidden piece, metres")->capture_default_str();
-  ex->add_option("--still-distance", opt.scene.still_distance, "states: per-frame motion of a still piece, metres")->capture_default_str();
+  ex->add_option("--still-distance", opt.scene.still_distance, "states: per-frame motion of a still piece, metres (at least: extract raises it to a pixel's "
+                 "width at the table plus 2 sigma of the depth noise)")->capture_default_str();
   ex->add_option("--move-distance", opt.scene.move_distance, "states: displacement that is a move, metres")->capture_default_str();
-  ex->add_option("--stable-frames", opt.scene.stable_frames, "states: still resting frames in a row")->capture_default_str();
+  ex->add_option("--stable-frames", opt.scene.stable_frames,
+                 "states: still resting frames in a row (0: --stable-time at --fps when a hand is seen, at least 2; "
+                 "2 when pieces move by themselves)")->capture_default_str();
+  ex->add_option("--stable-time", opt.scene.stable_time,
+                 "states: with a hand in view, a rest lasts at least this long, seconds (two frames at 30 fps)")
+      ->capture_default_str();
+  ex->add_option("--fps", opt.scale.fps,
+                 "frames per second of the recording (PCD folders carry no time; OpenNI's Kinect runs at 30)")
+      ->capture_default_str();
+  ex->add_option("--min-piece-points", opt.scene.min_piece_points,
+                 "a piece seen in fewer points (median over the states) is too small for the camera: the "
+                 "recording is refused with an error (0: never refuse)")->capture_default_str();
+  ex->add_option("--focal", opt.scale.focal,
+                 "camera scale: focal length, pixels (0: the recording's camera, else fitted to the points)")
+      ->capture_default_str();
+  ex->add_option("--depth-noise", opt.scale.depth_noise,
+                 "camera scale: k of the depth noise sigma(z) = k z^2, metres at z metres (0: estimated from "
+                 "the table's plane-fit residuals; a Kinect: 1.425e-3, Khoshelham and Elberink 2012)")
+      ->capture_default_str();
+  ex->add_flag("!--no-world-scale", opt.scale.world_scale,
+               "thresholds exactly as given, in pixels and frames (default: measured on the first frame, the "
+               "camera's focal length, the table's distance and the depth noise raise them to the world)");
   ex->add_option("--min-track-frames", opt.scene.min_track_frames, "tracks seen in fewer frames are noise")->capture_default_str();
   ex->add_option("--min-visible-share", opt.scene.min_visible_share,
                  "a piece is seen in at least this share of the frames")->capture_default_str();
   ex->add_option("--min-piece-height", opt.scene.min_piece_height,
                  "a piece is at least this tall, metres (holes and board marks are not)")->capture_default_str();
   ex->add_option("--min-piece-width", opt.scene.min_piece_width,
-                 "a piece is at least this wide, metres (narrower objects, like a pole above a stack, are fixtures)")
+                 "a piece is at least this wide, metres (narrower objects, like a pole above a stack, are fixtures; "
+                 "a narrower part rising above a piece, a pole's tip, is cut off it)")
       ->capture_default_str();
   ex->add_option("--attribute-resolution", opt.scene.attribute_resolution_mm,
-                 "pieces' sizes and heights this close (mm) are one value: the measurement noise")
+                 "pieces' sizes and heights this close (mm) are one value: the measurement noise (at least: "
+                 "extract raises it to half a pixel's width, for heights a pixel's, plus a sigma of the depth noise "
+                 "at the table)")
       ->capture_default_str();
   ex->add_flag("--all-objects-are-pieces", opt.scene.all_objects_are_pieces,
                "every tracked object is a piece (default: only those that change place)");
@@ -151,7 +183,8 @@ int main(int argc, char** argv) {
   ex->add_option("--k-method", opt.board.k_method, "board: elbow or silhouette")
       ->check(CLI::IsMember({"elbow", "silhouette"}))->capture_default_str();
   ex->add_option("--elbow-min-drop", opt.board.elbow_min_drop, "board: least error ratio that is an elbow")->capture_default_str();
-  ex->add_option("--position-noise", opt.board.noise, "board: noise of piece positions, metres")->capture_default_str();
+  ex->add_option("--position-noise", opt.board.noise, "board: noise of piece positions, metres (at least: extract raises it to half a pixel's width "
+                 "at the table plus a sigma of the depth noise)")->capture_default_str();
   ex->add_option("--min-place-gap", opt.board.min_place_gap,
                  "board: places are at least this far apart, metres (0: 3/4 of the narrowest piece's width)")
       ->capture_default_str();

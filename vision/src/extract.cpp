@@ -6,6 +6,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <optional>
@@ -31,6 +32,7 @@ struct FrameResult {
   std::string read_error;    // unreadable or unusable (no valid point, no plane): skipped
   std::string fatal;         // too many objects: the run stops
   uint32_t width = 0, height = 0;
+  int hand_clusters = 0;
   Plane plane;
   std::vector<Object> objects;   // pieces (tracked), xyz dropped
   std::vector<Object> surfaces;  // board surface parts
@@ -128,6 +130,56 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
                              std::to_string(total_files) + " there");
   const size_t n = static_cast<size_t>(b - a);
 
+  // 0. The camera scale, on the first usable frame, and the thresholds that follow from it.
+  CameraScale scale;
+  SegmentParams seg_params = opt.segment;
+  SceneParams scene = opt.scene;
+  BoardParams board_given = opt.board;
+  int height_resolution_mm = opt.scene.attribute_resolution_mm;
+  if (opt.scale.world_scale) {
+    Frame first;
+    std::optional<Intrinsics> camera = source.intrinsics();
+    if (opt.scale.focal > 0) {
+      Intrinsics k;
+      k.fx = k.fy = opt.scale.focal;
+      k.origin = "--focal";
+      camera = k;
+    }
+    for (size_t i = 0; i < n && !(scale.table_depth > 0); ++i) {
+      if (!source.read_into(a + i, first).empty()) continue;
+      try {
+        scale = measure_scale(first, opt.segment, camera, opt.scale.depth_noise);
+      } catch (const UnusableFrame&) {
+        // no plane here: the next frame (the per-frame stage reports this one)
+      }
+    }
+    seg_params = scaled(opt.segment, scale, opt.scene.min_piece_width);
+    if (scale.focal > 0 && scale.table_depth > 0) {
+      // The measurement noise of a piece at the table: its outline gains or loses a pixel at
+      // either side (a table pixel: the pixel's width stretched along the view's slope), and
+      // its heights carry the depth noise. Each threshold is at least its default.
+      const double pixel = scale.table_pixel(), sigma = scale.sigma(scale.table_depth);
+      // Still: its footprint centre moves by up to a pixel between frames, and its height
+      // percentiles by 2 sigma.
+      scene.still_distance = std::max(opt.scene.still_distance, pixel + 2 * sigma);
+      // On: a bottom and a top, each off by up to a pixel and 1.5 sigma.
+      scene.on_tolerance = std::max(opt.scene.on_tolerance, 2 * pixel + 3 * sigma);
+      // One value: a size (the mean of the footprint's sides and the height; medians over the
+      // states) is off by half a pixel and a sigma; a height, the span from its bottom
+      // percentile to its top one, each within half a pixel, by a whole pixel and a sigma.
+      scene.attribute_resolution_mm = std::max(
+          opt.scene.attribute_resolution_mm,
+          static_cast<int>(std::lround(1000 * (0.5 * scale.pixel(scale.table_depth) + sigma))));
+      height_resolution_mm = std::max(
+          opt.scene.attribute_resolution_mm,
+          static_cast<int>(std::lround(1000 * (scale.pixel(scale.table_depth) + sigma))));
+      // The noise of a footprint's position in the board's place clusters.
+      board_given.noise = std::max(opt.board.noise, 0.5 * pixel + sigma);
+    }
+  } else {
+    seg_params.fixture_max_width = 0;
+  }
+
   // 1. Per frame, on `threads` workers. The one state carried from frame to frame, the
   // table plane, is passed on in frame order: a worker reads and masks its frame in
   // parallel, waits for the previous frame's plane, chooses its own (cheap while the prior
@@ -157,7 +209,7 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
         r.read_error = read_error;
       } else {
         try {
-          base.valid_points = pass_through(frame, opt.segment, mask);
+          base.valid_points = pass_through(frame, seg_params, mask);
         } catch (const UnusableFrame& e) {
           unusable = e.what();
         }
@@ -171,7 +223,7 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
           std::optional<Plane> from = prior;
           lock.unlock();  // nobody else may take the next turn before this one is done
           try {
-            base.plane = table_plane(frame, mask, opt.segment, from ? &*from : nullptr, &base.plane_inliers);
+            base.plane = table_plane(frame, mask, seg_params, from ? &*from : nullptr, &base.plane_inliers);
           } catch (const UnusableFrame& e) {
             unusable = e.what();
           }
@@ -186,8 +238,9 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
         r.width = frame.width;
         r.height = frame.height;
         try {
-          Segmentation seg = segment_on_plane(frame, opt.segment, mask, std::move(base));
+          Segmentation seg = segment_on_plane(frame, seg_params, mask, std::move(base));
           r.plane = seg.plane;
+          r.hand_clusters = seg.hand_clusters;
           // The board's top: what does not rise above it by a piece's height (its side
           // faces, a square's edge) is part of the board.
           double board_top = 0;
@@ -196,8 +249,8 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
           for (auto& o : seg.objects) {
             // Board parts, marks, poles and slivers are fixtures: never tracked, but a
             // piece may rest on them.
-            if (o.kind == Object::Kind::Surface || o.extent < opt.scene.min_piece_width ||
-                o.top - o.bottom < opt.scene.min_piece_height || o.top < board_top + opt.scene.min_piece_height) {
+            if (o.kind == Object::Kind::Surface || o.extent < scene.min_piece_width ||
+                o.top - o.bottom < scene.min_piece_height || o.top < board_top + scene.min_piece_height) {
               o.xyz.clear();
               r.surfaces.push_back(std::move(o));
               continue;
@@ -260,6 +313,28 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
     throw std::runtime_error(dir + ": none of the " + std::to_string(n) + " frames could be used (" +
                              x.skipped.front() + ")");
 
+  // A state needs this many quiet frames: with a hand in view, --stable-time at the frame
+  // rate; pieces that move by themselves, two (see SceneParams::stable_time). A hand is
+  // seen when hand clusters are in as many frames as make a track.
+  if (scene.stable_frames <= 0) {
+    int hand_frames = 0;
+    for (size_t i : used) hand_frames += results[i].hand_clusters > 0;
+    const bool hand = hand_frames >= scene.min_track_frames;
+    scene.stable_frames = hand ? std::max(2, static_cast<int>(std::lround(scene.stable_time * opt.scale.fps))) : 2;
+  }
+  x.stable_frames = scene.stable_frames;
+  x.scale = scale;
+  if (scale.focal > 0) {
+    x.notes.push_back(scale.text());
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "thresholds: clusters from %d points, table inliers within %.1f mm, still below %.1f mm a frame, "
+                  "on within %.1f mm, sizes within %d mm and heights within %d mm are one, states of %d quiet frames",
+                  seg_params.min_points, 1000 * seg_params.plane_distance, 1000 * scene.still_distance,
+                  1000 * scene.on_tolerance, scene.attribute_resolution_mm, height_resolution_mm, scene.stable_frames);
+    x.notes.push_back(line);
+  }
+
   // 3. Tracking.
   Tracker tracker(opt.track);
   for (size_t i : used) tracker.step(results[i].objects, results[i].keys, results[i].plane);
@@ -294,20 +369,20 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
     const FrameResult& r = results[used[f]];
     std::vector<Object> all = r.objects;
     all.insert(all.end(), r.surfaces.begin(), r.surfaces.end());
-    support[f] = supported(all, opt.scene);
+    support[f] = supported(all, scene);
     support[f].resize(r.objects.size());
   }
 
   // 4. Pieces: tracks seen in most frames (a duplicate or a passing fragment is not) that
   // rest still for a while at two places more than --move-distance apart.
   auto established = [&](const Track& t) {
-    if (t.frames_seen < opt.scene.min_track_frames || t.frames_seen < opt.scene.min_visible_share * F)
+    if (t.frames_seen < scene.min_track_frames || t.frames_seen < scene.min_visible_share * F)
       return false;
     // Pieces stand up from their support; holes, marks and squares of the board do not.
     std::vector<double> h;
     for (int f = 0; f < F; ++f)
       if (const Object* o = obj(t.id, f)) h.push_back(o->top - o->bottom);
-    return median(h) >= opt.scene.min_piece_height;
+    return median(h) >= scene.min_piece_height;
   };
   auto still_runs = [&](int t) {
     std::vector<const Object*> centres;  // one object per still, resting run
@@ -315,10 +390,10 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
     for (int f = 0; f <= F; ++f) {
       const Object* o = f < F ? obj(t, f) : nullptr;
       const bool rest = o && support[f][tracks[t].obs[f]] &&
-                        (start < 0 || in_plane_distance(*o, *obj(t, start)) <= opt.scene.still_distance * 2);
+                        (start < 0 || in_plane_distance(*o, *obj(t, start)) <= scene.still_distance * 2);
       if (rest && start < 0) start = f;
       if (!rest && start >= 0) {
-        if (f - start >= opt.scene.stable_frames) centres.push_back(obj(t, (start + f - 1) / 2));
+        if (f - start >= scene.stable_frames) centres.push_back(obj(t, (start + f - 1) / 2));
         start = (o && support[f][tracks[t].obs[f]]) ? f : -1;
       }
     }
@@ -327,15 +402,15 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
   std::vector<int> piece_tracks;
   for (const auto& t : tracks) {
     if (!established(t)) continue;
-    bool moved = opt.scene.all_objects_are_pieces;
+    bool moved = scene.all_objects_are_pieces;
     const auto runs = still_runs(t.id);
     for (size_t i = 0; i < runs.size() && !moved; ++i)
       for (size_t j = i + 1; j < runs.size() && !moved; ++j)
-        moved = in_plane_distance(*runs[i], *runs[j]) > opt.scene.move_distance;
+        moved = in_plane_distance(*runs[i], *runs[j]) > scene.move_distance;
     if (moved) piece_tracks.push_back(t.id);
   }
   for (const auto& t : tracks) {
-    if (t.frames_seen < opt.scene.min_track_frames) continue;
+    if (t.frames_seen < scene.min_track_frames) continue;
     double span = 0;
     int resting = 0;
     const Object* first = nullptr;
@@ -356,7 +431,7 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
   // Objects that never move are pieces too when a moved piece rests on them (the bottom
   // disk of a tower) or when they are shaped like a moved piece (within 15% in width and
   // height); fixtures (poles, bases) are neither.
-  if (!opt.scene.all_objects_are_pieces && !piece_tracks.empty()) {
+  if (!scene.all_objects_are_pieces && !piece_tracks.empty()) {
     auto dims = [&](int t) {
       std::vector<double> w, h;
       for (int f = 0; f < F; ++f)
@@ -383,7 +458,7 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
         const Object* base = obj(t.id, f);
         if (!base) continue;
         for (int p : moved)
-          if (const Object* o = obj(p, f); o && rests_on(*o, *base, opt.scene)) piece = true;
+          if (const Object* o = obj(p, f); o && rests_on(*o, *base, scene)) piece = true;
       }
       if (piece) piece_tracks.push_back(t.id);
     }
@@ -413,8 +488,8 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
         // Only its top is in view (the arm hides its foot): where its top has not moved,
         // it still rests as last seen whole.
         const Object* p = obj(t, last);
-        if (in_plane_distance(*o, *p) <= 0.5 * opt.scene.move_distance &&
-            std::abs(o->top - p->top) <= 0.5 * opt.scene.on_tolerance) {
+        if (in_plane_distance(*o, *p) <= 0.5 * scene.move_distance &&
+            std::abs(o->top - p->top) <= 0.5 * scene.on_tolerance) {
           at[f] = last;
           continue;
         }
@@ -428,7 +503,7 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
       if (g0 < 0 || !support[g0][tracks[t].obs[g0]]) { ++f; continue; }
       int end = f, best = g0;
       while (end < F && at[end] >= 0 && support[at[end]][tracks[t].obs[at[end]]] &&
-             in_plane_distance(*obj(t, at[end]), *obj(t, g0)) <= 0.5 * opt.scene.move_distance) {
+             in_plane_distance(*obj(t, at[end]), *obj(t, g0)) <= 0.5 * scene.move_distance) {
         if (obj(t, at[end])->points > obj(t, best)->points) best = at[end];
         ++end;
       }
@@ -451,7 +526,7 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
       if (!o || !rests_at(t, f)) { ok = false; break; }
       if (f > 0) {
         const Object* p = piece_at(t, f - 1);
-        if (!p || in_plane_distance(*o, *p) > opt.scene.still_distance) { ok = false; break; }
+        if (!p || in_plane_distance(*o, *p) > scene.still_distance) { ok = false; break; }
       }
     }
     quiet[f] = ok;
@@ -474,14 +549,14 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
     if (!quiet[f]) { ++f; continue; }
     int g = f;
     while (g + 1 < F && quiet[g + 1]) ++g;
-    if (g - f + 1 >= opt.scene.stable_frames) runs.push_back({f, g});
+    if (g - f + 1 >= scene.stable_frames) runs.push_back({f, g});
     f = g + 1;
   }
   // Runs with the same configuration are one state (the hand came and went, nothing moved).
   std::vector<Run> state_runs;
   auto same_configuration = [&](int f, int g) {
     for (int t : piece_tracks)
-      if (in_plane_distance(*piece_at(t, f), *piece_at(t, g)) > opt.scene.move_distance) return false;
+      if (in_plane_distance(*piece_at(t, f), *piece_at(t, g)) > scene.move_distance) return false;
     return true;
   };
   int last_quiet = -1;  // middle of the latest still run: every piece is seen there
@@ -493,6 +568,17 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
       state_runs.push_back(r);
     }
     last_quiet = middle;
+  }
+  if (piece_tracks.empty() && scene.min_piece_points > 0 && scale.focal > 0 &&
+      scale.points_of(scene.min_piece_width) < scene.min_piece_points) {
+    char line[400];
+    std::snprintf(line, sizeof line,
+                  "%s: refused: no piece seen, and a piece %.0f mm wide (--min-piece-width) would show only %.0f "
+                  "points at the table, %.2f m away (a pixel is %.1f mm there; focal length %.0f px), fewer than "
+                  "the %d a piece is measured from",
+                  dir.c_str(), 1000 * scene.min_piece_width, scale.points_of(scene.min_piece_width),
+                  scale.table_depth, 1000 * scale.pixel(scale.table_depth), scale.focal, scene.min_piece_points);
+    throw Refused(line);
   }
   if (piece_tracks.empty() || state_runs.empty()) {
     x.seconds_segment = std::chrono::duration<double>(t1 - t0).count();
@@ -509,11 +595,39 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
     rep.push_back(best);
   }
 
+  // Too small for the camera: a piece seen in fewer than --min-piece-points points (its
+  // fullest view in each state, median over the states) is refused, not guessed at.
+  if (scene.min_piece_points > 0) {
+    int least = std::numeric_limits<int>::max(), least_track = -1;
+    for (int t : piece_tracks) {
+      std::vector<double> pts;
+      for (int f : rep) pts.push_back(piece_at(t, f)->points);
+      const int m = static_cast<int>(median(pts));
+      if (m < least) least = m, least_track = t;
+    }
+    if (least < scene.min_piece_points) {
+      char line[400];
+      std::snprintf(line, sizeof line,
+                    "%s: refused: a %s piece (track %d) is seen in only %d points (median over %zu states), fewer "
+                    "than the %d its footprint, height and colour are measured from",
+                    dir.c_str(), colour_names()[tracks[least_track].colour_class].c_str(), least_track, least,
+                    rep.size(), scene.min_piece_points);
+      std::string why = line;
+      if (scale.focal > 0) {
+        std::snprintf(line, sizeof line, ": a pixel is %.1f mm wide at the table, %.2f m away (focal length %.0f px)",
+                      1000 * scale.pixel(scale.table_depth), scale.table_depth, scale.focal);
+        why += line;
+      }
+      throw Refused(why + "; bring the camera closer, use a longer focal length or a higher resolution, or "
+                          "accept it with --min-piece-points " + std::to_string(least));
+    }
+  }
+
   // 6. Board from the footprints of the pieces in every state.
   std::vector<Vec3> feet;
   for (int f : rep)
     for (int t : piece_tracks) feet.push_back(piece_at(t, f)->foot);
-  BoardParams board_params = opt.board;
+  BoardParams board_params = board_given;
   if (board_params.min_place_gap <= 0) {
     // Places are at least 3/4 of the narrowest piece apart (pieces cannot overlap).
     double narrowest = std::numeric_limits<double>::infinity();
@@ -561,22 +675,22 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
   // Measurements closer than the attribute resolution are one value (15 mm disks measured
   // 14-16 mm must not be "taller" than one another): sorted values split where a gap
   // exceeds it, each run takes its median.
-  auto same_within = [&](auto member) {
+  auto same_within = [&](auto member, int resolution) {
     std::vector<size_t> order(x.pieces.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::sort(order.begin(), order.end(), [&](size_t p, size_t q) { return x.pieces[p].*member < x.pieces[q].*member; });
     for (size_t i = 0; i < order.size();) {
       size_t j = i + 1;
       while (j < order.size() &&
-             x.pieces[order[j]].*member - x.pieces[order[j - 1]].*member <= opt.scene.attribute_resolution_mm)
+             x.pieces[order[j]].*member - x.pieces[order[j - 1]].*member <= resolution)
         ++j;
       const int value = x.pieces[order[i + (j - i) / 2]].*member;
       for (size_t k = i; k < j; ++k) x.pieces[order[k]].*member = value;
       i = j;
     }
   };
-  same_within(&PieceInfo::size_mm);
-  same_within(&PieceInfo::height_mm);
+  same_within(&PieceInfo::size_mm, scene.attribute_resolution_mm);
+  same_within(&PieceInfo::height_mm, height_resolution_mm);
 
   // 8. States: graph, positions, places, stacks.
   for (size_t s = 0; s < state_runs.size(); ++s) {
@@ -604,7 +718,7 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
     all.insert(all.end(), r.surfaces.begin(), r.surfaces.end());
     names.resize(all.size());
     keys.resize(all.size());
-    st.graph = scene_graph(all, names, keys, opt.scene);
+    st.graph = scene_graph(all, names, keys, scene);
     std::map<std::pair<int, int>, std::vector<std::pair<double, std::string>>> stacks;
     for (const auto& p : x.pieces) {
       const Object* o = piece_at(p.track, f);
@@ -660,12 +774,23 @@ std::string inspect_frame(const std::string& path, const SegmentParams& segment,
                           size_t index) {
   const FrameRead fr = read_one_frame(path, source, index);
   if (!fr.frame) throw std::runtime_error(fr.error);
-  const Segmentation seg = segment_frame(*fr.frame, segment);
+  // The thresholds extract would use, at this frame's scale (its camera fitted to its points).
+  std::string scale_line;
+  SegmentParams params = segment;
+  try {
+    const CameraScale scale = measure_scale(*fr.frame, segment, std::nullopt, 0);
+    params = scaled(segment, scale, scene.min_piece_width);
+    if (scale.focal > 0) scale_line = scale.text() + "\n";
+  } catch (const UnusableFrame&) {
+    // segment_frame below says why
+  }
+  const Segmentation seg = segment_frame(*fr.frame, params);
   std::string out;
   char line[512];
   std::snprintf(line, sizeof line, "%s: %ux%u, %zu valid points\n", fr.frame->name.c_str(),
                 fr.frame->width, fr.frame->height, seg.valid_points);
   out += line;
+  out += scale_line;
   std::snprintf(line, sizeof line, "plane: n = (%.4f, %.4f, %.4f), d = %.4f m, %zu sampled inliers\n",
                 seg.plane.normal.x, seg.plane.normal.y, seg.plane.normal.z, seg.plane.d, seg.plane_inliers);
   out += line;

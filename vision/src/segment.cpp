@@ -4,12 +4,14 @@
 // kd-tree), merging of same-colour fragments split by occlusion, hand removal, attributes.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <tuple>
 #include <unordered_map>
 #include <stdexcept>
 
+#include "onlooker/vision/scale.hpp"
 #include "onlooker/vision/segment.hpp"
 
 namespace onlooker::vision {
@@ -132,6 +134,50 @@ double min_distance(const Frame& f, const std::vector<int>& a, const std::vector
     for (size_t j = 0; j < b.size(); j += sb)
       best = std::min(best, dist2(&f.xyz[3 * a[i]], &f.xyz[3 * b[j]]));
   return std::sqrt(best);
+}
+
+// Cuts off what rises narrow above an object's wide part: the tip of a pole above a disk
+// threaded on it, when pole and disk fall in one colour class (a wooden pole and an orange
+// disk), would make the disk as tall as the pole. The points are sliced by height (each
+// slice as thick as the height noise and a pixel at the object's depth allow, at least 2
+// mm); the object's top is the highest slice at least `fixture_max_width` wide. Only a
+// narrow part at least --min-height tall over a wide part at least as tall is cut: the cap
+// of a sphere narrows over a millimetre or two, a lone pole has no wide part.
+template <class U, class V>
+void cut_narrow_top(std::vector<int>& px, const float* heights, const U& pu, const V& pv, const float* xyz,
+                    const SegmentParams& params) {
+  if (px.size() < 8) return;
+  std::vector<float> zs;
+  zs.reserve(px.size());
+  float h_lo = std::numeric_limits<float>::infinity(), h_hi = -h_lo;
+  for (int i : px) {
+    zs.push_back(xyz[3 * i + 2]);
+    h_lo = std::min(h_lo, heights[i]);
+    h_hi = std::max(h_hi, heights[i]);
+  }
+  std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
+  const double z = zs[zs.size() / 2];
+  const double slice = std::max({0.002, params.focal_px > 0 ? z / params.focal_px : 0.0, 2 * params.noise_k * z * z});
+  const int bins = static_cast<int>((h_hi - h_lo) / slice) + 1;
+  if (bins < 3) return;
+  std::vector<std::array<double, 4>> box(bins, {1e9, -1e9, 1e9, -1e9});
+  std::vector<int> count(bins, 0);
+  auto bin_of = [&](int i) { return std::min(bins - 1, static_cast<int>((heights[i] - h_lo) / slice)); };
+  for (int i : px) {
+    const int b = bin_of(i);
+    const float* p = &xyz[3 * i];
+    const double u = pu(p), v = pv(p);
+    auto& bx = box[b];
+    bx = {std::min(bx[0], u), std::max(bx[1], u), std::min(bx[2], v), std::max(bx[3], v)};
+    ++count[b];
+  }
+  int top = -1;  // the highest wide slice
+  for (int b = bins - 1; b >= 0 && top < 0; --b)
+    if (count[b] >= 3 && std::max(box[b][1] - box[b][0], box[b][3] - box[b][2]) >= params.fixture_max_width) top = b;
+  if (top < 0) return;
+  const double wide_height = (top + 1) * slice, narrow_height = (bins - 1 - top) * slice;
+  if (narrow_height < params.min_height || wide_height < params.min_height) return;
+  px.erase(std::remove_if(px.begin(), px.end(), [&](int i) { return bin_of(i) > top; }), px.end());
 }
 
 }  // namespace
@@ -268,11 +314,15 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
   if (heights_scratch.size() < n) heights_scratch.resize(n);
   float* heights = heights_scratch.data();
   std::vector<int> above;
+  // With a noise model a point is above the table from 3 sigma of its depth (0.13% of the
+  // table's points, one-sided), never below --min-height.
+  const double noise3 = 3 * params.noise_k;
   for (size_t i = 0; i < n; ++i) {
     if (!mask[i]) continue;
     const float* p = &xyz[3 * i];
     const double h = plane->height(p[0], p[1], p[2]);
     if (h < params.min_height || h > params.max_height) continue;
+    if (noise3 > 0 && h < noise3 * p[2] * p[2]) continue;
     const auto hsv = rgb_to_hsv(frame.rgb[3 * i], frame.rgb[3 * i + 1], frame.rgb[3 * i + 2]);
     cls[i] = static_cast<int8_t>(colour_class(hsv[0], hsv[1], hsv[2], params));
     heights[i] = static_cast<float>(h);
@@ -282,7 +332,18 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
   // 5. Connected components per colour: grid neighbours (and neighbours two pixels away,
   // which bridges single missing returns) closer than the cluster tolerance in 3-D, of one
   // colour and one layer (see 5b).
-  const float tol2 = static_cast<float>(params.cluster_tolerance * params.cluster_tolerance);
+  // The largest gap between neighbours of one object. With a camera scale it grows with
+  // depth: 2.5 pixel widths (one grid step on a surface turned up to 66 degrees from the
+  // view, two steps up to 37 degrees) plus 4 sigma of the depth noise (the difference of two
+  // noisy depths, 2.8 sigma, with margin); never below --cluster-tolerance.
+  const float tol_min = static_cast<float>(params.cluster_tolerance);
+  const float tol_pixel = params.focal_px > 0 ? static_cast<float>(2.5 / params.focal_px) : 0.f;
+  const float tol_noise = static_cast<float>(4 * params.noise_k);
+  auto tol_at = [&](float z) { return std::max(tol_min, tol_pixel * z + tol_noise * z * z); };
+  auto tol2_at = [&](const float* p, const float* q) {
+    const float t = tol_at(std::max(p[2], q[2]));
+    return t * t;
+  };
   const int W = static_cast<int>(frame.width), H = static_cast<int>(frame.height);
   std::vector<uint8_t> layer(n, 0);
   int* comp_index = comp_index_scratch.data();  // component of every pixel of `above`
@@ -311,7 +372,7 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
         }
         const int j = i + steps[k];
         if (cls[j] != ci || layer[j] != li) continue;
-        if (dist2(&xyz[3 * i], &xyz[3 * j]) < tol2) {
+        if (dist2(&xyz[3 * i], &xyz[3 * j]) < tol2_at(&xyz[3 * i], &xyz[3 * j])) {
           if (ri < 0) ri = find(i);
           const int rj = find(j);
           if (ri != rj) {
@@ -338,8 +399,9 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
 
   // 6. Merge fragments of one colour (and layer) that occlusion split in the image but
   // touch in 3-D.
-  const int min_fragment = std::max(5, params.min_points / 4);
-  const float tol = static_cast<float>(params.cluster_tolerance);
+  // 0: not derived from a camera scale (segment_frame called alone): today's fixed 40.
+  const int min_points = params.min_points > 0 ? params.min_points : 40;
+  const int min_fragment = std::max(5, min_points / 4);
   std::vector<int> big;
   std::vector<std::array<float, 6>> box;
   UnionFind merge(0);
@@ -367,12 +429,13 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
         const int a = big[x], b = big[y];
         if (comps[a].cls != comps[b].cls) continue;
         if (layer[comps[a].pixels.front()] != layer[comps[b].pixels.front()]) continue;
+        // The tolerance at the nearer fragment's far side.
+        const float tol = tol_at(std::min(box[a][5], box[b][5]));
         bool overlap = true;
         for (int d = 0; d < 3; ++d)
           if (box[a][d] > box[b][3 + d] + tol || box[b][d] > box[a][3 + d] + tol) overlap = false;
         if (!overlap) continue;
-        if (min_distance(frame, comps[a].pixels, comps[b].pixels) < 1.5 * params.cluster_tolerance)
-          merge.unite(a, b);
+        if (min_distance(frame, comps[a].pixels, comps[b].pixels) < 1.5 * tol) merge.unite(a, b);
       }
   };
   merge_fragments();
@@ -396,7 +459,7 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
           vs.push_back(static_cast<float>(pv(&xyz[3 * comps[k].pixels[q]])));
         }
       }
-      if (static_cast<int>(count) < params.min_points * 4) continue;
+      if (static_cast<int>(count) < min_points * 4) continue;
       const auto [u_lo, u_hi] = percentiles(us, 0.02, 0.98);
       const auto [v_lo, v_hi] = percentiles(vs, 0.02, 0.98);
       const double extent = std::max(u_hi - u_lo, v_hi - v_lo);
@@ -450,7 +513,7 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
       const int j = rr * W + cc;
       if (cls[j] < 0 || cls[j] == cls[i]) continue;
       const int rb = root_of[comp_index[j]];
-      if (rb < 0 || rb == ra || dist2(&xyz[3 * i], &xyz[3 * j]) >= tol2) continue;
+      if (rb < 0 || rb == ra || dist2(&xyz[3 * i], &xyz[3 * j]) >= tol2_at(&xyz[3 * i], &xyz[3 * j])) continue;
       ++border[(uint64_t(std::min(ra, rb)) << 32) | uint64_t(std::max(ra, rb))];
     }
   }
@@ -476,8 +539,13 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
       const auto hsv = rgb_to_hsv(rgb_sum[g][0] / n, rgb_sum[g][1] / n, rgb_sum[g][2] / n);
       return hsv[0] >= 5 && hsv[0] <= 45 && hsv[1] >= 0.15 && hsv[1] <= 0.6 && hsv[2] >= 0.35;
     };
-    // hand_min_points is meant at 640x480: a smaller image sees the same arm in fewer points.
-    const double pixel_scale = (640.0 * 480.0) / std::max<double>(1, static_cast<double>(W) * H);
+    // hand_min_points is meant for a 640x480 Kinect (525 px) a metre away: another camera
+    // sees the same arm in (focal / depth)^2 / 525^2 as many points; without a camera
+    // scale, in proportion to the image's pixels.
+    const double pixel_scale =
+        params.focal_px > 0 && params.table_depth > 0
+            ? (525.0 * 525.0) / ((params.focal_px / params.table_depth) * (params.focal_px / params.table_depth))
+            : (640.0 * 480.0) / std::max<double>(1, static_cast<double>(W) * H);
     const int m = params.border_margin;
     for (int k : big) {
       const int g = root_of[k];
@@ -549,7 +617,8 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
     if (groups[root].empty()) continue;
     std::vector<int> px;
     for (int k : groups[root]) px.insert(px.end(), comps[k].pixels.begin(), comps[k].pixels.end());
-    if (static_cast<int>(px.size()) < params.min_points) continue;
+    if (static_cast<int>(px.size()) < min_points) continue;
+    if (params.fixture_max_width > 0) cut_narrow_top(px, heights, pu, pv, xyz, params);
     std::sort(px.begin(), px.end());
     Object o;
     int largest = groups[root].front();
@@ -642,6 +711,131 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
                              " objects on the table, more than --max-objects " +
                              std::to_string(params.max_objects));
   return out;
+}
+
+std::optional<Intrinsics> fit_intrinsics(const Frame& frame) {
+  // Two independent line fits, u on x/z and v on y/z, over every 2nd pixel of every 2nd
+  // row (a quarter of the points is plenty for four numbers).
+  double su = 0, sa = 0, saa = 0, sau = 0, sv = 0, sb = 0, sbb = 0, sbv = 0;
+  double m = 0;
+  for (uint32_t r = 0; r < frame.height; r += 2)
+    for (uint32_t c = 0; c < frame.width; c += 2) {
+      const float* p = &frame.xyz[3 * (static_cast<size_t>(r) * frame.width + c)];
+      if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !(p[2] > 0)) continue;
+      const double a = p[0] / p[2], b = p[1] / p[2];
+      su += c, sa += a, saa += a * a, sau += a * c;
+      sv += r, sb += b, sbb += b * b, sbv += b * r;
+      ++m;
+    }
+  if (m < 100) return std::nullopt;
+  const double da = m * saa - sa * sa, db = m * sbb - sb * sb;
+  if (!(da > 0) || !(db > 0)) return std::nullopt;
+  Intrinsics k;
+  k.width = frame.width;
+  k.height = frame.height;
+  k.fx = (m * sau - sa * su) / da;
+  k.cx = (su - k.fx * sa) / m;
+  k.fy = (m * sbv - sb * sv) / db;
+  k.cy = (sv - k.fy * sb) / m;
+  k.origin = "fitted to the points of " + frame.name;
+  if (!(k.fx > 1) || !(k.fy > 1)) return std::nullopt;
+  return k;
+}
+
+std::string CameraScale::text() const {
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "camera scale: focal length %.0f px (%s); table at %.2f m (view %.0f degrees off its normal): "
+                "a pixel is %.1f mm there; depth noise sigma(z) = %.2e z^2 (%s): %.1f mm at the table",
+                focal, focal_origin.c_str(), table_depth, std::acos(std::min(1.0, incidence)) * 180 / M_PI,
+                1000 * pixel(table_depth), noise_k, noise_origin.c_str(), 1000 * sigma(table_depth));
+  return line;
+}
+
+CameraScale measure_scale(const Frame& frame, const SegmentParams& params, const std::optional<Intrinsics>& camera,
+                          double depth_noise) {
+  CameraScale s;
+  const std::optional<Intrinsics> k = camera ? camera : fit_intrinsics(frame);
+  if (k) {
+    s.focal = 0.5 * (k->fx + k->fy);
+    s.focal_origin = camera ? "the recording's camera, " + k->origin : k->origin;
+  }
+  std::vector<uint8_t> mask;
+  pass_through(frame, params, mask);
+  const Plane plane = table_plane(frame, mask, params, nullptr);
+  // Heights and depths of the sampled points near the plane.
+  struct Sample { float h, z; };
+  std::vector<Sample> near;
+  const int stride = std::max(1, params.plane_stride);
+  const double reach = std::max(params.plane_distance, 0.1);  // the widest window considered
+  double cx = 0, cy = 0, cz = 0;
+  for (uint32_t r = 0; r < frame.height; r += stride)
+    for (uint32_t c = 0; c < frame.width; c += stride) {
+      const size_t i = static_cast<size_t>(r) * frame.width + c;
+      if (!mask[i]) continue;
+      const float* p = &frame.xyz[3 * i];
+      const double h = plane.height(p[0], p[1], p[2]);
+      if (std::abs(h) < reach) near.push_back({static_cast<float>(h), p[2]});
+      if (std::abs(h) < params.plane_distance) cx += p[0], cy += p[1], cz += p[2];
+    }
+  // k from the residuals: 1.4826 x median(|h| / z^2) (the median absolute deviation of a
+  // normal distribution), over the points within the window; the window starts at the
+  // RANSAC inlier distance and widens to 4 sigma at the far end of the table until it holds.
+  double window = params.plane_distance, noise = 0, far = 0;
+  std::vector<float> ratios, depths;
+  for (int round = 0; round < 8; ++round) {
+    ratios.clear();
+    depths.clear();
+    for (const auto& q : near)
+      if (std::abs(q.h) < window) ratios.push_back(std::abs(q.h) / (q.z * q.z)), depths.push_back(q.z);
+    if (ratios.size() < 20) break;
+    std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
+    noise = 1.4826 * ratios[ratios.size() / 2];
+    std::nth_element(depths.begin(), depths.begin() + depths.size() * 9 / 10, depths.end());
+    far = depths[depths.size() * 9 / 10];
+    const double wider = 4 * noise * far * far;
+    if (wider <= window || window >= reach) break;
+    window = std::min(reach, wider);
+  }
+  if (!depths.empty()) {
+    std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
+    s.table_depth = depths[depths.size() / 2];
+  }
+  const double len = std::sqrt(cx * cx + cy * cy + cz * cz);
+  if (len > 0) s.incidence = std::abs(plane.normal.x * cx + plane.normal.y * cy + plane.normal.z * cz) / len;
+  if (depth_noise > 0) {
+    s.noise_k = depth_noise;
+    s.noise_origin = "--depth-noise";
+  } else {
+    s.noise_k = noise;
+    s.noise_origin = "from the table's plane-fit residuals in " + frame.name;
+  }
+  return s;
+}
+
+SegmentParams scaled(const SegmentParams& params, const CameraScale& scale, double min_piece_width) {
+  SegmentParams p = params;
+  p.fixture_max_width = min_piece_width;
+  if (!(scale.focal > 0) || !(scale.table_depth > 0)) return p;
+  p.focal_px = scale.focal;
+  p.table_depth = scale.table_depth;
+  p.noise_k = scale.noise_k;
+  // RANSAC's inliers: within 3 sigma of the plane at 1.2 x the table's median depth (about
+  // its far end), never less than --plane-distance.
+  const double far = 1.2 * scale.table_depth;
+  p.plane_distance = std::max(params.plane_distance, 3 * scale.sigma(far));
+  // Clusters: the fixed 40 points were set, and the truth suite passes with them, for a
+  // 320x240 camera (262.5 px) a metre from the table, where they cover 5.8 cm^2. A camera
+  // that resolves less sees that area in fewer points, and the threshold follows it down to
+  // kMinPiecePoints, so that a piece too small for the camera is still found and then refused
+  // (extract), not silently lost. One that resolves more keeps 40 (tested at 640x480: smaller
+  // fragments of a piece the fingers split are merged back, see the tracker).
+  if (params.min_points <= 0) {
+    const double area = 40 * (1.0 / 262.5) * (1.0 / 262.5);  // m^2 at 1 m
+    const double pixel = scale.pixel(scale.table_depth);
+    p.min_points = std::clamp(static_cast<int>(std::lround(area / (pixel * pixel))), kMinPiecePoints, 40);
+  }
+  return p;
 }
 
 }  // namespace onlooker::vision

@@ -5,12 +5,14 @@
 #pragma once
 
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "onlooker/logic/clause_set.hpp"
 #include "onlooker/vision/board.hpp"
 #include "onlooker/vision/frame_source.hpp"
+#include "onlooker/vision/scale.hpp"
 #include "onlooker/vision/segment.hpp"
 #include "onlooker/vision/track.hpp"
 
@@ -22,10 +24,20 @@ struct SceneParams {
   double still_distance = 0.006;   // in-plane motion per frame below which a piece is still
   double move_distance = 0.03;     // in-plane displacement that counts as a move
   // A state is this many quiet frames in a row (every piece resting and still since the frame
-  // before). Two is the fewest that outvotes a one-frame glitch; any more loses the states of
-  // fast play (at 15 fps and 6x pace a rest lasts 2-4 frames). A spurious short run mid-move
-  // does no harm: it shows the state before or after the move and merges with it.
-  int stable_frames = 2;
+  // before); 0: from the frame rate and the hand (see stable_time). Two is the fewest that
+  // outvotes a one-frame glitch. A spurious short run mid-move does no harm: it shows the
+  // state before or after the move and merges with it.
+  int stable_frames = 0;
+  // With a hand in view, a state lasts at least this long (seconds, at --fps): two frames of
+  // a Kinect at 30 fps. Fast play rests no longer (at 16 fps and 7x pace a rest between two
+  // moves lasts 2 frames: the vision matrix lost states with 0.1 s, 3 frames at an assumed
+  // 30 fps); a camera of 60 fps needs 4 frames for it. Pieces that move by themselves (no
+  // hand seen in the recording): the two frames that outvote a one-frame glitch.
+  double stable_time = 1.0 / 15;
+  // A piece seen in fewer points than this (median over the states) is too small for the
+  // camera: extract refuses the recording ("refused: ..."), rather than give a wrong answer
+  // (0: never refuse).
+  int min_piece_points = 20;
   int min_track_frames = 5;        // tracks seen in fewer frames are noise
   double min_visible_share = 0.5;  // a piece is seen in at least this share of the frames
   double min_piece_height = 0.008;  // a piece is at least this tall (holes and marks are not)
@@ -35,12 +47,27 @@ struct SceneParams {
   int attribute_resolution_mm = 2;  // sizes/heights this close are one value (measurement noise)
 };
 
+/// How the thresholds follow the camera (scale.hpp). With world_scale (the default), the
+/// recording's first usable frame gives the focal length (the source's camera, --focal, or
+/// fitted to the points), the table's distance and the depth noise, and every threshold in
+/// points, millimetres or frames that the user did not give follows them, never below its
+/// default; without it, every threshold is as given (the fixed values of a 640x480 Kinect-like
+/// camera a metre away).
+struct ScaleOptions {
+  bool world_scale = true;         // --no-world-scale: off
+  double focal = 0;                // --focal: pixels (0: the source's camera, else fitted)
+  double depth_noise = 0;          // --depth-noise: k of sigma(z) = k z^2 (0: estimated)
+  double fps = 30;                 // --fps: frames per second of a recording without time
+                                   // stamps (a PCD folder; OpenNI's Kinect runs at 30)
+};
+
 struct ExtractOptions {
   SourceOptions source;            // --format, --camera, --max-time-difference
   SegmentParams segment;
   TrackParams track;
   SceneParams scene;
   BoardParams board;
+  ScaleOptions scale;
   int first_frame = 0;             // --frames A:B (B exclusive; -1 = to the end)
   int last_frame = -1;
   int threads = 2;
@@ -101,14 +128,23 @@ struct Extraction {
   std::vector<GameState> states;
   std::vector<Move> moves;
   Board board;
-  std::vector<std::string> notes;           // one line per established track (--verbose)
+  CameraScale scale;                        // what the camera resolves (focal 0: not measured)
+  int stable_frames = 0;                    // the quiet frames a state needed
+  std::vector<std::string> notes;           // the scale and one line per established track (--verbose)
   double seconds_segment = 0, seconds_total = 0;
   logic::ClauseSet clauses;
 };
 
+/// A recording the camera cannot resolve (a piece seen in fewer than
+/// SceneParams::min_piece_points points): its message starts with the folder and "refused:".
+struct Refused : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// Runs the whole pipeline over the recording `dir` (opened as options.source says). Throws
 /// std::runtime_error with a message naming the folder or frame on bad input (no frames,
-/// frames of different sizes, unorganized, no plane).
+/// frames of different sizes, unorganized, no plane), Refused when a piece is too small
+/// for the camera.
 Extraction extract(const std::string& dir, const ExtractOptions& options);
 /// The same over an opened source.
 Extraction extract(const FrameSource& source, const ExtractOptions& options);

@@ -30,17 +30,33 @@ struct SegmentParams {
   double min_saturation = 0.25;    // below: achromatic (white/grey/black)
   double min_value = 0.15;         // below: black, whatever the hue
   double cluster_tolerance = 0.012;  // max 3-D gap between neighbouring points of a cluster
-  int min_points = 40;             // smaller clusters are noise
+                                   // (at least: with a camera scale, see below, it grows with
+                                   // the pixel's width and the depth noise)
+  int min_points = 0;              // smaller clusters are noise; 0: from the camera scale
+                                   // (scale.hpp: the points of 5.8 cm^2 at the table, 20-40),
+                                   // 40 without one
   int max_objects = 64;            // more objects than this is an error, not a game
   int border_margin = 3;           // clusters within this many pixels of the image border...
-  int hand_min_points = 300;       // ...and at least this many points (at 640x480; scaled by
-                                   // the pixel count) or ...
+  int hand_min_points = 300;       // ...and at least this many points (counted for a 525 px
+                                   // camera at 1 m: 11 cm^2; scaled by (focal / depth)^2, or
+                                   // by the pixel count without a camera scale) or ...
   double hand_min_extent = 0.15;   // ...at least this long (box diagonal, metres) are the hand or arm
   bool remove_hand = true;
   double mixed_colour_border = 0.3;  // clusters of two colours whose shared border is this
                                    // share of the smaller one's pixels are one textured object (0: off)
   double surface_min_extent = 0.12;  // a cluster wider than this and ...
   double surface_max_height = 0.05;  // ...lower than this is part of the board (or its base)
+  /// A part of an object narrower than this that rises above its wide part is a fixture it
+  /// touches (the tip of a pole above a disk threaded on it, of the disk's colour class) and
+  /// is cut off, so the piece's height is its own (extract sets it to --min-piece-width; 0: off).
+  double fixture_max_width = 0;
+  /// The camera scale (scale.hpp; 0 = unknown: the fixed thresholds above as given). With
+  /// them the inlier heights and gaps follow each point's depth z: a point is above the table
+  /// from max(min_height, 3 sigma(z)); grid neighbours join within max(cluster_tolerance,
+  /// 2.5 z / focal + 4 sigma(z)); the hand's point count is counted for a 525 px camera at 1 m.
+  double focal_px = 0;             // pixels
+  double table_depth = 0;          // metres
+  double noise_k = 0;              // sigma(z) = noise_k z^2, metres
 };
 
 /// The supporting plane n·p + d = 0, n unit length and oriented towards the camera.

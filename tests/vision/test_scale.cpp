@@ -1,0 +1,115 @@
+// The camera scale (scale.hpp): intrinsics fitted to an organized frame's points, the
+// table's distance and the depth noise measured on it, the thresholds that follow, and a
+// pole's tip cut off the disk threaded on it.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+#include "onlooker/vision/scale.hpp"
+#include "onlooker/vision/segment.hpp"
+#include "synthetic_scene.hpp"
+
+using namespace onlooker::vision;
+
+namespace {
+
+// Adds Gaussian depth noise sigma(z) = k z^2 along each point's ray (seeded).
+void add_depth_noise(Frame& f, double k, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  for (size_t i = 0; i < f.size(); ++i) {
+    float* p = &f.xyz[3 * i];
+    if (!std::isfinite(p[2])) continue;
+    const double z = p[2], scale = (z + gauss(rng) * k * z * z) / z;
+    for (int a = 0; a < 3; ++a) p[a] = static_cast<float>(p[a] * scale);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("intrinsics fitted to an organized frame's points are the camera's") {
+  synthetic::Camera cam;
+  cam.f = 400;
+  const Frame f = synthetic::render(synthetic::Scene{}, cam, "table.pcd");
+  const auto k = fit_intrinsics(f);
+  REQUIRE(k);
+  // The test's ray caster puts pixel c's ray through c - width/2.
+  CHECK(k->fx == doctest::Approx(400).epsilon(1e-3));
+  CHECK(k->fy == doctest::Approx(400).epsilon(1e-3));
+  CHECK(k->cx == doctest::Approx(160).epsilon(1e-3));
+  CHECK(k->cy == doctest::Approx(120).epsilon(1e-3));
+  Frame empty = f;
+  std::fill(empty.xyz.begin(), empty.xyz.end(), std::nanf(""));
+  CHECK_FALSE(fit_intrinsics(empty));
+}
+
+TEST_CASE("the scale: table distance, incidence and the depth noise from the plane's residuals") {
+  const synthetic::Camera cam;  // eye 0.85 m from the target, looking 50 degrees down
+  Frame f = synthetic::render(synthetic::Scene{}, cam, "table.pcd");
+  const double k = 3 * kKinectDepthNoise;
+  add_depth_noise(f, k, 7);
+  SegmentParams p;
+  const CameraScale s = measure_scale(f, p, std::nullopt, 0);
+  CHECK(s.focal == doctest::Approx(262).epsilon(0.01));
+  const double distance = std::sqrt(0.6 * 0.6 + 0.65 * 0.65);
+  CHECK(s.table_depth == doctest::Approx(distance).epsilon(0.1));
+  // The view meets the table about 50 degrees off the horizontal: |cos| to the normal ~ sin 50.
+  CHECK(s.incidence == doctest::Approx(std::sin(50 * M_PI / 180)).epsilon(0.1));
+  // Noise along the ray shows as height noise times the incidence; the estimate is of the
+  // height noise: k times the cosine (which varies over the table), within a quarter.
+  CHECK(s.noise_k == doctest::Approx(k * s.incidence).epsilon(0.25));
+  // Given, it is taken as it is.
+  CHECK(measure_scale(f, p, std::nullopt, 2e-3).noise_k == 2e-3);
+
+  // Thresholds: never below the defaults, growing with the noise and the pixel.
+  const SegmentParams q = scaled(p, s, 0.015);
+  CHECK(q.focal_px == s.focal);
+  CHECK(q.noise_k == s.noise_k);
+  CHECK(q.plane_distance >= p.plane_distance);
+  CHECK(q.min_points >= kMinPiecePoints);
+  CHECK(q.min_points <= 40);
+  CHECK(q.fixture_max_width == 0.015);
+  // 40 points at 262.5 px a metre away: a camera 1.5 times as far sees the area in 1 / 2.25 as
+  // many, down to the refusal bound.
+  CameraScale far = s;
+  far.focal = 262.5, far.table_depth = 1.0;
+  CHECK(scaled(p, far, 0.015).min_points == 40);
+  far.table_depth = 1.5;
+  CHECK(scaled(p, far, 0.015).min_points == kMinPiecePoints);  // 40 / 2.25 = 17.8: the bound
+  far.focal = 1000;
+  CHECK(scaled(p, far, 0.015).min_points == 40);
+  // --min-points given: as given.
+  SegmentParams given = p;
+  given.min_points = 77;
+  CHECK(scaled(given, s, 0.015).min_points == 77);
+}
+
+TEST_CASE("a pole's tip above a disk of its colour class is cut off the disk") {
+  synthetic::Scene scene;
+  const synthetic::Rgb orange{240, 125, 20}, wood{200, 120, 40};  // one colour class (orange)
+  scene.cylinders.push_back({0.0, 0.05, 0.03, 0.0, 0.015, orange});   // a disk, 15 mm tall
+  scene.cylinders.push_back({0.0, 0.05, 0.005, 0.0, 0.075, wood});    // a pole through it, 75 mm
+  synthetic::Camera cam;
+  cam.width = 640, cam.height = 480, cam.f = 525;
+  const Frame f = synthetic::render(scene, cam, "pole.pcd");
+  SegmentParams p;
+  auto tallest = [](const Segmentation& seg) {
+    double top = 0;
+    for (const auto& o : seg.objects) top = std::max(top, o.top);
+    return top;
+  };
+  // As one object the disk is as tall as the pole; with the fixture width the tip is cut.
+  CHECK(tallest(segment_frame(f, p)) > 0.06);
+  p.fixture_max_width = 0.015;
+  const Segmentation cut = segment_frame(f, p);
+  REQUIRE(cut.objects.size() == 1);
+  CHECK(cut.objects[0].top == doctest::Approx(0.015).epsilon(0.2));
+  CHECK(cut.objects[0].extent == doctest::Approx(0.06).epsilon(0.15));
+  // A lone pole has no wide part: it stays whole (a fixture, by its width, in extract).
+  synthetic::Scene pole_only;
+  pole_only.cylinders.push_back({0.0, 0.05, 0.005, 0.0, 0.075, wood});
+  const Segmentation lone = segment_frame(synthetic::render(pole_only, cam, "lone.pcd"), p);
+  REQUIRE(lone.objects.size() == 1);
+  CHECK(lone.objects[0].top > 0.06);
+}
