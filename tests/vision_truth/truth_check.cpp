@@ -1,6 +1,11 @@
 // vision_truth_check TRUTH.json STATES.json: compares what `vision extract` found
 // (states.json) with what `games render` recorded (truth.json) — the pieces, the places,
-// every game state and every move — and exits 0 only when they are equal.
+// every game state and every move, and each piece's colour and its size and height order
+// among the pieces — and exits 0 only when they are equal.
+//
+// vision_truth_check --visibility TRUTH.json prints the pixels of the least visible piece
+// (per piece the median over the frames of game states, then the least of those): the test
+// of a configuration vision refused as too small to see.
 //
 // The two sides name things differently: the recorder labels places l1.. or x1y1.. and
 // numbers them along its own axes; vision numbers its places along the axes it discovered,
@@ -29,6 +34,11 @@ struct Side {
   int dims = 1;
   std::vector<int> xs, ys;             // the place numbers along each axis, sorted
   std::vector<std::string> pieces;
+  struct Attributes {
+    std::string colour, shape;         // shape: truth only (vision does not name shapes)
+    double size_mm = 0, height_mm = 0;
+  };
+  std::map<std::string, Attributes> attributes;
   std::vector<Layout> states;
   struct Move { std::string piece; Cell from, to; };
   std::vector<Move> moves;
@@ -48,7 +58,10 @@ Side read_truth(const onlooker::obs::Truth& t) {
   s.xs.assign(xs.begin(), xs.end());
   if (s.dims == 2) s.ys.assign(ys.begin(), ys.end());
   for (const auto& p : t.pieces)
-    if (p.movable) s.pieces.push_back(p.label);
+    if (p.movable) {
+      s.pieces.push_back(p.label);
+      s.attributes[p.label] = {p.colour, p.shape, static_cast<double>(p.size), 1000 * p.height};
+    }
   for (const auto& st : t.states) {
     Layout l;
     for (size_t i = 0; i < st.places.size(); ++i) {
@@ -69,7 +82,10 @@ Side read_vision(const onlooker::obs::States& j) {
     for (const auto& p : j.board.y_places) s.ys.push_back(static_cast<int>(p.number));
   std::sort(s.xs.begin(), s.xs.end());
   std::sort(s.ys.begin(), s.ys.end());
-  for (const auto& p : j.pieces) s.pieces.push_back(p.name);
+  for (const auto& p : j.pieces) {
+    s.pieces.push_back(p.name);
+    s.attributes[p.name] = {p.colour, "", static_cast<double>(p.size_mm), static_cast<double>(p.height_mm)};
+  }
   for (const auto& st : j.states) {
     Layout l;
     for (const auto& cell : st.representation) {
@@ -201,11 +217,84 @@ Result compare(const Side& vis, const Side& tru, const Symmetry& sym) {
   return r;
 }
 
+// Vision's colour names are the recorder's palette names but for violet (a purple hue).
+std::string colour_name(const std::string& truth_colour) {
+  return truth_colour == "violet" ? "purple" : truth_colour;
+}
+
+// Colours, and the size and height order, of the pieces under the piece mapping. The
+// learner sees sizes and heights only through greatersize/2 and greaterheight/2, so what
+// must agree is their order: for every two pieces, truth larger means vision larger and
+// truth equal means vision equal (vision merges values within its attribute resolution).
+// Sizes are compared between pieces of one shape only: vision's size (the mean of the
+// footprint's sides and the height) and the recorder's (the largest horizontal extent)
+// order a sphere and a box differently. Heights are compared between every two pieces.
+std::vector<std::string> compare_attributes(const Side& vis, const Side& tru,
+                                            const std::map<std::string, std::string>& piece_map) {
+  std::vector<std::string> problems;
+  std::vector<std::pair<const Side::Attributes*, const Side::Attributes*>> pairs;  // (vision, truth)
+  std::vector<std::string> names;
+  for (const auto& [v, t] : piece_map) {
+    const auto iv = vis.attributes.find(v);
+    const auto it = tru.attributes.find(t);
+    if (iv == vis.attributes.end() || it == tru.attributes.end()) continue;
+    pairs.push_back({&iv->second, &it->second});
+    names.push_back(v + "=" + t);
+    if (iv->second.colour != colour_name(it->second.colour))
+      problems.push_back("colour of " + v + "=" + t + ": found " + iv->second.colour + ", truth " + it->second.colour);
+  }
+  auto sign = [](double d) { return d > 0 ? 1 : (d < 0 ? -1 : 0); };
+  auto order_text = [](int s) { return s > 0 ? ">" : (s < 0 ? "<" : "="); };
+  for (size_t i = 0; i < pairs.size(); ++i)
+    for (size_t j = i + 1; j < pairs.size(); ++j) {
+      const auto &a = pairs[i], &b = pairs[j];
+      const int th = sign(a.second->height_mm - b.second->height_mm), vh = sign(a.first->height_mm - b.first->height_mm);
+      if (th != vh && problems.size() < 12)
+        problems.push_back("height " + names[i] + " " + order_text(vh) + " " + names[j] + " (found " +
+                           std::to_string(static_cast<int>(a.first->height_mm)) + " and " +
+                           std::to_string(static_cast<int>(b.first->height_mm)) + " mm), truth " + order_text(th));
+      if (a.second->shape != b.second->shape) continue;
+      const int ts = sign(a.second->size_mm - b.second->size_mm), vs = sign(a.first->size_mm - b.first->size_mm);
+      if (ts != vs && problems.size() < 12)
+        problems.push_back("size " + names[i] + " " + order_text(vs) + " " + names[j] + " (found " +
+                           std::to_string(static_cast<int>(a.first->size_mm)) + " and " +
+                           std::to_string(static_cast<int>(b.first->size_mm)) + " mm), truth " + order_text(ts));
+    }
+  return problems;
+}
+
+// The least visible piece's pixels: per piece the median over the frames of game states.
+int least_visible_pixels(const onlooker::obs::Truth& t) {
+  std::map<std::string, std::vector<uint64_t>> seen;
+  for (const auto& f : t.frames)
+    if (f.state && f.visible_pixels)
+      for (const auto& [label, pixels] : *f.visible_pixels) seen[label].push_back(pixels);
+  int least = -1;
+  for (const auto& p : t.pieces) {
+    auto& v = seen[p.label];
+    if (!p.movable || v.empty()) continue;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    const int median = static_cast<int>(v[v.size() / 2]);
+    least = least < 0 ? median : std::min(least, median);
+  }
+  return least;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "--visibility") {
+    try {
+      std::cout << least_visible_pixels(onlooker::obs::read_truth(argv[2])) << "\n";
+      return 0;
+    } catch (const std::exception& e) {
+      std::cerr << "vision_truth_check: error: " << e.what() << "\n";
+      return 2;
+    }
+  }
   if (argc != 3) {
-    std::cerr << "usage: vision_truth_check TRUTH.json STATES.json\n";
+    std::cerr << "usage: vision_truth_check TRUTH.json STATES.json\n"
+                 "       vision_truth_check --visibility TRUTH.json\n";
     return 2;
   }
   try {
@@ -250,6 +339,10 @@ int main(int argc, char** argv) {
            "moves equal to the truth's: " + std::to_string(best.moves_equal) + " of " +
                std::to_string(tru.moves.size()));
       for (const auto& p : best.problems) report << "        " << p << "\n";
+      const auto attributes = compare_attributes(vis, tru, best.piece_map);
+      need(attributes.empty(), "colours, size and height order equal to the truth's: " +
+                                   std::to_string(attributes.size()) + " differences");
+      for (const auto& p : attributes) report << "        " << p << "\n";
     }
     std::cout << (ok ? "TRUTH OK" : "TRUTH MISMATCH") << "\n" << report.str();
     return ok ? 0 : 1;
