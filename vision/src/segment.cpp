@@ -346,6 +346,10 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
   };
   const int W = static_cast<int>(frame.width), H = static_cast<int>(frame.height);
   std::vector<uint8_t> layer(n, 0);
+  // Of a pixel in layer 1: the level of the surface it stands on (read only there).
+  thread_local std::vector<float> layer_base_scratch;
+  if (layer_base_scratch.size() < n) layer_base_scratch.resize(n);
+  float* layer_base = layer_base_scratch.data();
   int* comp_index = comp_index_scratch.data();  // component of every pixel of `above`
   std::vector<Component> comps;
   auto find_components = [&] {
@@ -480,7 +484,7 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
       if (flat * 2 < count || high == 0) continue;
       for (int k : members[g])
         for (int i : comps[k].pixels)
-          if (heights[i] > level + params.min_height) layer[i] = 1, layered = true;
+          if (heights[i] > level + params.min_height) layer[i] = 1, layered = true, layer_base[i] = level;
     }
     if (layered) {
       find_components();
@@ -655,6 +659,10 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
     o.mean_hsv = rgb_to_hsv(o.mean_rgb[0], o.mean_rgb[1], o.mean_rgb[2]);
     o.colour = colour_names()[colour_class(o.mean_hsv[0], o.mean_hsv[1], o.mean_hsv[2], params)];
     std::tie(o.bottom, o.top) = percentiles(hs, 0.02, 0.98);
+    // Cut off a surface of its colour (6b), it stands on that surface: its lowest
+    // --min-height went with the surface, and its bottom is the surface's level (else a
+    // knight on a square of its colour measures 8 mm short of one on another square).
+    if (layer[px.front()] == 1) o.bottom = std::min<double>(o.bottom, layer_base[px.front()]);
     const auto [u0, u1] = percentiles(us, 0.02, 0.98);
     const auto [v0, v1] = percentiles(vs, 0.02, 0.98);
     o.plane_u = 0.5 * (u0 + u1);
