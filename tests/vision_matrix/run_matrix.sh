@@ -1,16 +1,20 @@
 #!/usr/bin/env bash
-# run_matrix.sh GAMES VISION CHECK CONFIGS WORK SEED COUNT JOBS [MIN_EXACT]
-# Draws COUNT recorder configurations from SEED (vision_matrix_configs), renders, extracts
-# and checks each against its truth (tests/vision_truth/run_truth.sh), JOBS at a time, then
-# prints the exact rate overall and by factor. Exit 1 when fewer than MIN_EXACT (default:
+# run_matrix.sh GAMES VISION CHECK CONFIGS WORK SEED COUNT JOBS [MIN_EXACT [MAX_MPIXELS]]
+# Draws COUNT recorder configurations from SEED (vision_matrix_configs, at most MAX_MPIXELS
+# million recorded pixels each; 0 = no cap), renders, extracts and checks each against its
+# truth (tests/vision_truth/run_truth.sh), JOBS at a time, then prints the exact rate
+# overall and by factor. A configuration is exact (the check passed), refused (vision
+# extract stopped with "refused:" because a piece would be seen in too few points, and the
+# truth agrees: its least visible piece has fewer than 20 pixels) or wrong (anything else,
+# a refusal the truth does not bear out too). Exit 1 when fewer than MIN_EXACT (default:
 # all) configurations are exact; each failure's log stays in WORK/<name>.log. The result
 # does not depend on JOBS: rendering and extraction are deterministic.
 set -u -o pipefail
-games=$1 vision=$2 check=$3 configs=$4 work=$5 seed=$6 count=$7 jobs=$8 min_exact=${9:-$7}
+games=$1 vision=$2 check=$3 configs=$4 work=$5 seed=$6 count=$7 jobs=$8 min_exact=${9:-$7} cap=${10:-0}
 here=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$work" || exit 2
 list=$work/configs.txt
-"$configs" "$seed" "$count" > "$list" || exit 2
+"$configs" "$seed" "$count" "$cap" > "$list" || exit 2
 export games vision check work here
 one() {
   IFS='|' read -r name game gopts ropts <<< "$1"
@@ -18,30 +22,50 @@ one() {
        "$game" "$gopts" "$ropts" > "$work/$name.log" 2>&1; then
     echo "exact|$1"
     rm -rf "$work/$name"
+  elif grep -q '^vision: error: .*refused:' "$work/$name.log"; then
+    # The fewest points vision takes for a piece (vision's --min-piece-points default).
+    least=$("$check" --visibility "$work/$name/rec/truth.json" 2>/dev/null || echo -1)
+    if [ "$least" -ge 0 ] && [ "$least" -lt 20 ]; then
+      echo "refused|$1"
+      rm -rf "$work/$name"
+    else
+      echo "FAIL|$1"
+      echo "refused, but the least visible piece has $least pixels" >> "$work/$name.log"
+    fi
   else
     echo "FAIL|$1"
   fi
+  # A failure keeps its log, truth.json and what vision wrote; its frames only with
+  # VISION_MATRIX_KEEP=1 (hundreds of configurations would fill the disk).
+  [ "${VISION_MATRIX_KEEP:-0}" = 1 ] || rm -rf "$work/$name/rec"/*.pcd "$work/$name/rec/rgb" "$work/$name/rec/depth"
 }
 export -f one
 xargs -d '\n' -P "$jobs" -I{} bash -c 'one "$@"' _ {} < "$list" | sort -t'|' -k2 > "$work/results.txt"
 awk -F'|' '
-  { ok = ($1 == "exact"); n++; e += ok
+  function add(k) { tot[k]++; ex[k] += ok; rf[k] += refused }
+  # Factors with many values are counted in ranges.
+  function range(v, a, b) { return v < a ? "low" : (v <= b ? "mid" : "high") }
+  { ok = ($1 == "exact"); refused = ($1 == "refused"); n++; e += ok; r += refused
     split($5, w, " ")
     for (i = 1; i in w; i++) {
-      if (w[i] == "--fps") k = "fps " w[i+1]
-      else if (w[i] == "--pace") k = "pace " w[i+1]
-      else if (w[i] == "--noise") k = "noise " w[i+1]
-      else if (w[i] == "--width") k = "resolution " w[i+1]
-      else continue
-      tot[k]++; ex[k] += ok
+      if (w[i] == "--fps") add("fps " (w[i+1] < 23 ? "15-22" : "23-30"))
+      else if (w[i] == "--pace") add("pace " w[i+1])
+      else if (w[i] == "--noise") add("noise " w[i+1])
+      else if (w[i] == "--width") add("resolution " w[i+1] "x" (w[i+1] * 3 / 4))
+      else if (w[i] == "--cam-distance") add("distance " (w[i+1] < 1.0 ? "0.6-0.9 m" : (w[i+1] < 1.5 ? "1.0-1.4 m" : "1.5-2.0 m")))
+      else if (w[i] == "--cam-pitch") add("pitch " (w[i+1] < 40 ? "20-35" : (w[i+1] <= 60 ? "40-60" : "65-80")))
+      else if (w[i] == "--focal") add("focal " (w[i+1] < 600 ? "400-550" : (w[i+1] <= 750 ? "600-750" : "800-900")))
     }
-    h = ($5 ~ /--no-hand/) ? "hand off" : "hand on"; tot[h]++; ex[h] += ok
-    g = "game " $3; tot[g]++; ex[g] += ok
-    if (!ok) print "not exact: " $2 " (" $3 " " $4 " " $5 ")"
+    add(($5 ~ /--no-hand/) ? "hand off" : "hand on")
+    split($4, gw, " ")
+    add("game " $3 " " gw[2])
+    if ($1 == "FAIL") print "not exact: " $2 " (" $3 " " $4 " " $5 ")"
+    if (refused) print "refused:   " $2 " (" $3 " " $4 " " $5 ")"
   }
   END {
-    printf "vision matrix: %d of %d configurations exact (%.1f%%)\n", e, n, n ? 100 * e / n : 0
-    for (k in tot) printf "  %-18s %3d of %3d\n", k, ex[k], tot[k] | "sort"
+    printf "vision matrix: %d of %d configurations exact (%.1f%%), %d refused (a piece under 20 pixels), %d wrong\n",
+           e, n, n ? 100 * e / n : 0, r, n - e - r
+    for (k in tot) printf "  %-24s %3d of %3d exact, %3d refused\n", k, ex[k], tot[k], rf[k] | "sort"
   }' "$work/results.txt"
 exact=$(grep -c '^exact' "$work/results.txt")
 if [ "$exact" -lt "$min_exact" ]; then
