@@ -317,3 +317,51 @@ TEST_CASE("dynamic db: engines in two threads update their programs and read a s
     CHECK(r2[3 * round + 2] == "0");
   }
 }
+
+TEST_CASE("dynamic db: an index over thousands of keys stays exact while keys come and go") {
+  // Keys of three kinds (integers, atoms, compounds) in one first-argument index, so that
+  // its table grows through many sizes and keys leave it in scattered order.
+  Engine e;
+  load(e, ":- dynamic k/2.\n");
+  constexpr int kKeys = 3000;
+  auto key = [](int i) {
+    switch (i % 3) {
+      case 0: return std::to_string(i);
+      case 1: return "a" + std::to_string(i);
+      default: return "g" + std::to_string(i) + "(x)";  // the key is the functor
+    }
+  };
+  std::vector<int> count(kKeys, 0);  // clauses per key in the model
+  std::mt19937 rng(7);
+  for (int i = 0; i < kKeys; ++i) {
+    REQUIRE(holds(e, "assertz(k(" + key(i) + ", " + std::to_string(i) + "))"));
+    count[static_cast<size_t>(i)] = 1;
+  }
+  for (int step = 0; step < 6000; ++step) {
+    CAPTURE(step);
+    int i = static_cast<int>(rng() % kKeys);
+    auto idx = static_cast<size_t>(i);
+    switch (rng() % 3) {
+      case 0:
+        if (count[idx] > 0) {
+          REQUIRE(holds(e, "retract(k(" + key(i) + ", _))"));
+          --count[idx];
+        }
+        break;
+      case 1:
+        REQUIRE(holds(e, "assertz(k(" + key(i) + ", " + std::to_string(i) + "))"));
+        ++count[idx];
+        break;
+      default: {
+        std::string expect = "[";
+        for (int n = 0; n < count[idx]; ++n) expect += (n ? "," : "") + std::to_string(i);
+        CHECK(first(e, "findall(V, k(" + key(i) + ", V), L)", "L") == expect + "]");
+      }
+    }
+  }
+  // Every key once more, and one that never was.
+  for (int i = 0; i < kKeys; ++i)
+    CHECK(first(e, "aggregate_all(count, k(" + key(i) + ", _), N)", "N") ==
+          std::to_string(count[static_cast<size_t>(i)]));
+  CHECK(first(e, "findall(V, k(nokey, V), L)", "L") == "[]");
+}

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -129,12 +130,94 @@ struct PosList : TwoEnded<int64_t> {
   int64_t skip = 0;
 };
 
+/// Index keys (non-zero cells) to their position lists: open addressing with linear
+/// probing in a power-of-two table at most half full, hashed by one multiplication (a call
+/// looks a key up without a division or a chain walk). Each list is allocated on its own,
+/// so a cursor's pointer to it stays valid while other keys are added or the table grows.
+class KeyTable {
+ public:
+  KeyTable() = default;
+  KeyTable(const KeyTable&) = delete;
+  KeyTable& operator=(const KeyTable&) = delete;
+  ~KeyTable() {
+    for (Slot& s : slots_) delete s.list;
+  }
+  /// The list of `key`, or nullptr.
+  PosList* find(Cell key) const {
+    if (slots_.empty()) return nullptr;
+    for (size_t i = home(key);; i = (i + 1) & mask_) {
+      const Slot& s = slots_[i];
+      if (s.key == key) return s.list;
+      if (!s.key) return nullptr;
+    }
+  }
+  /// The list of `key`, created empty when there is none.
+  PosList& get(Cell key) {
+    if (PosList* l = find(key)) return *l;
+    if ((count_ + 1) * 2 > slots_.size()) grow();
+    size_t i = home(key);
+    while (slots_[i].key) i = (i + 1) & mask_;
+    slots_[i] = Slot{key, new PosList()};
+    ++count_;
+    return *slots_[i].list;
+  }
+  /// Drops the list of `key` (no cursor may point to it).
+  void erase(Cell key) {
+    if (slots_.empty()) return;
+    size_t i = home(key);
+    while (slots_[i].key != key) {
+      if (!slots_[i].key) return;
+      i = (i + 1) & mask_;
+    }
+    delete slots_[i].list;
+    --count_;
+    // Backward-shift deletion: move up each later entry of the run whose home slot is
+    // not cyclically within (i, j], so that every key stays reachable from its home.
+    for (size_t j = (i + 1) & mask_; slots_[j].key; j = (j + 1) & mask_) {
+      size_t k = home(slots_[j].key);
+      bool stays = i <= j ? (i < k && k <= j) : (i < k || k <= j);
+      if (stays) continue;
+      slots_[i] = slots_[j];
+      i = j;
+    }
+    slots_[i] = Slot{};
+  }
+  size_t size() const { return count_; }
+
+ private:
+  struct Slot {
+    Cell key = 0;
+    PosList* list = nullptr;
+  };
+  size_t home(Cell key) const {
+    return static_cast<size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_);
+  }
+  void grow() {
+    std::vector<Slot> old;
+    old.swap(slots_);
+    size_t n = old.empty() ? 8 : old.size() * 2;
+    slots_.assign(n, Slot{});
+    mask_ = n - 1;
+    shift_ = 64 - std::countr_zero(n);
+    for (const Slot& s : old) {
+      if (!s.key) continue;
+      size_t i = home(s.key);
+      while (slots_[i].key) i = (i + 1) & mask_;
+      slots_[i] = s;
+    }
+  }
+  std::vector<Slot> slots_;
+  size_t mask_ = 0;
+  int shift_ = 64;
+  size_t count_ = 0;
+};
+
 /// Index of a predicate's clauses on one argument position, kept up to date by every
 /// assert: for each key the positions of the clauses whose argument has that key, and the
 /// positions of the clauses whose argument is a variable (they match every key). A call
 /// merges the two lists by position, so clause order is kept.
 struct ArgIndex {
-  std::unordered_map<Cell, PosList> by_key;
+  KeyTable by_key;
   PosList vars;
 };
 

@@ -56,7 +56,7 @@ void ProgramImpl::add(std::unique_ptr<Clause> c, bool front) {
     ArgIndex* ix = p->index[arg].load(std::memory_order_relaxed);
     if (!ix) continue;
     Cell key = arg == 0 ? raw->key0 : clause_arg_key(raw, arg);
-    PosList& list = key ? ix->by_key[key] : ix->vars;
+    PosList& list = key ? ix->by_key.get(key) : ix->vars;
     if (front) list.skip = list.push_front(raw->pos); else list.push_back(raw->pos);
   }
   p->live++;
@@ -90,9 +90,8 @@ void ProgramImpl::erase(Clause* c) {
     Cell key = arg == 0 ? c->key0 : clause_arg_key(c, arg);
     PosList* list = &ix->vars;
     if (key) {
-      auto it = ix->by_key.find(key);
-      if (it == ix->by_key.end()) continue;
-      list = &it->second;
+      list = ix->by_key.find(key);
+      if (!list) continue;
     }
     if (list->skip < list->end() && list->at(list->skip) == c->pos)
       advance_skip(*list, [&](int64_t pos) { return st.at(pos); });
@@ -183,7 +182,7 @@ void ProgramImpl::rebuild_index(Predicate* p, int arg) {
     Clause* c = p->clauses.at(i);
     if (c->erased()) continue;
     Cell key = arg == 0 ? c->key0 : clause_arg_key(c, arg);
-    (key ? fresh->by_key[key] : fresh->vars).push_back(i);
+    (key ? fresh->by_key.get(key) : fresh->vars).push_back(i);
   }
   p->index[arg].store(fresh.get(), std::memory_order_release);
   p->owned_index[arg] = std::move(fresh);
@@ -206,8 +205,7 @@ void ProgramImpl::open_indexed(ClauseCursor& cur, Predicate* pred, const Cell* a
     Cell key = k == 0 ? cur.key : heap_index_key(args[k]);
     if (!key) continue;
     const ArgIndex* ix = index_for(pred, k);
-    auto it = ix->by_key.find(key);
-    cur.keyed = it == ix->by_key.end() ? nullptr : &it->second;
+    cur.keyed = ix->by_key.find(key);
     cur.vars = &ix->vars;
     if (cur.keyed) {
       cur.pos = std::max(cur.keyed->begin(), cur.keyed->skip);
@@ -289,12 +287,11 @@ void ProgramImpl::trim_front(Predicate* p) {
       ArgIndex* ix = p->index[arg].load(std::memory_order_relaxed);
       if (!ix) continue;
       Cell key = arg == 0 ? c->key0 : clause_arg_key(c, arg);
-      auto it = key ? ix->by_key.find(key) : ix->by_key.end();
-      PosList* list = key ? (it == ix->by_key.end() ? nullptr : &it->second) : &ix->vars;
+      PosList* list = key ? ix->by_key.find(key) : &ix->vars;
       if (!list || list->empty() || list->at(list->begin()) != c->pos) continue;
       list->pop_front();
       list->skip = std::max(list->skip, list->begin());
-      if (key && list->empty()) ix->by_key.erase(it);
+      if (key && list->empty()) ix->by_key.erase(key);
     }
     st.pop_front();
     p->dead--;
