@@ -29,7 +29,17 @@ namespace onlooker::logic::engine {
 
 namespace {
 constexpr uint64_t kBit = 1;
+
+// Set bits of a word. std::popcount is a library call on the x86-64 baseline (no POPCNT
+// instruction assumed); forwarding counts bits for every pointer it moves, so the count
+// is done inline (SWAR: pairs, nibbles, bytes, then one multiply sums the bytes).
+inline uint64_t bit_count(uint64_t x) {
+  x = x - ((x >> 1) & 0x5555555555555555ull);
+  x = (x & 0x3333333333333333ull) + ((x >> 2) & 0x3333333333333333ull);
+  x = (x + (x >> 4)) & 0x0F0F0F0F0F0F0F0Full;
+  return (x * 0x0101010101010101ull) >> 56;
 }
+}  // namespace
 
 void Machine::maybe_collect() {
   if (!gc_config.enabled || !gc_root_cells || runs_.size() != 1) {
@@ -78,15 +88,16 @@ void Machine::collect() {
   uint64_t* bits = gc_bits_.data();
   uint64_t* raw = gc_raw_.data();
 
-  auto in_heap = [&](const Cell* p) { return p >= lo && p < hi; };
-  auto mark_cell = [&](Cell* p) {
+  // By-value captures keep the bounds and bitmaps in registers in the marking loops.
+  auto in_heap = [lo, hi](const Cell* p) { return p >= lo && p < hi; };
+  auto mark_cell = [this, lo, bits](Cell* p) {
     size_t i = static_cast<size_t>(p - lo);
     uint64_t b = kBit << (i & 63);
     if (bits[i >> 6] & b) return;
     bits[i >> 6] |= b;
     gc_stack_.push_back(p);
   };
-  auto mark_block = [&](Cell* p) {
+  auto mark_block = [lo, bits, &mark_cell](Cell* p) {
     size_t i = static_cast<size_t>(p - lo);
     uint64_t b = kBit << (i & 63);
     if (bits[i >> 6] & b) return;  // the header is only ever marked with its block
@@ -94,7 +105,7 @@ void Machine::collect() {
     uint32_t arity = arity_of(*p);
     for (uint32_t k = 1; k <= arity; ++k) mark_cell(p + k);
   };
-  auto mark_raw = [&](Cell* p) {
+  auto mark_raw = [lo, bits, raw](Cell* p) {
     size_t i = static_cast<size_t>(p - lo);
     uint64_t b = kBit << (i & 63);
     bits[i >> 6] |= b;
@@ -110,8 +121,20 @@ void Machine::collect() {
       default: break;
     }
   };
+  // A clause's body goals share its variable frame, so the frames of one clause all
+  // name the same env: each env is marked once, remembered by a bit at its first cell
+  // (envs with variables are disjoint heap blocks). The bitmap is gc_rank_'s storage,
+  // which the forwarding pass below overwrites.
+  gc_rank_.assign(words, 0);
+  uint64_t* env_seen = gc_rank_.data();
   auto mark_env = [&](Cell* env, const Clause* clause) {
-    if (!env || !clause) return;
+    if (!env || !clause || !clause->nvars) return;
+    if (in_heap(env)) {
+      size_t i = static_cast<size_t>(env - lo);
+      uint64_t b = kBit << (i & 63);
+      if (env_seen[i >> 6] & b) return;
+      env_seen[i >> 6] |= b;
+    }
     for (uint32_t k = 0; k < clause->nvars; ++k)
       if (in_heap(env + k)) mark_cell(env + k);
   };
@@ -171,13 +194,13 @@ void Machine::collect() {
   uint64_t total = 0;
   for (size_t w = 0; w < words; ++w) {
     rank[w] = total;
-    total += static_cast<uint64_t>(std::popcount(bits[w]));
+    total += bit_count(bits[w]);
   }
   auto fwd = [&](Cell* p) -> Cell* {
     if (p < lo || p > hi) return p;
     size_t i = static_cast<size_t>(p - lo);
     uint64_t below = bits[i >> 6] & ((kBit << (i & 63)) - 1);
-    return lo + rank[i >> 6] + static_cast<uint64_t>(std::popcount(below));
+    return lo + rank[i >> 6] + bit_count(below);
   };
   auto fwd_value = [&](Cell c) -> Cell {
     switch (tag_of(c)) {
