@@ -268,8 +268,35 @@ bool Machine::unify_work(Cell a, Cell b, bool occurs_check) {
         }
         if (!same) {
           uint32_t n = arity_of(py[0]);
-          for (uint32_t i = n; i > 1; --i)
-            if (px[i] != py[i]) work_.emplace_back(px[i], py[i]);
+          bool clash = false;
+          for (uint32_t i = n; i > 1; --i) {
+            if (px[i] == py[i]) continue;
+            if (!occurs_check) {
+              // Arguments that are variables or atoms are unified here; only compound
+              // (and boxed number) pairs wait on the work stack.
+              Cell u = deref(px[i]), v = deref(py[i]);
+              if (u == v) continue;
+              Tag tu = tag_of(u), tv = tag_of(v);
+              if (tu == kRef) {
+                if (tv == kRef && ptr_of(v) > ptr_of(u)) bind(ptr_of(v), u);
+                else bind(ptr_of(u), v);
+                continue;
+              }
+              if (tv == kRef) {
+                bind(ptr_of(v), u);
+                continue;
+              }
+              if ((tu == kAtm || tu == kInt) && (tv == kAtm || tv == kInt)) {
+                clash = true;  // two different constants
+                break;
+              }
+            }
+            work_.emplace_back(px[i], py[i]);
+          }
+          if (clash) {
+            ok = false;
+            break;
+          }
           a = px[1];
           b = py[1];
           continue;
