@@ -464,6 +464,17 @@ TEST_CASE("engine: local clauses are private to one engine and cheap to drop") {
   CHECK(a.remove_local_clause(id));
   CHECK_FALSE(a.remove_local_clause(id));
   CHECK(all(a, "path(1, Z)", "Z") == "2");
+  // Local clauses of two predicates: dropping one's leaves the other's in view.
+  Goal e5 = parse(a, "edge(5, 6)");
+  Goal p9 = parse(a, "path(9, 9)");
+  ClauseId i5 = a.add_local_clause(e5.arena, e5.root);
+  ClauseId i9 = a.add_local_clause(p9.arena, p9.root);
+  CHECK(all(a, "path(X, _)", "X") == "1,2,5,9");
+  CHECK(a.remove_local_clause(i5));
+  CHECK(all(a, "path(X, _)", "X") == "1,2,9");
+  CHECK(all(a, "edge(X, _)", "X") == "1,2");
+  CHECK(a.remove_local_clause(i9));
+  CHECK(all(a, "path(X, _)", "X") == "1,2");
   // Adding and removing many candidates leaves the program as it was.
   for (int i = 0; i < 1000; ++i) {
     Goal c = parse(a, "edge(" + std::to_string(i + 10) + ", x)");

@@ -328,6 +328,7 @@ ClauseId Engine::add_local_clause(const ast::Arena& arena, ast::NodeId clause) {
   c->id = impl_->program->impl_->next_clause_id.fetch_add(1);
   Functor f = ProgramImpl::functor_of_head(c.get());
   impl_->m->local_clauses[f.id].push_back(c.get());
+  impl_->m->set_has_local(f, true);
   ClauseId id{c->id};
   impl_->m->owned_local.push_back(std::move(c));
   return id;
@@ -342,7 +343,10 @@ bool Engine::remove_local_clause(ClauseId id) {
     Functor f = ProgramImpl::functor_of_head(c);
     auto& list = impl_->m->local_clauses[f.id];
     list.erase(std::remove(list.begin(), list.end(), c), list.end());
-    if (list.empty()) impl_->m->local_clauses.erase(f.id);
+    if (list.empty()) {
+      impl_->m->local_clauses.erase(f.id);
+      impl_->m->set_has_local(f, false);
+    }
     owned.erase(owned.begin() + static_cast<std::ptrdiff_t>(i));
     return true;
   }

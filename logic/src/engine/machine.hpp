@@ -701,6 +701,14 @@ class Machine {
 
   // --- local clauses
   std::unordered_map<uint32_t, std::vector<Clause*>> local_clauses;
+  /// Does `local_clauses` hold clauses for `f`? A flag per functor id, so that a call of
+  /// any other predicate (the background, while a learner tests a local candidate clause)
+  /// takes the path for predicates without local clauses and never searches the map.
+  bool has_local(Functor f) const { return f.id < local_flags_.size() && local_flags_[f.id]; }
+  void set_has_local(Functor f, bool has) {
+    if (local_flags_.size() <= f.id) local_flags_.resize(f.id + 1 + f.id / 2, 0);
+    local_flags_[f.id] = has;
+  }
   std::vector<std::unique_ptr<Clause>> owned_local;
 
   // --- streams
@@ -838,6 +846,7 @@ class Machine {
       *e = make_ref(e);
     }
   }
+  std::vector<uint8_t> local_flags_;  // has_local(), by functor id
   std::vector<Frame> frames_;
   std::vector<ChoicePoint> cps_;
   std::vector<Cell> args_stack_;

@@ -501,7 +501,7 @@ bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* 
                           uint32_t arity, uint32_t next, uint32_t depth) {
   if (!retry) {
     uint32_t cut_b = static_cast<uint32_t>(cps_.size());
-    if (pred && pred->live < 8 && local_clauses.empty()) {
+    if (pred && pred->live < 8 && (local_clauses.empty() || !has_local(f))) {
       // A few clauses, no index (as open_cursor would decide): scan the store here; a
       // cursor is only built when a second candidate needs a choicepoint.
       const ClauseStore& st = pred->clauses;
@@ -539,7 +539,7 @@ bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* 
     }
     ClauseCursor cur;
     prog_->open_cursor(cur, pred, args, arity);
-    if (!local_clauses.empty()) {
+    if (!local_clauses.empty() && has_local(f)) {
       auto it = local_clauses.find(f.id);
       if (it != local_clauses.end()) cur.local = &it->second;
     }
@@ -775,12 +775,12 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
   }
   if (pred && pred->builtin) return call_builtin(pred->builtin, args, arity, next, depth);
   if (!pred || (pred->live == 0 && !pred->defined)) {
-    bool has_local = false;
-    if (!local_clauses.empty()) {
+    bool local = false;
+    if (!local_clauses.empty() && has_local(f)) {
       auto it = local_clauses.find(f.id);
-      has_local = it != local_clauses.end() && !it->second.empty();
+      local = it != local_clauses.end() && !it->second.empty();
     }
-    if (!has_local) {
+    if (!local) {
       if (pred && pred->defined) return false;
       if (!prog_->flags.unknown_error) return false;
       existence_error("procedure", indicator(f));
