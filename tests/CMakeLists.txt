@@ -44,6 +44,18 @@ if(TARGET games AND TARGET vision AND TARGET ilp)
                        FAIL_REGULAR_EXPRESSION "FAIL:")
 endif()
 
+# `vision extract` with degenerate frames through the real CLI: skipped with warnings kept in
+# states.json, exit 0; --strict fails and writes nothing (a separate binary: it runs `vision`).
+if(TARGET vision)
+  add_executable(test_vision_degenerate_cli vision/cli/test_degenerate.cpp)
+  target_link_libraries(test_vision_degenerate_cli PRIVATE onlooker_doctest_main onlooker_vision onlooker_obs
+                                                           onlooker_warnings)
+  target_compile_definitions(test_vision_degenerate_cli PRIVATE ONLOOKER_VISION="$<TARGET_FILE:vision>")
+  add_dependencies(test_vision_degenerate_cli vision)
+  add_test(NAME vision.degenerate_cli COMMAND test_vision_degenerate_cli)
+  set_tests_properties(vision.degenerate_cli PROPERTIES LABELS vision TIMEOUT 300)
+endif()
+
 # `ilp run` flushes standard output on SIGTERM and SIGINT (a separate binary: it runs the
 # real `ilp` in a child process).
 if(TARGET ilp)

@@ -165,6 +165,51 @@ TEST_CASE("states.json: the struct round-trips through its text, 1-D and 2-D") {
   }
 }
 
+TEST_CASE(
+    "states.json: warnings and the frame range round-trip; files from before them still read") {
+  States s = one_d_states();
+  s.frames.skipped = {"f3.pcd: no valid points (all 3072 are NaN) (skipped)"};
+  s.frames.range_first = 0;
+  s.frames.range_end = 11;
+  s.warnings = {{"no_valid_points", 3, "f3.pcd", true, s.frames.skipped[0]},
+                {"one_state", std::nullopt, "", false,
+                 "rec: one game state only (frames 0-9): no move was seen"}};
+  const std::string text = states_to_json(s);
+  CHECK(has(text, "\"range\": [\n      0,\n      11\n    ]"));
+  const States back = states_from_json(text, "obs/states.json");
+  CHECK(states_to_json(back) == text);
+  REQUIRE(back.warnings.size() == 2);
+  CHECK(back.warnings[0].kind == "no_valid_points");
+  CHECK(back.warnings[0].frame == 3);
+  CHECK(back.warnings[0].file == "f3.pcd");
+  CHECK(back.warnings[0].skipped);
+  CHECK(back.warnings[0].message == s.frames.skipped[0]);
+  CHECK_FALSE(back.warnings[1].frame);  // not about one frame: no "frame" or "file" written
+  CHECK(back.warnings[1].file.empty());
+  CHECK_FALSE(back.warnings[1].skipped);
+  CHECK(back.frames.range_end == 11);
+  // Written before warnings and the range were kept: none, and the frames counted.
+  const std::string old = edited(text, [](Json& j) {
+    j.erase("warnings");
+    j["frames"].erase("range");
+  });
+  const States before = states_from_json(old, "old/states.json");
+  CHECK(before.warnings.empty());
+  CHECK(before.frames.range_first == 0);
+  CHECK(before.frames.range_end == 11);  // 10 used + 1 skipped
+  for (const char* game : {"hanoi3", "peg3"}) {
+    const States kept = read_states(std::string(ONLOOKER_SOURCE_DIR) + "/tests/data/games/states/" +
+                                    game + "/states.json");
+    CHECK_FALSE(kept.states.empty());
+    CHECK(kept.warnings.empty());
+  }
+  CHECK(has(error_of([&] {
+              states_from_json(edited(text, [](Json& j) { j["warnings"][0].erase("kind"); }),
+                               "obs/states.json");
+            }),
+            "obs/states.json: error: warnings[0]: missing member \"kind\""));
+}
+
 TEST_CASE("states.json: the layout vision has always written (2-D keys only on 2-D boards)") {
   const std::string one = states_to_json(one_d_states());
   CHECK(one.rfind("{\n  \"format\": \"onlooker-states\",\n  \"version\": 1,\n  \"frames\": {", 0) == 0);

@@ -5,7 +5,9 @@
 # and the page as it parsed it. The page must log nothing to the console (it has no script,
 # so any message is an error: a resource that failed, a parse problem), fetch nothing (every
 # src and href is inline data or an anchor), show one picture per state of states.json and
-# every rule of the theory. Bad input to the CLI is checked first. Exits 77 (ctest's
+# every rule of the theory, and every warning of states.json (one frame is truncated on
+# purpose: it must be listed under its kind and marked on the timeline, each linked to the
+# other). Bad input to the CLI is checked first. Exits 77 (ctest's
 # SKIP_RETURN_CODE) where Chromium is missing.
 set -u -o pipefail
 games=$1 vision=$2 ilp=$3 src=$4 work=$5
@@ -15,6 +17,9 @@ kb=$src/kb/games.pl
 
 "$games" render hanoi --disks 3 --width 320 --height 240 --pace 3 --seed 1 --out "$work/rec" --quiet ||
   fail "games render"
+# A truncated frame: skipped with a warning, which the report must show.
+head -c 2000 "$work/rec/frame_000010.pcd" > "$work/cut.pcd" && mv "$work/cut.pcd" "$work/rec/frame_000010.pcd" ||
+  fail "truncating a frame"
 "$vision" extract "$work/rec" -o "$work/obs" -q || fail "vision extract"
 "$ilp" learn "$kb" "$work/obs/clauses.json" -o "$work/theory.pl" -q || fail "ilp learn"
 use="--use on/2 --use fromto/5"
@@ -88,6 +93,23 @@ for r in rules:
 if not rules:
     print("FAIL: the theory has no rules to show")
     ok = False
+warnings = json.load(open(f"{work}/obs/states.json"))["warnings"]
+text = html.unescape(dom)
+kinds = set(re.findall(r'<h3 class="warning-kind" data-kind="([^"]*)"', dom))
+print(f"{len(warnings)} warnings in states.json, {len(kinds)} kinds shown")
+if not any(w.get("frame") == 10 and w["skipped"] for w in warnings):
+    print("FAIL: the truncated frame 10 is not a skipped frame's warning in states.json")
+    ok = False
+for w in warnings:
+    if w["kind"] not in kinds or w["message"] not in text:
+        print(f"FAIL: the warning {w['kind']}: {w['message']} is not shown")
+        ok = False
+    if "frame" in w and w["skipped"]:
+        f = w["frame"]
+        for need in (f'id="frame-{f}"', f'href="#frame-{f}"', f'id="warning-frame-{f}"', f'href="#warning-frame-{f}"'):
+            if need not in dom:
+                print(f"FAIL: skipped frame {f}: no {need} (timeline mark and warning linked)")
+                ok = False
 if not ok:
     print("FAIL: the page does not show what it should")
 sys.exit(0 if ok else 1)

@@ -119,7 +119,15 @@ TEST_CASE("report: the theory ilp learn prints, with its statistics") {
   CHECK(t.notes == std::vector<std::string>{"search limit hit"});
   CHECK(error_of([] {
           onlooker::obs::theory_from_prolog("% hi\np(a) :- q(a)\n% end\n", "bad.pl");
-        }) == "bad.pl:2: error: the clause is not ended by '.'");
+        }).rfind("bad.pl:4:1: error: unexpected end of file", 0) == 0);
+  // Quoted names, operators and directives as Prolog reads them.
+  const auto q = onlooker::obs::theory_from_prolog(
+      ":- dynamic(p/1).\n'my rule'(A, [B|_], 'a,b') :-\n  A = (B , x).\nx :- y.\n", "q.pl");
+  REQUIRE(q.rules.size() == 2);
+  CHECK(q.rules[0].target == "my rule/3");
+  CHECK(q.rules[0].clause == "'my rule'(A, [B|_], 'a,b') :- A = (B , x).");
+  CHECK(q.rules[0].line == 2);
+  CHECK(q.rules[1].target == "x/0");
 }
 
 TEST_CASE("report: games check --json, and its errors with line and column or JSON path") {
@@ -181,6 +189,13 @@ TEST_CASE("report: a real extraction with its recording, theory and check") {
         std::string::npos);
   CHECK(html.find("http://") == std::string::npos);  // nothing to fetch
   CHECK(html.find("<script") == std::string::npos);
+  // vision extract's warning (one state only) under its kind, counted in the summary.
+  REQUIRE(states.warnings.size() == 1);
+  CHECK(states.warnings[0].kind == "one_state");
+  CHECK(html.find("<h3 class=\"warning-kind\" data-kind=\"one_state\">One state only") !=
+        std::string::npos);
+  CHECK(html.find(html_escape(states.warnings[0].message)) != std::string::npos);
+  CHECK(sum.warnings >= 1);
 
   // Without the recording: no pictures, and the page says how to get them.
   opt.recording_dir.clear();
@@ -188,6 +203,59 @@ TEST_CASE("report: a real extraction with its recording, theory and check") {
   CHECK(sum.pictures == 0);
   CHECK(count(bare, "class=\"no-picture\"") == states.states.size());
   CHECK(bare.find("give the recording with --recording") != std::string::npos);
+}
+
+TEST_CASE("report: warnings grouped by kind, skipped frames marked and linked on the timeline") {
+  Still still;
+  auto s = onlooker::obs::read_states((still.obs / "states.json").string());
+  s.frames.skipped = {"frame_000003.pcd: 400 clusters above the table (skipped)",
+                      "frame_000005.pcd: no valid points (all 76800 are NaN) (skipped)"};
+  s.frames.range_end = 10;
+  s.warnings.insert(s.warnings.begin(),
+                    {{"too_many_clusters", 3, "frame_000003.pcd", true, s.frames.skipped[0]},
+                     {"no_valid_points", 5, "frame_000005.pcd", true, s.frames.skipped[1]},
+                     {"a_new_kind", std::nullopt, "", false, "something <odd>"}});
+  write(still.obs / "states.json", onlooker::obs::states_to_json(s));
+  ReportOptions opt;
+  opt.obs_dir = still.obs.string();
+  ReportSummary sum;
+  const std::string html = report_html(opt, &sum);
+  CHECK(sum.warnings >= 4);
+  const size_t problems = html.find("id=\"problems\""), timeline = html.find("id=\"timeline\"");
+  REQUIRE(problems < timeline);
+  const std::string section = html.substr(problems, timeline - problems);
+  // In the order each kind first came, each with its count.
+  const size_t a = section.find("data-kind=\"too_many_clusters\""),
+               b = section.find("data-kind=\"no_valid_points\""),
+               c = section.find("data-kind=\"a_new_kind\""),
+               d = section.find("data-kind=\"one_state\"");
+  CHECK(a < b);
+  CHECK(b < c);
+  CHECK(c < d);
+  CHECK(d != std::string::npos);
+  CHECK(
+      section.find("Frames with too many clusters above the table <small>(1, 1 frames skipped;") !=
+      std::string::npos);
+  CHECK(section.find(">a_new_kind <small>") != std::string::npos);  // an unknown kind by its name
+  CHECK(section.find("something &lt;odd&gt;") != std::string::npos);
+  for (const char* f : {"3", "5"}) {
+    const std::string n = f;
+    CHECK(section.find("<li class=\"warning\" id=\"warning-frame-" + n + "\"><a href=\"#frame-" +
+                       n + "\">frame " + n + "</a> (skipped): frame_00000" + n + ".pcd: ") !=
+          std::string::npos);
+    // The timeline's mark: an anchor target, linked back to the warning.
+    CHECK(html.find("<a href=\"#warning-frame-" + n + "\"><rect id=\"frame-" + n + "\"",
+                    timeline) != std::string::npos);
+  }
+  CHECK(count(html, "class=\"tl-skip\"") == 2);
+  CHECK(html.find(">frame 10</text>") !=
+        std::string::npos);  // the range's end, not the frames used
+  // A file from before warnings were kept: its skipped frames, as before.
+  s.warnings.clear();
+  write(still.obs / "states.json", onlooker::obs::states_to_json(s));
+  const std::string old = report_html(opt, &sum);
+  CHECK(old.find("skipped frame: frame_000003.pcd: 400 clusters") != std::string::npos);
+  CHECK(old.find("data-kind=") == std::string::npos);
 }
 
 TEST_CASE("report: bad input names the file; an earlier report stays whole") {

@@ -164,9 +164,26 @@ TEST_CASE("degenerate frames are skipped with a warning naming frame and cause, 
     CHECK(x.skipped[i].rfind(expected[i].first + ": ", 0) == 0);
     CHECK(x.skipped[i].find(expected[i].second) != std::string::npos);
   }
-  REQUIRE(warnings.size() == 8);
+  REQUIRE(warnings.size() == 9);
   CHECK(warnings[0].rfind("notes.txt: dangling symbolic link", 0) == 0);
   for (size_t i = 0; i < expected.size(); ++i) CHECK(warnings[i + 1] == x.skipped[i]);
+  // Each kept with its kind and frame, in the order printed (the disk never moves: no game).
+  const std::vector<std::string> kinds = {
+      "source",           "no_valid_points",  "no_valid_points",
+      "no_valid_points",  "no_table_plane",   "unreadable_frame",
+      "unreadable_frame", "unreadable_frame", "no_game"};
+  REQUIRE(x.warnings.size() == kinds.size());
+  for (size_t i = 0; i < kinds.size(); ++i) {
+    INFO(x.warnings[i].message);
+    CHECK(x.warnings[i].kind == kinds[i]);
+    CHECK(x.warnings[i].message == warnings[i]);
+    const bool frame = i >= 1 && i <= expected.size();
+    CHECK(x.warnings[i].skipped == frame);
+    CHECK(x.warnings[i].frame == (frame ? static_cast<int>(i) : -1));  // frame_00000i is frame i
+    if (frame) CHECK(x.warnings[i].file == expected[i - 1].first);
+  }
+  CHECK(x.warnings[1].message.find("all 76800 are NaN") != std::string::npos);
+  CHECK(x.warnings[2].message.find(" finite, none at a depth of") != std::string::npos);
   // states.json counts them.
   CHECK(states_json(x).find("frame_000004.pcd: no plane found") != std::string::npos);
 

@@ -293,9 +293,17 @@ TEST_CASE("extract: bad input gives clear errors and no output") {
   opt.warn = [&](const std::string& w) { warnings.push_back(w); };
   const Extraction x = extract(skip.string(), opt);
   CHECK(x.frame_names.size() == 1);
-  REQUIRE(warnings.size() == 1);
+  REQUIRE(warnings.size() == 2);
   CHECK(warnings[0].rfind("f1.pcd: ", 0) == 0);
-  CHECK(x.pieces.empty());  // nothing moved: no game, but a valid result
+  REQUIRE(x.warnings.size() == 2);
+  CHECK(x.warnings[0].kind == "unreadable_frame");
+  CHECK(x.warnings[0].frame == 1);
+  CHECK(x.warnings[0].file == "f1.pcd");
+  CHECK(x.warnings[0].skipped);
+  CHECK(x.pieces.empty());  // nothing moved: no game, but a valid result, and a warning says so
+  CHECK(x.warnings[1].kind == "no_game");
+  CHECK(x.warnings[1].frame == -1);
+  CHECK(warnings[1] == x.warnings[1].message);
   opt.strict = true;
   CHECK_THROWS_WITH_AS(extract(skip.string(), opt), doctest::Contains("f1.pcd"), std::runtime_error);
   // Selecting no frame.

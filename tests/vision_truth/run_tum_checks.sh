@@ -7,7 +7,7 @@
 #  - bad input names the file (and the line of a list) and exits non-zero: no rgb.txt, a
 #    malformed line, --format pcd on a TUM folder, both kinds in one folder; a corrupt or
 #    8-bit depth image is a warning naming it (an error with --strict);
-#  - vision inspect reads frame N of a TUM folder.
+#  - vision inspect reads frame N of a TUM folder, with its camera (and --focal, --depth-noise).
 set -u -o pipefail
 games=$1 vision=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" || exit 2
@@ -39,6 +39,13 @@ cmp "$work/obs_tum/states.json" "$work/obs_tum3/states.json" || fail "states.jso
 
 "$vision" inspect "$t" --frame 5 > "$work/inspect.txt" || fail "inspect --frame 5"
 grep -q "^rgb/0.166667.png: 320x240" "$work/inspect.txt" || { cat "$work/inspect.txt"; fail "inspect output"; }
+# inspect measures the camera scale as extract does: with the recording's camera, --focal
+# and --depth-noise.
+grep -q "^camera scale: focal length [0-9]* px (the recording's camera, " "$work/inspect.txt" ||
+  { cat "$work/inspect.txt"; fail "inspect does not use the recording's camera"; }
+"$vision" inspect "$t" --frame 5 --focal 400 --depth-noise 2e-3 > "$work/inspect_flags.txt" || fail "inspect --focal"
+grep -q "focal length 400 px ([^)]*--focal).*2.00e-03 z^2 (--depth-noise)" "$work/inspect_flags.txt" ||
+  { cat "$work/inspect_flags.txt"; fail "inspect ignores --focal or --depth-noise"; }
 
 expect_error() {  # expect_error WHAT FOLDER [flags]: fails, and says WHAT
   local what=$1 dir=$2

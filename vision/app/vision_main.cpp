@@ -53,7 +53,10 @@ void add_segment_flags(CLI::App& app, SegmentParams& p, std::vector<std::string>
   app.add_option("--min-points", p.min_points,
                  "smallest cluster kept, points (0: the points 5.8 cm^2 at the table's distance show, 40 at most and "
                  "20 at least: 40 at 320x240 and 262 px a metre away; 40 with --no-world-scale)")->capture_default_str();
-  app.add_option("--max-objects", p.max_objects, "more objects in a frame than this is an error")->capture_default_str();
+  app.add_option("--max-objects", p.max_objects,
+                 "a frame with more objects than this is no game's: skipped with a warning (an "
+                 "error with --strict)")
+      ->capture_default_str();
   app.add_flag("!--keep-hand", p.remove_hand, "do not remove large clusters touching the image border");
   app.add_option("--border-margin", p.border_margin, "hand/arm: clusters within this many pixels of the border")->capture_default_str();
   app.add_option("--hand-min-points", p.hand_min_points,
@@ -82,6 +85,30 @@ void add_source_flags(CLI::App& app, SourceOptions& o) {
 void add_scene_flags(CLI::App& app, SceneParams& s) {
   app.add_option("--on-tolerance", s.on_tolerance, "A is on B when A's bottom is this close to B's top, metres (at least: extract raises it to 2 "
                  "pixel widths at the table plus 3 sigma of the depth noise)")->capture_default_str();
+  app.add_option("--min-piece-width", s.min_piece_width,
+                 "a piece is at least this wide, metres (narrower objects, like a pole above a "
+                 "stack, are fixtures; "
+                 "a narrower part rising above a piece, a pole's tip, is cut off it)")
+      ->capture_default_str();
+}
+
+// The camera scale's flags: extract and inspect measure it alike.
+void add_scale_flags(CLI::App& app, ScaleOptions& o) {
+  app.add_option("--focal", o.focal,
+                 "camera scale: focal length, pixels (0: the recording's camera, else fitted to "
+                 "the points)")
+      ->capture_default_str();
+  app.add_option(
+         "--depth-noise", o.depth_noise,
+         "camera scale: k of the depth noise sigma(z) = k z^2, metres at z metres (0: estimated "
+         "from "
+         "the table's plane-fit residuals; a Kinect: 1.425e-3, Khoshelham and Elberink 2012)")
+      ->capture_default_str();
+  app.add_flag(
+      "!--no-world-scale", o.world_scale,
+      "thresholds exactly as given, in pixels and frames (default: measured on the first frame, "
+      "the "
+      "camera's focal length, the table's distance and the depth noise raise them to the world)");
 }
 
 bool apply_crops(const std::vector<std::string>& crops, SegmentParams& p) {
@@ -131,7 +158,10 @@ int main(int argc, char** argv) {
   ex->add_flag("--trace", trace,
                "print, per frame, every object with its track and whether the frame is quiet (every piece "
                "resting and still) and why not: for tuning thresholds on new data");
-  ex->add_flag("--strict", opt.strict, "an unreadable frame is an error (default: skip it with a warning)");
+  ex->add_flag("--strict", opt.strict,
+               "a frame that cannot be used (unreadable; all NaN, out of range, no table, too many "
+               "clusters or "
+               "objects) is an error (default: skip it with a warning, kept in states.json)");
   ex->add_option("-j,--threads", opt.threads, "threads segmenting frames")->capture_default_str();
   add_segment_flags(*ex, opt.segment, crops);
   add_scene_flags(*ex, opt.scene);
@@ -154,24 +184,12 @@ int main(int argc, char** argv) {
   ex->add_option("--min-piece-points", opt.scene.min_piece_points,
                  "a piece seen in fewer points (median over the states) is too small for the camera: the "
                  "recording is refused with an error (0: never refuse)")->capture_default_str();
-  ex->add_option("--focal", opt.scale.focal,
-                 "camera scale: focal length, pixels (0: the recording's camera, else fitted to the points)")
-      ->capture_default_str();
-  ex->add_option("--depth-noise", opt.scale.depth_noise,
-                 "camera scale: k of the depth noise sigma(z) = k z^2, metres at z metres (0: estimated from "
-                 "the table's plane-fit residuals; a Kinect: 1.425e-3, Khoshelham and Elberink 2012)")
-      ->capture_default_str();
-  ex->add_flag("!--no-world-scale", opt.scale.world_scale,
-               "thresholds exactly as given, in pixels and frames (default: measured on the first frame, the "
-               "camera's focal length, the table's distance and the depth noise raise them to the world)");
+  add_scale_flags(*ex, opt.scale);
   ex->add_option("--min-track-frames", opt.scene.min_track_frames, "tracks seen in fewer frames are noise")->capture_default_str();
   ex->add_option("--min-visible-share", opt.scene.min_visible_share,
                  "a piece is seen in at least this share of the frames")->capture_default_str();
   ex->add_option("--min-piece-height", opt.scene.min_piece_height,
-                 "a piece is at least this tall, metres (holes and board marks are not)")->capture_default_str();
-  ex->add_option("--min-piece-width", opt.scene.min_piece_width,
-                 "a piece is at least this wide, metres (narrower objects, like a pole above a stack, are fixtures; "
-                 "a narrower part rising above a piece, a pole's tip, is cut off it)")
+                 "a piece is at least this tall, metres (holes and board marks are not)")
       ->capture_default_str();
   ex->add_option("--attribute-resolution", opt.scene.attribute_resolution_mm,
                  "pieces' sizes and heights this close (mm) are one value: the measurement noise (at least: "
@@ -191,11 +209,9 @@ int main(int argc, char** argv) {
                  "board: places are at least this far apart, metres (0: 3/4 of the narrowest piece's width)")
       ->capture_default_str();
 
-  SegmentParams inspect_params;
-  SceneParams inspect_scene;
+  ExtractOptions inspect_opt;
   std::vector<std::string> inspect_crops(3);
   std::string frame_path;
-  SourceOptions inspect_source;
   size_t inspect_index = 0;
   auto* in = app.add_subcommand("inspect", "Segment one frame and print its plane, objects and graph.\n"
                                            "Example: vision inspect clouds/frame_000000.pcd\n"
@@ -203,9 +219,10 @@ int main(int argc, char** argv) {
   in->add_option("frame", frame_path, "an organized .pcd file, or a recording folder (with --frame)")->required();
   in->add_option("--frame", inspect_index, "of a recording folder: the frame, numbered from 0 in time order")
       ->capture_default_str();
-  add_source_flags(*in, inspect_source);
-  add_segment_flags(*in, inspect_params, inspect_crops);
-  add_scene_flags(*in, inspect_scene);
+  add_source_flags(*in, inspect_opt.source);
+  add_segment_flags(*in, inspect_opt.segment, inspect_crops);
+  add_scene_flags(*in, inspect_opt.scene);
+  add_scale_flags(*in, inspect_opt.scale);
 
   ReportOptions report_opt;
   std::string report_out;
@@ -235,8 +252,8 @@ int main(int argc, char** argv) {
 
   try {
     if (in->parsed()) {
-      if (!apply_crops(inspect_crops, inspect_params)) return 2;
-      std::cout << inspect_frame(frame_path, inspect_params, inspect_scene, 0.01, inspect_source, inspect_index);
+      if (!apply_crops(inspect_crops, inspect_opt.segment)) return 2;
+      std::cout << inspect_frame(frame_path, inspect_opt, inspect_index);
       return 0;
     }
     if (rep->parsed()) {
@@ -284,14 +301,14 @@ int main(int argc, char** argv) {
     if (verbose)
       for (const auto& n : x.notes) std::fprintf(stderr, "%s\n", n.c_str());
     if (!quiet) {
-      std::fprintf(stderr,
-                   "%zu frames (%zu skipped), %zu pieces, %zu states, %zu moves, %d-D board with %zu x %zu "
-                   "places; %.2f s (%.1f frames/s)\n",
-                   x.frame_names.size(), x.skipped.size(), x.pieces.size(), x.states.size(),
-                   x.moves.size(), x.board.dimensions, x.board.x_centres.size(),
-                   x.board.dimensions == 2 ? x.board.y_centres.size() : size_t(1), x.seconds_total,
-                   x.frame_names.size() / std::max(1e-9, x.seconds_total));
-      if (x.pieces.empty()) std::fprintf(stderr, "vision: note: no piece changed place: no game was seen\n");
+      std::fprintf(
+          stderr,
+          "%zu frames (%zu skipped), %zu pieces, %zu states, %zu moves, %d-D board with %zu x %zu "
+          "places; %.2f s (%.1f frames/s)\n",
+          x.frame_names.size(), x.skipped.size(), x.pieces.size(), x.states.size(), x.moves.size(),
+          x.board.dimensions, x.board.x_centres.size(),
+          x.board.dimensions == 2 ? x.board.y_centres.size() : size_t(1), x.seconds_total,
+          x.frame_names.size() / std::max(1e-9, x.seconds_total));
     }
     return 0;
   } catch (const std::exception& e) {

@@ -29,8 +29,9 @@ bool boxes_overlap(const std::array<double, 4>& a, const std::array<double, 4>& 
 }
 
 struct FrameResult {
-  std::string read_error;    // unreadable or unusable (no valid point, no plane): skipped
-  std::string fatal;         // too many objects: the run stops
+  std::string read_error;      // unreadable or unusable (see Warning's kinds): skipped
+  const char* kind = nullptr;  // ... the warning's kind
+  std::string fatal;           // anything else: the run stops
   uint32_t width = 0, height = 0;
   int hand_clusters = 0;
   Plane plane;
@@ -47,6 +48,33 @@ double in_plane_distance(const Object& a, const Object& b) {
 double median(std::vector<double> v) {
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
   return v[v.size() / 2];
+}
+
+// The warning kind of a frame that cannot be segmented.
+const char* problem_kind(FrameProblem p) {
+  switch (p) {
+    case FrameProblem::NoValidPoints:
+      return "no_valid_points";
+    case FrameProblem::NoPlane:
+      return "no_table_plane";
+    case FrameProblem::TooManyClusters:
+      return "too_many_clusters";
+    case FrameProblem::TooManyObjects:
+      return "too_many_objects";
+  }
+  return "unusable_frame";
+}
+
+// The camera the scale is measured with: --focal, else the source's, else none (fitted to
+// the points).
+std::optional<Intrinsics> scale_camera(std::optional<Intrinsics> source, const ScaleOptions& o) {
+  if (o.focal > 0) {
+    Intrinsics k;
+    k.fx = k.fy = o.focal;
+    k.origin = "--focal";
+    return k;
+  }
+  return source;
 }
 
 std::string piece_name(int i) {
@@ -119,8 +147,19 @@ Extraction extract(const std::string& dir, const ExtractOptions& opt) {
 Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string& dir = source.folder();
-  if (opt.warn)
-    for (const auto& note : source.notes()) opt.warn(note);
+  Extraction x;
+  // Every warning is kept for states.json and printed as it is given.
+  auto warn = [&](const char* kind, int frame, bool skipped, const std::string& message) {
+    Warning w;
+    w.kind = kind;
+    w.frame = frame;
+    if (frame >= 0) w.file = source.name(static_cast<size_t>(frame));
+    w.skipped = skipped;
+    w.message = message;
+    x.warnings.push_back(std::move(w));
+    if (opt.warn) opt.warn(message);
+  };
+  for (const auto& note : source.notes()) warn("source", -1, false, note);
   const int total_files = static_cast<int>(source.size());
   const int a = std::max(0, opt.first_frame);
   const int b = opt.last_frame < 0 ? total_files : std::min(total_files, opt.last_frame);
@@ -129,6 +168,8 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
                              std::to_string(opt.last_frame) + " selects no frame of the " +
                              std::to_string(total_files) + " there");
   const size_t n = static_cast<size_t>(b - a);
+  x.first_frame = a;
+  x.end_frame = b;
 
   // 0. The camera scale, on the first usable frame, and the thresholds that follow from it.
   CameraScale scale;
@@ -138,13 +179,7 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
   int height_resolution_mm = opt.scene.attribute_resolution_mm;
   if (opt.scale.world_scale) {
     Frame first;
-    std::optional<Intrinsics> camera = source.intrinsics();
-    if (opt.scale.focal > 0) {
-      Intrinsics k;
-      k.fx = k.fy = opt.scale.focal;
-      k.origin = "--focal";
-      camera = k;
-    }
+    const std::optional<Intrinsics> camera = scale_camera(source.intrinsics(), opt.scale);
     for (size_t i = 0; i < n && !(scale.table_depth > 0); ++i) {
       if (!source.read_into(a + i, first).empty()) continue;
       try {
@@ -207,11 +242,13 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
       std::string unusable;
       if (!readable) {
         r.read_error = read_error;
+        r.kind = "unreadable_frame";
       } else {
         try {
           base.valid_points = pass_through(frame, seg_params, mask);
         } catch (const UnusableFrame& e) {
           unusable = e.what();
+          r.kind = problem_kind(e.problem);
         }
       }
       {
@@ -226,6 +263,7 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
             base.plane = table_plane(frame, mask, seg_params, from ? &*from : nullptr, &base.plane_inliers);
           } catch (const UnusableFrame& e) {
             unusable = e.what();
+            r.kind = problem_kind(e.problem);
           }
           lock.lock();
           if (unusable.empty()) prior = base.plane;
@@ -260,6 +298,12 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
             o.xyz.shrink_to_fit();
             r.objects.push_back(std::move(o));
           }
+        } catch (const UnusableFrame& e) {
+          // Too many clusters or objects: this frame is skipped like one without a table.
+          // (Its plane has been passed on already: a cluttered frame still shows the table.)
+          r = FrameResult{};
+          r.read_error = e.what();
+          r.kind = problem_kind(e.problem);
         } catch (const std::exception& e) {
           r.fatal = e.what();
           {
@@ -283,8 +327,7 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
   for (auto& t : pool) t.join();
   const auto t1 = std::chrono::steady_clock::now();
 
-  // 2. In order: skip unreadable frames, stop at the first fatal one, check sizes.
-  Extraction x;
+  // 2. In order: skip unusable frames, stop at the first fatal one, check sizes.
   std::vector<size_t> used;
   for (size_t i = 0; i < n; ++i) {
     FrameResult& r = results[i];
@@ -292,7 +335,7 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
     if (!r.read_error.empty()) {
       if (opt.strict) throw std::runtime_error(r.read_error);
       x.skipped.push_back(r.read_error + " (skipped)");
-      if (opt.warn) opt.warn(r.read_error + " (skipped)");
+      warn(r.kind, a + static_cast<int>(i), true, x.skipped.back());
       continue;
     }
     const std::string name = source.name(a + i);
@@ -312,6 +355,11 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
   if (used.empty())
     throw std::runtime_error(dir + ": none of the " + std::to_string(n) + " frames could be used (" +
                              x.skipped.front() + ")");
+  if (opt.scale.world_scale && !(scale.table_depth > 0))
+    warn("no_camera_scale", -1, false,
+         dir +
+             ": no frame gave the camera scale (no table plane in any frame read for it): every "
+             "threshold is as given");
 
   // A state needs this many quiet frames: with a hand in view, --stable-time at the frame
   // rate; pieces that move by themselves, two (see SceneParams::stable_time). A hand is
@@ -581,6 +629,11 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
     throw Refused(line);
   }
   if (piece_tracks.empty() || state_runs.empty()) {
+    warn("no_game", -1, false,
+         piece_tracks.empty()
+             ? dir + ": no piece changed place: no game was seen"
+             : dir + ": the pieces never rested still together for " +
+                   std::to_string(scene.stable_frames) + " frames: no game state was seen");
     x.seconds_segment = std::chrono::duration<double>(t1 - t0).count();
     x.seconds_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     x.clauses = make_clauses(x);
@@ -758,31 +811,46 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
       m.state = static_cast<int>(s);
       x.moves.push_back(m);
     }
-    if (changed != 1 && opt.warn)
-      opt.warn("states " + std::to_string(s - 1) + " -> " + std::to_string(s) + " (frames " +
+    if (changed != 1)
+      warn("not_one_move", q.frame, false,
+           "states " + std::to_string(s - 1) + " -> " + std::to_string(s) + " (frames " +
                p.frame_name + ", " + q.frame_name + "): " + std::to_string(changed) +
-               " pieces changed place" + (changed == 0 ? " (a piece moved within its place)" : " at once"));
+               " pieces changed place" +
+               (changed == 0 ? " (a piece moved within its place)" : " at once"));
   }
+  if (x.states.size() == 1)
+    warn("one_state", -1, false,
+         dir + ": one game state only (frames " + std::to_string(x.states[0].first_frame) + "-" +
+             std::to_string(x.states[0].last_frame) + "): no move was seen");
   x.seconds_segment = std::chrono::duration<double>(t1 - t0).count();
   x.clauses = make_clauses(x);
   x.seconds_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return x;
 }
 
-std::string inspect_frame(const std::string& path, const SegmentParams& segment,
-                          const SceneParams& scene, double voxel, const SourceOptions& source,
-                          size_t index) {
-  const FrameRead fr = read_one_frame(path, source, index);
+std::string inspect_frame(const std::string& path, const ExtractOptions& opt, size_t index) {
+  const SegmentParams& segment = opt.segment;
+  const SceneParams& scene = opt.scene;
+  const double voxel = opt.track.voxel;
+  std::optional<Intrinsics> source_camera;
+  const FrameRead fr = read_one_frame(path, opt.source, index, &source_camera);
   if (!fr.frame) throw std::runtime_error(fr.error);
-  // The thresholds extract would use, at this frame's scale (its camera fitted to its points).
+  // The thresholds extract would use, at this frame's scale: the same camera (--focal, the
+  // source's, else fitted to the points), depth noise and world-scale choice as extract.
   std::string scale_line;
   SegmentParams params = segment;
-  try {
-    const CameraScale scale = measure_scale(*fr.frame, segment, std::nullopt, 0);
+  if (opt.scale.world_scale) {
+    CameraScale scale;
+    try {
+      scale = measure_scale(*fr.frame, segment, scale_camera(source_camera, opt.scale),
+                            opt.scale.depth_noise);
+      if (scale.focal > 0) scale_line = scale.text() + "\n";
+    } catch (const UnusableFrame&) {
+      // segment_frame below says why
+    }
     params = scaled(segment, scale, scene.min_piece_width);
-    if (scale.focal > 0) scale_line = scale.text() + "\n";
-  } catch (const UnusableFrame&) {
-    // segment_frame below says why
+  } else {
+    params.fixture_max_width = 0;
   }
   const Segmentation seg = segment_frame(*fr.frame, params);
   std::string out;

@@ -57,6 +57,11 @@ obs::States observed_states(const Extraction& x) {
   s.frames.width = x.width;
   s.frames.height = x.height;
   s.frames.skipped = x.skipped;
+  s.frames.range_first = x.first_frame;
+  s.frames.range_end = x.end_frame;
+  for (const auto& w : x.warnings)
+    s.warnings.push_back({w.kind, w.frame >= 0 ? std::optional<int64_t>(w.frame) : std::nullopt,
+                          w.file, w.skipped, w.message});
   s.plane.normal = vec(x.plane.normal);
   s.plane.d = r4(x.plane.d);
   const Board& b = x.board;

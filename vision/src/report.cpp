@@ -97,7 +97,7 @@ figcaption{font-size:12px;color:#555}svg{max-width:100%;height:auto}
 .rule{background:#fff;border:1px solid #ddd;padding:6px 10px;margin:8px 0}
 .examples li{display:inline-block;margin-right:10px}.uncovered{color:#b42318}
 svg text{font-family:system-ui,sans-serif}.tl-frames{fill:#ddd}.tl-state{fill:#5aa469}
-.tl-pick{stroke:#1d4d2a;stroke-width:1.5}.tl-move{fill:#f0a030}
+.tl-pick{stroke:#1d4d2a;stroke-width:1.5}.tl-move{fill:#f0a030}.tl-skip{fill:#b42318}
 .tl-axis,.d-axis,.b-place,.s-place{font-size:10px;fill:#444}
 .d-title{font-size:11px;font-weight:600;fill:#222}.g-board,.b-board{fill:#eee5d3;stroke:#8a7b5a}
 .g-node{stroke:#333}.g-label,.b-label,.s-label{font-size:11px;fill:#111}.light{fill:#fff}
@@ -135,7 +135,8 @@ Observed read_observed(const std::string& path) {
   w.quoted = true;
   for (auto id : o.cs.positives) {
     o.text.push_back(logic::term_to_string(o.cs.arena, id, ops, w));
-    o.target.push_back(obs::clause_head_signature(o.text.back()));
+    o.target.push_back(std::string(logic::atom_name(o.cs.arena.name(id))) + "/" +
+                       std::to_string(o.cs.arena.node(id).arity));
   }
   return o;
 }
@@ -209,6 +210,57 @@ std::string stacks_text(const States& s, const States::State& st) {
   return out;
 }
 
+// What each kind of vision extract's warnings is about, as a heading (a kind this build
+// does not know is shown by its name).
+std::string kind_title(const std::string& kind) {
+  static const std::map<std::string, std::string> titles = {
+      {"unreadable_frame", "Frames that cannot be read"},
+      {"no_valid_points", "Frames without a valid point (all NaN, or out of range)"},
+      {"no_table_plane", "Frames without a table plane"},
+      {"too_many_clusters", "Frames with too many clusters above the table"},
+      {"too_many_objects", "Frames with more objects than --max-objects"},
+      {"source", "The recording"},
+      {"no_camera_scale", "The camera scale"},
+      {"not_one_move", "States not one move apart"},
+      {"no_game", "No game"},
+      {"one_state", "One state only"}};
+  const auto it = titles.find(kind);
+  return it == titles.end() ? kind : it->second;
+}
+
+// vision extract's warnings, grouped by kind in the order each kind first came; a frame's
+// number links to its mark on the timeline (a skipped frame's mark links back).
+std::string warnings_html(const States& s) {
+  std::vector<std::string> kinds;
+  for (const auto& w : s.warnings)
+    if (std::find(kinds.begin(), kinds.end(), w.kind) == kinds.end()) kinds.push_back(w.kind);
+  std::string out;
+  for (const auto& kind : kinds) {
+    size_t n = 0, skipped = 0;
+    std::string items;
+    for (const auto& w : s.warnings) {
+      if (w.kind != kind) continue;
+      ++n;
+      skipped += w.skipped;
+      items += "<li class=\"warning\"";
+      if (w.frame) {
+        const std::string f = std::to_string(*w.frame);
+        if (w.skipped) items += " id=\"warning-frame-" + f + "\"";
+        items += "><a href=\"#frame-" + f + "\">frame " + f + "</a>" +
+                 (w.skipped ? " (skipped)" : "") + ": ";
+      } else {
+        items += ">";
+      }
+      items += html_escape(w.message) + "</li>";
+    }
+    out += "<h3 class=\"warning-kind\" data-kind=\"" + html_escape(kind) + "\">" +
+           html_escape(kind_title(kind)) + " <small>(" + std::to_string(n) +
+           (skipped ? ", " + std::to_string(skipped) + " frames skipped" : "") + "; <code>" +
+           html_escape(kind) + "</code>)</small></h3><ul class=\"problems\">" + items + "</ul>";
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string report_html(const ReportOptions& opt, ReportSummary* summary) {
@@ -237,8 +289,10 @@ std::string report_html(const ReportOptions& opt, ReportSummary* summary) {
   Page page;
   ReportSummary sum;
   sum.states = s.states.size();
-  // Problems found while reading, shown at the top.
-  for (const auto& m : s.frames.skipped) page.warnings.push_back("skipped frame: " + m);
+  // Problems found while reading, shown at the top (vision extract's own, grouped by kind,
+  // come first; a file from before they were kept lists its skipped frames only).
+  if (s.warnings.empty())
+    for (const auto& m : s.frames.skipped) page.warnings.push_back("skipped frame: " + m);
   std::set<int64_t> moved_into;
   for (const auto& m : s.moves) moved_into.insert(m.state);
   for (size_t i = 1; i < s.states.size(); ++i)
@@ -251,7 +305,10 @@ std::string report_html(const ReportOptions& opt, ReportSummary* summary) {
       page.warnings.push_back("piece " + p.name + " was seen in only " +
                               std::to_string(p.frames_seen) + " of " +
                               std::to_string(s.frames.count) + " frames");
-  if (s.pieces.empty()) page.warnings.push_back("no piece changed place: no game was seen");
+  if (s.pieces.empty() &&
+      std::none_of(s.warnings.begin(), s.warnings.end(),
+                   [](const States::Warning& w) { return w.kind == "no_game"; }))
+    page.warnings.push_back("no piece changed place: no game was seen");
 
   // The states' sections first (their pictures add warnings), the page around them after.
   std::string states_html;
@@ -348,13 +405,17 @@ std::string report_html(const ReportOptions& opt, ReportSummary* summary) {
   h += "</nav>\n";
 
   page.h2("problems", "What went wrong");
-  if (page.warnings.empty()) {
+  if (page.warnings.empty() && s.warnings.empty()) {
     page.p("Nothing: no frame skipped, every state reached by a move, every piece seen throughout.",
            "ok");
   } else {
-    h += "<ul class=\"problems\">";
-    for (const auto& w : page.warnings) h += "<li class=\"warning\">" + html_escape(w) + "</li>";
-    h += "</ul>";
+    h += warnings_html(s);
+    if (!page.warnings.empty()) {
+      if (!s.warnings.empty()) h += "<h3>Seen by the report</h3>";
+      h += "<ul class=\"problems\">";
+      for (const auto& w : page.warnings) h += "<li class=\"warning\">" + html_escape(w) + "</li>";
+      h += "</ul>";
+    }
   }
   page.end();
 
@@ -495,7 +556,7 @@ std::string report_html(const ReportOptions& opt, ReportSummary* summary) {
     page.end();
   }
   h += "</body></html>\n";
-  sum.warnings = page.warnings.size();
+  sum.warnings = page.warnings.size() + s.warnings.size();
   sum.bytes = h.size();
   if (summary) *summary = sum;
   return h;

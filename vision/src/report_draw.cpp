@@ -102,8 +102,10 @@ std::string piece_colour(const States& s, const std::string& name) {
 
 std::string timeline_svg(const States& s) {
   const double w = 960, left = 10, right = 10, span = w - left - right;
-  const double frames = std::max<double>(1, static_cast<double>(s.frames.count));
-  auto x = [&](double f) { return left + span * std::clamp(f, 0.0, frames) / frames; };
+  // The recording's frames looked at (states and warnings number frames in the recording).
+  const double first = static_cast<double>(s.frames.range_first);
+  const double frames = std::max<double>(1, static_cast<double>(s.frames.range_end) - first);
+  auto x = [&](double f) { return left + span * std::clamp(f - first, 0.0, frames) / frames; };
   std::string out = open_svg(w, 96, "timeline", "timeline of the recording");
   out += "<rect x=\"" + num(left) + "\" y=\"8\" width=\"" + num(span) +
          "\" height=\"16\" class=\"tl-frames\">"
@@ -111,8 +113,18 @@ std::string timeline_svg(const States& s) {
          html_escape(std::to_string(s.frames.count) + " frames, " + s.frames.first + " to " +
                      s.frames.last) +
          "</title></rect>";
-  out += text_el(left, 36, "frame 0", "tl-axis", "start");
-  out += text_el(w - right, 36, "frame " + std::to_string(s.frames.count), "tl-axis", "end");
+  out += text_el(left, 36, "frame " + std::to_string(s.frames.range_first), "tl-axis", "start");
+  out += text_el(w - right, 36, "frame " + std::to_string(s.frames.range_end), "tl-axis", "end");
+  // Skipped frames: a red mark each over the frames' bar, linked to its warning.
+  for (const auto& wn : s.warnings) {
+    if (!wn.skipped || !wn.frame) continue;
+    const std::string f = std::to_string(*wn.frame);
+    const double a = x(static_cast<double>(*wn.frame)), b = x(static_cast<double>(*wn.frame) + 1);
+    out += "<a href=\"#warning-frame-" + f + "\"><rect id=\"frame-" + f + "\" x=\"" + num(a, 1) +
+           "\" y=\"4\" width=\"" + num(std::max(2.0, b - a), 1) +
+           "\" height=\"24\" class=\"tl-skip\"><title>" + html_escape(wn.message) +
+           "</title></rect></a>";
+  }
   std::map<int64_t, const States::Move*> move_into;
   for (const auto& m : s.moves) move_into[m.state] = &m;
   for (size_t i = 0; i < s.states.size(); ++i) {
@@ -143,8 +155,8 @@ std::string timeline_svg(const States& s) {
     }
   }
   out += text_el(left, 92,
-                 "grey: frames; green: quiet runs chosen as states (the line: the frame pictured); "
-                 "orange: moves",
+                 "grey: frames; red: frames skipped; green: quiet runs chosen as states (the line: "
+                 "the frame pictured); orange: moves",
                  "tl-axis", "start");
   return out + "</svg>";
 }

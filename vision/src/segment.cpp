@@ -214,9 +214,21 @@ size_t pass_through(const Frame& frame, const SegmentParams& params, std::vector
     mask[i] = ok;
     valid += ok;
   }
-  if (valid == 0)
-    throw UnusableFrame(frame.name + ": no valid points (all NaN or outside the depth range " +
-                        std::to_string(params.min_depth) + ".." + std::to_string(params.max_depth) + " m)");
+  if (valid == 0) {
+    size_t finite = 0;
+    for (size_t i = 0; i < n; ++i)
+      finite += std::isfinite(xyz[3 * i]) && std::isfinite(xyz[3 * i + 1]) &&
+                std::isfinite(xyz[3 * i + 2]);
+    throw UnusableFrame(
+        FrameProblem::NoValidPoints,
+        frame.name + ": no valid points (" +
+            (finite == 0
+                 ? "all " + std::to_string(n) + " are NaN"
+                 : std::to_string(finite) + " finite, none at a depth of " +
+                       std::to_string(params.min_depth) + ".." + std::to_string(params.max_depth) +
+                       " m within 10 times that off the axis and the crop") +
+            ")");
+  }
   return valid;
 }
 
@@ -248,9 +260,10 @@ Plane table_plane(const Frame& frame, const std::vector<uint8_t>& mask, const Se
   }
   if (!plane) plane = fit_plane(frame, mask, params, &found);
   if (!plane)
-    throw UnusableFrame(frame.name + ": no plane found (RANSAC found no plane holding " +
-                        std::to_string(static_cast<int>(params.min_plane_fraction * 100)) +
-                        "% of the points; is the table in view? see --plane-distance)");
+    throw UnusableFrame(FrameProblem::NoPlane,
+                        frame.name + ": no plane found (RANSAC found no plane holding " +
+                            std::to_string(static_cast<int>(params.min_plane_fraction * 100)) +
+                            "% of the points; is the table in view? see --plane-distance)");
   if (inliers) *inliers = found;
   return *plane;
 }
@@ -414,9 +427,10 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
     for (int k = 0; k < static_cast<int>(comps.size()); ++k)
       if (static_cast<int>(comps[k].pixels.size()) >= min_fragment) big.push_back(k);
     if (big.size() > 4 * static_cast<size_t>(params.max_objects) + 64)
-      throw std::runtime_error(frame.name + ": " + std::to_string(big.size()) +
-                               " clusters above the table, more than makes sense for a game "
-                               "(see --max-objects, --min-points, --cluster-tolerance)");
+      throw UnusableFrame(FrameProblem::TooManyClusters,
+                          frame.name + ": " + std::to_string(big.size()) +
+                              " clusters above the table, more than makes sense for a game "
+                              "(see --max-objects, --min-points, --cluster-tolerance)");
     box.assign(comps.size(), {});
     for (int k : big) {
       std::array<float, 6> b{1e9f, 1e9f, 1e9f, -1e9f, -1e9f, -1e9f};
@@ -715,9 +729,10 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
   const auto pieces = std::count_if(out.objects.begin(), out.objects.end(),
                                     [](const Object& o) { return o.kind == Object::Kind::Piece; });
   if (pieces > params.max_objects)
-    throw std::runtime_error(frame.name + ": " + std::to_string(pieces) +
-                             " objects on the table, more than --max-objects " +
-                             std::to_string(params.max_objects));
+    throw UnusableFrame(FrameProblem::TooManyObjects,
+                        frame.name + ": " + std::to_string(pieces) +
+                            " objects on the table, more than --max-objects " +
+                            std::to_string(params.max_objects));
   return out;
 }
 

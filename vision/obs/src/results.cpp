@@ -1,11 +1,14 @@
 // Readers of what ilp learn, games check and games play print (see results.hpp).
 #include "onlooker/obs/results.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <sstream>
 
 #include "json_read.hpp"
+#include "onlooker/logic/operators.hpp"
+#include "onlooker/logic/reader.hpp"
 
 namespace onlooker::obs {
 
@@ -25,38 +28,6 @@ std::string trim(const std::string& s) {
 }
 
 }  // namespace
-
-std::string clause_head_signature(const std::string& clause) {
-  size_t i = 0;
-  std::string name;
-  if (!clause.empty() && clause[0] == '\'') {
-    for (i = 1; i < clause.size() && clause[i] != '\''; ++i) name += clause[i];
-    ++i;
-  } else {
-    while (i < clause.size() &&
-           (std::isalnum(static_cast<unsigned char>(clause[i])) || clause[i] == '_'))
-      name += clause[i++];
-  }
-  if (i >= clause.size() || clause[i] != '(') return name + "/0";
-  int depth = 0, arity = 1;
-  char quote = 0;
-  for (; i < clause.size(); ++i) {
-    const char c = clause[i];
-    if (quote) {
-      if (c == quote) quote = 0;
-      continue;
-    }
-    if (c == '\'' || c == '"')
-      quote = c;
-    else if (c == '(' || c == '[' || c == '{')
-      ++depth;
-    else if (c == ')' || c == ']' || c == '}') {
-      if (--depth == 0) break;
-    } else if (c == ',' && depth == 1)
-      ++arity;
-  }
-  return name + "/" + std::to_string(arity);
-}
 
 namespace {
 
@@ -114,34 +85,95 @@ LearnedTheory::Rule rule_of(const Node& c) {
 
 }  // namespace
 
+namespace {
+
+// A clause of the theory as logic's reader found it: its lines and head.
+struct ReadClause {
+  uint32_t first_line = 0, last_line = 0;
+  std::string text;    // its lines, each trimmed, joined by one space
+  std::string target;  // name/arity of its head
+};
+
+// The clauses of a theory's text, read as Prolog (directives left out). Throws ObsError
+// "FILE:LINE:COL: error: ..." at the first syntax error.
+std::vector<ReadClause> read_clauses(const std::string& text, const std::string& file) {
+  std::vector<size_t> line_start{0};
+  for (size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n') line_start.push_back(i + 1);
+  auto line_of = [&](size_t offset) {
+    return static_cast<uint32_t>(std::upper_bound(line_start.begin(), line_start.end(), offset) -
+                                 line_start.begin());
+  };
+  logic::ast::Arena arena;
+  logic::OperatorTable ops;
+  logic::Diagnostics diags;
+  logic::Reader reader(text, file, ops);
+  std::vector<ReadClause> out;
+  for (;;) {
+    logic::ReadTerm t;
+    const logic::ReadStatus status = reader.next(arena, t, diags);
+    if (status == logic::ReadStatus::End) break;
+    if (status == logic::ReadStatus::Error) {
+      for (const auto& d : diags.all())
+        if (d.severity == logic::Severity::Error)
+          throw ObsError(file + ":" + std::to_string(d.loc.line) + ":" + std::to_string(d.loc.col) +
+                         ": error: " + d.message);
+      throw ObsError(file + ": error: cannot read the theory");
+    }
+    if (arena.is_compound(t.term, ":-", 1)) continue;  // a directive, no rule
+    const logic::ast::NodeId head =
+        arena.is_compound(t.term, ":-", 2) ? arena.arg(t.term, 0) : t.term;
+    const auto kind = arena.kind(head);
+    if (kind != logic::ast::Kind::Atom && kind != logic::ast::Kind::Compound)
+      fail_at(file, static_cast<int>(t.start.line),
+              "a clause's head must be an atom or a compound term");
+    ReadClause c;
+    c.first_line = t.start.line;
+    const size_t from = line_start[c.first_line - 1] + t.start.col - 1, to = reader.offset();
+    c.last_line = line_of(to > 0 ? to - 1 : 0);
+    std::istringstream lines(text.substr(from, to - from));
+    for (std::string l; std::getline(lines, l);)
+      if (const std::string piece = trim(l); !piece.empty())
+        c.text += (c.text.empty() ? "" : " ") + piece;
+    c.target = std::string(logic::atom_name(arena.name(head))) + "/" +
+               std::to_string(arena.node(head).arity);
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace
+
 LearnedTheory theory_from_prolog(const std::string& text, const std::string& file) {
+  // The clauses by logic's reader; the statistics and the header from the comment lines
+  // around them, line by line.
+  const std::vector<ReadClause> clauses = read_clauses(text, file);
   LearnedTheory t;
   std::istringstream in(text);
   std::string raw;
-  int line = 0, clause_line = 0;
+  uint32_t line = 0;
+  size_t next_clause = 0;
   bool in_uncovered = false, pending_stats = false;
   LearnedTheory::Rule next;
-  std::string clause;
   while (std::getline(in, raw)) {
     ++line;
-    const std::string s = trim(raw);
-    if (!clause.empty() || (!s.empty() && s[0] != '%')) {
-      if (s.empty() || s[0] == '%') fail_at(file, clause_line, "the clause is not ended by '.'");
-      if (clause.empty()) clause_line = line;
-      clause += (clause.empty() ? "" : " ") + s;
-      in_uncovered = false;
-      if (clause.back() != '.') continue;
-      next.clause = clause;
-      next.target = clause_head_signature(clause);
-      next.line = clause_line;
-      next.has_stats = pending_stats;
-      t.rules.push_back(next);
-      next = {};
-      clause.clear();
-      pending_stats = false;
+    if (next_clause < clauses.size() && line >= clauses[next_clause].first_line) {
+      const ReadClause& c = clauses[next_clause];
+      if (line == c.first_line) {
+        next.clause = c.text;
+        next.target = c.target;
+        next.line = static_cast<int>(c.first_line);
+        next.has_stats = pending_stats;
+        t.rules.push_back(next);
+        next = {};
+        pending_stats = false;
+        in_uncovered = false;
+      }
+      if (line >= c.last_line) ++next_clause;
       continue;
     }
-    if (s.empty()) continue;
+    const std::string s = trim(raw);
+    if (s.empty() || s[0] != '%') continue;
     const std::string c = trim(s.substr(1));
     if (c.rfind("learned by ilp learn:", 0) == 0) {
       const std::string rest = trim(c.substr(21));
@@ -157,7 +189,7 @@ LearnedTheory theory_from_prolog(const std::string& text, const std::string& fil
         t.covered = cov, t.positives = all;
     } else if (c.rfind("pos ", 0) == 0) {
       if (!read_stats(c, next))
-        fail_at(file, line, "cannot read the statistics comment '" + s + "'");
+        fail_at(file, static_cast<int>(line), "cannot read the statistics comment '" + s + "'");
       pending_stats = true;
     } else if (c.rfind("uncovered positives", 0) == 0) {
       in_uncovered = true;
@@ -170,7 +202,6 @@ LearnedTheory theory_from_prolog(const std::string& text, const std::string& fil
       in_uncovered = false;
     }
   }
-  if (!clause.empty()) fail_at(file, clause_line, "the clause is not ended by '.'");
   return t;
 }
 

@@ -1,5 +1,6 @@
-// states.json codec (see states.hpp). The writer keeps the layout vision has always
-// written, so the file is byte-identical to the one before the struct existed.
+// states.json codec (see states.hpp). The writer keeps the layout vision has always written,
+// with two members added since (frames.range and warnings, which older readers ignore and
+// this reader does without), so version 1 stays.
 #include "onlooker/obs/states.hpp"
 
 #include "json_read.hpp"
@@ -66,8 +67,23 @@ std::string states_to_json(const States& s) {
   Json j;
   j["format"] = kStatesFormat;
   j["version"] = kStatesVersion;
-  j["frames"] = {{"count", s.frames.count},   {"first", s.frames.first},   {"last", s.frames.last},
-                 {"width", s.frames.width},   {"height", s.frames.height}, {"skipped", s.frames.skipped}};
+  j["frames"] = {{"count", s.frames.count},
+                 {"first", s.frames.first},
+                 {"last", s.frames.last},
+                 {"width", s.frames.width},
+                 {"height", s.frames.height},
+                 {"skipped", s.frames.skipped},
+                 {"range", {s.frames.range_first, s.frames.range_end}}};
+  Json warnings = Json::array();
+  for (const auto& w : s.warnings) {
+    Json e = {{"kind", w.kind}};
+    if (w.frame) e["frame"] = *w.frame;
+    if (!w.file.empty()) e["file"] = w.file;
+    e["skipped"] = w.skipped;
+    e["message"] = w.message;
+    warnings.push_back(e);
+  }
+  j["warnings"] = warnings;
   j["plane"] = {{"normal", vec(s.plane.normal)}, {"d", s.plane.d}};
   const States::Board& b = s.board;
   j["board"] = {{"dimensions", b.dimensions},
@@ -147,6 +163,24 @@ States states_from_json(const std::string& text, const std::string& file) {
   s.frames.width = fr.at("width").integer();
   s.frames.height = fr.at("height").integer();
   s.frames.skipped = fr.at("skipped").strings();
+  if (auto range = fr.find("range")) {
+    const auto r = range->integers();
+    if (r.size() != 2 || r[0] > r[1]) range->expected("an array [first, end] with first <= end");
+    s.frames.range_first = r[0];
+    s.frames.range_end = r[1];
+  } else {
+    s.frames.range_end = static_cast<int64_t>(s.frames.count + s.frames.skipped.size());
+  }
+  if (auto ws = top.find("warnings"))
+    for (const Node& w : ws->items()) {
+      States::Warning e;
+      e.kind = w.at("kind").string();
+      if (auto f = w.find("frame")) e.frame = f->integer();
+      if (auto f = w.find("file")) e.file = f->string();
+      e.skipped = w.at("skipped").boolean();
+      e.message = w.at("message").string();
+      s.warnings.push_back(std::move(e));
+    }
   const Node pl = top.at("plane");
   s.plane.normal = vec_of(pl.at("normal"));
   s.plane.d = pl.at("d").number();

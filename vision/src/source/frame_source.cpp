@@ -58,7 +58,9 @@ std::unique_ptr<FrameSource> open_source(const std::string& dir, const SourceOpt
       "folder (--format auto)");
 }
 
-FrameRead read_one_frame(const std::string& path, const SourceOptions& o, size_t index) {
+FrameRead read_one_frame(const std::string& path, const SourceOptions& o, size_t index,
+                         std::optional<Intrinsics>* camera) {
+  if (camera) camera->reset();
   std::error_code ec;
   if (!fs::is_directory(path, ec)) {
     if (o.format == "tum")
@@ -70,6 +72,7 @@ FrameRead read_one_frame(const std::string& path, const SourceOptions& o, size_t
   if (index >= source->size())
     throw std::runtime_error(path + ": no frame " + std::to_string(index) + " (the recording has " +
                              std::to_string(source->size()) + ", numbered from 0)");
+  if (camera) *camera = source->intrinsics();
   return source->read(index);
 }
 

@@ -71,7 +71,8 @@ struct ExtractOptions {
   int first_frame = 0;             // --frames A:B (B exclusive; -1 = to the end)
   int last_frame = -1;
   int threads = 2;
-  bool strict = false;             // an unreadable frame is an error, not a warning
+  bool strict = false;  // an unusable frame (unreadable, degenerate) is an error, not
+                        // a skip with a warning
   std::function<void(size_t done, size_t total)> progress;   // may be empty
   std::function<void(const std::string&)> warn;              // may be empty
   /// --trace: per frame, every object with its track, and why each frame is quiet or not.
@@ -118,10 +119,34 @@ struct PieceInfo {
   int frames_seen = 0;
 };
 
+/// One thing `vision extract` warns about, as states.json's `warnings` keep it. Kinds (a frame
+/// of each of the first six is skipped):
+///   unreadable_frame   the source cannot read it (not a PCD, truncated, unorganized, a
+///                      dangling link or a folder named like a frame, ...)
+///   no_valid_points    every point NaN, or none in the depth range (coordinates at 1e30)
+///   no_table_plane     no table plane in view
+///   too_many_clusters  more clusters above the table than a game has
+///   too_many_objects   more objects than --max-objects
+///   source             the recording holds something that is not a frame (a dangling link
+///                      with another name, TUM images that pair with nothing)
+///   no_camera_scale    no frame gave the camera scale: the thresholds are as given
+///   not_one_move       two states apart by no or by more than one piece changing place
+///   no_game            no piece changed place (the output has no examples)
+///   one_state          one state only: no move was seen
+struct Warning {
+  std::string kind;
+  int frame = -1;        // the frame's number in the recording (-1: not about one frame)
+  std::string file;      // and its name
+  bool skipped = false;  // the frame was left out
+  std::string message;   // the text printed
+};
+
 /// Everything `vision extract` found.
 struct Extraction {
   std::vector<std::string> frame_names;     // frames used, in order
+  int first_frame = 0, end_frame = 0;       // the frames of the recording looked at (end exclusive)
   std::vector<std::string> skipped;         // messages about frames skipped
+  std::vector<Warning> warnings;            // every warning, in the order given
   int width = 0, height = 0;
   Plane plane;
   std::vector<PieceInfo> pieces;
@@ -141,10 +166,11 @@ struct Refused : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Runs the whole pipeline over the recording `dir` (opened as options.source says). Throws
-/// std::runtime_error with a message naming the folder or frame on bad input (no frames,
-/// frames of different sizes, unorganized, no plane), Refused when a piece is too small
-/// for the camera.
+/// Runs the whole pipeline over the recording `dir` (opened as options.source says). A frame
+/// that cannot be used is skipped with a Warning (options.strict: an error). Throws
+/// std::runtime_error with a message naming the folder or frame on bad input (no frames, no
+/// usable frame, frames of different sizes), Refused when a piece is too small for the
+/// camera.
 Extraction extract(const std::string& dir, const ExtractOptions& options);
 /// The same over an opened source.
 Extraction extract(const FrameSource& source, const ExtractOptions& options);
@@ -174,12 +200,11 @@ void check_output(const std::string& out_dir, bool force, const std::string& inp
 void write_output(const Extraction& x, const std::string& out_dir, bool force,
                   const std::string& input_dir = {});
 
-/// `vision inspect`: segments one frame and describes its plane, objects and graph as text.
-/// `path` is a .pcd file, or a recording folder (opened as `source` says) of which frame
-/// `index` is taken. Throws std::runtime_error naming the frame on bad input.
-std::string inspect_frame(const std::string& path, const SegmentParams& segment,
-                          const SceneParams& scene, double voxel = 0.01,
-                          const SourceOptions& source = {}, size_t index = 0);
+/// `vision inspect`: segments one frame and describes its plane, objects and graph as text,
+/// with the thresholds extract would use at its scale (options.scale, the source's camera).
+/// `path` is a .pcd file, or a recording folder (opened as options.source says) of which
+/// frame `index` is taken. Throws std::runtime_error naming the frame on bad input.
+std::string inspect_frame(const std::string& path, const ExtractOptions& options, size_t index = 0);
 
 /// Semantic graph of one frame's objects (pieces named by `names`, "" = not a piece).
 SceneGraph scene_graph(const std::vector<Object>& objects, const std::vector<std::string>& names,

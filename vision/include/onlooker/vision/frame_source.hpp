@@ -82,8 +82,10 @@ std::unique_ptr<FrameSource> open_source(const std::string& dir, const SourceOpt
 
 /// One frame: `path` a .pcd file (format auto or pcd), or frame `index` of the recording
 /// folder `path`. Throws std::runtime_error when the folder cannot be opened or has no
-/// frame `index`; a frame that cannot be read is returned as an error.
-FrameRead read_one_frame(const std::string& path, const SourceOptions& options, size_t index = 0);
+/// frame `index`; a frame that cannot be read is returned as an error. `camera`, when given,
+/// receives the source's intrinsics (none for a .pcd file).
+FrameRead read_one_frame(const std::string& path, const SourceOptions& options, size_t index = 0,
+                         std::optional<Intrinsics>* camera = nullptr);
 
 /// A folder of organized .pcd frames in name order (list_frames).
 std::unique_ptr<FrameSource> open_pcd_folder(const std::string& dir);

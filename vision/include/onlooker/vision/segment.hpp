@@ -35,7 +35,7 @@ struct SegmentParams {
   int min_points = 0;              // smaller clusters are noise; 0: from the camera scale
                                    // (scale.hpp: the points of 5.8 cm^2 at the table, 20-40),
                                    // 40 without one
-  int max_objects = 64;            // more objects than this is an error, not a game
+  int max_objects = 64;            // more objects than this: the frame is no game's (skipped)
   int border_margin = 3;           // clusters within this many pixels of the image border...
   int hand_min_points = 300;       // ...and at least this many points (counted for a 525 px
                                    // camera at 1 m: 11 cm^2; scaled by (focal / depth)^2, or
@@ -110,15 +110,25 @@ void plane_axes(const Plane& plane, Vec3& u, Vec3& v);
 /// `b`'s point list is appended when both still have theirs.
 void merge_objects(Object& a, const Object& b, const Plane& plane);
 
-/// A frame that cannot be used (no valid point, no table plane): `vision extract` skips it
-/// with this message (an error with --strict), unlike errors that stop the run.
+/// Why a frame cannot be used.
+enum class FrameProblem : uint8_t {
+  NoValidPoints,    // every point NaN, or outside the depth range and the crop
+  NoPlane,          // no table plane
+  TooManyClusters,  // more clusters above the table than a game has (4 x --max-objects + 64)
+  TooManyObjects,   // more objects than --max-objects
+};
+
+/// A frame that cannot be used: `vision extract` skips it with this message (an error with
+/// --strict); the message starts with the frame's name.
 struct UnusableFrame : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  UnusableFrame(FrameProblem why, const std::string& message)
+      : std::runtime_error(message), problem(why) {}
+  FrameProblem problem;
 };
 
 /// Segments one frame: pass_through, table_plane, segment_on_plane. Throws UnusableFrame
-/// naming the frame when no point is valid or no plane is found, std::runtime_error when
-/// there are more than params.max_objects objects. `prior` is the previous frame's plane,
+/// naming the frame when no point is valid, no plane is found, or there are more clusters or
+/// objects than a game has. `prior` is the previous frame's plane,
 /// tried first (a static camera sees the same table); RANSAC runs when it no longer fits.
 Segmentation segment_frame(const Frame& frame, const SegmentParams& params,
                            const Plane* prior = nullptr);

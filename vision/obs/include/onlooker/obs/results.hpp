@@ -38,9 +38,11 @@ struct LearnedTheory {
 };
 
 /// Reads the theory text `ilp learn` prints (`% learned by ...`, `% pos N, ...` before each
-/// clause, `% uncovered positives (N):`, `% note: ...`). Other comments are ignored, a
-/// clause without statistics is kept without them. Throws ObsError "FILE:LINE: error: ..."
-/// for a clause that does not end with '.' or a statistics comment that cannot be read.
+/// clause, `% uncovered positives (N):`, `% note: ...`): the clauses with logic's reader,
+/// the statistics from the comments. Other comments and directives are ignored, a clause
+/// without statistics is kept without them. Throws ObsError "FILE:LINE:COL: error: ..." for
+/// text that is not Prolog, "FILE:LINE: error: ..." for a statistics comment that cannot be
+/// read.
 LearnedTheory theory_from_prolog(const std::string& text, const std::string& file);
 /// Reads `ilp learn --json` output ({"format": "onlooker-theory", "version": 1}).
 LearnedTheory theory_from_json(const std::string& text, const std::string& file);
@@ -76,9 +78,6 @@ struct PlayResult {
 
 PlayResult play_from_json(const std::string& text, const std::string& file);
 PlayResult read_play(const std::string& path);
-
-/// name/arity of a clause's (or an atom's) head, from its text: "on(A,B) :- ..." -> "on/2".
-std::string clause_head_signature(const std::string& clause);
 
 /// A game state text as `games` prints it ({{a,b},{},{c}}: places, each bottom to top).
 /// Throws ObsError naming `what` when it is not of that shape.

@@ -1,5 +1,5 @@
-// states.json: what `vision extract` saw — frames, table plane, board, pieces, every game
-// state (semantic graph, piece places, stacks per place) and every move — as a struct with
+// states.json: what `vision extract` saw — frames, warnings, table plane, board, pieces, every
+// game state (semantic graph, piece places, stacks per place) and every move — as a struct with
 // its JSON codec ({"format": "onlooker-states", "version": 1}). Vision fills the struct
 // (values already rounded as they are to be printed) and writes it; `games check` and
 // `vision_truth_check` read it. The layout is described in docs/vision.md.
@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,6 +28,18 @@ struct States {
     std::string first, last;            // file names of the first and last frame used
     int64_t width = 0, height = 0;
     std::vector<std::string> skipped;   // one message per skipped frame
+    // The recording's frames looked at, [first, end) in its numbering (--frames A:B). Files
+    // written before it was kept read as [0, count + skipped).
+    int64_t range_first = 0, range_end = 0;
+  };
+  /// One warning of vision extract (see vision's Warning for the kinds). Files written before
+  /// warnings were kept read with none.
+  struct Warning {
+    std::string kind;              // machine-readable: "too_many_clusters", "no_game", ...
+    std::optional<int64_t> frame;  // the frame's number in the recording, if about one
+    std::string file;              // ... and its name
+    bool skipped = false;          // the frame was left out
+    std::string message;
   };
   struct Plane {
     Vec3 normal{};
@@ -84,6 +97,7 @@ struct States {
   };
 
   Frames frames;
+  std::vector<Warning> warnings;
   Plane plane;
   Board board;
   std::vector<Piece> pieces;
