@@ -214,7 +214,8 @@ TEST_CASE("report: warnings grouped by kind, skipped frames marked and linked on
   s.warnings.insert(s.warnings.begin(),
                     {{"too_many_clusters", 3, "frame_000003.pcd", true, s.frames.skipped[0]},
                      {"no_valid_points", 5, "frame_000005.pcd", true, s.frames.skipped[1]},
-                     {"a_new_kind", std::nullopt, "", false, "something <odd>"}});
+                     {"a_new_kind", std::nullopt, "", false, "something <odd>"},
+                     {"not_one_move", 7, "frame_000007.pcd", false, "states 0 -> 1: 2 pieces"}});
   write(still.obs / "states.json", onlooker::obs::states_to_json(s));
   ReportOptions opt;
   opt.obs_dir = still.obs.string();
@@ -233,21 +234,25 @@ TEST_CASE("report: warnings grouped by kind, skipped frames marked and linked on
   CHECK(b < c);
   CHECK(c < d);
   CHECK(d != std::string::npos);
-  CHECK(
-      section.find("Frames with too many clusters above the table <small>(1, 1 frames skipped;") !=
-      std::string::npos);
+  CHECK(section.find(
+            "Frames with too many clusters above the table <small>(1 warning, 1 frame skipped;") !=
+        std::string::npos);
   CHECK(section.find(">a_new_kind <small>") != std::string::npos);  // an unknown kind by its name
   CHECK(section.find("something &lt;odd&gt;") != std::string::npos);
   for (const char* f : {"3", "5"}) {
     const std::string n = f;
     CHECK(section.find("<li class=\"warning\" id=\"warning-frame-" + n + "\"><a href=\"#frame-" +
-                       n + "\">frame " + n + "</a> (skipped): frame_00000" + n + ".pcd: ") !=
+                       n + "\">frame " + n + "</a>: frame_00000" + n + ".pcd: ") !=
           std::string::npos);
     // The timeline's mark: an anchor target, linked back to the warning.
     CHECK(html.find("<a href=\"#warning-frame-" + n + "\"><rect id=\"frame-" + n + "\"",
                     timeline) != std::string::npos);
   }
   CHECK(count(html, "class=\"tl-skip\"") == 2);
+  // A frame that was not skipped has no mark: named, not linked.
+  CHECK(section.find("<li class=\"warning\">frame 7: states 0 -&gt; 1: 2 pieces</li>") !=
+        std::string::npos);
+  CHECK(html.find("#frame-7") == std::string::npos);
   CHECK(html.find(">frame 10</text>") !=
         std::string::npos);  // the range's end, not the frames used
   // A file from before warnings were kept: its skipped frames, as before.

@@ -243,11 +243,12 @@ std::string warnings_html(const States& s) {
       ++n;
       skipped += w.skipped;
       items += "<li class=\"warning\"";
-      if (w.frame) {
+      if (w.frame && w.skipped) {  // a skipped frame has its mark on the timeline
         const std::string f = std::to_string(*w.frame);
-        if (w.skipped) items += " id=\"warning-frame-" + f + "\"";
-        items += "><a href=\"#frame-" + f + "\">frame " + f + "</a>" +
-                 (w.skipped ? " (skipped)" : "") + ": ";
+        items +=
+            " id=\"warning-frame-" + f + "\"><a href=\"#frame-" + f + "\">frame " + f + "</a>: ";
+      } else if (w.frame) {
+        items += ">frame " + std::to_string(*w.frame) + ": ";
       } else {
         items += ">";
       }
@@ -255,8 +256,12 @@ std::string warnings_html(const States& s) {
     }
     out += "<h3 class=\"warning-kind\" data-kind=\"" + html_escape(kind) + "\">" +
            html_escape(kind_title(kind)) + " <small>(" + std::to_string(n) +
-           (skipped ? ", " + std::to_string(skipped) + " frames skipped" : "") + "; <code>" +
-           html_escape(kind) + "</code>)</small></h3><ul class=\"problems\">" + items + "</ul>";
+           (n == 1 ? " warning" : " warnings") +
+           (skipped ? ", " + std::to_string(skipped) + (skipped == 1 ? " frame" : " frames") +
+                          " skipped"
+                    : "") +
+           "; <code>" + html_escape(kind) + "</code>)</small></h3><ul class=\"problems\">" + items +
+           "</ul>";
   }
   return out;
 }
