@@ -5,7 +5,8 @@ set -euo pipefail
 packages=(cmake g++ make ninja-build pkg-config
           libeigen3-dev libpcl-dev liboctomap-dev libpng-dev nlohmann-json3-dev libcli11-dev doctest-dev
           swi-prolog-nox clang libclang-rt-14-dev
-          chromium)  # chromium: the browser test of `vision report` (skipped without it)
+          chromium   # chromium: the browser test of `vision report` (skipped without it)
+          gringo)    # gringo: clingo, the reasoner the GDL export is checked with (skipped without it)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -90,3 +90,48 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vision_matrix/CMakeLists.txt)
   add_subdirectory(vision_matrix)  # after vision_truth: it uses vision_truth_check
 endif()
+
+# GDL checked by someone else's reasoner (tests/gdl/): `games export gdl` of a learned
+# state-reading theory, translated to ASP; clingo's legal moves, successors, goal and
+# terminal in every state it reaches are compared with the game model's. Skipped (77) where
+# clingo is missing (Debian's gringo package; scripts/deps.sh).
+# Hanoi 3 and peg 3+3 learn from their stored recordings (tests/data/games/states/), and the
+# same theories play Hanoi 4 and peg 2+2 with the model's facts (peg 2+2's own recording gives
+# no exact legal/4, docs/e2e.md); coloured Hanoi reads tests/e2e/expected/coloured_hanoi.pl,
+# the theory e2e.coloured-hanoi learns. A Hanoi theory without the size condition must be
+# found different. e2e/run_case.sh runs the same check on each e2e case's learned theory.
+if(TARGET games AND TARGET ilp AND TARGET onlooker_games)
+  add_executable(gdl_clingo_check gdl/gdl_clingo_check.cpp)
+  target_link_libraries(gdl_clingo_check PRIVATE onlooker_games onlooker_warnings)
+  set(GDL_STATES ${CMAKE_CURRENT_SOURCE_DIR}/data/games/states)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/gdl_wrong_hanoi.pl
+       "legal(A,B,C,D) :- top_at(A,B,C), empty(A,D).\nlegal(A,B,C,D) :- top_at(A,B,C), top_at(A,_,D).\n")
+  set(GDL_CASES
+    "hanoi3|hanoi|--disks 3|learn:${GDL_STATES}/hanoi3|${GDL_STATES}/hanoi3"
+    "hanoi4|hanoi|--disks 4|learn:${GDL_STATES}/hanoi3|"
+    "peg3|peg|--pegs 3|learn:${GDL_STATES}/peg3|${GDL_STATES}/peg3"
+    "peg2|peg|--pegs 2|learn:${GDL_STATES}/peg3|"
+    "coloured-hanoi|coloured-hanoi|--disks 5|${CMAKE_CURRENT_SOURCE_DIR}/e2e/expected/coloured_hanoi.pl|"
+    "wrong-hanoi|hanoi|--disks 3|${CMAKE_CURRENT_BINARY_DIR}/gdl_wrong_hanoi.pl||--expect-different")
+  foreach(spec ${GDL_CASES})
+    string(REPLACE "|" ";" f "${spec}")
+    list(GET f 0 name)
+    list(GET f 1 game)
+    list(GET f 2 gopts)
+    list(GET f 3 theory)
+    list(GET f 4 obs)
+    list(LENGTH f nf)
+    set(expect "")
+    if(nf GREATER 5)
+      list(GET f 5 expect)
+    endif()
+    add_test(NAME games.gdl.${name}
+             COMMAND ${CMAKE_COMMAND} -E env GAMES=$<TARGET_FILE:games> ILP=$<TARGET_FILE:ilp>
+                     CHECK=$<TARGET_FILE:gdl_clingo_check> SRC=${PROJECT_SOURCE_DIR}
+                     WORK=${CMAKE_CURRENT_BINARY_DIR}/work
+                     bash ${CMAKE_CURRENT_SOURCE_DIR}/gdl/gdl_clingo.sh ${name} ${game} "${gopts}"
+                     "${theory}" "${obs}" ${expect})
+    set_tests_properties(games.gdl.${name} PROPERTIES LABELS games TIMEOUT 300 SKIP_RETURN_CODE 77
+                         FAIL_REGULAR_EXPRESSION "GDL FAIL")
+  endforeach()
+endif()

@@ -1,10 +1,14 @@
 // A learned theory as Game Description Language (KIF syntax, as general game players read
-// it): the learned clauses translated term by term, the background they use (ground facts
-// computed by the engine when a game is given), and role/init/legal/next/terminal/goal
-// built on the same move generator LearnedRules uses (see docs/e2e.md).
+// it): the learned clauses translated term by term, the background they use (kb/games.pl's
+// state predicates as GDL rules, the rest as ground facts computed by the engine over the
+// game's constants), and role/init/legal/next/goal/terminal. A state-reading legal/4 gives
+// legal itself; older theories get the state-free export built on the move generator
+// LearnedRules uses (docs/e2e.md, "GDL").
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -92,26 +96,57 @@ void collect_preds(const Arena& a, NodeId t, std::set<std::pair<std::string, uin
   if (n.kind == Kind::Atom || n.kind == Kind::Compound) out.insert({std::string(lg::atom_name(n.atom)), n.arity});
 }
 
-}  // namespace
 
-std::string theory_to_gdl(const std::string& theory_path, const Game* g, LearnedRules* rules) {
-  std::ifstream in(theory_path, std::ios::binary);
-  if (!in) throw GameError("cannot read theory " + theory_path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  Arena a;
-  lg::OperatorTable ops;
-  lg::Diagnostics d;
-  auto terms = lg::read_all(ss.str(), theory_path, a, ops, d);
-  if (d.has_errors()) {
-    d.sort();
-    std::string msg;
-    for (const auto& x : d.all()) msg += lg::format_diagnostic(x);
-    throw GameError(msg);
+// The constants background predicates are asked about: the pieces, the places and the
+// numbers of the board's coordinates.
+std::vector<std::string> universe_of(const Game& g, LearnedRules& rules) {
+  std::vector<std::string> universe;
+  std::set<std::string> seen;
+  auto add = [&](const std::string& s) {
+    if (seen.insert(s).second) universe.push_back(s);
+  };
+  for (size_t i = 0; i < g.pieces().size(); ++i) add(rules.piece_name(static_cast<int>(i)));
+  for (size_t i = 0; i < g.places().size(); ++i) add(rules.place_term(static_cast<int>(i)));
+  for (const Place& p : g.places()) {
+    add(std::to_string(p.gx ? p.gx : 1));
+    if (p.gy) add(std::to_string(p.gy));
   }
+  return universe;
+}
+
+// Every background predicate in `preds` as ground facts, proved by the engine with every
+// argument but the last taken from the game's constants (the last one computed): GDL has
+// no arithmetic, and the board is finite.
+std::string ground_facts(const Game& g, LearnedRules& rules,
+                         const std::vector<std::pair<std::string, uint32_t>>& preds) {
+  const std::vector<std::string> universe = universe_of(g, rules);
+  std::string out;
+  for (const auto& [name, arity] : preds) {
+    if (arity == 0) continue;
+    std::set<std::string> facts;
+    std::vector<size_t> idx(arity - 1, 0);
+    while (true) {
+      std::string goal = name + "(";
+      for (uint32_t i = 0; i + 1 < arity; ++i) goal += universe[idx[i]] + ",";
+      goal += "_)";
+      for (const auto& s : rules.solutions(goal)) facts.insert(kif_of_text(s));
+      size_t i = 0;
+      while (i < idx.size() && ++idx[i] == universe.size()) idx[i++] = 0;
+      if (i == idx.size()) break;
+    }
+    for (const auto& f : facts) out += f + "\n";
+  }
+  return out;
+}
+
+// The state-free export: legal from the learned on/2, fromto/5, move/3 over (stack Place
+// List) fluents, with the model's filter (a top piece to another place) written in.
+std::string state_free_gdl(const std::string& theory_path, const Arena& a,
+                           const std::vector<lg::ReadTerm>& terms, const Game* g, LearnedRules* rules) {
   const Kif k{a};
   std::set<std::pair<std::string, uint32_t>> defined, used;
   std::string out = ";; GDL (KIF) from the learned theory " + theory_path + "\n";
+  out += ";; The state-free export: legal is the learned move rules behind the game model's filter\n";
   out += ";; Lists are cons/nil terms; stacks run bottom to top.\n\n;; --- the learned rules\n";
   bool skipped_legal = false;
   for (const auto& t : terms) {
@@ -161,19 +196,6 @@ std::string theory_to_gdl(const std::string& theory_path, const Game* g, Learned
     return out;
   }
 
-  // Ground facts: the game's pieces and places, and every background predicate the theory
-  // calls, proved by the engine over the game's constants (last argument computed).
-  std::vector<std::string> universe;
-  std::set<std::string> uset;
-  auto add_u = [&](const std::string& s) {
-    if (uset.insert(s).second) universe.push_back(s);
-  };
-  for (size_t i = 0; i < g->pieces().size(); ++i) add_u(rules->piece_name(static_cast<int>(i)));
-  for (size_t i = 0; i < g->places().size(); ++i) add_u(rules->place_term(static_cast<int>(i)));
-  for (const Place& p : g->places()) {
-    add_u(std::to_string(p.gx ? p.gx : 1));
-    if (p.gy) add_u(std::to_string(p.gy));
-  }
   out += "\n;; --- the game's constants\n(role player)\n";
   for (size_t i = 0; i < g->pieces().size(); ++i)
     if (g->pieces()[i].movable) out += "(piece " + symbol(rules->piece_name(static_cast<int>(i))) + ")\n";
@@ -183,21 +205,7 @@ std::string theory_to_gdl(const std::string& theory_path, const Game* g, Learned
       out += "(kind " + symbol(rules->piece_name(static_cast<int>(i))) + " " + symbol(g->pieces()[i].kind) + ")\n";
 
   out += "\n;; --- background facts, ground over the game (computed with kb/games.pl)\n";
-  for (const auto& [name, arity] : ground) {
-    if (arity == 0) continue;
-    std::set<std::string> facts;
-    std::vector<size_t> idx(arity - 1, 0);
-    while (true) {
-      std::string goal = name + "(";
-      for (uint32_t i = 0; i + 1 < arity; ++i) goal += universe[idx[i]] + ",";
-      goal += "_)";
-      for (const auto& s : rules->solutions(goal)) facts.insert(kif_of_text(s));
-      size_t i = 0;
-      while (i < idx.size() && ++idx[i] == universe.size()) idx[i++] = 0;
-      if (i == idx.size()) break;
-    }
-    for (const auto& f : facts) out += f + "\n";
-  }
+  out += ground_facts(*g, *rules, ground);
 
   out += "\n;; --- play: a top piece moves to another place, as the learned rules allow\n";
   out += "(<= (lands ?p nil) (piece ?p))\n";
@@ -241,6 +249,316 @@ std::string theory_to_gdl(const std::string& theory_path, const Game* g, Learned
     out += ";; free play: no terminal state\n(goal player 0)\n";
   }
   return out;
+}
+
+// --- the state-reading export -------------------------------------------------------------
+
+// kb/games.pl's predicates that read a state (always their first argument).
+bool kb_state_predicate(const std::string& name, uint32_t arity) {
+  static const std::set<std::pair<std::string, uint32_t>> preds = {
+      {"state", 1}, {"at", 4}, {"at", 3}, {"top_at", 3}, {"occupied", 2}, {"empty", 2}, {"path_clear", 3}};
+  return preds.count({name, arity}) > 0;
+}
+
+using Indicator = std::pair<std::string, uint32_t>;
+
+Indicator indicator_of(const Arena& a, NodeId t) {
+  const auto& n = a.node(t);
+  if (n.kind != Kind::Atom && n.kind != Kind::Compound) return {"", 0};
+  return {std::string(lg::atom_name(n.atom)), n.arity};
+}
+
+bool mentions_var(const Arena& a, NodeId t, uint32_t var) {
+  const auto& n = a.node(t);
+  if (n.kind == Kind::Var) return n.var == var;
+  if (n.kind != Kind::Compound) return false;
+  for (NodeId x : a.args(t))
+    if (mentions_var(a, x, var)) return true;
+  return false;
+}
+
+void conjuncts(const Arena& a, NodeId t, std::vector<NodeId>& out) {
+  if (a.is_compound(t, ",", 2)) {
+    conjuncts(a, a.arg(t, 0), out);
+    conjuncts(a, a.arg(t, 1), out);
+  } else if (!(a.kind(t) == Kind::Atom && std::string(lg::atom_name(a.name(t))) == "true")) {
+    out.push_back(t);
+  }
+}
+
+// Learned clauses over states as GDL rules: the state argument (legal/4's first, goal/1's,
+// and that of every predicate that passes it on to kb/games.pl's state predicates) is
+// dropped, and the state predicates become relations over the current state's fluents.
+struct StateKif {
+  const Arena& a;
+  std::set<Indicator> reads_state;  // theory predicates whose first argument is a state
+  std::string where;                // the theory's file, for messages
+  Kif k{a};
+
+  // The state variable of a clause head, or nullopt when the head takes no state.
+  std::optional<uint32_t> state_var(NodeId h) const {
+    const Indicator ind = indicator_of(a, h);
+    const bool takes = (ind == Indicator{"legal", 4}) || (ind == Indicator{"goal", 1}) || reads_state.count(ind);
+    if (!takes) return std::nullopt;
+    const NodeId s = a.arg(h, 0);
+    if (a.kind(s) != Kind::Var)
+      throw GameError(where + ": " + ind.first + "/" + std::to_string(ind.second) +
+                      " names a state in its first argument; a constant there cannot be translated to GDL");
+    return a.node(s).var;
+  }
+
+  std::string args_from(NodeId t, uint32_t first) const {
+    std::string out;
+    for (uint32_t i = first; i < a.node(t).arity; ++i) {
+      out += ' ';
+      out += k.term(a.arg(t, i));
+    }
+    return out;
+  }
+
+  std::string head(NodeId h) const {
+    const Indicator ind = indicator_of(a, h);
+    if (ind == Indicator{"legal", 4}) return "(legal player (move_piece" + args_from(h, 1) + "))";
+    if (ind == Indicator{"goal", 1}) return "goal_reached";
+    if (reads_state.count(ind)) return ind.second == 1 ? symbol(ind.first) : "(" + symbol(ind.first) + args_from(h, 1) + ")";
+    return k.term(h);
+  }
+
+  // One body literal; `negated` under \+. Empty: the literal is dropped (state(S)).
+  std::string literal(NodeId t, std::optional<uint32_t> s, bool negated = false) const {
+    if (a.is_compound(t, "\\+", 1)) {
+      if (negated) return "(not " + literal(a.arg(t, 0), s, true) + ")";
+      return literal(a.arg(t, 0), s, true);
+    }
+    const Indicator ind = indicator_of(a, t);
+    const bool state_arg = s && ind.second >= 1 && a.kind(a.arg(t, 0)) == Kind::Var && a.node(a.arg(t, 0)).var == *s;
+    auto neg = [&](const std::string& x) { return negated ? "(not " + x + ")" : x; };
+    if (state_arg && (kb_state_predicate(ind.first, ind.second) || reads_state.count(ind))) {
+      for (uint32_t i = 1; i < ind.second; ++i)
+        if (mentions_var(a, a.arg(t, i), *s))
+          throw GameError(where + ": the state is used as a value in " + k.term(t) + "; not translatable to GDL");
+      if (ind == Indicator{"state", 1}) {
+        if (negated) throw GameError(where + ": \\+ state(S) cannot be translated to GDL");
+        return "";
+      }
+      if (ind == Indicator{"at", 4}) return neg("(true (at" + args_from(t, 1) + "))");
+      if (ind == Indicator{"at", 3}) return neg("(stands" + args_from(t, 1) + ")");
+      // path_clear(S, A, B) is \+ blocked(A, B): written so, a bottom-up reasoner grounds it
+      // only for the places the rule's other literals name.
+      if (ind == Indicator{"path_clear", 3}) return negated ? "(blocked" + args_from(t, 1) + ")" : "(not (blocked" + args_from(t, 1) + "))";
+      if (ind.second == 1) return neg(symbol(ind.first));
+      return neg("(" + symbol(ind.first) + args_from(t, 1) + ")");
+    }
+    if (s && mentions_var(a, t, *s))
+      throw GameError(where + ": the state reaches " + k.term(t) +
+                      ", which is not one of kb/games.pl's state predicates (state/1, at/3, at/4, top_at/3, "
+                      "occupied/2, empty/2, path_clear/3) or a rule that passes it on to them");
+    return neg(k.term(t));
+  }
+
+  std::string clause(NodeId c) const {
+    const NodeId h = a.is_compound(c, ":-", 2) ? a.arg(c, 0) : c;
+    const auto s = state_var(h);
+    std::vector<NodeId> body;
+    if (a.is_compound(c, ":-", 2)) conjuncts(a, a.arg(c, 1), body);
+    std::vector<std::string> lits;
+    for (NodeId b : body)
+      if (std::string l = literal(b, s); !l.empty()) lits.push_back(l);
+    if (lits.empty()) return head(h);
+    std::string out = "(<= " + head(h);
+    for (const auto& l : lits) out += "\n    " + l;
+    return out + ")";
+  }
+};
+
+// The predicates a body calls (under \+ too).
+void called(const Arena& a, NodeId body, std::set<Indicator>& out) {
+  std::vector<NodeId> lits;
+  conjuncts(a, body, lits);
+  for (NodeId l : lits) {
+    while (a.is_compound(l, "\\+", 1)) l = a.arg(l, 0);
+    out.insert(indicator_of(a, l));
+  }
+}
+
+// Fluents of a state: (at Piece Place Level), level 1 at the bottom.
+std::vector<std::string> state_fluents(const State& s, const LearnedRules& rules) {
+  std::vector<std::string> out;
+  for (size_t i = 0; i < s.places.size(); ++i)
+    for (size_t k = 0; k < s.places[i].size(); ++k)
+      out.push_back("(at " + symbol(rules.piece_name(s.places[i][k])) + " " +
+                    kif_of_text(rules.place_term(static_cast<int>(i))) + " " + std::to_string(k + 1) + ")");
+  return out;
+}
+
+std::string state_gdl(const std::string& theory_path, const Arena& a, const std::vector<lg::ReadTerm>& terms,
+                      const Game* g, LearnedRules* rules) {
+  // The clauses by predicate, and which of them take a state (to a fixpoint: a predicate
+  // whose clause passes its first argument on to a state-reading literal reads the state).
+  std::map<Indicator, std::vector<NodeId>> defs;
+  std::vector<Indicator> order;
+  for (const auto& t : terms) {
+    if (a.is_compound(t.term, ":-", 1)) continue;
+    const NodeId h = a.is_compound(t.term, ":-", 2) ? a.arg(t.term, 0) : t.term;
+    const Indicator ind = indicator_of(a, h);
+    if (!defs.count(ind)) order.push_back(ind);
+    defs[ind].push_back(t.term);
+  }
+  StateKif sk{a, {}, theory_path};
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const auto& [ind, cls] : defs) {
+      if (ind.second == 0 || ind == Indicator{"legal", 4} || ind == Indicator{"goal", 1} || sk.reads_state.count(ind))
+        continue;
+      for (NodeId c : cls) {
+        if (!a.is_compound(c, ":-", 2)) continue;
+        const NodeId h = a.arg(c, 0), s = a.arg(h, 0);
+        if (a.kind(s) != Kind::Var) continue;
+        std::vector<NodeId> body;
+        conjuncts(a, a.arg(c, 1), body);
+        for (NodeId l : body) {
+          while (a.is_compound(l, "\\+", 1)) l = a.arg(l, 0);
+          const Indicator li = indicator_of(a, l);
+          if ((kb_state_predicate(li.first, li.second) || sk.reads_state.count(li) || li == Indicator{"legal", 4}) &&
+              a.kind(a.arg(l, 0)) == Kind::Var && a.node(a.arg(l, 0)).var == a.node(s).var) {
+            sk.reads_state.insert(ind);
+            grew = true;
+            break;
+          }
+        }
+        if (sk.reads_state.count(ind)) break;
+      }
+    }
+  }
+  // What legal/4 (and a learned goal/1) need, transitively.
+  std::set<Indicator> needed, ground_set;
+  std::vector<Indicator> todo = {{"legal", 4}};
+  const bool learned_goal = defs.count({"goal", 1}) > 0;
+  if (learned_goal) todo.push_back({"goal", 1});
+  while (!todo.empty()) {
+    const Indicator p = todo.back();
+    todo.pop_back();
+    if (!needed.insert(p).second) continue;
+    if (!defs.count(p)) continue;
+    for (NodeId c : defs[p]) {
+      if (!a.is_compound(c, ":-", 2)) continue;
+      std::set<Indicator> calls;
+      called(a, a.arg(c, 1), calls);
+      for (const auto& q : calls) todo.push_back(q);
+    }
+  }
+  static const std::set<std::string> kNotPredicates = {"\\==", "distinct", "true", "place", ""};
+  for (const auto& p : needed)
+    if (!defs.count(p) && !kb_state_predicate(p.first, p.second) && !kNotPredicates.count(p.first))
+      ground_set.insert(p);
+  const bool uses_path = needed.count({"path_clear", 3}) > 0;
+  if (uses_path) ground_set.insert({"strictly_between", 3});
+
+  std::string out = ";; GDL (KIF) from the learned theory " + theory_path + ": ";
+  out += g ? "the game " + g->name() + " whole (role, init, legal, next, goal, terminal)\n" : "its rules only\n";
+  out += ";; legal is the theory's state-reading legal/4 (docs/e2e.md, \"GDL\").\n"
+         ";; Fluents: (at Piece Place Level), level 1 at the bottom of a place's stack.\n"
+         ";; The move (move_piece Piece From To): the piece leaves From and goes on top of To;\n"
+         ";; every other piece stays where it is (a peg jumped over stays too).\n";
+  out += "\n;; --- the learned rules (the state argument dropped: they read the current state)\n";
+  std::string skipped;
+  for (const auto& ind : order) {
+    if (!needed.count(ind)) {
+      skipped += " " + ind.first + "/" + std::to_string(ind.second);
+      continue;
+    }
+    for (NodeId c : defs[ind]) out += sk.clause(c) + "\n";
+  }
+  if (!skipped.empty()) out += ";; not used by legal/4" + std::string(learned_goal ? " or goal/1" : "") + ", not exported:" + skipped + "\n";
+
+  out += "\n;; --- kb/games.pl's state predicates over the fluents\n"
+         "(<= (stands ?p ?l) (true (at ?p ?l ?h)))\n"
+         "(<= (filled ?l ?h) (true (at ?p ?l ?h)))\n"
+         "(<= (top_at ?p ?l) (true (at ?p ?l ?h)) (succ ?h ?h1) (not (filled ?l ?h1)))\n"
+         "(<= (occupied ?l) (true (at ?p ?l ?h)))\n"
+         "(<= (empty ?l) (place ?l) (not (occupied ?l)))\n"
+         ";; the number of pieces at a place\n"
+         "(<= (height ?l 0) (empty ?l))\n"
+         "(<= (height ?l ?h) (true (at ?p ?l ?h)) (succ ?h ?h1) (not (filled ?l ?h1)))\n";
+  if (uses_path) out += ";; path_clear(S, A, B) is (not (blocked A B))\n(<= (blocked ?a ?b) (strictly_between ?a ?b ?m) (occupied ?m))\n";
+
+  if (!g || !rules) {
+    out += "\n;; --- background this theory needs (not exported without a game:";
+    for (const auto& [n, ar] : ground_set) out += " " + n + "/" + std::to_string(ar);
+    out += ")\n";
+    return out;
+  }
+
+  out += "\n;; --- the game's constants\n(role player)\n";
+  for (size_t i = 0; i < g->places().size(); ++i) out += "(place " + kif_of_text(rules->place_term(static_cast<int>(i))) + ")\n";
+  for (size_t h = 0; h <= g->pieces().size(); ++h) out += "(succ " + std::to_string(h) + " " + std::to_string(h + 1) + ")\n";
+  if (!ground_set.empty()) {
+    out += "\n;; --- background facts, ground over the game (computed with kb/games.pl)\n";
+    out += ground_facts(*g, *rules, std::vector<Indicator>(ground_set.begin(), ground_set.end()));
+  }
+
+  out += "\n;; --- the move's effect\n"
+         "(<= (next (at ?p ?t ?h1)) (does player (move_piece ?p ?f ?t)) (height ?t ?h) (succ ?h ?h1))\n"
+         "(<= (next (at ?q ?l ?h)) (true (at ?q ?l ?h)) (does player (move_piece ?p ?f ?t)) (distinct ?q ?p))\n";
+
+  out += "\n;; --- the game's start\n";
+  for (const auto& f : state_fluents(g->start(), *rules)) out += "(init " + f + ")\n";
+
+  out += "\n;; --- goal and end\n";
+  if (learned_goal) {
+    out += ";; the goal is the theory's goal/1 (above)\n";
+  } else if (g->has_goal()) {
+    // The model's goal test as the list of the reachable states it accepts.
+    BreadthFirst bfs(*g, g->start(), [&](const State& s) { return g->legal_moves(s); });
+    bfs.run();
+    size_t n = 0;
+    std::string rules_text;
+    for (const State& s : bfs.states()) {
+      if (!g->is_goal(s)) continue;
+      ++n;
+      rules_text += "(<= goal_reached";
+      for (const auto& f : state_fluents(s, *rules)) rules_text += "\n    (true " + f + ")";
+      rules_text += ")\n";
+    }
+    out += ";; the game model's goal (the theory has no goal/1): its " + std::to_string(n) + " reachable goal state" +
+           (n == 1 ? "" : "s") + "\n" + rules_text;
+  } else {
+    out += ";; free play: the game has no goal\n";
+  }
+  out += "(<= (goal player 100) goal_reached)\n(<= (goal player 0) (not goal_reached))\n"
+         ";; the game ends at the goal, or where no move is legal\n"
+         "(<= terminal goal_reached)\n(<= terminal (not any_move))\n"
+         "(<= any_move (legal player ?m))\n";
+  return out;
+}
+
+}  // namespace
+
+std::string gdl_term(const std::string& prolog_text) { return kif_of_text(prolog_text); }
+
+std::string theory_to_gdl(const std::string& theory_path, const Game* g, LearnedRules* rules) {
+  std::ifstream in(theory_path, std::ios::binary);
+  if (!in) throw GameError("cannot read theory " + theory_path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  Arena a;
+  lg::OperatorTable ops;
+  lg::Diagnostics d;
+  auto terms = lg::read_all(ss.str(), theory_path, a, ops, d);
+  if (d.has_errors()) {
+    d.sort();
+    std::string msg;
+    for (const auto& x : d.all()) msg += lg::format_diagnostic(x);
+    throw GameError(msg);
+  }
+  bool has_legal = false;
+  for (const auto& t : terms) {
+    const NodeId h = a.is_compound(t.term, ":-", 2) ? a.arg(t.term, 0) : t.term;
+    if (!a.is_compound(t.term, ":-", 1) && indicator_of(a, h) == Indicator{"legal", 4}) has_legal = true;
+  }
+  // legal/4 unless --use chose the state-free predicates.
+  if (has_legal && (!rules || rules->reads_state())) return state_gdl(theory_path, a, terms, g, rules);
+  return state_free_gdl(theory_path, a, terms, g, rules);
 }
 
 }  // namespace onlooker::games

@@ -122,9 +122,16 @@ struct PlayReport {
 /// theory: the verdict says why it is not enough to play.
 PlayReport play_with_theory(const Game& g, LearnedRules& rules, size_t max_states = 500000);
 
-/// The theory as GDL (KIF syntax): its clauses, the background it uses (ground facts over the
-/// game's pieces and places when `rules` is given), and role/init/legal/next/terminal/goal
-/// for the game `g`. Throws GameError on an unreadable theory.
+/// The theory as GDL (KIF syntax) for the game `g`: role, init, legal, next, goal and terminal.
+/// A theory that defines legal/4 (and `rules` reads the state) gives legal from legal/4 over
+/// fluents (at Piece Place Level), with kb/games.pl's state predicates as GDL rules; otherwise
+/// the state-free export builds legal from on/2, fromto/5, move/3 over (stack Place List)
+/// fluents. Background predicates are ground facts over the game's pieces and places. Without
+/// `g` and `rules` only the rules are written. Throws GameError on an unreadable theory or a
+/// state used where GDL cannot follow it.
 std::string theory_to_gdl(const std::string& theory_path, const Game* g, LearnedRules* rules);
+
+/// A Prolog term's text (a, pos(2,3), -1) as the GDL export writes it: a, (pos 2 3), -1.
+std::string gdl_term(const std::string& prolog_text);
 
 }  // namespace onlooker::games

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# `games export gdl` of a learned state-reading theory, read by clingo: gdl_clingo_check
+# translates the description to ASP, enumerates the states clingo's own init, legal and next
+# reach, and compares legal moves, successors, goal and terminal in each with the game model.
+#
+#   gdl_clingo.sh NAME GAME "GAME OPTIONS" THEORY [OBS] [--expect-different]
+# THEORY: a .pl file, or learn:DIR to learn it first (`ilp learn kb/games.pl DIR/clauses.json`,
+# a stored recording). OBS: the `vision extract` folder whose vocabulary the theory speaks
+# ("" = the game model's facts). --expect-different: the theory is wrong on purpose, and
+# clingo must find the description different from the model.
+# Environment: GAMES ILP CHECK SRC WORK (set by tests/CMakeLists.txt or tests/e2e/run_case.sh).
+set -u -o pipefail
+name=$1 game=$2 gopts=$3 theory=$4 obs=${5:-} expect=${6:-}
+for v in GAMES CHECK SRC WORK; do
+  if [ -z "${!v:-}" ]; then echo "gdl_clingo.sh: $v is not set" >&2; exit 2; fi
+done
+fail() { echo "GDL FAIL [$name] $*"; exit 1; }
+if ! command -v clingo > /dev/null; then
+  echo "SKIP: clingo not found (Debian's gringo package; scripts/deps.sh installs it)"
+  exit 77
+fi
+dir=$WORK/gdl-$name
+rm -rf "$dir" && mkdir -p "$dir" || exit 2
+kb=$SRC/kb/games.pl
+if [ "${theory#learn:}" != "$theory" ]; then
+  data=${theory#learn:}
+  "$ILP" learn "$kb" "$data/clauses.json" -o "$dir/theory.pl" > "$dir/learn.log" 2>&1 ||
+    { cat "$dir/learn.log"; fail "ilp learn $data/clauses.json"; }
+  theory=$dir/theory.pl
+fi
+grep '^legal(' "$theory" | sed 's/^/legal\/4: /'
+obsarg=()
+[ -n "$obs" ] && obsarg=(--obs "$obs")
+# shellcheck disable=SC2086  # game options are a word list
+"$GAMES" export gdl "$theory" --game "$game" $gopts "${obsarg[@]}" --kb "$kb" -o "$dir/game.kif" ||
+  fail "games export gdl"
+grep -q '^(<= (legal player (move_piece' "$dir/game.kif" || fail "legal is not the theory's legal/4"
+for rel in '(role ' '(init ' '(<= (next ' '(<= (goal ' '(<= terminal'; do
+  grep -qF "$rel" "$dir/game.kif" || fail "no $rel in the description"
+done
+# shellcheck disable=SC2086
+"$CHECK" "$dir/game.kif" "$game" "$theory" $gopts "${obsarg[@]}" --kb "$kb" > "$dir/check.log" 2>&1
+rc=$?
+cat "$dir/check.log"
+if [ "$expect" = --expect-different ]; then
+  [ $rc = 1 ] && grep -q 'DIFFERENT' "$dir/check.log" || fail "clingo did not find the wrong theory different (exit $rc)"
+else
+  [ $rc = 77 ] && exit 77
+  [ $rc = 0 ] && grep -q ': identical$' "$dir/check.log" || fail "clingo and the model differ (exit $rc)"
+fi
+echo "GDL PASS [$name]"
