@@ -75,22 +75,6 @@ add_test(NAME logic.ilp_suite
          COMMAND ilp_suite --manifest ${CMAKE_CURRENT_SOURCE_DIR}/data/ilp/public/MANIFEST.json)
 set_tests_properties(logic.ilp_suite PROPERTIES LABELS logic TIMEOUT 300)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/CMakeLists.txt)
-  add_subdirectory(conformance)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
-  add_subdirectory(fuzz)  # only with -DONLOOKER_FUZZ=ON and clang
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/CMakeLists.txt)
-  add_subdirectory(e2e)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vision_truth/CMakeLists.txt)
-  add_subdirectory(vision_truth)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vision_matrix/CMakeLists.txt)
-  add_subdirectory(vision_matrix)  # after vision_truth: it uses vision_truth_check
-endif()
-
 # GDL checked by someone else's reasoner (tests/gdl/): `games export gdl` of a learned
 # state-reading theory, translated to ASP; clingo's legal moves, successors, goal and
 # terminal in every state it reaches are compared with the game model's. Skipped (77) where
@@ -135,3 +119,20 @@ if(TARGET games AND TARGET ilp AND TARGET onlooker_games)
                          FAIL_REGULAR_EXPRESSION "GDL FAIL")
   endforeach()
 endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/CMakeLists.txt)
+  add_subdirectory(conformance)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)  # only with -DONLOOKER_FUZZ=ON and clang
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/CMakeLists.txt)
+  add_subdirectory(e2e)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vision_truth/CMakeLists.txt)
+  add_subdirectory(vision_truth)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vision_matrix/CMakeLists.txt)
+  add_subdirectory(vision_matrix)  # after vision_truth: it uses vision_truth_check
+endif()
+

@@ -16,6 +16,9 @@ set(E2E_RENDER "--width 320 --height 240 --pace 3 --seed 1")
 set(E2E_ENV
   GAMES=$<TARGET_FILE:games> VISION=$<TARGET_FILE:vision> ILP=$<TARGET_FILE:ilp>
   THEORY_EQUAL=$<TARGET_FILE:theory_equal> SRC=${PROJECT_SOURCE_DIR} WORK=${E2E_WORK})
+if(TARGET gdl_clingo_check)  # the GDL export read by clingo (tests/gdl/)
+  list(APPEND E2E_ENV GDL_CHECK=$<TARGET_FILE:gdl_clingo_check>)
+endif()
 set(E2E_EXPECTED ${CMAKE_CURRENT_SOURCE_DIR}/expected)
 
 # name | game | game options | expected theory | puzzle or free play | extra render options |
@@ -24,7 +27,8 @@ set(E2E_EXPECTED ${CMAKE_CURRENT_SOURCE_DIR}/expected)
 # fromto/5) | least precision of that check (default 1; chess 0.96: the thesis' bishop rule
 # has no clear-path condition, so it allows moves through other pieces — move/3 examples
 # never show that condition). run_case.sh then checks and plays with legal/4 alone (reads the
-# state, no filter), precision and recall 1 for every case.
+# state, no filter), precision and recall 1 for every case, and exports it as GDL, which
+# clingo must find identical to the model (tests/gdl/gdl_clingo.sh).
 set(E2E_HANOI_USE "--use on/2 --use fromto/5")
 set(E2E_FLAT_USE "--use move/3 --use fromto/5")
 set(E2E_CASES

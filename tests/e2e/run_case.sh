@@ -11,7 +11,8 @@
 # fromto/5", the thesis' Hanoi rules); default every one the theory defines.
 #
 # Environment (set by tests/e2e/CMakeLists.txt): GAMES VISION ILP THEORY_EQUAL SRC WORK, and
-# MIN_PRECISION (default 1) where the expected rule itself is less precise than the game.
+# MIN_PRECISION (default 1) where the expected rule itself is less precise than the game;
+# GDL_CHECK (tests/gdl/gdl_clingo_check) to check the GDL export with clingo.
 # Every stage's output is kept in $WORK/NAME (the frames too when the case fails).
 set -u -o pipefail
 
@@ -106,6 +107,22 @@ lprec=$(sed -nE 's/^precision +([0-9.]+)/\1/p' "$dir/check_legal.log")
 lrec=$(sed -nE 's/^recall +([0-9.]+)/\1/p' "$dir/check_legal.log")
 lcands=$(sed -nE 's/^candidates +([0-9]+) .*/\1/p' "$dir/check_legal.log")
 echo "check (legal/4, no filter): precision $lprec recall $lrec over $lcands candidate moves"
+
+# GDL read by clingo: the learned theory exported as a whole game (games export gdl),
+# clingo's reachable states, legal moves, successors, goal and terminal against the model's.
+if [ -n "${GDL_CHECK:-}" ]; then
+  CHECK=$GDL_CHECK WORK=$dir bash "$SRC/tests/gdl/gdl_clingo.sh" "$name" "$game" "$gopts" "$dir/theory.pl" \
+    "$dir/obs" > "$dir/gdl.log" 2>&1
+  rc=$?
+  if [ $rc = 77 ]; then
+    echo "gdl: skipped, $(grep -m1 SKIP "$dir/gdl.log")"
+  elif [ $rc != 0 ]; then
+    tail -n 20 "$dir/gdl.log"
+    fail "gdl (clingo)"
+  else
+    echo "gdl: $(grep -E ': identical$' "$dir/gdl.log")"
+  fi
+fi
 
 solution="-"
 if [ "$kind" = puzzle ]; then
