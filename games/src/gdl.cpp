@@ -497,6 +497,13 @@ std::string state_gdl(const std::string& theory_path, const Arena& a, const std:
     out += ground_facts(*g, *rules, std::vector<Indicator>(ground_set.begin(), ground_set.end()));
   }
 
+  out += "\n;; --- base and input: the fluents and moves there can be (for players that read them)\n";
+  for (size_t i = 0; i < g->pieces().size(); ++i)
+    if (g->pieces()[i].movable) out += "(movable " + symbol(rules->piece_name(static_cast<int>(i))) + ")\n";
+  for (size_t h = 1; h <= g->pieces().size(); ++h) out += "(level " + std::to_string(h) + ")\n";
+  out += "(<= (base (at ?p ?l ?h)) (movable ?p) (place ?l) (level ?h))\n"
+         "(<= (input player (move_piece ?p ?f ?t)) (movable ?p) (place ?f) (place ?t))\n";
+
   out += "\n;; --- the move's effect\n"
          "(<= (next (at ?p ?t ?h1)) (does player (move_piece ?p ?f ?t)) (height ?t ?h) (succ ?h ?h1))\n"
          "(<= (next (at ?q ?l ?h)) (true (at ?q ?l ?h)) (does player (move_piece ?p ?f ?t)) (distinct ?q ?p))\n";

@@ -31,16 +31,7 @@ diff <(grep -v ' s$' "$dir/check1.log") <(grep -v ' s$' "$dir/check2.log") ||
   fail "games check printed something else the second time"
 # The same theory as a whole GDL game, read by clingo (tests/gdl/gdl_clingo.sh).
 if [ -n "${GDL_CHECK:-}" ]; then
-  CHECK=$GDL_CHECK WORK=$dir bash "$SRC/tests/gdl/gdl_clingo.sh" "$name" "$game" "$gopts" "$dir/theory.pl" \
-    "$data" > "$dir/gdl.log" 2>&1
-  rc=$?
-  if [ $rc = 77 ]; then
-    echo "gdl: skipped, $(grep -m1 SKIP "$dir/gdl.log")"
-  elif [ $rc != 0 ]; then
-    cat "$dir/gdl.log"
-    fail "gdl (clingo)"
-  else
-    echo "gdl: $(grep -E ': identical$' "$dir/gdl.log")"
-  fi
+  CHECK=$GDL_CHECK WORK=$dir bash "$SRC/tests/gdl/gdl_clingo.sh" --summary "$name" "$game" "$gopts" \
+    "$dir/theory.pl" "$data" || fail "gdl (clingo)"
 fi
 echo "E2E PASS [states-$name]"

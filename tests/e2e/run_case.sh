@@ -111,17 +111,8 @@ echo "check (legal/4, no filter): precision $lprec recall $lrec over $lcands can
 # GDL read by clingo: the learned theory exported as a whole game (games export gdl),
 # clingo's reachable states, legal moves, successors, goal and terminal against the model's.
 if [ -n "${GDL_CHECK:-}" ]; then
-  CHECK=$GDL_CHECK WORK=$dir bash "$SRC/tests/gdl/gdl_clingo.sh" "$name" "$game" "$gopts" "$dir/theory.pl" \
-    "$dir/obs" > "$dir/gdl.log" 2>&1
-  rc=$?
-  if [ $rc = 77 ]; then
-    echo "gdl: skipped, $(grep -m1 SKIP "$dir/gdl.log")"
-  elif [ $rc != 0 ]; then
-    tail -n 20 "$dir/gdl.log"
-    fail "gdl (clingo)"
-  else
-    echo "gdl: $(grep -E ': identical$' "$dir/gdl.log")"
-  fi
+  CHECK=$GDL_CHECK WORK=$dir bash "$SRC/tests/gdl/gdl_clingo.sh" --summary "$name" "$game" "$gopts" \
+    "$dir/theory.pl" "$dir/obs" || fail "gdl (clingo)"
 fi
 
 solution="-"

@@ -270,6 +270,7 @@ TEST_CASE("GDL export of a state-reading theory: legal from legal/4 over (at Pie
   CHECK(gdl.find("(greatersize a b)") != std::string::npos);
   CHECK(gdl.find("(init (at c 1 3))") != std::string::npos);
   CHECK(gdl.find("(<= (next (at ?p ?t ?h1))") != std::string::npos);
+  CHECK(gdl.find("(<= (base (at ?p ?l ?h)) (movable ?p) (place ?l) (level ?h))") != std::string::npos);
   // The model's one goal state; on/2 is not called by legal/4, so it is not exported.
   CHECK(gdl.find("(<= goal_reached\n    (true (at a 3 1))\n    (true (at b 3 2))\n    (true (at c 3 3)))") != std::string::npos);
   CHECK(gdl.find("not exported: on/2") != std::string::npos);

@@ -3,13 +3,30 @@
 # translates the description to ASP, enumerates the states clingo's own init, legal and next
 # reach, and compares legal moves, successors, goal and terminal in each with the game model.
 #
-#   gdl_clingo.sh NAME GAME "GAME OPTIONS" THEORY [OBS] [--expect-different]
+#   gdl_clingo.sh [--summary] NAME GAME "GAME OPTIONS" THEORY [OBS] [--expect-different]
 # THEORY: a .pl file, or learn:DIR to learn it first (`ilp learn kb/games.pl DIR/clauses.json`,
 # a stored recording). OBS: the `vision extract` folder whose vocabulary the theory speaks
 # ("" = the game model's facts). --expect-different: the theory is wrong on purpose, and
 # clingo must find the description different from the model.
-# Environment: GAMES ILP CHECK SRC WORK (set by tests/CMakeLists.txt or tests/e2e/run_case.sh).
+# --summary (the e2e scripts' stage): the output goes to WORK/gdl-NAME.log and one line
+# "gdl: ..." is printed; a missing clingo is a skip there, not a failure (exit 0).
+# Environment: GAMES ILP CHECK SRC WORK (set by tests/CMakeLists.txt or tests/e2e/*.sh).
 set -u -o pipefail
+if [ "${1:-}" = --summary ]; then
+  shift
+  log=$WORK/gdl-$1.log
+  bash "${BASH_SOURCE[0]}" "$@" > "$log" 2>&1
+  rc=$?
+  if [ $rc = 77 ]; then
+    echo "gdl: skipped, $(grep -m1 SKIP "$log")"
+  elif [ $rc != 0 ]; then
+    tail -n 20 "$log"
+    exit 1
+  else
+    echo "gdl: $(grep -E ': identical$' "$log")"
+  fi
+  exit 0
+fi
 name=$1 game=$2 gopts=$3 theory=$4 obs=${5:-} expect=${6:-}
 for v in GAMES CHECK SRC WORK; do
   if [ -z "${!v:-}" ]; then echo "gdl_clingo.sh: $v is not set" >&2; exit 2; fi

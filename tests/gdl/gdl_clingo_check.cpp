@@ -204,7 +204,8 @@ struct Translator {
     }
     out += "trans(I,M) :- legal(I," + asp_constant(roles[0]) + ",M).\n";
     out += "does(I,M," + asp_constant(roles[0]) + ",M) :- trans(I,M).\n";
-    out += "#show init/1.\n#show legal/3.\n#show next/3.\n#show goal/3.\n#show terminal/1.\n";
+    out += "#show init/1.\n#show base/1.\n#show input/2.\n#show legal/3.\n#show next/3.\n#show goal/3.\n"
+           "#show terminal/1.\n";
     return out;
   }
 };
@@ -361,12 +362,15 @@ int run(int argc, char** argv) {
   std::vector<Fluents> states;
   std::map<std::string, size_t> index;
   std::vector<Facts> facts;
+  Fluents base, input;  // (base F) and (input R M), when the description has them
   {
     { std::ofstream(states_path) << ""; }
     Fluents init;
     for (const auto& a : run_clingo(clingo, {prog_path, states_path}, err_path)) {
       const auto [name, args] = split_atom(a);
       if (name == "init" && args.size() == 1) init.insert(args[0]);
+      if (name == "base" && args.size() == 1) base.insert(args[0]);
+      if (name == "input" && args.size() == 2) input.insert(args[1]);
     }
     states.push_back(init);
     index[key(init)] = 0;
@@ -384,7 +388,7 @@ int run(int argc, char** argv) {
     facts.resize(end);
     for (const auto& a : run_clingo(clingo, {prog_path, states_path}, err_path)) {
       const auto [name, args] = split_atom(a);
-      if (name == "init") continue;
+      if (name == "init" || name == "base" || name == "input") continue;
       const size_t i = std::stoul(args.at(0));
       if (i < done || i >= end) throw Error("clingo answered about state " + args[0] + " outside the batch");
       Facts& f = facts[i];
@@ -423,6 +427,10 @@ int run(int argc, char** argv) {
       continue;
     }
     const Facts& f = facts[it->second];
+    for (const auto& x : fl)
+      if (!base.empty() && !base.count(x)) report("fluent " + x + " is not in base");
+    for (const auto& m : f.legal)
+      if (!input.empty() && !input.count(m)) report("legal move " + m + " is not in input");
     const auto legal = g->legal_moves(s);
     std::set<std::string> want;
     for (const og::Move& m : legal) {
@@ -452,7 +460,7 @@ int run(int argc, char** argv) {
   for (const auto& [k, v] : g->params()) std::cout << " " << k << "=" << v;
   std::cout << ": clingo " << states.size() << " reachable states (model " << bfs.states().size() << "), "
             << moves << " legal moves of the model compared, " << goals << " goal and " << terminals
-            << " terminal states; " << calls << " clingo calls: " << (diffs ? "DIFFERENT (" + std::to_string(diffs) + " differences)" : "identical") << "\n";
+            << " terminal states; base " << base.size() << " fluents, input " << input.size() << " moves; " << calls << " clingo calls: " << (diffs ? "DIFFERENT (" + std::to_string(diffs) + " differences)" : "identical") << "\n";
   return diffs ? 1 : 0;
 }
 
