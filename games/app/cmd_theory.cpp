@@ -209,11 +209,16 @@ void register_theory_commands(CLI::App& app) {
   exp->require_subcommand(1);
   CLI::App* gdl = exp->add_subcommand(
       "gdl",
-      "the learned rules as Game Description Language (legal/next, KIF syntax). With --game the "
-      "output is a whole game: constants, the background the rules use as ground facts, "
-      "init, legal, next, terminal and goal.\n"
-      "  games export gdl theory.pl --game hanoi --disks 4 -o hanoi.kif");
-  gdl->add_option("theory", ea.src.theory_path, "the learned theory (.pl)")->required();
+      "the learned rules as Game Description Language (KIF syntax). With --game the output is "
+      "a whole game: role, init, legal, next, goal and terminal. A theory with legal/4 gives "
+      "legal over (at Piece Place Level) fluents, kb/games.pl's state predicates as GDL rules; "
+      "otherwise (or with --use on/2 ...) the state-free export, named as such. Background "
+      "the rules use is ground facts over the game's pieces and places.\n"
+      "  games export gdl hanoi theory.pl --disks 4 -o hanoi.kif   (or: theory.pl --game hanoi)");
+  static std::vector<std::string> positional;
+  gdl->add_option("[game] theory", positional, "the game (as in games check) and the learned theory (.pl)")
+      ->required()
+      ->expected(1, 2);
   gdl->add_option("--game", ea.game, GameFlags::game_names());
   ea.flags.add_to(gdl);
   add_source_args(gdl, ea);
@@ -221,6 +226,11 @@ void register_theory_commands(CLI::App& app) {
   gdl->callback([] {
     run_and_exit([] {
       std::string text;
+      ea.src.theory_path = positional.back();
+      if (positional.size() == 2) {
+        if (!ea.game.empty()) throw GameError("the game is given twice (" + positional[0] + " and --game " + ea.game + ")");
+        ea.game = positional[0];
+      }
       if (ea.game.empty()) {
         if (const std::string opt = ea.flags.first_given(); !opt.empty())
           throw GameError(opt + " needs --game");

@@ -49,7 +49,7 @@ grep '^legal(' "$theory" | sed 's/^/legal\/4: /'
 obsarg=()
 [ -n "$obs" ] && obsarg=(--obs "$obs")
 # shellcheck disable=SC2086  # game options are a word list
-"$GAMES" export gdl "$theory" --game "$game" $gopts "${obsarg[@]}" --kb "$kb" -o "$dir/game.kif" ||
+"$GAMES" export gdl "$game" "$theory" $gopts "${obsarg[@]}" --kb "$kb" -o "$dir/game.kif" ||
   fail "games export gdl"
 grep -q '^(<= (legal player (move_piece' "$dir/game.kif" || fail "legal is not the theory's legal/4"
 for rel in '(role ' '(init ' '(<= (next ' '(<= (goal ' '(<= terminal'; do
