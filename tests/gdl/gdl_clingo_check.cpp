@@ -284,7 +284,8 @@ std::string key(const Fluents& f) {
 
 struct Facts {  // what clingo says of one state
   std::set<std::string> legal;
-  std::map<std::string, Fluents> next;  // per move
+  std::map<std::string, Fluents> next;  // per move, while its batch is read
+  std::map<std::string, size_t> succ;   // per legal move: the number of the state it leads to
   std::string goal;                     // the value (one role), "" when none
   bool terminal = false;
 };
@@ -401,11 +402,15 @@ int run(int argc, char** argv) {
       }
     }
     ++calls;
-    for (size_t i = done; i < end; ++i)
+    for (size_t i = done; i < end; ++i) {
       for (const auto& m : facts[i].legal) {
         const Fluents& n = facts[i].next[m];
-        if (index.emplace(key(n), states.size()).second) states.push_back(n);
+        const auto [it, added] = index.emplace(key(n), states.size());
+        if (added) states.push_back(n);
+        facts[i].succ[m] = it->second;
       }
+      facts[i].next.clear();  // kept as state numbers: chess has over a million moves
+    }
     done = end;
   }
 
@@ -435,9 +440,9 @@ int run(int argc, char** argv) {
     std::set<std::string> want;
     for (const og::Move& m : legal) {
       want.insert(mv.move(m));
-      const Fluents after = mv.fluents(g->apply(s, m));
-      const auto nx = f.next.find(mv.move(m));
-      if (f.legal.count(mv.move(m)) && (nx == f.next.end() || nx->second != after))
+      const auto after = index.find(key(mv.fluents(g->apply(s, m))));
+      const auto nx = f.succ.find(mv.move(m));
+      if (f.legal.count(mv.move(m)) && (nx == f.succ.end() || after == index.end() || nx->second != after->second))
         report("next of " + mv.move(m) + " in " + key(fl) + " is not the model's successor");
     }
     moves += want.size();
