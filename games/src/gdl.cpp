@@ -33,7 +33,8 @@ std::string lower(std::string s) {
 // GDL constants are symbols: keep letters, digits and '_', anything else becomes '_'.
 std::string symbol(std::string_view s) {
   std::string out;
-  for (char c : s) out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' ? c : '_';
+  for (char c : s)
+    out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' ? c : '_';
   return out.empty() ? "nil_" : lower(out);
 }
 
@@ -46,14 +47,20 @@ struct Kif {
         const std::string& nm = a.var_name(n.var);
         return "?" + (nm.empty() || nm == "_" ? "v" + std::to_string(n.var) : lower(nm));
       }
-      case Kind::Int: return std::to_string(n.integer);
-      case Kind::Float: return std::to_string(n.real);
-      case Kind::Atom: return std::string(lg::atom_name(n.atom)) == "[]" ? "nil" : symbol(lg::atom_name(n.atom));
-      case Kind::Compound: break;
+      case Kind::Int:
+        return std::to_string(n.integer);
+      case Kind::Float:
+        return std::to_string(n.real);
+      case Kind::Atom:
+        return std::string(lg::atom_name(n.atom)) == "[]" ? "nil" : symbol(lg::atom_name(n.atom));
+      case Kind::Compound:
+        break;
     }
     const std::string name(lg::atom_name(n.atom));
-    if ((name == "." || name == "[|]") && n.arity == 2) return "(cons " + term(a.arg(t, 0)) + " " + term(a.arg(t, 1)) + ")";
-    if (name == "\\==" && n.arity == 2) return "(distinct " + term(a.arg(t, 0)) + " " + term(a.arg(t, 1)) + ")";
+    if ((name == "." || name == "[|]") && n.arity == 2)
+      return "(cons " + term(a.arg(t, 0)) + " " + term(a.arg(t, 1)) + ")";
+    if (name == "\\==" && n.arity == 2)
+      return "(distinct " + term(a.arg(t, 0)) + " " + term(a.arg(t, 1)) + ")";
     if (name == "\\+" && n.arity == 1) return "(not " + term(a.arg(t, 0)) + ")";
     std::string out = "(" + symbol(name);
     for (NodeId x : a.args(t)) out += " " + term(x);
@@ -93,9 +100,9 @@ void collect_preds(const Arena& a, NodeId t, std::set<std::pair<std::string, uin
     return;
   }
   const auto& n = a.node(t);
-  if (n.kind == Kind::Atom || n.kind == Kind::Compound) out.insert({std::string(lg::atom_name(n.atom)), n.arity});
+  if (n.kind == Kind::Atom || n.kind == Kind::Compound)
+    out.insert({std::string(lg::atom_name(n.atom)), n.arity});
 }
-
 
 // The constants background predicates are asked about: the pieces, the places and the
 // numbers of the board's coordinates.
@@ -142,11 +149,13 @@ std::string ground_facts(const Game& g, LearnedRules& rules,
 // The state-free export: legal from the learned on/2, fromto/5, move/3 over (stack Place
 // List) fluents, with the model's filter (a top piece to another place) written in.
 std::string state_free_gdl(const std::string& theory_path, const Arena& a,
-                           const std::vector<lg::ReadTerm>& terms, const Game* g, LearnedRules* rules) {
+                           const std::vector<lg::ReadTerm>& terms, const Game* g,
+                           LearnedRules* rules) {
   const Kif k{a};
   std::set<std::pair<std::string, uint32_t>> defined, used;
   std::string out = ";; GDL (KIF) from the learned theory " + theory_path + "\n";
-  out += ";; The state-free export: legal is the learned move rules behind the game model's filter\n";
+  out +=
+      ";; The state-free export: legal is the learned move rules behind the game model's filter\n";
   out += ";; Lists are cons/nil terms; stacks run bottom to top.\n\n;; --- the learned rules\n";
   bool skipped_legal = false;
   for (const auto& t : terms) {
@@ -164,11 +173,15 @@ std::string state_free_gdl(const std::string& theory_path, const Arena& a,
   bool has_on = defined.count({"on", 2}), has_fromto = defined.count({"fromto", 5}),
        has_move = defined.count({"move", 3});
   if (skipped_legal)
-    out += ";; (the theory's state-reading legal/4 is not exported: legal below is built from its\n"
-           ";; state-free rules)\n";
-  if (rules && !rules->reads_state()) {  // the move predicates the generator uses (TheorySources::use)
+    out +=
+        ";; (the theory's state-reading legal/4 is not exported: legal below is built from its\n"
+        ";; state-free rules)\n";
+  if (rules &&
+      !rules->reads_state()) {  // the move predicates the generator uses (TheorySources::use)
     const auto used_preds = rules->move_predicates();
-    auto uses = [&](const char* p) { return std::find(used_preds.begin(), used_preds.end(), p) != used_preds.end(); };
+    auto uses = [&](const char* p) {
+      return std::find(used_preds.begin(), used_preds.end(), p) != used_preds.end();
+    };
     has_on = uses("on/2");
     has_fromto = uses("fromto/5");
     has_move = uses("move/3");
@@ -178,10 +191,12 @@ std::string state_free_gdl(const std::string& theory_path, const Arena& a,
   used.insert({"top", 2});
 
   out += "\n;; --- list background (kb/games.pl), recursive over cons terms\n";
-  out += "(<= (top ?p (cons ?p nil)) (piece ?p))\n(<= (top ?p (cons ?h ?t)) (piece ?h) (top ?p ?t))\n";
+  out +=
+      "(<= (top ?p (cons ?p nil)) (piece ?p))\n(<= (top ?p (cons ?h ?t)) (piece ?h) (top ?p ?t))\n";
   out += "(<= (bottom ?p (cons ?p ?t)) (piece ?p))\n";
-  out += "(<= (snoc nil ?x (cons ?x nil)) (piece ?x))\n"
-         "(<= (snoc (cons ?h ?t) ?x (cons ?h ?r)) (piece ?h) (snoc ?t ?x ?r))\n";
+  out +=
+      "(<= (snoc nil ?x (cons ?x nil)) (piece ?x))\n"
+      "(<= (snoc (cons ?h ?t) ?x (cons ?h ?r)) (piece ?h) (snoc ?t ?x ?r))\n";
 
   std::vector<std::pair<std::string, uint32_t>> ground;
   for (const auto& p : used)
@@ -198,11 +213,14 @@ std::string state_free_gdl(const std::string& theory_path, const Arena& a,
 
   out += "\n;; --- the game's constants\n(role player)\n";
   for (size_t i = 0; i < g->pieces().size(); ++i)
-    if (g->pieces()[i].movable) out += "(piece " + symbol(rules->piece_name(static_cast<int>(i))) + ")\n";
-  for (size_t i = 0; i < g->places().size(); ++i) out += "(place " + kif_of_text(rules->place_term(static_cast<int>(i))) + ")\n";
+    if (g->pieces()[i].movable)
+      out += "(piece " + symbol(rules->piece_name(static_cast<int>(i))) + ")\n";
+  for (size_t i = 0; i < g->places().size(); ++i)
+    out += "(place " + kif_of_text(rules->place_term(static_cast<int>(i))) + ")\n";
   for (size_t i = 0; i < g->pieces().size(); ++i)
     if (g->pieces()[i].movable)
-      out += "(kind " + symbol(rules->piece_name(static_cast<int>(i))) + " " + symbol(g->pieces()[i].kind) + ")\n";
+      out += "(kind " + symbol(rules->piece_name(static_cast<int>(i))) + " " +
+             symbol(g->pieces()[i].kind) + ")\n";
 
   out += "\n;; --- background facts, ground over the game (computed with kb/games.pl)\n";
   out += ground_facts(*g, *rules, ground);
@@ -210,8 +228,9 @@ std::string state_free_gdl(const std::string& theory_path, const Arena& a,
   out += "\n;; --- play: a top piece moves to another place, as the learned rules allow\n";
   out += "(<= (lands ?p nil) (piece ?p))\n";
   if (has_on) out += "(<= (lands ?p ?st) (top ?b ?st) (on ?p ?b))\n";
-  out += "(<= (legal player (move ?p ?f ?t))\n    (true (stack ?f ?sf)) (snoc ?rf ?p ?sf)\n"
-         "    (true (stack ?t ?st)) (distinct ?f ?t) (lands ?p ?st)";
+  out +=
+      "(<= (legal player (move ?p ?f ?t))\n    (true (stack ?f ?sf)) (snoc ?rf ?p ?sf)\n"
+      "    (true (stack ?t ?st)) (distinct ?f ?t) (lands ?p ?st)";
   if (has_fromto) out += "\n    (snoc ?st ?p ?sta) (fromto ?f ?sf ?p ?t ?sta)";
   if (has_move) {
     bool by_kind = false;
@@ -221,28 +240,35 @@ std::string state_free_gdl(const std::string& theory_path, const Arena& a,
     out += by_kind ? "\n    (kind ?p ?k) (move ?k ?f ?t)" : "\n    (move ?p ?f ?t)";
   }
   out += ")\n";
-  out += "(<= (next (stack ?f ?rf)) (does player (move ?p ?f ?t)) (true (stack ?f ?sf)) (snoc ?rf ?p ?sf))\n"
-         "(<= (next (stack ?t ?sta)) (does player (move ?p ?f ?t)) (true (stack ?t ?st)) (snoc ?st ?p ?sta))\n"
-         "(<= (next (stack ?l ?s)) (true (stack ?l ?s)) (does player (move ?p ?f ?t))\n"
-         "    (distinct ?l ?f) (distinct ?l ?t))\n";
+  out +=
+      "(<= (next (stack ?f ?rf)) (does player (move ?p ?f ?t)) (true (stack ?f ?sf)) (snoc ?rf ?p "
+      "?sf))\n"
+      "(<= (next (stack ?t ?sta)) (does player (move ?p ?f ?t)) (true (stack ?t ?st)) (snoc ?st ?p "
+      "?sta))\n"
+      "(<= (next (stack ?l ?s)) (true (stack ?l ?s)) (does player (move ?p ?f ?t))\n"
+      "    (distinct ?l ?f) (distinct ?l ?t))\n";
 
   auto stack_kif = [&](const std::vector<int>& st) {
     std::string s = "nil";
-    for (auto it = st.rbegin(); it != st.rend(); ++it) s = "(cons " + symbol(rules->piece_name(*it)) + " " + s + ")";
+    for (auto it = st.rbegin(); it != st.rend(); ++it)
+      s = "(cons " + symbol(rules->piece_name(*it)) + " " + s + ")";
     return s;
   };
   out += "\n;; --- the game's start";
   const State s0 = g->start();
   out += "\n";
   for (size_t i = 0; i < s0.places.size(); ++i)
-    out += "(init (stack " + kif_of_text(rules->place_term(static_cast<int>(i))) + " " + stack_kif(s0.places[i]) + "))\n";
+    out += "(init (stack " + kif_of_text(rules->place_term(static_cast<int>(i))) + " " +
+           stack_kif(s0.places[i]) + "))\n";
   if (g->has_goal()) {
     if (const auto sol = solve_optimal(*g)) {
       State s = s0;
       for (const Move& m : *sol) s = g->apply(s, m);
-      out += ";; the goal state (the model's; the learned rules do not include a goal)\n(<= terminal";
+      out +=
+          ";; the goal state (the model's; the learned rules do not include a goal)\n(<= terminal";
       for (size_t i = 0; i < s.places.size(); ++i)
-        out += "\n    (true (stack " + kif_of_text(rules->place_term(static_cast<int>(i))) + " " + stack_kif(s.places[i]) + "))";
+        out += "\n    (true (stack " + kif_of_text(rules->place_term(static_cast<int>(i))) + " " +
+               stack_kif(s.places[i]) + "))";
       out += ")\n(<= (goal player 100) terminal)\n(<= (goal player 0) (not terminal))\n";
     }
   } else {
@@ -256,7 +282,8 @@ std::string state_free_gdl(const std::string& theory_path, const Arena& a,
 // kb/games.pl's predicates that read a state (always their first argument).
 bool kb_state_predicate(const std::string& name, uint32_t arity) {
   static const std::set<std::pair<std::string, uint32_t>> preds = {
-      {"state", 1}, {"at", 4}, {"at", 3}, {"top_at", 3}, {"occupied", 2}, {"empty", 2}, {"path_clear", 3}};
+      {"state", 1},    {"at", 4},    {"at", 3},        {"top_at", 3},
+      {"occupied", 2}, {"empty", 2}, {"path_clear", 3}};
   return preds.count({name, arity}) > 0;
 }
 
@@ -298,12 +325,14 @@ struct StateKif {
   // The state variable of a clause head, or nullopt when the head takes no state.
   std::optional<uint32_t> state_var(NodeId h) const {
     const Indicator ind = indicator_of(a, h);
-    const bool takes = (ind == Indicator{"legal", 4}) || (ind == Indicator{"goal", 1}) || reads_state.count(ind);
+    const bool takes =
+        (ind == Indicator{"legal", 4}) || (ind == Indicator{"goal", 1}) || reads_state.count(ind);
     if (!takes) return std::nullopt;
     const NodeId s = a.arg(h, 0);
     if (a.kind(s) != Kind::Var)
-      throw GameError(where + ": " + ind.first + "/" + std::to_string(ind.second) +
-                      " names a state in its first argument; a constant there cannot be translated to GDL");
+      throw GameError(
+          where + ": " + ind.first + "/" + std::to_string(ind.second) +
+          " names a state in its first argument; a constant there cannot be translated to GDL");
     return a.node(s).var;
   }
 
@@ -320,7 +349,8 @@ struct StateKif {
     const Indicator ind = indicator_of(a, h);
     if (ind == Indicator{"legal", 4}) return "(legal player (move_piece" + args_from(h, 1) + "))";
     if (ind == Indicator{"goal", 1}) return "goal_reached";
-    if (reads_state.count(ind)) return ind.second == 1 ? symbol(ind.first) : "(" + symbol(ind.first) + args_from(h, 1) + ")";
+    if (reads_state.count(ind))
+      return ind.second == 1 ? symbol(ind.first) : "(" + symbol(ind.first) + args_from(h, 1) + ")";
     return k.term(h);
   }
 
@@ -331,12 +361,14 @@ struct StateKif {
       return literal(a.arg(t, 0), s, true);
     }
     const Indicator ind = indicator_of(a, t);
-    const bool state_arg = s && ind.second >= 1 && a.kind(a.arg(t, 0)) == Kind::Var && a.node(a.arg(t, 0)).var == *s;
+    const bool state_arg =
+        s && ind.second >= 1 && a.kind(a.arg(t, 0)) == Kind::Var && a.node(a.arg(t, 0)).var == *s;
     auto neg = [&](const std::string& x) { return negated ? "(not " + x + ")" : x; };
     if (state_arg && (kb_state_predicate(ind.first, ind.second) || reads_state.count(ind))) {
       for (uint32_t i = 1; i < ind.second; ++i)
         if (mentions_var(a, a.arg(t, i), *s))
-          throw GameError(where + ": the state is used as a value in " + k.term(t) + "; not translatable to GDL");
+          throw GameError(where + ": the state is used as a value in " + k.term(t) +
+                          "; not translatable to GDL");
       if (ind == Indicator{"state", 1}) {
         if (negated) throw GameError(where + ": \\+ state(S) cannot be translated to GDL");
         return "";
@@ -345,14 +377,17 @@ struct StateKif {
       if (ind == Indicator{"at", 3}) return neg("(stands" + args_from(t, 1) + ")");
       // path_clear(S, A, B) is \+ blocked(A, B): written so, a bottom-up reasoner grounds it
       // only for the places the rule's other literals name.
-      if (ind == Indicator{"path_clear", 3}) return negated ? "(blocked" + args_from(t, 1) + ")" : "(not (blocked" + args_from(t, 1) + "))";
+      if (ind == Indicator{"path_clear", 3})
+        return negated ? "(blocked" + args_from(t, 1) + ")"
+                       : "(not (blocked" + args_from(t, 1) + "))";
       if (ind.second == 1) return neg(symbol(ind.first));
       return neg("(" + symbol(ind.first) + args_from(t, 1) + ")");
     }
     if (s && mentions_var(a, t, *s))
-      throw GameError(where + ": the state reaches " + k.term(t) +
-                      ", which is not one of kb/games.pl's state predicates (state/1, at/3, at/4, top_at/3, "
-                      "occupied/2, empty/2, path_clear/3) or a rule that passes it on to them");
+      throw GameError(
+          where + ": the state reaches " + k.term(t) +
+          ", which is not one of kb/games.pl's state predicates (state/1, at/3, at/4, top_at/3, "
+          "occupied/2, empty/2, path_clear/3) or a rule that passes it on to them");
     return neg(k.term(t));
   }
 
@@ -387,12 +422,13 @@ std::vector<std::string> state_fluents(const State& s, const LearnedRules& rules
   for (size_t i = 0; i < s.places.size(); ++i)
     for (size_t k = 0; k < s.places[i].size(); ++k)
       out.push_back("(at " + symbol(rules.piece_name(s.places[i][k])) + " " +
-                    kif_of_text(rules.place_term(static_cast<int>(i))) + " " + std::to_string(k + 1) + ")");
+                    kif_of_text(rules.place_term(static_cast<int>(i))) + " " +
+                    std::to_string(k + 1) + ")");
   return out;
 }
 
-std::string state_gdl(const std::string& theory_path, const Arena& a, const std::vector<lg::ReadTerm>& terms,
-                      const Game* g, LearnedRules* rules) {
+std::string state_gdl(const std::string& theory_path, const Arena& a,
+                      const std::vector<lg::ReadTerm>& terms, const Game* g, LearnedRules* rules) {
   // The clauses by predicate, and which of them take a state (to a fixpoint: a predicate
   // whose clause passes its first argument on to a state-reading literal reads the state).
   std::map<Indicator, std::vector<NodeId>> defs;
@@ -408,7 +444,8 @@ std::string state_gdl(const std::string& theory_path, const Arena& a, const std:
   for (bool grew = true; grew;) {
     grew = false;
     for (const auto& [ind, cls] : defs) {
-      if (ind.second == 0 || ind == Indicator{"legal", 4} || ind == Indicator{"goal", 1} || sk.reads_state.count(ind))
+      if (ind.second == 0 || ind == Indicator{"legal", 4} || ind == Indicator{"goal", 1} ||
+          sk.reads_state.count(ind))
         continue;
       for (NodeId c : cls) {
         if (!a.is_compound(c, ":-", 2)) continue;
@@ -419,7 +456,8 @@ std::string state_gdl(const std::string& theory_path, const Arena& a, const std:
         for (NodeId l : body) {
           while (a.is_compound(l, "\\+", 1)) l = a.arg(l, 0);
           const Indicator li = indicator_of(a, l);
-          if ((kb_state_predicate(li.first, li.second) || sk.reads_state.count(li) || li == Indicator{"legal", 4}) &&
+          if ((kb_state_predicate(li.first, li.second) || sk.reads_state.count(li) ||
+               li == Indicator{"legal", 4}) &&
               a.kind(a.arg(l, 0)) == Kind::Var && a.node(a.arg(l, 0)).var == a.node(s).var) {
             sk.reads_state.insert(ind);
             grew = true;
@@ -455,11 +493,13 @@ std::string state_gdl(const std::string& theory_path, const Arena& a, const std:
   if (uses_path) ground_set.insert({"strictly_between", 3});
 
   std::string out = ";; GDL (KIF) from the learned theory " + theory_path + ": ";
-  out += g ? "the game " + g->name() + " whole (role, init, legal, next, goal, terminal)\n" : "its rules only\n";
-  out += ";; legal is the theory's state-reading legal/4 (docs/e2e.md, \"GDL\").\n"
-         ";; Fluents: (at Piece Place Level), level 1 at the bottom of a place's stack.\n"
-         ";; The move (move_piece Piece From To): the piece leaves From and goes on top of To;\n"
-         ";; every other piece stays where it is (a peg jumped over stays too).\n";
+  out += g ? "the game " + g->name() + " whole (role, init, legal, next, goal, terminal)\n"
+           : "its rules only\n";
+  out +=
+      ";; legal is the theory's state-reading legal/4 (docs/e2e.md, \"GDL\").\n"
+      ";; Fluents: (at Piece Place Level), level 1 at the bottom of a place's stack.\n"
+      ";; The move (move_piece Piece From To): the piece leaves From and goes on top of To;\n"
+      ";; every other piece stays where it is (a peg jumped over stays too).\n";
   out += "\n;; --- the learned rules (the state argument dropped: they read the current state)\n";
   std::string skipped;
   for (const auto& ind : order) {
@@ -469,18 +509,24 @@ std::string state_gdl(const std::string& theory_path, const Arena& a, const std:
     }
     for (NodeId c : defs[ind]) out += sk.clause(c) + "\n";
   }
-  if (!skipped.empty()) out += ";; not used by legal/4" + std::string(learned_goal ? " or goal/1" : "") + ", not exported:" + skipped + "\n";
+  if (!skipped.empty())
+    out += ";; not used by legal/4" + std::string(learned_goal ? " or goal/1" : "") +
+           ", not exported:" + skipped + "\n";
 
-  out += "\n;; --- kb/games.pl's state predicates over the fluents\n"
-         "(<= (stands ?p ?l) (true (at ?p ?l ?h)))\n"
-         "(<= (filled ?l ?h) (true (at ?p ?l ?h)))\n"
-         "(<= (top_at ?p ?l) (true (at ?p ?l ?h)) (succ ?h ?h1) (not (filled ?l ?h1)))\n"
-         "(<= (occupied ?l) (true (at ?p ?l ?h)))\n"
-         "(<= (empty ?l) (place ?l) (not (occupied ?l)))\n"
-         ";; the number of pieces at a place\n"
-         "(<= (height ?l 0) (empty ?l))\n"
-         "(<= (height ?l ?h) (true (at ?p ?l ?h)) (succ ?h ?h1) (not (filled ?l ?h1)))\n";
-  if (uses_path) out += ";; path_clear(S, A, B) is (not (blocked A B))\n(<= (blocked ?a ?b) (strictly_between ?a ?b ?m) (occupied ?m))\n";
+  out +=
+      "\n;; --- kb/games.pl's state predicates over the fluents\n"
+      "(<= (stands ?p ?l) (true (at ?p ?l ?h)))\n"
+      "(<= (filled ?l ?h) (true (at ?p ?l ?h)))\n"
+      "(<= (top_at ?p ?l) (true (at ?p ?l ?h)) (succ ?h ?h1) (not (filled ?l ?h1)))\n"
+      "(<= (occupied ?l) (true (at ?p ?l ?h)))\n"
+      "(<= (empty ?l) (place ?l) (not (occupied ?l)))\n"
+      ";; the number of pieces at a place\n"
+      "(<= (height ?l 0) (empty ?l))\n"
+      "(<= (height ?l ?h) (true (at ?p ?l ?h)) (succ ?h ?h1) (not (filled ?l ?h1)))\n";
+  if (uses_path)
+    out +=
+        ";; path_clear(S, A, B) is (not (blocked A B))\n(<= (blocked ?a ?b) (strictly_between ?a "
+        "?b ?m) (occupied ?m))\n";
 
   if (!g || !rules) {
     out += "\n;; --- background this theory needs (not exported without a game:";
@@ -490,23 +536,31 @@ std::string state_gdl(const std::string& theory_path, const Arena& a, const std:
   }
 
   out += "\n;; --- the game's constants\n(role player)\n";
-  for (size_t i = 0; i < g->places().size(); ++i) out += "(place " + kif_of_text(rules->place_term(static_cast<int>(i))) + ")\n";
-  for (size_t h = 0; h <= g->pieces().size(); ++h) out += "(succ " + std::to_string(h) + " " + std::to_string(h + 1) + ")\n";
+  for (size_t i = 0; i < g->places().size(); ++i)
+    out += "(place " + kif_of_text(rules->place_term(static_cast<int>(i))) + ")\n";
+  for (size_t h = 0; h <= g->pieces().size(); ++h)
+    out += "(succ " + std::to_string(h) + " " + std::to_string(h + 1) + ")\n";
   if (!ground_set.empty()) {
     out += "\n;; --- background facts, ground over the game (computed with kb/games.pl)\n";
     out += ground_facts(*g, *rules, std::vector<Indicator>(ground_set.begin(), ground_set.end()));
   }
 
-  out += "\n;; --- base and input: the fluents and moves there can be (for players that read them)\n";
+  out +=
+      "\n;; --- base and input: the fluents and moves there can be (for players that read them)\n";
   for (size_t i = 0; i < g->pieces().size(); ++i)
-    if (g->pieces()[i].movable) out += "(movable " + symbol(rules->piece_name(static_cast<int>(i))) + ")\n";
+    if (g->pieces()[i].movable)
+      out += "(movable " + symbol(rules->piece_name(static_cast<int>(i))) + ")\n";
   for (size_t h = 1; h <= g->pieces().size(); ++h) out += "(level " + std::to_string(h) + ")\n";
-  out += "(<= (base (at ?p ?l ?h)) (movable ?p) (place ?l) (level ?h))\n"
-         "(<= (input player (move_piece ?p ?f ?t)) (movable ?p) (place ?f) (place ?t))\n";
+  out +=
+      "(<= (base (at ?p ?l ?h)) (movable ?p) (place ?l) (level ?h))\n"
+      "(<= (input player (move_piece ?p ?f ?t)) (movable ?p) (place ?f) (place ?t))\n";
 
-  out += "\n;; --- the move's effect\n"
-         "(<= (next (at ?p ?t ?h1)) (does player (move_piece ?p ?f ?t)) (height ?t ?h) (succ ?h ?h1))\n"
-         "(<= (next (at ?q ?l ?h)) (true (at ?q ?l ?h)) (does player (move_piece ?p ?f ?t)) (distinct ?q ?p))\n";
+  out +=
+      "\n;; --- the move's effect\n"
+      "(<= (next (at ?p ?t ?h1)) (does player (move_piece ?p ?f ?t)) (height ?t ?h) (succ ?h "
+      "?h1))\n"
+      "(<= (next (at ?q ?l ?h)) (true (at ?q ?l ?h)) (does player (move_piece ?p ?f ?t)) (distinct "
+      "?q ?p))\n";
 
   out += "\n;; --- the game's start\n";
   for (const auto& f : state_fluents(g->start(), *rules)) out += "(init " + f + ")\n";
@@ -527,21 +581,24 @@ std::string state_gdl(const std::string& theory_path, const Arena& a, const std:
       for (const auto& f : state_fluents(s, *rules)) rules_text += "\n    (true " + f + ")";
       rules_text += ")\n";
     }
-    out += ";; the game model's goal (the theory has no goal/1): its " + std::to_string(n) + " reachable goal state" +
-           (n == 1 ? "" : "s") + "\n" + rules_text;
+    out += ";; the game model's goal (the theory has no goal/1): its " + std::to_string(n) +
+           " reachable goal state" + (n == 1 ? "" : "s") + "\n" + rules_text;
   } else {
     out += ";; free play: the game has no goal\n";
   }
-  out += "(<= (goal player 100) goal_reached)\n(<= (goal player 0) (not goal_reached))\n"
-         ";; the game ends at the goal, or where no move is legal\n"
-         "(<= terminal goal_reached)\n(<= terminal (not any_move))\n"
-         "(<= any_move (legal player ?m))\n";
+  out +=
+      "(<= (goal player 100) goal_reached)\n(<= (goal player 0) (not goal_reached))\n"
+      ";; the game ends at the goal, or where no move is legal\n"
+      "(<= terminal goal_reached)\n(<= terminal (not any_move))\n"
+      "(<= any_move (legal player ?m))\n";
   return out;
 }
 
 }  // namespace
 
-std::string gdl_term(const std::string& prolog_text) { return kif_of_text(prolog_text); }
+std::string gdl_term(const std::string& prolog_text) {
+  return kif_of_text(prolog_text);
+}
 
 std::string theory_to_gdl(const std::string& theory_path, const Game* g, LearnedRules* rules) {
   std::ifstream in(theory_path, std::ios::binary);
@@ -561,10 +618,12 @@ std::string theory_to_gdl(const std::string& theory_path, const Game* g, Learned
   bool has_legal = false;
   for (const auto& t : terms) {
     const NodeId h = a.is_compound(t.term, ":-", 2) ? a.arg(t.term, 0) : t.term;
-    if (!a.is_compound(t.term, ":-", 1) && indicator_of(a, h) == Indicator{"legal", 4}) has_legal = true;
+    if (!a.is_compound(t.term, ":-", 1) && indicator_of(a, h) == Indicator{"legal", 4})
+      has_legal = true;
   }
   // legal/4 unless --use chose the state-free predicates.
-  if (has_legal && (!rules || rules->reads_state())) return state_gdl(theory_path, a, terms, g, rules);
+  if (has_legal && (!rules || rules->reads_state()))
+    return state_gdl(theory_path, a, terms, g, rules);
   return state_free_gdl(theory_path, a, terms, g, rules);
 }
 

@@ -264,33 +264,41 @@ TEST_CASE("GDL export of a state-reading theory: legal from legal/4 over (at Pie
   LearnedRules rules(*g, sources(path));
   const std::string gdl = theory_to_gdl(path, g.get(), &rules);
   // The state argument is dropped; kb/games.pl's state predicates become GDL rules.
-  CHECK(gdl.find("(<= (legal player (move_piece ?b ?c ?d))\n    (top_at ?b ?c)\n    (empty ?d))") != std::string::npos);
-  CHECK(gdl.find("(<= (top_at ?p ?l) (true (at ?p ?l ?h)) (succ ?h ?h1) (not (filled ?l ?h1)))") != std::string::npos);
+  CHECK(gdl.find("(<= (legal player (move_piece ?b ?c ?d))\n    (top_at ?b ?c)\n    (empty ?d))") !=
+        std::string::npos);
+  CHECK(gdl.find("(<= (top_at ?p ?l) (true (at ?p ?l ?h)) (succ ?h ?h1) (not (filled ?l ?h1)))") !=
+        std::string::npos);
   CHECK(gdl.find("(<= (empty ?l) (place ?l) (not (occupied ?l)))") != std::string::npos);
   CHECK(gdl.find("(greatersize a b)") != std::string::npos);
   CHECK(gdl.find("(init (at c 1 3))") != std::string::npos);
   CHECK(gdl.find("(<= (next (at ?p ?t ?h1))") != std::string::npos);
-  CHECK(gdl.find("(<= (base (at ?p ?l ?h)) (movable ?p) (place ?l) (level ?h))") != std::string::npos);
+  CHECK(gdl.find("(<= (base (at ?p ?l ?h)) (movable ?p) (place ?l) (level ?h))") !=
+        std::string::npos);
   // The model's one goal state; on/2 is not called by legal/4, so it is not exported.
-  CHECK(gdl.find("(<= goal_reached\n    (true (at a 3 1))\n    (true (at b 3 2))\n    (true (at c 3 3)))") != std::string::npos);
+  CHECK(gdl.find("(<= goal_reached\n    (true (at a 3 1))\n    (true (at b 3 2))\n    (true (at c "
+                 "3 3)))") != std::string::npos);
   CHECK(gdl.find("not exported: on/2") != std::string::npos);
   CHECK(gdl.find("(stack") == std::string::npos);
   // --use on/2 asks for the state-free export, which says so.
   TheorySources s = sources(path);
   s.use = {"on/2"};
   LearnedRules free_rules(*g, s);
-  CHECK(theory_to_gdl(path, g.get(), &free_rules).find("The state-free export") != std::string::npos);
+  CHECK(theory_to_gdl(path, g.get(), &free_rules).find("The state-free export") !=
+        std::string::npos);
   // A learned goal/1 replaces the model's goal.
   const std::string with_goal =
-      theory_file("hanoi_goal", std::string(kHanoiStates) + "goal(A) :- at(A,a,3,1), at(A,b,3,2), at(A,c,3,3).\n");
+      theory_file("hanoi_goal", std::string(kHanoiStates) +
+                                    "goal(A) :- at(A,a,3,1), at(A,b,3,2), at(A,c,3,3).\n");
   LearnedRules goal_rules(*g, sources(with_goal));
   const std::string gg = theory_to_gdl(with_goal, g.get(), &goal_rules);
   CHECK(gg.find("(<= goal_reached\n    (true (at a 3 1))") != std::string::npos);
   CHECK(gg.find("the theory's goal/1") != std::string::npos);
   // The state passed to a predicate that is not a state predicate cannot be translated.
-  const std::string odd = theory_file("hanoi_odd", "legal(A,B,C,D) :- top_at(A,B,C), empty(A,D), piece(A).\n");
+  const std::string odd =
+      theory_file("hanoi_odd", "legal(A,B,C,D) :- top_at(A,B,C), empty(A,D), piece(A).\n");
   LearnedRules odd_rules(*g, sources(odd));
-  CHECK_THROWS_WITH_AS(theory_to_gdl(odd, g.get(), &odd_rules), doctest::Contains("the state reaches (piece ?a)"), GameError);
+  CHECK_THROWS_WITH_AS(theory_to_gdl(odd, g.get(), &odd_rules),
+                       doctest::Contains("the state reaches (piece ?a)"), GameError);
 }
 
 TEST_CASE("GDL export: path_clear/3 as (not (blocked A B)) over ground strictly_between facts") {
@@ -299,11 +307,11 @@ TEST_CASE("GDL export: path_clear/3 as (not (blocked A B)) over ground strictly_
   o.knights = 0;
   o.bishops = 1;
   const auto g = make_game("chess", o);
-  const std::string path = theory_file(
-      "chess_gdl",
-      "move(A,pos(B,C),pos(D,E)) :- colour(A,violet), xdiff(C,E,F), ydiff(B,D,F).\n"
-      "legal(A,B,pos(C,D),pos(E,F)) :- at(A,B,pos(C,D)), empty(A,pos(E,F)), "
-      "path_clear(A,pos(C,D),pos(E,F)), move(B,pos(C,D),pos(E,F)).\n");
+  const std::string path =
+      theory_file("chess_gdl",
+                  "move(A,pos(B,C),pos(D,E)) :- colour(A,violet), xdiff(C,E,F), ydiff(B,D,F).\n"
+                  "legal(A,B,pos(C,D),pos(E,F)) :- at(A,B,pos(C,D)), empty(A,pos(E,F)), "
+                  "path_clear(A,pos(C,D),pos(E,F)), move(B,pos(C,D),pos(E,F)).\n");
   LearnedRules rules(*g, sources(path));
   const std::string gdl = theory_to_gdl(path, g.get(), &rules);
   CHECK(gdl.find("(stands ?b (pos ?c ?d))") != std::string::npos);

@@ -4,7 +4,8 @@
 // program only keeps the set of states). Every state, legal move, successor, goal value and
 // terminal flag is compared with the game model's (Game::legal_moves, apply, is_goal).
 //
-//   gdl_clingo_check FILE.kif GAME THEORY.pl [--obs DIR] [--kb FILE] [--OPTION N]... [--clingo PATH]
+//   gdl_clingo_check FILE.kif GAME THEORY.pl [--obs DIR] [--kb FILE] [--OPTION N]... [--clingo
+//   PATH]
 //
 // THEORY.pl, --obs and --kb name the vocabulary the export used (piece names, place terms).
 // Exit: 0 identical, 1 a difference (the first ones printed), 2 bad input, 77 no clingo.
@@ -81,8 +82,8 @@ std::vector<Sx> parse_kif(const std::string& text) {
       ++i;
     } else {
       size_t j = i;
-      while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j])) && text[j] != '(' &&
-             text[j] != ')' && text[j] != ';')
+      while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j])) &&
+             text[j] != '(' && text[j] != ')' && text[j] != ';')
         ++j;
       Sx x;
       x.atom = text.substr(i, j - i);
@@ -90,7 +91,8 @@ std::vector<Sx> parse_kif(const std::string& text) {
       i = j;
     }
   }
-  if (!stack.empty()) throw Error("unbalanced '(': " + std::to_string(stack.size()) + " open at the end");
+  if (!stack.empty())
+    throw Error("unbalanced '(': " + std::to_string(stack.size()) + " open at the end");
   return top;
 }
 
@@ -107,7 +109,9 @@ std::string asp_constant(const std::string& s) {
   }
   bool number = true;
   for (size_t i = 0; i < s.size(); ++i)
-    if (!(std::isdigit(static_cast<unsigned char>(s[i])) || (i == 0 && s[i] == '-' && s.size() > 1))) number = false;
+    if (!(std::isdigit(static_cast<unsigned char>(s[i])) ||
+          (i == 0 && s[i] == '-' && s.size() > 1)))
+      number = false;
   if (number) return s;
   std::string low;
   for (char c : s) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -166,15 +170,18 @@ struct Translator {
   std::string atom(const Sx& l, Level ctx) const {
     const std::string& h = l.head();
     if (h == "true") return "true(I," + asp_term(l.list.at(1)) + ")";
-    if (h == "does") return "does(I,M," + asp_term(l.list.at(1)) + "," + asp_term(l.list.at(2)) + ")";
+    if (h == "does")
+      return "does(I,M," + asp_term(l.list.at(1)) + "," + asp_term(l.list.at(2)) + ")";
     const auto it = level.find(h);
     const Level lv = it == level.end() ? Level::Static : it->second;
-    if (lv > ctx) throw Error("relation " + h + " depends on more than the rule it is used in allows");
+    if (lv > ctx)
+      throw Error("relation " + h + " depends on more than the rule it is used in allows");
     std::string args;
     if (lv >= Level::State) args += "I";
     if (lv == Level::Move) args += ",M";
     if (l.is_list)
-      for (size_t i = 1; i < l.list.size(); ++i) args += (args.empty() ? "" : ",") + asp_term(l.list[i]);
+      for (size_t i = 1; i < l.list.size(); ++i)
+        args += (args.empty() ? "" : ",") + asp_term(l.list[i]);
     return asp_constant(h) + (args.empty() ? "" : "(" + args + ")");
   }
 
@@ -188,7 +195,8 @@ struct Translator {
 
   std::string program(const std::vector<Sx>& desc) {
     levels(desc);
-    if (roles.size() != 1) throw Error("one role expected, the description has " + std::to_string(roles.size()));
+    if (roles.size() != 1)
+      throw Error("one role expected, the description has " + std::to_string(roles.size()));
     std::string out;
     for (const Sx& s : desc) {
       const Sx& h = rule_head(s);
@@ -204,8 +212,10 @@ struct Translator {
     }
     out += "trans(I,M) :- legal(I," + asp_constant(roles[0]) + ",M).\n";
     out += "does(I,M," + asp_constant(roles[0]) + ",M) :- trans(I,M).\n";
-    out += "#show init/1.\n#show base/1.\n#show input/2.\n#show legal/3.\n#show next/3.\n#show goal/3.\n"
-           "#show terminal/1.\n";
+    out +=
+        "#show init/1.\n#show base/1.\n#show input/2.\n#show legal/3.\n#show next/3.\n#show "
+        "goal/3.\n"
+        "#show terminal/1.\n";
     return out;
   }
 };
@@ -244,7 +254,8 @@ std::string shell_quote(const std::string& s) {
 
 // Runs clingo on the files and returns the atoms of its one answer set.
 // (`true` facts come from the states file, which holds none in the first call.)
-std::vector<std::string> run_clingo(const std::string& clingo, const std::vector<std::string>& files,
+std::vector<std::string> run_clingo(const std::string& clingo,
+                                    const std::vector<std::string>& files,
                                     const std::string& err_path) {
   std::string cmd = shell_quote(clingo) + " -V0 --out-atomf=%s -Wno-atom-undefined";
   for (const auto& f : files) cmd += " " + shell_quote(f);
@@ -304,7 +315,8 @@ struct ModelView {
     Fluents out;
     for (size_t i = 0; i < s.places.size(); ++i)
       for (size_t k = 0; k < s.places[i].size(); ++k)
-        out.insert("at(" + piece[s.places[i][k]] + "," + place[i] + "," + std::to_string(k + 1) + ")");
+        out.insert("at(" + piece[s.places[i][k]] + "," + place[i] + "," + std::to_string(k + 1) +
+                   ")");
     return out;
   }
   std::string move(const og::Move& m) const {
@@ -314,7 +326,8 @@ struct ModelView {
 
 int run(int argc, char** argv) {
   if (argc < 4) {
-    std::cerr << "usage: gdl_clingo_check FILE.kif GAME THEORY.pl [--obs DIR] [--kb FILE] [--OPTION N]... "
+    std::cerr << "usage: gdl_clingo_check FILE.kif GAME THEORY.pl [--obs DIR] [--kb FILE] "
+                 "[--OPTION N]... "
                  "[--clingo PATH] [--batch N]\n";
     return 2;
   }
@@ -330,22 +343,31 @@ int run(int argc, char** argv) {
     const std::string a = argv[i];
     if (i + 1 >= argc) throw Error(a + " needs a value");
     const std::string v = argv[++i];
-    if (a == "--obs") src.obs_dir = v;
-    else if (a == "--kb") src.kb_path = v;
-    else if (a == "--clingo") clingo = v;
-    else if (a == "--batch") batch = std::stoul(v);
-    else if (a.rfind("--", 0) == 0 && spec->param(a.substr(2))) opts.*(spec->param(a.substr(2))->field) = std::stoi(v);
-    else throw Error("unknown option " + a);
+    if (a == "--obs")
+      src.obs_dir = v;
+    else if (a == "--kb")
+      src.kb_path = v;
+    else if (a == "--clingo")
+      clingo = v;
+    else if (a == "--batch")
+      batch = std::stoul(v);
+    else if (a.rfind("--", 0) == 0 && spec->param(a.substr(2)))
+      opts.*(spec->param(a.substr(2))->field) = std::stoi(v);
+    else
+      throw Error("unknown option " + a);
   }
   if (std::system((shell_quote(clingo) + " --version > /dev/null 2>&1").c_str()) != 0) {
-    std::cout << "SKIP: " << clingo << " not found (Debian's gringo package; scripts/deps.sh installs it)\n";
+    std::cout << "SKIP: " << clingo
+              << " not found (Debian's gringo package; scripts/deps.sh installs it)\n";
     return 77;
   }
   const auto g = og::make_game(game, opts);
   og::LearnedRules rules(*g, src);
   ModelView mv{*g, {}, {}};
-  for (size_t i = 0; i < g->pieces().size(); ++i) mv.piece.push_back(asp_of_prolog(rules.piece_name(static_cast<int>(i))));
-  for (size_t i = 0; i < g->places().size(); ++i) mv.place.push_back(asp_of_prolog(rules.place_term(static_cast<int>(i))));
+  for (size_t i = 0; i < g->pieces().size(); ++i)
+    mv.piece.push_back(asp_of_prolog(rules.piece_name(static_cast<int>(i))));
+  for (size_t i = 0; i < g->places().size(); ++i)
+    mv.place.push_back(asp_of_prolog(rules.place_term(static_cast<int>(i))));
 
   std::ifstream in(kif_path, std::ios::binary);
   if (!in) throw Error("cannot read " + kif_path);
@@ -353,9 +375,11 @@ int run(int argc, char** argv) {
   ss << in.rdbuf();
   Translator tr;
   const std::string program = tr.program(parse_kif(ss.str()));
-  const auto dir = std::filesystem::path(kif_path).parent_path() / (std::filesystem::path(kif_path).stem().string() + ".asp");
+  const auto dir = std::filesystem::path(kif_path).parent_path() /
+                   (std::filesystem::path(kif_path).stem().string() + ".asp");
   std::filesystem::create_directories(dir);
-  const std::string prog_path = (dir / "game.lp").string(), states_path = (dir / "states.lp").string(),
+  const std::string prog_path = (dir / "game.lp").string(),
+                    states_path = (dir / "states.lp").string(),
                     err_path = (dir / "clingo.err").string();
   { std::ofstream(prog_path) << program; }
 
@@ -391,11 +415,15 @@ int run(int argc, char** argv) {
       const auto [name, args] = split_atom(a);
       if (name == "init" || name == "base" || name == "input") continue;
       const size_t i = std::stoul(args.at(0));
-      if (i < done || i >= end) throw Error("clingo answered about state " + args[0] + " outside the batch");
+      if (i < done || i >= end)
+        throw Error("clingo answered about state " + args[0] + " outside the batch");
       Facts& f = facts[i];
-      if (name == "legal") f.legal.insert(args.at(2));
-      else if (name == "next") f.next[args.at(1)].insert(args.at(2));
-      else if (name == "terminal") f.terminal = true;
+      if (name == "legal")
+        f.legal.insert(args.at(2));
+      else if (name == "next")
+        f.next[args.at(1)].insert(args.at(2));
+      else if (name == "terminal")
+        f.terminal = true;
       else if (name == "goal") {
         if (!f.goal.empty() && f.goal != args.at(2)) f.goal += "|";
         f.goal += args.at(2);
@@ -442,30 +470,38 @@ int run(int argc, char** argv) {
       want.insert(mv.move(m));
       const auto after = index.find(key(mv.fluents(g->apply(s, m))));
       const auto nx = f.succ.find(mv.move(m));
-      if (f.legal.count(mv.move(m)) && (nx == f.succ.end() || after == index.end() || nx->second != after->second))
+      if (f.legal.count(mv.move(m)) &&
+          (nx == f.succ.end() || after == index.end() || nx->second != after->second))
         report("next of " + mv.move(m) + " in " + key(fl) + " is not the model's successor");
     }
     moves += want.size();
     if (want != f.legal) {
       std::string w;
-      for (const auto& m : f.legal) if (!want.count(m)) w += " +" + m;
-      for (const auto& m : want) if (!f.legal.count(m)) w += " -" + m;
+      for (const auto& m : f.legal)
+        if (!want.count(m)) w += " +" + m;
+      for (const auto& m : want)
+        if (!f.legal.count(m)) w += " -" + m;
       report("legal moves in " + key(fl) + "differ (+clingo only, -model only):" + w);
     }
     const bool goal = g->has_goal() && g->is_goal(s);
     goals += goal;
-    if (f.goal != (goal ? "100" : "0")) report("goal in " + key(fl) + "is " + f.goal + ", the model's " + (goal ? "100" : "0"));
+    if (f.goal != (goal ? "100" : "0"))
+      report("goal in " + key(fl) + "is " + f.goal + ", the model's " + (goal ? "100" : "0"));
     const bool term = goal || legal.empty();
     terminals += term;
-    if (f.terminal != term) report("terminal in " + key(fl) + "is " + (f.terminal ? "true" : "false"));
+    if (f.terminal != term)
+      report("terminal in " + key(fl) + "is " + (f.terminal ? "true" : "false"));
   }
   for (const auto& [k, i] : index)
     if (!model_keys.count(k)) report("a state clingo reaches and the model does not: " + k);
   std::cout << g->name();
   for (const auto& [k, v] : g->params()) std::cout << " " << k << "=" << v;
-  std::cout << ": clingo " << states.size() << " reachable states (model " << bfs.states().size() << "), "
-            << moves << " legal moves of the model compared, " << goals << " goal and " << terminals
-            << " terminal states; base " << base.size() << " fluents, input " << input.size() << " moves; " << calls << " clingo calls: " << (diffs ? "DIFFERENT (" + std::to_string(diffs) + " differences)" : "identical") << "\n";
+  std::cout << ": clingo " << states.size() << " reachable states (model " << bfs.states().size()
+            << "), " << moves << " legal moves of the model compared, " << goals << " goal and "
+            << terminals << " terminal states; base " << base.size() << " fluents, input "
+            << input.size() << " moves; " << calls << " clingo calls: "
+            << (diffs ? "DIFFERENT (" + std::to_string(diffs) + " differences)" : "identical")
+            << "\n";
   return diffs ? 1 : 0;
 }
 
