@@ -87,7 +87,7 @@ endforeach()
 set_tests_properties(${E2E_NAMES} PROPERTIES LABELS e2e TIMEOUT 900
                      FAIL_REGULAR_EXPRESSION "E2E FAIL")
 # Chess's GDL check has clingo walk all 78,936 reachable states (1.2 million moves): about
-# 90 s of clingo's CPU time, several minutes of wall time on a loaded machine.
+# 90 s of CPU time, 5 to 10 minutes of wall time on a loaded machine (docs/e2e.md).
 set_tests_properties(e2e.chess PROPERTIES TIMEOUT 2400)
 # Chess plays 120 random moves: from positives alone, each knight needs enough moves of
 # both shapes before its two colour-keyed rules beat shorter, over-general clauses (with 40
