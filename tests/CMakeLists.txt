@@ -82,8 +82,8 @@ set_tests_properties(logic.ilp_suite PROPERTIES LABELS logic TIMEOUT 300)
 # Hanoi 3 and peg 3+3 learn from their stored recordings (tests/data/games/states/), and the
 # same theories play Hanoi 4 and peg 2+2 with the model's facts (peg 2+2's own recording gives
 # no exact legal/4, docs/e2e.md); coloured Hanoi reads tests/e2e/expected/coloured_hanoi.pl,
-# the theory e2e.coloured-hanoi learns. A Hanoi theory without the size condition must be
-# found different. e2e/run_case.sh runs the same check on each e2e case's learned theory.
+# the theory e2e.coloured-hanoi learns. A Hanoi theory without the size condition, and the
+# Hanoi 3 export with next, init or the goal broken, must be found different. e2e/run_case.sh runs the same check on each e2e case's learned theory.
 if(TARGET games AND TARGET ilp AND TARGET onlooker_games)
   add_executable(gdl_clingo_check gdl/gdl_clingo_check.cpp)
   target_link_libraries(gdl_clingo_check PRIVATE onlooker_games onlooker_warnings)
@@ -96,7 +96,12 @@ if(TARGET games AND TARGET ilp AND TARGET onlooker_games)
     "peg3|peg|--pegs 3|learn:${GDL_STATES}/peg3|${GDL_STATES}/peg3"
     "peg2|peg|--pegs 2|learn:${GDL_STATES}/peg3|"
     "coloured-hanoi|coloured-hanoi|--disks 5|${CMAKE_CURRENT_SOURCE_DIR}/e2e/expected/coloured_hanoi.pl|"
-    "wrong-hanoi|hanoi|--disks 3|${CMAKE_CURRENT_BINARY_DIR}/gdl_wrong_hanoi.pl||--expect-different")
+    "wrong-hanoi|hanoi|--disks 3|${CMAKE_CURRENT_BINARY_DIR}/gdl_wrong_hanoi.pl||--expect-different"
+    # The learned Hanoi 3 export broken by hand: the moved disk at To's height (not above it),
+    # a disk moved in init, the goal in another state.
+    "broken-next|hanoi|--disks 3|learn:${GDL_STATES}/hanoi3|${GDL_STATES}/hanoi3|--expect-different|s/(height ?t ?h) (succ ?h ?h1))/(height ?t ?h1) (succ ?h ?h1))/"
+    "broken-init|hanoi|--disks 3|learn:${GDL_STATES}/hanoi3|${GDL_STATES}/hanoi3|--expect-different|s/(init (at c 1 3))/(init (at c 2 1))/"
+    "broken-goal|hanoi|--disks 3|learn:${GDL_STATES}/hanoi3|${GDL_STATES}/hanoi3|--expect-different|s/(true (at a 3 1))/(true (at a 1 1))/")
   foreach(spec ${GDL_CASES})
     string(REPLACE "|" ";" f "${spec}")
     list(GET f 0 name)
@@ -106,15 +111,19 @@ if(TARGET games AND TARGET ilp AND TARGET onlooker_games)
     list(GET f 4 obs)
     list(LENGTH f nf)
     set(expect "")
+    set(edit "")
     if(nf GREATER 5)
       list(GET f 5 expect)
+    endif()
+    if(nf GREATER 6)
+      list(GET f 6 edit)
     endif()
     add_test(NAME games.gdl.${name}
              COMMAND ${CMAKE_COMMAND} -E env GAMES=$<TARGET_FILE:games> ILP=$<TARGET_FILE:ilp>
                      CHECK=$<TARGET_FILE:gdl_clingo_check> SRC=${PROJECT_SOURCE_DIR}
                      WORK=${CMAKE_CURRENT_BINARY_DIR}/work
                      bash ${CMAKE_CURRENT_SOURCE_DIR}/gdl/gdl_clingo.sh ${name} ${game} "${gopts}"
-                     "${theory}" "${obs}" ${expect})
+                     "${theory}" "${obs}" ${expect} "${edit}")
     set_tests_properties(games.gdl.${name} PROPERTIES LABELS games TIMEOUT 300 SKIP_RETURN_CODE 77
                          FAIL_REGULAR_EXPRESSION "GDL FAIL")
   endforeach()

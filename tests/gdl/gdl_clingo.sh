@@ -3,11 +3,12 @@
 # translates the description to ASP, enumerates the states clingo's own init, legal and next
 # reach, and compares legal moves, successors, goal and terminal in each with the game model.
 #
-#   gdl_clingo.sh [--summary] NAME GAME "GAME OPTIONS" THEORY [OBS] [--expect-different]
+#   gdl_clingo.sh [--summary] NAME GAME "GAME OPTIONS" THEORY [OBS] [--expect-different [SED]]
 # THEORY: a .pl file, or learn:DIR to learn it first (`ilp learn kb/games.pl DIR/clauses.json`,
 # a stored recording). OBS: the `vision extract` folder whose vocabulary the theory speaks
-# ("" = the game model's facts). --expect-different: the theory is wrong on purpose, and
-# clingo must find the description different from the model.
+# ("" = the game model's facts). --expect-different: the theory is wrong on purpose, or the
+# sed script SED breaks the exported description, and clingo must find it different from
+# the model.
 # --summary (the e2e scripts' stage): the output goes to WORK/gdl-NAME.log and one line
 # "gdl: ..." is printed; a missing clingo is a skip there, not a failure (exit 0).
 # Environment: GAMES ILP CHECK SRC WORK (set by tests/CMakeLists.txt or tests/e2e/*.sh).
@@ -27,7 +28,7 @@ if [ "${1:-}" = --summary ]; then
   fi
   exit 0
 fi
-name=$1 game=$2 gopts=$3 theory=$4 obs=${5:-} expect=${6:-}
+name=$1 game=$2 gopts=$3 theory=$4 obs=${5:-} expect=${6:-} edit=${7:-}
 for v in GAMES CHECK SRC WORK; do
   if [ -z "${!v:-}" ]; then echo "gdl_clingo.sh: $v is not set" >&2; exit 2; fi
 done
@@ -55,12 +56,17 @@ grep -q '^(<= (legal player (move_piece' "$dir/game.kif" || fail "legal is not t
 for rel in '(role ' '(init ' '(<= (next ' '(<= (goal ' '(<= terminal'; do
   grep -qF "$rel" "$dir/game.kif" || fail "no $rel in the description"
 done
+if [ -n "$edit" ]; then
+  cp "$dir/game.kif" "$dir/exported.kif"
+  sed -e "$edit" "$dir/exported.kif" > "$dir/game.kif" || exit 2
+  ! cmp -s "$dir/exported.kif" "$dir/game.kif" || fail "the sed script changed nothing: $edit"
+fi
 # shellcheck disable=SC2086
 "$CHECK" "$dir/game.kif" "$game" "$theory" $gopts "${obsarg[@]}" --kb "$kb" > "$dir/check.log" 2>&1
 rc=$?
 cat "$dir/check.log"
 if [ "$expect" = --expect-different ]; then
-  [ $rc = 1 ] && grep -q 'DIFFERENT' "$dir/check.log" || fail "clingo did not find the wrong theory different (exit $rc)"
+  [ $rc = 1 ] && grep -q 'DIFFERENT' "$dir/check.log" || fail "clingo did not find the wrong description different (exit $rc)"
 else
   [ $rc = 77 ] && exit 77
   [ $rc = 0 ] && grep -q ': identical$' "$dir/check.log" || fail "clingo and the model differ (exit $rc)"
