@@ -29,4 +29,9 @@ grep -E '^(states|candidates|precision|recall)' "$dir/check1.log"
 grep -q '^% moves: legal/4 reads the state' "$dir/check1.log" || fail "games check did not read the state"
 diff <(grep -v ' s$' "$dir/check1.log") <(grep -v ' s$' "$dir/check2.log") ||
   fail "games check printed something else the second time"
+# The same theory as a whole GDL game, read by clingo (tests/gdl/gdl_clingo.sh).
+if [ -n "${GDL_CHECK:-}" ]; then
+  CHECK=$GDL_CHECK WORK=$dir bash "$SRC/tests/gdl/gdl_clingo.sh" --summary "$name" "$game" "$gopts" \
+    "$dir/theory.pl" "$data" || fail "gdl (clingo)"
+fi
 echo "E2E PASS [states-$name]"
