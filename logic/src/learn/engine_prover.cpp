@@ -114,11 +114,25 @@ uint64_t EngineProver::inferences() const {
 }
 
 CallAnswers EngineProver::call(const Pat& goal, uint32_t nvars, uint64_t max, TermBank& bank) {
+  ProofLimits l;
+  l.inferences = impl_->limits.inferences;
+  l.depth = impl_->limits.depth;
+  l.seconds = impl_->limits.seconds;
+  return call_limited(goal, nvars, max, bank, l);
+}
+
+CallAnswers EngineProver::call_limited(const Pat& goal, uint32_t nvars, uint64_t max,
+                                       TermBank& bank, const ProofLimits& limits) {
   CallAnswers out;
   ast::Arena arena;
   std::vector<int64_t> vars(nvars, -1);
   ast::NodeId g = pattern_to_ast(goal, bank, arena, vars);
-  Query q = engine().query(arena, g, impl_->limits);
+  Limits lim = impl_->limits;
+  lim.inferences = limits.inferences;
+  lim.depth = limits.depth;
+  lim.seconds = limits.seconds;
+  const uint64_t before = engine().total_inferences();
+  Query q = engine().query(arena, g, lim);
   while ((max == 0 || out.rows.size() < max) && q.next()) {
     std::vector<TermId> row(nvars);
     bool ground = true;
@@ -130,12 +144,14 @@ CallAnswers EngineProver::call(const Pat& goal, uint32_t nvars, uint64_t max, Te
       else row[v] = *id;
     }
     if (ground) out.rows.push_back(std::move(row));
+    else out.nonground = true;
   }
   if (q.outcome() == Outcome::Error) {
     if (!q.resource_exceeded().empty()) out.limit_hit = true;
     else out.error = q.error_text();
   }
   q.close();
+  out.inferences = engine().total_inferences() - before;
   return out;
 }
 

@@ -98,6 +98,16 @@ std::vector<std::vector<TermId>> place_domains(Problem& problem, const Mode& m,
   return dom;
 }
 
+// Whether the background has clauses for `pred` (or cannot say).
+bool has_clauses(BackgroundProver& prover, PredKey pred, TermBank& bank) {
+  std::vector<Pat> args;
+  for (uint32_t k = 0; k < pred.arity; ++k) args.push_back(Pat::var(k));
+  Pat head = pred.arity ? Pat::structure(pred.name, std::move(args)) : Pat::constant(bank.atom(pred.name));
+  Pat goal = Pat::structure(intern("clause"), {head, Pat::var(pred.arity)});
+  CallAnswers a = prover.call(goal, pred.arity + 1, 1, bank);
+  return !a.rows.empty() || a.nonground || a.limit_hit || !a.error.empty();
+}
+
 std::string fmt(double v) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.4g", v);
@@ -611,6 +621,17 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
       opt.table_bank = &problem.bank;
     }
     if (recursive) opt.recursive.push_back(target);
+    // Clauses of a non-recursive target are tested over memoised literal answers when the
+    // candidate is the target's only clause (the background defines none of it) and the
+    // background does not change during its searches.
+    std::optional<LiteralMemo> memo;
+    if (s.table_coverage && !recursive && !has_clauses(prover, target, problem.bank)) {
+      ProofLimits limits;
+      limits.inferences = s.resolutions;
+      limits.depth = s.depth;
+      memo.emplace(prover, problem.bank, limits);
+      opt.memo = &*memo;
+    }
 
     if (trace)
       *trace << "% target " << pred_text(target) << ": " << pos.size() << " positives, "

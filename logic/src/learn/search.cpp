@@ -146,12 +146,17 @@ class Searcher {
       if (!promising(nodes_[ni])) continue;
       expand(ni, open);
     }
+    if (o_.trace)
+      *o_.trace << "% search: " << evaluated_ << " nodes, " << table_nodes_ << " from tables, "
+                << memo_nodes_ << " over memoised answers, " << memo_open_
+                << " examples the memo left to the engine\n";
     SearchResult r;
     r.nodes = evaluated_;
     r.limit_proofs = limit_proofs_;
     r.node_limit = node_limit_;
     r.time_limit = time_limit_;
     r.table_nodes = table_nodes_;
+    r.memo_nodes = memo_nodes_;
     if (best_) {
       Candidate c;
       c.literals = best_->lits;
@@ -324,17 +329,20 @@ class Searcher {
   }
 
   // True when the node was tested from the tables.
+  void ensure_head_values() {
+    if (!head_vals_.empty()) return;
+    build_head_values();
+    tables_.assign(b_.body.size(), Table{});
+    is_head_var_.assign(b_.var_count(), false);
+    std::vector<uint32_t> hv;
+    pattern_vars(b_.head, hv);
+    for (uint32_t v : hv) is_head_var_[v] = true;
+  }
+
   bool evaluate_by_tables(Node& n, const std::vector<uint32_t>& pos_idx,
                           const std::vector<uint32_t>& neg_idx) {
     if (!o_.table_prover || !o_.table_bank) return false;
-    if (head_vals_.empty()) {
-      build_head_values();
-      tables_.assign(b_.body.size(), Table{});
-      is_head_var_.assign(b_.var_count(), false);
-      std::vector<uint32_t> hv;
-      pattern_vars(b_.head, hv);
-      for (uint32_t v : hv) is_head_var_[v] = true;
-    }
+    ensure_head_values();
     for (uint32_t j : n.lits)
       if (!table(j).usable) return false;
     n.res = TestResult{};
@@ -346,8 +354,50 @@ class Searcher {
     return true;
   }
 
+  // True when the node was tested over the memo (the examples it left open by the tester).
+  bool evaluate_by_memo(Node& n, const std::vector<uint32_t>& pos_idx,
+                        const std::vector<uint32_t>& neg_idx) {
+    if (!o_.memo || !o_.memo->usable()) return false;
+    for (uint32_t j : n.lits)
+      if (recursive_lit_[j]) return false;
+    ensure_head_values();
+    body_.clear();
+    for (uint32_t j : n.lits) body_.push_back(&b_.body[j].atom);
+    const LiteralMemo::Body body = o_.memo->prepare(body_, is_head_var_);
+    const size_t np = pos_idx.size();
+    verdict_.assign(np + neg_idx.size(), Proof::Failed);
+    open_.clear();
+    open_at_.clear();
+    for (size_t k = 0; k < verdict_.size(); ++k) {
+      size_t e = k < np ? pos_idx[k] : pos_.size() + neg_idx[k - np];
+      if (!head_match_[e]) continue;  // the candidate is the target's only clause
+      int v = o_.memo->covers(body, head_vals_[e]);
+      if (v == 1) verdict_[k] = Proof::Proved;
+      if (v >= 0) continue;
+      open_.push_back(example_at(e));
+      open_at_.push_back(k);
+    }
+    memo_open_ += open_.size();
+    if (!open_.empty()) {
+      proofs_.clear();
+      tester_.test(candidate_clause(b_, n.lits), open_, bank_, proofs_);
+      for (size_t k = 0; k < open_.size(); ++k) verdict_[open_at_[k]] = proofs_[k];
+    }
+    n.res = TestResult{};
+    for (size_t k = 0; k < verdict_.size(); ++k) {
+      if (verdict_[k] == Proof::Limit) ++n.res.limits;
+      if (verdict_[k] != Proof::Proved) continue;
+      if (k < np) n.res.pos.push_back(pos_idx[k]);
+      else n.res.neg.push_back(neg_idx[k - np]);
+    }
+    limit_proofs_ += n.res.limits;
+    ++memo_nodes_;
+    return true;
+  }
+
   void evaluate(Node& n, const std::vector<uint32_t>& pos_idx, const std::vector<uint32_t>& neg_idx) {
-    if (evaluate_by_tables(n, pos_idx, neg_idx)) {  // the empty body too: the head alone decides
+    // The tables first: they test the empty body too, where the head alone decides.
+    if (evaluate_by_tables(n, pos_idx, neg_idx) || evaluate_by_memo(n, pos_idx, neg_idx)) {
       finish(n);
       return;
     }
@@ -495,7 +545,11 @@ class Searcher {
   std::vector<bool> head_var_, recursive_lit_;
   std::vector<bool> scratch_bound_;
   std::vector<uint32_t> scratch_todo_;
-  uint64_t table_nodes_ = 0;
+  uint64_t table_nodes_ = 0, memo_nodes_ = 0, memo_open_ = 0;
+  std::vector<const Pat*> body_;
+  std::vector<Proof> verdict_;
+  std::vector<TermId> open_;
+  std::vector<size_t> open_at_;
   uint64_t evaluated_ = 0, limit_proofs_ = 0;
   bool stop_ = false, node_limit_ = false, time_limit_ = false;
   std::chrono::steady_clock::time_point start_;

@@ -20,6 +20,8 @@ class EngineProver final : public BackgroundProver, public CoverageTester {
   EngineProver& operator=(const EngineProver&) = delete;
 
   CallAnswers call(const Pat& goal, uint32_t nvars, uint64_t max, TermBank& bank) override;
+  CallAnswers call_limited(const Pat& goal, uint32_t nvars, uint64_t max, TermBank& bank,
+                           const ProofLimits& limits) override;
   bool defined(PredKey pred) override;
   void add_to_background(const Clause& clause, const TermBank& bank) override;
   bool remove_from_background(const Clause& clause, const TermBank& bank) override;

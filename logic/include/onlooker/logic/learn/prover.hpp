@@ -25,6 +25,8 @@ struct CallAnswers {
   std::vector<std::vector<TermId>> rows;  // values of the goal's variables 0..n-1, ground rows only
   bool limit_hit = false;                 // a proof limit stopped the call
   std::string error;                      // an uncaught error other than a limit, as text
+  bool nonground = false;                 // some answer was not ground (and is not in rows)
+  uint64_t inferences = 0;                // inferences the call took (0 when not counted)
 };
 
 /// A clause as the learner holds it: head and body literal patterns over numbered variables.
@@ -42,6 +44,12 @@ class BackgroundProver {
   /// Up to `max` answers (0 = all) of `goal`, whose variables are numbered 0..nvars-1;
   /// answer terms are interned in `bank`.
   virtual CallAnswers call(const Pat& goal, uint32_t nvars, uint64_t max, TermBank& bank) = 0;
+  /// As call(), under `limits` instead of the prover's own.
+  virtual CallAnswers call_limited(const Pat& goal, uint32_t nvars, uint64_t max, TermBank& bank,
+                                   const ProofLimits& limits) {
+    (void)limits;
+    return call(goal, nvars, max, bank);
+  }
   /// Whether `name/arity` has clauses in the background or is a builtin.
   virtual bool defined(PredKey pred) = 0;
   /// Adds a learned clause to the background, so later clauses may use it.

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "onlooker/logic/learn/bottom.hpp"
+#include "onlooker/logic/learn/memo.hpp"
 #include "onlooker/logic/learn/prover.hpp"
 #include "onlooker/logic/learn/score.hpp"
 
@@ -34,6 +35,10 @@ struct SearchOptions {
   /// clause and example. Sound for pure background predicates; others fall back to `tester`.
   BackgroundProver* table_prover = nullptr;
   TermBank* table_bank = nullptr;  // the bank table_prover interns answers into
+  /// When set, other clauses (without a recursive literal) are tested by walking their
+  /// literals over the memoised answers of each call (memo.hpp); examples it cannot decide
+  /// go to `tester`. The target must have no clauses besides the candidate.
+  LiteralMemo* memo = nullptr;
   /// Predicates whose literals call the clause being searched for (the target, when its
   /// body modes name it): never tested from tables, never pruned as redundant tests.
   std::vector<PredKey> recursive;
@@ -57,6 +62,7 @@ struct SearchResult {
   bool node_limit = false;      // stopped by `nodes`
   bool time_limit = false;      // stopped by `searchtime`
   uint64_t table_nodes = 0;     // nodes tested from the literal tables
+  uint64_t memo_nodes = 0;      // nodes tested over memoised literal answers
 };
 
 /// The clause made of the bottom clause's head and the chosen body literals.

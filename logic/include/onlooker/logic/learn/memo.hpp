@@ -1,0 +1,92 @@
+// Memoised answers of body literals, for testing a candidate clause on an example without
+// the engine: the learner walks the clause's literals in order over each literal's
+// recorded answers (one background call per distinct call, shared by every node and seed
+// of a target). A call whose answers are not all ground, that raises an error, that a
+// limit stops or that has too many answers is not recorded: the engine proves those
+// examples. The inferences each recorded call took bound what the engine's proof of the
+// clause takes (the walk makes the engine's calls in the engine's order), so a verdict is
+// given only when that proof stays within the inference limit: it is the engine's verdict.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <span>
+#include <unordered_map>
+#include <vector>
+
+#include "onlooker/logic/learn/prover.hpp"
+#include "onlooker/logic/learn/terms.hpp"
+
+namespace onlooker::logic::learn {
+
+class LiteralMemo {
+ public:
+  /// Calls go to `prover` (answers interned in `bank`); `limits` are the coverage proofs'.
+  LiteralMemo(BackgroundProver& prover, TermBank& bank, const ProofLimits& limits);
+
+  /// A clause body prepared for covers(): for each literal, its call's shape (the places
+  /// bound when it is called, in the body's order) and the variables it binds.
+  struct Body {
+    struct Step {
+      const Pat* atom = nullptr;
+      uint32_t shape = 0;
+      std::vector<uint32_t> keys;  // variables whose values complete the call
+      std::vector<uint32_t> free;  // variables it binds, in the order its answers give them
+    };
+    std::vector<Step> steps;
+  };
+  /// Prepares `body`, whose variables `bound` (indexed by variable) are bound before it.
+  Body prepare(std::span<const Pat* const> body, std::vector<bool> bound);
+
+  /// Whether background + (head :- body) proves the example whose match against the head
+  /// bound `values` (one per clause variable; the body's unset = UINT32_MAX): 1 proved,
+  /// 0 not, -1 not decided here (the engine must prove it). Assumes the candidate is the
+  /// target's only clause.
+  int covers(const Body& body, const std::vector<TermId>& values);
+  /// Whether covers() can ever decide (false when the limits leave no room for it).
+  bool usable() const { return usable_; }
+  /// Background calls made to fill the memo.
+  uint64_t calls() const { return calls_; }
+
+ private:
+  struct Entry {
+    bool ok = false;
+    uint32_t width = 0;        // values per row: the call's unbound variables
+    uint32_t count = 0;        // answers (rows), repeats included
+    uint64_t cost = 0;         // inferences the call took, all answers
+    std::vector<TermId> rows;  // row-major
+  };
+  struct KeyHash {
+    size_t operator()(const std::vector<uint32_t>& k) const noexcept;
+  };
+  // Open addressing over (shape, up to two key values) -> entry.
+  struct Slot {
+    uint32_t shape = UINT32_MAX, a = 0, b = 0, entry = 0;
+  };
+  const Entry& entry(const Body::Step& s);
+  const Entry& fill(const Body::Step& s);
+  int prove(const Body& body, size_t i, uint64_t& cost);
+  void shape_code(const Pat& p, const std::vector<bool>& bound, Body::Step& s);
+  Pat goal_of(const Pat& p, const std::vector<uint32_t>& free) const;
+
+  BackgroundProver& prover_;
+  TermBank& bank_;
+  ProofLimits call_limits_;
+  uint64_t budget_ = 0;  // inferences the literal calls of one proof may take; 0 = unlimited
+  uint64_t max_rows_ = 100000;
+  bool usable_ = true;
+  std::unordered_map<std::vector<uint32_t>, uint32_t, KeyHash> shapes_;
+  std::vector<uint32_t> code_;
+  std::vector<Slot> slots_;  // power-of-two size, at most half full
+  size_t used_ = 0;
+  // One-key shapes: entry + 1 by the key's term (0: none yet), while they fit in kDense.
+  std::vector<std::vector<uint32_t>> dense_;
+  size_t dense_cells_ = 0;
+  std::unordered_map<std::vector<uint32_t>, uint32_t, KeyHash> wide_;  // three or more keys
+  std::vector<uint32_t> wide_key_;
+  std::deque<Entry> entries_;  // stable addresses: a walk holds entries while it adds more
+  std::vector<TermId> vals_;   // the walk's variable values
+  uint64_t calls_ = 0;
+};
+
+}  // namespace onlooker::logic::learn

@@ -1,0 +1,214 @@
+// Memoised literal answers and the clause walk over them (see memo.hpp).
+#include "onlooker/logic/learn/memo.hpp"
+
+#include <algorithm>
+
+namespace onlooker::logic::learn {
+
+namespace {
+
+constexpr uint32_t kUnset = UINT32_MAX;
+// Shape words: a place bound when the literal is called is (kKey, its key's number), an
+// unbound variable (kFree, its number among the unbound ones), a constant (kConst, term),
+// a compound (kStruct, name, arity) before its arguments.
+constexpr uint32_t kKey = 0, kFree = 1, kConst = 2, kStruct = 3;
+// Cells of the one-key arrays over all shapes (4 bytes each): beyond it, the hash table.
+constexpr size_t kDense = size_t(1) << 23;
+
+uint64_t mix(uint64_t h) {
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdull;
+  h ^= h >> 33;
+  h *= 0xc4ceb9fe1a85ec53ull;
+  h ^= h >> 33;
+  return h;
+}
+
+}  // namespace
+
+size_t LiteralMemo::KeyHash::operator()(const std::vector<uint32_t>& k) const noexcept {
+  uint64_t h = k.size();
+  for (uint32_t w : k) h = mix(h ^ w) + 0x9e3779b97f4a7c15ull;
+  return static_cast<size_t>(h);
+}
+
+LiteralMemo::LiteralMemo(BackgroundProver& prover, TermBank& bank, const ProofLimits& limits)
+    : prover_(prover), bank_(bank) {
+  // The example's call and the clause's body add a level above each literal's call, and
+  // an inference or two: each recorded call runs two levels shallower, and the literal
+  // calls of one proof may take two inferences fewer than a proof may.
+  call_limits_ = limits;
+  if (limits.depth) {
+    if (limits.depth <= 2) usable_ = false;
+    else call_limits_.depth = limits.depth - 2;
+  }
+  if (limits.inferences) {
+    if (limits.inferences <= 2) usable_ = false;
+    else budget_ = limits.inferences - 2;
+  }
+  // A proof's time limit is not a property of its calls: with one, the engine decides.
+  if (limits.seconds > 0) usable_ = false;
+  slots_.resize(1024);
+}
+
+void LiteralMemo::shape_code(const Pat& p, const std::vector<bool>& bound, Body::Step& s) {
+  switch (p.kind) {
+    case Pat::Kind::Var: {
+      std::vector<uint32_t>& list = bound[p.id] ? s.keys : s.free;
+      auto it = std::find(list.begin(), list.end(), p.id);
+      code_.push_back(bound[p.id] ? kKey : kFree);
+      code_.push_back(static_cast<uint32_t>(it - list.begin()));
+      if (it == list.end()) list.push_back(p.id);
+      return;
+    }
+    case Pat::Kind::Const:
+      code_.push_back(kConst);
+      code_.push_back(p.id);
+      return;
+    case Pat::Kind::Struct:
+      code_.push_back(kStruct);
+      code_.push_back(p.name.id);
+      code_.push_back(static_cast<uint32_t>(p.args.size()));
+      for (const Pat& a : p.args) shape_code(a, bound, s);
+      return;
+  }
+}
+
+LiteralMemo::Body LiteralMemo::prepare(std::span<const Pat* const> body, std::vector<bool> bound) {
+  Body out;
+  for (const Pat* atom : body) {
+    Body::Step s;
+    s.atom = atom;
+    code_.clear();
+    shape_code(*atom, bound, s);
+    auto it = shapes_.try_emplace(code_, static_cast<uint32_t>(shapes_.size())).first;
+    s.shape = it->second;
+    for (uint32_t v : s.free) bound[v] = true;
+    out.steps.push_back(std::move(s));
+  }
+  return out;
+}
+
+Pat LiteralMemo::goal_of(const Pat& p, const std::vector<uint32_t>& free) const {
+  switch (p.kind) {
+    case Pat::Kind::Var: {
+      auto it = std::find(free.begin(), free.end(), p.id);
+      if (it != free.end()) return Pat::var(static_cast<uint32_t>(it - free.begin()));
+      return Pat::constant(vals_[p.id]);
+    }
+    case Pat::Kind::Const: return p;
+    case Pat::Kind::Struct: {
+      std::vector<Pat> args;
+      args.reserve(p.args.size());
+      for (const Pat& a : p.args) args.push_back(goal_of(a, free));
+      return Pat::structure(p.name, std::move(args));
+    }
+  }
+  return p;
+}
+
+const LiteralMemo::Entry& LiteralMemo::fill(const Body::Step& s) {
+  Entry e;
+  e.width = static_cast<uint32_t>(s.free.size());
+  CallAnswers a = prover_.call_limited(goal_of(*s.atom, s.free), e.width, max_rows_ + 1, bank_,
+                                       call_limits_);
+  ++calls_;
+  e.cost = a.inferences;
+  e.ok = !a.limit_hit && a.error.empty() && !a.nonground && a.rows.size() <= max_rows_;
+  if (e.ok) {
+    e.count = static_cast<uint32_t>(a.rows.size());
+    e.rows.reserve(a.rows.size() * e.width);
+    for (const auto& r : a.rows) e.rows.insert(e.rows.end(), r.begin(), r.end());
+  }
+  entries_.push_back(std::move(e));
+  return entries_.back();
+}
+
+const LiteralMemo::Entry& LiteralMemo::entry(const Body::Step& s) {
+  const size_t nk = s.keys.size();
+  if (nk > 2) {
+    wide_key_.assign(1, s.shape);
+    for (uint32_t v : s.keys) wide_key_.push_back(vals_[v]);
+    auto it = wide_.find(wide_key_);
+    if (it != wide_.end()) return entries_[it->second];
+    std::vector<uint32_t> key = wide_key_;
+    const Entry& e = fill(s);
+    wide_.emplace(std::move(key), static_cast<uint32_t>(entries_.size() - 1));
+    return e;
+  }
+  const uint32_t a = nk > 0 ? vals_[s.keys[0]] : 0, b = nk > 1 ? vals_[s.keys[1]] : 0;
+  if (nk == 1) {
+    if (dense_.size() <= s.shape) dense_.resize(s.shape + 1);
+    std::vector<uint32_t>& d = dense_[s.shape];
+    if (a < d.size() && d[a]) return entries_[d[a] - 1];
+    if (a >= d.size() && dense_cells_ + bank_.size() - d.size() <= kDense) {
+      dense_cells_ += bank_.size() - d.size();
+      d.resize(bank_.size(), 0);
+    }
+    if (a < d.size()) {
+      const Entry& e = fill(s);
+      d[a] = static_cast<uint32_t>(entries_.size());
+      return e;
+    }
+  }
+  const size_t mask = slots_.size() - 1;
+  size_t h = mix((uint64_t(s.shape) << 32 ^ a) + mix(b)) & mask;
+  while (slots_[h].shape != kUnset) {
+    const Slot& sl = slots_[h];
+    if (sl.shape == s.shape && sl.a == a && sl.b == b) return entries_[sl.entry];
+    h = (h + 1) & mask;
+  }
+  const Entry& e = fill(s);
+  slots_[h] = Slot{s.shape, a, b, static_cast<uint32_t>(entries_.size() - 1)};
+  if (2 * ++used_ > slots_.size()) {
+    std::vector<Slot> old(slots_.size() * 2);
+    old.swap(slots_);
+    const size_t m = slots_.size() - 1;
+    for (const Slot& sl : old) {
+      if (sl.shape == kUnset) continue;
+      size_t q = mix((uint64_t(sl.shape) << 32 ^ sl.a) + mix(sl.b)) & m;
+      while (slots_[q].shape != kUnset) q = (q + 1) & m;
+      slots_[q] = sl;
+    }
+  }
+  return e;
+}
+
+int LiteralMemo::prove(const Body& body, size_t i, uint64_t& cost) {
+  if (i == body.steps.size()) return 1;
+  const Body::Step& s = body.steps[i];
+  const Entry& e = entry(s);
+  if (!e.ok) return -1;
+  cost += e.cost;
+  if (budget_ && cost > budget_) return -1;
+  if (e.width == 0) {
+    // Each success retries the rest of the body, which binds nothing new: the same walk,
+    // at the same cost, each time.
+    if (e.count == 0) return 0;
+    const uint64_t before = cost;
+    int r = prove(body, i + 1, cost);
+    if (r != 0) return r;
+    cost += (cost - before) * (e.count - 1);
+    return budget_ && cost > budget_ ? -1 : 0;
+  }
+  for (uint32_t r = 0; r < e.count; ++r) {
+    const TermId* row = e.rows.data() + static_cast<size_t>(r) * e.width;
+    for (uint32_t k = 0; k < e.width; ++k) vals_[s.free[k]] = row[k];
+    int v = prove(body, i + 1, cost);
+    if (v != 0) {
+      for (uint32_t x : s.free) vals_[x] = kUnset;
+      return v;
+    }
+  }
+  for (uint32_t x : s.free) vals_[x] = kUnset;
+  return 0;
+}
+
+int LiteralMemo::covers(const Body& body, const std::vector<TermId>& values) {
+  if (!usable_) return -1;
+  vals_ = values;
+  uint64_t cost = 0;
+  return prove(body, 0, cost);
+}
+
+}  // namespace onlooker::logic::learn
