@@ -34,18 +34,14 @@ size_t LiteralMemo::KeyHash::operator()(const std::vector<uint32_t>& k) const no
 
 LiteralMemo::LiteralMemo(BackgroundProver& prover, TermBank& bank, const ProofLimits& limits)
     : prover_(prover), bank_(bank) {
-  // The example's call and the clause's body add a level above each literal's call, and
-  // an inference or two: each recorded call runs two levels shallower, and the literal
-  // calls of one proof may take two inferences fewer than a proof may.
+  // The example's call and the clause's body add levels above each literal's call: each
+  // recorded call runs two levels shallower. Inferences are counted exactly (see prove).
   call_limits_ = limits;
   if (limits.depth) {
     if (limits.depth <= 2) usable_ = false;
     else call_limits_.depth = limits.depth - 2;
   }
-  if (limits.inferences) {
-    if (limits.inferences <= 2) usable_ = false;
-    else budget_ = limits.inferences - 2;
-  }
+  limit_ = limits.inferences;
   // A proof's time limit is not a property of its calls: with one, the engine decides.
   if (limits.seconds > 0) usable_ = false;
   slots_.resize(1024);
@@ -174,41 +170,47 @@ const LiteralMemo::Entry& LiteralMemo::entry(const Body::Step& s) {
   return e;
 }
 
-int LiteralMemo::prove(const Body& body, size_t i, uint64_t& cost) {
+// 1: a path proves the body; 0: none does; -1: undecided; 2: the proof exceeds the
+// inference limit. spent_ sums the inferences of every call made (each taken whole);
+// pending_ what of that the calls still open (on the path) may not have taken yet, beyond
+// the one inference of the call itself. A call the walk exhausted took what it took alone.
+int LiteralMemo::prove(const Body& body, size_t i) {
   if (i == body.steps.size()) return 1;
   const Body::Step& s = body.steps[i];
   const Entry& e = entry(s);
   if (!e.ok) return -1;
-  cost += e.cost;
-  if (budget_ && cost > budget_) return -1;
-  if (e.width == 0) {
-    // Each success retries the rest of the body, which binds nothing new: the same walk,
-    // at the same cost, each time.
-    if (e.count == 0) return 0;
-    const uint64_t before = cost;
-    int r = prove(body, i + 1, cost);
-    if (r != 0) return r;
-    cost += (cost - before) * (e.count - 1);
-    return budget_ && cost > budget_ ? -1 : 0;
-  }
+  const uint64_t open = e.cost > 0 ? e.cost - 1 : 0;
+  spent_ += e.cost;
+  pending_ += open;
+  if (limit_ && 1 + spent_ - pending_ > limit_) return 2;
   for (uint32_t r = 0; r < e.count; ++r) {
     const TermId* row = e.rows.data() + static_cast<size_t>(r) * e.width;
     for (uint32_t k = 0; k < e.width; ++k) vals_[s.free[k]] = row[k];
-    int v = prove(body, i + 1, cost);
+    int v = prove(body, i + 1);
     if (v != 0) {
       for (uint32_t x : s.free) vals_[x] = kUnset;
       return v;
     }
   }
   for (uint32_t x : s.free) vals_[x] = kUnset;
+  pending_ -= open;
+  if (limit_ && 1 + spent_ - pending_ > limit_) return 2;
   return 0;
 }
 
-int LiteralMemo::covers(const Body& body, const std::vector<TermId>& values) {
-  if (!usable_) return -1;
+std::optional<Proof> LiteralMemo::covers(const Body& body, const std::vector<TermId>& values) {
+  if (!usable_) return std::nullopt;
   vals_ = values;
-  uint64_t cost = 0;
-  return prove(body, 0, cost);
+  spent_ = pending_ = 0;
+  // The proof's inferences: one for the example's call, then the body's calls.
+  switch (prove(body, 0)) {
+    case 1:
+      if (!limit_ || 1 + spent_ <= limit_) return Proof::Proved;
+      return std::nullopt;  // within the limit or not, depending on how far the open calls got
+    case 0: return Proof::Failed;
+    case 2: return Proof::Limit;
+    default: return std::nullopt;
+  }
 }
 
 }  // namespace onlooker::logic::learn

@@ -371,9 +371,11 @@ class Searcher {
     for (size_t k = 0; k < verdict_.size(); ++k) {
       size_t e = k < np ? pos_idx[k] : pos_.size() + neg_idx[k - np];
       if (!head_match_[e]) continue;  // the candidate is the target's only clause
-      int v = o_.memo->covers(body, head_vals_[e]);
-      if (v == 1) verdict_[k] = Proof::Proved;
-      if (v >= 0) continue;
+      std::optional<Proof> v = o_.memo->covers(body, head_vals_[e]);
+      if (v) {
+        verdict_[k] = *v;
+        continue;
+      }
       open_.push_back(example_at(e));
       open_at_.push_back(k);
     }

@@ -3,13 +3,15 @@
 // recorded answers (one background call per distinct call, shared by every node and seed
 // of a target). A call whose answers are not all ground, that raises an error, that a
 // limit stops or that has too many answers is not recorded: the engine proves those
-// examples. The inferences each recorded call took bound what the engine's proof of the
-// clause takes (the walk makes the engine's calls in the engine's order), so a verdict is
-// given only when that proof stays within the inference limit: it is the engine's verdict.
+// examples. The walk makes the engine's calls in the engine's order, and a call takes the
+// same inferences in a proof as alone, so it knows the inferences the engine's proof takes
+// (or bounds them, for the calls a success leaves open): its verdict, limit included, is
+// the engine's.
 #pragma once
 
 #include <cstdint>
 #include <deque>
+#include <optional>
 #include <span>
 #include <unordered_map>
 #include <vector>
@@ -38,11 +40,12 @@ class LiteralMemo {
   /// Prepares `body`, whose variables `bound` (indexed by variable) are bound before it.
   Body prepare(std::span<const Pat* const> body, std::vector<bool> bound);
 
-  /// Whether background + (head :- body) proves the example whose match against the head
-  /// bound `values` (one per clause variable; the body's unset = UINT32_MAX): 1 proved,
-  /// 0 not, -1 not decided here (the engine must prove it). Assumes the candidate is the
-  /// target's only clause.
-  int covers(const Body& body, const std::vector<TermId>& values);
+  /// What the engine's proof of the example whose match against the head bound `values`
+  /// (one per clause variable; the body's unset = UINT32_MAX) by background + (head :-
+  /// body) gives — proved, failed or stopped by the inference limit — or nullopt when the
+  /// memo cannot say (the engine must prove it). Assumes the candidate is the target's
+  /// only clause.
+  std::optional<Proof> covers(const Body& body, const std::vector<TermId>& values);
   /// Whether covers() can ever decide (false when the limits leave no room for it).
   bool usable() const { return usable_; }
   /// Background calls made to fill the memo.
@@ -65,14 +68,15 @@ class LiteralMemo {
   };
   const Entry& entry(const Body::Step& s);
   const Entry& fill(const Body::Step& s);
-  int prove(const Body& body, size_t i, uint64_t& cost);
+  int prove(const Body& body, size_t i);
   void shape_code(const Pat& p, const std::vector<bool>& bound, Body::Step& s);
   Pat goal_of(const Pat& p, const std::vector<uint32_t>& free) const;
 
   BackgroundProver& prover_;
   TermBank& bank_;
   ProofLimits call_limits_;
-  uint64_t budget_ = 0;  // inferences the literal calls of one proof may take; 0 = unlimited
+  uint64_t limit_ = 0;  // inferences of one proof; 0 = unlimited
+  uint64_t spent_ = 0, pending_ = 0;
   uint64_t max_rows_ = 100000;
   bool usable_ = true;
   std::unordered_map<std::vector<uint32_t>, uint32_t, KeyHash> shapes_;
