@@ -212,3 +212,42 @@ TEST_CASE("literal tables and engine proofs give the same theories") {
     CHECK(learned({kb(p)}, {"table_coverage=false"}) == learned({kb(p)}));
   }
 }
+
+namespace {
+
+// What a run found and how: its clauses (with their coverage and nodes), the nodes and
+// the proofs a limit stopped.
+std::string run_record(const std::vector<std::string>& inputs, const std::vector<std::string>& overrides) {
+  LearnRequest r;
+  r.inputs = inputs;
+  r.overrides = overrides;
+  auto s = learn_from_files(r);
+  REQUIRE(s->ok);
+  std::string out = theory_to_prolog(s->theory, s->problem);
+  out += "nodes " + std::to_string(s->theory.nodes) + ", limit proofs " +
+         std::to_string(s->theory.limit_proofs) + "\n";
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("memoised literal answers give the engine's verdicts, proofs stopped by a limit included") {
+  // Nondeterminate literals (piece/2, has_car/2, true/2), clauses walked over recorded
+  // answers; with a small inference limit many proofs stop at it, and the memo must say
+  // so exactly where the engine does: the same clauses, nodes and limit counts, for any
+  // number of threads.
+  const std::string pub = std::string(ONLOOKER_SOURCE_DIR) + "/tests/data/ilp/public/";
+  bool limited = false;
+  for (const std::string& p : {pub + "popper/zendo1/task", pub + "aleph/trains/train",
+                               pub + "iggp/buttons_and_lights_next/train"}) {
+    for (const char* r : {"resolutions=400", "resolutions=12"}) {
+      CAPTURE(p);
+      CAPTURE(r);
+      std::string engine = run_record({p}, {r, "table_coverage=false"});
+      CHECK(run_record({p}, {r}) == engine);
+      CHECK(run_record({p}, {r, "threads=1"}) == engine);
+      limited = limited || engine.find("limit proofs 0\n") == std::string::npos;
+    }
+  }
+  CHECK(limited);  // the limit did stop proofs
+}

@@ -72,6 +72,8 @@ void LiteralMemo::shape_code(const Pat& p, const std::vector<bool>& bound, Body:
 
 LiteralMemo::Body LiteralMemo::prepare(std::span<const Pat* const> body, std::vector<bool> bound) {
   Body out;
+  out.vars = bound.size();
+  const std::vector<bool> given = bound;
   for (const Pat* atom : body) {
     Body::Step s;
     s.atom = atom;
@@ -80,6 +82,9 @@ LiteralMemo::Body LiteralMemo::prepare(std::span<const Pat* const> body, std::ve
     auto it = shapes_.try_emplace(code_, static_cast<uint32_t>(shapes_.size())).first;
     s.shape = it->second;
     for (uint32_t v : s.free) bound[v] = true;
+    for (uint32_t v : s.keys)
+      if (given[v] && std::find(out.given.begin(), out.given.end(), v) == out.given.end())
+        out.given.push_back(v);
     out.steps.push_back(std::move(s));
   }
   return out;
@@ -200,7 +205,9 @@ int LiteralMemo::prove(const Body& body, size_t i) {
 
 std::optional<Proof> LiteralMemo::covers(const Body& body, const std::vector<TermId>& values) {
   if (!usable_) return std::nullopt;
-  vals_ = values;
+  // Only the values the body reads are copied; the walk leaves the others unset.
+  if (vals_.size() != body.vars) vals_.assign(body.vars, kUnset);
+  for (uint32_t v : body.given) vals_[v] = values[v];
   spent_ = pending_ = 0;
   // The proof's inferences: one for the example's call, then the body's calls.
   switch (prove(body, 0)) {

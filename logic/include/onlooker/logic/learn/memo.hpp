@@ -36,6 +36,8 @@ class LiteralMemo {
       std::vector<uint32_t> free;  // variables it binds, in the order its answers give them
     };
     std::vector<Step> steps;
+    std::vector<uint32_t> given;  // variables bound before the body that it reads
+    size_t vars = 0;              // variables of the clause
   };
   /// Prepares `body`, whose variables `bound` (indexed by variable) are bound before it.
   Body prepare(std::span<const Pat* const> body, std::vector<bool> bound);
