@@ -47,7 +47,7 @@ const std::vector<SettingDef>& setting_defs() {
       {"max_negatives", "", "integer >= 1", "cap on closed-world negatives"},
       {"m", "", "float >= 0", "the m of the m-estimate"},
       {"table_coverage", "", "true|false",
-       "test clauses of determinate depth-1 literals from per-literal answer tables"},
+       "test clauses from recorded answers of their literals' calls (the engine only where those cannot decide)"},
   };
   return defs;
 }

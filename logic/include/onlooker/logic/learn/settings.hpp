@@ -39,7 +39,7 @@ struct Settings {
   bool closed_world = false;      // generate negatives: type tuples that are not positives
   uint64_t max_negatives = 20000; // cap on closed-world negatives
   double mestimate_m = 2.0;       // the m of the m-estimate
-  bool table_coverage = true;     // test determinate depth-1 clauses from literal tables
+  bool table_coverage = true;     // test clauses from recorded literal answers (memo.hpp)
 };
 
 /// One row of the settings table.
