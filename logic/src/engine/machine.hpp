@@ -414,15 +414,37 @@ enum class CpKind : uint8_t { Barrier, Clauses, Alt, Redo, Catch, Findall, Disab
 /// ones. Positions stay valid while clauses are added; a predicate is compacted only while
 /// no cursor into it exists.
 struct ClauseCursor {
-  Predicate* pred = nullptr;
-  const PosList* keyed = nullptr;  // indexed: clauses with the call's key (may be nullptr)
-  const PosList* vars = nullptr;   // indexed: clauses with a variable there; nullptr: store
-  int64_t pos = 0, end = 0;        // the store, or `keyed`
-  int64_t vpos = 0, vend = 0;      // `vars`
-  const std::vector<Clause*>* local = nullptr;
-  uint32_t local_pos = 0;
-  uint64_t gen = 0;  // the call's generation (logical update view)
-  Cell key = 0;      // first-argument key of the call (0: unbound)
+  Predicate* pred;
+  const PosList* keyed;  // indexed: clauses with the call's key (may be nullptr)
+  const PosList* vars;   // indexed: clauses with a variable there; nullptr: store
+  int64_t pos, end;      // the store, or `keyed`
+  int64_t vpos, vend;    // `vars`
+  const std::vector<Clause*>* local;
+  uint32_t local_pos;
+  uint64_t gen;  // the call's generation (logical update view)
+  Cell key;      // first-argument key of the call (0: unbound)
+
+  ClauseCursor()
+      : pred(nullptr), keyed(nullptr), vars(nullptr), pos(0), end(0), vpos(0), vend(0),
+        local(nullptr), local_pos(0), gen(0), key(0), ahead(nullptr), primed(false) {}
+  /// A cursor into nothing whose other fields are left unset: every choicepoint has one,
+  /// and only a clause choicepoint (open_store, or a whole cursor assigned) or a builtin
+  /// that opens it (redo_cursor) reads more than `pred`.
+  struct Unset {};
+  explicit ClauseCursor(Unset) : pred(nullptr) {}
+  /// Iterates positions [from, to) of `p`'s store (no index, no local clauses) from the
+  /// start.
+  void open_store(Predicate* p, uint64_t generation, Cell first_key, int64_t from, int64_t to) {
+    pred = p;
+    keyed = nullptr;
+    vars = nullptr;
+    pos = from;
+    end = to;
+    local = nullptr;
+    gen = generation;
+    key = first_key;
+    primed = false;
+  }
 
   /// The next clause that may match, or nullptr. The cursor looks one candidate ahead, so
   /// after next() `has_next()` says whether another one follows (a call that has no other
@@ -437,8 +459,8 @@ struct ClauseCursor {
   bool has_next() const { return ahead != nullptr; }
 
  private:
-  Clause* ahead = nullptr;
-  bool primed = false;
+  Clause* ahead;
+  bool primed;
   Clause* scan() {
     if (pred) {
       if (!vars) {
@@ -497,6 +519,11 @@ inline void ProgramImpl::open_cursor(ClauseCursor& cur, Predicate* pred, const C
 }
 
 struct ChoicePoint {
+  ChoicePoint() = default;
+  /// As push_cp makes them: the clause cursor unset (ClauseCursor::Unset), which saves
+  /// zeroing its 96 bytes on every choicepoint.
+  struct Bare {};
+  explicit ChoicePoint(Bare) : cur(ClauseCursor::Unset{}) {}
   CpKind kind = CpKind::Barrier;
   Cell* h = nullptr;
   uint32_t trail_top = 0;
@@ -804,6 +831,8 @@ class Machine {
                  uint32_t depth);
   bool try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* args, uint32_t arity,
                    uint32_t next, uint32_t depth);
+  bool call_few_clauses(Predicate* pred, Cell* args, uint32_t arity, uint32_t next,
+                        uint32_t depth);
   bool unify_head(const Cell* base, Cell tmpl, Cell arg, Cell* env, int budget = 256);
   bool unify_head_arg(const Cell* base, Cell tmpl, Cell arg, Cell* env);
   /// A body goal of an arithmetic builtin (BuiltinDef::arith) on small integers, evaluated

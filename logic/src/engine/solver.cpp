@@ -79,7 +79,7 @@ uint32_t Machine::push_frame(Cell goal, Cell* env, const Clause* clause, uint32_
 }
 
 void Machine::push_cp(CpKind kind, uint32_t cont) {
-  ChoicePoint& cp = cps_.emplace_back();
+  ChoicePoint& cp = cps_.emplace_back(ChoicePoint::Bare{});
   cp.kind = kind;
   cp.h = h_;
   cp.trail_top = static_cast<uint32_t>(trail_.size());
@@ -497,46 +497,50 @@ bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env, int budget
   }
 }
 
+// A call of a predicate with a few clauses and no local ones (no index, as open_cursor
+// would decide): the store is scanned here, and a cursor is only built when a second
+// candidate needs a choicepoint. Inlined into call_goal, its hot caller: this saves a
+// call level on most calls of a program.
+[[gnu::always_inline]] inline bool Machine::call_few_clauses(Predicate* pred, Cell* args,
+                                                             uint32_t arity, uint32_t next,
+                                                             uint32_t depth) {
+  uint32_t cut_b = static_cast<uint32_t>(cps_.size());
+  const ClauseStore& st = pred->clauses;
+  int64_t pos = std::max(st.begin(), st.skip), end = st.end();
+  uint64_t gen = prog_->generation();
+  Cell key = arity ? heap_index_key(args[0]) : 0;
+  auto candidate = [gen, key](const Clause* k) {
+    return k->visible(gen) && !(key && k->key0 && k->key0 != key);
+  };
+  Clause* c = nullptr;
+  while (pos < end) {
+    Clause* k = st.at(pos++);
+    if (candidate(k)) {
+      c = k;
+      break;
+    }
+  }
+  if (!c) return false;
+  for (; pos < end; ++pos) {
+    if (!candidate(st.at(pos))) continue;
+    push_cp(CpKind::Clauses, next);
+    ChoicePoint& cp = cps_.back();
+    cp.cur.open_store(pred, gen, key, pos, end);  // next() returns this candidate
+    cp.arity = arity;
+    cp.depth = depth;
+    cp.cut_b = cut_b;
+    args_stack_.insert(args_stack_.end(), args, args + arity);
+    break;
+  }
+  return resolve_clause(c, args, arity, next, cut_b, depth);
+}
+
 bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* args,
                           uint32_t arity, uint32_t next, uint32_t depth) {
   if (!retry) {
+    // The general first call (call_few_clauses takes the common case): an index, local
+    // clauses, or an undefined predicate's local ones.
     uint32_t cut_b = static_cast<uint32_t>(cps_.size());
-    if (pred && pred->live < 8 && (local_clauses.empty() || !has_local(f))) {
-      // A few clauses, no index (as open_cursor would decide): scan the store here; a
-      // cursor is only built when a second candidate needs a choicepoint.
-      const ClauseStore& st = pred->clauses;
-      int64_t pos = std::max(st.begin(), st.skip), end = st.end();
-      uint64_t gen = prog_->generation();
-      Cell key = arity ? heap_index_key(args[0]) : 0;
-      auto candidate = [gen, key](const Clause* k) {
-        return k->visible(gen) && !(key && k->key0 && k->key0 != key);
-      };
-      Clause* c = nullptr;
-      while (pos < end) {
-        Clause* k = st.at(pos++);
-        if (candidate(k)) {
-          c = k;
-          break;
-        }
-      }
-      if (!c) return false;
-      for (; pos < end; ++pos) {
-        if (!candidate(st.at(pos))) continue;
-        push_cp(CpKind::Clauses, next);
-        ChoicePoint& cp = cps_.back();
-        cp.cur.pred = pred;
-        cp.cur.gen = gen;
-        cp.cur.key = key;
-        cp.cur.pos = pos;  // the cursor's next() returns this candidate
-        cp.cur.end = end;
-        cp.arity = arity;
-        cp.depth = depth;
-        cp.cut_b = cut_b;
-        args_stack_.insert(args_stack_.end(), args, args + arity);
-        break;
-      }
-      return resolve_clause(c, args, arity, next, cut_b, depth);
-    }
     ClauseCursor cur;
     prog_->open_cursor(cur, pred, args, arity);
     if (!local_clauses.empty() && has_local(f)) {
@@ -786,6 +790,8 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
       existence_error("procedure", indicator(f));
     }
   }
+  if (pred && pred->live < 8 && (local_clauses.empty() || !has_local(f)))
+    return call_few_clauses(pred, args, arity, next, depth + 1);
   return try_clauses(nullptr, pred, f, args, arity, next, depth + 1);
 }
 
