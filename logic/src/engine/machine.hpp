@@ -896,6 +896,13 @@ class Machine {
     uint64_t start_inferences;
   };
   std::vector<Run> runs_;
+  // The current run's depth limit (UINT32_MAX: none), kept beside runs_ so that a call
+  // compares with one field.
+  uint32_t depth_cap_ = UINT32_MAX;
+  void set_depth_cap() {
+    uint32_t d = runs_.empty() ? 0 : runs_.back().limits.max_depth;
+    depth_cap_ = d ? d : UINT32_MAX;
+  }
   uint64_t inferences_ = 0;
   uint64_t next_check_ = 0;
   std::vector<std::pair<Cell, Cell>> work_;       // unify / compare work stack

@@ -168,6 +168,7 @@ void Machine::start(Cell goal, const Limits& limits) {
   cont_ = push_frame(goal, nullptr, nullptr, r.done_frame, static_cast<uint32_t>(cps_.size()), 0);
   r.limits.heap_limit = heap_end_;
   runs_.push_back(r);
+  set_depth_cap();
   solved_ = false;
 }
 
@@ -196,6 +197,7 @@ void Machine::stop() {
   args_stack_.resize(barrier.args_base);
   hb_ = cps_.empty() ? heap_base_ : cps_.back().h;
   runs_.pop_back();
+  set_depth_cap();
   solved_ = false;
   if (runs_.empty()) heap_end_ = heap_base_ + default_heap_cap;
 }
@@ -217,6 +219,7 @@ Outcome Machine::run_nested(Cell goal, const Limits& limits) {
     cut_to(r.barrier);
     frames_.resize(r.done_frame);
     runs_.pop_back();
+  set_depth_cap();
   } else {
     stop();
     heap_end_ = saved_end;
@@ -693,8 +696,7 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
     last_owner_ = owner;
     if (owner && !(owner->pred && owner->pred->system)) last_user_ = owner;
   }
-  const Run& run = runs_.back();
-  if (run.limits.max_depth && depth >= run.limits.max_depth) resource_error("depth");
+  if (depth >= depth_cap_) resource_error("depth");
 
   const Cell* base = owner ? owner->cells.data() : nullptr;
   Cell g = goal;
