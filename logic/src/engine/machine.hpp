@@ -427,11 +427,11 @@ struct ClauseCursor {
   ClauseCursor()
       : pred(nullptr), keyed(nullptr), vars(nullptr), pos(0), end(0), vpos(0), vend(0),
         local(nullptr), local_pos(0), gen(0), key(0), ahead(nullptr), primed(false) {}
-  /// A cursor into nothing whose other fields are left unset: every choicepoint has one,
+  /// A cursor into nothing whose positions are left unset: every choicepoint has one,
   /// and only a clause choicepoint (open_store, or a whole cursor assigned) or a builtin
-  /// that opens it (redo_cursor) reads more than `pred`.
+  /// that opens it (redo_cursor) reads more than `pred` and the look-ahead.
   struct Unset {};
-  explicit ClauseCursor(Unset) : pred(nullptr) {}
+  explicit ClauseCursor(Unset) : pred(nullptr), ahead(nullptr), primed(false) {}
   /// Iterates positions [from, to) of `p`'s store (no index, no local clauses) from the
   /// start.
   void open_store(Predicate* p, uint64_t generation, Cell first_key, int64_t from, int64_t to) {

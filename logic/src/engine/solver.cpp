@@ -219,7 +219,7 @@ Outcome Machine::run_nested(Cell goal, const Limits& limits) {
     cut_to(r.barrier);
     frames_.resize(r.done_frame);
     runs_.pop_back();
-  set_depth_cap();
+    set_depth_cap();
   } else {
     stop();
     heap_end_ = saved_end;
