@@ -79,7 +79,7 @@ uint32_t Machine::push_frame(Cell goal, Cell* env, const Clause* clause, uint32_
 }
 
 void Machine::push_cp(CpKind kind, uint32_t cont) {
-  ChoicePoint& cp = cps_.emplace_back();
+  ChoicePoint& cp = cps_.emplace_back(ChoicePoint::Bare{});
   cp.kind = kind;
   cp.h = h_;
   cp.trail_top = static_cast<uint32_t>(trail_.size());
@@ -168,6 +168,7 @@ void Machine::start(Cell goal, const Limits& limits) {
   cont_ = push_frame(goal, nullptr, nullptr, r.done_frame, static_cast<uint32_t>(cps_.size()), 0);
   r.limits.heap_limit = heap_end_;
   runs_.push_back(r);
+  set_depth_cap();
   solved_ = false;
 }
 
@@ -196,6 +197,7 @@ void Machine::stop() {
   args_stack_.resize(barrier.args_base);
   hb_ = cps_.empty() ? heap_base_ : cps_.back().h;
   runs_.pop_back();
+  set_depth_cap();
   solved_ = false;
   if (runs_.empty()) heap_end_ = heap_base_ + default_heap_cap;
 }
@@ -217,6 +219,7 @@ Outcome Machine::run_nested(Cell goal, const Limits& limits) {
     cut_to(r.barrier);
     frames_.resize(r.done_frame);
     runs_.pop_back();
+    set_depth_cap();
   } else {
     stop();
     heap_end_ = saved_end;
@@ -497,46 +500,50 @@ bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env, int budget
   }
 }
 
+// A call of a predicate with a few clauses and no local ones (no index, as open_cursor
+// would decide): the store is scanned here, and a cursor is only built when a second
+// candidate needs a choicepoint. Inlined into call_goal, its hot caller: this saves a
+// call level on most calls of a program.
+[[gnu::always_inline]] inline bool Machine::call_few_clauses(Predicate* pred, Cell* args,
+                                                             uint32_t arity, uint32_t next,
+                                                             uint32_t depth) {
+  uint32_t cut_b = static_cast<uint32_t>(cps_.size());
+  const ClauseStore& st = pred->clauses;
+  int64_t pos = std::max(st.begin(), st.skip), end = st.end();
+  uint64_t gen = prog_->generation();
+  Cell key = arity ? heap_index_key(args[0]) : 0;
+  auto candidate = [gen, key](const Clause* k) {
+    return k->visible(gen) && !(key && k->key0 && k->key0 != key);
+  };
+  Clause* c = nullptr;
+  while (pos < end) {
+    Clause* k = st.at(pos++);
+    if (candidate(k)) {
+      c = k;
+      break;
+    }
+  }
+  if (!c) return false;
+  for (; pos < end; ++pos) {
+    if (!candidate(st.at(pos))) continue;
+    push_cp(CpKind::Clauses, next);
+    ChoicePoint& cp = cps_.back();
+    cp.cur.open_store(pred, gen, key, pos, end);  // next() returns this candidate
+    cp.arity = arity;
+    cp.depth = depth;
+    cp.cut_b = cut_b;
+    args_stack_.insert(args_stack_.end(), args, args + arity);
+    break;
+  }
+  return resolve_clause(c, args, arity, next, cut_b, depth);
+}
+
 bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* args,
                           uint32_t arity, uint32_t next, uint32_t depth) {
   if (!retry) {
+    // The general first call (call_few_clauses takes the common case): an index, local
+    // clauses, or an undefined predicate's local ones.
     uint32_t cut_b = static_cast<uint32_t>(cps_.size());
-    if (pred && pred->live < 8 && (local_clauses.empty() || !has_local(f))) {
-      // A few clauses, no index (as open_cursor would decide): scan the store here; a
-      // cursor is only built when a second candidate needs a choicepoint.
-      const ClauseStore& st = pred->clauses;
-      int64_t pos = std::max(st.begin(), st.skip), end = st.end();
-      uint64_t gen = prog_->generation();
-      Cell key = arity ? heap_index_key(args[0]) : 0;
-      auto candidate = [gen, key](const Clause* k) {
-        return k->visible(gen) && !(key && k->key0 && k->key0 != key);
-      };
-      Clause* c = nullptr;
-      while (pos < end) {
-        Clause* k = st.at(pos++);
-        if (candidate(k)) {
-          c = k;
-          break;
-        }
-      }
-      if (!c) return false;
-      for (; pos < end; ++pos) {
-        if (!candidate(st.at(pos))) continue;
-        push_cp(CpKind::Clauses, next);
-        ChoicePoint& cp = cps_.back();
-        cp.cur.pred = pred;
-        cp.cur.gen = gen;
-        cp.cur.key = key;
-        cp.cur.pos = pos;  // the cursor's next() returns this candidate
-        cp.cur.end = end;
-        cp.arity = arity;
-        cp.depth = depth;
-        cp.cut_b = cut_b;
-        args_stack_.insert(args_stack_.end(), args, args + arity);
-        break;
-      }
-      return resolve_clause(c, args, arity, next, cut_b, depth);
-    }
     ClauseCursor cur;
     prog_->open_cursor(cur, pred, args, arity);
     if (!local_clauses.empty() && has_local(f)) {
@@ -689,8 +696,7 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
     last_owner_ = owner;
     if (owner && !(owner->pred && owner->pred->system)) last_user_ = owner;
   }
-  const Run& run = runs_.back();
-  if (run.limits.max_depth && depth >= run.limits.max_depth) resource_error("depth");
+  if (depth >= depth_cap_) resource_error("depth");
 
   const Cell* base = owner ? owner->cells.data() : nullptr;
   Cell g = goal;
@@ -786,6 +792,8 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
       existence_error("procedure", indicator(f));
     }
   }
+  if (pred && pred->live < 8 && (local_clauses.empty() || !has_local(f)))
+    return call_few_clauses(pred, args, arity, next, depth + 1);
   return try_clauses(nullptr, pred, f, args, arity, next, depth + 1);
 }
 
