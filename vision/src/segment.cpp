@@ -566,9 +566,10 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
         hand_group[g] = 1;
         continue;
       }
-      // Wooden squares or a wooden board are skin-coloured too, but flat.
+      // Wooden squares or a wooden board are skin-coloured too, but flat; and a board that a
+      // near camera sees cut by the image border is flat, where an arm rises to its shoulder.
       const bool flat = raised[g] * 10 < group_size[g];
-      hand_group[g] = large && (at_border || (skin(g) && !flat));
+      hand_group[g] = large && !flat && (at_border || skin(g));
     }
     for (bool changed = true; changed;) {
       changed = false;

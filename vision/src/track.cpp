@@ -257,22 +257,32 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
     return s.extent <= 0 || (o.extent <= params_.fragment_growth * s.extent && o.extent >= s.extent / 3);
   };
   const double forbidden = 1e9;
-  std::vector<double> cost(static_cast<size_t>(T) * D, forbidden);
+  // Columns D.. are "not seen in this frame", one per track, at a cost above any gated match
+  // (1 + dist / gate < 2) alone: a track that overlaps an object keeps it rather than give
+  // it up so that two tracks match by distance (a peg that lands next to a still one of its
+  // colour, predicted onward by its velocity, must not take the still one's place). A track
+  // left free here still gets the second chance below.
+  const int C = D + T;
+  const double miss = 2.0;
+  std::vector<double> cost(static_cast<size_t>(T) * C, forbidden);
+  for (int t = 0; t < T; ++t) cost[static_cast<size_t>(t) * C + D + t] = miss;
   for (int t = 0; t < T; ++t)
     for (int d = 0; d < D; ++d) {
       if (objects[d].colour_class != tracks_[t].colour_class) continue;
       const State& s = states_[t];
       const double iou = voxel_iou(s.keys, keys[d]);
       if (iou >= params_.min_overlap) {
-        cost[static_cast<size_t>(t) * D + d] = 1.0 - iou;
+        cost[static_cast<size_t>(t) * C + d] = 1.0 - iou;
         continue;
       }
       if (!size_fits(s, objects[d])) continue;
       const double dist = distance({s.x[0], s.x[1], s.x[2]}, objects[d].centroid);
       const double g = s.missed > 0 ? params_.reacquire_gate : params_.gate;
-      if (dist < g) cost[static_cast<size_t>(t) * D + d] = 1.0 + dist / g;
+      if (dist < g) cost[static_cast<size_t>(t) * C + d] = 1.0 + dist / g;
     }
-  std::vector<int> assign = hungarian(cost, T, D, forbidden);
+  std::vector<int> assign = hungarian(cost, T, C, forbidden);
+  for (int& a : assign)
+    if (a >= D) a = -1;
   std::vector<int> owner(D, -1);
   for (int t = 0; t < T; ++t)
     if (assign[t] >= 0) owner[assign[t]] = t;

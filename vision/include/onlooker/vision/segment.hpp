@@ -137,7 +137,9 @@ Segmentation segment_on_plane(const Frame& frame, const SegmentParams& params, c
                               Segmentation base);
 
 /// Finds the dominant plane with PCL's RANSAC on every `stride`-th pixel (those with finite
-/// xyz inside the crop mask). Returns nothing when PCL finds no plane or too few inliers.
+/// xyz inside the crop mask); when a parallel plane more than `max_height` above it holds
+/// as large a share (the table over the floor round it), that one. Returns nothing when PCL
+/// finds no plane or too few inliers.
 std::optional<Plane> fit_plane(const Frame& frame, const std::vector<uint8_t>& mask,
                                const SegmentParams& params, size_t* inliers = nullptr);
 
