@@ -659,11 +659,27 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
     info.track = order[i].track;
     info.colour = colour_names()[tracks[order[i].track].colour_class];
     info.frames_seen = tracks[order[i].track].frames_seen;
-    std::vector<double> sizes, heights, rgb[3];
+    // Measured where it is seen whole: in the states where no piece stands on it (a disk
+    // above hides the far part of the rim below it from a low camera) and its foot is in
+    // view; in every state when there are none.
+    std::vector<int> whole;
     for (int f : rep) {
       const Object* o = piece_at(info.track, f);
+      bool covered = o->foot_hidden;
+      for (int p : piece_tracks)
+        if (p != info.track && rests_on(*piece_at(p, f), *o, scene)) covered = true;
+      if (!covered) whole.push_back(f);
+    }
+    if (whole.empty()) whole = rep;
+    std::vector<double> sizes, heights, rgb[3];
+    for (int f : whole) {
+      const Object* o = piece_at(info.track, f);
       const auto& bx = o->plane_box;
-      sizes.push_back(((bx[1] - bx[0]) + (bx[3] - bx[2]) + (o->top - o->bottom)) / 3.0);
+      // The footprint's side across the view (the plane's u, the camera's x on the table)
+      // stands for both sides: the one along the view loses the far rim behind a piece on
+      // it or the foot behind a piece before it, and its pixels are the table's stretched
+      // ones (at 25 degrees of pitch, 2.4 times as long).
+      sizes.push_back((2 * (bx[1] - bx[0]) + (o->top - o->bottom)) / 3.0);
       heights.push_back(o->top - o->bottom);
       for (int c = 0; c < 3; ++c) rgb[c].push_back(o->mean_rgb[c]);
     }
