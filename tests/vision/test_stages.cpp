@@ -267,3 +267,35 @@ TEST_CASE("the hand reaching in from the border is removed; no plane is an error
   CHECK_THROWS_WITH_AS(segment_frame(empty, SegmentParams{}), doctest::Contains("nan.pcd: no valid points"),
                        std::runtime_error);
 }
+
+TEST_CASE("the table, not the floor round it that a far camera sees more of") {
+  synthetic::Camera cam;
+  cam.eye = {0, -1.6, 1.4};
+  synthetic::Scene s;
+  s.table_x = 0.6, s.table_y0 = -0.4, s.table_y1 = 0.45;
+  s.cylinders.push_back({0.0, 0.0, 0.03, 0.0, 0.05, {200, 30, 30}});
+  s.boxes.push_back({{-6, -6, -0.76}, {6, 6, -0.75}, {110, 110, 115}});  // the floor, 0.75 m down
+  const Frame f = synthetic::render(s, cam, "far.pcd");
+  std::vector<uint8_t> mask;
+  SegmentParams p;
+  pass_through(f, p, mask);
+  // The floor holds more of the points than the table, which holds more than the 15 % a
+  // plane needs.
+  const synthetic::V n = synthetic::table_normal_in_camera(cam);
+  size_t table = 0, floor = 0, all = 0;
+  const double table_d = cam.eye.z, floor_d = cam.eye.z + 0.75;  // camera height over each
+  for (size_t i = 0; i < f.size(); ++i) {
+    if (!mask[i]) continue;
+    const float* q = &f.xyz[3 * i];
+    const double h = n.x * q[0] + n.y * q[1] + n.z * q[2];
+    ++all;
+    table += std::abs(h + table_d) < 0.005;
+    floor += std::abs(h + floor_d) < 0.005;
+  }
+  REQUIRE(floor > table);
+  REQUIRE(table > 0.2 * all);
+  const Segmentation seg = segment_frame(f, p);
+  CHECK(seg.plane.d == doctest::Approx(table_d).epsilon(0.01));
+  REQUIRE(seg.objects.size() == 1);
+  CHECK(seg.objects[0].top == doctest::Approx(0.05).epsilon(0.1));
+}

@@ -138,3 +138,21 @@ TEST_CASE("tracking: broken tracks are stitched, never two seen together") {
   CHECK(out[2].frames_seen == 3);
   for (size_t t = 0; t < out.size(); ++t) CHECK(out[t].id == static_cast<int>(t));
 }
+
+TEST_CASE("tracking: a piece landing next to a still one of its colour does not take its track") {
+  // Pegs without a hand (issue 13's matrix, peg at 8x pace): B rests at x = 0, is lifted and
+  // carried 7 cm a frame, and lands beside A at x = 0.14, where B's velocity predicts it. A
+  // overlaps its own object; B's landing spot is beyond the gate from B's prediction, so B
+  // goes unseen in the first assignment and finds its object in the second chance.
+  Tracker t{TrackParams{}};
+  for (int f = 0; f < 5; ++f) step(t, {piece(5, 0.14, 0.0, 0.024, 0.045), piece(5, 0.0, 0.0, 0.024, 0.045)});
+  step(t, {piece(5, 0.14, 0.0, 0.024, 0.045), piece(5, 0.0, 0.0, 0.024, 0.09)});   // lifted
+  step(t, {piece(5, 0.14, 0.0, 0.024, 0.045), piece(5, 0.07, 0.0, 0.024, 0.09)});  // carried
+  std::vector<Object> landed = {piece(5, 0.07, 0.0, 0.024, 0.045), piece(5, 0.14, 0.0, 0.024, 0.045)};
+  std::vector<std::vector<uint64_t>> keys;
+  for (const auto& o : landed) keys.push_back(voxel_keys(o.xyz, 0.01));
+  t.step(landed, keys, table());
+  REQUIRE(t.tracks().size() == 2);
+  CHECK(t.tracks()[0].obs.back() == 1);  // A keeps the still peg at 0.14
+  CHECK(t.tracks()[1].obs.back() == 0);  // B is the one that landed at 0.07
+}

@@ -580,6 +580,35 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
                   scale.table_depth, 1000 * scale.pixel(scale.table_depth), scale.focal, scene.min_piece_points);
     throw Refused(line);
   }
+  // A piece the camera keeps losing: a track that rests at two places more than
+  // --move-distance apart, as only a piece does, but is seen in too few frames to be one,
+  // in a median of fewer than twice the points of the smallest cluster (so that the noise
+  // or a partial view takes it under that threshold). The game it plays in is not seen
+  // whole; refused like a piece under --min-piece-points.
+  if (scene.min_piece_points > 0 && !scene.all_objects_are_pieces && scale.focal > 0)
+    for (const auto& t : tracks) {
+      if (t.frames_seen < scene.min_track_frames || established(t)) continue;
+      const auto rests = still_runs(t.id);
+      bool moved = false;
+      for (size_t i = 0; i < rests.size() && !moved; ++i)
+        for (size_t j = i + 1; j < rests.size() && !moved; ++j)
+          moved = in_plane_distance(*rests[i], *rests[j]) > scene.move_distance;
+      if (!moved) continue;
+      std::vector<double> pts;
+      for (int f = 0; f < F; ++f)
+        if (const Object* o = obj(t.id, f)) pts.push_back(o->points);
+      const int m = static_cast<int>(median(pts));
+      if (m >= 2 * seg_params.min_points) continue;
+      char line[500];
+      std::snprintf(line, sizeof line,
+                    "%s: refused: a %s object (track %d) moves like a piece but is seen in only %d of %d frames, "
+                    "in %d points (median), near the %d a cluster needs: a pixel is %.1f mm wide at the table, "
+                    "%.2f m away (focal length %.0f px); bring the camera closer, use a longer focal length or a "
+                    "higher resolution, or accept it with --min-piece-points 0",
+                    dir.c_str(), colour_names()[t.colour_class].c_str(), t.id, t.frames_seen, F, m,
+                    seg_params.min_points, 1000 * scale.pixel(scale.table_depth), scale.table_depth, scale.focal);
+      throw Refused(line);
+    }
   if (piece_tracks.empty() || state_runs.empty()) {
     x.seconds_segment = std::chrono::duration<double>(t1 - t0).count();
     x.seconds_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
