@@ -164,8 +164,8 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
       scene.still_distance = std::max(opt.scene.still_distance, pixel + 2 * sigma);
       // On: a bottom and a top, each off by up to a pixel and 1.5 sigma.
       scene.on_tolerance = std::max(opt.scene.on_tolerance, 2 * pixel + 3 * sigma);
-      // One value: a size (the mean of the footprint's sides and the height; medians over the
-      // states) is off by half a pixel and a sigma; a height, the span from its bottom
+      // One value: a size (from the footprint's side across the view and the height; medians
+      // over the states) is off by half a pixel and a sigma; a height, the span from its bottom
       // percentile to its top one, each within half a pixel, by a whole pixel and a sigma.
       scene.attribute_resolution_mm = std::max(
           opt.scene.attribute_resolution_mm,
