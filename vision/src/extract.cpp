@@ -199,8 +199,8 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
       scene.still_distance = std::max(opt.scene.still_distance, pixel + 2 * sigma);
       // On: a bottom and a top, each off by up to a pixel and 1.5 sigma.
       scene.on_tolerance = std::max(opt.scene.on_tolerance, 2 * pixel + 3 * sigma);
-      // One value: a size (the mean of the footprint's sides and the height; medians over the
-      // states) is off by half a pixel and a sigma; a height, the span from its bottom
+      // One value: a size (from the footprint's side across the view and the height; medians
+      // over the states) is off by half a pixel and a sigma; a height, the span from its bottom
       // percentile to its top one, each within half a pixel, by a whole pixel and a sigma.
       scene.attribute_resolution_mm = std::max(
           opt.scene.attribute_resolution_mm,
@@ -628,6 +628,35 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
                   scale.table_depth, 1000 * scale.pixel(scale.table_depth), scale.focal, scene.min_piece_points);
     throw Refused(line);
   }
+  // A piece the camera keeps losing: a track that rests at two places more than
+  // --move-distance apart, as only a piece does, but is seen in too few frames to be one,
+  // in a median of fewer than twice the points of the smallest cluster (so that the noise
+  // or a partial view takes it under that threshold). The game it plays in is not seen
+  // whole; refused like a piece under --min-piece-points.
+  if (scene.min_piece_points > 0 && !scene.all_objects_are_pieces && scale.focal > 0)
+    for (const auto& t : tracks) {
+      if (t.frames_seen < scene.min_track_frames || established(t)) continue;
+      const auto rests = still_runs(t.id);
+      bool moved = false;
+      for (size_t i = 0; i < rests.size() && !moved; ++i)
+        for (size_t j = i + 1; j < rests.size() && !moved; ++j)
+          moved = in_plane_distance(*rests[i], *rests[j]) > scene.move_distance;
+      if (!moved) continue;
+      std::vector<double> pts;
+      for (int f = 0; f < F; ++f)
+        if (const Object* o = obj(t.id, f)) pts.push_back(o->points);
+      const int m = static_cast<int>(median(pts));
+      if (m >= 2 * seg_params.min_points) continue;
+      char line[500];
+      std::snprintf(line, sizeof line,
+                    "%s: refused: a %s object (track %d) moves like a piece but is seen in only %d of %d frames, "
+                    "in %d points (median), near the %d a cluster needs: a pixel is %.1f mm wide at the table, "
+                    "%.2f m away (focal length %.0f px); bring the camera closer, use a longer focal length or a "
+                    "higher resolution, or accept it with --min-piece-points 0",
+                    dir.c_str(), colour_names()[t.colour_class].c_str(), t.id, t.frames_seen, F, m,
+                    seg_params.min_points, 1000 * scale.pixel(scale.table_depth), scale.table_depth, scale.focal);
+      throw Refused(line);
+    }
   if (piece_tracks.empty() || state_runs.empty()) {
     warn("no_game", -1, false,
          piece_tracks.empty()
@@ -712,11 +741,27 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
     info.track = order[i].track;
     info.colour = colour_names()[tracks[order[i].track].colour_class];
     info.frames_seen = tracks[order[i].track].frames_seen;
-    std::vector<double> sizes, heights, rgb[3];
+    // Measured where it is seen whole: in the states where no piece stands on it (a disk
+    // above hides the far part of the rim below it from a low camera) and its foot is in
+    // view; in every state when there are none.
+    std::vector<int> whole;
     for (int f : rep) {
       const Object* o = piece_at(info.track, f);
+      bool covered = o->foot_hidden;
+      for (int p : piece_tracks)
+        if (p != info.track && rests_on(*piece_at(p, f), *o, scene)) covered = true;
+      if (!covered) whole.push_back(f);
+    }
+    if (whole.empty()) whole = rep;
+    std::vector<double> sizes, heights, rgb[3];
+    for (int f : whole) {
+      const Object* o = piece_at(info.track, f);
       const auto& bx = o->plane_box;
-      sizes.push_back(((bx[1] - bx[0]) + (bx[3] - bx[2]) + (o->top - o->bottom)) / 3.0);
+      // The footprint's side across the view (the plane's u, the camera's x on the table)
+      // stands for both sides: the one along the view loses the far rim behind a piece on
+      // it or the foot behind a piece before it, and its pixels are the table's stretched
+      // ones (at 25 degrees of pitch, 2.4 times as long).
+      sizes.push_back((2 * (bx[1] - bx[0]) + (o->top - o->bottom)) / 3.0);
       heights.push_back(o->top - o->bottom);
       for (int c = 0; c < 3; ++c) rgb[c].push_back(o->mean_rgb[c]);
     }
