@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(cmake g++ make ninja-build pkg-config
           libeigen3-dev libpcl-dev liboctomap-dev libpng-dev nlohmann-json3-dev libcli11-dev doctest-dev
           swi-prolog-nox clang libclang-rt-14-dev
+          parallel  # GNU parallel: scripts/extract_all.sh runs `vision extract` over many recordings
           chromium)  # chromium: the browser test of `vision report` (skipped without it)
 missing=()
 for p in "${packages[@]}"; do

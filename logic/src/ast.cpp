@@ -125,6 +125,12 @@ NodeId Arena::import(const Arena& from, NodeId id) {
   return import(from, id, var_map);
 }
 
+void Arena::rename_atoms(const std::unordered_map<Atom, Atom>& to) {
+  for (Node& n : nodes_)
+    if (n.kind == Kind::Atom)
+      if (auto it = to.find(n.atom); it != to.end()) n.atom = it->second;
+}
+
 bool Arena::equal(NodeId a, NodeId b) const {
   std::vector<std::pair<NodeId, NodeId>> todo{{a, b}};
   while (!todo.empty()) {

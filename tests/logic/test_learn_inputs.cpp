@@ -315,3 +315,82 @@ TEST_CASE("learning reports its progress: the target and its open positives, nev
   CHECK(total == s->problem.positives.size());
   for (size_t k = 1; k < calls.size(); ++k) CHECK(calls[k].second <= calls[k - 1].second);
 }
+
+namespace {
+
+// A toy recording as vision writes one: pieces, places, states and the moves made in them.
+std::string recording(const std::string& moves) {
+  return "piece(a). piece(b). x(1). x(2). x(3).\n"
+         "state(s1). state(s2).\n"
+         "at(s1,a,1,1). at(s1,b,2,1). at(s2,a,3,1). at(s2,b,2,1).\n" +
+         moves;
+}
+
+const char* kStatesBias =
+    ":- modeh(1, legal(+state, +piece, +loc, +loc)).\n"
+    ":- modeb(1, at(+state, +piece, +loc)).\n"
+    ":- modeb(1, empty(+state, +loc)).\n"
+    "loc(L) :- x(L).\n"
+    "at(S, P, L) :- at(S, P, L, _).\n"
+    "empty(S, L) :- loc(L), \\+ at(S, _, L).\n";
+
+std::set<std::string> positive_texts(const Run& r) {
+  std::set<std::string> out;
+  for (TermId p : r.s->problem.positives) out.insert(r.s->problem.bank.text(p));
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("several recordings: states and pieces kept apart, whatever the order and the folder names") {
+  namespace fs = std::filesystem;
+  const std::string bias = temp_file("states_bias.pl", kStatesBias);
+  // Two recordings in folders of the same name (one/obs, two/obs), same file name.
+  auto in_folder = [](const std::string& folder, const std::string& text) {
+    fs::path dir = fs::temp_directory_path() / "onlooker_test_learn_inputs" / folder / "obs";
+    fs::create_directories(dir);
+    std::ofstream((dir / "clauses.pl").string()) << text;
+    return (dir / "clauses.pl").string();
+  };
+  const std::string one = in_folder("one", recording("legal(s1,a,1,3).\nlegal(s2,b,2,1).\n"));
+  const std::string two = in_folder("two", recording("legal(s1,b,2,3).\nlegal(s2,a,3,1).\n"));
+
+  Run alone = run({bias, one});
+  INFO(alone.diags);
+  REQUIRE(alone.s->ok);
+  CHECK(positive_texts(alone) == std::set<std::string>{"legal(s1,a,1,3)", "legal(s2,b,2,1)"});
+
+  Run ab = run({bias, one, two});
+  Run ba = run({two, bias, one});
+  INFO(ab.diags);
+  REQUIRE(ab.s->ok);
+  REQUIRE(ba.s->ok);
+  // Four moves in four states: s1 of one recording is not s1 of the other.
+  std::set<std::string> pos = positive_texts(ab);
+  REQUIRE(pos.size() == 4);
+  std::set<std::string> tags;
+  for (const std::string& p : pos) {
+    CHECK(p.rfind("legal(r", 0) == 0);
+    tags.insert(p.substr(6, 9));  // rNNNNNNNN
+  }
+  CHECK(tags.size() == 2);
+  CHECK(has(ab.diags, "pieces and states are named"));
+  // The order of the inputs changes nothing: the same examples in the same order, the same
+  // background, the same theory.
+  std::vector<std::string> ab_pos, ba_pos;
+  for (TermId p : ab.s->problem.positives) ab_pos.push_back(ab.s->problem.bank.text(p));
+  for (TermId p : ba.s->problem.positives) ba_pos.push_back(ba.s->problem.bank.text(p));
+  CHECK(ab_pos == ba_pos);
+  CHECK(ab.clauses == ba.clauses);
+  CHECK(ab.clauses == std::set<std::string>{"legal(A,B,C,D) :- at(A,B,C), empty(A,D)."});
+
+  // The same recording twice is two showings of it, still apart (the second tag _2).
+  const std::string copy = in_folder("three", recording("legal(s1,a,1,3).\nlegal(s2,b,2,1).\n"));
+  Run twice = run({bias, one, copy});
+  REQUIRE(twice.s->ok);
+  std::set<std::string> pos2 = positive_texts(twice);
+  CHECK(pos2.size() == 4);
+  bool repeat = false;
+  for (const std::string& p : pos2) repeat = repeat || has(p, "_2_s");
+  CHECK(repeat);
+}

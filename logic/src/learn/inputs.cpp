@@ -2,11 +2,13 @@
 #include "onlooker/logic/learn/inputs.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "onlooker/logic/clause_set.hpp"
 #include "onlooker/logic/reader.hpp"
@@ -114,13 +116,44 @@ std::vector<std::string> consulted_files(const ast::Arena& a, ast::NodeId goal) 
 bool read_examples(const std::string& path, bool positive, const OperatorTable& ops,
                    InputSet& into, Diagnostics& diags);
 
+// kb/games.pl's vocabulary for what one recording saw: the constants that these background
+// facts name (its pieces and its states) belong to the clause set that holds them.
+constexpr std::array<std::string_view, 2> kLocalKinds{"piece", "state"};
+
+std::vector<Atom> local_constants(const ClauseSet& cs) {
+  std::vector<Atom> out;
+  for (ast::NodeId c : cs.background)
+    for (std::string_view kind : kLocalKinds)
+      if (cs.arena.is_compound(c, kind, 1) && cs.arena.kind(cs.arena.arg(c, 0)) == ast::Kind::Atom)
+        out.push_back(cs.arena.name(cs.arena.arg(c, 0)));
+  return out;
+}
+
+// Renames the set's local constants TAG_NAME everywhere in the set (examples, stacks, states).
+void make_local(ClauseSet& cs, const std::string& tag) {
+  std::unordered_map<Atom, Atom> to;
+  for (Atom a : local_constants(cs)) to.emplace(a, intern(tag + "_" + std::string(atom_name(a))));
+  cs.arena.rename_atoms(to);
+}
+
+// FNV-1a, 64 bits: a recording's tag is a hash of its clause set's text, so it depends on
+// what was seen and neither on the file's name nor on the order of the inputs.
+uint64_t text_hash(std::string_view text) {
+  uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
 // Reads a Prolog file (or, with `json`, a JSON clause set) and, in turn, the files its
 // consult directives name (a worklist, so nesting depth costs no stack). A consulted file is
 // looked for beside the file that names it, then in the folders of the inputs read before
 // (so a clause set that names `bias/board_1d` finds kb/bias/board_1d.pl after kb/games.pl).
 // A file already read, in this call or by an earlier input, is not read again.
 bool read_prolog(const std::string& path, const OperatorTable& ops, InputSet& into,
-                 Diagnostics& diags, bool json = false) {
+                 Diagnostics& diags, bool json = false, const std::string& local_tag = {}) {
   namespace fs = std::filesystem;
   size_t before = diags.error_count();
   std::vector<std::string> pending{path};
@@ -148,11 +181,13 @@ bool read_prolog(const std::string& path, const OperatorTable& ops, InputSet& in
       continue;
     }
     const bool is_json = first ? json : ends_with(file, ".json");
+    const bool own = first;  // the input itself, not a file it consults
     first = false;
     std::string text;
     if (!read_text(file, text, diags)) continue;
     ClauseSet cs = is_json ? clause_set_from_json(text, file, diags)
                            : clause_set_from_prolog(text, file, ops, diags);
+    if (own && !local_tag.empty()) make_local(cs, local_tag);
     std::vector<ast::NodeId> kept;
     fs::path dir = fs::path(file).parent_path();
     for (ast::NodeId d : cs.directives) {
@@ -276,9 +311,9 @@ DirectiveUse directive_use(const ast::Arena& a, ast::NodeId g, std::string* note
 }  // namespace
 
 bool read_input(const std::string& path, const OperatorTable& ops, InputSet& into,
-                Diagnostics& diags) {
+                Diagnostics& diags, const std::string& local_tag) {
   namespace fs = std::filesystem;
-  if (ends_with(path, ".json")) return read_prolog(path, ops, into, diags, true);
+  if (ends_with(path, ".json")) return read_prolog(path, ops, into, diags, true, local_tag);
   if (ends_with(path, ".f") || ends_with(path, ".n")) {
     into.aleph = true;
     return read_examples(path, ends_with(path, ".f"), ops, into, diags);
@@ -295,7 +330,60 @@ bool read_input(const std::string& path, const OperatorTable& ops, InputSet& int
     if (fs::exists(path + ".n", ec)) ok = read_examples(path + ".n", false, ops, into, diags) && ok;
     return ok;
   }
-  return read_prolog(path, ops, into, diags);
+  return read_prolog(path, ops, into, diags, false, local_tag);
+}
+
+bool read_inputs(const std::vector<std::string>& paths, const OperatorTable& ops, InputSet& into,
+                 Diagnostics& diags) {
+  namespace fs = std::filesystem;
+  struct Recording {
+    std::string path;
+    uint64_t hash;
+  };
+  std::vector<std::string> others;
+  std::vector<Recording> recordings;
+  for (const std::string& path : paths) {
+    std::error_code ec;
+    std::string text;
+    Diagnostics quiet;  // the real read below reports the file's problems
+    if (ends_with(path, ".f") || ends_with(path, ".n") || !fs::is_regular_file(path, ec) ||
+        !read_text(path, text, quiet)) {
+      others.push_back(path);
+      continue;
+    }
+    ClauseSet cs = ends_with(path, ".json") ? clause_set_from_json(text, path, quiet)
+                                            : clause_set_from_prolog(text, path, ops, quiet);
+    if (local_constants(cs).empty()) others.push_back(path);
+    else recordings.push_back({path, text_hash(text)});
+  }
+  bool ok = true;
+  if (recordings.size() < 2) {
+    for (const std::string& path : paths) ok = read_input(path, ops, into, diags) && ok;
+    return ok;
+  }
+  // Several recordings: the other inputs first, in their order (kb/games.pl, whose folder
+  // the recordings' bias directives are looked for in), then the recordings by hash.
+  // Identical texts are the same observations: any order of them merges to the same set.
+  std::stable_sort(recordings.begin(), recordings.end(),
+                   [](const Recording& a, const Recording& b) { return a.hash < b.hash; });
+  for (const std::string& path : others) ok = read_input(path, ops, into, diags) && ok;
+  std::string previous;
+  int repeat = 1;
+  for (const Recording& r : recordings) {
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(r.hash));
+    std::string tag = "r" + std::string(hex, 8);
+    if (tag == previous) {
+      tag += "_" + std::to_string(++repeat);
+    } else {
+      previous = tag;
+      repeat = 1;
+    }
+    diags.add({Severity::Note, "recording " + tag + ": its pieces and states are named " + tag + "_NAME",
+               {r.path, 0, 0}, {}});
+    ok = read_input(r.path, ops, into, diags, tag) && ok;
+  }
+  return ok;
 }
 
 void classify_examples(InputSet& in) {

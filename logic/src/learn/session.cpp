@@ -23,8 +23,7 @@ std::unique_ptr<LearnSession> learn_from_files(const LearnRequest& request, std:
   }
   OperatorTable ops = learner_operators();
   InputSet in;
-  bool ok = true;
-  for (const std::string& path : request.inputs) ok = read_input(path, ops, in, s->diags) && ok;
+  bool ok = read_inputs(request.inputs, ops, in, s->diags);
   classify_examples(in);
   ok = build_problem(in, request.overrides, s->problem, s->diags) && ok;
   if (!ok) return s;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "onlooker/logic/atoms.hpp"
@@ -81,6 +82,10 @@ class Arena {
   /// through `var_map` (from's var index -> this arena's var index; grown as needed).
   NodeId import(const Arena& from, NodeId id, std::vector<int64_t>& var_map);
   NodeId import(const Arena& from, NodeId id);
+
+  /// Renames constants in place: every Atom node whose name `to` maps gets the mapped name
+  /// (the names of compounds are left alone), so each term of the arena changes at once.
+  void rename_atoms(const std::unordered_map<Atom, Atom>& to);
 
   /// Structural equality up to the identity of variables (same var index).
   bool equal(NodeId a, NodeId b) const;

@@ -46,8 +46,19 @@ struct InputSet {
 /// read with Aleph's single-file sections (begin_bg, begin_in_pos, begin_in_neg) and
 /// CProgol's consult lists (`:- [file]?`, `:- consult(file).`), whose files are read as
 /// further inputs, relative to the file that names them.
+/// With `local_tag`, the constants of the input's own piece/1 and state/1 facts are renamed
+/// TAG_NAME throughout it (not in the files it consults).
 bool read_input(const std::string& path, const OperatorTable& ops, InputSet& into,
-                Diagnostics& diags);
+                Diagnostics& diags, const std::string& local_tag = {});
+
+/// Reads every input. When two or more of them are recordings (clause sets with piece/1 or
+/// state/1 facts, vision's observations), each recording's pieces and states are kept
+/// apart: renamed rNNNNNNNN_NAME, the tag a hash of the file's text (a repeat of an identical
+/// text gets _2, _3, ...); the other inputs are read first, in their order, then the
+/// recordings in the order of their hashes, so the merged set does not depend on the order
+/// or the names of the files. With one recording or none: each input as read_input, in order.
+bool read_inputs(const std::vector<std::string>& paths, const OperatorTable& ops, InputSet& into,
+                 Diagnostics& diags);
 
 /// After all inputs are read: facts (and `:- Atom.` negatives) of modeh predicates that
 /// other files' background held move to the examples.
