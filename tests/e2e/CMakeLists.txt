@@ -80,6 +80,19 @@ foreach(spec "hanoi3|hanoi|--disks 3|hanoi.pl" "peg3|peg|--pegs 3|peg.pl")
   list(APPEND E2E_NAMES e2e.states.${name})
 endforeach()
 
+# Several recordings at once (scripts/extract_all.sh, GNU parallel): 8 random games of 3
+# moves of 3-disk Hanoi; peg 2+2 from two optimal games (one game is not enough, docs/e2e.md).
+add_test(NAME e2e.many.hanoi3
+         COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV}
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/run_many.sh many-hanoi3 hanoi "--disks 3"
+                 ${E2E_EXPECTED}/hanoi_legal.pl puzzle "--width 320 --height 240 --pace 3 --moves random:3"
+                 1 2 3 4 5 6 7 8)
+add_test(NAME e2e.many.peg2
+         COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV}
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/run_many.sh many-peg2 peg "--pegs 2"
+                 ${E2E_EXPECTED}/peg.pl puzzle "--width 320 --height 240 --pace 3" 1 2)
+list(APPEND E2E_NAMES e2e.many.hanoi3 e2e.many.peg2)
+
 set_tests_properties(${E2E_NAMES} PROPERTIES LABELS e2e TIMEOUT 900
                      FAIL_REGULAR_EXPRESSION "E2E FAIL")
 # Chess plays 120 random moves: from positives alone, each knight needs enough moves of

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# An end-to-end case over several recordings: render one short game per seed (GNU parallel),
+# extract them all with scripts/extract_all.sh, learn from every clause set at once (each
+# recording's pieces and states kept apart), and assert that the learned theory is the
+# expected one, learned the same from the clause sets in the reverse order, and that
+# `games check --use legal/4` (no filter) gives precision = recall = 1; for a puzzle,
+# `games play --use legal/4` solves it. Prints a figures row.
+#
+#   run_many.sh NAME GAME "GAME OPTIONS" EXPECTED.pl puzzle|free "RENDER OPTIONS" SEED...
+# Environment (tests/e2e/CMakeLists.txt): GAMES VISION ILP THEORY_EQUAL SRC WORK.
+set -u -o pipefail
+name=$1 game=$2 gopts=$3 expected=$4 kind=$5 ropts=$6
+shift 6
+seeds=("$@")
+for v in GAMES VISION ILP THEORY_EQUAL SRC WORK; do
+  if [ -z "${!v:-}" ]; then echo "run_many.sh: $v is not set" >&2; exit 2; fi
+done
+dir=$WORK/$name
+rm -rf "$dir" && mkdir -p "$dir/rec" || exit 2
+kb=$SRC/kb/games.pl
+now() { date +%s.%N; }
+secs() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
+fail() { echo "E2E FAIL [$name] $*"; exit 1; }
+
+t0=$(now)
+# shellcheck disable=SC2086  # options are word lists on purpose
+parallel --jobs "$(nproc)" --halt now,fail=1 "$GAMES" render "$game" $gopts $ropts --seed {} \
+  --threads 1 --quiet --out "$dir/rec/$game-{}" ::: "${seeds[@]}" > "$dir/render.log" 2>&1 ||
+  { tail -n 20 "$dir/render.log"; fail "games render"; }
+t1=$(now)
+VISION=$VISION ILP=$ILP bash "$SRC/scripts/extract_all.sh" --kb "$kb" --learn "$dir/theory.pl" \
+  "$dir/rec" "$dir/obs" > "$dir/extract.log" 2>&1 || { tail -n 20 "$dir/extract.log"; fail "extract_all.sh"; }
+t2=$(now)
+sets=()
+for s in "${seeds[@]}"; do sets+=("$dir/obs/$game-$s/clauses.json"); done
+[ ${#sets[@]} -ge 2 ] || fail "give two seeds or more"
+echo "recordings: ${#sets[@]}"
+echo "learned:"
+grep -v '^%' "$dir/theory.pl" | sed 's/^/  /'
+rules=$(grep -vc '^%' "$dir/theory.pl")
+"$THEORY_EQUAL" "$dir/theory.pl" "$expected" > "$dir/equal.log" 2>&1 || { cat "$dir/equal.log"; fail "not the expected theory"; }
+# The same clause sets in the reverse order: the same theory.
+reversed=()
+for ((i = ${#sets[@]} - 1; i >= 0; i--)); do reversed+=("${sets[$i]}"); done
+"$ILP" learn "$kb" "${reversed[@]}" -o "$dir/theory_reversed.pl" -q > "$dir/learn_reversed.log" 2>&1 ||
+  { tail -n 20 "$dir/learn_reversed.log"; fail "ilp learn (reversed)"; }
+diff "$dir/theory.pl" "$dir/theory_reversed.pl" > /dev/null || fail "the reverse order of the clause sets learns another theory"
+t3=$(now)
+
+# The theory names no piece: it is checked in the vocabulary of any one recording.
+obs=$dir/obs/$game-${seeds[0]}
+# shellcheck disable=SC2086
+"$GAMES" check "$game" "$dir/theory.pl" $gopts --obs "$obs" --kb "$kb" --use legal/4 \
+  --max-candidates 1000000 --min-precision 1 --min-recall 1 > "$dir/check_legal.log" 2>&1 ||
+  { cat "$dir/check_legal.log"; fail "games check (legal/4)"; }
+lprec=$(sed -nE 's/^precision +([0-9.]+)/\1/p' "$dir/check_legal.log")
+lrec=$(sed -nE 's/^recall +([0-9.]+)/\1/p' "$dir/check_legal.log")
+echo "check (legal/4, no filter): precision $lprec recall $lrec"
+solution="-"
+if [ "$kind" = puzzle ]; then
+  # shellcheck disable=SC2086
+  "$GAMES" play "$game" "$dir/theory.pl" $gopts --obs "$obs" --kb "$kb" --use legal/4 > "$dir/play_legal.log" 2>&1 ||
+    { cat "$dir/play_legal.log"; fail "games play (legal/4)"; }
+  solution=$(grep -cE '^[0-9]+\. ' "$dir/play_legal.log")
+  echo "play (legal/4): $(grep -E '^% solved' "$dir/play_legal.log")"
+fi
+t4=$(now)
+
+# The extract column holds extract_all.sh's extraction and first learning, the learn column
+# the second learning (the reverse order).
+states=0
+for s in "${seeds[@]}"; do states=$((states + $(grep -c '^state(' "$dir/obs/$game-$s/clauses.pl"))); done
+row="| $name (${#sets[@]} recordings) | - | $states | - | $rules | - | $lprec / $lrec | $solution | $(secs "$t0" "$t1") | $(secs "$t1" "$t2") | $(secs "$t2" "$t3") | $(secs "$t3" "$t4") |"
+echo "$row" > "$dir/figures.md"
+echo "figures: $row"
+rm -rf "$dir/rec"
+echo "E2E PASS [$name]"
