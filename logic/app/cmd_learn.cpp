@@ -128,6 +128,8 @@ void register_learn_commands(CLI::App& app) {
       "Examples:\n"
       "  ilp learn kb/hanoi.pl\n"
       "  ilp learn kb/games.pl observations/clauses.json --json -o theory.json\n"
+      "  ilp learn kb/games.pl obs/a/clauses.json obs/b/clauses.json   (several recordings: each one's\n"
+      "             pieces and states renamed by a hash of its file, read in hash order)\n"
       "  ilp learn kb/peg.pl --set i=2 --set nodes=2000 --trace\n"
       "See `ilp settings` for every setting, its domain and its default.");
   learn->add_option("inputs", args->inputs, "input files or Aleph stems")->required();
