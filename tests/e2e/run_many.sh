@@ -4,7 +4,8 @@
 # recording's pieces and states kept apart), and assert that the learned theory is the
 # expected one, learned the same from the clause sets in the reverse order, and that
 # `games check --use legal/4` (no filter) gives precision = recall = 1; for a puzzle,
-# `games play --use legal/4` solves it. Prints a figures row.
+# `games play --use legal/4` solves it; a broken recording is named by extract_all.sh, which
+# exits 1. Prints a figures row.
 #
 #   run_many.sh NAME GAME "GAME OPTIONS" EXPECTED.pl puzzle|free "RENDER OPTIONS" SEED...
 # Environment (tests/e2e/CMakeLists.txt): GAMES VISION ILP THEORY_EQUAL SRC WORK.
@@ -31,6 +32,11 @@ t1=$(now)
 VISION=$VISION ILP=$ILP bash "$SRC/scripts/extract_all.sh" --kb "$kb" --learn "$dir/theory.pl" \
   "$dir/rec" "$dir/obs" > "$dir/extract.log" 2>&1 || { tail -n 20 "$dir/extract.log"; fail "extract_all.sh"; }
 t2=$(now)
+# A recording that cannot be read is named and makes the script fail.
+mkdir -p "$dir/bad/broken" && echo "not a point cloud" > "$dir/bad/broken/frame_000000.pcd"
+VISION=$VISION bash "$SRC/scripts/extract_all.sh" "$dir/bad" "$dir/bad_obs" > "$dir/bad.log" 2>&1 &&
+  fail "extract_all.sh exited 0 with a broken recording"
+grep -q '^  broken (' "$dir/bad.log" || { cat "$dir/bad.log"; fail "extract_all.sh did not name the broken recording"; }
 sets=()
 for s in "${seeds[@]}"; do sets+=("$dir/obs/$game-$s/clauses.json"); done
 [ ${#sets[@]} -ge 2 ] || fail "give two seeds or more"
