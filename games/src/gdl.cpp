@@ -470,19 +470,19 @@ std::string state_gdl(const std::string& theory_path, const Arena& a,
   }
   // What legal/4 (and a learned goal/1) need, transitively.
   std::set<Indicator> needed, ground_set;
-  std::vector<Indicator> todo = {{"legal", 4}};
+  std::vector<Indicator> to_visit = {{"legal", 4}};
   const bool learned_goal = defs.count({"goal", 1}) > 0;
-  if (learned_goal) todo.push_back({"goal", 1});
-  while (!todo.empty()) {
-    const Indicator p = todo.back();
-    todo.pop_back();
+  if (learned_goal) to_visit.push_back({"goal", 1});
+  while (!to_visit.empty()) {
+    const Indicator p = to_visit.back();
+    to_visit.pop_back();
     if (!needed.insert(p).second) continue;
     if (!defs.count(p)) continue;
     for (NodeId c : defs[p]) {
       if (!a.is_compound(c, ":-", 2)) continue;
       std::set<Indicator> calls;
       called(a, a.arg(c, 1), calls);
-      for (const auto& q : calls) todo.push_back(q);
+      for (const auto& q : calls) to_visit.push_back(q);
     }
   }
   static const std::set<std::string> kNotPredicates = {"\\==", "distinct", "true", "place", ""};
