@@ -281,7 +281,7 @@ DirectiveUse directive_use(const ast::Arena& a, ast::NodeId g, std::string* note
   };
   if (is("set", 1) || is("set", 2) || is("generalise", 1) || is("generalize", 1) ||
       is("modeh", 2) || is("modeb", 2) || is("mode", 2) || is("determination", 2) ||
-      is("aleph_set", 2))
+      is("aleph_set", 2) || is("lgg", 1))
     return DirectiveUse::Learner;
   // The learning itself, seeding (runs are reproducible from the `seed` setting), Aleph
   // loading itself and SWI-Prolog's rendering hooks.
@@ -474,6 +474,16 @@ bool build_problem(const InputSet& in, const std::vector<std::string>& overrides
         problem.targets.push_back({a.name(a.arg(pi, 0)),
                                    static_cast<uint32_t>(a.node(a.arg(pi, 1)).integer)});
       else diags.error(d.loc, "generalise/1 takes a predicate indicator Name/Arity");
+    } else if (a.is_compound(d.term, "lgg", 1)) {
+      ast::NodeId pi = a.arg(d.term, 0);
+      if (a.is_compound(pi, "/", 2) && a.kind(a.arg(pi, 0)) == ast::Kind::Atom &&
+          a.kind(a.arg(pi, 1)) == ast::Kind::Int && a.node(a.arg(pi, 1)).integer >= 0) {
+        PredKey k{a.name(a.arg(pi, 0)), static_cast<uint32_t>(a.node(a.arg(pi, 1)).integer)};
+        if (std::find(problem.lgg_targets.begin(), problem.lgg_targets.end(), k) == problem.lgg_targets.end())
+          problem.lgg_targets.push_back(k);
+      } else {
+        diags.error(d.loc, "lgg/1 takes a predicate indicator Name/Arity (the target learned by lgg)");
+      }
     } else {
       std::string note;
       if (directive_use(a, d.term, &note) == DirectiveUse::Ignored)

@@ -2,6 +2,7 @@
 #include "onlooker/logic/learn/learner.hpp"
 
 #include "onlooker/logic/learn/generality.hpp"
+#include "onlooker/logic/learn/lgg.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -457,6 +458,35 @@ void reduce_recursive_theory(Theory& th, size_t first, const std::vector<TermId>
   th.clauses = std::move(out);
 }
 
+// A target marked `:- lgg(P/N).`: its negatives are the given ones (and closed-world ones
+// when asked), never posonly's random examples, which are not known to be false.
+void learn_target_by_lgg(Problem& problem, PredKey target, const std::vector<TermId>& pos,
+                         const std::vector<const Mode*>& heads, const std::vector<const Mode*>& body,
+                         BackgroundProver& prover, CoverageTester& tester,
+                         const SaturationOptions& so, Theory& th, std::ostream* trace) {
+  std::vector<TermId> neg;
+  std::set<TermId> nseen;
+  for (TermId e : problem.negatives)
+    if (pred_of_term(e, problem.bank) == target && nseen.insert(e).second) neg.push_back(e);
+  if (problem.settings.closed_world)
+    for (TermId e : closed_world_negatives(problem, target, problem.settings.max_negatives, prover))
+      if (nseen.insert(e).second) neg.push_back(e);
+  th.negatives += neg.size();
+  if (trace)
+    *trace << "% target " << pred_text(target) << ": " << pos.size() << " positives, "
+           << neg.size() << " negative examples, learned by lgg\n";
+  LggTargetResult r = learn_by_lgg(target, pos, neg, heads, body, prover, tester, problem.bank, so, trace);
+  const size_t first_clause = th.clauses.size();
+  for (LearnedClause& c : r.clauses) th.clauses.push_back(std::move(c));
+  reduce_theory(th, first_clause, pos, tester, problem.bank, trace);
+  for (TermId e : r.kept_as_facts) th.uncovered.push_back(e);
+  for (std::string& n : r.notes) th.notes.push_back(std::move(n));
+  th.nodes += r.tests;
+  th.background_calls += r.background_calls;
+  for (size_t k = first_clause; k < th.clauses.size(); ++k)
+    prover.add_to_background(th.clauses[k].clause, problem.bank);
+}
+
 }  // namespace
 
 bool check_problem(const Problem& problem, BackgroundProver& prover, Diagnostics& diags) {
@@ -489,6 +519,10 @@ bool check_problem(const Problem& problem, BackgroundProver& prover, Diagnostics
                                "/1; its domain is the terms the examples hold there");
     }
   }
+  for (PredKey t : problem.lgg_targets)
+    if (!is_head(t))
+      diags.warning({}, "lgg(" + pred_text(t) + ") names no target: " + pred_text(t) +
+                            " has no modeh declaration; ignored");
   if (!any_head) diags.error({}, "no modeh declaration: nothing to learn (add :- modeh(Recall, Template).)");
   for (const Determination& d : problem.determinations)
     if (!prover.defined(d.body) &&
@@ -571,6 +605,15 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
       if (pred_of_term(e, problem.bank) == target && seen.insert(e).second) pos.push_back(e);
     if (pos.empty()) continue;
     th.positives += pos.size();
+    std::vector<const Mode*> heads, body = body_modes(problem, target);
+    for (const Mode& m : problem.modes)
+      if (m.head && m.pred == target) heads.push_back(&m);
+
+    if (std::find(problem.lgg_targets.begin(), problem.lgg_targets.end(), target) !=
+        problem.lgg_targets.end()) {
+      learn_target_by_lgg(problem, target, pos, heads, body, prover, tester, so, th, trace);
+      continue;
+    }
 
     std::vector<TermId> neg;
     double universe = 0;
@@ -591,9 +634,6 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
       th.negatives += neg.size();
     }
 
-    std::vector<const Mode*> heads, body = body_modes(problem, target);
-    for (const Mode& m : problem.modes)
-      if (m.head && m.pred == target) heads.push_back(&m);
     bool recursive = std::any_of(body.begin(), body.end(), [&](const Mode* m) { return m->pred == target; });
 
     SearchOptions opt;
@@ -808,7 +848,11 @@ std::string theory_to_prolog(const Theory& t, const Problem& problem) {
                 : "random ") +
            std::to_string(c.negatives) +
            ", length " + std::to_string(c.length) + ", score " + fmt(c.score) + ", nodes " +
-           std::to_string(c.nodes) + ", seed " + c.seed + "\n";
+           std::to_string(c.nodes) + ", seed " + c.seed +
+           (c.lgg_positives ? ", lgg of " + std::to_string(c.lgg_positives) + " positive" +
+                                  (c.lgg_positives == 1 ? "" : "s")
+                            : std::string()) +
+           "\n";
     out += c.text + "\n";
   }
   if (!t.uncovered.empty()) {

@@ -22,12 +22,13 @@ std::string theory_to_json(const Theory& t, const Problem& problem) {
     e["clause"] = c.text;
     e["target"] = pred_text(c.target);
     e["positives"] = c.positives;
-    e[t.evalfn == EvalFn::PosOnly ? "random" : "negatives"] = c.negatives;
+    e[t.evalfn == EvalFn::PosOnly && !c.lgg_positives ? "random" : "negatives"] = c.negatives;
     e["length"] = c.length;
     e["score"] = c.score;
     e["nodes"] = c.nodes;
     e["seed"] = c.seed;
     e["bottom_literals"] = c.bottom_literals;
+    if (c.lgg_positives) e["lgg_positives"] = c.lgg_positives;
     clauses.push_back(std::move(e));
   }
   j["clauses"] = std::move(clauses);

@@ -29,6 +29,7 @@ struct Problem {
   std::vector<TermId> positives, negatives;  // ground atoms
   std::vector<Location> positive_locs, negative_locs;
   std::vector<PredKey> targets;              // restrict to these (Progol's generalise/1); empty = all modeh
+  std::vector<PredKey> lgg_targets;          // learned by least general generalisation (`:- lgg(P/N).`, lgg.hpp)
   Settings settings;
 };
 
@@ -44,6 +45,7 @@ struct LearnedClause {
   std::string seed;         // the example whose bottom clause it came from
   uint64_t nodes = 0;       // clauses evaluated in its search
   size_t bottom_literals = 0;
+  size_t lgg_positives = 0; // learned by lgg: the positives generalised (0: by search)
 };
 
 struct Theory {
