@@ -481,6 +481,7 @@ void learn_target_by_lgg(Problem& problem, PredKey target, const std::vector<Ter
   reduce_theory(th, first_clause, pos, tester, problem.bank, trace);
   for (TermId e : r.kept_as_facts) th.uncovered.push_back(e);
   for (std::string& n : r.notes) th.notes.push_back(std::move(n));
+  for (std::string& w : r.warnings) th.warnings.push_back(std::move(w));
   th.nodes += r.tests;
   th.background_calls += r.background_calls;
   for (size_t k = first_clause; k < th.clauses.size(); ++k)
@@ -859,6 +860,7 @@ std::string theory_to_prolog(const Theory& t, const Problem& problem) {
     out += "% uncovered positives (" + std::to_string(t.uncovered.size()) + "):\n";
     for (TermId e : t.uncovered) out += "%   " + problem.bank.text(e) + ".\n";
   }
+  for (const std::string& w : t.warnings) out += "% warning: " + w + "\n";
   for (const std::string& n : t.notes) out += "% note: " + n + "\n";
   return out;
 }

@@ -295,10 +295,37 @@ size_t reduce_clause(BottomClause& c, const TermBank& bank, const LggOptions& op
 
 std::vector<uint32_t> canonical_order(const BottomClause& c, const TermBank& bank) {
   const size_t n = c.body.size();
-  // First by the text with every variable written `_`, then by the text with variables
-  // named in order of appearance in the current order, until the order stops changing.
-  std::vector<std::string> anon_names(c.var_count(), "_"), shape(n);
-  for (uint32_t k = 0; k < n; ++k) shape[k] = literal_text(c, k, bank, anon_names);
+  // A literal's shape: its text with the head's variables named by the head and the others
+  // by first appearance in the literal (at(A,_1,_2,_2)). A variable's signature: the shapes
+  // and places it occurs at. Literals sort by shape, then by their variables' signatures,
+  // then by the text with variables named in order of appearance in the current order, until
+  // the order stops changing.
+  std::vector<uint32_t> head_vars;
+  pattern_vars(c.head, head_vars);
+  std::vector<std::string> head_names(c.var_count());
+  for (size_t q = 0; q < head_vars.size(); ++q) head_names[head_vars[q]] = var_letter_name(static_cast<uint32_t>(q));
+  std::vector<std::vector<uint32_t>> vars(n);
+  std::vector<std::string> shape(n);
+  for (uint32_t k = 0; k < n; ++k) {
+    pattern_vars(c.body[k].atom, vars[k]);
+    std::vector<std::string> names = head_names;
+    for (size_t q = 0; q < vars[k].size(); ++q)
+      if (names[vars[k][q]].empty()) names[vars[k][q]] = "_" + std::to_string(q);
+    shape[k] = literal_text(c, k, bank, names);
+  }
+  std::vector<std::vector<std::string>> occurrences(c.var_count());
+  for (uint32_t k = 0; k < n; ++k)
+    for (size_t q = 0; q < vars[k].size(); ++q)
+      occurrences[vars[k][q]].push_back(shape[k] + "@" + std::to_string(q));
+  std::vector<std::string> signature(c.var_count());
+  for (uint32_t v = 0; v < c.var_count(); ++v) {
+    std::sort(occurrences[v].begin(), occurrences[v].end());
+    for (const auto& o : occurrences[v]) signature[v] += o + ";";
+  }
+  for (uint32_t k = 0; k < n; ++k) {
+    shape[k] += "|";
+    for (uint32_t v : vars[k]) shape[k] += (head_names[v].empty() ? signature[v] : head_names[v]) + "|";
+  }
   std::vector<uint32_t> order(n);
   for (uint32_t k = 0; k < n; ++k) order[k] = k;
   std::stable_sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) { return shape[x] < shape[y]; });
@@ -390,8 +417,8 @@ LggTargetResult learn_by_lgg(PredKey target, std::vector<TermId> pos, std::span<
     open.erase(open.begin());
     if (!bottom_of(first)) {
       res.kept_as_facts.push_back(pos[first]);
-      res.notes.push_back("lgg of " + tname + ": " + bank.text(pos[first]) +
-                          " matches no modeh; kept as a fact");
+      res.warnings.push_back("lgg of " + tname + ": " + bank.text(pos[first]) +
+                             " matches no modeh; kept as a fact");
       continue;
     }
     BottomClause clause = *bottom_of(first);
@@ -400,10 +427,12 @@ LggTargetResult learn_by_lgg(PredKey target, std::vector<TermId> pos, std::span<
     std::string which;
     if (covers_negative(clause_of(clause), &which)) {
       res.kept_as_facts.push_back(pos[first]);
-      res.notes.push_back("warning: lgg of " + tname + ": the bottom clause of " +
-                          bank.text(pos[first]) + " covers the negative " + which +
-                          " (the positive's state equals a negative's); kept as a fact");
-      if (trace) *trace << "% lgg of " << tname << ": " << res.notes.back() << "\n";
+      res.warnings.push_back("lgg of " + tname + ": the bottom clause of " + bank.text(pos[first]) +
+                             " covers the negative " + which +
+                             " (nothing the modes can say tells them apart: an observed final "
+                             "state that equals an earlier one?); " + bank.text(pos[first]) +
+                             " kept as a fact");
+      if (trace) *trace << "% " << res.warnings.back() << "\n";
       continue;
     }
     size_t group = 1;

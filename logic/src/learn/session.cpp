@@ -36,6 +36,7 @@ std::unique_ptr<LearnSession> learn_from_files(const LearnRequest& request, std:
   if (!load_background(in, prover.engine(), s->diags)) return s;
   if (!check_problem(s->problem, prover, s->diags)) return s;
   s->theory = learn_theory(s->problem, prover, prover, trace, request.progress);
+  for (const std::string& w : s->theory.warnings) s->diags.warning({}, w);
   s->ok = true;
   return s;
 }

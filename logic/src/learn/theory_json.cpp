@@ -50,6 +50,7 @@ std::string theory_to_json(const Theory& t, const Problem& problem) {
   s["seconds"] = t.seconds;
   j["summary"] = std::move(s);
   j["notes"] = t.notes;
+  if (!t.warnings.empty()) j["warnings"] = t.warnings;
   return j.dump(2) + "\n";
 }
 

@@ -61,6 +61,7 @@ struct Theory {
   uint64_t revision_nodes = 0;
   double seconds = 0;
   std::vector<std::string> notes;  // limits hit, truncations: shown to the user
+  std::vector<std::string> warnings;  // what the user should fix (lgg: a positive equal to a negative)
 };
 
 /// Checks the problem against the background (modes naming unknown predicates, missing

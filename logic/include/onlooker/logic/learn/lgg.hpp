@@ -50,7 +50,8 @@ std::vector<uint32_t> canonical_order(const BottomClause& c, const TermBank& ban
 struct LggTargetResult {
   std::vector<LearnedClause> clauses;
   std::vector<TermId> kept_as_facts;  // positives whose own bottom clause covers a negative
-  std::vector<std::string> notes;
+  std::vector<std::string> notes;     // limits hit
+  std::vector<std::string> warnings;  // positives kept as facts, and why
   uint64_t tests = 0;                 // coverage tests of candidate clauses
   uint64_t background_calls = 0;      // calls made building bottom clauses
 };
