@@ -136,11 +136,12 @@ TEST_CASE("lgg: two games ending on places 3 and 2 share one place variable") {
   const LearnedClause& c = r.s->theory.clauses[0];
   CHECK(c.lgg_positives == 2);
   CHECK(c.positives == 2);
-  // The three disks stand on one place C, in size order; place 1 is empty in both.
-  CHECK(c.text.find("at(A,B,C,1), at(A,D,C,2), at(A,E,C,3)") != std::string::npos);
-  CHECK(c.text.find("colour(B,blue), colour(D,green), colour(E,red)") != std::string::npos);
-  CHECK(c.text.find("empty(A,1)") != std::string::npos);
-  CHECK(c.text.find("greatersize(B,D)") != std::string::npos);
+  // The three disks stand on one place C, in size order; place 1 is empty in both. (Places
+  // and levels are typed apart: the disk at level 3 on place 3 and the one at level 2 on
+  // place 2 do not make a literal at(A,_,C,C).)
+  CHECK(c.text ==
+        "goal(A) :- at(A,B,C,1), at(A,D,C,2), at(A,E,C,3), colour(B,blue), colour(D,green), "
+        "colour(E,red), empty(A,1), greatersize(B,D), greatersize(B,E), greatersize(D,E).");
   CHECK(r.text.find("lgg of 2 positives\n") != std::string::npos);
   // Neither game's other states satisfy it (the start, all on place 1, neither).
   std::vector<std::string> facts = g1;

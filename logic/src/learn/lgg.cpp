@@ -44,24 +44,28 @@ class AntiUnifier {
   AntiUnifier(const BottomClause& a, const BottomClause& b, const TermBank& bank, BottomClause& out)
       : a_(a), b_(b), bank_(bank), out_(out) {}
 
-  Pat au(const Pat& x0, const Pat& y0) {
+  // The generalisation of x0 and y0 at a place of type `type` (none: the head). Typed, as
+  // the bottom clause's variables are: 3 as a place and 3 as a level are different terms,
+  // so a pair of them at a #loc and at a #level gives two variables.
+  Pat au(const Pat& x0, const Pat& y0, Atom type = {}) {
     if (x0.kind == Pat::Kind::Const && y0.kind == Pat::Kind::Const && x0.id == y0.id) return x0;
     Pat x = as_struct(x0, bank_), y = as_struct(y0, bank_);
     if (x.kind == Pat::Kind::Struct && y.kind == Pat::Kind::Struct && x.name == y.name &&
         x.args.size() == y.args.size() && !x.args.empty()) {
       std::vector<Pat> args;
-      for (size_t k = 0; k < x.args.size(); ++k) args.push_back(au(x.args[k], y.args[k]));
+      for (size_t k = 0; k < x.args.size(); ++k) args.push_back(au(x.args[k], y.args[k], type));
       return Pat::structure(x.name, std::move(args));
     }
-    std::string key;
+    // A pair of variables is keyed by their own type (the + and - places' type), so the
+    // literals' inputs and outputs find the variable the atom got.
+    if (x0.kind == Pat::Kind::Var) type = a_.var_type[x0.id];
+    else if (y0.kind == Pat::Kind::Var) type = b_.var_type[y0.id];
+    std::string key = std::to_string(type.id) + ":";
     pat_key(x0, key);
     key += "|";
     pat_key(y0, key);
     auto [it, fresh] = table_.try_emplace(key, out_.var_count());
     if (fresh) {
-      Atom type = x0.kind == Pat::Kind::Var   ? a_.var_type[x0.id]
-                  : y0.kind == Pat::Kind::Var ? b_.var_type[y0.id]
-                                              : Atom{};
       out_.var_term.push_back(0);
       out_.var_type.push_back(type);
       out_.var_depth.push_back(0);
@@ -69,6 +73,19 @@ class AntiUnifier {
     return Pat::var(it->second);
   }
   uint32_t pair(uint32_t u, uint32_t v) { return au(Pat::var(u), Pat::var(v)).id; }
+
+  // Two atoms of mode `m`, place by place with the places' types.
+  Pat au_atom(const Pat& t, const Mode& m, const Pat& x, const Pat& y) {
+    if (t.kind == Pat::Kind::Var) return au(x, y, m.places[t.id].type);
+    if (t.kind == Pat::Kind::Struct && x.kind == Pat::Kind::Struct && y.kind == Pat::Kind::Struct &&
+        x.name == t.name && y.name == t.name && x.args.size() == t.args.size() &&
+        y.args.size() == t.args.size()) {
+      std::vector<Pat> args;
+      for (size_t k = 0; k < t.args.size(); ++k) args.push_back(au_atom(t.args[k], m, x.args[k], y.args[k]));
+      return Pat::structure(t.name, std::move(args));
+    }
+    return au(x, y);
+  }
 
  private:
   const BottomClause& a_;
@@ -214,8 +231,8 @@ std::string literal_text(const BottomClause& c, uint32_t k, const TermBank& bank
 }  // namespace
 
 std::optional<BottomClause> lgg_clause(const BottomClause& a, const BottomClause& b,
-                                       const TermBank& bank, const LggOptions& options,
-                                       bool* truncated) {
+                                       std::span<const Mode* const> body, const TermBank& bank,
+                                       const LggOptions& options, bool* truncated) {
   if (a.head_inputs.size() != b.head_inputs.size() || a.head_outputs.size() != b.head_outputs.size())
     return std::nullopt;
   if (!(pred_of(a.head, bank) == pred_of(b.head, bank))) return std::nullopt;
@@ -242,7 +259,8 @@ std::optional<BottomClause> lgg_clause(const BottomClause& a, const BottomClause
       }
       BottomLiteral lit;
       lit.mode = l1.mode;
-      lit.atom = au.au(l1.atom, l2.atom);
+      lit.atom = l1.mode < body.size() ? au.au_atom(body[l1.mode]->templ, *body[l1.mode], l1.atom, l2.atom)
+                                       : au.au(l1.atom, l2.atom);
       for (size_t q = 0; q < l1.inputs.size(); ++q) lit.inputs.push_back(au.pair(l1.inputs[q], l2.inputs[q]));
       for (size_t q = 0; q < l1.outputs.size(); ++q) lit.outputs.push_back(au.pair(l1.outputs[q], l2.outputs[q]));
       std::string key;
@@ -440,7 +458,7 @@ LggTargetResult learn_by_lgg(PredKey target, std::vector<TermId> pos, std::span<
     for (size_t k : open) {
       const auto& b = bottom_of(k);
       std::optional<BottomClause> cand;
-      if (b) cand = lgg_clause(clause, *b, bank, lo, &truncated);
+      if (b) cand = lgg_clause(clause, *b, body, bank, lo, &truncated);
       if (cand) reduce_clause(*cand, bank, lo, &capped);
       if (!cand || covers_negative(clause_of(*cand), &which)) {
         if (trace && cand)

@@ -26,13 +26,14 @@ struct LggOptions {
 };
 
 /// The lgg of two clauses of one target, each a BottomClause (a bottom clause or an earlier
-/// lgg): heads and same-mode body literals anti-unified with one table from pairs of
-/// differing terms to variables, then cut to the literals whose inputs the head binds
+/// lgg) over the body modes `body` (BottomLiteral::mode indexes it): heads and same-mode
+/// body literals anti-unified with one table from pairs of differing terms (and the type
+/// of their place) to variables, then cut to the literals whose inputs the head binds
 /// within `i` layers. Nullopt when the heads do not generalise (different head modes).
 /// `truncated` is set when max_literals stopped the pairing.
 std::optional<BottomClause> lgg_clause(const BottomClause& a, const BottomClause& b,
-                                       const TermBank& bank, const LggOptions& options,
-                                       bool* truncated = nullptr);
+                                       std::span<const Mode* const> body, const TermBank& bank,
+                                       const LggOptions& options, bool* truncated = nullptr);
 
 /// Drops the body literals whose clause, without them, is still equivalent (the clause
 /// θ-subsumes itself minus the literal, the head kept fixed) and keeps every remaining
