@@ -469,6 +469,9 @@ LggTargetResult learn_by_lgg(PredKey target, std::vector<TermId> pos, std::span<
       }
       clause = std::move(*cand);
       ++group;
+      if (trace)
+        *trace << "% lgg with " << bank.text(pos[k]) << " (" << group << " positives): "
+               << clause.body.size() + 1 << " literals\n";
     }
     open = std::move(rest);
     LearnedClause lc;
