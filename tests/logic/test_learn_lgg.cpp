@@ -203,3 +203,29 @@ TEST_CASE("lgg: malformed directives and targets without a modeh are reported") 
   CHECK(w.s->ok);
   CHECK(w.diags.find("lgg(start/1) names no target") != std::string::npos);
 }
+
+TEST_CASE("lgg: 2-D places pos(R,C) are generalised argument by argument with one table") {
+  // One piece on a 2x2 board, two games: down column 1, down column 2.
+  const std::string text =
+      ":- modeh(1, goal(+state)).\n"
+      ":- modeb(*, at(+state, -piece, pos(#row,#col), #level)).\n"
+      ":- modeb(*, empty(+state, pos(#row,#col))).\n"
+      ":- lgg(goal/1).\n"
+      "state(s0). state(s1). state(t0). state(t1).\n"
+      "at(s0,p,pos(1,1),1). empty(s0,pos(1,2)). empty(s0,pos(2,1)). empty(s0,pos(2,2)).\n"
+      "at(s1,p,pos(2,1),1). empty(s1,pos(1,1)). empty(s1,pos(1,2)). empty(s1,pos(2,2)).\n"
+      "at(t0,q,pos(1,2),1). empty(t0,pos(1,1)). empty(t0,pos(2,1)). empty(t0,pos(2,2)).\n"
+      "at(t1,q,pos(2,2),1). empty(t1,pos(1,1)). empty(t1,pos(1,2)). empty(t1,pos(2,1)).\n"
+      "goal(s1). goal(t1).\n"
+      ":- goal(s0). :- goal(t0).\n";
+  auto r = testing::run({file("grid.pl", text)});
+  INFO(r.diags << r.text);
+  REQUIRE(r.s->ok);
+  REQUIRE(r.s->theory.clauses.size() == 1);
+  // The piece on row 2 in some column C, the cell above it empty (the same C), row 1 empty,
+  // and the other column D empty on both rows.
+  CHECK(r.s->theory.clauses[0].text ==
+        "goal(A) :- at(A,B,pos(2,C),1), empty(A,pos(1,1)), empty(A,pos(1,2)), empty(A,pos(1,C)), "
+        "empty(A,pos(1,D)), empty(A,pos(2,D)).");
+  CHECK(r.s->theory.clauses[0].lgg_positives == 2);
+}
