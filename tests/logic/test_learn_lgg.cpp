@@ -229,3 +229,17 @@ TEST_CASE("lgg: 2-D places pos(R,C) are generalised argument by argument with on
         "empty(A,pos(1,D)), empty(A,pos(2,D)).");
   CHECK(r.s->theory.clauses[0].lgg_positives == 2);
 }
+
+TEST_CASE("lgg: the negatives of an lgg target leave the other targets' default evalfn posonly") {
+  // goal/1 has the game's seven other states as negatives; big/1 has positives only.
+  std::string text = std::string(kModes) + ":- modeh(1, big(+piece)).\n" +
+                     lines(hanoi_game("s", {"a", "b", "c"}, 3)) + "piece(a). piece(b). piece(c).\nbig(c).\n";
+  auto r = testing::run({file("mixed.pl", text)});
+  INFO(r.diags << r.text);
+  REQUIRE(r.s->ok);
+  CHECK(r.s->theory.evalfn == EvalFn::PosOnly);
+  CHECK(r.s->theory.negatives == 7);
+  bool goal_by_lgg = false;
+  for (const auto& c : r.s->theory.clauses) goal_by_lgg = goal_by_lgg || (c.lgg_positives == 1 && c.seed == "goal(s7)");
+  CHECK(goal_by_lgg);
+}

@@ -592,7 +592,14 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
   auto t0 = std::chrono::steady_clock::now();
   const Settings& s = problem.settings;
   Theory th;
-  bool have_negatives = !problem.negatives.empty() || s.closed_world;
+  // The negatives of lgg targets (lgg.hpp: every state but the final one) say nothing of
+  // the other targets: they do not switch the default away from posonly.
+  auto is_lgg = [&](TermId e) {
+    PredKey k = pred_of_term(e, problem.bank);
+    return std::find(problem.lgg_targets.begin(), problem.lgg_targets.end(), k) != problem.lgg_targets.end();
+  };
+  bool have_negatives = !std::all_of(problem.negatives.begin(), problem.negatives.end(), is_lgg) ||
+                        s.closed_world;
   th.evalfn = s.evalfn ? *s.evalfn : (have_negatives ? EvalFn::Compression : EvalFn::PosOnly);
 
   SaturationOptions so;
@@ -830,7 +837,9 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
 
 std::string theory_to_prolog(const Theory& t, const Problem& problem) {
   std::string out = "% learned by ilp learn: evalfn " + std::string(evalfn_name(t.evalfn));
-  if (t.evalfn == EvalFn::PosOnly && t.sampled_targets.empty())
+  if (t.evalfn == EvalFn::PosOnly && t.sampled_targets.empty() && t.exact_targets.empty())
+    out += ", " + std::to_string(t.negatives) + " negative examples of lgg targets";
+  else if (t.evalfn == EvalFn::PosOnly && t.sampled_targets.empty())
     out += ", generality counted exactly over all " + std::to_string(t.random) + " head tuples";
   else if (t.evalfn == EvalFn::PosOnly)
     out += ", " + std::to_string(t.random) + " random examples (seed " +
@@ -843,7 +852,7 @@ std::string theory_to_prolog(const Theory& t, const Problem& problem) {
          " positives covered\n";
   for (const LearnedClause& c : t.clauses) {
     out += "% pos " + std::to_string(c.positives) + ", " +
-           (t.evalfn != EvalFn::PosOnly ? "neg "
+           (t.evalfn != EvalFn::PosOnly || c.lgg_positives ? "neg "
             : std::find(t.exact_targets.begin(), t.exact_targets.end(), c.target) != t.exact_targets.end()
                 ? "tuples "
                 : "random ") +
