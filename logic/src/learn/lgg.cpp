@@ -281,32 +281,44 @@ std::optional<BottomClause> lgg_clause(const BottomClause& a, const BottomClause
 }
 
 size_t reduce_clause(BottomClause& c, const TermBank& bank, const LggOptions& options, bool* capped) {
-  std::vector<bool> keep(c.body.size(), true);
+  std::vector<bool> keep(c.body.size(), true), gave_up(c.body.size(), false);
   size_t dropped = 0;
   // With a complete test one pass would do (a literal the clause needs stays needed in any
-  // equivalent subset); the test is not complete, and a literal gone can make another's
-  // image easier to find: passes until one drops nothing (at most one per literal).
-  const std::vector<uint32_t> order = canonical_order(c, bank);
+  // equivalent subset); this test is not complete, and a literal gone can make another's
+  // image easier to find: passes until one drops nothing. Literals with the most variables
+  // go first (pairs of differing literals, most often redundant and found at once), so the
+  // clause is smaller for the tests that must search everything to fail.
+  std::vector<uint32_t> order = canonical_order(c, bank);
+  std::vector<size_t> nvars(c.body.size());
+  for (size_t k = 0; k < c.body.size(); ++k) {
+    std::vector<uint32_t> vs;
+    pattern_vars(c.body[k].atom, vs);
+    nvars[k] = vs.size();
+  }
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) { return nvars[x] > nvars[y]; });
   for (bool again = true; again;) {
-  again = false;
-  for (uint32_t k : order) {
-    if (!keep[k]) continue;
-    keep[k] = false;
-    std::vector<uint32_t> layer = layers(c, keep, std::max<uint32_t>(options.i, 1));
-    bool linked = true;
-    for (size_t j = 0; j < c.body.size(); ++j) linked = linked && (!keep[j] || layer[j] != UINT32_MAX);
-    keep[k] = true;
-    if (!linked) continue;
-    SelfMatcher m(c, keep, k, options.max_match_steps);
-    if (m.run()) {
+    again = false;
+    for (uint32_t k : order) {
+      if (!keep[k]) continue;
       keep[k] = false;
-      ++dropped;
-      again = true;
-    } else if (m.capped() && capped) {
-      *capped = true;
+      std::vector<uint32_t> layer = layers(c, keep, std::max<uint32_t>(options.i, 1));
+      bool linked = true;
+      for (size_t j = 0; j < c.body.size(); ++j) linked = linked && (!keep[j] || layer[j] != UINT32_MAX);
+      keep[k] = true;
+      if (!linked) continue;
+      SelfMatcher m(c, keep, k, options.max_match_steps);
+      if (m.run()) {
+        keep[k] = false;
+        ++dropped;
+        again = true;
+      } else {
+        gave_up[k] = m.capped();  // the literal's last test decides
+      }
     }
   }
-  }
+  // A test that gave up matters only when its literal stayed (a later pass may drop it).
+  for (size_t k = 0; k < c.body.size(); ++k)
+    if (keep[k] && gave_up[k] && capped) *capped = true;
   erase_literals(c, keep);
   return dropped;
 }
