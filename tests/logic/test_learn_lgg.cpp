@@ -97,7 +97,8 @@ std::string proved(const std::vector<std::string>& facts, const std::string& cla
 
 }  // namespace
 
-TEST_CASE("lgg: one game's final state gives its reduced bottom clause, which no other state satisfies") {
+TEST_CASE(
+    "lgg: one game's final state gives its reduced bottom clause, which no other state satisfies") {
   auto game = hanoi_game("s", {"a", "b", "c"}, 3);
   auto r = testing::run({file("one.pl", kModes + lines(game))});
   INFO(r.diags << r.text);
@@ -119,8 +120,8 @@ TEST_CASE("lgg: one game's final state gives its reduced bottom clause, which no
   std::vector<std::string> facts = game;
   for (auto& f : state_facts("u", Board{{{}, {}, {"x", "y", "z"}}})) facts.push_back(f);
   for (auto& f : state_facts("w", Board{{{}, {}, {"a", "b", "c"}}})) facts.push_back(f);
-  for (const char* f : {"colour(x,blue).", "colour(y,green).", "colour(z,red).", "greatersize(x,y).",
-                        "greatersize(x,z).", "greatersize(y,z)."})
+  for (const char* f : {"colour(x,blue).", "colour(y,green).", "colour(z,red).",
+                        "greatersize(x,y).", "greatersize(x,z).", "greatersize(y,z)."})
     facts.push_back(f);
   CHECK(proved(facts, c.text, {"s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "u", "w"}) ==
         "s0=false s1=false s2=false s3=false s4=false s5=false s6=false s7=true u=true w=false ");
@@ -233,13 +234,15 @@ TEST_CASE("lgg: 2-D places pos(R,C) are generalised argument by argument with on
 TEST_CASE("lgg: the negatives of an lgg target leave the other targets' default evalfn posonly") {
   // goal/1 has the game's seven other states as negatives; big/1 has positives only.
   std::string text = std::string(kModes) + ":- modeh(1, big(+piece)).\n" +
-                     lines(hanoi_game("s", {"a", "b", "c"}, 3)) + "piece(a). piece(b). piece(c).\nbig(c).\n";
+                     lines(hanoi_game("s", {"a", "b", "c"}, 3)) +
+                     "piece(a). piece(b). piece(c).\nbig(c).\n";
   auto r = testing::run({file("mixed.pl", text)});
   INFO(r.diags << r.text);
   REQUIRE(r.s->ok);
   CHECK(r.s->theory.evalfn == EvalFn::PosOnly);
   CHECK(r.s->theory.negatives == 7);
   bool goal_by_lgg = false;
-  for (const auto& c : r.s->theory.clauses) goal_by_lgg = goal_by_lgg || (c.lgg_positives == 1 && c.seed == "goal(s7)");
+  for (const auto& c : r.s->theory.clauses)
+    goal_by_lgg = goal_by_lgg || (c.lgg_positives == 1 && c.seed == "goal(s7)");
   CHECK(goal_by_lgg);
 }

@@ -479,10 +479,11 @@ bool build_problem(const InputSet& in, const std::vector<std::string>& overrides
       if (a.is_compound(pi, "/", 2) && a.kind(a.arg(pi, 0)) == ast::Kind::Atom &&
           a.kind(a.arg(pi, 1)) == ast::Kind::Int && a.node(a.arg(pi, 1)).integer >= 0) {
         PredKey k{a.name(a.arg(pi, 0)), static_cast<uint32_t>(a.node(a.arg(pi, 1)).integer)};
-        if (std::find(problem.lgg_targets.begin(), problem.lgg_targets.end(), k) == problem.lgg_targets.end())
-          problem.lgg_targets.push_back(k);
+        auto& l = problem.lgg_targets;
+        if (std::find(l.begin(), l.end(), k) == l.end()) l.push_back(k);
       } else {
-        diags.error(d.loc, "lgg/1 takes a predicate indicator Name/Arity (the target learned by lgg)");
+        diags.error(d.loc,
+                    "lgg/1 takes a predicate indicator Name/Arity (the target learned by lgg)");
       }
     } else {
       std::string note;

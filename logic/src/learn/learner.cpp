@@ -461,7 +461,8 @@ void reduce_recursive_theory(Theory& th, size_t first, const std::vector<TermId>
 // A target marked `:- lgg(P/N).`: its negatives are the given ones (and closed-world ones
 // when asked), never posonly's random examples, which are not known to be false.
 void learn_target_by_lgg(Problem& problem, PredKey target, const std::vector<TermId>& pos,
-                         const std::vector<const Mode*>& heads, const std::vector<const Mode*>& body,
+                         const std::vector<const Mode*>& heads,
+                         const std::vector<const Mode*>& body,
                          BackgroundProver& prover, CoverageTester& tester,
                          const SaturationOptions& so, Theory& th, std::ostream* trace) {
   std::vector<TermId> neg;
@@ -475,7 +476,8 @@ void learn_target_by_lgg(Problem& problem, PredKey target, const std::vector<Ter
   if (trace)
     *trace << "% target " << pred_text(target) << ": " << pos.size() << " positives, "
            << neg.size() << " negative examples, learned by lgg\n";
-  LggTargetResult r = learn_by_lgg(target, pos, neg, heads, body, prover, tester, problem.bank, so, trace);
+  LggTargetResult r =
+      learn_by_lgg(target, pos, neg, heads, body, prover, tester, problem.bank, so, trace);
   const size_t first_clause = th.clauses.size();
   for (LearnedClause& c : r.clauses) th.clauses.push_back(std::move(c));
   reduce_theory(th, first_clause, pos, tester, problem.bank, trace);
@@ -596,7 +598,8 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
   // the other targets: they do not switch the default away from posonly.
   auto is_lgg = [&](TermId e) {
     PredKey k = pred_of_term(e, problem.bank);
-    return std::find(problem.lgg_targets.begin(), problem.lgg_targets.end(), k) != problem.lgg_targets.end();
+    const auto& l = problem.lgg_targets;
+    return std::find(l.begin(), l.end(), k) != l.end();
   };
   bool have_negatives = !std::all_of(problem.negatives.begin(), problem.negatives.end(), is_lgg) ||
                         s.closed_world;

@@ -18,8 +18,12 @@ namespace {
 // anti-unification table, so a pair of differing terms gets one variable.
 void pat_key(const Pat& p, std::string& out) {
   switch (p.kind) {
-    case Pat::Kind::Var: out += "V" + std::to_string(p.id); return;
-    case Pat::Kind::Const: out += "#" + std::to_string(p.id); return;
+    case Pat::Kind::Var:
+      out += "V" + std::to_string(p.id);
+      return;
+    case Pat::Kind::Const:
+      out += "#" + std::to_string(p.id);
+      return;
     case Pat::Kind::Struct:
       out += "S" + std::to_string(p.name.id) + "(";
       for (const Pat& a : p.args) {
@@ -58,8 +62,10 @@ class AntiUnifier {
     }
     // A pair of variables is keyed by their own type (the + and - places' type), so the
     // literals' inputs and outputs find the variable the atom got.
-    if (x0.kind == Pat::Kind::Var) type = a_.var_type[x0.id];
-    else if (y0.kind == Pat::Kind::Var) type = b_.var_type[y0.id];
+    if (x0.kind == Pat::Kind::Var)
+      type = a_.var_type[x0.id];
+    else if (y0.kind == Pat::Kind::Var)
+      type = b_.var_type[y0.id];
     std::string key = std::to_string(type.id) + ":";
     pat_key(x0, key);
     key += "|";
@@ -81,7 +87,8 @@ class AntiUnifier {
         x.name == t.name && y.name == t.name && x.args.size() == t.args.size() &&
         y.args.size() == t.args.size()) {
       std::vector<Pat> args;
-      for (size_t k = 0; k < t.args.size(); ++k) args.push_back(au_atom(t.args[k], m, x.args[k], y.args[k]));
+      for (size_t k = 0; k < t.args.size(); ++k)
+        args.push_back(au_atom(t.args[k], m, x.args[k], y.args[k]));
       return Pat::structure(t.name, std::move(args));
     }
     return au(x, y);
@@ -131,9 +138,16 @@ void erase_literals(BottomClause& c, const std::vector<bool>& keep) {
 // substitution found is one; the search may miss one that moves more variables than it must.
 class SelfMatcher {
  public:
-  SelfMatcher(const BottomClause& c, const std::vector<bool>& keep, uint32_t drop, uint64_t max_steps)
-      : c_(c), keep_(keep), drop_(drop), max_steps_(max_steps), theta_(c.var_count()),
-        fixed_(c.var_count(), false), mapped_(c.body.size(), false), vars_(c.body.size()) {
+  SelfMatcher(const BottomClause& c, const std::vector<bool>& keep, uint32_t drop,
+              uint64_t max_steps)
+      : c_(c),
+        keep_(keep),
+        drop_(drop),
+        max_steps_(max_steps),
+        theta_(c.var_count()),
+        fixed_(c.var_count(), false),
+        mapped_(c.body.size(), false),
+        vars_(c.body.size()) {
     std::vector<uint32_t> hv;
     pattern_vars(c.head, hv);
     for (uint32_t v : hv) fixed_[v] = true;
@@ -174,7 +188,8 @@ class SelfMatcher {
     for (uint32_t k = 0; k < c_.body.size(); ++k) {
       if (!keep_[k] || k == drop_) continue;
       const Pat& target = c_.body[k].atom;
-      if (target.kind != lit.kind || target.name != lit.name || target.args.size() != lit.args.size())
+      if (target.kind != lit.kind || target.name != lit.name ||
+          target.args.size() != lit.args.size())
         continue;
       if (++steps_ > max_steps_) capped_ = true;
       if (capped_) break;
@@ -200,7 +215,8 @@ class SelfMatcher {
         theta_[p.id] = q;
         trail_.push_back(p.id);
         return true;
-      case Pat::Kind::Const: return q.kind == Pat::Kind::Const && q.id == p.id;
+      case Pat::Kind::Const:
+        return q.kind == Pat::Kind::Const && q.id == p.id;
       case Pat::Kind::Struct:
         if (q.kind != Pat::Kind::Struct || q.name != p.name || q.args.size() != p.args.size())
           return false;
@@ -233,7 +249,8 @@ std::string literal_text(const BottomClause& c, uint32_t k, const TermBank& bank
 std::optional<BottomClause> lgg_clause(const BottomClause& a, const BottomClause& b,
                                        std::span<const Mode* const> body, const TermBank& bank,
                                        const LggOptions& options, bool* truncated) {
-  if (a.head_inputs.size() != b.head_inputs.size() || a.head_outputs.size() != b.head_outputs.size())
+  if (a.head_inputs.size() != b.head_inputs.size() ||
+      a.head_outputs.size() != b.head_outputs.size())
     return std::nullopt;
   if (!(pred_of(a.head, bank) == pred_of(b.head, bank))) return std::nullopt;
   BottomClause out;
@@ -259,10 +276,13 @@ std::optional<BottomClause> lgg_clause(const BottomClause& a, const BottomClause
       }
       BottomLiteral lit;
       lit.mode = l1.mode;
-      lit.atom = l1.mode < body.size() ? au.au_atom(body[l1.mode]->templ, *body[l1.mode], l1.atom, l2.atom)
-                                       : au.au(l1.atom, l2.atom);
-      for (size_t q = 0; q < l1.inputs.size(); ++q) lit.inputs.push_back(au.pair(l1.inputs[q], l2.inputs[q]));
-      for (size_t q = 0; q < l1.outputs.size(); ++q) lit.outputs.push_back(au.pair(l1.outputs[q], l2.outputs[q]));
+      lit.atom = l1.mode < body.size()
+                     ? au.au_atom(body[l1.mode]->templ, *body[l1.mode], l1.atom, l2.atom)
+                     : au.au(l1.atom, l2.atom);
+      for (size_t q = 0; q < l1.inputs.size(); ++q)
+        lit.inputs.push_back(au.pair(l1.inputs[q], l2.inputs[q]));
+      for (size_t q = 0; q < l1.outputs.size(); ++q)
+        lit.outputs.push_back(au.pair(l1.outputs[q], l2.outputs[q]));
       std::string key;
       pat_key(lit.atom, key);
       if (!seen.insert(key).second) continue;
@@ -280,7 +300,8 @@ std::optional<BottomClause> lgg_clause(const BottomClause& a, const BottomClause
   return out;
 }
 
-size_t reduce_clause(BottomClause& c, const TermBank& bank, const LggOptions& options, bool* capped) {
+size_t reduce_clause(BottomClause& c, const TermBank& bank, const LggOptions& options,
+                     bool* capped) {
   std::vector<bool> keep(c.body.size(), true), gave_up(c.body.size(), false);
   size_t dropped = 0;
   // With a complete test one pass would do (a literal the clause needs stays needed in any
@@ -295,7 +316,8 @@ size_t reduce_clause(BottomClause& c, const TermBank& bank, const LggOptions& op
     pattern_vars(c.body[k].atom, vs);
     nvars[k] = vs.size();
   }
-  std::stable_sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) { return nvars[x] > nvars[y]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](uint32_t x, uint32_t y) { return nvars[x] > nvars[y]; });
   for (bool again = true; again;) {
     again = false;
     for (uint32_t k : order) {
@@ -303,7 +325,8 @@ size_t reduce_clause(BottomClause& c, const TermBank& bank, const LggOptions& op
       keep[k] = false;
       std::vector<uint32_t> layer = layers(c, keep, std::max<uint32_t>(options.i, 1));
       bool linked = true;
-      for (size_t j = 0; j < c.body.size(); ++j) linked = linked && (!keep[j] || layer[j] != UINT32_MAX);
+      for (size_t j = 0; j < c.body.size(); ++j)
+        linked = linked && (!keep[j] || layer[j] != UINT32_MAX);
       keep[k] = true;
       if (!linked) continue;
       SelfMatcher m(c, keep, k, options.max_match_steps);
@@ -333,7 +356,8 @@ std::vector<uint32_t> canonical_order(const BottomClause& c, const TermBank& ban
   std::vector<uint32_t> head_vars;
   pattern_vars(c.head, head_vars);
   std::vector<std::string> head_names(c.var_count());
-  for (size_t q = 0; q < head_vars.size(); ++q) head_names[head_vars[q]] = var_letter_name(static_cast<uint32_t>(q));
+  for (size_t q = 0; q < head_vars.size(); ++q)
+    head_names[head_vars[q]] = var_letter_name(static_cast<uint32_t>(q));
   std::vector<std::vector<uint32_t>> vars(n);
   std::vector<std::string> shape(n);
   for (uint32_t k = 0; k < n; ++k) {
@@ -354,17 +378,20 @@ std::vector<uint32_t> canonical_order(const BottomClause& c, const TermBank& ban
   }
   for (uint32_t k = 0; k < n; ++k) {
     shape[k] += "|";
-    for (uint32_t v : vars[k]) shape[k] += (head_names[v].empty() ? signature[v] : head_names[v]) + "|";
+    for (uint32_t v : vars[k])
+      shape[k] += (head_names[v].empty() ? signature[v] : head_names[v]) + "|";
   }
   std::vector<uint32_t> order(n);
   for (uint32_t k = 0; k < n; ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) { return shape[x] < shape[y]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](uint32_t x, uint32_t y) { return shape[x] < shape[y]; });
   for (int round = 0; round < 8; ++round) {
     std::vector<uint32_t> seen;
     pattern_vars(c.head, seen);
     for (uint32_t k : order) pattern_vars(c.body[k].atom, seen);
     std::vector<std::string> names(c.var_count(), "_");
-    for (size_t q = 0; q < seen.size(); ++q) names[seen[q]] = var_letter_name(static_cast<uint32_t>(q));
+    for (size_t q = 0; q < seen.size(); ++q)
+      names[seen[q]] = var_letter_name(static_cast<uint32_t>(q));
     std::vector<std::string> full(n);
     for (uint32_t k = 0; k < n; ++k) full[k] = literal_text(c, k, bank, names);
     std::vector<uint32_t> next = order;
@@ -424,7 +451,9 @@ LggTargetResult learn_by_lgg(PredKey target, std::vector<TermId> pos, std::span<
       }
     return false;
   };
-  auto clause_of = [&](const BottomClause& b) { return candidate_clause(b, canonical_order(b, bank)); };
+  auto clause_of = [&](const BottomClause& b) {
+    return candidate_clause(b, canonical_order(b, bank));
+  };
   std::vector<std::optional<BottomClause>> bottoms(pos.size());
   auto bottom_of = [&](size_t k) -> const std::optional<BottomClause>& {
     if (!bottoms[k]) {
@@ -460,8 +489,8 @@ LggTargetResult learn_by_lgg(PredKey target, std::vector<TermId> pos, std::span<
       res.warnings.push_back("lgg of " + tname + ": the bottom clause of " + bank.text(pos[first]) +
                              " covers the negative " + which +
                              " (nothing the modes can say tells them apart: an observed final "
-                             "state that equals an earlier one?); " + bank.text(pos[first]) +
-                             " kept as a fact");
+                             "state that equals an earlier one?); " +
+                             bank.text(pos[first]) + " kept as a fact");
       if (trace) *trace << "% " << res.warnings.back() << "\n";
       continue;
     }
@@ -482,8 +511,8 @@ LggTargetResult learn_by_lgg(PredKey target, std::vector<TermId> pos, std::span<
       clause = std::move(*cand);
       ++group;
       if (trace)
-        *trace << "% lgg with " << bank.text(pos[k]) << " (" << group << " positives): "
-               << clause.body.size() + 1 << " literals\n";
+        *trace << "% lgg with " << bank.text(pos[k]) << " (" << group
+               << " positives): " << clause.body.size() + 1 << " literals\n";
     }
     open = std::move(rest);
     LearnedClause lc;
@@ -499,8 +528,9 @@ LggTargetResult learn_by_lgg(PredKey target, std::vector<TermId> pos, std::span<
     lc.nodes = group;
     lc.bottom_literals = bottom_literals;
     lc.lgg_positives = group;
-    if (trace) *trace << "% lgg of " << group << " positive" << (group == 1 ? "" : "s") << " of "
-                      << tname << " from " << lc.seed << ": " << lc.text << "\n";
+    if (trace)
+      *trace << "% lgg of " << group << " positive" << (group == 1 ? "" : "s") << " of " << tname
+             << " from " << lc.seed << ": " << lc.text << "\n";
     res.clauses.push_back(std::move(lc));
   }
   if (capped)

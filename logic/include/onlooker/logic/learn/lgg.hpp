@@ -20,9 +20,9 @@ namespace onlooker::logic::learn {
 
 /// Bounds of the generalisation; all counts, so results never depend on the machine.
 struct LggOptions {
-  uint32_t i = 2;                   // variable depth: literals more layers from the head are dropped
-  size_t max_literals = 10000;      // most literal pairs an lgg keeps before reduction
-  uint64_t max_match_steps = 200000; // per redundancy test; beyond it the literal is kept
+  uint32_t i = 2;               // variable depth: literals more layers from the head are dropped
+  size_t max_literals = 10000;  // most literal pairs an lgg keeps before reduction
+  uint64_t max_match_steps = 200000;  // per redundancy test; beyond it the literal is kept
 };
 
 /// The lgg of two clauses of one target, each a BottomClause (a bottom clause or an earlier
