@@ -246,3 +246,22 @@ TEST_CASE("lgg: the negatives of an lgg target leave the other targets' default 
     goal_by_lgg = goal_by_lgg || (c.lgg_positives == 1 && c.seed == "goal(s7)");
   CHECK(goal_by_lgg);
 }
+
+TEST_CASE("lgg: several targets, goal/1 and start/1, each from its own positives") {
+  auto game = hanoi_game("s", {"a", "b", "c"}, 3);
+  std::string text = std::string(kModes) + ":- modeh(1, start(+state)).\n:- lgg(start/1).\n" +
+                     lines(game) + "start(s0).\n";
+  for (int i = 1; i <= 7; ++i) text += ":- start(s" + std::to_string(i) + ").\n";
+  auto r = testing::run({file("both.pl", text)});
+  INFO(r.diags << r.text);
+  REQUIRE(r.s->ok);
+  std::set<std::string> want{
+      "goal(A) :- at(A,B,3,1), at(A,C,3,2), at(A,D,3,3), colour(B,blue), colour(C,green), "
+      "colour(D,red), empty(A,1), empty(A,2), greatersize(B,C), greatersize(B,D), "
+      "greatersize(C,D).",
+      "start(A) :- at(A,B,1,1), at(A,C,1,2), at(A,D,1,3), colour(B,blue), colour(C,green), "
+      "colour(D,red), empty(A,2), empty(A,3), greatersize(B,C), greatersize(B,D), "
+      "greatersize(C,D)."};
+  CHECK(r.clauses == want);
+  CHECK(r.s->theory.negatives == 14);
+}
