@@ -8,7 +8,9 @@
 #include <set>
 #include <sstream>
 
+#include "onlooker/logic/learn/engine_prover.hpp"
 #include "onlooker/logic/learn/generality.hpp"
+#include "onlooker/logic/learn/inputs.hpp"
 #include "onlooker/logic/learn/score.hpp"
 #include "onlooker/logic/learn/session.hpp"
 #include "helpers.hpp"
@@ -393,4 +395,63 @@ TEST_CASE("several recordings: states and pieces kept apart, whatever the order 
   bool repeat = false;
   for (const std::string& p : pos2) repeat = repeat || has(p, "_2_s");
   CHECK(repeat);
+}
+
+namespace {
+
+// The generality examples of legal/4 from `inputs`, read as ilp learn reads them.
+GeneralitySample legal_universe(const std::vector<std::string>& inputs, uint64_t exact_generality) {
+  OperatorTable ops = learner_operators();
+  InputSet in;
+  Diagnostics diags;
+  Problem problem;
+  REQUIRE(read_inputs(inputs, ops, in, diags));
+  classify_examples(in);
+  REQUIRE(build_problem(in, {}, problem, diags));
+  problem.settings.exact_generality = exact_generality;
+  problem.settings.gsample_epsilon = 0;
+  problem.settings.gsamplesize = 400;
+  EngineProver prover(std::make_shared<Program>(), ProofLimits{}, 1);
+  REQUIRE(load_background(in, prover.engine(), diags));
+  GeneralitySample g = generality_sample(problem, {intern("legal"), 4}, prover);
+  // Every tuple's state and piece come from one recording: the same rNNNNNNNN tag, or none.
+  for (TermId e : g.examples) {
+    std::span<const TermId> a = problem.bank.args(e);
+    std::string state = problem.bank.text(a[0]), piece = problem.bank.text(a[1]);
+    INFO(problem.bank.text(e));
+    CHECK(state.substr(0, state.rfind('_') + 1) == piece.substr(0, piece.rfind('_') + 1));
+  }
+  return g;
+}
+
+}  // namespace
+
+TEST_CASE("several recordings: the universe is the sum of the recordings' universes, not their product") {
+  const std::string bias = temp_file("states_bias.pl", kStatesBias);
+  // Two pieces in two states, and three pieces in three states; places 1..3 in both.
+  const std::string one = temp_file("universe_one.pl", recording("legal(s1,a,1,3).\nlegal(s2,b,2,1).\n"));
+  const std::string two = temp_file(
+      "universe_two.pl", recording("piece(c). state(s3). at(s3,c,1,1).\nlegal(s1,b,2,3).\nlegal(s2,a,3,1).\n"));
+  GeneralitySample g1 = legal_universe({bias, one}, 1000000);
+  GeneralitySample g2 = legal_universe({bias, two}, 1000000);
+  CHECK(g1.exact);
+  CHECK(g1.universe == 2 * 2 * 3 * 3);
+  CHECK(g2.universe == 3 * 3 * 3 * 3);
+  // Together: 36 + 81 tuples, not the (2 + 3) x (2 + 3) x 9 that pairing a state of one
+  // recording with a piece of the other would make.
+  GeneralitySample both = legal_universe({bias, one, two}, 1000000);
+  CHECK(both.exact);
+  CHECK(both.universe == 36 + 81);
+  CHECK(both.examples.size() == 36 + 81);
+  CHECK(legal_universe({two, bias, one}, 1000000).universe == 36 + 81);
+  // Sampled (the universe above exact_generality): the same sum, and no sampled tuple pairs
+  // the recordings either (legal_universe checks each).
+  GeneralitySample sampled = legal_universe({bias, one, two}, 10);
+  CHECK_FALSE(sampled.exact);
+  CHECK(sampled.universe == 36 + 81);
+  CHECK(sampled.examples.size() == 400);
+  // The learner counts the same universe.
+  Run r = run({bias, one, two});
+  REQUIRE(r.s->ok);
+  CHECK(r.s->theory.random == 36 + 81);
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <unordered_map>
 
 namespace onlooker::logic::learn {
 
@@ -36,12 +37,106 @@ struct TypeDomain {
   bool finite = true;
 };
 
+// One part of a head mode's universe: the product of its places' domains. With several
+// recordings a mode has a part per recording (each place's values that are shared or that
+// recording's own); the tuples of shared values only are in every part, and counted in the
+// mode's first part alone.
 struct HeadUniverse {
   const Mode* mode = nullptr;
   std::vector<std::vector<TermId>> dom;  // per place
   bool finite = true;
-  double size = 1;
+  double size = 1;         // tuples of the product
+  double weight = 1;       // tuples no earlier part of the mode has
+  bool later = false;      // not the mode's first part: its shared-only tuples are elsewhere
+  std::vector<std::vector<bool>> own;  // later parts: per place, whether a value is the recording's
 };
+
+constexpr uint32_t kShared = UINT32_MAX, kMixed = UINT32_MAX - 1;
+
+// Which recording a ground term belongs to: the one whose constants it holds (a state, a
+// piece, a stack of pieces), kShared when it holds none (a place, a colour, a number),
+// kMixed when it holds two recordings' constants (no recording saw it).
+class Owners {
+ public:
+  explicit Owners(const std::vector<Recording>& recordings) {
+    for (uint32_t r = 0; r < recordings.size(); ++r)
+      for (Atom a : recordings[r].constants) atoms_.emplace(a.id, r);
+  }
+  bool any() const { return !atoms_.empty(); }
+  uint32_t of(TermId t, const TermBank& bank) {
+    if (auto it = memo_.find(t); it != memo_.end()) return it->second;
+    uint32_t o = kShared;
+    if (bank.kind(t) == ast::Kind::Atom) {
+      if (auto it = atoms_.find(bank.name(t).id); it != atoms_.end()) o = it->second;
+    } else if (bank.kind(t) == ast::Kind::Compound) {
+      for (TermId a : bank.args(t)) {
+        uint32_t x = of(a, bank);
+        if (x == kShared) continue;
+        o = (o == kShared || o == x) ? x : kMixed;
+        if (o == kMixed) break;
+      }
+    }
+    memo_.emplace(t, o);
+    return o;
+  }
+
+ private:
+  std::unordered_map<uint32_t, uint32_t> atoms_;  // atom id -> recording
+  std::unordered_map<TermId, uint32_t> memo_;
+};
+
+// Splits a mode's universe (`whole`, its places' sorted domains) into one part per recording
+// whose values it holds; one part (`whole` itself) when it holds one recording's or none.
+// A value two recordings share constants of belongs to no part.
+void add_parts(HeadUniverse whole, Owners& owners, const TermBank& bank,
+               std::vector<HeadUniverse>& heads) {
+  std::vector<std::vector<uint32_t>> owner(whole.dom.size());
+  std::set<uint32_t> recs;
+  for (size_t k = 0; k < whole.dom.size(); ++k)
+    for (TermId v : whole.dom[k]) {
+      owner[k].push_back(owners.any() ? owners.of(v, bank) : kShared);
+      if (owner[k].back() != kShared) recs.insert(owner[k].back());
+    }
+  recs.erase(kMixed);
+  if (recs.size() <= 1 && std::none_of(owner.begin(), owner.end(), [](const auto& o) {
+        return std::find(o.begin(), o.end(), kMixed) != o.end();
+      })) {
+    whole.weight = whole.size;
+    heads.push_back(std::move(whole));
+    return;
+  }
+  if (recs.empty()) recs.insert(kShared);  // mixed values only besides the shared ones
+  double shared_only = 1;
+  for (const auto& o : owner) shared_only *= static_cast<double>(std::count(o.begin(), o.end(), kShared));
+  bool first = true;
+  for (uint32_t r : recs) {
+    HeadUniverse h;
+    h.mode = whole.mode;
+    h.finite = whole.finite;
+    h.dom.resize(whole.dom.size());
+    h.own.resize(whole.dom.size());
+    for (size_t k = 0; k < whole.dom.size(); ++k)
+      for (size_t j = 0; j < whole.dom[k].size(); ++j)
+        if (owner[k][j] == kShared || owner[k][j] == r) {
+          h.dom[k].push_back(whole.dom[k][j]);
+          h.own[k].push_back(owner[k][j] == r);
+        }
+    for (const auto& d : h.dom) h.size *= static_cast<double>(d.size());
+    h.later = !first;
+    h.weight = first ? h.size : h.size - shared_only;
+    first = false;
+    if (h.weight > 0) heads.push_back(std::move(h));
+  }
+}
+
+// Whether the tuple of `idx` into a later part holds one of the recording's own values
+// (else its first part has it).
+bool owned_tuple(const HeadUniverse& h, const std::vector<size_t>& idx) {
+  if (!h.later) return true;
+  for (size_t k = 0; k < idx.size(); ++k)
+    if (h.own[k][idx[k]]) return true;
+  return false;
+}
 
 }  // namespace
 
@@ -55,6 +150,7 @@ GeneralitySample generality_sample(Problem& problem, PredKey target, BackgroundP
   GeneralitySample out;
   std::map<uint32_t, TypeDomain> types;
   std::vector<HeadUniverse> heads;
+  Owners owners(problem.recordings);
   for (const Mode& m : problem.modes) {
     if (!m.head || !(m.pred == target)) continue;
     HeadUniverse h;
@@ -88,12 +184,12 @@ GeneralitySample generality_sample(Problem& problem, PredKey target, BackgroundP
       h.size *= static_cast<double>(d.size());
     }
     if (h.size == 0) continue;  // a place with no value: no tuple
-    heads.push_back(std::move(h));
+    add_parts(std::move(h), owners, problem.bank, heads);
   }
   if (heads.empty()) return out;
   bool finite = std::all_of(heads.begin(), heads.end(), [](const HeadUniverse& h) { return h.finite; });
   double total = 0;
-  for (const HeadUniverse& h : heads) total += h.size;
+  for (const HeadUniverse& h : heads) total += h.weight;
   out.universe = finite ? total : 0;
   out.space = total;
 
@@ -104,9 +200,11 @@ GeneralitySample generality_sample(Problem& problem, PredKey target, BackgroundP
       std::vector<size_t> idx(h.dom.size(), 0);
       std::vector<TermId> vals(h.dom.size());
       for (;;) {
-        for (size_t k = 0; k < vals.size(); ++k) vals[k] = h.dom[k][idx[k]];
-        TermId e = instantiate(h.mode->templ, vals, problem.bank);
-        if (seen.insert(e).second) out.examples.push_back(e);
+        if (owned_tuple(h, idx)) {
+          for (size_t k = 0; k < vals.size(); ++k) vals[k] = h.dom[k][idx[k]];
+          TermId e = instantiate(h.mode->templ, vals, problem.bank);
+          if (seen.insert(e).second) out.examples.push_back(e);
+        }
         size_t q = idx.size();
         bool done = true;
         while (q > 0) {
@@ -139,14 +237,18 @@ GeneralitySample generality_sample(Problem& problem, PredKey target, BackgroundP
     if (heads.size() > 1) {
       if (finite) {
         double r = static_cast<double>(rng.next() >> 11) * 0x1.0p-53 * total;
-        while (hi + 1 < heads.size() && r >= heads[hi].size) r -= heads[hi++].size;
+        while (hi + 1 < heads.size() && r >= heads[hi].weight) r -= heads[hi++].weight;
       } else {
         hi = rng.below(heads.size());
       }
     }
     const HeadUniverse& h = heads[hi];
+    std::vector<size_t> idx(h.dom.size());
+    do {  // a later part's shared-only tuples are its mode's first part's (weight > 0: some are not)
+      for (size_t k = 0; k < idx.size(); ++k) idx[k] = rng.below(h.dom[k].size());
+    } while (!owned_tuple(h, idx));
     std::vector<TermId> vals(h.dom.size());
-    for (size_t k = 0; k < vals.size(); ++k) vals[k] = h.dom[k][rng.below(h.dom[k].size())];
+    for (size_t k = 0; k < vals.size(); ++k) vals[k] = h.dom[k][idx[k]];
     out.examples.push_back(instantiate(h.mode->templ, vals, problem.bank));
   }
   return out;

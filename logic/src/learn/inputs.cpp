@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <unordered_map>
@@ -129,12 +130,25 @@ std::vector<Atom> local_constants(const ClauseSet& cs) {
   return out;
 }
 
-// Renames the set's local constants TAG_NAME everywhere in the set (examples, stacks, states).
-void make_local(ClauseSet& cs, const std::string& tag) {
+// Renames the set's local constants TAG_NAME everywhere in the set (examples, stacks,
+// states); returns the recording with its renamed constants.
+Recording make_local(ClauseSet& cs, const std::string& tag) {
   std::unordered_map<Atom, Atom> to;
-  for (Atom a : local_constants(cs)) to.emplace(a, intern(tag + "_" + std::string(atom_name(a))));
+  Recording r{tag, {}};
+  for (Atom a : local_constants(cs)) {
+    auto [it, fresh] = to.emplace(a, intern(tag + "_" + std::string(atom_name(a))));
+    if (fresh) r.constants.push_back(it->second);
+  }
   cs.arena.rename_atoms(to);
+  return r;
 }
+
+// An input's clause set, parsed before it is read (read_inputs parses each input once to
+// tell recordings apart), with the diagnostics its parse gave.
+struct ParsedInput {
+  ClauseSet cs;
+  Diagnostics diags;
+};
 
 // FNV-1a, 64 bits: a recording's tag is a hash of its clause set's text, so it depends on
 // what was seen and neither on the file's name nor on the order of the inputs.
@@ -152,8 +166,11 @@ uint64_t text_hash(std::string_view text) {
 // looked for beside the file that names it, then in the folders of the inputs read before
 // (so a clause set that names `bias/board_1d` finds kb/bias/board_1d.pl after kb/games.pl).
 // A file already read, in this call or by an earlier input, is not read again.
+// With `parsed`, the input itself is that clause set (its parse's diagnostics are reported
+// where its reading would have given them).
 bool read_prolog(const std::string& path, const OperatorTable& ops, InputSet& into,
-                 Diagnostics& diags, bool json = false, const std::string& local_tag = {}) {
+                 Diagnostics& diags, bool json = false, const std::string& local_tag = {},
+                 ParsedInput* parsed = nullptr) {
   namespace fs = std::filesystem;
   size_t before = diags.error_count();
   std::vector<std::string> pending{path};
@@ -183,11 +200,17 @@ bool read_prolog(const std::string& path, const OperatorTable& ops, InputSet& in
     const bool is_json = first ? json : ends_with(file, ".json");
     const bool own = first;  // the input itself, not a file it consults
     first = false;
-    std::string text;
-    if (!read_text(file, text, diags)) continue;
-    ClauseSet cs = is_json ? clause_set_from_json(text, file, diags)
-                           : clause_set_from_prolog(text, file, ops, diags);
-    if (own && !local_tag.empty()) make_local(cs, local_tag);
+    ClauseSet cs;
+    if (own && parsed) {
+      for (const Diagnostic& d : parsed->diags.all()) diags.add(d);
+      cs = std::move(parsed->cs);
+    } else {
+      std::string text;
+      if (!read_text(file, text, diags)) continue;
+      cs = is_json ? clause_set_from_json(text, file, diags)
+                   : clause_set_from_prolog(text, file, ops, diags);
+    }
+    if (own && !local_tag.empty()) into.recordings.push_back(make_local(cs, local_tag));
     std::vector<ast::NodeId> kept;
     fs::path dir = fs::path(file).parent_path();
     for (ast::NodeId d : cs.directives) {
@@ -336,42 +359,57 @@ bool read_input(const std::string& path, const OperatorTable& ops, InputSet& int
 bool read_inputs(const std::vector<std::string>& paths, const OperatorTable& ops, InputSet& into,
                  Diagnostics& diags) {
   namespace fs = std::filesystem;
-  struct Recording {
+  // Every input that is one file of clauses is parsed here, once: its piece/1 and state/1
+  // facts say whether it is a recording. The others (Aleph's .f / .n and stems, files that
+  // cannot be read) are read by read_input, which reports their problems.
+  struct Input {
     std::string path;
-    uint64_t hash;
+    std::optional<ParsedInput> parsed;
+    uint64_t hash = 0;
+    bool recording = false;
   };
-  std::vector<std::string> others;
-  std::vector<Recording> recordings;
+  std::vector<Input> inputs;
+  size_t recordings = 0;
   for (const std::string& path : paths) {
+    Input in{path, std::nullopt};
     std::error_code ec;
     std::string text;
-    Diagnostics quiet;  // the real read below reports the file's problems
-    if (ends_with(path, ".f") || ends_with(path, ".n") || !fs::is_regular_file(path, ec) ||
-        !read_text(path, text, quiet)) {
-      others.push_back(path);
-      continue;
+    Diagnostics quiet;  // read_input reports a file it cannot open
+    if (!ends_with(path, ".f") && !ends_with(path, ".n") && fs::is_regular_file(path, ec) &&
+        read_text(path, text, quiet)) {
+      in.parsed.emplace();
+      in.parsed->cs = ends_with(path, ".json") ? clause_set_from_json(text, path, in.parsed->diags)
+                                               : clause_set_from_prolog(text, path, ops, in.parsed->diags);
+      in.recording = !local_constants(in.parsed->cs).empty();
+      in.hash = text_hash(text);
+      recordings += in.recording;
     }
-    ClauseSet cs = ends_with(path, ".json") ? clause_set_from_json(text, path, quiet)
-                                            : clause_set_from_prolog(text, path, ops, quiet);
-    if (local_constants(cs).empty()) others.push_back(path);
-    else recordings.push_back({path, text_hash(text)});
+    inputs.push_back(std::move(in));
   }
+  auto read = [&](Input& in, const std::string& tag) {
+    if (!in.parsed) return read_input(in.path, ops, into, diags, tag);
+    return read_prolog(in.path, ops, into, diags, ends_with(in.path, ".json"), tag, &*in.parsed);
+  };
   bool ok = true;
-  if (recordings.size() < 2) {
-    for (const std::string& path : paths) ok = read_input(path, ops, into, diags) && ok;
+  if (recordings < 2) {
+    for (Input& in : inputs) ok = read(in, {}) && ok;
     return ok;
   }
   // Several recordings: the other inputs first, in their order (kb/games.pl, whose folder
   // the recordings' bias directives are looked for in), then the recordings by hash.
   // Identical texts are the same observations: any order of them merges to the same set.
-  std::stable_sort(recordings.begin(), recordings.end(),
-                   [](const Recording& a, const Recording& b) { return a.hash < b.hash; });
-  for (const std::string& path : others) ok = read_input(path, ops, into, diags) && ok;
+  std::vector<Input*> by_hash;
+  for (Input& in : inputs) {
+    if (in.recording) by_hash.push_back(&in);
+    else ok = read(in, {}) && ok;
+  }
+  std::stable_sort(by_hash.begin(), by_hash.end(),
+                   [](const Input* a, const Input* b) { return a->hash < b->hash; });
   std::string previous;
   int repeat = 1;
-  for (const Recording& r : recordings) {
+  for (Input* r : by_hash) {
     char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(r.hash));
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(r->hash));
     std::string tag = "r" + std::string(hex, 8);
     if (tag == previous) {
       tag += "_" + std::to_string(++repeat);
@@ -380,8 +418,8 @@ bool read_inputs(const std::vector<std::string>& paths, const OperatorTable& ops
       repeat = 1;
     }
     diags.add({Severity::Note, "recording " + tag + ": its pieces and states are named " + tag + "_NAME",
-               {r.path, 0, 0}, {}});
-    ok = read_input(r.path, ops, into, diags, tag) && ok;
+               {r->path, 0, 0}, {}});
+    ok = read(*r, tag) && ok;
   }
   return ok;
 }
@@ -550,6 +588,7 @@ bool build_problem(const InputSet& in, const std::vector<std::string>& overrides
       locs.push_back(e.loc);
     }
   };
+  problem.recordings = in.recordings;
   add_examples(in.positives, problem.positives, problem.positive_locs, "a positive");
   add_examples(in.negatives, problem.negatives, problem.negative_locs, "a negative");
   return diags.error_count() == before;

@@ -35,6 +35,7 @@ struct InputSet {
   std::vector<ModeItem> modes;
   std::vector<std::pair<std::string, Item>> settings;
   std::vector<std::string> files;  // as read, in order
+  std::vector<Recording> recordings;  // the renamed recordings' own constants, in read order
   // Some input is in Aleph's dialect (a STEM.b/.f/.n triple, an .f or .n file, or text with
   // Aleph's own constructs): evalfn `auto` then means Aleph's default, coverage.
   bool aleph = false;
@@ -47,7 +48,7 @@ struct InputSet {
 /// CProgol's consult lists (`:- [file]?`, `:- consult(file).`), whose files are read as
 /// further inputs, relative to the file that names them.
 /// With `local_tag`, the constants of the input's own piece/1 and state/1 facts are renamed
-/// TAG_NAME throughout it (not in the files it consults).
+/// TAG_NAME throughout it (not in the files it consults) and listed in into.recordings.
 bool read_input(const std::string& path, const OperatorTable& ops, InputSet& into,
                 Diagnostics& diags, const std::string& local_tag = {});
 
@@ -57,6 +58,7 @@ bool read_input(const std::string& path, const OperatorTable& ops, InputSet& int
 /// text gets _2, _3, ...); the other inputs are read first, in their order, then the
 /// recordings in the order of their hashes, so the merged set does not depend on the order
 /// or the names of the files. With one recording or none: each input as read_input, in order.
+/// Each file is parsed once.
 bool read_inputs(const std::vector<std::string>& paths, const OperatorTable& ops, InputSet& into,
                  Diagnostics& diags);
 

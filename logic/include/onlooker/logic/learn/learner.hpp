@@ -20,6 +20,13 @@
 
 namespace onlooker::logic::learn {
 
+/// One recording's own constants (its pieces and states, renamed TAG_NAME by read_inputs):
+/// a tuple of a head universe takes them from one recording only (generality.hpp).
+struct Recording {
+  std::string tag;
+  std::vector<Atom> constants;
+};
+
 /// A learning problem as data: bias, examples and settings; the background lives behind
 /// the BackgroundProver.
 struct Problem {
@@ -29,6 +36,7 @@ struct Problem {
   std::vector<TermId> positives, negatives;  // ground atoms
   std::vector<Location> positive_locs, negative_locs;
   std::vector<PredKey> targets;              // restrict to these (Progol's generalise/1); empty = all modeh
+  std::vector<Recording> recordings;         // two or more when several recordings were read
   Settings settings;
 };
 
