@@ -426,12 +426,14 @@ GeneralitySample legal_universe(const std::vector<std::string>& inputs, uint64_t
 
 }  // namespace
 
-TEST_CASE("several recordings: the universe is the sum of the recordings' universes, not their product") {
+TEST_CASE("several recordings: the universe is the sum of the recordings', not their product") {
   const std::string bias = temp_file("states_bias.pl", kStatesBias);
   // Two pieces in two states, and three pieces in three states; places 1..3 in both.
-  const std::string one = temp_file("universe_one.pl", recording("legal(s1,a,1,3).\nlegal(s2,b,2,1).\n"));
-  const std::string two = temp_file(
-      "universe_two.pl", recording("piece(c). state(s3). at(s3,c,1,1).\nlegal(s1,b,2,3).\nlegal(s2,a,3,1).\n"));
+  const std::string one =
+      temp_file("universe_one.pl", recording("legal(s1,a,1,3).\nlegal(s2,b,2,1).\n"));
+  const std::string two =
+      temp_file("universe_two.pl", recording("piece(c). state(s3). at(s3,c,1,1).\n"
+                                             "legal(s1,b,2,3).\nlegal(s2,a,3,1).\n"));
   GeneralitySample g1 = legal_universe({bias, one}, 1000000);
   GeneralitySample g2 = legal_universe({bias, two}, 1000000);
   CHECK(g1.exact);

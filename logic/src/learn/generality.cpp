@@ -107,7 +107,8 @@ void add_parts(HeadUniverse whole, Owners& owners, const TermBank& bank,
   }
   if (recs.empty()) recs.insert(kShared);  // mixed values only besides the shared ones
   double shared_only = 1;
-  for (const auto& o : owner) shared_only *= static_cast<double>(std::count(o.begin(), o.end(), kShared));
+  for (const auto& o : owner)
+    shared_only *= static_cast<double>(std::count(o.begin(), o.end(), kShared));
   bool first = true;
   for (uint32_t r : recs) {
     HeadUniverse h;
@@ -244,7 +245,8 @@ GeneralitySample generality_sample(Problem& problem, PredKey target, BackgroundP
     }
     const HeadUniverse& h = heads[hi];
     std::vector<size_t> idx(h.dom.size());
-    do {  // a later part's shared-only tuples are its mode's first part's (weight > 0: some are not)
+    // A later part's shared-only tuples are its mode's first part's (weight > 0: some are not).
+    do {
       for (size_t k = 0; k < idx.size(); ++k) idx[k] = rng.below(h.dom[k].size());
     } while (!owned_tuple(h, idx));
     std::vector<TermId> vals(h.dom.size());

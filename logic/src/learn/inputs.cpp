@@ -378,8 +378,9 @@ bool read_inputs(const std::vector<std::string>& paths, const OperatorTable& ops
     if (!ends_with(path, ".f") && !ends_with(path, ".n") && fs::is_regular_file(path, ec) &&
         read_text(path, text, quiet)) {
       in.parsed.emplace();
-      in.parsed->cs = ends_with(path, ".json") ? clause_set_from_json(text, path, in.parsed->diags)
-                                               : clause_set_from_prolog(text, path, ops, in.parsed->diags);
+      Diagnostics& d = in.parsed->diags;
+      in.parsed->cs = ends_with(path, ".json") ? clause_set_from_json(text, path, d)
+                                               : clause_set_from_prolog(text, path, ops, d);
       in.recording = !local_constants(in.parsed->cs).empty();
       in.hash = text_hash(text);
       recordings += in.recording;

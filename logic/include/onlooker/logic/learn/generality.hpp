@@ -32,8 +32,9 @@ uint64_t hoeffding_sample_size(double eps, double delta);
 /// recordings' universes: a tuple takes the values that hold a recording's own constants
 /// (its states, its pieces, stacks of them) from one recording, the shared ones (places,
 /// colours, numbers) from anywhere — so n recordings give about n times one recording's
-/// tuples, not n^2, and no tuple pairs a state of one game with a piece of another. Exact when every domain is finite and the universe has at most
-/// `exact_generality` tuples; else `gsamplesize` random tuples (or, with gsample_epsilon > 0,
+/// tuples, not n^2, and no tuple pairs a state of one game with a piece of another.
+/// Exact when every domain is finite and the universe has at most `exact_generality`
+/// tuples; else `gsamplesize` random tuples (or, with gsample_epsilon > 0,
 /// hoeffding_sample_size(gsample_epsilon, gsample_delta)), from splitmix64 seeded by `seed`.
 GeneralitySample generality_sample(Problem& problem, PredKey target, BackgroundProver& prover);
 
