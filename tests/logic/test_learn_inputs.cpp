@@ -413,7 +413,13 @@ GeneralitySample legal_universe(const std::vector<std::string>& inputs, uint64_t
   problem.settings.gsamplesize = 400;
   EngineProver prover(std::make_shared<Program>(), ProofLimits{}, 1);
   REQUIRE(load_background(in, prover.engine(), diags));
-  GeneralitySample g = generality_sample(problem, {intern("legal"), 4}, prover);
+  const PredKey legal{intern("legal"), 4};
+  GeneralitySample g = generality_sample(problem, legal, prover);
+  if (g.exact) {  // closed-world negatives: the same universe but the positives
+    std::set<TermId> pos(problem.positives.begin(), problem.positives.end());
+    CHECK(closed_world_negatives(problem, legal, 1000000, prover).size() ==
+          g.examples.size() - pos.size());
+  }
   // Every tuple's state and piece come from one recording: the same rNNNNNNNN tag, or none.
   for (TermId e : g.examples) {
     std::span<const TermId> a = problem.bank.args(e);

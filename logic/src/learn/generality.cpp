@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -146,9 +147,11 @@ uint64_t hoeffding_sample_size(double eps, double delta) {
   return static_cast<uint64_t>(std::ceil(std::log(2.0 / delta) / (2.0 * eps * eps)));
 }
 
-GeneralitySample generality_sample(Problem& problem, PredKey target, BackgroundProver& prover) {
-  const Settings& s = problem.settings;
-  GeneralitySample out;
+namespace {
+
+// The parts of `target`'s universe, head mode by head mode (add_parts).
+std::vector<HeadUniverse> head_universes(Problem& problem, PredKey target,
+                                         BackgroundProver& prover) {
   std::map<uint32_t, TypeDomain> types;
   std::vector<HeadUniverse> heads;
   Owners owners(problem.recordings);
@@ -187,6 +190,52 @@ GeneralitySample generality_sample(Problem& problem, PredKey target, BackgroundP
     if (h.size == 0) continue;  // a place with no value: no tuple
     add_parts(std::move(h), owners, problem.bank, heads);
   }
+  return heads;
+}
+
+// Calls `visit` with each tuple of the parts, part by part in the domains' order, until it
+// returns false; a later part's tuples of shared values only are skipped (its mode's first
+// part has them).
+template <class Visit>
+void for_each_tuple(const std::vector<HeadUniverse>& heads, TermBank& bank, Visit visit) {
+  for (const HeadUniverse& h : heads) {
+    std::vector<size_t> idx(h.dom.size(), 0);
+    std::vector<TermId> vals(h.dom.size());
+    for (;;) {
+      if (owned_tuple(h, idx)) {
+        for (size_t k = 0; k < vals.size(); ++k) vals[k] = h.dom[k][idx[k]];
+        if (!visit(instantiate(h.mode->templ, vals, bank))) return;
+      }
+      size_t q = idx.size();
+      bool done = true;
+      while (q > 0) {
+        --q;
+        if (++idx[q] < h.dom[q].size()) { done = false; break; }
+        idx[q] = 0;
+      }
+      if (done) break;
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<TermId> universe_tuples(Problem& problem, PredKey target, BackgroundProver& prover,
+                                    size_t cap, const std::function<bool(TermId)>& keep) {
+  std::vector<TermId> out;
+  std::set<TermId> seen;
+  if (cap == 0) return out;
+  for_each_tuple(head_universes(problem, target, prover), problem.bank, [&](TermId e) {
+    if (keep(e) && seen.insert(e).second) out.push_back(e);
+    return out.size() < cap;
+  });
+  return out;
+}
+
+GeneralitySample generality_sample(Problem& problem, PredKey target, BackgroundProver& prover) {
+  const Settings& s = problem.settings;
+  GeneralitySample out;
+  std::vector<HeadUniverse> heads = head_universes(problem, target, prover);
   if (heads.empty()) return out;
   bool finite = std::all_of(heads.begin(), heads.end(), [](const HeadUniverse& h) { return h.finite; });
   double total = 0;
@@ -197,25 +246,10 @@ GeneralitySample generality_sample(Problem& problem, PredKey target, BackgroundP
   if (finite && total <= static_cast<double>(s.exact_generality)) {
     out.exact = true;
     std::set<TermId> seen;
-    for (const HeadUniverse& h : heads) {
-      std::vector<size_t> idx(h.dom.size(), 0);
-      std::vector<TermId> vals(h.dom.size());
-      for (;;) {
-        if (owned_tuple(h, idx)) {
-          for (size_t k = 0; k < vals.size(); ++k) vals[k] = h.dom[k][idx[k]];
-          TermId e = instantiate(h.mode->templ, vals, problem.bank);
-          if (seen.insert(e).second) out.examples.push_back(e);
-        }
-        size_t q = idx.size();
-        bool done = true;
-        while (q > 0) {
-          --q;
-          if (++idx[q] < h.dom[q].size()) { done = false; break; }
-          idx[q] = 0;
-        }
-        if (done) break;
-      }
-    }
+    for_each_tuple(heads, problem.bank, [&](TermId e) {
+      if (seen.insert(e).second) out.examples.push_back(e);
+      return true;
+    });
     // Several head modes may share tuples: the universe is what was enumerated.
     out.universe = out.space = static_cast<double>(out.examples.size());
     return out;

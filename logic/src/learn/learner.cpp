@@ -65,39 +65,6 @@ std::vector<PredKey> target_preds(const Problem& p) {
   return out;
 }
 
-void sort_unique(std::vector<TermId>& v, const TermBank& bank) {
-  std::sort(v.begin(), v.end(), [&](TermId a, TermId b) { return bank.compare(a, b) < 0; });
-  v.erase(std::unique(v.begin(), v.end()), v.end());
-}
-
-// The domain of each place of a head mode: the type predicate's answers plus the terms
-// positives hold at that place.
-std::vector<std::vector<TermId>> place_domains(Problem& problem, const Mode& m,
-                                               BackgroundProver& prover,
-                                               std::map<uint32_t, std::vector<TermId>>& type_cache) {
-  std::vector<std::vector<TermId>> dom(m.places.size());
-  for (size_t k = 0; k < m.places.size(); ++k) {
-    Atom type = m.places[k].type;
-    auto it = type_cache.find(type.id);
-    if (it == type_cache.end()) {
-      std::vector<TermId> d;
-      if (prover.defined({type, 1})) {
-        CallAnswers a = prover.call(Pat::structure(type, {Pat::var(0)}), 1, 100000, problem.bank);
-        for (const auto& row : a.rows) d.push_back(row[0]);
-      }
-      it = type_cache.emplace(type.id, std::move(d)).first;
-    }
-    dom[k] = it->second;
-  }
-  for (TermId e : problem.positives) {
-    std::vector<TermId> vals(m.places.size(), UINT32_MAX);
-    if (!match(m.templ, e, problem.bank, vals)) continue;
-    for (size_t k = 0; k < vals.size(); ++k) dom[k].push_back(vals[k]);
-  }
-  for (auto& d : dom) sort_unique(d, problem.bank);
-  return dom;
-}
-
 // Whether the background has clauses for `pred` (or cannot say).
 bool has_clauses(BackgroundProver& prover, PredKey pred, TermBank& bank) {
   std::vector<Pat> args;
@@ -526,30 +493,7 @@ bool check_problem(const Problem& problem, BackgroundProver& prover, Diagnostics
 std::vector<TermId> closed_world_negatives(Problem& problem, PredKey target, size_t cap,
                                            BackgroundProver& prover) {
   std::set<TermId> pos(problem.positives.begin(), problem.positives.end());
-  std::set<TermId> seen;
-  std::vector<TermId> out;
-  std::map<uint32_t, std::vector<TermId>> cache;
-  for (const Mode& m : problem.modes) {
-    if (!m.head || !(m.pred == target)) continue;
-    auto dom = place_domains(problem, m, prover, cache);
-    if (std::any_of(dom.begin(), dom.end(), [](const auto& d) { return d.empty(); })) continue;
-    std::vector<size_t> idx(dom.size(), 0);
-    std::vector<TermId> vals(dom.size());
-    while (out.size() < cap) {
-      for (size_t k = 0; k < dom.size(); ++k) vals[k] = dom[k][idx[k]];
-      TermId e = instantiate(m.templ, vals, problem.bank);
-      if (!pos.count(e) && seen.insert(e).second) out.push_back(e);
-      size_t q = dom.size();
-      bool done = true;
-      while (q > 0) {
-        --q;
-        if (++idx[q] < dom[q].size()) { done = false; break; }
-        idx[q] = 0;
-      }
-      if (done) break;
-    }
-  }
-  return out;
+  return universe_tuples(problem, target, prover, cap, [&](TermId e) { return !pos.count(e); });
 }
 
 Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& tester,

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,5 +38,11 @@ uint64_t hoeffding_sample_size(double eps, double delta);
 /// tuples; else `gsamplesize` random tuples (or, with gsample_epsilon > 0,
 /// hoeffding_sample_size(gsample_epsilon, gsample_delta)), from splitmix64 seeded by `seed`.
 GeneralitySample generality_sample(Problem& problem, PredKey target, BackgroundProver& prover);
+
+/// The tuples of `target`'s universe (as generality_sample defines it, each recording's own
+/// values kept apart) that `keep` accepts, without repeats, head mode by head mode in the
+/// domains' order, up to `cap` of them.
+std::vector<TermId> universe_tuples(Problem& problem, PredKey target, BackgroundProver& prover,
+                                    size_t cap, const std::function<bool(TermId)>& keep);
 
 }  // namespace onlooker::logic::learn

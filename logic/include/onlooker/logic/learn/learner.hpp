@@ -73,8 +73,9 @@ struct Theory {
 /// modeh, contradictory examples, ...). Errors make learning impossible; warnings do not.
 bool check_problem(const Problem& problem, BackgroundProver& prover, Diagnostics& diags);
 
-/// Closed-world negatives for `target`: every tuple of its head modes' type domains that is
-/// not a positive, up to `cap`, in a fixed order.
+/// Closed-world negatives for `target`: every tuple of its universe (its head modes' type
+/// domains, several recordings kept apart: generality.hpp) that is not a positive, up to
+/// `cap`, in a fixed order.
 std::vector<TermId> closed_world_negatives(Problem& problem, PredKey target, size_t cap,
                                            BackgroundProver& prover);
 
