@@ -20,6 +20,13 @@
 
 namespace onlooker::logic::learn {
 
+/// One recording's own constants (its pieces and states, renamed TAG_NAME by read_inputs):
+/// a tuple of a head universe takes them from one recording only (generality.hpp).
+struct Recording {
+  std::string tag;
+  std::vector<Atom> constants;
+};
+
 /// A learning problem as data: bias, examples and settings; the background lives behind
 /// the BackgroundProver.
 struct Problem {
@@ -30,6 +37,7 @@ struct Problem {
   std::vector<Location> positive_locs, negative_locs;
   std::vector<PredKey> targets;              // restrict to these (Progol's generalise/1); empty = all modeh
   std::vector<PredKey> lgg_targets;          // learned by least general generalisation (`:- lgg(P/N).`, lgg.hpp)
+  std::vector<Recording> recordings;         // two or more when several recordings were read
   Settings settings;
 };
 
@@ -68,8 +76,9 @@ struct Theory {
 /// modeh, contradictory examples, ...). Errors make learning impossible; warnings do not.
 bool check_problem(const Problem& problem, BackgroundProver& prover, Diagnostics& diags);
 
-/// Closed-world negatives for `target`: every tuple of its head modes' type domains that is
-/// not a positive, up to `cap`, in a fixed order.
+/// Closed-world negatives for `target`: every tuple of its universe (its head modes' type
+/// domains, several recordings kept apart: generality.hpp) that is not a positive, up to
+/// `cap`, in a fixed order.
 std::vector<TermId> closed_world_negatives(Problem& problem, PredKey target, size_t cap,
                                            BackgroundProver& prover);
 
