@@ -45,6 +45,7 @@ namespace {
 struct Run {
   bool ok = false;
   double seconds = 0;
+  double cpu = 0;  // user + system seconds of the child (steadier than wall on a shared machine)
   long peak_kb = 0;
   std::string note;  // clauses / nodes for ours
 };
@@ -85,6 +86,8 @@ Run in_child(F&& fn, double timeout) {
     usleep(2000);
   }
   r.seconds = now() - t0;
+  r.cpu = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+          static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
   r.peak_kb = ru.ru_maxrss;
   char buf[256];
   ssize_t n = read(pipefd[0], buf, sizeof buf - 1);
@@ -308,6 +311,20 @@ std::string ratio(const Run& aleph, const Run& ours) {
   return buf;
 }
 
+std::string cpu_secs(const Run& r) {
+  if (!r.ok) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", r.cpu);
+  return buf;
+}
+
+std::string cpu_ratio(const Run& aleph, const Run& ours) {
+  if (!aleph.ok || !ours.ok || ours.note == "error" || ours.cpu <= 0) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1fx", aleph.cpu / ours.cpu);
+  return buf;
+}
+
 // The public ILP suite: every problem of MANIFEST.json that ilp learn takes on (not the
 // out-of-scope ones), ours and Aleph's on the same files, one row each.
 int run_suite(const std::string& manifest, const std::vector<std::string>& only,
@@ -321,8 +338,8 @@ int run_suite(const std::string& manifest, const std::vector<std::string>& only,
   in >> m;
   fs::path root = fs::path(manifest).parent_path();
   std::cout << "| problem | positives | ilp learn s | peak MB | result | Aleph s | Aleph MB | "
-               "Aleph/ilp |\n"
-               "|---|---:|---:|---:|---|---:|---:|---:|\n";
+               "Aleph/ilp | ilp CPU s | Aleph CPU s | Aleph/ilp CPU |\n"
+               "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& p : m["problems"]) {
     std::string name = p["name"].get<std::string>();
     if (p.contains("out_of_scope")) continue;
@@ -343,7 +360,9 @@ int run_suite(const std::string& manifest, const std::vector<std::string>& only,
       npos = p["ours"]["train"][1].get<size_t>();
     std::cout << "| " << name << " | " << npos << " | " << secs(ours) << " | " << mb(ours.peak_kb)
               << " | " << ours.note << " | " << (aleph.empty() ? "-" : secs(ab)) << " | "
-              << (aleph.empty() ? "-" : mb(ab.peak_kb)) << " | " << ratio(ab, ours) << " |\n"
+              << (aleph.empty() ? "-" : mb(ab.peak_kb)) << " | " << ratio(ab, ours) << " | "
+              << cpu_secs(ours) << " | " << (aleph.empty() ? "-" : cpu_secs(ab)) << " | "
+              << cpu_ratio(ab, ours) << " |\n"
               << std::flush;
   }
   return 0;
