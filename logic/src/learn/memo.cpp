@@ -87,6 +87,14 @@ LiteralMemo::Body LiteralMemo::prepare(std::span<const Pat* const> body, std::ve
         out.given.push_back(v);
     out.steps.push_back(std::move(s));
   }
+  for (size_t i = 0; i < out.steps.size(); ++i) {
+    bool reads = false;
+    for (size_t j = i + 1; j < out.steps.size() && !reads; ++j)
+      for (uint32_t v : out.steps[j].keys)
+        reads = reads || std::find(out.steps[i].free.begin(), out.steps[i].free.end(), v) !=
+                             out.steps[i].free.end();
+    out.steps[i].rest_independent = !reads;
+  }
   return out;
 }
 
@@ -122,26 +130,37 @@ const LiteralMemo::Entry& LiteralMemo::fill(const Body::Step& s) {
     for (const auto& r : a.rows) e.rows.insert(e.rows.end(), r.begin(), r.end());
   }
   entries_.push_back(std::move(e));
+  at_.push_back(&entries_.back());
   return entries_.back();
 }
 
-const LiteralMemo::Entry& LiteralMemo::entry(const Body::Step& s) {
+const LiteralMemo::Entry& LiteralMemo::entry(const Body::Step& s, size_t i) {
+  const size_t nk = s.keys.size();
+  if (nk > 2) return lookup(s, 0, 0);
+  const uint32_t a = nk > 0 ? vals_[s.keys[0]] : 0, b = nk > 1 ? vals_[s.keys[1]] : 0;
+  Last& l = last_[i];
+  if (l.e && l.a == a && l.b == b) return *l.e;
+  const Entry& e = lookup(s, a, b);
+  l = Last{a, b, &e};
+  return e;
+}
+
+const LiteralMemo::Entry& LiteralMemo::lookup(const Body::Step& s, uint32_t a, uint32_t b) {
   const size_t nk = s.keys.size();
   if (nk > 2) {
     wide_key_.assign(1, s.shape);
     for (uint32_t v : s.keys) wide_key_.push_back(vals_[v]);
     auto it = wide_.find(wide_key_);
-    if (it != wide_.end()) return entries_[it->second];
+    if (it != wide_.end()) return *at_[it->second];
     std::vector<uint32_t> key = wide_key_;
     const Entry& e = fill(s);
     wide_.emplace(std::move(key), static_cast<uint32_t>(entries_.size() - 1));
     return e;
   }
-  const uint32_t a = nk > 0 ? vals_[s.keys[0]] : 0, b = nk > 1 ? vals_[s.keys[1]] : 0;
   if (nk == 1) {
     if (dense_.size() <= s.shape) dense_.resize(s.shape + 1);
     std::vector<uint32_t>& d = dense_[s.shape];
-    if (a < d.size() && d[a]) return entries_[d[a] - 1];
+    if (a < d.size() && d[a]) return *at_[d[a] - 1];
     if (a >= d.size() && dense_cells_ + bank_.size() - d.size() <= kDense) {
       dense_cells_ += bank_.size() - d.size();
       d.resize(bank_.size(), 0);
@@ -156,7 +175,7 @@ const LiteralMemo::Entry& LiteralMemo::entry(const Body::Step& s) {
   size_t h = mix((uint64_t(s.shape) << 32 ^ a) + mix(b)) & mask;
   while (slots_[h].shape != kUnset) {
     const Slot& sl = slots_[h];
-    if (sl.shape == s.shape && sl.a == a && sl.b == b) return entries_[sl.entry];
+    if (sl.shape == s.shape && sl.a == a && sl.b == b) return *at_[sl.entry];
     h = (h + 1) & mask;
   }
   const Entry& e = fill(s);
@@ -175,6 +194,12 @@ const LiteralMemo::Entry& LiteralMemo::entry(const Body::Step& s) {
   return e;
 }
 
+bool LiteralMemo::over_limit() {
+  if (!limit_) return false;
+  peak_ = std::max(peak_, spent_ - pending_);
+  return 1 + spent_ - pending_ > limit_;
+}
+
 // 1: a path proves the body; 0: none does; -1: undecided; 2: the proof exceeds the
 // inference limit. spent_ sums the inferences of every call made (each taken whole);
 // pending_ what of that the calls still open (on the path) may not have taken yet, beyond
@@ -182,24 +207,46 @@ const LiteralMemo::Entry& LiteralMemo::entry(const Body::Step& s) {
 int LiteralMemo::prove(const Body& body, size_t i) {
   if (i == body.steps.size()) return 1;
   const Body::Step& s = body.steps[i];
-  const Entry& e = entry(s);
+  const Entry& e = entry(s, i);
   if (!e.ok) return -1;
   const uint64_t open = e.cost > 0 ? e.cost - 1 : 0;
   spent_ += e.cost;
   pending_ += open;
-  if (limit_ && 1 + spent_ - pending_ > limit_) return 2;
-  for (uint32_t r = 0; r < e.count; ++r) {
+  if (over_limit()) return 2;
+  auto unbind = [&] {
+    for (uint32_t x : s.free) vals_[x] = kUnset;
+  };
+  auto bind = [&](uint32_t r) {
     const TermId* row = e.rows.data() + static_cast<size_t>(r) * e.width;
     for (uint32_t k = 0; k < e.width; ++k) vals_[s.free[k]] = row[k];
-    int v = prove(body, i + 1);
-    if (v != 0) {
-      for (uint32_t x : s.free) vals_[x] = kUnset;
-      return v;
+  };
+  if (s.rest_independent && e.count > 1) {
+    // Every answer leads to the same walk of the rest, at a higher count of inferences: when
+    // the first fails, so do the others, each adding what the first added (d) and reaching
+    // its highest count d above the one before — the last the highest of all.
+    const uint64_t spent0 = spent_, level0 = spent_ - pending_, peak0 = peak_;
+    peak_ = level0;
+    bind(0);
+    const int v = prove(body, i + 1);
+    unbind();
+    if (v != 0) return v;
+    const uint64_t d = spent_ - spent0, top = peak_ - level0 + (e.count - 1) * d;
+    peak_ = std::max(peak0, level0 + top);
+    spent_ = spent0 + e.count * d;
+    if (limit_ && 1 + level0 + top > limit_) return 2;
+  } else {
+    for (uint32_t r = 0; r < e.count; ++r) {
+      bind(r);
+      const int v = prove(body, i + 1);
+      if (v != 0) {
+        unbind();
+        return v;
+      }
     }
+    unbind();
   }
-  for (uint32_t x : s.free) vals_[x] = kUnset;
   pending_ -= open;
-  if (limit_ && 1 + spent_ - pending_ > limit_) return 2;
+  if (over_limit()) return 2;
   return 0;
 }
 
@@ -208,7 +255,8 @@ std::optional<Proof> LiteralMemo::covers(const Body& body, const std::vector<Ter
   // Only the values the body reads are copied; the walk leaves the others unset.
   if (vals_.size() != body.vars) vals_.assign(body.vars, kUnset);
   for (uint32_t v : body.given) vals_[v] = values[v];
-  spent_ = pending_ = 0;
+  spent_ = pending_ = peak_ = 0;
+  last_.assign(body.steps.size(), Last{});
   // The proof's inferences: one for the example's call, then the body's calls.
   switch (prove(body, 0)) {
     case 1:

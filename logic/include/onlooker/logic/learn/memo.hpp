@@ -34,6 +34,9 @@ class LiteralMemo {
       uint32_t shape = 0;
       std::vector<uint32_t> keys;  // variables whose values complete the call
       std::vector<uint32_t> free;  // variables it binds, in the order its answers give them
+      // No later step reads a variable it binds: the rest of the body is the same walk
+      // for each of its answers.
+      bool rest_independent = false;
     };
     std::vector<Step> steps;
     std::vector<uint32_t> given;  // variables bound before the body that it reads
@@ -68,9 +71,11 @@ class LiteralMemo {
   struct Slot {
     uint32_t shape = UINT32_MAX, a = 0, b = 0, entry = 0;
   };
-  const Entry& entry(const Body::Step& s);
+  const Entry& entry(const Body::Step& s, size_t i);
+  const Entry& lookup(const Body::Step& s, uint32_t a, uint32_t b);
   const Entry& fill(const Body::Step& s);
   int prove(const Body& body, size_t i);
+  bool over_limit();
   void shape_code(const Pat& p, const std::vector<bool>& bound, Body::Step& s);
   Pat goal_of(const Pat& p, const std::vector<uint32_t>& free) const;
 
@@ -79,6 +84,7 @@ class LiteralMemo {
   ProofLimits call_limits_;
   uint64_t limit_ = 0;  // inferences of one proof; 0 = unlimited
   uint64_t spent_ = 0, pending_ = 0;
+  uint64_t peak_ = 0;  // the highest spent_ - pending_ a limit check of the walk has seen
   uint64_t max_rows_ = 100000;
   bool usable_ = true;
   std::unordered_map<std::vector<uint32_t>, uint32_t, KeyHash> shapes_;
@@ -91,6 +97,15 @@ class LiteralMemo {
   std::unordered_map<std::vector<uint32_t>, uint32_t, KeyHash> wide_;  // three or more keys
   std::vector<uint32_t> wide_key_;
   std::deque<Entry> entries_;  // stable addresses: a walk holds entries while it adds more
+  std::vector<const Entry*> at_;  // entries_[k], without the deque's index arithmetic
+  // Per step of the body being walked: the key values of its last lookup and the entry
+  // found. A step whose keys an earlier step than the one before it binds is called with
+  // the same values for every answer of the steps in between.
+  struct Last {
+    uint32_t a = UINT32_MAX, b = UINT32_MAX;
+    const Entry* e = nullptr;
+  };
+  std::vector<Last> last_;
   std::vector<TermId> vals_;   // the walk's variable values
   uint64_t calls_ = 0;
 };
