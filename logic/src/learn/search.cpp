@@ -354,6 +354,28 @@ class Searcher {
     return true;
   }
 
+  // The examples grouped by their values of the head variables `vars` (sorted): of[e] is
+  // the group of example e, count the number of groups.
+  struct Classes {
+    std::vector<uint32_t> of;
+    uint32_t count = 0;
+  };
+  const Classes& classes(std::vector<uint32_t> vars) {
+    std::sort(vars.begin(), vars.end());
+    auto [it, added] = classes_.try_emplace(vars);
+    Classes& c = it->second;
+    if (!added) return c;
+    std::map<std::vector<TermId>, uint32_t> ids;
+    std::vector<TermId> key(vars.size());
+    c.of.assign(head_vals_.size(), 0);
+    for (size_t e = 0; e < head_vals_.size(); ++e) {
+      for (size_t k = 0; k < vars.size(); ++k) key[k] = head_vals_[e][vars[k]];
+      c.of[e] = ids.try_emplace(key, static_cast<uint32_t>(ids.size())).first->second;
+    }
+    c.count = static_cast<uint32_t>(ids.size());
+    return c;
+  }
+
   // True when the node was tested over the memo (the examples it left open by the tester).
   bool evaluate_by_memo(Node& n, const std::vector<uint32_t>& pos_idx,
                         const std::vector<uint32_t>& neg_idx) {
@@ -368,10 +390,23 @@ class Searcher {
     verdict_.assign(np + neg_idx.size(), Proof::Failed);
     open_.clear();
     open_at_.clear();
+    // The walk reads only the head variables in body.given: examples that agree on them
+    // share one walk.
+    const Classes& cl = classes(body.given);
+    ++stamp_;
+    if (seen_.size() < cl.count) {
+      seen_.resize(cl.count, 0);
+      seen_verdict_.resize(cl.count);
+    }
     for (size_t k = 0; k < verdict_.size(); ++k) {
       size_t e = k < np ? pos_idx[k] : pos_.size() + neg_idx[k - np];
       if (!head_match_[e]) continue;  // the candidate is the target's only clause
-      std::optional<Proof> v = o_.memo->covers(body, head_vals_[e]);
+      const uint32_t c = cl.of[e];
+      if (seen_[c] != stamp_) {
+        seen_[c] = stamp_;
+        seen_verdict_[c] = o_.memo->covers(body, head_vals_[e]);
+      }
+      const std::optional<Proof> v = seen_verdict_[c];
       if (v) {
         verdict_[k] = *v;
         continue;
@@ -550,6 +585,10 @@ class Searcher {
   uint64_t table_nodes_ = 0, memo_nodes_ = 0, memo_open_ = 0;
   std::vector<const Pat*> body_;
   std::vector<Proof> verdict_;
+  std::map<std::vector<uint32_t>, Classes> classes_;
+  std::vector<uint64_t> seen_;  // per group: the stamp_ of the node that walked it
+  std::vector<std::optional<Proof>> seen_verdict_;
+  uint64_t stamp_ = 0;
   std::vector<TermId> open_;
   std::vector<size_t> open_at_;
   uint64_t evaluated_ = 0, limit_proofs_ = 0;
