@@ -87,13 +87,13 @@ LiteralMemo::Body LiteralMemo::prepare(std::span<const Pat* const> body, std::ve
         out.given.push_back(v);
     out.steps.push_back(std::move(s));
   }
+  // Bodies longer than a mask's bits are walked answer by answer (readers all set).
   for (size_t i = 0; i < out.steps.size(); ++i) {
-    bool reads = false;
-    for (size_t j = i + 1; j < out.steps.size() && !reads; ++j)
+    Body::Step& s = out.steps[i];
+    for (size_t j = i + 1; j < out.steps.size(); ++j)
       for (uint32_t v : out.steps[j].keys)
-        reads = reads || std::find(out.steps[i].free.begin(), out.steps[i].free.end(), v) !=
-                             out.steps[i].free.end();
-    out.steps[i].rest_independent = !reads;
+        if (j >= 64 || std::find(s.free.begin(), s.free.end(), v) != s.free.end())
+          s.readers |= j < 64 ? uint64_t(1) << j : ~uint64_t(0);
   }
   return out;
 }
@@ -213,38 +213,40 @@ int LiteralMemo::prove(const Body& body, size_t i) {
   spent_ += e.cost;
   pending_ += open;
   if (over_limit()) return 2;
+  if (i < 64) entered_ |= uint64_t(1) << i;
   auto unbind = [&] {
     for (uint32_t x : s.free) vals_[x] = kUnset;
   };
-  auto bind = [&](uint32_t r) {
+  for (uint32_t r = 0; r < e.count; ++r) {
     const TermId* row = e.rows.data() + static_cast<size_t>(r) * e.width;
     for (uint32_t k = 0; k < e.width; ++k) vals_[s.free[k]] = row[k];
-  };
-  if (s.rest_independent && e.count > 1) {
-    // Every answer leads to the same walk of the rest, at a higher count of inferences: when
-    // the first fails, so do the others, each adding what the first added (d) and reaching
-    // its highest count d above the one before — the last the highest of all.
-    const uint64_t spent0 = spent_, level0 = spent_ - pending_, peak0 = peak_;
+    const uint64_t spent0 = spent_, level0 = spent_ - pending_, peak0 = peak_, outer = entered_;
     peak_ = level0;
-    bind(0);
+    entered_ = 0;
     const int v = prove(body, i + 1);
-    unbind();
-    if (v != 0) return v;
-    const uint64_t d = spent_ - spent0, top = peak_ - level0 + (e.count - 1) * d;
-    peak_ = std::max(peak0, level0 + top);
-    spent_ = spent0 + e.count * d;
-    if (limit_ && 1 + level0 + top > limit_) return 2;
-  } else {
-    for (uint32_t r = 0; r < e.count; ++r) {
-      bind(r);
-      const int v = prove(body, i + 1);
-      if (v != 0) {
-        unbind();
-        return v;
-      }
+    const uint64_t rest = entered_;
+    entered_ = outer | rest;
+    if (v != 0) {
+      unbind();
+      return v;
     }
-    unbind();
+    if ((rest & s.readers) == 0 && r + 1 < e.count) {
+      // The failed walk of the rest read nothing this answer bound: each later answer fails
+      // the same way, adding the inferences this one added (d) and reaching its highest
+      // count d above the one before — the last answer's the highest of all.
+      const uint64_t d = spent_ - spent0, later = e.count - r - 1;
+      const uint64_t top = peak_ - level0 + later * d;
+      peak_ = std::max(peak0, level0 + top);
+      spent_ += later * d;
+      if (limit_ && 1 + level0 + top > limit_) {
+        unbind();
+        return 2;
+      }
+      break;
+    }
+    peak_ = std::max(peak0, peak_);
   }
+  unbind();
   pending_ -= open;
   if (over_limit()) return 2;
   return 0;
@@ -255,7 +257,7 @@ std::optional<Proof> LiteralMemo::covers(const Body& body, const std::vector<Ter
   // Only the values the body reads are copied; the walk leaves the others unset.
   if (vals_.size() != body.vars) vals_.assign(body.vars, kUnset);
   for (uint32_t v : body.given) vals_[v] = values[v];
-  spent_ = pending_ = peak_ = 0;
+  spent_ = pending_ = peak_ = entered_ = 0;
   last_.assign(body.steps.size(), Last{});
   // The proof's inferences: one for the example's call, then the body's calls.
   switch (prove(body, 0)) {

@@ -34,9 +34,9 @@ class LiteralMemo {
       uint32_t shape = 0;
       std::vector<uint32_t> keys;  // variables whose values complete the call
       std::vector<uint32_t> free;  // variables it binds, in the order its answers give them
-      // No later step reads a variable it binds: the rest of the body is the same walk
-      // for each of its answers.
-      bool rest_independent = false;
+      // The later steps (bit j: step j) that read a variable it binds. A walk of the rest
+      // that enters none of them is the same walk for each of its answers.
+      uint64_t readers = 0;
     };
     std::vector<Step> steps;
     std::vector<uint32_t> given;  // variables bound before the body that it reads
@@ -84,7 +84,8 @@ class LiteralMemo {
   ProofLimits call_limits_;
   uint64_t limit_ = 0;  // inferences of one proof; 0 = unlimited
   uint64_t spent_ = 0, pending_ = 0;
-  uint64_t peak_ = 0;  // the highest spent_ - pending_ a limit check of the walk has seen
+  uint64_t peak_ = 0;     // the highest spent_ - pending_ a limit check of the walk has seen
+  uint64_t entered_ = 0;  // the steps (bits) the walk of the current rest has entered
   uint64_t max_rows_ = 100000;
   bool usable_ = true;
   std::unordered_map<std::vector<uint32_t>, uint32_t, KeyHash> shapes_;
