@@ -45,6 +45,7 @@ LiteralMemo::LiteralMemo(BackgroundProver& prover, TermBank& bank, const ProofLi
   // A proof's time limit is not a property of its calls: with one, the engine decides.
   if (limits.seconds > 0) usable_ = false;
   slots_.resize(1024);
+  arena_.assign(kHeader, 0);  // offset 0: a call not recorded
 }
 
 void LiteralMemo::shape_code(const Pat& p, const std::vector<bool>& bound, Body::Step& s) {
@@ -116,58 +117,57 @@ Pat LiteralMemo::goal_of(const Pat& p, const std::vector<uint32_t>& free) const 
   return p;
 }
 
-const LiteralMemo::Entry& LiteralMemo::fill(const Body::Step& s) {
-  Entry e;
-  e.width = static_cast<uint32_t>(s.free.size());
-  CallAnswers a = prover_.call_limited(goal_of(*s.atom, s.free), e.width, max_rows_ + 1, bank_,
+uint32_t LiteralMemo::fill(const Body::Step& s) {
+  const uint32_t width = static_cast<uint32_t>(s.free.size());
+  CallAnswers a = prover_.call_limited(goal_of(*s.atom, s.free), width, max_rows_ + 1, bank_,
                                        call_limits_);
   ++calls_;
-  e.cost = a.inferences;
-  e.ok = !a.limit_hit && a.error.empty() && !a.nonground && a.rows.size() <= max_rows_;
-  if (e.ok) {
-    e.count = static_cast<uint32_t>(a.rows.size());
-    e.rows.reserve(a.rows.size() * e.width);
-    for (const auto& r : a.rows) e.rows.insert(e.rows.end(), r.begin(), r.end());
-  }
-  entries_.push_back(std::move(e));
-  at_.push_back(&entries_.back());
-  return entries_.back();
+  const bool ok = !a.limit_hit && a.error.empty() && !a.nonground && a.rows.size() <= max_rows_;
+  const uint32_t count = ok ? static_cast<uint32_t>(a.rows.size()) : 0;
+  const size_t at = arena_.size();
+  // Offsets are 32 bits: past them (16 GB of answers) a call is left to the engine (the
+  // unrecorded block at offset 0).
+  if (at + kHeader + size_t(count) * width > UINT32_MAX) return 0;
+  arena_.insert(arena_.end(), {ok ? 1u : 0u, width, count, static_cast<uint32_t>(a.inferences),
+                               static_cast<uint32_t>(a.inferences >> 32)});
+  for (uint32_t r = 0; r < count; ++r) arena_.insert(arena_.end(), a.rows[r].begin(), a.rows[r].end());
+  return static_cast<uint32_t>(at);
 }
 
-const LiteralMemo::Entry& LiteralMemo::entry(const Body::Step& s, size_t i) {
+uint32_t LiteralMemo::entry(const Body::Step& s, size_t i) {
   const size_t nk = s.keys.size();
   if (nk > 2) return lookup(s, 0, 0);
   const uint32_t a = nk > 0 ? vals_[s.keys[0]] : 0, b = nk > 1 ? vals_[s.keys[1]] : 0;
   Last& l = last_[i];
-  if (l.e && l.a == a && l.b == b) return *l.e;
-  const Entry& e = lookup(s, a, b);
-  l = Last{a, b, &e};
+  if (l.e != kUnset && l.a == a && l.b == b) return l.e;
+  const uint32_t e = lookup(s, a, b);
+  l = Last{a, b, e};
   return e;
 }
 
-const LiteralMemo::Entry& LiteralMemo::lookup(const Body::Step& s, uint32_t a, uint32_t b) {
+uint32_t LiteralMemo::lookup(const Body::Step& s, uint32_t a, uint32_t b) {
   const size_t nk = s.keys.size();
   if (nk > 2) {
     wide_key_.assign(1, s.shape);
     for (uint32_t v : s.keys) wide_key_.push_back(vals_[v]);
     auto it = wide_.find(wide_key_);
-    if (it != wide_.end()) return *at_[it->second];
+    if (it != wide_.end()) return it->second;
     std::vector<uint32_t> key = wide_key_;
-    const Entry& e = fill(s);
-    wide_.emplace(std::move(key), static_cast<uint32_t>(entries_.size() - 1));
+    const uint32_t e = fill(s);
+    wide_.emplace(std::move(key), e);
     return e;
   }
   if (nk == 1) {
     if (dense_.size() <= s.shape) dense_.resize(s.shape + 1);
     std::vector<uint32_t>& d = dense_[s.shape];
-    if (a < d.size() && d[a]) return *at_[d[a] - 1];
+    if (a < d.size() && d[a]) return d[a] - 1;
     if (a >= d.size() && dense_cells_ + bank_.size() - d.size() <= kDense) {
       dense_cells_ += bank_.size() - d.size();
       d.resize(bank_.size(), 0);
     }
     if (a < d.size()) {
-      const Entry& e = fill(s);
-      d[a] = static_cast<uint32_t>(entries_.size());
+      const uint32_t e = fill(s);
+      dense_[s.shape][a] = e + 1;
       return e;
     }
   }
@@ -175,11 +175,11 @@ const LiteralMemo::Entry& LiteralMemo::lookup(const Body::Step& s, uint32_t a, u
   size_t h = mix((uint64_t(s.shape) << 32 ^ a) + mix(b)) & mask;
   while (slots_[h].shape != kUnset) {
     const Slot& sl = slots_[h];
-    if (sl.shape == s.shape && sl.a == a && sl.b == b) return *at_[sl.entry];
+    if (sl.shape == s.shape && sl.a == a && sl.b == b) return sl.entry;
     h = (h + 1) & mask;
   }
-  const Entry& e = fill(s);
-  slots_[h] = Slot{s.shape, a, b, static_cast<uint32_t>(entries_.size() - 1)};
+  const uint32_t e = fill(s);
+  slots_[h] = Slot{s.shape, a, b, e};
   if (2 * ++used_ > slots_.size()) {
     std::vector<Slot> old(slots_.size() * 2);
     old.swap(slots_);
@@ -207,19 +207,23 @@ bool LiteralMemo::over_limit() {
 int LiteralMemo::prove(const Body& body, size_t i) {
   if (i == body.steps.size()) return 1;
   const Body::Step& s = body.steps[i];
-  const Entry& e = entry(s, i);
-  if (!e.ok) return -1;
-  const uint64_t open = e.cost > 0 ? e.cost - 1 : 0;
-  spent_ += e.cost;
+  const uint32_t at = entry(s, i);
+  const uint32_t* head = arena_.data() + at;
+  if (!head[0]) return -1;
+  const uint32_t width = head[1], count = head[2];
+  const uint64_t cost = head[3] | uint64_t(head[4]) << 32;
+  const uint64_t open = cost > 0 ? cost - 1 : 0;
+  spent_ += cost;
   pending_ += open;
   if (over_limit()) return 2;
   if (i < 64) entered_ |= uint64_t(1) << i;
   auto unbind = [&] {
     for (uint32_t x : s.free) vals_[x] = kUnset;
   };
-  for (uint32_t r = 0; r < e.count; ++r) {
-    const TermId* row = e.rows.data() + static_cast<size_t>(r) * e.width;
-    for (uint32_t k = 0; k < e.width; ++k) vals_[s.free[k]] = row[k];
+  for (uint32_t r = 0; r < count; ++r) {
+    // The arena may have grown (moved) in the walk of the previous answer.
+    const TermId* row = arena_.data() + at + kHeader + static_cast<size_t>(r) * width;
+    for (uint32_t k = 0; k < width; ++k) vals_[s.free[k]] = row[k];
     const uint64_t spent0 = spent_, level0 = spent_ - pending_, peak0 = peak_, outer = entered_;
     peak_ = level0;
     entered_ = 0;
@@ -230,11 +234,11 @@ int LiteralMemo::prove(const Body& body, size_t i) {
       unbind();
       return v;
     }
-    if ((rest & s.readers) == 0 && r + 1 < e.count) {
+    if ((rest & s.readers) == 0 && r + 1 < count) {
       // The failed walk of the rest read nothing this answer bound: each later answer fails
       // the same way, adding the inferences this one added (d) and reaching its highest
       // count d above the one before — the last answer's the highest of all.
-      const uint64_t d = spent_ - spent0, later = e.count - r - 1;
+      const uint64_t d = spent_ - spent0, later = count - r - 1;
       const uint64_t top = peak_ - level0 + later * d;
       peak_ = std::max(peak0, level0 + top);
       spent_ += later * d;

@@ -10,7 +10,6 @@
 #pragma once
 
 #include <cstdint>
-#include <deque>
 #include <optional>
 #include <span>
 #include <unordered_map>
@@ -57,13 +56,11 @@ class LiteralMemo {
   uint64_t calls() const { return calls_; }
 
  private:
-  struct Entry {
-    bool ok = false;
-    uint32_t width = 0;        // values per row: the call's unbound variables
-    uint32_t count = 0;        // answers (rows), repeats included
-    uint64_t cost = 0;         // inferences the call took, all answers
-    std::vector<TermId> rows;  // row-major
-  };
+  // A recorded call, at an offset of arena_: ok (1: recorded, 0: the engine decides), width
+  // (values per row: the call's unbound variables), count (answers, repeats included), the
+  // inferences the call took for all answers (low and high word), then the rows, row-major.
+  // One block per call keeps a lookup to the table's cell and the block.
+  static constexpr uint32_t kHeader = 5;
   struct KeyHash {
     size_t operator()(const std::vector<uint32_t>& k) const noexcept;
   };
@@ -71,9 +68,9 @@ class LiteralMemo {
   struct Slot {
     uint32_t shape = UINT32_MAX, a = 0, b = 0, entry = 0;
   };
-  const Entry& entry(const Body::Step& s, size_t i);
-  const Entry& lookup(const Body::Step& s, uint32_t a, uint32_t b);
-  const Entry& fill(const Body::Step& s);
+  uint32_t entry(const Body::Step& s, size_t i);
+  uint32_t lookup(const Body::Step& s, uint32_t a, uint32_t b);
+  uint32_t fill(const Body::Step& s);
   int prove(const Body& body, size_t i);
   bool over_limit();
   void shape_code(const Pat& p, const std::vector<bool>& bound, Body::Step& s);
@@ -97,14 +94,13 @@ class LiteralMemo {
   size_t dense_cells_ = 0;
   std::unordered_map<std::vector<uint32_t>, uint32_t, KeyHash> wide_;  // three or more keys
   std::vector<uint32_t> wide_key_;
-  std::deque<Entry> entries_;  // stable addresses: a walk holds entries while it adds more
-  std::vector<const Entry*> at_;  // entries_[k], without the deque's index arithmetic
+  std::vector<uint32_t> arena_;  // the recorded calls (a walk holds offsets: it may grow)
   // Per step of the body being walked: the key values of its last lookup and the entry
   // found. A step whose keys an earlier step than the one before it binds is called with
   // the same values for every answer of the steps in between.
   struct Last {
     uint32_t a = UINT32_MAX, b = UINT32_MAX;
-    const Entry* e = nullptr;
+    uint32_t e = UINT32_MAX;  // offset in arena_; UINT32_MAX: none yet
   };
   std::vector<Last> last_;
   std::vector<TermId> vals_;   // the walk's variable values
