@@ -194,11 +194,10 @@ uint32_t LiteralMemo::lookup(const Body::Step& s, uint32_t a, uint32_t b) {
   return e;
 }
 
-bool LiteralMemo::over_limit() {
-  if (!limit_) return false;
-  peak_ = std::max(peak_, spent_ - pending_);
-  return 1 + spent_ - pending_ > limit_;
-}
+// spent_ - pending_ never falls during a walk (a call adds its cost to both but one
+// inference, and an exhausted call takes its open part off pending_), so the latest check
+// is the highest so far.
+bool LiteralMemo::over_limit() const { return limit_ && 1 + spent_ - pending_ > limit_; }
 
 // 1: a path proves the body; 0: none does; -1: undecided; 2: the proof exceeds the
 // inference limit. spent_ sums the inferences of every call made (each taken whole);
@@ -224,8 +223,7 @@ int LiteralMemo::prove(const Body& body, size_t i) {
     // The arena may have grown (moved) in the walk of the previous answer.
     const TermId* row = arena_.data() + at + kHeader + static_cast<size_t>(r) * width;
     for (uint32_t k = 0; k < width; ++k) vals_[s.free[k]] = row[k];
-    const uint64_t spent0 = spent_, level0 = spent_ - pending_, peak0 = peak_, outer = entered_;
-    peak_ = level0;
+    const uint64_t spent0 = spent_, outer = entered_;
     entered_ = 0;
     const int v = prove(body, i + 1);
     const uint64_t rest = entered_;
@@ -234,21 +232,13 @@ int LiteralMemo::prove(const Body& body, size_t i) {
       unbind();
       return v;
     }
-    if ((rest & s.readers) == 0 && r + 1 < count) {
+    if ((rest & s.readers) == 0) {
       // The failed walk of the rest read nothing this answer bound: each later answer fails
-      // the same way, adding the inferences this one added (d) and reaching its highest
-      // count d above the one before — the last answer's the highest of all.
-      const uint64_t d = spent_ - spent0, later = count - r - 1;
-      const uint64_t top = peak_ - level0 + later * d;
-      peak_ = std::max(peak0, level0 + top);
-      spent_ += later * d;
-      if (limit_ && 1 + level0 + top > limit_) {
-        unbind();
-        return 2;
-      }
+      // the same way, adding the inferences this one added. (The check below sees the
+      // count the last of them would have reached.)
+      spent_ += (count - r - 1) * (spent_ - spent0);
       break;
     }
-    peak_ = std::max(peak0, peak_);
   }
   unbind();
   pending_ -= open;
@@ -261,7 +251,7 @@ std::optional<Proof> LiteralMemo::covers(const Body& body, const std::vector<Ter
   // Only the values the body reads are copied; the walk leaves the others unset.
   if (vals_.size() != body.vars) vals_.assign(body.vars, kUnset);
   for (uint32_t v : body.given) vals_[v] = values[v];
-  spent_ = pending_ = peak_ = entered_ = 0;
+  spent_ = pending_ = entered_ = 0;
   last_.assign(body.steps.size(), Last{});
   // The proof's inferences: one for the example's call, then the body's calls.
   switch (prove(body, 0)) {

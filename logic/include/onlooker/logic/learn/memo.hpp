@@ -72,7 +72,7 @@ class LiteralMemo {
   uint32_t lookup(const Body::Step& s, uint32_t a, uint32_t b);
   uint32_t fill(const Body::Step& s);
   int prove(const Body& body, size_t i);
-  bool over_limit();
+  bool over_limit() const;
   void shape_code(const Pat& p, const std::vector<bool>& bound, Body::Step& s);
   Pat goal_of(const Pat& p, const std::vector<uint32_t>& free) const;
 
@@ -81,7 +81,6 @@ class LiteralMemo {
   ProofLimits call_limits_;
   uint64_t limit_ = 0;  // inferences of one proof; 0 = unlimited
   uint64_t spent_ = 0, pending_ = 0;
-  uint64_t peak_ = 0;     // the highest spent_ - pending_ a limit check of the walk has seen
   uint64_t entered_ = 0;  // the steps (bits) the walk of the current rest has entered
   uint64_t max_rows_ = 100000;
   bool usable_ = true;
