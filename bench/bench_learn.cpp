@@ -303,11 +303,12 @@ Run fastest(int repeats, F&& once) {
   return best;
 }
 
-std::string ratio(const Run& aleph, const Run& ours) {
+// Aleph's time over ours, wall (Run::seconds) or CPU (Run::cpu).
+std::string ratio(const Run& aleph, const Run& ours, double Run::*time = &Run::seconds) {
   // A session that reported input errors ("error") learned nothing: no ratio.
-  if (!aleph.ok || !ours.ok || ours.note == "error" || ours.seconds <= 0) return "";
+  if (!aleph.ok || !ours.ok || ours.note == "error" || ours.*time <= 0) return "";
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1fx", aleph.seconds / ours.seconds);
+  std::snprintf(buf, sizeof buf, "%.1fx", aleph.*time / ours.*time);
   return buf;
 }
 
@@ -315,13 +316,6 @@ std::string cpu_secs(const Run& r) {
   if (!r.ok) return "-";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3f", r.cpu);
-  return buf;
-}
-
-std::string cpu_ratio(const Run& aleph, const Run& ours) {
-  if (!aleph.ok || !ours.ok || ours.note == "error" || ours.cpu <= 0) return "";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1fx", aleph.cpu / ours.cpu);
   return buf;
 }
 
@@ -362,7 +356,7 @@ int run_suite(const std::string& manifest, const std::vector<std::string>& only,
               << " | " << ours.note << " | " << (aleph.empty() ? "-" : secs(ab)) << " | "
               << (aleph.empty() ? "-" : mb(ab.peak_kb)) << " | " << ratio(ab, ours) << " | "
               << cpu_secs(ours) << " | " << (aleph.empty() ? "-" : cpu_secs(ab)) << " | "
-              << cpu_ratio(ab, ours) << " |\n"
+              << ratio(ab, ours, &Run::cpu) << " |\n"
               << std::flush;
   }
   return 0;
