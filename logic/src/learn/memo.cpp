@@ -45,6 +45,7 @@ LiteralMemo::LiteralMemo(BackgroundProver& prover, TermBank& bank, const ProofLi
   // A proof's time limit is not a property of its calls: with one, the engine decides.
   if (limits.seconds > 0) usable_ = false;
   slots_.resize(1024);
+  arena_.assign(kHeader, 0);  // offset 0: a call not recorded
 }
 
 void LiteralMemo::shape_code(const Pat& p, const std::vector<bool>& bound, Body::Step& s) {
@@ -87,6 +88,14 @@ LiteralMemo::Body LiteralMemo::prepare(std::span<const Pat* const> body, std::ve
         out.given.push_back(v);
     out.steps.push_back(std::move(s));
   }
+  // Bodies longer than a mask's bits are walked answer by answer (readers all set).
+  for (size_t i = 0; i < out.steps.size(); ++i) {
+    Body::Step& s = out.steps[i];
+    for (size_t j = i + 1; j < out.steps.size(); ++j)
+      for (uint32_t v : out.steps[j].keys)
+        if (j >= 64 || std::find(s.free.begin(), s.free.end(), v) != s.free.end())
+          s.readers |= j < 64 ? uint64_t(1) << j : ~uint64_t(0);
+  }
   return out;
 }
 
@@ -108,47 +117,57 @@ Pat LiteralMemo::goal_of(const Pat& p, const std::vector<uint32_t>& free) const 
   return p;
 }
 
-const LiteralMemo::Entry& LiteralMemo::fill(const Body::Step& s) {
-  Entry e;
-  e.width = static_cast<uint32_t>(s.free.size());
-  CallAnswers a = prover_.call_limited(goal_of(*s.atom, s.free), e.width, max_rows_ + 1, bank_,
+uint32_t LiteralMemo::fill(const Body::Step& s) {
+  const uint32_t width = static_cast<uint32_t>(s.free.size());
+  CallAnswers a = prover_.call_limited(goal_of(*s.atom, s.free), width, max_rows_ + 1, bank_,
                                        call_limits_);
   ++calls_;
-  e.cost = a.inferences;
-  e.ok = !a.limit_hit && a.error.empty() && !a.nonground && a.rows.size() <= max_rows_;
-  if (e.ok) {
-    e.count = static_cast<uint32_t>(a.rows.size());
-    e.rows.reserve(a.rows.size() * e.width);
-    for (const auto& r : a.rows) e.rows.insert(e.rows.end(), r.begin(), r.end());
-  }
-  entries_.push_back(std::move(e));
-  return entries_.back();
+  const bool ok = !a.limit_hit && a.error.empty() && !a.nonground && a.rows.size() <= max_rows_;
+  const uint32_t count = ok ? static_cast<uint32_t>(a.rows.size()) : 0;
+  const size_t at = arena_.size();
+  // Offsets are 32 bits: past them (16 GB of answers) a call is left to the engine (the
+  // unrecorded block at offset 0).
+  if (at + kHeader + size_t(count) * width > UINT32_MAX) return 0;
+  arena_.insert(arena_.end(), {ok ? 1u : 0u, width, count, static_cast<uint32_t>(a.inferences),
+                               static_cast<uint32_t>(a.inferences >> 32)});
+  for (uint32_t r = 0; r < count; ++r) arena_.insert(arena_.end(), a.rows[r].begin(), a.rows[r].end());
+  return static_cast<uint32_t>(at);
 }
 
-const LiteralMemo::Entry& LiteralMemo::entry(const Body::Step& s) {
+uint32_t LiteralMemo::entry(const Body::Step& s, size_t i) {
+  const size_t nk = s.keys.size();
+  if (nk > 2) return lookup(s, 0, 0);
+  const uint32_t a = nk > 0 ? vals_[s.keys[0]] : 0, b = nk > 1 ? vals_[s.keys[1]] : 0;
+  Last& l = last_[i];
+  if (l.e != kUnset && l.a == a && l.b == b) return l.e;
+  const uint32_t e = lookup(s, a, b);
+  l = Last{a, b, e};
+  return e;
+}
+
+uint32_t LiteralMemo::lookup(const Body::Step& s, uint32_t a, uint32_t b) {
   const size_t nk = s.keys.size();
   if (nk > 2) {
     wide_key_.assign(1, s.shape);
     for (uint32_t v : s.keys) wide_key_.push_back(vals_[v]);
     auto it = wide_.find(wide_key_);
-    if (it != wide_.end()) return entries_[it->second];
+    if (it != wide_.end()) return it->second;
     std::vector<uint32_t> key = wide_key_;
-    const Entry& e = fill(s);
-    wide_.emplace(std::move(key), static_cast<uint32_t>(entries_.size() - 1));
+    const uint32_t e = fill(s);
+    wide_.emplace(std::move(key), e);
     return e;
   }
-  const uint32_t a = nk > 0 ? vals_[s.keys[0]] : 0, b = nk > 1 ? vals_[s.keys[1]] : 0;
   if (nk == 1) {
     if (dense_.size() <= s.shape) dense_.resize(s.shape + 1);
     std::vector<uint32_t>& d = dense_[s.shape];
-    if (a < d.size() && d[a]) return entries_[d[a] - 1];
+    if (a < d.size() && d[a]) return d[a] - 1;
     if (a >= d.size() && dense_cells_ + bank_.size() - d.size() <= kDense) {
       dense_cells_ += bank_.size() - d.size();
       d.resize(bank_.size(), 0);
     }
     if (a < d.size()) {
-      const Entry& e = fill(s);
-      d[a] = static_cast<uint32_t>(entries_.size());
+      const uint32_t e = fill(s);
+      dense_[s.shape][a] = e + 1;
       return e;
     }
   }
@@ -156,11 +175,11 @@ const LiteralMemo::Entry& LiteralMemo::entry(const Body::Step& s) {
   size_t h = mix((uint64_t(s.shape) << 32 ^ a) + mix(b)) & mask;
   while (slots_[h].shape != kUnset) {
     const Slot& sl = slots_[h];
-    if (sl.shape == s.shape && sl.a == a && sl.b == b) return entries_[sl.entry];
+    if (sl.shape == s.shape && sl.a == a && sl.b == b) return sl.entry;
     h = (h + 1) & mask;
   }
-  const Entry& e = fill(s);
-  slots_[h] = Slot{s.shape, a, b, static_cast<uint32_t>(entries_.size() - 1)};
+  const uint32_t e = fill(s);
+  slots_[h] = Slot{s.shape, a, b, e};
   if (2 * ++used_ > slots_.size()) {
     std::vector<Slot> old(slots_.size() * 2);
     old.swap(slots_);
@@ -175,6 +194,11 @@ const LiteralMemo::Entry& LiteralMemo::entry(const Body::Step& s) {
   return e;
 }
 
+// spent_ - pending_ never falls during a walk (a call adds its cost to both but one
+// inference, and an exhausted call takes its open part off pending_), so the latest check
+// is the highest so far.
+bool LiteralMemo::over_limit() const { return limit_ && 1 + spent_ - pending_ > limit_; }
+
 // 1: a path proves the body; 0: none does; -1: undecided; 2: the proof exceeds the
 // inference limit. spent_ sums the inferences of every call made (each taken whole);
 // pending_ what of that the calls still open (on the path) may not have taken yet, beyond
@@ -182,24 +206,43 @@ const LiteralMemo::Entry& LiteralMemo::entry(const Body::Step& s) {
 int LiteralMemo::prove(const Body& body, size_t i) {
   if (i == body.steps.size()) return 1;
   const Body::Step& s = body.steps[i];
-  const Entry& e = entry(s);
-  if (!e.ok) return -1;
-  const uint64_t open = e.cost > 0 ? e.cost - 1 : 0;
-  spent_ += e.cost;
+  const uint32_t at = entry(s, i);
+  const uint32_t* head = arena_.data() + at;
+  if (!head[0]) return -1;
+  const uint32_t width = head[1], count = head[2];
+  const uint64_t cost = head[3] | uint64_t(head[4]) << 32;
+  const uint64_t open = cost > 0 ? cost - 1 : 0;
+  spent_ += cost;
   pending_ += open;
-  if (limit_ && 1 + spent_ - pending_ > limit_) return 2;
-  for (uint32_t r = 0; r < e.count; ++r) {
-    const TermId* row = e.rows.data() + static_cast<size_t>(r) * e.width;
-    for (uint32_t k = 0; k < e.width; ++k) vals_[s.free[k]] = row[k];
-    int v = prove(body, i + 1);
+  if (over_limit()) return 2;
+  if (i < 64) entered_ |= uint64_t(1) << i;
+  auto unbind = [&] {
+    for (uint32_t x : s.free) vals_[x] = kUnset;
+  };
+  for (uint32_t r = 0; r < count; ++r) {
+    // The arena may have grown (moved) in the walk of the previous answer.
+    const TermId* row = arena_.data() + at + kHeader + static_cast<size_t>(r) * width;
+    for (uint32_t k = 0; k < width; ++k) vals_[s.free[k]] = row[k];
+    const uint64_t spent0 = spent_, outer = entered_;
+    entered_ = 0;
+    const int v = prove(body, i + 1);
+    const uint64_t rest = entered_;
+    entered_ = outer | rest;
     if (v != 0) {
-      for (uint32_t x : s.free) vals_[x] = kUnset;
+      unbind();
       return v;
     }
+    if ((rest & s.readers) == 0) {
+      // The failed walk of the rest read nothing this answer bound: each later answer fails
+      // the same way, adding the inferences this one added. (The check below sees the
+      // count the last of them would have reached.)
+      spent_ += (count - r - 1) * (spent_ - spent0);
+      break;
+    }
   }
-  for (uint32_t x : s.free) vals_[x] = kUnset;
+  unbind();
   pending_ -= open;
-  if (limit_ && 1 + spent_ - pending_ > limit_) return 2;
+  if (over_limit()) return 2;
   return 0;
 }
 
@@ -208,7 +251,8 @@ std::optional<Proof> LiteralMemo::covers(const Body& body, const std::vector<Ter
   // Only the values the body reads are copied; the walk leaves the others unset.
   if (vals_.size() != body.vars) vals_.assign(body.vars, kUnset);
   for (uint32_t v : body.given) vals_[v] = values[v];
-  spent_ = pending_ = 0;
+  spent_ = pending_ = entered_ = 0;
+  last_.assign(body.steps.size(), Last{});
   // The proof's inferences: one for the example's call, then the body's calls.
   switch (prove(body, 0)) {
     case 1:
