@@ -315,6 +315,6 @@ TEST_CASE("the bias files follow what vision discovered") {
   CHECK(bias_files({1, true}) == std::vector<std::string>{"stacks", "board_1d"});
   CHECK(bias_files({2, true}) == std::vector<std::string>{"stacks", "board_2d"});
   // Each named file exists in kb/bias/.
-  for (const char* name : {"board_1d", "board_2d", "stacks"})
+  for (const char* name : {"board_1d", "board_2d", "stacks", "moves", kGoalBias})
     CHECK(std::filesystem::is_regular_file(std::string(ONLOOKER_SOURCE_DIR) + "/kb/" + kBiasFolder + "/" + name + ".pl"));
 }

@@ -154,6 +154,10 @@ int main(int argc, char** argv) {
   ex->add_option("--frames", frames, "A:B use frames A (inclusive) to B (exclusive) in name order");
   ex->add_flag("-q,--quiet", quiet, "no progress bar or summary");
   ex->add_flag("-v,--verbose", verbose, "print every track (colour, frames seen, resting, how far it moved)");
+  bool no_goal = false;
+  ex->add_flag("--no-goal", no_goal,
+               "write no goal/1 examples (free play: the recording does not end where the game is won); "
+               "start/1 examples are still written");
   bool trace = false;
   ex->add_flag("--trace", trace,
                "print, per frame, every object with its track and whether the frame is quiet (every piece "
@@ -296,7 +300,8 @@ int main(int argc, char** argv) {
     };
     if (trace) opt.trace = [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); };
     check_output(out_dir, force, dir);  // fail fast, before minutes of work
-    const Extraction x = extract(dir, opt);
+    Extraction x = extract(dir, opt);
+    if (const auto w = add_goal_examples(x, !no_goal)) opt.warn(w->message);
     write_output(x, out_dir, force, dir);
     if (verbose)
       for (const auto& n : x.notes) std::fprintf(stderr, "%s\n", n.c_str());

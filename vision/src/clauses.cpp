@@ -7,6 +7,7 @@
 // Also its Prolog text.
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -36,6 +37,18 @@ struct Builder {
 };
 
 }  // namespace
+
+std::vector<std::string> state_ids(const Extraction& x) {
+  using Config = std::vector<std::pair<std::pair<int, int>, std::vector<std::string>>>;
+  std::map<Config, std::string> ids;
+  std::vector<std::string> out;
+  for (const GameState& st : x.states) {
+    Config c = st.stacks;
+    std::sort(c.begin(), c.end());
+    out.push_back(ids.emplace(c, "s" + std::to_string(ids.size() + 1)).first->second);
+  }
+  return out;
+}
 
 logic::ClauseSet make_clauses(const Extraction& x) {
   logic::ClauseSet cs;
@@ -68,17 +81,10 @@ logic::ClauseSet make_clauses(const Extraction& x) {
   // The states: one id per distinct configuration (s1, s2, ... in order of first
   // observation; a configuration seen again keeps its id), state/1 and, per piece,
   // at(State, Piece, Place, Level) with level 1 at the bottom of its stack.
-  using Config = std::vector<std::pair<std::pair<int, int>, std::vector<std::string>>>;
-  std::map<Config, std::string> state_ids;
-  std::vector<std::string> id_of_state;  // per x.states entry
-  std::vector<size_t> first_of_id;       // x.states index that introduced each id
-  for (size_t i = 0; i < x.states.size(); ++i) {
-    Config c = x.states[i].stacks;
-    std::sort(c.begin(), c.end());
-    auto [it, fresh] = state_ids.emplace(c, "s" + std::to_string(state_ids.size() + 1));
-    if (fresh) first_of_id.push_back(i);
-    id_of_state.push_back(it->second);
-  }
+  const std::vector<std::string> id_of_state = state_ids(x);
+  std::vector<size_t> first_of_id;  // x.states index that introduced each id
+  for (size_t i = 0; i < x.states.size(); ++i)
+    if (id_of_state[i] == "s" + std::to_string(first_of_id.size() + 1)) first_of_id.push_back(i);
   for (size_t i : first_of_id) cs.background.push_back(B.f("state", {B.atom(id_of_state[i])}));
   for (size_t i : first_of_id)
     for (const auto& [xy, names] : x.states[i].stacks)
@@ -128,6 +134,42 @@ logic::ClauseSet make_clauses(const Extraction& x) {
   return cs;
 }
 
+std::optional<Warning> add_goal_examples(Extraction& x, bool goal) {
+  const std::vector<std::string> ids = state_ids(x);
+  if (ids.empty()) return std::nullopt;
+  logic::ClauseSet& cs = x.clauses;
+  Builder B{cs.arena};
+  // The distinct ids in order of first observation (s1, s2, ...).
+  std::vector<std::string> distinct;
+  for (const std::string& id : ids)
+    if (std::find(distinct.begin(), distinct.end(), id) == distinct.end()) distinct.push_back(id);
+  auto examples = [&](const char* pred, const std::string& positive) {
+    cs.positives.push_back(B.f(pred, {B.atom(positive)}));
+    for (const std::string& id : distinct)
+      if (id != positive) cs.negatives.push_back(B.f(pred, {B.atom(id)}));
+  };
+  examples("start", ids.front());
+  std::optional<Warning> w;
+  // The final state is the goal only when play ended somewhere new: a final configuration
+  // seen before (the game went back, or nothing moved) says nothing about where play ends.
+  const std::string& last = ids.back();
+  const bool seen_before = ids.size() == 1 || std::find(ids.begin(), ids.end() - 1, last) != ids.end() - 1;
+  if (goal && !seen_before) {
+    examples("goal", last);
+  } else if (goal) {
+    w = Warning{};
+    w->kind = "final_state_seen_before";
+    w->frame = x.states.back().frame;
+    w->file = x.states.back().frame_name;
+    w->message = "the final state (" + last + ", frame " + x.states.back().frame_name +
+                 ") was seen before: no goal/1 examples written (the recording does not end where play was "
+                 "won; --no-goal says so for free play)";
+    x.warnings.push_back(*w);
+  }
+  cs.directives.push_back(B.f("ensure_loaded", {B.f("/", {B.atom(obs::kBiasFolder), B.atom(obs::kGoalBias)})}));
+  return w;
+}
+
 std::string clauses_prolog_text(const logic::ClauseSet& cs) {
   logic::OperatorTable ops;
   logic::WriteOptions q;
@@ -143,6 +185,9 @@ std::string clauses_prolog_text(const logic::ClauseSet& cs) {
   for (NodeId c : cs.background) out += logic::term_to_string(cs.arena, c, ops, q) + ".\n";
   out += "\n";
   for (NodeId c : cs.positives) out += logic::term_to_string(cs.arena, c, ops, q) + ".\n";
+  // Negatives as Progol writes them: `:- Atom.` for an atom of a modeh predicate.
+  if (!cs.negatives.empty()) out += "\n";
+  for (NodeId c : cs.negatives) out += ":- " + logic::term_to_string(cs.arena, c, ops, q) + ".\n";
   return out;
 }
 

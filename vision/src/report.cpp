@@ -223,7 +223,8 @@ std::string kind_title(const std::string& kind) {
       {"no_camera_scale", "The camera scale"},
       {"not_one_move", "States not one move apart"},
       {"no_game", "No game"},
-      {"one_state", "One state only"}};
+      {"one_state", "One state only"},
+      {"final_state_seen_before", "The final state (no goal examples)"}};
   const auto it = titles.find(kind);
   return it == titles.end() ? kind : it->second;
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -133,6 +134,8 @@ struct PieceInfo {
 ///   not_one_move       two states apart by no or by more than one piece changing place
 ///   no_game            no piece changed place (the output has no examples)
 ///   one_state          one state only: no move was seen
+///   final_state_seen_before  the recording ends in a state seen earlier: no goal/1
+///                      examples (add_goal_examples)
 struct Warning {
   std::string kind;
   int frame = -1;        // the frame's number in the recording (-1: not about one frame)
@@ -178,6 +181,18 @@ Extraction extract(const FrameSource& source, const ExtractOptions& options);
 /// Builds the clause set of an extraction (called by extract; public for tests): facts,
 /// examples and `:- ensure_loaded(bias/NAME)` directives (obs::bias_files), no modes.
 logic::ClauseSet make_clauses(const Extraction& x);
+
+/// The state id (s1, s2, ... in order of first observation; a configuration seen again keeps
+/// its id) of each of x.states, as the clause set names them.
+std::vector<std::string> state_ids(const Extraction& x);
+
+/// Adds the start and goal examples to x.clauses (docs/clause-sets.md): start(First) positive
+/// and start(S) negative for every other state id; with `goal`, goal(Last) positive and goal(S)
+/// negative for every other id — unless the final state was seen before (or is the only
+/// one), which adds a Warning of kind final_state_seen_before to x.warnings and returns it;
+/// and the directive `:- ensure_loaded(bias/goal).`. Nothing when no state was seen.
+/// `vision extract` calls it after extract() (`--no-goal`: goal = false, for free play).
+std::optional<Warning> add_goal_examples(Extraction& x, bool goal);
 
 /// The states.json document (frames, graphs, representation, board, moves), written by
 /// obs::states_to_json.

@@ -12,6 +12,10 @@ namespace onlooker::obs {
 /// The folder of the bias files, relative to kb/.
 inline constexpr const char* kBiasFolder = "bias";
 
+/// The bias file of start/1 and goal/1 (kb/bias/goal.pl), named after the board's files by
+/// a clause set that has start/1 or goal/1 examples (vision's add_goal_examples).
+inline constexpr const char* kGoalBias = "goal";
+
 /// What vision discovered that decides the bias.
 struct Discovery {
   int board_dimensions = 1;  // 1: places along one axis; 2: a grid of squares
