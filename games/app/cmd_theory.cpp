@@ -69,6 +69,12 @@ template <class F>
   std::exit(code);
 }
 
+nlohmann::ordered_json agreement_json(const Agreement& a, const Game& g) {
+  return {{"learned", a.learned}, {"model", a.model},     {"states", a.states},
+          {"all_reachable", a.all_reachable}, {"learned_holds", a.learned_holds},
+          {"model_holds", a.model_holds}, {"differ", a.differ}, {"text", a.text(g)}};
+}
+
 void print_header(const Game& g, const LearnedRules& r, const TheorySources& s) {
   std::cout << "% " << g.name();
   for (const auto& [k, v] : g.params()) std::cout << " " << k << "=" << v;
@@ -132,6 +138,8 @@ void register_theory_commands(CLI::App& app) {
           j["wrong"].push_back({{"state", state_text(*g, w.state)},
                                 {"move", rules.move_text(w.move)},
                                 {"theory", w.theory_allows ? "allows" : "forbids"}});
+        j["goal"] = agreement_json(r.goal, *g);
+        j["start"] = agreement_json(r.start, *g);
         j["seconds"] = r.seconds;
         std::cout << j.dump(2) << "\n";
       } else {
@@ -147,6 +155,8 @@ void register_theory_commands(CLI::App& app) {
                     << "   in " << state_text(*g, w.state) << "\n";
         if (r.fp + r.fn > r.wrong.size())
           std::cout << "  ... " << (r.fp + r.fn - r.wrong.size()) << " more wrong (--show N)\n";
+        std::cout << "goal        " << r.goal.text(*g) << "\n"
+                  << "start       " << r.start.text(*g) << "\n";
         std::printf("%% %.2f s\n", r.seconds);
       }
       return r.precision() < min_p || r.recall() < min_r ? 2 : 0;
@@ -159,8 +169,10 @@ void register_theory_commands(CLI::App& app) {
   CLI::App* play = app.add_subcommand(
       "play",
       "solve the puzzle from its start state with only the learned rules generating moves "
-      "(breadth-first, so a solution is shortest under the theory), then verify it with the true "
-      "rules. Exit 0: solved and verified; 2: the theory is not enough to play.\n"
+      "(breadth-first, so a solution is shortest under the theory) to the theory's goal/1 (else the "
+      "model's goal), then verify it with the true rules; says whether the learned goal/1 and "
+      "start/1 agree with the model's in every reachable state. Exit 0: solved and verified; 2: "
+      "the theory is not enough to play.\n"
       "  games play hanoi theory.pl --disks 4 --obs obs/hanoi4");
   play->add_option("game", pa.game, GameFlags::game_names())->required();
   play->add_option("theory", pa.src.theory_path, "the learned theory (.pl)")->required();
@@ -185,11 +197,15 @@ void register_theory_commands(CLI::App& app) {
         j["expanded"] = r.expanded;
         j["moves"] = nlohmann::ordered_json::array();
         for (const Move& m : r.moves) j["moves"].push_back(rules.move_text(m));
+        j["learned_goal"] = r.learned_goal;
+        j["goal"] = agreement_json(r.goal, *g);
+        j["start"] = agreement_json(r.start, *g);
         j["verdict"] = r.verdict;
         j["seconds"] = r.seconds;
         std::cout << j.dump(2) << "\n";
       } else {
         print_header(*g, rules, pa.src);
+        std::cout << "% goal: " << r.goal.text(*g) << "\n% start: " << r.start.text(*g) << "\n";
         State s = g->start();
         std::cout << "% start " << state_text(*g, s) << "\n";
         for (size_t i = 0; i < r.moves.size(); ++i) {

@@ -70,6 +70,7 @@ struct LearnedRules::Impl {
   bool has_on = false, has_fromto = false, has_move = false;
   bool has_legal = false;     // legal/4 reads the state: it alone generates the moves
   bool move_by_kind = false;  // move/3's first argument is the piece's kind (thesis chess)
+  bool has_goal = false, has_start = false;  // goal/1, start/1: where play ends and begins
   std::optional<State> asserted;  // the state whose at/4 facts are in the engine now
 
   explicit Impl(const Game& game) : g(game) {}
@@ -234,6 +235,8 @@ struct LearnedRules::Impl {
       if (ind == "on/2") has_on = true;
       if (ind == "fromto/5") has_fromto = true;
       if (ind == "legal/4") has_legal = true;
+      if (ind == "goal/1") has_goal = true;
+      if (ind == "start/1") has_start = true;
       if (ind == "move/3") {
         has_move = true;
         const auto a0 = arena.arg(h, 0);
@@ -284,6 +287,20 @@ struct LearnedRules::Impl {
     lg::Diagnostics d2;
     if (!engine.consult_string(text, path, d2)) throw GameError(diagnostics_text(d2));
     if (move_by_kind) notes.push_back("move/3: first argument is the piece's kind (kind/2)");
+    if (has_goal || has_start)
+      notes.push_back(std::string("states: ") + (has_goal ? "goal/1" : "") + (has_goal && has_start ? " and " : "") +
+                      (has_start ? "start/1" : "") + " asked over the state's at/4 facts");
+  }
+
+  // Whether pred(State) holds in `s` (goal/1, start/1), asked like legal/4.
+  bool holds(const char* pred, const State& s) {
+    assert_state(s);
+    const std::string goal = std::string(pred) + "(game_state)";
+    lg::Query q = engine.query(goal, limits);
+    const bool yes = q.next();
+    if (q.outcome() == lg::Outcome::Error)
+      throw GameError("the theory raised an error on " + goal + ": " + q.error_text());
+    return yes;
   }
 
   std::string stack_text(const std::vector<int>& st, int extra = -1) const {
@@ -397,6 +414,10 @@ const std::vector<std::string>& LearnedRules::clauses() const { return impl_->cl
 const std::vector<std::string>& LearnedRules::notes() const { return impl_->notes; }
 
 bool LearnedRules::reads_state() const { return impl_->has_legal; }
+bool LearnedRules::defines_goal() const { return impl_->has_goal; }
+bool LearnedRules::defines_start() const { return impl_->has_start; }
+bool LearnedRules::goal_holds(const State& s) { return impl_->holds("goal", s); }
+bool LearnedRules::start_holds(const State& s) { return impl_->holds("start", s); }
 
 std::vector<std::string> LearnedRules::move_predicates() const {
   std::vector<std::string> out;
@@ -485,6 +506,8 @@ CheckReport check_theory(const Game& g, LearnedRules& rules, const CheckOptions&
       if (truth != said && r.wrong.size() < o.show) r.wrong.push_back({s, m, said});
     }
   }
+  r.goal = compare_with_model(g, rules, "goal/1", states, !r.sampled);
+  r.start = compare_with_model(g, rules, "start/1", states, !r.sampled);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

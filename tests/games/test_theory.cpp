@@ -222,6 +222,76 @@ TEST_CASE("chess: legal/4 with path_clear/3 is exact, bishops blocked by pieces 
   }
 }
 
+TEST_CASE("a learned goal/1 and start/1: compared with the model's in every reachable state, used by play") {
+  const auto g = make_game("hanoi", [] {
+    GameOptions o;
+    o.disks = 3;
+    return o;
+  }());
+  // As the lgg of one recording's final and first states gives them: every disk at place 3
+  // (resp. 1), the levels by size.
+  const std::string goal =
+      "goal(A) :- at(A,B,3,1), at(A,C,3,2), at(A,D,3,3), greatersize(B,C), greatersize(C,D), empty(A,1), "
+      "empty(A,2).\n";
+  const std::string start = "start(A) :- at(A,B,1,1), at(A,C,1,2), at(A,D,1,3), greatersize(B,C).\n";
+  LearnedRules rules(*g, sources(theory_file("hanoi_goal", kHanoiStates + goal + start)));
+  CHECK(rules.defines_goal());
+  CHECK(rules.defines_start());
+  const CheckReport c = check_theory(*g, rules, {});
+  CHECK(c.goal.agrees());
+  CHECK(c.goal.states == 27);
+  CHECK(c.goal.learned_holds == 1);
+  CHECK(c.start.agrees());
+  CHECK(c.goal.text(*g) == "learned goal/1 agrees with the model's goal in all 27 reachable states (it holds in 1)");
+  const PlayReport p = play_with_theory(*g, rules);
+  CHECK(p.learned_goal);
+  CHECK(p.verified);
+  CHECK(p.moves.size() == 7);
+  CHECK(p.start.agrees());
+
+  // A goal learned from a game that ended on the middle pole: play stops there, and both the
+  // comparison and the verification say it is not the model's goal.
+  const std::string middle = "goal(A) :- at(A,B,2,3).\n";
+  LearnedRules other(*g, sources(theory_file("hanoi_goal_middle", kHanoiStates + middle)));
+  const PlayReport q = play_with_theory(*g, other);
+  CHECK(q.learned_goal);
+  CHECK(q.solved);
+  CHECK_FALSE(q.verified);
+  CHECK(q.verdict.find("not a goal by the true rules") != std::string::npos);
+  CHECK(q.goal.differ == 2);  // all on pole 2 (learned only) and all on pole 3 (model only)
+  CHECK(q.goal.text(*g).find("learned goal/1 differs from the model's goal in 2 of 27 reachable states") == 0);
+  CHECK(q.start.text(*g) == "the theory defines no start/1: the model's start state is used");
+
+  // Without goal/1 the model's goal, as before.
+  LearnedRules plain(*g, sources(theory_file("hanoi_states", kHanoiStates)));
+  const PlayReport r = play_with_theory(*g, plain);
+  CHECK_FALSE(r.learned_goal);
+  CHECK(r.verified);
+  CHECK(r.goal.text(*g) == "the theory defines no goal/1: the model's goal is used");
+}
+
+TEST_CASE("chess has no goal: a learned goal/1 is counted, not compared") {
+  GameOptions o;
+  o.board = 4;
+  const auto g = make_game("chess", o);
+  const std::string theory =
+      "legal(A,B,C,D) :- at(A,B,C), empty(A,D).\n"
+      "goal(A) :- at(A,B,pos(1,1),1), colour(B,orange).\n"
+      "start(A) :- at(A,B,pos(1,1),1), colour(B,orange), at(A,C,pos(1,2),1).\n";
+  LearnedRules rules(*g, sources(theory_file("chess_goal", theory)));
+  CheckOptions co;
+  co.max_candidates = 20000;
+  const CheckReport c = check_theory(*g, rules, co);
+  CHECK_FALSE(c.goal.model);
+  CHECK(c.goal.learned_holds > 0);
+  CHECK(c.goal.text(*g).find("chess has no goal (free play)") == 0);
+  CHECK(c.start.model);
+  LearnedRules none(*g, sources(theory_file("chess_nogoal", "legal(A,B,C,D) :- at(A,B,C), empty(A,D).\n")));
+  const PlayReport p = play_with_theory(*g, none, 2000);
+  CHECK_FALSE(p.verified);
+  CHECK(p.verdict.find("has no goal (free play) and the theory defines no goal/1") != std::string::npos);
+}
+
 TEST_CASE("bad theories are errors naming the file") {
   const auto g = make_game("hanoi", {});
   const std::string bad = theory_file("syntax", "on(A,B) :- greatersize(B,A.\n");

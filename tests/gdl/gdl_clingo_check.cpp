@@ -2,7 +2,8 @@
 // writes it) is translated to ASP, clingo computes init, legal, next, goal and terminal, and
 // the states reachable by clingo's own legal and next are enumerated breadth first (this
 // program only keeps the set of states). Every state, legal move, successor, goal value and
-// terminal flag is compared with the game model's (Game::legal_moves, apply, is_goal).
+// terminal flag is compared with the game model's (Game::legal_moves, apply, is_goal; where
+// the model has no goal and the theory defines goal/1, the goal with the theory's own).
 //
 //   gdl_clingo_check FILE.kif GAME THEORY.pl [--obs DIR] [--kb FILE] [--OPTION N]... [--clingo
 //   PATH]
@@ -483,10 +484,15 @@ int run(int argc, char** argv) {
         if (!f.legal.count(m)) w += " -" + m;
       report("legal moves in " + key(fl) + "differ (+clingo only, -model only):" + w);
     }
-    const bool goal = g->has_goal() && g->is_goal(s);
+    // The goal to compare with: the model's; where the model has none (chess, free play) and
+    // the theory defines goal/1, the learned goal as the theory's engine decides it, so the
+    // translation is still checked (the learned goal's states are counted, not judged).
+    const bool by_theory = !g->has_goal() && rules.defines_goal();
+    const bool goal = g->has_goal() ? g->is_goal(s) : by_theory && rules.goal_holds(s);
     goals += goal;
     if (f.goal != (goal ? "100" : "0"))
-      report("goal in " + key(fl) + "is " + f.goal + ", the model's " + (goal ? "100" : "0"));
+      report("goal in " + key(fl) + "is " + f.goal + (by_theory ? ", the theory's goal/1 " : ", the model's ") +
+             (goal ? "100" : "0"));
     const bool term = goal || legal.empty();
     terminals += term;
     if (f.terminal != term)
@@ -497,7 +503,8 @@ int run(int argc, char** argv) {
   std::cout << g->name();
   for (const auto& [k, v] : g->params()) std::cout << " " << k << "=" << v;
   std::cout << ": clingo " << states.size() << " reachable states (model " << bfs.states().size()
-            << "), " << moves << " legal moves of the model compared, " << goals << " goal and "
+            << "), " << moves << " legal moves of the model compared, " << goals
+            << (!g->has_goal() && rules.defines_goal() ? " learned-goal (the model has no goal)" : " goal") << " and "
             << terminals << " terminal states; base " << base.size() << " fluents, input "
             << input.size() << " moves; " << calls << " clingo calls: "
             << (diffs ? "DIFFERENT (" + std::to_string(diffs) + " differences)" : "identical")

@@ -62,6 +62,15 @@ class LearnedRules {
   const std::vector<std::string>& notes() const;
   /// A move in the theory's vocabulary: "c: 1 -> 3".
   std::string move_text(const Move& m) const;
+  /// Whether the theory defines goal/1 (where play ends) and start/1 (where it begins),
+  /// learned from the final and first states of recordings (kb/bias/goal.pl).
+  bool defines_goal() const;
+  bool defines_start() const;
+  /// Whether the learned goal(State) or start(State) holds in `s`: asked in the engine with
+  /// the state's at/4 facts, as legal/4 is. Throws GameError when the engine raises an error.
+  bool goal_holds(const State& s);
+  bool start_holds(const State& s);
+
   /// Distinct instances (writeq text) of `goal` proved in the theory's engine, up to `max`;
   /// an error raised by the goal counts as failure.
   std::vector<std::string> solutions(const std::string& goal, size_t max = 100000);
@@ -70,6 +79,35 @@ class LearnedRules {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// A learned goal/1 or start/1 against the model's goal test or start state over a set of
+/// states (every reachable one, or the first found / a sample when there are too many).
+struct Agreement {
+  std::string predicate;        // "goal/1" or "start/1"
+  bool learned = false;         // the theory defines it
+  bool model = true;            // the model has one (chess has no goal: free play)
+  size_t states = 0;            // states compared
+  bool all_reachable = true;    // they are every reachable state
+  size_t learned_holds = 0;     // states where the learned predicate holds
+  size_t model_holds = 0;       // ... where the model's goal holds / that are its start
+  size_t differ = 0;            // states where the two disagree
+  std::vector<std::pair<State, bool>> differing;  // the first few, with the learned verdict
+  /// One line: "learned goal/1 agrees with the model's goal in all 27 reachable states", "...
+  /// differs from the model's goal in 3 of 216 reachable states, e.g. ...", "the theory
+  /// defines no goal/1: the model's goal is used", "chess has no goal (free play); ...".
+  std::string text(const Game& g) const;
+  /// True when the theory defines it, the model has one, and they agree in every state.
+  bool agrees() const { return learned && model && differ == 0; }
+};
+
+/// Compares the theory's goal/1 (predicate "goal/1") or start/1 ("start/1") with the model's
+/// over `states`.
+Agreement compare_with_model(const Game& g, LearnedRules& rules, const std::string& predicate,
+                             const std::vector<State>& states, bool all_reachable);
+
+/// The states reachable from the model's start by its true moves, breadth first, at most
+/// `cap` (`*all` false when there are more).
+std::vector<State> reachable_states(const Game& g, size_t cap, bool* all);
 
 /// What to check.
 struct CheckOptions {
@@ -94,6 +132,7 @@ struct CheckReport {
   size_t candidates = 0;      // candidate moves examined
   size_t tp = 0, fp = 0, fn = 0, tn = 0;
   std::vector<WrongMove> wrong;  // the first CheckOptions::show of fp + fn
+  Agreement goal, start;         // the learned goal/1 and start/1 over the states examined
   double seconds = 0;
   /// tp / (tp + fp); 1 when the theory allows nothing and nothing is legal.
   double precision() const;
@@ -113,13 +152,19 @@ struct PlayReport {
   size_t expanded = 0;             // states expanded by the search
   size_t optimal = 0;              // length of a true shortest solution (0 = unknown)
   size_t impossible = 0;           // moves the theory allowed that no hand can make (skipped)
+  bool learned_goal = false;       // the search stopped at the theory's goal/1 (else the model's)
+  Agreement goal, start;           // the learned goal/1 and start/1 over the reachable states
   std::string verdict;             // one line for the user: solved, or why not
   double seconds = 0;
 };
 
 /// Breadth-first search from the start state with the theory's moves only (a state-reading
-/// theory's moves that no hand can make are skipped and counted); the goal test is the game's. Verifies the solution with the true rules. Never throws for an unsolvable
-/// theory: the verdict says why it is not enough to play.
+/// theory's moves that no hand can make are skipped and counted); the goal test is the
+/// theory's goal/1 when it defines one, else the game's. Verifies the solution with the true
+/// rules (moves legal, and the end a goal of the model's where it has one), and compares the
+/// learned goal/1 and start/1 with the model's over the reachable states (at most
+/// `max_states`). Never throws for an unsolvable theory: the verdict says why it is not
+/// enough to play.
 PlayReport play_with_theory(const Game& g, LearnedRules& rules, size_t max_states = 500000);
 
 /// The theory as GDL (KIF syntax) for the game `g`: role, init, legal, next, goal and terminal.
