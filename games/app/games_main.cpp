@@ -33,7 +33,8 @@ void add_game_args(CLI::App* cmd, GameArgs& a) {
   cmd->add_option("game", a.game, GameFlags::game_names() + " (see `games list`)")->required();
   a.flags.add_to(cmd);
   cmd->add_option("--moves", a.moves,
-                  "optimal (a shortest solution) or random:N (N seeded random legal moves)")
+                  "optimal (a shortest solution), random:N (N seeded random legal moves) or random:N+optimal "
+                  "(then a shortest way from there to the goal)")
       ->capture_default_str();
   cmd->add_option("--seed", a.seed, "seed of random play and sensor noise")->capture_default_str();
 }

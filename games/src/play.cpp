@@ -6,18 +6,20 @@ namespace onlooker::games {
 
 MovesSpec parse_moves_spec(const std::string& text) {
   if (text == "optimal") return {true, 0};
-  const std::string prefix = "random:";
+  const std::string prefix = "random:", then = "+optimal";
   if (text.rfind(prefix, 0) == 0) {
-    const std::string n = text.substr(prefix.size());
+    std::string n = text.substr(prefix.size());
+    const bool finish = n.size() > then.size() && n.compare(n.size() - then.size(), then.size(), then) == 0;
+    if (finish) n.resize(n.size() - then.size());
     bool digits = !n.empty() && n.size() <= 6;
     for (char c : n) digits = digits && c >= '0' && c <= '9';
     if (digits) {
       const int count = std::stoi(n);
-      if (count >= 1 && count <= 10000) return {false, count};
+      if (count >= 1 && count <= 10000) return {false, count, finish};
     }
   }
-  throw GameError("--moves must be 'optimal' or 'random:N' with 1 <= N <= 10000 (got '" + text +
-                  "')");
+  throw GameError("--moves must be 'optimal', 'random:N' or 'random:N+optimal' with 1 <= N <= 10000 (got '" +
+                  text + "')");
 }
 
 BreadthFirst::BreadthFirst(const Game& g, State start, MoveGen moves)
@@ -59,9 +61,11 @@ std::vector<Move> BreadthFirst::path_to(const State& s) const {
   return std::vector<Move>(path.rbegin(), path.rend());
 }
 
-std::optional<std::vector<Move>> solve_optimal(const Game& g) {
+std::optional<std::vector<Move>> solve_optimal(const Game& g) { return solve_optimal_from(g, g.start()); }
+
+std::optional<std::vector<Move>> solve_optimal_from(const Game& g, const State& from) {
   if (!g.has_goal()) return std::nullopt;
-  BreadthFirst bfs(g, g.start(), [&](const State& s) { return g.legal_moves(s); });
+  BreadthFirst bfs(g, from, [&](const State& s) { return g.legal_moves(s); });
   const auto goal = bfs.run([&](const State& s) { return g.is_goal(s); });
   if (!goal) return std::nullopt;
   return bfs.path_to(*goal);
@@ -90,9 +94,20 @@ std::vector<Move> random_play(const Game& g, int n, uint64_t seed) {
 }
 
 std::vector<Move> choose_moves(const Game& g, const MovesSpec& spec, uint64_t seed) {
-  if (!spec.optimal) return random_play(g, spec.count, seed);
-  if (!g.has_goal())
+  if (!g.has_goal() && (spec.optimal || spec.then_optimal))
     throw GameError(g.name() + " has no goal, so there is no optimal play; use --moves random:N");
+  if (!spec.optimal) {
+    std::vector<Move> moves = random_play(g, spec.count, seed);
+    if (!spec.then_optimal) return moves;
+    // Then a shortest way from where random play stopped to a goal.
+    State s = g.start();
+    for (const Move& m : moves) s = g.apply(s, m);
+    const auto rest = solve_optimal_from(g, s);
+    if (!rest) throw GameError(g.name() + ": no goal can be reached after the " + std::to_string(moves.size()) +
+                               " random moves");
+    moves.insert(moves.end(), rest->begin(), rest->end());
+    return moves;
+  }
   auto solution = solve_optimal(g);
   if (!solution) throw GameError(g.name() + ": the goal cannot be reached from the start");
   return *solution;

@@ -182,6 +182,21 @@ TEST_CASE("bad game names and parameters are reported") {
   CHECK_THROWS_AS(parse_moves_spec("best"), GameError);
   CHECK(parse_moves_spec("random:12").count == 12);
   CHECK(parse_moves_spec("optimal").optimal);
+  CHECK(parse_moves_spec("random:5+optimal").then_optimal);
+  CHECK(parse_moves_spec("random:5+optimal").count == 5);
+  CHECK_FALSE(parse_moves_spec("random:5").then_optimal);
+  CHECK_THROWS_AS(parse_moves_spec("random:+optimal"), GameError);
+  // Random moves, then a shortest way to the goal: the game ends where it is won.
+  const auto hanoi = make_game("hanoi", {});
+  const auto moves = choose_moves(*hanoi, parse_moves_spec("random:9+optimal"), 3);
+  State s = hanoi->start();
+  for (const Move& m : moves) {
+    REQUIRE(hanoi->is_legal(s, m));
+    s = hanoi->apply(s, m);
+  }
+  CHECK(hanoi->is_goal(s));
+  CHECK(moves.size() > 9);
+  CHECK_THROWS_AS(choose_moves(*make_game("chess", {}), parse_moves_spec("random:3+optimal"), 1), GameError);
   CHECK_THROWS_WITH_AS(choose_moves(*make_game("chess", {}), {true, 0}, 1),
                        doctest::Contains("no goal"), GameError);
 }

@@ -47,19 +47,25 @@ class BreadthFirst {
   bool stopped_ = false;
 };
 
-/// How to choose the moves: a shortest solution, or N seeded random legal moves.
+/// How to choose the moves: a shortest solution, or N seeded random legal moves (and then,
+/// with then_optimal, a shortest way from there to a goal: a game that ends where it is won).
 struct MovesSpec {
   bool optimal = true;
-  int count = 0;  // random moves when !optimal
+  int count = 0;              // random moves when !optimal
+  bool then_optimal = false;  // after the random moves, solve from where they stopped
 };
 
-/// Parses "optimal" or "random:N" (1 <= N <= 10000); throws GameError otherwise.
+/// Parses "optimal", "random:N" or "random:N+optimal" (1 <= N <= 10000); throws GameError
+/// otherwise.
 MovesSpec parse_moves_spec(const std::string& text);
 
 /// A shortest move sequence from the start state to a goal state, or nullopt when the
 /// game has no goal or the goal is unreachable. Deterministic: ties are broken by the
 /// sorted order of legal_moves().
 std::optional<std::vector<Move>> solve_optimal(const Game& g);
+
+/// The same from the state `from`.
+std::optional<std::vector<Move>> solve_optimal_from(const Game& g, const State& from);
 
 /// `n` legal moves from the start, each drawn uniformly by a SplitMix64 stream seeded with
 /// `seed`, avoiding the immediate undo of the previous move when another move exists.
