@@ -28,14 +28,17 @@ set(E2E_EXPECTED ${CMAKE_CURRENT_SOURCE_DIR}/expected)
 # has no clear-path condition, so it allows moves through other pieces — move/3 examples
 # never show that condition). run_case.sh then checks and plays with legal/4 alone (reads the
 # state, no filter), precision and recall 1 for every case, and exports it as GDL, which
-# clingo must find identical to the model (tests/gdl/gdl_clingo.sh).
+# clingo must find identical to the model (tests/gdl/gdl_clingo.sh). Every recording ends
+# where its game is won (coloured Hanoi: 30 random moves, then a shortest way to the goal),
+# so the learned goal/1 must be the model's goal; chess is free play (the goal is reported as
+# the model having none) — start/1 must be the model's start everywhere.
 set(E2E_HANOI_USE "--use on/2 --use fromto/5")
 set(E2E_FLAT_USE "--use move/3 --use fromto/5")
 set(E2E_CASES
   "hanoi3|hanoi|--disks 3|hanoi.pl|puzzle||${E2E_HANOI_USE}"
   "hanoi4|hanoi|--disks 4|hanoi.pl|puzzle||${E2E_HANOI_USE}"
   "peg3|peg|--pegs 3|peg.pl|puzzle||${E2E_FLAT_USE}"
-  "coloured-hanoi|coloured-hanoi|--disks 5|coloured_hanoi.pl|puzzle|--moves random:30|${E2E_HANOI_USE}"
+  "coloured-hanoi|coloured-hanoi|--disks 5|coloured_hanoi.pl|puzzle|--moves random:30+optimal|${E2E_HANOI_USE}"
   "chess|chess|--board 5|chess.pl|free|--moves random:120|${E2E_FLAT_USE}|0.96")
 
 set(E2E_NAMES)
@@ -92,7 +95,7 @@ add_test(NAME e2e.many.hanoi3
                  ${E2E_EXPECTED}/hanoi_legal.pl puzzle "--width 320 --height 240 --pace 3 --moves random:3"
                  1 2 3 4 5 6 7 8)
 add_test(NAME e2e.many.peg2
-         COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV}
+         COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV} GOAL=model
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/run_many.sh many-peg2 peg "--pegs 2"
                  ${E2E_EXPECTED}/peg.pl puzzle "--width 320 --height 240 --pace 3" 1 2)
 list(APPEND E2E_NAMES e2e.many.hanoi3 e2e.many.peg2)

@@ -3,7 +3,10 @@
 # the learned theory must be the expected one, `games check` must give precision and recall
 # 1.0, and `games play` must solve the puzzle (where the game is one) — first with the
 # state-free rules (USE, the model's filter of candidates), then with the state-reading
-# legal/4 alone (`--use legal/4`: every (piece, from, to), no filter). Prints a figures row.
+# legal/4 alone (`--use legal/4`: every (piece, from, to), no filter); the learned goal/1 and
+# start/1 must be the model's goal and start state in every reachable state (chess: start/1,
+# and the goal reported as the model having none), and play must stop at the learned goal.
+# Prints a figures row.
 #
 #   run_case.sh NAME GAME "GAME OPTIONS" EXPECTED.pl puzzle|free "RENDER OPTIONS" ["USE"]
 #   run_case.sh --tracking-error NAME GAME "GAME OPTIONS" EXPECTED.pl "RENDER OPTIONS" ["USE"]
@@ -108,6 +111,36 @@ lrec=$(sed -nE 's/^recall +([0-9.]+)/\1/p' "$dir/check_legal.log")
 lcands=$(sed -nE 's/^candidates +([0-9]+) .*/\1/p' "$dir/check_legal.log")
 echo "check (legal/4, no filter): precision $lprec recall $lrec over $lcands candidate moves"
 
+# Where play begins and ends: start/1 and goal/1, learned from the recording's first and
+# final states (against every other state), against the model's start state and goal test in
+# every state games check examined. A puzzle's recording ends where it is won: the learned goal
+# must be the model's; chess is free play, and the model has no goal to compare with.
+grep -q '^goal(' "$dir/theory.pl" || fail "no goal/1 learned"
+grep -q '^start(' "$dir/theory.pl" || fail "no start/1 learned"
+goal_line=$(sed -nE 's/^goal +//p' "$dir/check_legal.log")
+start_line=$(sed -nE 's/^start +//p' "$dir/check_legal.log")
+echo "goal: $goal_line"
+echo "start: $start_line"
+if [ "$kind" = puzzle ]; then
+  case $goal_line in
+    "learned goal/1 agrees with the model's goal in all "*" reachable states"*) ;;
+    *) fail "the learned goal/1 is not the model's goal: $goal_line" ;;
+  esac
+  case $start_line in
+    "learned start/1 agrees with the model's start state in all "*" reachable states"*) ;;
+    *) fail "the learned start/1 is not the model's start state: $start_line" ;;
+  esac
+else
+  case $goal_line in
+    "$game has no goal (free play)"*) ;;
+    *) fail "the goal of free play is not reported as the model having none: $goal_line" ;;
+  esac
+  case $start_line in
+    "learned start/1 agrees with the model's start state in all "*) ;;
+    *) fail "the learned start/1 is not the model's start state: $start_line" ;;
+  esac
+fi
+
 # GDL read by clingo: the learned theory exported as a whole game (games export gdl),
 # clingo's reachable states, legal moves, successors, goal and terminal against the model's.
 if [ -n "${GDL_CHECK:-}" ]; then
@@ -126,6 +159,12 @@ if [ "$kind" = puzzle ]; then
     --kb "$kb" --use legal/4
   [ "$(grep -cE '^[0-9]+\. ' "$dir/play_legal.log")" = "$solution" ] || fail "legal/4 plays a different length"
   echo "play (legal/4): $(grep -E '^% solved' "$dir/play_legal.log")"
+  grep -q '^% solved .*ending in the learned goal, a goal of the model.s too' "$dir/play_legal.log" ||
+    fail "games play did not stop at the learned goal"
+  grep -q "^% goal: learned goal/1 agrees with the model's goal in all " "$dir/play_legal.log" ||
+    fail "games play: $(grep '^% goal:' "$dir/play_legal.log")"
+  grep -q "^% start: learned start/1 agrees with the model's start state in all " "$dir/play_legal.log" ||
+    fail "games play: $(grep '^% start:' "$dir/play_legal.log")"
 fi
 t5=$(now)
 

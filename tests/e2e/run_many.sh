@@ -4,7 +4,8 @@
 # recording's pieces and states kept apart), and assert that the learned theory is the
 # expected one, learned the same from the clause sets in the reverse order, and that
 # `games check --use legal/4` (no filter) gives precision = recall = 1; for a puzzle,
-# `games play --use legal/4` solves it; a broken recording is named by extract_all.sh, which
+# `games play --use legal/4` solves it; with GOAL=model in the environment the learned goal/1
+# and start/1 must be the model's; a broken recording is named by extract_all.sh, which
 # exits 1. Prints a figures row.
 #
 #   run_many.sh NAME GAME "GAME OPTIONS" EXPECTED.pl puzzle|free "RENDER OPTIONS" SEED...
@@ -62,6 +63,17 @@ obs=$dir/obs/$game-${seeds[0]}
 lprec=$(sed -nE 's/^precision +([0-9.]+)/\1/p' "$dir/check_legal.log")
 lrec=$(sed -nE 's/^recall +([0-9.]+)/\1/p' "$dir/check_legal.log")
 echo "check (legal/4, no filter): precision $lprec recall $lrec"
+# The goal and start learned from every recording's final and first states. Where each
+# recording ends where the game is won (GOAL=model), they must be the model's in every
+# reachable state; otherwise they are printed only (short random games end anywhere).
+echo "goal: $(sed -nE 's/^goal +//p' "$dir/check_legal.log")"
+echo "start: $(sed -nE 's/^start +//p' "$dir/check_legal.log")"
+if [ "${GOAL:-}" = model ]; then
+  grep -qE "^goal +learned goal/1 agrees with the model's goal in all [0-9]+ reachable states" "$dir/check_legal.log" ||
+    fail "the learned goal/1 is not the model's goal"
+  grep -qE "^start +learned start/1 agrees with the model's start state in all [0-9]+ reachable states" \
+    "$dir/check_legal.log" || fail "the learned start/1 is not the model's start state"
+fi
 solution="-"
 if [ "$kind" = puzzle ]; then
   # shellcheck disable=SC2086
