@@ -161,8 +161,8 @@ std::optional<Warning> add_goal_examples(Extraction& x, bool goal) {
     w->kind = "final_state_seen_before";
     w->frame = x.states.back().frame;
     w->file = x.states.back().frame_name;
-    w->message = "the final state (" + last + ", frame " + x.states.back().frame_name +
-                 ") was seen before: no goal/1 examples written (the recording does not end where play was "
+    w->message = x.states.back().frame_name + ": the final state (" + last +
+                 ") was seen before: no goal/1 examples written (the recording does not end where a game was "
                  "won; --no-goal says so for free play)";
     x.warnings.push_back(*w);
   }

@@ -135,7 +135,13 @@ TEST_CASE(
       CHECK(w->message.rfind(std::string(name) + ": ", 0) == 0);
       CHECK(w->message.find(e.cause) != std::string::npos);
     }
-    CHECK(s.warnings.size() == 3);  // nothing else went wrong
+    // The disk ends where it stood two states before: no goal/1 examples, and a warning.
+    REQUIRE(s.warnings.size() == 4);  // nothing else went wrong
+    CHECK(s.warnings.back().kind == "final_state_seen_before");
+    CHECK(s.warnings.back().file == "frame_000031.pcd");
+    CHECK_FALSE(s.warnings.back().skipped);
+    CHECK(read_all(obs / "clauses.pl").find("goal(") == std::string::npos);
+    CHECK(read_all(obs / "clauses.pl").find("\nstart(s1).\n") != std::string::npos);
     states_of[threads - 1] = read_all(obs / "states.json");
   }
   CHECK(states_of[0] == states_of[1]);
