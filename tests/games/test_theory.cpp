@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include "onlooker/games/game.hpp"
@@ -37,6 +38,13 @@ const char* kPeg =
     "move(A,B,C) :- diff(B,C,-2), colour(A,blue).\n"
     "move(A,B,C) :- diff(B,C,1), colour(A,red).\n"
     "move(A,B,C) :- diff(B,C,2), colour(A,red).\n";
+
+// Chess on an n x n board with the default pieces.
+std::unique_ptr<Game> chess_board(int n) {
+  GameOptions o;
+  o.board = n;
+  return make_game("chess", o);
+}
 
 }  // namespace
 
@@ -186,9 +194,7 @@ TEST_CASE("a state-reading theory is checked with nothing left out: a missing co
 }
 
 TEST_CASE("chess: legal/4 with path_clear/3 is exact, bishops blocked by pieces included") {
-  GameOptions o;
-  o.board = 4;
-  const auto g = make_game("chess", o);
+  const auto g = chess_board(4);
   // The model's colours: knights orange and yellow, bishops violet and blue.
   const std::string moves =
       "move(A,pos(B,C),pos(D,E)) :- colour(A,orange), xdiff(C,E,1), ydiff(B,D,2).\n"
@@ -271,9 +277,7 @@ TEST_CASE("a learned goal/1 and start/1: compared with the model's in every reac
 }
 
 TEST_CASE("chess has no goal: a learned goal/1 is counted, not compared") {
-  GameOptions o;
-  o.board = 4;
-  const auto g = make_game("chess", o);
+  const auto g = chess_board(4);
   const std::string theory =
       "legal(A,B,C,D) :- at(A,B,C), empty(A,D).\n"
       "goal(A) :- at(A,B,pos(1,1),1), colour(B,orange).\n"
