@@ -6,8 +6,8 @@
 % goal(S) negative for every other state (docs/clause-sets.md).
 %
 % A state is described by what stands where: at(State, Piece, Place, Level) with the place
-% and level as constants (1-D boards: a place number; 2-D: pos(Row, Col)), the places where
-% nothing stands (empty/2), and what tells the pieces apart (colour/2, greatersize/2). Both
+% and level as constants (1-D boards: a place number; 2-D: pos(Row, Col)), and what tells
+% the pieces apart (colour/2, greatersize/2). Both
 % targets are learned by relative least general generalisation of their positives' bottom
 % clauses (`:- lgg(...)`): one clause per group of positives whose lgg covers no negative, so
 % one recording gives its final state's description, and the pieces are variables kept
@@ -22,19 +22,19 @@ level(H) :- at(_, _, _, H).
 :- modeh(1, goal(+state)).
 :- modeh(1, start(+state)).
 
+% The empty places are not named: every piece's place is in the description, so they follow,
+% and a determination is per predicate, not per mode — `empty(+state, #loc)` here would
+% reach legal/4 too (which may use empty/2), giving its bottom clauses one constant literal
+% per empty place (21 on chess's 5x5 board) and its search far more to try.
 :- modeb(*, at(+state, -piece, #loc, #level)).                 % 1-D boards
 :- modeb(*, at(+state, -piece, pos(#row, #col), #level)).      % 2-D boards
-:- modeb(*, empty(+state, #loc)).
-:- modeb(*, empty(+state, pos(#row, #col))).
 :- modeb(1, colour(+piece, #colour)).
 :- modeb(*, greatersize(+piece, +piece)).
 
 :- determination(goal/1, at/4).
-:- determination(goal/1, empty/2).
 :- determination(goal/1, colour/2).
 :- determination(goal/1, greatersize/2).
 :- determination(start/1, at/4).
-:- determination(start/1, empty/2).
 :- determination(start/1, colour/2).
 :- determination(start/1, greatersize/2).
 
