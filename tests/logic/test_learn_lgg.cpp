@@ -97,7 +97,8 @@ std::string proved(const std::vector<std::string>& facts, const std::string& cla
 
 }  // namespace
 
-TEST_CASE("lgg: one game's final state gives its reduced bottom clause, which no other state satisfies") {
+TEST_CASE(
+    "lgg: one game's final state gives its reduced bottom clause, which no other state satisfies") {
   auto game = hanoi_game("s", {"a", "b", "c"}, 3);
   auto r = testing::run({file("one.pl", kModes + lines(game))});
   INFO(r.diags << r.text);
@@ -119,8 +120,8 @@ TEST_CASE("lgg: one game's final state gives its reduced bottom clause, which no
   std::vector<std::string> facts = game;
   for (auto& f : state_facts("u", Board{{{}, {}, {"x", "y", "z"}}})) facts.push_back(f);
   for (auto& f : state_facts("w", Board{{{}, {}, {"a", "b", "c"}}})) facts.push_back(f);
-  for (const char* f : {"colour(x,blue).", "colour(y,green).", "colour(z,red).", "greatersize(x,y).",
-                        "greatersize(x,z).", "greatersize(y,z)."})
+  for (const char* f : {"colour(x,blue).", "colour(y,green).", "colour(z,red).",
+                        "greatersize(x,y).", "greatersize(x,z).", "greatersize(y,z)."})
     facts.push_back(f);
   CHECK(proved(facts, c.text, {"s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "u", "w"}) ==
         "s0=false s1=false s2=false s3=false s4=false s5=false s6=false s7=true u=true w=false ");
@@ -202,4 +203,65 @@ TEST_CASE("lgg: malformed directives and targets without a modeh are reported") 
   INFO(w.diags);
   CHECK(w.s->ok);
   CHECK(w.diags.find("lgg(start/1) names no target") != std::string::npos);
+}
+
+TEST_CASE("lgg: 2-D places pos(R,C) are generalised argument by argument with one table") {
+  // One piece on a 2x2 board, two games: down column 1, down column 2.
+  const std::string text =
+      ":- modeh(1, goal(+state)).\n"
+      ":- modeb(*, at(+state, -piece, pos(#row,#col), #level)).\n"
+      ":- modeb(*, empty(+state, pos(#row,#col))).\n"
+      ":- lgg(goal/1).\n"
+      "state(s0). state(s1). state(t0). state(t1).\n"
+      "at(s0,p,pos(1,1),1). empty(s0,pos(1,2)). empty(s0,pos(2,1)). empty(s0,pos(2,2)).\n"
+      "at(s1,p,pos(2,1),1). empty(s1,pos(1,1)). empty(s1,pos(1,2)). empty(s1,pos(2,2)).\n"
+      "at(t0,q,pos(1,2),1). empty(t0,pos(1,1)). empty(t0,pos(2,1)). empty(t0,pos(2,2)).\n"
+      "at(t1,q,pos(2,2),1). empty(t1,pos(1,1)). empty(t1,pos(1,2)). empty(t1,pos(2,1)).\n"
+      "goal(s1). goal(t1).\n"
+      ":- goal(s0). :- goal(t0).\n";
+  auto r = testing::run({file("grid.pl", text)});
+  INFO(r.diags << r.text);
+  REQUIRE(r.s->ok);
+  REQUIRE(r.s->theory.clauses.size() == 1);
+  // The piece on row 2 in some column C, the cell above it empty (the same C), row 1 empty,
+  // and the other column D empty on both rows.
+  CHECK(r.s->theory.clauses[0].text ==
+        "goal(A) :- at(A,B,pos(2,C),1), empty(A,pos(1,1)), empty(A,pos(1,2)), empty(A,pos(1,C)), "
+        "empty(A,pos(1,D)), empty(A,pos(2,D)).");
+  CHECK(r.s->theory.clauses[0].lgg_positives == 2);
+}
+
+TEST_CASE("lgg: the negatives of an lgg target leave the other targets' default evalfn posonly") {
+  // goal/1 has the game's seven other states as negatives; big/1 has positives only.
+  std::string text = std::string(kModes) + ":- modeh(1, big(+piece)).\n" +
+                     lines(hanoi_game("s", {"a", "b", "c"}, 3)) +
+                     "piece(a). piece(b). piece(c).\nbig(c).\n";
+  auto r = testing::run({file("mixed.pl", text)});
+  INFO(r.diags << r.text);
+  REQUIRE(r.s->ok);
+  CHECK(r.s->theory.evalfn == EvalFn::PosOnly);
+  CHECK(r.s->theory.negatives == 7);
+  bool goal_by_lgg = false;
+  for (const auto& c : r.s->theory.clauses)
+    goal_by_lgg = goal_by_lgg || (c.lgg_positives == 1 && c.seed == "goal(s7)");
+  CHECK(goal_by_lgg);
+}
+
+TEST_CASE("lgg: several targets, goal/1 and start/1, each from its own positives") {
+  auto game = hanoi_game("s", {"a", "b", "c"}, 3);
+  std::string text = std::string(kModes) + ":- modeh(1, start(+state)).\n:- lgg(start/1).\n" +
+                     lines(game) + "start(s0).\n";
+  for (int i = 1; i <= 7; ++i) text += ":- start(s" + std::to_string(i) + ").\n";
+  auto r = testing::run({file("both.pl", text)});
+  INFO(r.diags << r.text);
+  REQUIRE(r.s->ok);
+  std::set<std::string> want{
+      "goal(A) :- at(A,B,3,1), at(A,C,3,2), at(A,D,3,3), colour(B,blue), colour(C,green), "
+      "colour(D,red), empty(A,1), empty(A,2), greatersize(B,C), greatersize(B,D), "
+      "greatersize(C,D).",
+      "start(A) :- at(A,B,1,1), at(A,C,1,2), at(A,D,1,3), colour(B,blue), colour(C,green), "
+      "colour(D,red), empty(A,2), empty(A,3), greatersize(B,C), greatersize(B,D), "
+      "greatersize(C,D)."};
+  CHECK(r.clauses == want);
+  CHECK(r.s->theory.negatives == 14);
 }

@@ -461,7 +461,8 @@ void reduce_recursive_theory(Theory& th, size_t first, const std::vector<TermId>
 // A target marked `:- lgg(P/N).`: its negatives are the given ones (and closed-world ones
 // when asked), never posonly's random examples, which are not known to be false.
 void learn_target_by_lgg(Problem& problem, PredKey target, const std::vector<TermId>& pos,
-                         const std::vector<const Mode*>& heads, const std::vector<const Mode*>& body,
+                         const std::vector<const Mode*>& heads,
+                         const std::vector<const Mode*>& body,
                          BackgroundProver& prover, CoverageTester& tester,
                          const SaturationOptions& so, Theory& th, std::ostream* trace) {
   std::vector<TermId> neg;
@@ -475,7 +476,8 @@ void learn_target_by_lgg(Problem& problem, PredKey target, const std::vector<Ter
   if (trace)
     *trace << "% target " << pred_text(target) << ": " << pos.size() << " positives, "
            << neg.size() << " negative examples, learned by lgg\n";
-  LggTargetResult r = learn_by_lgg(target, pos, neg, heads, body, prover, tester, problem.bank, so, trace);
+  LggTargetResult r =
+      learn_by_lgg(target, pos, neg, heads, body, prover, tester, problem.bank, so, trace);
   const size_t first_clause = th.clauses.size();
   for (LearnedClause& c : r.clauses) th.clauses.push_back(std::move(c));
   reduce_theory(th, first_clause, pos, tester, problem.bank, trace);
@@ -592,7 +594,15 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
   auto t0 = std::chrono::steady_clock::now();
   const Settings& s = problem.settings;
   Theory th;
-  bool have_negatives = !problem.negatives.empty() || s.closed_world;
+  // The negatives of lgg targets (lgg.hpp: every state but the final one) say nothing of
+  // the other targets: they do not switch the default away from posonly.
+  auto is_lgg = [&](TermId e) {
+    PredKey k = pred_of_term(e, problem.bank);
+    const auto& l = problem.lgg_targets;
+    return std::find(l.begin(), l.end(), k) != l.end();
+  };
+  bool have_negatives = !std::all_of(problem.negatives.begin(), problem.negatives.end(), is_lgg) ||
+                        s.closed_world;
   th.evalfn = s.evalfn ? *s.evalfn : (have_negatives ? EvalFn::Compression : EvalFn::PosOnly);
 
   SaturationOptions so;
@@ -830,7 +840,9 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
 
 std::string theory_to_prolog(const Theory& t, const Problem& problem) {
   std::string out = "% learned by ilp learn: evalfn " + std::string(evalfn_name(t.evalfn));
-  if (t.evalfn == EvalFn::PosOnly && t.sampled_targets.empty())
+  if (t.evalfn == EvalFn::PosOnly && t.sampled_targets.empty() && t.exact_targets.empty())
+    out += ", " + std::to_string(t.negatives) + " negative examples of lgg targets";
+  else if (t.evalfn == EvalFn::PosOnly && t.sampled_targets.empty())
     out += ", generality counted exactly over all " + std::to_string(t.random) + " head tuples";
   else if (t.evalfn == EvalFn::PosOnly)
     out += ", " + std::to_string(t.random) + " random examples (seed " +
@@ -843,7 +855,7 @@ std::string theory_to_prolog(const Theory& t, const Problem& problem) {
          " positives covered\n";
   for (const LearnedClause& c : t.clauses) {
     out += "% pos " + std::to_string(c.positives) + ", " +
-           (t.evalfn != EvalFn::PosOnly ? "neg "
+           (t.evalfn != EvalFn::PosOnly || c.lgg_positives ? "neg "
             : std::find(t.exact_targets.begin(), t.exact_targets.end(), c.target) != t.exact_targets.end()
                 ? "tuples "
                 : "random ") +
