@@ -40,8 +40,3 @@ level(H) :- at(_, _, _, H).
 
 :- lgg(goal/1).
 :- lgg(start/1).
-
-% The moves (legal/4, on/2, move/3, fromto/5) have positives only and are learned under
-% the positives-only criterion; without this setting the goal's and start's negatives would
-% turn every target over to compression, which needs negatives of its own.
-:- set(evalfn, posonly).

@@ -89,8 +89,11 @@ endforeach()
 
 # Several recordings at once (scripts/extract_all.sh, GNU parallel): 8 random games of 3
 # moves of 3-disk Hanoi; peg 2+2 from two optimal games (one game is not enough, docs/e2e.md).
+# The random games end anywhere, not where the game is won: extracted with --no-goal (free
+# play; the lgg of eight unrelated final states, each recording's pieces its own, is a
+# clause of hundreds of literals that took minutes).
 add_test(NAME e2e.many.hanoi3
-         COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV}
+         COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV} EXTRACT_OPTS=--no-goal
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/run_many.sh many-hanoi3 hanoi "--disks 3"
                  ${E2E_EXPECTED}/hanoi_legal.pl puzzle "--width 320 --height 240 --pace 3 --moves random:3"
                  1 2 3 4 5 6 7 8)

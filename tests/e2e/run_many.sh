@@ -9,7 +9,8 @@
 # exits 1. Prints a figures row.
 #
 #   run_many.sh NAME GAME "GAME OPTIONS" EXPECTED.pl puzzle|free "RENDER OPTIONS" SEED...
-# Environment (tests/e2e/CMakeLists.txt): GAMES VISION ILP THEORY_EQUAL SRC WORK.
+# Environment (tests/e2e/CMakeLists.txt): GAMES VISION ILP THEORY_EQUAL SRC WORK; GOAL=model
+# (see below) and EXTRACT_OPTS (passed on to every `vision extract`, e.g. --no-goal).
 set -u -o pipefail
 name=$1 game=$2 gopts=$3 expected=$4 kind=$5 ropts=$6
 shift 6
@@ -30,8 +31,9 @@ parallel --jobs "$(nproc)" --halt now,fail=1 "$GAMES" render "$game" $gopts $rop
   --threads 1 --quiet --out "$dir/rec/$game-{}" ::: "${seeds[@]}" > "$dir/render.log" 2>&1 ||
   { tail -n 20 "$dir/render.log"; fail "games render"; }
 t1=$(now)
+# shellcheck disable=SC2086  # EXTRACT_OPTS is a word list
 VISION=$VISION ILP=$ILP bash "$SRC/scripts/extract_all.sh" --kb "$kb" --learn "$dir/theory.pl" \
-  "$dir/rec" "$dir/obs" > "$dir/extract.log" 2>&1 || { tail -n 20 "$dir/extract.log"; fail "extract_all.sh"; }
+  "$dir/rec" "$dir/obs" -- ${EXTRACT_OPTS:-} > "$dir/extract.log" 2>&1 || { tail -n 20 "$dir/extract.log"; fail "extract_all.sh"; }
 t2=$(now)
 # A recording that cannot be read is named and makes the script fail.
 mkdir -p "$dir/bad/broken" && echo "not a point cloud" > "$dir/bad/broken/frame_000000.pcd"
