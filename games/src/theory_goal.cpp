@@ -45,19 +45,23 @@ Agreement compare_with_model(const Game& g, LearnedRules& rules, const std::stri
 std::string Agreement::text(const Game& g) const {
   const bool goal = predicate == "goal/1";
   const std::string models = goal ? "the model's goal" : "the model's start state";
-  const std::string where = all_reachable ? " reachable states" : " states examined (not every reachable one)";
+  const std::string where =
+      all_reachable ? " reachable states" : " states examined (not every reachable one)";
   if (!learned) {
-    if (!model) return "the theory defines no " + predicate + " and " + g.name() + " has no goal (free play)";
+    if (!model)
+      return "the theory defines no " + predicate + " and " + g.name() + " has no goal (free play)";
     return "the theory defines no " + predicate + ": " + models + " is used";
   }
   const std::string holds = " (it holds in " + std::to_string(learned_holds) + ")";
   if (!model)
-    return g.name() + " has no goal (free play): nothing to compare; the learned " + predicate + " holds in " +
-           std::to_string(learned_holds) + " of " + std::to_string(states) + where;
+    return g.name() + " has no goal (free play): nothing to compare; the learned " + predicate +
+           " holds in " + std::to_string(learned_holds) + " of " + std::to_string(states) + where;
   if (differ == 0)
-    return "learned " + predicate + " agrees with " + models + " in all " + std::to_string(states) + where + holds;
-  std::string out = "learned " + predicate + " differs from " + models + " in " + std::to_string(differ) + " of " +
-                    std::to_string(states) + where + holds + ", e.g.";
+    return "learned " + predicate + " agrees with " + models + " in all " + std::to_string(states) +
+           where + holds;
+  std::string out = "learned " + predicate + " differs from " + models + " in " +
+                    std::to_string(differ) + " of " + std::to_string(states) + where + holds +
+                    ", e.g.";
   for (size_t i = 0; i < differing.size(); ++i)
     out += std::string(i ? ";" : "") + " " + state_text(g, differing[i].first) +
            (differing[i].second ? " (learned: yes, model: no)" : " (learned: no, model: yes)");

@@ -27,7 +27,8 @@ Extraction walk(const std::vector<int>& places) {
   return x;
 }
 
-std::vector<std::string> texts(const onlooker::logic::ClauseSet& cs, const std::vector<onlooker::logic::ast::NodeId>& ids) {
+std::vector<std::string> texts(const onlooker::logic::ClauseSet& cs,
+                               const std::vector<onlooker::logic::ast::NodeId>& ids) {
   std::vector<std::string> out;
   onlooker::logic::OperatorTable ops;
   for (auto id : ids) out.push_back(onlooker::logic::term_to_string(cs.arena, id, ops, {}));
