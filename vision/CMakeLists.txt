@@ -1,5 +1,5 @@
 # vision/: RGB-D recordings (PCD folders, TUM RGB-D folders) to observations. PCL is confined
-# to two sources (frame_io.cpp, plane.cpp) because its headers compile slowly; OctoMap keys
+# to two sources (frame_io.cpp, segment/plane.cpp) because its headers compile slowly; OctoMap keys
 # only in track.cpp. Frames are read by vision's own readers (pcd_reader.cpp; png.cpp with
 # libpng for TUM folders); PCL's reader and writer (frame_io.cpp) serve the tests and
 # benchmarks.
@@ -9,9 +9,12 @@ find_package(octomap REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(PNG REQUIRED)
 
+# The pipeline's stages, a folder each (docs/vision.md, "The pipeline's stages"):
 # src/source/: the frame sources (PCD folder, TUM RGB-D folder); PNG images through libpng.
+# src/segment/: per-frame segmentation (crop, plane, colour, components, merging, surfaces,
+# hand, measurement) and the camera scale.
 file(GLOB ONLOOKER_VISION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/source/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/source/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/segment/*.cpp)
 add_library(onlooker_vision STATIC ${ONLOOKER_VISION_SOURCES})
 target_include_directories(onlooker_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -14,10 +14,15 @@
 
 namespace onlooker::vision {
 
-/// Every threshold of the per-frame stage; each is a documented flag of `vision`.
+/// The thresholds of the per-frame stages: the flags of `vision`, and (marked "no flag")
+/// fixed choices a user has no reason to change. Each stage (vision/src/segment/stages.hpp)
+/// takes its own parameter struct, derived from these, with its further constants named there.
 struct SegmentParams {
   double min_depth = 0.2;          // pass-through on camera z, metres
   double max_depth = 3.0;
+  int max_lateral_depths = 10;     // no flag: farther off the optical axis than this many times
+                                   // --max-depth no camera sees (coordinates such as 1e30 are
+                                   // sensor garbage, not points)
   std::optional<std::array<double, 2>> crop_x, crop_y, crop_z;  // manual pass-through box
   bool auto_work_area = true;      // keep only objects standing over the table's footprint
   double work_area_margin = 0.02;  // metres added around the table's footprint
@@ -25,10 +30,15 @@ struct SegmentParams {
   double plane_distance = 0.012;   // RANSAC inlier distance, metres
   int plane_iterations = 200;
   double min_plane_fraction = 0.15;  // of the sampled points, else "no plane"
+  double prior_extra_fraction = 0.1;  // no flag: the previous frame's plane is kept while it
+                                   // holds this much more than min_plane_fraction (a margin
+                                   // before RANSAC runs again when the view changes)
   double min_height = 0.008;       // object points lie at least this far above the plane
   double max_height = 0.6;         // ... and at most this far
   double min_saturation = 0.25;    // below: achromatic (white/grey/black)
   double min_value = 0.15;         // below: black, whatever the hue
+  double white_min_value = 0.75;   // no flag: an achromatic colour brighter than this is white,
+  double grey_min_value = 0.35;    // ... brighter than this grey, else black (HSV value, 0..1)
   double cluster_tolerance = 0.012;  // max 3-D gap between neighbouring points of a cluster
                                    // (at least: with a camera scale, see below, it grows with
                                    // the pixel's width and the depth noise)
@@ -155,6 +165,8 @@ std::optional<Plane> fit_plane(const Frame& frame, const std::vector<uint8_t>& m
 
 /// The colour classes, in class-index order: chromatic hues first, then white, grey, black.
 const std::vector<std::string>& colour_names();
+/// The achromatic classes' indices in colour_names(); every class below kWhite is a hue.
+inline constexpr int kWhite = 8, kGrey = 9, kBlack = 10;
 /// Colour class of an HSV colour (hue in degrees, s and v in 0..1).
 int colour_class(double hue, double sat, double val, const SegmentParams& params);
 /// RGB (0..255) to HSV (hue in degrees, s and v in 0..1).

@@ -1,0 +1,194 @@
+// 8. Measurement: every group of components becomes an object with its attributes
+// (centroid, boxes, colour, height percentiles above the plane, footprint, hidden foot);
+// the hand is counted, objects outside the work area are left out, wide low ones are
+// board surfaces.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <tuple>
+
+#include "segment/stages.hpp"
+
+namespace onlooker::vision::segment_stages {
+
+namespace {
+
+// Cuts off what rises narrow above an object's wide part: the tip of a pole above a disk
+// threaded on it, when pole and disk fall in one colour class (a wooden pole and an orange
+// disk), would make the disk as tall as the pole. The points are sliced by height (each
+// slice as thick as the height noise and a pixel at the object's depth allow, at least
+// fixture_min_slice); the object's top is the highest slice at least `fixture_max_width`
+// wide. Only a narrow part at least --min-height tall over a wide part at least as tall is
+// cut: the cap of a sphere narrows over a millimetre or two, a lone pole has no wide part.
+void cut_narrow_top(std::vector<int>& px, const FrameWork& w, const MeasureParams& p) {
+  if (px.size() < p.fixture_min_points) return;
+  const float* heights = w.heights;
+  const float* xyz = w.xyz;
+  std::vector<float> zs;
+  zs.reserve(px.size());
+  float h_lo = std::numeric_limits<float>::infinity(), h_hi = -h_lo;
+  for (int i : px) {
+    zs.push_back(xyz[3 * i + 2]);
+    h_lo = std::min(h_lo, heights[i]);
+    h_hi = std::max(h_hi, heights[i]);
+  }
+  std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
+  const double z = zs[zs.size() / 2];
+  const double slice = std::max(
+      {p.fixture_min_slice, p.focal_px > 0 ? z / p.focal_px : 0.0, p.fixture_slice_sigmas * p.noise_k * z * z});
+  const int bins = static_cast<int>((h_hi - h_lo) / slice) + 1;
+  if (bins < p.fixture_min_slices) return;
+  std::vector<std::array<double, 4>> box(bins, {1e9, -1e9, 1e9, -1e9});
+  std::vector<int> count(bins, 0);
+  auto bin_of = [&](int i) { return std::min(bins - 1, static_cast<int>((heights[i] - h_lo) / slice)); };
+  for (int i : px) {
+    const int b = bin_of(i);
+    const float* q = &xyz[3 * i];
+    const double u = w.pu(q), v = w.pv(q);
+    auto& bx = box[b];
+    bx = {std::min(bx[0], u), std::max(bx[1], u), std::min(bx[2], v), std::max(bx[3], v)};
+    ++count[b];
+  }
+  int top = -1;  // the highest wide slice
+  for (int b = bins - 1; b >= 0 && top < 0; --b)
+    if (count[b] >= p.fixture_slice_points &&
+        std::max(box[b][1] - box[b][0], box[b][3] - box[b][2]) >= p.fixture_max_width)
+      top = b;
+  if (top < 0) return;
+  const double wide_height = (top + 1) * slice, narrow_height = (bins - 1 - top) * slice;
+  if (narrow_height < p.min_height || wide_height < p.min_height) return;
+  px.erase(std::remove_if(px.begin(), px.end(), [&](int i) { return bin_of(i) > top; }), px.end());
+}
+
+// Foot hidden: in most columns, the first valid pixel below the object's lowest one is more
+// than foot_step nearer the camera (another piece or the arm in front of it).
+bool foot_hidden(const FrameWork& w, const Object& o, const std::vector<int>& px, const MeasureParams& p) {
+  const int W = w.W, H = w.H;
+  const float* xyz = w.xyz;
+  const int c0 = o.pixel_box[0], cols = o.pixel_box[2] - c0 + 1;
+  std::vector<int> low(cols, -1);
+  for (int i : px) low[i % W - c0] = std::max(low[i % W - c0], i / W);
+  int checked = 0, hidden = 0;
+  auto range = [&](int i) {
+    const float* q = &xyz[3 * i];
+    return std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+  };
+  for (int k = 0; k < cols; ++k) {
+    if (low[k] < 0) continue;
+    const int own = low[k] * W + c0 + k;
+    for (int rr = low[k] + 1; rr <= std::min(H - 1, low[k] + p.foot_rows); ++rr) {
+      const int j = rr * W + c0 + k;
+      if (!std::isfinite(xyz[3 * j + 2])) continue;
+      ++checked;
+      hidden += range(j) < range(own) - p.foot_step;
+      break;
+    }
+  }
+  return checked >= p.foot_min_columns && static_cast<double>(hidden) >= p.foot_hidden_share * checked;
+}
+
+}  // namespace
+
+MeasureParams measure_params(const SegmentParams& params) {
+  MeasureParams p;
+  p.fixture_max_width = params.fixture_max_width;
+  p.min_height = params.min_height;
+  p.focal_px = params.focal_px;
+  p.noise_k = params.noise_k;
+  p.surface_min_extent = params.surface_min_extent;
+  p.surface_max_height = params.surface_max_height;
+  p.max_objects = params.max_objects;
+  return p;
+}
+
+void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
+  const auto& comps = w.comps;
+  const int W = w.W, H = w.H;
+  const float* xyz = w.xyz;
+  const Vec3 u = w.u, v = w.v, nrm = w.plane.normal;
+  std::vector<std::vector<int>> groups(comps.size());
+  for (int k : w.big) groups[w.merge.find(k)].push_back(k);
+  std::vector<Object> found;
+  std::vector<char> hand;
+  for (int root : w.big) {
+    if (groups[root].empty()) continue;
+    std::vector<int> px;
+    for (int k : groups[root]) px.insert(px.end(), comps[k].pixels.begin(), comps[k].pixels.end());
+    if (static_cast<int>(px.size()) < w.min_points) continue;
+    if (p.fixture_max_width > 0) cut_narrow_top(px, w, p);
+    std::sort(px.begin(), px.end());
+    Object o;
+    int largest = groups[root].front();
+    for (int k : groups[root])
+      if (comps[k].pixels.size() > comps[largest].pixels.size()) largest = k;
+    o.colour_class = comps[largest].cls;
+    o.points = static_cast<int>(px.size());
+    o.pixel_box = {W, H, -1, -1};
+    double sx = 0, sy = 0, sz = 0, sr = 0, sg = 0, sb = 0;
+    o.bbox_min = {1e9, 1e9, 1e9};
+    o.bbox_max = {-1e9, -1e9, -1e9};
+    std::vector<float> hs, us, vs;
+    hs.reserve(px.size());
+    o.xyz.reserve(3 * px.size());
+    for (int i : px) {
+      const float* q = &xyz[3 * i];
+      sx += q[0], sy += q[1], sz += q[2];
+      sr += w.frame.rgb[3 * i], sg += w.frame.rgb[3 * i + 1], sb += w.frame.rgb[3 * i + 2];
+      o.bbox_min = {std::min(o.bbox_min.x, double(q[0])), std::min(o.bbox_min.y, double(q[1])),
+                    std::min(o.bbox_min.z, double(q[2]))};
+      o.bbox_max = {std::max(o.bbox_max.x, double(q[0])), std::max(o.bbox_max.y, double(q[1])),
+                    std::max(o.bbox_max.z, double(q[2]))};
+      hs.push_back(w.heights[i]);
+      us.push_back(static_cast<float>(w.pu(q)));
+      vs.push_back(static_cast<float>(w.pv(q)));
+      o.xyz.insert(o.xyz.end(), q, q + 3);
+      const int r = i / W, c = i % W;
+      o.pixel_box = {std::min(o.pixel_box[0], c), std::min(o.pixel_box[1], r), std::max(o.pixel_box[2], c),
+                     std::max(o.pixel_box[3], r)};
+    }
+    const double m = static_cast<double>(px.size());
+    o.centroid = {sx / m, sy / m, sz / m};
+    o.mean_rgb = {sr / m, sg / m, sb / m};
+    o.mean_hsv = rgb_to_hsv(o.mean_rgb[0], o.mean_rgb[1], o.mean_rgb[2]);
+    o.colour = colour_names()[colour_class(o.mean_hsv[0], o.mean_hsv[1], o.mean_hsv[2], w.params)];
+    std::tie(o.bottom, o.top) = percentiles(hs, p.box_lo, p.box_hi);
+    // Cut off a surface of its colour (6b), it stands on that surface: its lowest
+    // --min-height went with the surface, and its bottom is the surface's level (else a
+    // knight on a square of its colour measures 8 mm short of one on another square).
+    if (w.layer[px.front()] == 1) o.bottom = std::min<double>(o.bottom, w.layer_base[px.front()]);
+    const auto [u0, u1] = percentiles(us, p.box_lo, p.box_hi);
+    const auto [v0, v1] = percentiles(vs, p.box_lo, p.box_hi);
+    o.plane_u = 0.5 * (u0 + u1);
+    o.plane_v = 0.5 * (v0 + v1);
+    o.extent = std::max(u1 - u0, v1 - v0);
+    o.plane_box = {u0, u1, v0, v1};
+    o.foot_hidden = foot_hidden(w, o, px, p);
+    const double d = w.plane.d;
+    o.foot = {o.plane_u * u.x + o.plane_v * v.x - d * nrm.x, o.plane_u * u.y + o.plane_v * v.y - d * nrm.y,
+              o.plane_u * u.z + o.plane_v * v.z - d * nrm.z};
+    hand.push_back(w.hand_group[w.root_of[root]]);
+    found.push_back(std::move(o));
+  }
+  const auto& fp = w.footprint;
+  for (size_t i = 0; i < found.size(); ++i) {
+    Object& o = found[i];
+    if (hand[i]) {
+      ++out.hand_clusters;
+      continue;
+    }
+    // The work area applies to whole clusters, so an object over the table's edge stays
+    // whole and an arm reaching over it still touches the image border above.
+    if (o.plane_u < fp[0] || o.plane_u > fp[1] || o.plane_v < fp[2] || o.plane_v > fp[3]) continue;
+    if (o.extent > p.surface_min_extent && o.top < p.surface_max_height) o.kind = Object::Kind::Surface;
+    out.objects.push_back(std::move(o));
+  }
+  const auto pieces = std::count_if(out.objects.begin(), out.objects.end(),
+                                    [](const Object& o) { return o.kind == Object::Kind::Piece; });
+  if (pieces > p.max_objects)
+    throw UnusableFrame(FrameProblem::TooManyObjects,
+                        w.frame.name + ": " + std::to_string(pieces) + " objects on the table, more than --max-objects " +
+                            std::to_string(p.max_objects));
+}
+
+}  // namespace onlooker::vision::segment_stages

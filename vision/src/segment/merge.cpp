@@ -1,0 +1,153 @@
+// 6. Merging: fragments of one colour (and layer) that occlusion split in the image but
+// that touch in 3-D, the borders between the groups so found, and, after hand removal,
+// groups of several colours that are one textured object.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "segment/stages.hpp"
+
+namespace onlooker::vision::segment_stages {
+
+namespace {
+
+// Smallest 3-D distance between two point sets, on about `samples` points of each.
+double min_distance(const Frame& f, const std::vector<int>& a, const std::vector<int>& b, size_t samples) {
+  const size_t sa = std::max<size_t>(1, a.size() / samples), sb = std::max<size_t>(1, b.size() / samples);
+  float best = std::numeric_limits<float>::infinity();
+  for (size_t i = 0; i < a.size(); i += sa)
+    for (size_t j = 0; j < b.size(); j += sb)
+      best = std::min(best, dist2(&f.xyz[3 * a[i]], &f.xyz[3 * b[j]]));
+  return std::sqrt(best);
+}
+
+}  // namespace
+
+FragmentParams fragment_params(const SegmentParams& params) {
+  FragmentParams p;
+  p.max_objects = params.max_objects;
+  return p;
+}
+
+void merge_fragments(FrameWork& w, const FragmentParams& p) {
+  const int min_fragment = std::max(p.min_fragment, static_cast<int>(p.min_share * w.min_points));
+  const auto& comps = w.comps;
+  w.big.clear();
+  for (int k = 0; k < static_cast<int>(comps.size()); ++k)
+    if (static_cast<int>(comps[k].pixels.size()) >= min_fragment) w.big.push_back(k);
+  if (w.big.size() > static_cast<size_t>(p.clusters_per_object) * static_cast<size_t>(p.max_objects) +
+                         static_cast<size_t>(p.extra_clusters))
+    throw UnusableFrame(FrameProblem::TooManyClusters,
+                        w.frame.name + ": " + std::to_string(w.big.size()) +
+                            " clusters above the table, more than makes sense for a game "
+                            "(see --max-objects, --min-points, --cluster-tolerance)");
+  w.box.assign(comps.size(), {});
+  for (int k : w.big) {
+    std::array<float, 6> b{1e9f, 1e9f, 1e9f, -1e9f, -1e9f, -1e9f};
+    for (int i : comps[k].pixels)
+      for (int a = 0; a < 3; ++a) {
+        b[a] = std::min(b[a], w.xyz[3 * i + a]);
+        b[3 + a] = std::max(b[3 + a], w.xyz[3 * i + a]);
+      }
+    w.box[k] = b;
+  }
+  w.merge = UnionFind(comps.size());
+  const auto& box = w.box;
+  for (size_t x = 0; x < w.big.size(); ++x)
+    for (size_t y = x + 1; y < w.big.size(); ++y) {
+      const int a = w.big[x], b = w.big[y];
+      if (comps[a].cls != comps[b].cls) continue;
+      if (w.layer[comps[a].pixels.front()] != w.layer[comps[b].pixels.front()]) continue;
+      // The tolerance at the nearer fragment's far side.
+      const float tol = w.tol.at(std::min(box[a][5], box[b][5]));
+      bool overlap = true;
+      for (int d = 0; d < 3; ++d)
+        if (box[a][d] > box[b][3 + d] + tol || box[b][d] > box[a][3 + d] + tol) overlap = false;
+      if (!overlap) continue;
+      if (min_distance(w.frame, comps[a].pixels, comps[b].pixels, p.distance_samples) < p.gap_tolerances * tol)
+        w.merge.unite(a, b);
+    }
+}
+
+// Border lengths between the groups found so far: the grid neighbours (closer than the
+// tolerance) of different colours across each pair. A textured object splits into
+// interleaved groups of several colours with long borders; pieces of different colours
+// touch along a short edge only. The same counts tell which clusters touch the hand.
+void group_borders(FrameWork& w) {
+  const size_t m = w.comps.size();
+  w.root_of.assign(m, -1);
+  w.group_size.assign(m, 0);
+  w.group_box.assign(m, {1e9f, 1e9f, 1e9f, -1e9f, -1e9f, -1e9f});
+  for (int k : w.big) {
+    const int g = w.root_of[k] = w.merge.find(k);
+    w.group_size[g] += w.comps[k].pixels.size();
+    for (int d = 0; d < 3; ++d) {
+      w.group_box[g][d] = std::min(w.group_box[g][d], w.box[k][d]);
+      w.group_box[g][3 + d] = std::max(w.group_box[g][3 + d], w.box[k][3 + d]);
+    }
+  }
+  w.border.clear();
+  const int W = w.W, H = w.H;
+  for (int i : w.above) {
+    const int r = i / W, c = i - r * W;
+    const int ra = w.root_of[w.comp_index[i]];
+    if (ra < 0) continue;
+    for (int k = 0; k < 2; ++k) {
+      const int cc = c + (k == 0), rr = r + (k == 1);
+      if (cc >= W || rr >= H) continue;
+      const int j = rr * W + cc;
+      if (w.cls[j] < 0 || w.cls[j] == w.cls[i]) continue;
+      const int rb = w.root_of[w.comp_index[j]];
+      if (rb < 0 || rb == ra || dist2(&w.xyz[3 * i], &w.xyz[3 * j]) >= w.tol.squared(&w.xyz[3 * i], &w.xyz[3 * j]))
+        continue;
+      ++w.border[(uint64_t(std::min(ra, rb)) << 32) | uint64_t(std::max(ra, rb))];
+    }
+  }
+}
+
+TextureParams texture_params(const SegmentParams& params) {
+  TextureParams p;
+  p.min_border = params.mixed_colour_border;
+  p.max_extent = 1.5 * params.surface_min_extent;
+  return p;
+}
+
+void merge_textured(FrameWork& w, const TextureParams& p) {
+  if (!(p.min_border > 0)) return;
+  const auto& comps = w.comps;
+  // Height span of every group: texture mixes colours at the same heights, a stack puts one
+  // colour above the other.
+  std::vector<std::array<float, 2>> span(comps.size(), {0.f, 0.f});
+  {
+    std::vector<std::vector<float>> hs(comps.size());
+    for (int k : w.big)
+      for (size_t q = 0; q < comps[k].pixels.size(); q += p.sample_every)
+        hs[w.root_of[k]].push_back(w.heights[comps[k].pixels[q]]);
+    for (size_t g = 0; g < comps.size(); ++g)
+      if (!hs[g].empty()) {
+        const auto [lo, hi] = percentiles(hs[g], p.span_lo, p.span_hi);
+        span[g] = {static_cast<float>(lo), static_cast<float>(hi)};
+      }
+  }
+  for (const auto& [key, count] : w.border) {
+    const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
+    if (w.hand_group[a] || w.hand_group[b]) continue;
+    if (count < p.min_border * std::min(w.group_size[a], w.group_size[b])) continue;
+    const float shared = std::min(span[a][1], span[b][1]) - std::max(span[a][0], span[b][0]);
+    const float smaller = std::max(p.min_span, std::min(span[a][1] - span[a][0], span[b][1] - span[b][0]));
+    if (shared < p.min_height_overlap * smaller) continue;  // one above the other: a disk's rim under another
+    // A grey pole through a coloured disk borders it all round too: texture mixes hues,
+    // so an achromatic group is never merged into a chromatic one.
+    if ((comps[a].cls >= kWhite) != (comps[b].cls >= kWhite)) continue;
+    // Never into something board-sized: pegs in a board's holes border it all round.
+    bool too_big = false;
+    for (int d = 0; d < 3; ++d)
+      too_big |= std::max(w.group_box[a][3 + d], w.group_box[b][3 + d]) -
+                     std::min(w.group_box[a][d], w.group_box[b][d]) >
+                 p.max_extent;
+    if (!too_big) w.merge.unite(a, b);
+  }
+}
+
+}  // namespace onlooker::vision::segment_stages
