@@ -1,6 +1,6 @@
 # vision/: RGB-D recordings (PCD folders, TUM RGB-D folders) to observations. PCL is confined
 # to two sources (frame_io.cpp, segment/plane.cpp) because its headers compile slowly; OctoMap keys
-# only in track.cpp. Frames are read by vision's own readers (pcd_reader.cpp; png.cpp with
+# only in track/track.cpp. Frames are read by vision's own readers (pcd_reader.cpp; png.cpp with
 # libpng for TUM folders); PCL's reader and writer (frame_io.cpp) serve the tests and
 # benchmarks.
 find_package(PCL 1.13 REQUIRED COMPONENTS common io filters segmentation search kdtree
@@ -13,8 +13,13 @@ find_package(PNG REQUIRED)
 # src/source/: the frame sources (PCD folder, TUM RGB-D folder); PNG images through libpng.
 # src/segment/: per-frame segmentation (crop, plane, colour, components, merging, surfaces,
 # hand, measurement) and the camera scale.
+# src/pipeline/: extract's driver, its thresholds, the per-frame worker pool, --trace events.
+# src/track/: tracking, pieces, object permanence. src/states/: quiet runs, refusals, scene
+# graphs, states and moves. src/board/: board discovery and the pieces' attributes.
 file(GLOB ONLOOKER_VISION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/source/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/segment/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/source/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/segment/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/pipeline/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/track/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/states/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/board/*.cpp)
 add_library(onlooker_vision STATIC ${ONLOOKER_VISION_SOURCES})
 target_include_directories(onlooker_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

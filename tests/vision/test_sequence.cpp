@@ -191,6 +191,36 @@ TEST_CASE("extract: two disks, three places, a hand; states, board, moves and cl
   fs::remove_all(dir);
 }
 
+TEST_CASE("extract --trace: JSON-lines events from the driver; the results are the same without it") {
+  const fs::path dir = temp_dir("trace");
+  render_game(dir, two_disks(), {{1, 1}, {0, 2}});
+  ExtractOptions opt;
+  std::vector<std::string> events;
+  opt.trace = [&](const std::string& line) { events.push_back(line); };
+  const Extraction x = extract(dir.string(), opt);
+  const Extraction plain = extract(dir.string(), ExtractOptions{});
+  CHECK(states_json(x) == states_json(plain));
+  const size_t frames = x.frame_names.size();
+  // Every frame's `frame` event, then every frame's `quiet` event, in frame order.
+  REQUIRE(events.size() == 2 * frames);
+  for (size_t f = 0; f < frames; ++f) {
+    const std::string& e = events[f];
+    CHECK(e.rfind("{\"event\":\"frame\",\"frame\":\"" + x.frame_names[f] + "\",\"objects\":[", 0) == 0);
+    CHECK(e.back() == '}');
+    const std::string& q = events[frames + f];
+    CHECK(q.rfind("{\"event\":\"quiet\",\"frame\":\"" + x.frame_names[f] + "\",\"quiet\":", 0) == 0);
+    CHECK(q.find('\n') == std::string::npos);
+  }
+  // A state's representative frame is quiet, every piece seen or hidden and resting.
+  REQUIRE(!x.states.empty());
+  const auto rep = std::find(x.frame_names.begin(), x.frame_names.end(), x.states[0].frame_name) - x.frame_names.begin();
+  const std::string& q = events[frames + rep];
+  CHECK(q.find("\"quiet\":true") != std::string::npos);
+  CHECK(q.find("\"resting\":false") == std::string::npos);
+  CHECK(q.find("\"view\":\"unseen\"") == std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("extract without a hand: pieces teleport between still runs") {
   const fs::path dir = temp_dir("nohand");
   render_game(dir, two_disks(), {{1, 2}, {1, 1}}, false);

@@ -45,6 +45,13 @@ struct SceneParams {
                                     // a sliver of a hidden piece) are fixtures, never tracked
   bool all_objects_are_pieces = false;  // else only objects that change place are pieces
   int attribute_resolution_mm = 2;  // sizes/heights this close are one value (measurement noise)
+  // No flags (fixed choices):
+  int min_stable_frames = 2;        // frames: the fewest that outvote a one-frame glitch
+  double still_run_drift = 2;       // a still run's footprint centre stays within this many
+                                    // --still-distance of its first frame's (the noise either way)
+  double on_rise = 0.5;             // A on B: A's bottom at least this share of --on-tolerance
+                                    // above B's bottom (side by side is not on)
+  double contact_margin = 0.02;     // metres: footprints this close are tested for touching voxels
 };
 
 /// How the thresholds follow the camera (scale.hpp). With world_scale (the default), the

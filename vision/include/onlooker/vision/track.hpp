@@ -35,6 +35,14 @@ struct TrackParams {
   double fragment_gap = 0.03;     // a same-coloured leftover this close to a track's object...
   double fragment_growth = 1.35;  // ...is a fragment of it when the union is at most this much
                                   // wider than the track's usual extent
+  // No flags (fixed choices):
+  double hidden_damping = 0.7;    // a hidden track's velocity is multiplied by this each frame
+                                  // (a hidden piece slows down rather than flies away)
+  double contained = 0.3;         // a leftover with this share of its voxels in a track's last
+                                  // ones is inside it (a fragment at no distance)
+  size_t recent_views = 15;       // a track's usual size: the largest median extent of this
+                                  // many frames where it overlapped its last voxels
+  double initial_velocity_variance = 1e-4;  // (m/frame)^2: a new track is about still
 };
 
 /// One tracked object: its observation (index into that frame's objects) in each frame.

@@ -9,6 +9,7 @@
 #include <octomap/OcTree.h>
 
 #include "onlooker/vision/track.hpp"
+#include "stats.hpp"
 
 namespace onlooker::vision {
 
@@ -141,9 +142,7 @@ std::vector<Track> stitch_tracks(std::vector<Track> tracks,
     std::vector<double> e;
     for (int f = 0; f < F; ++f)
       if (const Object* o = object(t, f)) e.push_back(o->extent);
-    if (e.empty()) return 0.0;
-    std::nth_element(e.begin(), e.begin() + e.size() / 2, e.end());
-    return e[e.size() / 2];
+    return e.empty() ? 0.0 : median(e);
   };
   // `into[t]`: the track t continues (itself when none).
   std::vector<int> into(T);
@@ -248,7 +247,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
   const int T = static_cast<int>(tracks_.size()), D = static_cast<int>(objects.size());
   for (auto& s : states_) {
     if (s.missed > 0)
-      for (double& v : s.v) v *= 0.7;  // hidden pieces slow down rather than fly away
+      for (double& v : s.v) v *= params_.hidden_damping;  // hidden pieces slow down rather than fly away
     predict(s);
   }
   // Without overlap, an object must also be of the track's size: a fixture's track must
@@ -299,7 +298,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
         const int o = assign[t];
         if (o < 0 || objects[o].colour_class != objects[d].colour_class) continue;
         const State& s = states_[t];
-        const double gap = containment(keys[d], s.keys) >= 0.3 ? 0.0 : box_gap(objects[o], objects[d]);
+        const double gap = containment(keys[d], s.keys) >= params_.contained ? 0.0 : box_gap(objects[o], objects[d]);
         if (gap > best_gap || (gap == best_gap && best >= 0)) continue;
         Object merged = objects[o];
         merge_objects(merged, objects[d], plane);
@@ -367,17 +366,16 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
     taken[assign[t]] = 1;
     const Object& o = objects[assign[t]];
     correct(s, o.centroid);
-    // Its usual size: the largest median extent of 15 frames where it overlapped its last
+    // Its usual size: the largest median extent of params_.recent_views frames where it
+    // overlapped its last
     // voxels (at rest, seen whole); a piece carried in the hand is seen in parts.
     if (voxel_iou(s.keys, keys[assign[t]]) >= params_.min_overlap) s.recent_extents.push_back(o.extent);
     s.keys = keys[assign[t]];
     s.missed = 0;
     if (s.recent_extents.empty()) s.recent_extents.push_back(o.extent);
-    if (s.recent_extents.size() > 15) s.recent_extents.erase(s.recent_extents.begin());
+    if (s.recent_extents.size() > params_.recent_views) s.recent_extents.erase(s.recent_extents.begin());
     // It only grows: a hand closing round a piece hides part of it for many frames.
-    std::vector<double> sorted = s.recent_extents;
-    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-    s.extent = std::max(s.extent, sorted[sorted.size() / 2]);
+    s.extent = std::max(s.extent, median(s.recent_extents));
     ++tracks_[t].frames_seen;
   }
   for (int d = 0; d < kept; ++d) {
@@ -392,7 +390,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
     State s;
     const Vec3& c = objects[d].centroid;
     s.x[0] = c.x, s.x[1] = c.y, s.x[2] = c.z;
-    for (auto& P : s.P) P[0][0] = params_.measurement_noise * params_.measurement_noise, P[1][1] = 1e-4;
+    for (auto& P : s.P) P[0][0] = params_.measurement_noise * params_.measurement_noise, P[1][1] = params_.initial_velocity_variance;
     s.keys = keys[d];
     s.extent = objects[d].extent;
     s.recent_extents = {s.extent};

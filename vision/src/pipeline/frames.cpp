@@ -1,0 +1,144 @@
+// 1. Per frame, on `threads` workers. The one state carried from frame to frame, the table
+// plane, is passed on in frame order: a worker reads and masks its frame in parallel, waits
+// for the previous frame's plane, chooses its own (cheap while the prior holds) and passes it
+// on, then segments in parallel. So the result is the same for any number of threads and any
+// scheduling: frame i's plane comes from frame i-1's, exactly as on one thread.
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+#include "pipeline/sequence.hpp"
+
+namespace onlooker::vision::pipeline {
+
+namespace {
+
+// The warning kind of a frame that cannot be segmented.
+const char* problem_kind(FrameProblem p) {
+  switch (p) {
+    case FrameProblem::NoValidPoints:
+      return "no_valid_points";
+    case FrameProblem::NoPlane:
+      return "no_table_plane";
+    case FrameProblem::TooManyClusters:
+      return "too_many_clusters";
+    case FrameProblem::TooManyObjects:
+      return "too_many_objects";
+  }
+  return "unusable_frame";
+}
+
+}  // namespace
+
+std::vector<FrameResult> segment_frames(const FrameSource& source, size_t first, size_t n, const Thresholds& th,
+                                        const ExtractOptions& opt) {
+  std::vector<FrameResult> results(n);
+  std::atomic<size_t> next{0}, done{0};
+  std::atomic<bool> stop{false};
+  std::mutex progress_mutex, chain_mutex;
+  std::condition_variable chain_turn;
+  size_t chain_next = 0;          // the frame whose turn it is to choose its plane
+  std::optional<Plane> prior;     // the plane of the latest frame that had one
+  auto worker = [&] {
+    Frame frame;                 // reused: one allocation per worker, not per frame
+    std::vector<uint8_t> mask;
+    for (;;) {
+      if (stop) return;
+      const size_t i = next++;
+      if (i >= n) return;
+      FrameResult& r = results[i];
+      const std::string read_error = source.read_into(first + i, frame);
+      const bool readable = read_error.empty();
+      Segmentation base;
+      std::string unusable;
+      if (!readable) {
+        r.read_error = read_error;
+        r.kind = "unreadable_frame";
+      } else {
+        try {
+          base.valid_points = pass_through(frame, th.segment, mask);
+        } catch (const UnusableFrame& e) {
+          unusable = e.what();
+          r.kind = problem_kind(e.problem);
+        }
+      }
+      {
+        // This frame's turn in the plane chain.
+        std::unique_lock<std::mutex> lock(chain_mutex);
+        chain_turn.wait(lock, [&] { return chain_next == i || stop; });
+        if (stop) return;
+        if (readable && unusable.empty()) {
+          std::optional<Plane> from = prior;
+          lock.unlock();  // nobody else may take the next turn before this one is done
+          try {
+            base.plane = table_plane(frame, mask, th.segment, from ? &*from : nullptr, &base.plane_inliers);
+          } catch (const UnusableFrame& e) {
+            unusable = e.what();
+            r.kind = problem_kind(e.problem);
+          }
+          lock.lock();
+          if (unusable.empty()) prior = base.plane;
+        }
+        chain_next = i + 1;
+      }
+      chain_turn.notify_all();
+      if (!unusable.empty()) r.read_error = unusable;
+      if (readable && unusable.empty()) {
+        r.width = frame.width;
+        r.height = frame.height;
+        try {
+          Segmentation seg = segment_on_plane(frame, th.segment, mask, std::move(base));
+          r.plane = seg.plane;
+          r.hand_clusters = seg.hand_clusters;
+          // The board's top: what does not rise above it by a piece's height (its side
+          // faces, a square's edge) is part of the board.
+          double board_top = 0;
+          for (const auto& o : seg.objects)
+            if (o.kind == Object::Kind::Surface) board_top = std::max(board_top, o.top);
+          for (auto& o : seg.objects) {
+            // Board parts, marks, poles and slivers are fixtures: never tracked, but a
+            // piece may rest on them.
+            if (o.kind == Object::Kind::Surface || o.extent < th.scene.min_piece_width ||
+                o.top - o.bottom < th.scene.min_piece_height || o.top < board_top + th.scene.min_piece_height) {
+              o.xyz.clear();
+              r.surfaces.push_back(std::move(o));
+              continue;
+            }
+            r.keys.push_back(voxel_keys(o.xyz, opt.track.voxel));
+            o.xyz.clear();
+            o.xyz.shrink_to_fit();
+            r.objects.push_back(std::move(o));
+          }
+        } catch (const UnusableFrame& e) {
+          // Too many clusters or objects: this frame is skipped like one without a table.
+          // (Its plane has been passed on already: a cluttered frame still shows the table.)
+          r = FrameResult{};
+          r.read_error = e.what();
+          r.kind = problem_kind(e.problem);
+        } catch (const std::exception& e) {
+          r.fatal = e.what();
+          {
+            std::lock_guard<std::mutex> lock(chain_mutex);
+            stop = true;
+          }
+          chain_turn.notify_all();
+        }
+      }
+      const size_t d = ++done;
+      if (opt.progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        opt.progress(d, n);
+      }
+    }
+  };
+  const int threads = std::max(1, std::min<int>(opt.threads, static_cast<int>(n)));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  return results;
+}
+
+}  // namespace onlooker::vision::pipeline

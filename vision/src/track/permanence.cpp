@@ -1,0 +1,61 @@
+// 4. Object permanence: a piece that is not seen (the arm passes in front of it, it stands
+// behind another piece, the hand closes round it) is where it was last seen resting until it
+// is seen again; those frames see it through that observation. (If it was carried off
+// unseen, those frames repeat the state before, which merges with it.)
+#include <cmath>
+
+#include "pipeline/sequence.hpp"
+
+namespace onlooker::vision::pipeline {
+
+Permanence object_permanence(const Sequence& seq, const std::vector<int>& pieces, const SceneParams& scene,
+                             const PermanenceParams& p) {
+  const int F = seq.frames();
+  Permanence out;
+  out.seen_at.resize(seq.tracks.size());
+  const double spot = p.same_spot * scene.move_distance;
+  for (int t : pieces) {
+    auto& at = out.seen_at[t];
+    at.assign(F, -1);
+    int last = -1;  // last frame it was seen resting
+    for (int f = 0; f < F; ++f) {
+      const Object* o = seq.obj(t, f);
+      if (!o) {
+        at[f] = last;
+        continue;
+      }
+      at[f] = f;
+      const bool rest = seq.rests(t, f);
+      if (!rest && last >= 0) {
+        // Only its top is in view (the arm hides its foot): where its top has not moved, it
+        // still rests as last seen whole.
+        const Object* q = seq.obj(t, last);
+        if (in_plane_distance(*o, *q) <= spot && std::abs(o->top - q->top) <= p.same_top * scene.on_tolerance) {
+          at[f] = last;
+          continue;
+        }
+      }
+      last = rest ? f : -1;
+    }
+    // Over each stay at one spot, its fullest view stands for every frame of the stay: a view
+    // in part (the fingers letting go, the arm in front) would shift its footprint.
+    for (int f = 0; f < F;) {
+      const int g0 = at[f];
+      if (g0 < 0 || !seq.rests(t, g0)) {
+        ++f;
+        continue;
+      }
+      int end = f, best = g0;
+      while (end < F && at[end] >= 0 && seq.rests(t, at[end]) &&
+             in_plane_distance(*seq.obj(t, at[end]), *seq.obj(t, g0)) <= spot) {
+        if (seq.obj(t, at[end])->points > seq.obj(t, best)->points) best = at[end];
+        ++end;
+      }
+      for (int g = f; g < end; ++g) at[g] = best;
+      f = end;
+    }
+  }
+  return out;
+}
+
+}  // namespace onlooker::vision::pipeline
