@@ -84,7 +84,8 @@ std::vector<PieceInfo> piece_attributes(const Sequence& seq, const std::vector<i
   auto same_within = [&](auto member, int resolution) {
     std::vector<size_t> order(pieces_out.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](size_t p, size_t q) { return pieces_out[p].*member < pieces_out[q].*member; });
+    std::sort(order.begin(), order.end(),
+              [&](size_t p, size_t q) { return pieces_out[p].*member < pieces_out[q].*member; });
     for (size_t i = 0; i < order.size();) {
       size_t j = i + 1;
       while (j < order.size() &&

@@ -105,7 +105,8 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
                   "thresholds: clusters from %d points, table inliers within %.1f mm, still below %.1f mm a frame, "
                   "on within %.1f mm, sizes within %d mm and heights within %d mm are one, states of %d quiet frames",
                   th.segment.min_points, 1000 * th.segment.plane_distance, 1000 * th.scene.still_distance,
-                  1000 * th.scene.on_tolerance, th.scene.attribute_resolution_mm, th.height_resolution_mm, th.scene.stable_frames);
+                  1000 * th.scene.on_tolerance, th.scene.attribute_resolution_mm, th.height_resolution_mm,
+                  th.scene.stable_frames);
     x.notes.push_back(line);
   }
 

@@ -64,7 +64,8 @@ Thresholds derive_thresholds(const FrameSource& source, size_t first, size_t n, 
         std::max(opt.scene.attribute_resolution_mm,
                  static_cast<int>(std::lround(1000 * (0.5 * scale.pixel(scale.table_depth) + sigma))));
     th.height_resolution_mm = std::max(
-        opt.scene.attribute_resolution_mm, static_cast<int>(std::lround(1000 * (scale.pixel(scale.table_depth) + sigma))));
+        opt.scene.attribute_resolution_mm,
+        static_cast<int>(std::lround(1000 * (scale.pixel(scale.table_depth) + sigma))));
     // The noise of a footprint's position in the board's place clusters.
     th.board.noise = std::max(opt.board.noise, 0.5 * pixel + sigma);
   }

@@ -6,8 +6,21 @@
 
 #include "onlooker/vision/scale.hpp"
 #include "onlooker/vision/segment.hpp"
+#include "stats.hpp"
 
 namespace onlooker::vision {
+
+namespace {
+
+// The depth noise's estimate (measure_scale).
+constexpr double kMadToSigma = 1.4826;   // sigma of a normal distribution per median absolute deviation
+constexpr double kWidestWindow = 0.1;    // metres: residuals farther from the plane are never noise
+constexpr double kWindowSigmas = 4;      // the window widens to 4 sigma at the table's far end ...
+constexpr int kWindowRounds = 8;         // ... in at most this many rounds
+constexpr size_t kMinResiduals = 20;     // fewer points in the window: no estimate
+constexpr size_t kFarEndTenths = 9;      // the far end: the 90th percentile of the depths
+
+}  // namespace
 
 std::optional<Intrinsics> fit_intrinsics(const Frame& frame) {
   // Two independent line fits, u on x/z and v on y/z, over every 2nd pixel of every 2nd
@@ -63,7 +76,7 @@ CameraScale measure_scale(const Frame& frame, const SegmentParams& params, const
   struct Sample { float h, z; };
   std::vector<Sample> near;
   const int stride = std::max(1, params.plane_stride);
-  const double reach = std::max(params.plane_distance, 0.1);  // the widest window considered
+  const double reach = std::max(params.plane_distance, kWidestWindow);  // the widest window considered
   double cx = 0, cy = 0, cz = 0;
   for (uint32_t r = 0; r < frame.height; r += stride)
     for (uint32_t c = 0; c < frame.width; c += stride) {
@@ -79,24 +92,21 @@ CameraScale measure_scale(const Frame& frame, const SegmentParams& params, const
   // RANSAC inlier distance and widens to 4 sigma at the far end of the table until it holds.
   double window = params.plane_distance, noise = 0, far = 0;
   std::vector<float> ratios, depths;
-  for (int round = 0; round < 8; ++round) {
+  for (int round = 0; round < kWindowRounds; ++round) {
     ratios.clear();
     depths.clear();
     for (const auto& q : near)
       if (std::abs(q.h) < window) ratios.push_back(std::abs(q.h) / (q.z * q.z)), depths.push_back(q.z);
-    if (ratios.size() < 20) break;
-    std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
-    noise = 1.4826 * ratios[ratios.size() / 2];
-    std::nth_element(depths.begin(), depths.begin() + depths.size() * 9 / 10, depths.end());
-    far = depths[depths.size() * 9 / 10];
-    const double wider = 4 * noise * far * far;
+    if (ratios.size() < kMinResiduals) break;
+    noise = kMadToSigma * median(ratios);
+    const size_t far_end = depths.size() * kFarEndTenths / 10;
+    std::nth_element(depths.begin(), depths.begin() + far_end, depths.end());
+    far = depths[far_end];
+    const double wider = kWindowSigmas * noise * far * far;
     if (wider <= window || window >= reach) break;
     window = std::min(reach, wider);
   }
-  if (!depths.empty()) {
-    std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
-    s.table_depth = depths[depths.size() / 2];
-  }
+  if (!depths.empty()) s.table_depth = median(depths);
   const double len = std::sqrt(cx * cx + cy * cy + cz * cz);
   if (len > 0) s.incidence = std::abs(plane.normal.x * cx + plane.normal.y * cy + plane.normal.z * cz) / len;
   if (depth_noise > 0) {

@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "segment/stages.hpp"
+#include "stats.hpp"
 
 namespace onlooker::vision::segment_stages {
 
@@ -33,8 +34,7 @@ void cut_narrow_top(std::vector<int>& px, const FrameWork& w, const MeasureParam
     h_lo = std::min(h_lo, heights[i]);
     h_hi = std::max(h_hi, heights[i]);
   }
-  std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
-  const double z = zs[zs.size() / 2];
+  const double z = median(zs);
   const double slice = std::max(
       {p.fixture_min_slice, p.focal_px > 0 ? z / p.focal_px : 0.0, p.fixture_slice_sigmas * p.noise_k * z * z});
   const int bins = static_cast<int>((h_hi - h_lo) / slice) + 1;
@@ -187,7 +187,8 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
                                     [](const Object& o) { return o.kind == Object::Kind::Piece; });
   if (pieces > p.max_objects)
     throw UnusableFrame(FrameProblem::TooManyObjects,
-                        w.frame.name + ": " + std::to_string(pieces) + " objects on the table, more than --max-objects " +
+                        w.frame.name + ": " + std::to_string(pieces) +
+                            " objects on the table, more than --max-objects " +
                             std::to_string(p.max_objects));
 }
 

@@ -18,7 +18,8 @@ void refuse_unseen(const std::string& dir, const std::vector<int>& pieces, const
                   "points at the table, %.2f m away (a pixel is %.1f mm there; focal length %.0f px), fewer than "
                   "the %d a piece is measured from",
                   dir.c_str(), 1000 * th.scene.min_piece_width, th.scale.points_of(th.scene.min_piece_width),
-                  th.scale.table_depth, 1000 * th.scale.pixel(th.scale.table_depth), th.scale.focal, th.scene.min_piece_points);
+                  th.scale.table_depth, 1000 * th.scale.pixel(th.scale.table_depth), th.scale.focal,
+                  th.scene.min_piece_points);
     throw Refused(line);
   }
 }
@@ -45,7 +46,8 @@ void refuse_lost(const std::string& dir, const Sequence& seq, const Thresholds& 
                     "%.2f m away (focal length %.0f px); bring the camera closer, use a longer focal length or a "
                     "higher resolution, or accept it with --min-piece-points 0",
                     dir.c_str(), colour_names()[t.colour_class].c_str(), t.id, t.frames_seen, seq.frames(), m,
-                    th.segment.min_points, 1000 * th.scale.pixel(th.scale.table_depth), th.scale.table_depth, th.scale.focal);
+                    th.segment.min_points, 1000 * th.scale.pixel(th.scale.table_depth), th.scale.table_depth,
+                    th.scale.focal);
       throw Refused(line);
     }
 }

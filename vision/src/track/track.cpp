@@ -390,7 +390,8 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
     State s;
     const Vec3& c = objects[d].centroid;
     s.x[0] = c.x, s.x[1] = c.y, s.x[2] = c.z;
-    for (auto& P : s.P) P[0][0] = params_.measurement_noise * params_.measurement_noise, P[1][1] = params_.initial_velocity_variance;
+    for (auto& P : s.P)
+      P[0][0] = params_.measurement_noise * params_.measurement_noise, P[1][1] = params_.initial_velocity_variance;
     s.keys = keys[d];
     s.extent = objects[d].extent;
     s.recent_extents = {s.extent};
