@@ -229,9 +229,14 @@ std::string colour_name(const std::string& truth_colour) {
 // Sizes are compared between pieces of one shape only: vision's size (the mean of the
 // footprint's sides and the height) and the recorder's (the largest horizontal extent)
 // order a sphere and a box differently. Heights are compared between every two pieces.
-std::vector<std::string> compare_attributes(const Side& vis, const Side& tru,
-                                            const std::map<std::string, std::string>& piece_map) {
-  std::vector<std::string> problems;
+// Each of the three is its own check, so that a configuration's report names which failed.
+struct AttributeProblems {
+  std::vector<std::string> colour, size, height;
+};
+
+AttributeProblems compare_attributes(const Side& vis, const Side& tru,
+                                     const std::map<std::string, std::string>& piece_map) {
+  AttributeProblems problems;
   std::vector<std::pair<const Side::Attributes*, const Side::Attributes*>> pairs;  // (vision, truth)
   std::vector<std::string> names;
   for (const auto& [v, t] : piece_map) {
@@ -241,24 +246,28 @@ std::vector<std::string> compare_attributes(const Side& vis, const Side& tru,
     pairs.push_back({&iv->second, &it->second});
     names.push_back(v + "=" + t);
     if (iv->second.colour != colour_name(it->second.colour))
-      problems.push_back("colour of " + v + "=" + t + ": found " + iv->second.colour + ", truth " + it->second.colour);
+      problems.colour.push_back("colour of " + v + "=" + t + ": found " + iv->second.colour + ", truth " +
+                                it->second.colour);
   }
   auto sign = [](double d) { return d > 0 ? 1 : (d < 0 ? -1 : 0); };
   auto order_text = [](int s) { return s > 0 ? ">" : (s < 0 ? "<" : "="); };
+  // Records a disagreement of one order between pieces i and j (found values in mm).
+  auto order = [&](std::vector<std::string>& out, const char* what, size_t i, size_t j, double vi, double vj,
+                   double ti, double tj) {
+    const int t = sign(ti - tj), v = sign(vi - vj);
+    if (t == v) return;
+    out.push_back(std::string(what) + " " + names[i] + " " + order_text(v) + " " + names[j] + " (found " +
+                  std::to_string(static_cast<int>(vi)) + " and " + std::to_string(static_cast<int>(vj)) +
+                  " mm), truth " + order_text(t));
+  };
   for (size_t i = 0; i < pairs.size(); ++i)
     for (size_t j = i + 1; j < pairs.size(); ++j) {
       const auto &a = pairs[i], &b = pairs[j];
-      const int th = sign(a.second->height_mm - b.second->height_mm), vh = sign(a.first->height_mm - b.first->height_mm);
-      if (th != vh && problems.size() < 12)
-        problems.push_back("height " + names[i] + " " + order_text(vh) + " " + names[j] + " (found " +
-                           std::to_string(static_cast<int>(a.first->height_mm)) + " and " +
-                           std::to_string(static_cast<int>(b.first->height_mm)) + " mm), truth " + order_text(th));
-      if (a.second->shape != b.second->shape) continue;
-      const int ts = sign(a.second->size_mm - b.second->size_mm), vs = sign(a.first->size_mm - b.first->size_mm);
-      if (ts != vs && problems.size() < 12)
-        problems.push_back("size " + names[i] + " " + order_text(vs) + " " + names[j] + " (found " +
-                           std::to_string(static_cast<int>(a.first->size_mm)) + " and " +
-                           std::to_string(static_cast<int>(b.first->size_mm)) + " mm), truth " + order_text(ts));
+      order(problems.height, "height", i, j, a.first->height_mm, b.first->height_mm, a.second->height_mm,
+            b.second->height_mm);
+      if (a.second->shape == b.second->shape)
+        order(problems.size, "size", i, j, a.first->size_mm, b.first->size_mm, a.second->size_mm,
+              b.second->size_mm);
     }
   return problems;
 }
@@ -340,9 +349,16 @@ int main(int argc, char** argv) {
                std::to_string(tru.moves.size()));
       for (const auto& p : best.problems) report << "        " << p << "\n";
       const auto attributes = compare_attributes(vis, tru, best.piece_map);
-      need(attributes.empty(), "colours, size and height order equal to the truth's: " +
-                                   std::to_string(attributes.size()) + " differences");
-      for (const auto& p : attributes) report << "        " << p << "\n";
+      auto attribute = [&](const std::vector<std::string>& problems, const std::string& what) {
+        need(problems.empty(), what + " equal to the truth's" +
+                                   (problems.empty() ? "" : ": " + std::to_string(problems.size()) + " differences"));
+        constexpr size_t kShown = 6;  // differences listed per check
+        for (size_t i = 0; i < problems.size() && i < kShown; ++i) report << "        " << problems[i] << "\n";
+        if (problems.size() > kShown) report << "        ... and " << problems.size() - kShown << " more\n";
+      };
+      attribute(attributes.colour, "colours");
+      attribute(attributes.size, "size order (within a shape)");
+      attribute(attributes.height, "height order");
     }
     std::cout << (ok ? "TRUTH OK" : "TRUTH MISMATCH") << "\n" << report.str();
     return ok ? 0 : 1;
