@@ -12,7 +12,54 @@
 # than MIN_EXACT (default: all; "-": no floor, a measurement) configurations are exact;
 # each failure's log stays in WORK/<name>.log. The result does not depend on JOBS:
 # rendering and extraction are deterministic.
+#   run_matrix.sh --summary WORK
+# prints the same table for the configurations a run cut short had finished (a prefix of
+# its sample, but for the JOBS that were under way).
 set -u -o pipefail
+# The exact rate overall and by factor, from WORK/results.txt.
+summary() {
+  awk -F'|' '
+    function add(k) { tot[k]++; ex[k] += ok; rf[k] += refused }
+    { ok = ($1 == "exact"); refused = ($1 == "refused"); n++; e += ok; r += refused
+      split($5, w, " ")
+      for (i = 1; i in w; i++) {
+        if (w[i] == "--fps") add("fps " (w[i+1] < 23 ? "15-22" : "23-30"))
+        else if (w[i] == "--pace") add("pace " w[i+1])
+        else if (w[i] == "--noise") add("noise " w[i+1])
+        else if (w[i] == "--width") add("resolution " w[i+1] "x" (w[i+1] * 3 / 4))
+        else if (w[i] == "--cam-distance") add("distance " (w[i+1] < 1.0 ? "0.6-0.9 m" : (w[i+1] < 1.5 ? "1.0-1.4 m" : "1.5-2.0 m")))
+        else if (w[i] == "--cam-pitch") add("pitch " (w[i+1] < 40 ? "20-35" : (w[i+1] <= 60 ? "40-60" : "65-80")))
+        else if (w[i] == "--focal") add("focal " (w[i+1] < 600 ? "400-550" : (w[i+1] <= 750 ? "600-750" : "800-900")))
+      }
+      add(($5 ~ /--no-hand/) ? "hand off" : "hand on")
+      split($4, gw, " ")
+      add("game " $3 " " gw[2])
+      if ($1 == "FAIL") {
+        print "not exact: " $2 " [" $6 "] (" $3 " " $4 " " $5 ")"
+        nc = split($6, c, ",")
+        for (i = 1; i <= nc; i++) failed[c[i]]++
+      }
+      if (refused) print "refused:   " $2 " (" $3 " " $4 " " $5 ")"
+    }
+    END {
+      printf "vision matrix: %d of %d configurations exact (%.1f%%), %d refused (a piece under 20 pixels), %d wrong\n",
+             e, n, n ? 100 * e / n : 0, r, n - e - r
+      printf "| factor | configs | exact | refused | wrong |\n|---|---|---|---|---|\n"
+      printf "| all | %d | %d | %d | %d |\n", n, e, r, n - e - r
+      for (k in tot) printf "| %s | %d | %d | %d | %d |\n", k, tot[k], ex[k], rf[k], tot[k] - ex[k] - rf[k] | "sort -V"
+      close("sort -V")
+      sep = ""
+      printf "wrong configurations by failed check (one may fail several):"
+      for (k in failed) { printf "%s %s %d", sep, k, failed[k]; sep = "," }
+      printf "%s\n", sep == "" ? " none" : ""
+    }' "$work/results.txt"
+}
+if [ "${1:-}" = --summary ]; then
+  [ $# = 2 ] && [ -f "$2/results.partial" ] || { echo "usage: run_matrix.sh --summary WORK (after a run)" >&2; exit 2; }
+  work=$2
+  sort -t'|' -k2 "$work/results.partial" > "$work/results.txt" && summary
+  exit
+fi
 games=$1 vision=$2 check=$3 configs=$4 work=$5 seed=$6 count=$7 jobs=$8 min_exact=${9:-$7} cap=${10:-0}
 here=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$work" || exit 2
@@ -67,41 +114,7 @@ export -f one failed_checks
 # still shows what it did), then sorted by name.
 xargs -d '\n' -P "$jobs" -I{} bash -c 'one "$@"' _ {} < "$list" > "$work/results.partial"
 sort -t'|' -k2 "$work/results.partial" > "$work/results.txt"
-awk -F'|' '
-  function add(k) { tot[k]++; ex[k] += ok; rf[k] += refused }
-  { ok = ($1 == "exact"); refused = ($1 == "refused"); n++; e += ok; r += refused
-    split($5, w, " ")
-    for (i = 1; i in w; i++) {
-      if (w[i] == "--fps") add("fps " (w[i+1] < 23 ? "15-22" : "23-30"))
-      else if (w[i] == "--pace") add("pace " w[i+1])
-      else if (w[i] == "--noise") add("noise " w[i+1])
-      else if (w[i] == "--width") add("resolution " w[i+1] "x" (w[i+1] * 3 / 4))
-      else if (w[i] == "--cam-distance") add("distance " (w[i+1] < 1.0 ? "0.6-0.9 m" : (w[i+1] < 1.5 ? "1.0-1.4 m" : "1.5-2.0 m")))
-      else if (w[i] == "--cam-pitch") add("pitch " (w[i+1] < 40 ? "20-35" : (w[i+1] <= 60 ? "40-60" : "65-80")))
-      else if (w[i] == "--focal") add("focal " (w[i+1] < 600 ? "400-550" : (w[i+1] <= 750 ? "600-750" : "800-900")))
-    }
-    add(($5 ~ /--no-hand/) ? "hand off" : "hand on")
-    split($4, gw, " ")
-    add("game " $3 " " gw[2])
-    if ($1 == "FAIL") {
-      print "not exact: " $2 " [" $6 "] (" $3 " " $4 " " $5 ")"
-      nc = split($6, c, ",")
-      for (i = 1; i <= nc; i++) failed[c[i]]++
-    }
-    if (refused) print "refused:   " $2 " (" $3 " " $4 " " $5 ")"
-  }
-  END {
-    printf "vision matrix: %d of %d configurations exact (%.1f%%), %d refused (a piece under 20 pixels), %d wrong\n",
-           e, n, n ? 100 * e / n : 0, r, n - e - r
-    printf "| factor | configs | exact | refused | wrong |\n|---|---|---|---|---|\n"
-    printf "| all | %d | %d | %d | %d |\n", n, e, r, n - e - r
-    for (k in tot) printf "| %s | %d | %d | %d | %d |\n", k, tot[k], ex[k], rf[k], tot[k] - ex[k] - rf[k] | "sort -V"
-    close("sort -V")
-    sep = ""
-    printf "wrong configurations by failed check (one may fail several):"
-    for (k in failed) { printf "%s %s %d", sep, k, failed[k]; sep = "," }
-    printf "%s\n", sep == "" ? " none" : ""
-  }' "$work/results.txt"
+summary
 exact=$(grep -c '^exact' "$work/results.txt")
 [ "$min_exact" = - ] && exit 0
 if [ "$exact" -lt "$min_exact" ]; then
