@@ -300,8 +300,8 @@ int main(int argc, char** argv) {
     };
     if (trace) opt.trace = [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); };
     check_output(out_dir, force, dir);  // fail fast, before minutes of work
+    opt.goal_examples = !no_goal;
     Extraction x = extract(dir, opt);
-    if (const auto w = add_goal_examples(x, !no_goal)) opt.warn(w->message);
     write_output(x, out_dir, force, dir);
     if (verbose)
       for (const auto& n : x.notes) std::fprintf(stderr, "%s\n", n.c_str());

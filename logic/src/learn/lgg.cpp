@@ -156,6 +156,7 @@ class SelfMatcher {
 
   bool run() { return place(drop_); }
   bool capped() const { return capped_; }
+  uint64_t steps() const { return steps_; }
 
  private:
   bool moved(uint32_t v) const {
@@ -301,7 +302,8 @@ std::optional<BottomClause> lgg_clause(const BottomClause& a, const BottomClause
 }
 
 size_t reduce_clause(BottomClause& c, const TermBank& bank, const LggOptions& options,
-                     bool* capped) {
+                     bool* capped, uint64_t total_steps) {
+  uint64_t spent = 0;
   std::vector<bool> keep(c.body.size(), true), gave_up(c.body.size(), false);
   size_t dropped = 0;
   // With a complete test one pass would do (a literal the clause needs stays needed in any
@@ -318,10 +320,10 @@ size_t reduce_clause(BottomClause& c, const TermBank& bank, const LggOptions& op
   }
   std::stable_sort(order.begin(), order.end(),
                    [&](uint32_t x, uint32_t y) { return nvars[x] > nvars[y]; });
-  for (bool again = true; again;) {
+  for (bool again = true; again && spent < total_steps;) {
     again = false;
     for (uint32_t k : order) {
-      if (!keep[k]) continue;
+      if (!keep[k] || spent >= total_steps) continue;
       keep[k] = false;
       std::vector<uint32_t> layer = layers(c, keep, std::max<uint32_t>(options.i, 1));
       bool linked = true;
@@ -329,8 +331,10 @@ size_t reduce_clause(BottomClause& c, const TermBank& bank, const LggOptions& op
         linked = linked && (!keep[j] || layer[j] != UINT32_MAX);
       keep[k] = true;
       if (!linked) continue;
-      SelfMatcher m(c, keep, k, options.max_match_steps);
-      if (m.run()) {
+      SelfMatcher m(c, keep, k, std::min(options.max_match_steps, total_steps - spent));
+      const bool redundant = m.run();
+      spent += m.steps();
+      if (redundant) {
         keep[k] = false;
         ++dropped;
         again = true;
@@ -500,11 +504,20 @@ LggTargetResult learn_by_lgg(PredKey target, std::vector<TermId> pos, std::span<
       const auto& b = bottom_of(k);
       std::optional<BottomClause> cand;
       if (b) cand = lgg_clause(clause, *b, body, bank, lo, &truncated);
-      if (cand) reduce_clause(*cand, bank, lo, &capped);
-      if (!cand || covers_negative(clause_of(*cand), &which)) {
+      // The candidate's reduction gets one test's budget in all: one that needs more keeps
+      // literals and is refused as too long below (conservative: a clause of its own).
+      if (cand) reduce_clause(*cand, bank, lo, &capped, lo.max_match_steps);
+      // A reduced generalisation longer than the two clauses it generalises together says
+      // more than both observations: its extra literals pair values that only happen to
+      // share a type (the final states of games that end in unrelated places), and lggs of
+      // such pairs grow with the product of their lengths. Such positives get a clause of
+      // their own.
+      const bool longer = cand && cand->body.size() > clause.body.size() + b->body.size();
+      if (!cand || longer || covers_negative(clause_of(*cand), &which)) {
         if (trace && cand)
-          *trace << "% lgg with " << bank.text(pos[k]) << " covers " << which << ": "
-                 << clause_text(clause_of(*cand), bank) << "\n";
+          *trace << "% lgg with " << bank.text(pos[k])
+                 << (longer ? " is longer than the two clauses it generalises" : " covers " + which)
+                 << ": " << clause_text(clause_of(*cand), bank) << "\n";
         rest.push_back(k);
         continue;
       }

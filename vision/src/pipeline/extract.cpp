@@ -166,6 +166,7 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
              std::to_string(x.states[0].last_frame) + "): no move was seen");
   x.seconds_segment = std::chrono::duration<double>(t1 - t0).count();
   x.clauses = make_clauses(x);
+  if (const auto w = add_goal_examples(x, opt.goal_examples); w && opt.warn) opt.warn(w->message);
   x.seconds_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return x;
 }

@@ -81,6 +81,8 @@ struct ExtractOptions {
   int threads = 2;
   bool strict = false;  // an unusable frame (unreadable, degenerate) is an error, not
                         // a skip with a warning
+  bool goal_examples = true;  // goal/1 examples from the final state (--no-goal: false, for
+                              // free play); start/1 examples are always written
   std::function<void(size_t done, size_t total)> progress;   // may be empty
   std::function<void(const std::string&)> warn;              // may be empty
   /// --trace: per frame, every object with its track, and why each frame is quiet or not.
@@ -198,7 +200,7 @@ std::vector<std::string> state_ids(const Extraction& x);
 /// negative for every other id — unless the final state was seen before (or is the only
 /// one), which adds a Warning of kind final_state_seen_before to x.warnings and returns it;
 /// and the directive `:- ensure_loaded(bias/goal).`. Nothing when no state was seen.
-/// `vision extract` calls it after extract() (`--no-goal`: goal = false, for free play).
+/// extract() calls it last, with goal = ExtractOptions::goal_examples.
 std::optional<Warning> add_goal_examples(Extraction& x, bool goal);
 
 /// The states.json document (frames, graphs, representation, board, moves), written by

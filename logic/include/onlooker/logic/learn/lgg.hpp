@@ -40,7 +40,7 @@ std::optional<BottomClause> lgg_clause(const BottomClause& a, const BottomClause
 /// literal's inputs bound. Returns how many literals were dropped; `capped` is set when a
 /// test gave up at max_match_steps (that literal was kept).
 size_t reduce_clause(BottomClause& c, const TermBank& bank, const LggOptions& options,
-                     bool* capped = nullptr);
+                     bool* capped = nullptr, uint64_t total_steps = UINT64_MAX);
 
 /// The body literals in canonical order: sorted by their text (variables refined by where
 /// they occur), then each taken as soon as its inputs are bound. Independent of the order
