@@ -5,11 +5,13 @@
 # expected one, learned the same from the clause sets in the reverse order, and that
 # `games check --use legal/4` (no filter) gives precision = recall = 1; for a puzzle,
 # `games play --use legal/4` solves it; with GOAL=model in the environment the learned goal/1
-# and start/1 must be the model's; a broken recording is named by extract_all.sh, which
+# and start/1 must be the model's, and with GDL_CHECK the GDL export is checked by clingo
+# (tests/gdl/gdl_clingo.sh); a broken recording is named by extract_all.sh, which
 # exits 1. Prints a figures row.
 #
 #   run_many.sh NAME GAME "GAME OPTIONS" EXPECTED.pl puzzle|free "RENDER OPTIONS" SEED...
-# Environment (tests/e2e/CMakeLists.txt): GAMES VISION ILP THEORY_EQUAL SRC WORK.
+# Environment (tests/e2e/CMakeLists.txt): GAMES VISION ILP THEORY_EQUAL SRC WORK; GOAL;
+# GDL_CHECK (tests/gdl/gdl_clingo_check).
 set -u -o pipefail
 name=$1 game=$2 gopts=$3 expected=$4 kind=$5 ropts=$6
 shift 6
@@ -73,6 +75,24 @@ if [ "${GOAL:-}" = model ]; then
     fail "the learned goal/1 is not the model's goal"
   grep -qE "^start +learned start/1 agrees with the model's start state in all [0-9]+ reachable states" \
     "$dir/check_legal.log" || fail "the learned start/1 is not the model's start state"
+fi
+if [ "$kind" = free ]; then  # free play (chess): no goal to compare with; the start is the model's
+  grep -qE "^goal +$game has no goal \(free play\)" "$dir/check_legal.log" ||
+    fail "the goal of free play is not reported as the model having none"
+  grep -qE "^start +learned start/1 agrees with the model's start state in all " "$dir/check_legal.log" ||
+    fail "the learned start/1 is not the model's start state"
+fi
+# GDL read by clingo (as in run_case.sh): the learned theory exported as a whole game, its
+# reachable states, legal moves, successors, goal and terminal against the model's. The
+# export's goal is the learned one, so only where that is the model's (GOAL=model) or the
+# game has none (free play); short random games of a puzzle end anywhere.
+if [ -n "${GDL_CHECK:-}" ]; then
+  if [ "${GOAL:-}" = model ] || [ "$kind" = free ]; then
+    CHECK=$GDL_CHECK WORK=$dir bash "$SRC/tests/gdl/gdl_clingo.sh" --summary "$name" "$game" "$gopts" \
+      "$dir/theory.pl" "$obs" || fail "gdl (clingo)"
+  else
+    echo "gdl: not checked (the learned goal/1 need not be the model's goal)"
+  fi
 fi
 solution="-"
 if [ "$kind" = puzzle ]; then
