@@ -99,12 +99,25 @@ add_test(NAME e2e.many.peg2
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/run_many.sh many-peg2 peg "--pegs 2"
                  ${E2E_EXPECTED}/peg.pl puzzle "--width 320 --height 240 --pace 3" 1 2)
 list(APPEND E2E_NAMES e2e.many.hanoi3 e2e.many.peg2)
+# Chess 5x5 from two games of 20 random moves (40 moves, docs/e2e.md's moves-needed table).
+add_test(NAME e2e.many.chess
+         COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV}
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/run_many.sh many-chess chess "--board 5"
+                 ${E2E_EXPECTED}/chess.pl free "--width 320 --height 240 --pace 3 --moves random:20" 1 2)
+list(APPEND E2E_NAMES e2e.many.chess)
+# Coloured Hanoi, 5 disks, from two games of 15 random moves, each then a shortest way to the goal.
+add_test(NAME e2e.many.coloured-hanoi
+         COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV} GOAL=model
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/run_many.sh many-coloured-hanoi coloured-hanoi "--disks 5"
+                 ${E2E_EXPECTED}/coloured_hanoi.pl puzzle
+                 "--width 320 --height 240 --pace 3 --moves random:15+optimal" 1 2)
+list(APPEND E2E_NAMES e2e.many.coloured-hanoi)
 
 set_tests_properties(${E2E_NAMES} PROPERTIES LABELS e2e TIMEOUT 900
                      FAIL_REGULAR_EXPRESSION "E2E FAIL")
 # Chess's GDL check has clingo walk all 78,936 reachable states (1.2 million moves): about
 # 90 s of CPU time, 5 to 10 minutes of wall time on a loaded machine (docs/e2e.md).
-set_tests_properties(e2e.chess PROPERTIES TIMEOUT 2400)
+set_tests_properties(e2e.chess e2e.many.chess PROPERTIES TIMEOUT 2400)
 # Chess plays 120 random moves: from positives alone, each knight needs enough moves of
 # both shapes before its two colour-keyed rules beat shorter, over-general clauses (with 40
 # moves the learner settles for `move(A,pos(B,C),pos(D,E)) :- xdiff(C,E,2).`).
