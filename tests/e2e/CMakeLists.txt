@@ -89,9 +89,8 @@ endforeach()
 
 # Several recordings at once (scripts/extract_all.sh, GNU parallel): 8 random games of 3
 # moves of 3-disk Hanoi; peg 2+2 from two optimal games (one game is not enough, docs/e2e.md).
-# The random games end anywhere, not where the game is won: extracted with --no-goal (free
-# play; the lgg of eight unrelated final states, each recording's pieces its own, is a
-# clause of hundreds of literals that took minutes).
+# The random games end anywhere, not where the game is won: extracted with --no-goal (their
+# final states are not goals, so the learned goal/1 could not be the model's).
 add_test(NAME e2e.many.hanoi3
          COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV} EXTRACT_OPTS=--no-goal
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/run_many.sh many-hanoi3 hanoi "--disks 3"
@@ -108,6 +107,17 @@ add_test(NAME e2e.many.chess
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/run_many.sh many-chess chess "--board 5"
                  ${E2E_EXPECTED}/chess.pl free "--width 320 --height 240 --pace 3 --moves random:20" 1 2)
 list(APPEND E2E_NAMES e2e.many.chess)
+# Hanoi 4 and peg 3+3 from their optimal game recorded twice (two independent observations
+# of the same 15 moves): items 1-4 of issue 14 over several recordings for these games too.
+add_test(NAME e2e.many.hanoi4
+         COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV} GOAL=model
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/run_many.sh many-hanoi4 hanoi "--disks 4"
+                 ${E2E_EXPECTED}/hanoi.pl puzzle "--width 320 --height 240 --pace 3" 1 2)
+add_test(NAME e2e.many.peg3
+         COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV} GOAL=model
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/run_many.sh many-peg3 peg "--pegs 3"
+                 ${E2E_EXPECTED}/peg.pl puzzle "--width 320 --height 240 --pace 3" 1 2)
+list(APPEND E2E_NAMES e2e.many.hanoi4 e2e.many.peg3)
 # Coloured Hanoi, 5 disks, from two games of 15 random moves, each then a shortest way to the goal.
 add_test(NAME e2e.many.coloured-hanoi
          COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV} GOAL=model
