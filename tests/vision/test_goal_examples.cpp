@@ -67,6 +67,11 @@ TEST_CASE("no goal examples when play ends in a state seen before, or with --no-
   CHECK(texts(free.clauses, free.clauses.positives) == std::vector<std::string>{"start(s1)"});
   CHECK(free.warnings.empty());
 
+  Extraction one = walk({1});  // one state only: extract() has said so (one_state)
+  CHECK_FALSE(add_goal_examples(one, true).has_value());
+  CHECK(texts(one.clauses, one.clauses.positives) == std::vector<std::string>{"start(s1)"});
+  CHECK(one.warnings.empty());
+
   Extraction none = walk({});
   const size_t directives = none.clauses.directives.size();  // the board's bias files
   CHECK_FALSE(add_goal_examples(none, true).has_value());

@@ -148,7 +148,7 @@ TEST_CASE("extract: two disks, three places, a hand; states, board, moves and cl
   CHECK(pos == std::vector<std::string>{"on(b,a)", "move(b,1,2)", "move(a,1,3)", "move(b,2,3)",
                                         "fromto(1,[a,b],b,2,[b])", "fromto(1,[a],a,3,[a])",
                                         "fromto(2,[b],b,3,[a,b])", "legal(s1,b,1,2)", "legal(s2,a,1,3)",
-                                        "legal(s3,b,2,3)"});
+                                        "legal(s3,b,2,3)", "start(s1)", "goal(s4)"});
   // The states: one id each, at/4 per piece (level 1 at the bottom).
   CHECK(contains(bg, "state(s4)"));
   CHECK_FALSE(contains(bg, "state(s5)"));
@@ -158,7 +158,8 @@ TEST_CASE("extract: two disks, three places, a hand; states, board, moves and cl
   // The bias: pieces were seen on pieces, on a 1-D board.
   CHECK(cs.modes.empty());
   CHECK(all_text(cs, cs.directives) ==
-        std::vector<std::string>{"ensure_loaded(bias/stacks)", "ensure_loaded(bias/board_1d)"});
+        std::vector<std::string>{"ensure_loaded(bias/stacks)", "ensure_loaded(bias/board_1d)",
+                                 "ensure_loaded(bias/goal)"});
   CHECK(clauses_prolog_text(cs).find(":- ensure_loaded(bias/stacks).\n:- ensure_loaded(bias/board_1d).\n") !=
         std::string::npos);
 

@@ -153,10 +153,12 @@ std::optional<Warning> add_goal_examples(Extraction& x, bool goal) {
   // The final state is the goal only when play ended somewhere new: a final configuration
   // seen before (the game went back, or nothing moved) says nothing about where play ends.
   const std::string& last = ids.back();
-  const bool seen_before = ids.size() == 1 || std::find(ids.begin(), ids.end() - 1, last) != ids.end() - 1;
-  if (goal && !seen_before) {
+  // One state only: no move was seen (extract() warns one_state), nothing ends anywhere.
+  const bool one_state = ids.size() == 1;
+  const bool seen_before = std::find(ids.begin(), ids.end() - 1, last) != ids.end() - 1;
+  if (goal && !one_state && !seen_before) {
     examples("goal", last);
-  } else if (goal) {
+  } else if (goal && !one_state) {
     w = Warning{};
     w->kind = "final_state_seen_before";
     w->frame = x.states.back().frame;

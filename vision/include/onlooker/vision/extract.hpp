@@ -197,8 +197,9 @@ std::vector<std::string> state_ids(const Extraction& x);
 
 /// Adds the start and goal examples to x.clauses (docs/clause-sets.md): start(First) positive
 /// and start(S) negative for every other state id; with `goal`, goal(Last) positive and goal(S)
-/// negative for every other id — unless the final state was seen before (or is the only
-/// one), which adds a Warning of kind final_state_seen_before to x.warnings and returns it;
+/// negative for every other id — unless the final state was seen before, which adds a
+/// Warning of kind final_state_seen_before to x.warnings and returns it, or is the only
+/// state (no goal examples; extract() has warned one_state);
 /// and the directive `:- ensure_loaded(bias/goal).`. Nothing when no state was seen.
 /// extract() calls it last, with goal = ExtractOptions::goal_examples.
 std::optional<Warning> add_goal_examples(Extraction& x, bool goal);
