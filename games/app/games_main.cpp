@@ -10,6 +10,7 @@
 #include "onlooker/games/game.hpp"
 #include "onlooker/games/play.hpp"
 #include "onlooker/games/recorder.hpp"
+#include "onlooker/games/two_player.hpp"
 
 #include "game_flags.hpp"
 
@@ -52,7 +53,10 @@ int run_list() {
         "%-15s %s\n%-15s   parameters: %s\n%-15s   default: %zu pieces, %zu places, %s "
         "reachable states%s\n",
         info.name.c_str(), info.description.c_str(), "", params.c_str(), "", g->pieces().size(),
-        g->places().size(), states.c_str(), info.players > 1 ? ", two players" : "");
+        g->places().size(), states.c_str(),
+        info.players < 2    ? ""
+        : info.renderable ? ", two players, renderable (games render --play)"
+                          : ", two players, not renderable yet");
   }
   return 0;
 }
@@ -94,13 +98,34 @@ int run_solve(const GameArgs& a, bool json) {
 
 extern "C" void on_interrupt(int) { cancel_recording(); }
 
-int run_render(const GameArgs& a, RecordOptions o, bool quiet) {
+// The play a recording shows: --moves for puzzles; for two-player games one game to its end
+// by --play (random when neither is given), or --moves random:N.
+std::vector<Move> render_moves(const Game& g, const GameArgs& a, const std::string& play,
+                               bool moves_given, RecordOptions& o) {
+  if (g.players() < 2) {
+    if (!play.empty())
+      throw GameError(g.name() + " is a puzzle: --play is for two-player games (use --moves)");
+    o.moves_spec = a.moves;
+    return choose_moves(g, parse_moves_spec(a.moves), a.seed);
+  }
+  if (!play.empty() && moves_given) throw GameError("give --play or --moves, not both");
+  if (moves_given) {
+    o.moves_spec = a.moves;
+    return choose_moves(g, parse_moves_spec(a.moves), a.seed);
+  }
+  const PlaySpec spec = parse_play_spec(play.empty() ? "random" : play);
+  o.moves_spec = "play:" + spec.text();
+  return play_moves(g, spec, a.seed);
+}
+
+int run_render(const GameArgs& a, RecordOptions o, const std::string& play, bool moves_given,
+               bool quiet) {
   const auto g = build(a);
   check_renderable(*g);
   o.seed = a.seed;
   o.moves_spec = a.moves;
   validate(o);  // before solving: report a bad folder at once
-  const auto moves = choose_moves(*g, parse_moves_spec(a.moves), a.seed);
+  const auto moves = render_moves(*g, a, play, moves_given, o);
   // Ctrl-C or a kill stops rendering; record() then removes its temporary folder.
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
@@ -111,6 +136,12 @@ int run_render(const GameArgs& a, RecordOptions o, bool quiet) {
       if (done == total) std::fprintf(stderr, "\n");
     };
   const RecordSummary s = record(*g, moves, o, progress);
+  if (g->players() > 1) {
+    State end = g->start();
+    for (const Move& m : moves) end = g->apply(end, m);
+    std::printf("%s: %s (%s)\n", o.out_dir.c_str(), outcome_text(*g, g->outcome(end)).c_str(),
+                o.moves_spec.c_str());
+  }
   std::printf("%s: %zu frames, %zu states, %zu moves, %.1f MB (%.0f kB/frame), %.1f s "
               "(%.1f frames/s)\n",
               o.out_dir.c_str(), s.frames, s.states, s.moves, s.bytes / 1e6,
@@ -131,7 +162,9 @@ int main(int argc, char** argv) {
       "  games solve chess --board 5 --moves random:20 --seed 7\n"
       "  games render hanoi --disks 4 --out clouds/hanoi4\n"
       "  games render peg --pegs 2 --out /tmp/peg --width 320 --height 240 --pace 3 --noise 0\n"
-      "  games render hanoi --disks 3 --out tum/hanoi3 --format tum"};
+      "  games render hanoi --disks 3 --out tum/hanoi3 --format tum\n"
+      "  games render tic-tac-toe --out clouds/ttt --play strong,random --seed 4\n"
+      "  games render connect-four --columns 5 --rows 4 --out clouds/c4 --play random"};
   app.require_subcommand(1);
 
   app.add_subcommand("list", "list the games, their parameters and sizes");
@@ -146,13 +179,19 @@ int main(int argc, char** argv) {
   GameArgs render_args;
   RecordOptions ro;
   bool no_hand = false, quiet = false;
+  std::string play;
   CLI::App* render = app.add_subcommand(
       "render",
       "record a play as organized XYZRGB PCD frames (frame_000000.pcd, ...) or a TUM RGB-D folder "
       "(--format tum), plus truth.json, "
       "seen by a Kinect-like camera above and in front of the table, with a hand that moves "
-      "the pieces at a human pace (a move takes about 1.5 s at --pace 1)");
+      "the pieces at a human pace (a move takes about 1.5 s at --pace 1); two-player games "
+      "(tic-tac-toe, hexapawn, connect-four) with each player's hand from their side of the table");
   add_game_args(render, render_args);
+  render->add_option("--play", play,
+                     "two-player games: one game to its end, played by random (seeded) or strong "
+                     "(alpha-beta) players: random, strong, or FIRST,SECOND such as strong,random "
+                     "(default random)");
   render->add_option("--out", ro.out_dir, "output folder (created; written atomically)")->required();
   render->add_option("--format", ro.format,
                      "pcd: frame_000000.pcd, ...; tum: a TUM RGB-D folder (rgb/ and depth/ PNGs, rgb.txt, "
@@ -185,7 +224,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("solve")) return run_solve(solve_args, json);
     if (app.got_subcommand("render")) {
       ro.hand = !no_hand;
-      return run_render(render_args, ro, quiet);
+      return run_render(render_args, ro, play, render->get_option("--moves")->count() > 0, quiet);
     }
     return 0;  // the theory commands ran (and exited) in their callbacks
   } catch (const GameError& e) {

@@ -24,6 +24,8 @@ class ConnectFour final : public Game {
     const Side sides[2] = {{"red", "disc", "red", Shape::Cylinder, (cells + 1) / 2},
                            {"yellow", "disc", "yellow", Shape::Cylinder, cells / 2}};
     add_sides(sides, true, false, columns * kSquare / 2, pieces_, places_);
+    look_.square = kSquare;
+    look_.grid_line = 0.004;
     lines_ = grid_lines(places_, 4);
     look_.size_x = columns * kSquare + 0.03;
     look_.size_y = rows * kSquare + 0.03;

@@ -99,16 +99,16 @@ const std::vector<GameSpec>& game_table() {
        detail::make_chess, {"kb/rules/chess.pl"}},
       {"tic-tac-toe", {"tictactoe"},
        "two players (x, o) place pieces from their supplies on a 3x3 board; three in a row wins",
-       {}, detail::make_tic_tac_toe, {"kb/rules/lines.pl", "kb/rules/tic_tac_toe.pl"}, 2, false},
+       {}, detail::make_tic_tac_toe, {"kb/rules/lines.pl", "kb/rules/tic_tac_toe.pl"}, 2, true},
       {"hexapawn", {},
        "two players, three pawns each on 3x3: step forward, capture diagonally; the far row or "
        "leaving the opponent no move wins",
-       {}, detail::make_hexapawn, {"kb/rules/hexapawn.pl"}, 2, false},
+       {}, detail::make_hexapawn, {"kb/rules/hexapawn.pl"}, 2, true},
       {"connect-four", {"connect4"},
        "two players drop pieces into the lowest empty cell of a column; four in a row wins",
        {{"columns", 4, 9, 7, "board columns", &O::columns},
         {"rows", 4, 8, 6, "board rows (a piece goes to the lowest empty row)", &O::rows}},
-       detail::make_connect_four, {"kb/rules/lines.pl", "kb/rules/connect_four.pl"}, 2, false},
+       detail::make_connect_four, {"kb/rules/lines.pl", "kb/rules/connect_four.pl"}, 2, true},
   };
   return table;
 }

@@ -103,9 +103,8 @@ void check_renderable(const Game& g) {
   const GameSpec* spec = find_game(g.name());
   if (spec && !spec->renderable)
     throw GameError(g.name() +
-                    " is not renderable yet: the recorder does not show two players' "
-                    "supplies and hands (games solve " +
-                    g.name() + " --moves random:N prints a play)");
+                    " is not renderable yet (games solve " + g.name() +
+                    " --moves random:N prints a play)");
 }
 
 RecordSummary record(const Game& g, const std::vector<Move>& moves, const RecordOptions& o,

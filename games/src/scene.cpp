@@ -9,7 +9,7 @@ namespace {
 
 constexpr float kPalmAbovePiece = 0.045f;  // palm centre above the top of a gripped piece
 constexpr float kLiftMargin = 0.02f;       // clearance above the tallest stack or pole
-const Vec3 kHandRest{0.95f, 0.10f, 0.30f};  // out of view, to the right
+const Vec3 kHandRest{0.95f, 0.10f, 0.30f};  // out of view, to the right (x mirrored: left)
 const Vec3 kShoulder{1.05f, 0.40f, 0.38f};  // out of view
 constexpr Rgb kSkin{225, 180, 150};
 constexpr Rgb kSleeve{70, 80, 110};
@@ -186,6 +186,31 @@ std::vector<Primitive> static_primitives(const Game& g) {
     board.checker_origin_y = static_cast<float>(g.places().front().y - look.square / 2);
   }
   out.push_back(board);
+  if (look.grid_line > 0 && look.square > 0) {
+    // Lines around every square of the grid places (gx, gy >= 1), 1 mm proud of the top.
+    double x0 = 1e9, y0 = 1e9;
+    int cols = 0, rows = 0;
+    for (const Place& pl : g.places())
+      if (pl.role == PlaceRole::Board && pl.gx >= 1 && pl.gy >= 1) {
+        x0 = std::min(x0, pl.x - look.square / 2);
+        y0 = std::min(y0, pl.y - look.square / 2);
+        cols = std::max(cols, pl.gx);
+        rows = std::max(rows, pl.gy);
+      }
+    const float w = static_cast<float>(look.grid_line / 2), lift = 0.0005f;
+    auto line = [&](double cx, double cy, double hx, double hy) {
+      Primitive q;
+      q.kind = PrimKind::Box;
+      q.a = {static_cast<float>(cx), static_cast<float>(cy), lift};
+      q.b = {static_cast<float>(hx), static_cast<float>(hy), lift};
+      q.colour = look.line_colour;
+      q.owner = kOwnerBoard;
+      out.push_back(q);
+    };
+    const double sq = look.square, len_x = cols * sq, len_y = rows * sq;
+    for (int i = 0; i <= cols; ++i) line(x0 + i * sq, y0 + len_y / 2, w, len_y / 2 + w);
+    for (int j = 0; j <= rows; ++j) line(x0 + len_x / 2, y0 + j * sq, len_x / 2 + w, w);
+  }
   for (const Place& pl : g.places()) {
     const float x = static_cast<float>(pl.x), y = static_cast<float>(pl.y);
     if (look.pole_radius > 0) {
@@ -232,12 +257,13 @@ void dynamic_primitives(const Game& g, const FrameSpec& f, std::vector<Primitive
   palm.colour = kSkin;
   palm.owner = kOwnerHand;
   out.push_back(palm);
-  Vec3 toward{kShoulder.x - h.palm.x, kShoulder.y - h.palm.y, 0};
+  const Vec3 shoulder{kShoulder.x * static_cast<float>(h.side), kShoulder.y, kShoulder.z};
+  Vec3 toward{shoulder.x - h.palm.x, shoulder.y - h.palm.y, 0};
   toward = normalized(toward);
   const Vec3 wrist = h.palm + toward * 0.05f + Vec3{0, 0, 0.015f};
-  const Vec3 elbow = (wrist + kShoulder) * 0.5f + Vec3{0, 0, -0.06f};
+  const Vec3 elbow = (wrist + shoulder) * 0.5f + Vec3{0, 0, -0.06f};
   out.push_back(capsule(wrist, elbow, 0.028f, kSkin));
-  out.push_back(capsule(elbow, kShoulder, 0.04f, kSleeve));
+  out.push_back(capsule(elbow, shoulder, 0.04f, kSleeve));
   const Vec3 side = normalized(cross(toward, Vec3{0, 0, 1}));
   for (float s : {-1.0f, 1.0f}) {
     const Vec3 root = h.palm + side * (0.028f * s) + Vec3{0, 0, -0.01f};
@@ -252,8 +278,17 @@ void dynamic_primitives(const Game& g, const FrameSpec& f, std::vector<Primitive
 
 namespace {
 
-// Piece centres and support contacts of a state at rest (movable pieces by stack, the
-// others where they stand).
+float stack_height(const Game& g, const std::vector<int>& stack, size_t count) {
+  float z = 0;
+  for (size_t i = 0; i < count && i < stack.size(); ++i)
+    z += static_cast<float>(g.pieces()[stack[i]].height);
+  return z;
+}
+
+bool spread_out(const Place& p) { return p.role != PlaceRole::Board; }
+
+// Piece centres and support contacts of a state at rest (movable pieces where their places
+// put them, the others where they stand).
 void rest_layout(const Game& g, const State& s, int skip, std::vector<Vec3>& centres,
                  std::vector<std::pair<int, int>>& contacts) {
   const auto& pieces = g.pieces();
@@ -266,24 +301,27 @@ void rest_layout(const Game& g, const State& s, int skip, std::vector<Vec3>& cen
       contacts.emplace_back(static_cast<int>(i), -1);
     }
   for (size_t p = 0; p < s.places.size(); ++p) {
-    float z = 0;
+    const bool table = spread_out(g.places()[p]);
     int below = -1;
-    for (int piece : s.places[p]) {
+    for (size_t k = 0; k < s.places[p].size(); ++k) {
+      const int piece = s.places[p][k];
       if (piece == skip) continue;
-      centres[piece] = piece_centre(pieces[piece], static_cast<float>(g.places()[p].x),
-                                    static_cast<float>(g.places()[p].y), z);
-      contacts.emplace_back(piece, below);
-      z += static_cast<float>(pieces[piece].height);
+      const Vec3 at = rest_position(g, s, static_cast<int>(p), static_cast<int>(k));
+      centres[piece] = piece_centre(pieces[piece], at.x, at.y, at.z);
+      contacts.emplace_back(piece, table ? kContactTable : below);
       below = piece;
     }
   }
   std::sort(contacts.begin(), contacts.end());
 }
 
-float stack_height(const Game& g, const std::vector<int>& stack) {
-  float z = 0;
-  for (int p : stack) z += static_cast<float>(g.pieces()[p].height);
-  return z;
+// The highest top of anything the hand must clear in `s` (stacks on the board, poles).
+float clearance_top(const Game& g, const State& s) {
+  float top = static_cast<float>(g.look().pole_height);
+  for (size_t p = 0; p < s.places.size(); ++p)
+    if (!spread_out(g.places()[p]))
+      top = std::max(top, stack_height(g, s.places[p], s.places[p].size()));
+  return top;
 }
 
 int frames_for(double seconds, double fps, double speed, int minimum) {
@@ -291,14 +329,52 @@ int frames_for(double seconds, double fps, double speed, int minimum) {
   return std::max(minimum, n);
 }
 
+// One piece carried by the hand from one place to another: `before` is the state it is
+// taken from, `after` the state once it is put down.
+struct Carry {
+  int piece, from, to;
+  State before, after;
+};
+
+// The carries of move `m` from `s` to `next`: one, or for a capture first the taken piece
+// from the target square to the put-aside place, then the mover's piece.
+std::vector<Carry> carries_of(const State& s, const Move& m, const State& next) {
+  const auto& target = s.places[m.to];
+  if (target.empty() || next.places[m.to].size() != target.size()) return {{m.piece, m.from, m.to, s, next}};
+  const int taken = target.back();
+  int aside = -1;
+  for (size_t p = 0; p < next.places.size(); ++p)
+    if (!next.places[p].empty() && next.places[p].back() == taken) aside = static_cast<int>(p);
+  State mid = s;
+  mid.places[m.to].pop_back();
+  mid.places[aside].push_back(taken);
+  return {{taken, m.to, aside, s, mid}, {m.piece, m.from, m.to, mid, next}};
+}
+
 }  // namespace
+
+Vec3 rest_position(const Game& g, const State& s, int place, int k) {
+  const Place& pl = g.places()[place];
+  if (!spread_out(pl))
+    return {static_cast<float>(pl.x), static_cast<float>(pl.y), stack_height(g, s.places[place], k)};
+  int rows = 1;
+  for (const Place& q : g.places()) rows = std::max(rows, q.gy);
+  const double pitch = g.look().square > 0 ? g.look().square : 0.045;
+  const int col = k / rows, row = k % rows;
+  const double out = pl.x < 0 ? -1 : 1;  // away from the board
+  return {static_cast<float>(pl.x + out * col * pitch),
+          static_cast<float>(pl.y + (row - (rows - 1) / 2.0) * pitch),
+          static_cast<float>(-g.look().thickness)};
+}
 
 Timeline build_timeline(const Game& g, const std::vector<Move>& moves, double fps, double speed,
                         bool hand, const Pace& pace) {
   Timeline tl;
   State s = g.start();
   tl.states.push_back(s);
+  tl.moves = moves;
   const auto& pieces = g.pieces();
+  const bool two_player = g.players() > 1;
 
   auto idle = [&](double seconds, int state_index) {
     FrameSpec f;
@@ -317,65 +393,71 @@ Timeline build_timeline(const Game& g, const std::vector<Move>& moves, double fp
       throw GameError("move " + std::to_string(mi + 1) + " (" + move_text(g, m) +
                       ") is not legal in state " + state_text(g, s));
     const State next = g.apply(s, m);
-    const Piece& pc = pieces[m.piece];
-    const float h = static_cast<float>(pc.height);
-    const Place& from = g.places()[m.from];
-    const Place& to = g.places()[m.to];
-    const float src_bottom = stack_height(g, s.places[m.from]) - h;
-    const float dst_bottom = stack_height(g, s.places[m.to]);
-    float top = static_cast<float>(g.look().pole_height);
-    for (const auto& st : s.places) top = std::max(top, stack_height(g, st));
-    const float clear_bottom = top + kLiftMargin;
-    const Vec3 src{static_cast<float>(from.x), static_cast<float>(from.y), 0};
-    const Vec3 dst{static_cast<float>(to.x), static_cast<float>(to.y), 0};
-    const Vec3 up_src = src + Vec3{0, 0, clear_bottom + h + kPalmAbovePiece};
-    const Vec3 grip_src = src + Vec3{0, 0, src_bottom + h + kPalmAbovePiece};
-    const Vec3 up_dst = dst + Vec3{0, 0, clear_bottom + h + kPalmAbovePiece};
-    const Vec3 grip_dst = dst + Vec3{0, 0, dst_bottom + h + kPalmAbovePiece};
-    const float grip_r = static_cast<float>(pc.shape == Shape::Box ? pc.half_x : pc.radius);
+    // The mover's arm: the first player's from the left, everyone else's from the right.
+    const int side = two_player && s.turn == 0 ? -1 : 1;
+    const Vec3 rest{kHandRest.x * side, kHandRest.y, kHandRest.z};
     const int first = static_cast<int>(tl.frames.size());
+    const std::vector<Carry> carries = carries_of(s, m, next);
+    Vec3 hand_at = rest;  // where the hand is when the next carry begins
+    for (size_t ci = 0; ci < carries.size(); ++ci) {
+      const Carry& c = carries[ci];
+      const bool last = ci + 1 == carries.size();
+      const Piece& pc = pieces[c.piece];
+      const float h = static_cast<float>(pc.height);
+      const Vec3 src = rest_position(g, c.before, c.from,
+                                     static_cast<int>(c.before.places[c.from].size()) - 1);
+      const Vec3 dst = rest_position(g, c.before, c.to, static_cast<int>(c.before.places[c.to].size()));
+      const float clear_bottom = clearance_top(g, c.before) + kLiftMargin;
+      const Vec3 up_src{src.x, src.y, clear_bottom + h + kPalmAbovePiece};
+      const Vec3 grip_src{src.x, src.y, src.z + h + kPalmAbovePiece};
+      const Vec3 up_dst{dst.x, dst.y, clear_bottom + h + kPalmAbovePiece};
+      const Vec3 grip_dst{dst.x, dst.y, dst.z + h + kPalmAbovePiece};
+      const float grip_r = static_cast<float>(pc.shape == Shape::Box ? pc.half_x : pc.radius);
 
-    // One phase: hand from a to b, fingers from open0 to open1; `carrying` = the piece
-    // hangs from the hand (lifted); `after` = the move has been completed (rest at dst).
-    auto phase = [&](const char* name, double seconds, Vec3 a, Vec3 b, float open0, float open1,
-                     bool touching, bool carrying, bool land_at_end, bool after) {
-      const int n = frames_for(seconds, fps, speed, 1);
-      for (int k = 0; k < n; ++k) {
-        const float u = smooth(static_cast<float>(k + 1) / n);
-        FrameSpec f;
-        f.phase = name;
-        f.move = static_cast<int>(mi);
-        const bool landed = after || (land_at_end && k == n - 1);
-        const Vec3 palm = lerp(a, b, u);
-        if (carrying && !landed) {
-          rest_layout(g, s, m.piece, f.centres, f.contacts);
-          f.centres[m.piece] = palm - Vec3{0, 0, kPalmAbovePiece + h / 2};
-          f.lifted = m.piece;
-        } else {
-          rest_layout(g, landed ? next : s, -1, f.centres, f.contacts);
+      // One phase: hand from a to b, fingers from open0 to open1; `carrying` = the piece
+      // hangs from the hand (lifted); `after` = the carry has been completed (rest at dst).
+      auto phase = [&](const char* name, double seconds, Vec3 a, Vec3 b, float open0, float open1,
+                       bool touching, bool carrying, bool land_at_end, bool after) {
+        const int n = frames_for(seconds, fps, speed, 1);
+        for (int k = 0; k < n; ++k) {
+          const float u = smooth(static_cast<float>(k + 1) / n);
+          FrameSpec f;
+          f.phase = name;
+          f.move = static_cast<int>(mi);
+          const bool landed = after || (land_at_end && k == n - 1);
+          const Vec3 palm = lerp(a, b, u);
+          if (carrying && !landed) {
+            rest_layout(g, c.before, c.piece, f.centres, f.contacts);
+            f.centres[c.piece] = palm - Vec3{0, 0, kPalmAbovePiece + h / 2};
+            f.lifted = c.piece;
+          } else {
+            rest_layout(g, landed ? c.after : c.before, -1, f.centres, f.contacts);
+          }
+          if (touching) f.held = c.piece;
+          f.hand.visible = hand;
+          f.hand.side = side;
+          f.hand.palm = palm;
+          f.hand.open = open0 + (open1 - open0) * u;
+          f.hand.gripping = touching;
+          f.hand.grip_centre = f.centres[c.piece];
+          f.hand.grip_radius = grip_r;
+          tl.frames.push_back(std::move(f));
         }
-        if (touching) f.held = m.piece;
-        f.hand.visible = hand;
-        f.hand.palm = palm;
-        f.hand.open = open0 + (open1 - open0) * u;
-        f.hand.gripping = touching;
-        f.hand.grip_centre = f.centres[m.piece];
-        f.hand.grip_radius = grip_r;
-        tl.frames.push_back(std::move(f));
+      };
+      if (hand) {
+        phase("reach", pace.reach, hand_at, up_src, 1, 1, false, false, false, false);
+        phase("descend", pace.descend, up_src, grip_src, 1, 1, false, false, false, false);
+        phase("grasp", pace.grasp, grip_src, grip_src, 1, 0, true, false, false, false);
       }
-    };
-    if (hand) {
-      phase("reach", pace.reach, kHandRest, up_src, 1, 1, false, false, false, false);
-      phase("descend", pace.descend, up_src, grip_src, 1, 1, false, false, false, false);
-      phase("grasp", pace.grasp, grip_src, grip_src, 1, 0, true, false, false, false);
-    }
-    phase("lift", pace.lift, grip_src, up_src, 0, 0, hand, true, false, false);
-    phase("carry", pace.carry, up_src, up_dst, 0, 0, hand, true, false, false);
-    phase("lower", pace.lower, up_dst, grip_dst, 0, 0, hand, true, true, false);
-    if (hand) {
-      phase("release", pace.release, grip_dst, grip_dst, 0, 1, true, false, false, true);
-      phase("ascend", pace.ascend, grip_dst, up_dst, 1, 1, false, false, false, true);
-      phase("withdraw", pace.withdraw, up_dst, kHandRest, 1, 1, false, false, false, true);
+      phase("lift", pace.lift, grip_src, up_src, 0, 0, hand, true, false, false);
+      phase("carry", pace.carry, up_src, up_dst, 0, 0, hand, true, false, false);
+      phase("lower", pace.lower, up_dst, grip_dst, 0, 0, hand, true, true, false);
+      if (hand) {
+        phase("release", pace.release, grip_dst, grip_dst, 0, 1, true, false, false, true);
+        phase("ascend", pace.ascend, grip_dst, up_dst, 1, 1, false, false, false, true);
+        if (last) phase("withdraw", pace.withdraw, up_dst, rest, 1, 1, false, false, false, true);
+      }
+      hand_at = up_dst;
     }
     tl.move_frames.emplace_back(first, static_cast<int>(tl.frames.size()) - 1);
     s = next;

@@ -20,6 +20,8 @@ class TicTacToe final : public Game {
     const Side sides[2] = {{"x", "cross", "red", Shape::Box, 5},
                            {"o", "nought", "blue", Shape::Cylinder, 4}};
     add_sides(sides, true, false, 1.5 * kSquare, pieces_, places_);
+    look_.square = kSquare;
+    look_.grid_line = 0.004;
     lines_ = grid_lines(places_, 3);
     look_.size_x = look_.size_y = 3 * kSquare + 0.03;
   }

@@ -44,6 +44,13 @@ std::string truth_json(const Game& g, const Timeline& tl, const Camera& cam,
   t.game.has_goal = g.has_goal();
   t.game.hand = o.hand;
   t.game.pace = o.pace;
+  const bool two_player = g.players() > 1;
+  const auto players = g.player_names();
+  auto player = [&](int p) { return p >= 0 && p < static_cast<int>(players.size()) ? players[p] : std::string(); };
+  if (two_player) {
+    t.game.players = players;
+    t.game.outcome = outcome_text(g, g.outcome(tl.states.back()));
+  }
   t.counts = {tl.frames.size(), tl.states.size(), tl.states.size() - 1, g.pieces().size(), g.places().size()};
   // world_from_camera maps camera-frame points (as stored in the PCD files) to the board frame.
   std::array<double, 9> Rt{};
@@ -86,6 +93,10 @@ std::string truth_json(const Game& g, const Timeline& tl, const Camera& cam,
     const Place& p = g.places()[i];
     obs::Truth::Place e{p.label, i, r4(p.x), r4(p.y), {}};
     e.grid = p.gy ? std::vector<int64_t>{p.gx, p.gy} : std::vector<int64_t>{p.gx};
+    if (two_player) {
+      e.role = p.role == PlaceRole::Board ? "board" : p.role == PlaceRole::Supply ? "supply" : "aside";
+      if (p.owner >= 0) e.owner = player(p.owner);
+    }
     t.places.push_back(std::move(e));
   }
   for (const Piece& p : g.pieces()) {
@@ -102,6 +113,7 @@ std::string truth_json(const Game& g, const Timeline& tl, const Camera& cam,
     else
       e.radius = r4(p.radius);
     e.height = r4(p.shape == Shape::Sphere ? 2 * p.radius : p.height);
+    if (two_player && p.owner >= 0) e.owner = player(p.owner);
     t.pieces.push_back(std::move(e));
   }
 
@@ -119,24 +131,25 @@ std::string truth_json(const Game& g, const Timeline& tl, const Camera& cam,
                                [&](const auto& a) { return a.first == label; });
         if (it == e.assignment.end()) e.assignment.emplace_back(label, g.places()[p].label);
         else it->second = g.places()[p].label;
-        if (k > 0) e.on.emplace_back(label, g.pieces()[s.places[p][k - 1]].label);
+        // Supply and put-aside places lay their pieces side by side: nothing is on another.
+        if (k > 0 && g.places()[p].role == PlaceRole::Board)
+          e.on.emplace_back(label, g.pieces()[s.places[p][k - 1]].label);
       }
     }
     e.text = state_text(g, s);
     e.goal = g.has_goal() && g.is_goal(s);
+    if (two_player) {
+      e.turn = player(s.turn);
+      e.outcome = outcome_text(g, g.outcome(s));
+    }
     t.states.push_back(std::move(e));
   }
 
   for (size_t i = 0; i + 1 < tl.states.size(); ++i) {
     const State& before = tl.states[i];
     const State& after = tl.states[i + 1];
-    // The move is the place that lost its top piece and the place that gained it.
-    int from = -1, to = -1;
-    for (size_t p = 0; p < before.places.size(); ++p) {
-      if (after.places[p].size() < before.places[p].size()) from = static_cast<int>(p);
-      if (after.places[p].size() > before.places[p].size()) to = static_cast<int>(p);
-    }
-    const int piece = before.places[from].back();
+    const Move& m = tl.moves[i];
+    const int from = m.from, to = m.to, piece = m.piece;
     obs::Truth::Move e;
     e.index = i;
     e.piece = g.pieces()[piece].label;
@@ -151,6 +164,18 @@ std::string truth_json(const Game& g, const Timeline& tl, const Camera& cam,
     if (g.places()[from].gy)
       e.grid = std::array<std::array<int64_t, 2>, 2>{
           {{g.places()[from].gx, g.places()[from].gy}, {g.places()[to].gx, g.places()[to].gy}}};
+    if (two_player) {
+      e.player = player(before.turn);
+      // A capture: the square's piece before the move went to a put-aside place.
+      if (!before.places[to].empty() && before.places[to].back() != piece) {
+        const int taken = before.places[to].back();
+        e.captured = g.pieces()[taken].label;
+        for (size_t p = 0; p < after.places.size(); ++p)
+          if (g.places()[p].role == PlaceRole::Aside &&
+              std::find(after.places[p].begin(), after.places[p].end(), taken) != after.places[p].end())
+            e.aside = g.places()[p].label;
+      }
+    }
     t.moves.push_back(std::move(e));
   }
 
@@ -168,7 +193,9 @@ std::string truth_json(const Game& g, const Timeline& tl, const Camera& cam,
     if (f.hand.visible) e.hand = vec(f.hand.palm);
     for (size_t p = 0; p < g.pieces().size(); ++p) e.poses.emplace_back(g.pieces()[p].label, vec(f.centres[p]));
     for (const auto& [up, low] : f.contacts)
-      e.contacts.emplace_back(g.pieces()[up].label, low < 0 ? std::string("board") : g.pieces()[low].label);
+      e.contacts.emplace_back(g.pieces()[up].label, low == kContactTable ? std::string("table")
+                                                    : low < 0 ? std::string("board")
+                                                              : g.pieces()[low].label);
     if (visible) {
       std::vector<std::pair<std::string, uint64_t>> vis;
       for (size_t p = 0; p < g.pieces().size(); ++p) vis.emplace_back(g.pieces()[p].label, (*visible)[i][p]);

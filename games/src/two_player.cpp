@@ -186,4 +186,47 @@ MatchStats play_match(const Game& g, const TurnRules& rules, const Player& playe
   return st;
 }
 
+SearchOptions strong_search(const Game& g) {
+  int board = 0;
+  for (const Place& p : g.places()) board += p.role == PlaceRole::Board;
+  if (board <= 9) return {};
+  return {4, line_heuristic(g, 4)};
+}
+
+std::string PlaySpec::text() const {
+  const char* name[2] = {strong[0] ? "strong" : "random", strong[1] ? "strong" : "random"};
+  return strong[0] == strong[1] ? name[0] : std::string(name[0]) + "," + name[1];
+}
+
+PlaySpec parse_play_spec(const std::string& text) {
+  auto side = [&](const std::string& t) {
+    if (t == "random") return false;
+    if (t == "strong") return true;
+    throw GameError("--play must be random, strong or FIRST,SECOND (each random or strong), not '" +
+                    text + "'");
+  };
+  PlaySpec p;
+  const size_t comma = text.find(',');
+  if (comma == std::string::npos) {
+    p.strong[0] = p.strong[1] = side(text);
+  } else {
+    p.strong[0] = side(text.substr(0, comma));
+    p.strong[1] = side(text.substr(comma + 1));
+  }
+  return p;
+}
+
+std::vector<Move> play_moves(const Game& g, const PlaySpec& spec, uint64_t seed) {
+  if (g.players() != 2)
+    throw GameError(g.name() + " is a puzzle: --play is for two-player games (use --moves)");
+  const TurnRules rules = model_rules(g);
+  AlphaBeta search(g, rules, strong_search(g));
+  const Player players[2] = {
+      spec.strong[0] ? search_player(search) : random_player(rules, seed),
+      spec.strong[1] ? search_player(search) : random_player(rules, seed + 1)};
+  std::vector<Move> moves;
+  play_game(g, rules, players, &moves);
+  return moves;
+}
+
 }  // namespace onlooker::games

@@ -74,7 +74,7 @@ TEST_CASE("game table: two-player games, their options range-checked, negative v
     const GameSpec* spec = find_game(name);
     REQUIRE(spec);
     CHECK(spec->players == 2);
-    CHECK_FALSE(spec->renderable);
+    CHECK(spec->renderable);
     const auto g = make_game(name, {});
     CHECK(g->players() == 2);
     CHECK(g->player_names().size() == 2);
@@ -111,11 +111,14 @@ TEST_CASE("game table: two-player games, their options range-checked, negative v
     CHECK(run_games(args, &err) == 1);
     CHECK(err.find("must be between") != std::string::npos);
   }
-  CHECK(
-      run_games("render tic-tac-toe --out " + (fs::temp_directory_path() / "onlooker-ttt").string(),
-                &err) == 1);
-  CHECK(err.find("tic-tac-toe is not renderable yet") != std::string::npos);
-  CHECK_FALSE(fs::exists(fs::temp_directory_path() / "onlooker-ttt"));
+  const std::string out = (fs::temp_directory_path() / "onlooker-ttt").string();
+  CHECK(run_games("render tic-tac-toe --play clever --out " + out, &err) == 1);
+  CHECK(err.find("--play must be random, strong or FIRST,SECOND") != std::string::npos);
+  CHECK(run_games("render tic-tac-toe --play random --moves random:3 --out " + out, &err) == 1);
+  CHECK(err.find("give --play or --moves, not both") != std::string::npos);
+  CHECK(run_games("render hanoi --play strong --out " + out, &err) == 1);
+  CHECK(err.find("hanoi is a puzzle: --play is for two-player games") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
 }
 
 TEST_CASE("tic-tac-toe: 5,478 positions, 958 of them final, 255,168 games, a draw with best play") {

@@ -111,6 +111,8 @@ std::string truth_to_json(const Truth& t) {
   const Truth::Game& g = t.game;
   j["game"] = {{"name", g.name}, {"params", params},    {"moves", g.moves}, {"seed", g.seed},
                {"has_goal", g.has_goal}, {"hand", g.hand}, {"pace", g.pace}};
+  if (g.players) j["game"]["players"] = *g.players;
+  if (g.outcome) j["game"]["outcome"] = *g.outcome;
   const Truth::Counts& c = t.counts;
   j["counts"] = {{"frames", c.frames}, {"states", c.states}, {"moves", c.moves},
                  {"pieces", c.pieces}, {"places", c.places}};
@@ -144,6 +146,8 @@ std::string truth_to_json(const Truth& t) {
   for (const auto& p : t.places) {
     Json e = {{"label", p.label}, {"index", p.index}, {"position", Json::array({p.x, p.y, 0})}};
     e["grid"] = p.grid;
+    if (p.role) e["role"] = *p.role;
+    if (p.owner) e["owner"] = *p.owner;
     places.push_back(e);
   }
   j["places"] = places;
@@ -155,6 +159,7 @@ std::string truth_to_json(const Truth& t) {
     if (p.half_extents) e["half_extents"] = vec(*p.half_extents);
     if (p.radius) e["radius"] = *p.radius;
     e["height"] = p.height;
+    if (p.owner) e["owner"] = *p.owner;
     pieces.push_back(e);
   }
   j["pieces"] = pieces;
@@ -164,13 +169,16 @@ std::string truth_to_json(const Truth& t) {
     for (const auto& [piece, place] : s.assignment) assign[piece] = place;
     Json rep = Json::array();
     for (const auto& names : s.places) rep.push_back(names);
-    states.push_back({{"index", s.index},
-                      {"frames", Json::array({s.first_frame, s.last_frame})},
-                      {"places", rep},
-                      {"text", s.text},
-                      {"assignment", assign},
-                      {"on", pairs(s.on)},
-                      {"goal", s.goal}});
+    Json e = {{"index", s.index},
+              {"frames", Json::array({s.first_frame, s.last_frame})},
+              {"places", rep},
+              {"text", s.text},
+              {"assignment", assign},
+              {"on", pairs(s.on)},
+              {"goal", s.goal}};
+    if (s.turn) e["turn"] = *s.turn;
+    if (s.outcome) e["outcome"] = *s.outcome;
+    states.push_back(e);
   }
   j["states"] = states;
   Json moves = Json::array();
@@ -186,6 +194,9 @@ std::string truth_to_json(const Truth& t) {
     if (m.grid)
       e["grid"] = Json::array({Json::array({(*m.grid)[0][0], (*m.grid)[0][1]}),
                                Json::array({(*m.grid)[1][0], (*m.grid)[1][1]})});
+    if (m.player) e["player"] = *m.player;
+    if (m.captured) e["captured"] = *m.captured;
+    if (m.aside) e["aside"] = *m.aside;
     moves.push_back(e);
   }
   j["moves"] = moves;
@@ -227,6 +238,8 @@ Truth truth_from_json(const std::string& text, const std::string& file) {
   t.game.has_goal = g.at("has_goal").boolean();
   t.game.hand = g.at("hand").boolean();
   t.game.pace = g.at("pace").number();
+  if (auto players = g.find("players")) t.game.players = players->strings();
+  if (auto outcome = g.find("outcome")) t.game.outcome = outcome->string();
   const Node c = top.at("counts");
   t.counts = {static_cast<uint64_t>(c.at("frames").integer()), static_cast<uint64_t>(c.at("states").integer()),
               static_cast<uint64_t>(c.at("moves").integer()), static_cast<uint64_t>(c.at("pieces").integer()),
@@ -269,6 +282,8 @@ Truth truth_from_json(const std::string& text, const std::string& file) {
     const Node grid = p.at("grid");
     q.grid = grid.integers();
     if (q.grid.empty() || q.grid.size() > 2) grid.expected("[n] or [col, row]");
+    if (auto role = p.find("role")) q.role = role->string();
+    if (auto owner = p.find("owner")) q.owner = owner->string();
     t.places.push_back(std::move(q));
   }
   for (const Node& p : top.at("pieces").items()) {
@@ -286,6 +301,7 @@ Truth truth_from_json(const std::string& text, const std::string& file) {
     if (auto h = p.find("half_extents")) q.half_extents = vec_of(*h);
     if (auto r = p.find("radius")) q.radius = r->number();
     q.height = p.at("height").number();
+    if (auto owner = p.find("owner")) q.owner = owner->string();
     t.pieces.push_back(std::move(q));
   }
   for (const Node& s : top.at("states").items()) {
@@ -297,6 +313,8 @@ Truth truth_from_json(const std::string& text, const std::string& file) {
     q.assignment = object_of_names(s.at("assignment"));
     q.on = pairs_of(s.at("on"));
     q.goal = s.at("goal").boolean();
+    if (auto turn = s.find("turn")) q.turn = turn->string();
+    if (auto outcome = s.find("outcome")) q.outcome = outcome->string();
     t.states.push_back(std::move(q));
   }
   for (const Node& m : top.at("moves").items()) {
@@ -320,6 +338,9 @@ Truth truth_from_json(const std::string& text, const std::string& file) {
       }
       q.grid = cells;
     }
+    if (auto player = m.find("player")) q.player = player->string();
+    if (auto captured = m.find("captured")) q.captured = captured->string();
+    if (auto aside = m.find("aside")) q.aside = aside->string();
     t.moves.push_back(std::move(q));
   }
   for (const Node& f : top.at("frames").items()) {

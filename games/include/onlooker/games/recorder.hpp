@@ -39,8 +39,7 @@ struct RecordSummary {
   double seconds = 0;        // wall time
 };
 
-/// Throws GameError unless the recorder can show `g` (two-player games: not yet; their
-/// supplies, put-aside places and second hand are still to come).
+/// Throws GameError unless the recorder can show `g` (its game_table() row says renderable).
 void check_renderable(const Game& g);
 
 /// Checks the options (ranges, output folder); throws GameError with a user message.

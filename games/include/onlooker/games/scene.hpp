@@ -67,15 +67,21 @@ struct Primitive {
 };
 
 /// The pose of the hand: palm centre, finger opening 0..1, and (optionally) the piece it
-/// grips (its centre and radius/half-width, for placing the fingers).
+/// grips (its centre and radius/half-width, for placing the fingers). The arm comes from the
+/// right of the table (side +1; puzzles, and the second player) or from the left (side -1,
+/// the first player of a two-player game, who sits on the left as the camera sees it).
 struct HandPose {
   bool visible = false;
+  int side = 1;
   Vec3 palm;
   float open = 1;
   bool gripping = false;
   Vec3 grip_centre;
   float grip_radius = 0;
 };
+
+/// What a piece rests on besides another piece (FrameSpec::contacts).
+enum : int { kContactBoard = -1, kContactTable = -2 };
 
 /// Where everything is in one frame.
 struct FrameSpec {
@@ -86,7 +92,8 @@ struct FrameSpec {
   int state = -1;      // index of the game state shown (hand away, nothing moving), or -1
   int move = -1;       // index of the move in progress, or -1
   const char* phase = "idle";
-  /// (upper, lower) pairs; lower = piece index, or -1 for the board.
+  /// (upper, lower) pairs; lower = piece index, kContactBoard or kContactTable (a piece
+  /// lying in a supply or put-aside area beside the board).
   std::vector<std::pair<int, int>> contacts;
 };
 
@@ -100,6 +107,7 @@ struct Pace {
 /// The whole play as frames, plus per state and per move the frames they span.
 struct Timeline {
   std::vector<FrameSpec> frames;
+  std::vector<Move> moves;                   // the moves played, in order
   std::vector<State> states;                 // states[0] = start; states.size() = moves + 1
   std::vector<std::pair<int, int>> state_frames;  // first and last frame of each state
   std::vector<std::pair<int, int>> move_frames;   // first and last frame of each move
@@ -110,6 +118,11 @@ struct Timeline {
 Timeline build_timeline(const Game& g, const std::vector<Move>& moves, double fps, double speed,
                         bool hand, const Pace& pace = {});
 
+/// Where the k-th piece (0 = bottom; k = its size: the next piece put there) of place `place`
+/// of `s` rests: its x, y and bottom z. Board places stack their pieces; a supply or put-aside place lays them out side by side on the
+/// table beside the board, in columns of as many pieces as the board has rows, one square
+/// apart, the first column nearest the board and the others further out.
+Vec3 rest_position(const Game& g, const State& s, int place, int k);
 /// The world-frame centre of the bounding box of a piece at rest with its bottom at z.
 Vec3 piece_centre(const Piece& p, float x, float y, float bottom_z);
 /// The board, table, floor, poles, holes and immovable pieces: what never moves.

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "onlooker/games/game.hpp"
@@ -110,5 +111,26 @@ struct MatchStats {
 /// With `solver`, the player's positions are checked as MatchStats says.
 MatchStats play_match(const Game& g, const TurnRules& rules, const Player& player, int side,
                       const std::function<Player(int)>& opponent, int n, Solver* solver = nullptr);
+
+/// The search `--play strong` uses: exact (to the end) on boards of at most 9 squares
+/// (tic-tac-toe, hexapawn: a move takes milliseconds), else 4 plies with the open-lines
+/// heuristic of four in a row (Connect Four; it wins every one of 400 games against random
+/// play, docs/two-player.md).
+SearchOptions strong_search(const Game& g);
+
+/// Who plays each side of a recorded game: a seeded random player or the strong search.
+struct PlaySpec {
+  bool strong[2] = {false, false};
+  std::string text() const;  // "random", "strong", "random,strong", ...
+};
+
+/// Parses "random", "strong" (both sides) or "A,B" (A the first player, B the second, each
+/// random or strong); throws GameError otherwise.
+PlaySpec parse_play_spec(const std::string& text);
+
+/// One game of the two-player game `g` from its start to its end, played as `spec` says
+/// with the model's rules; player p's random choices come from a stream seeded with
+/// seed + p. Deterministic. Throws GameError for a puzzle.
+std::vector<Move> play_moves(const Game& g, const PlaySpec& spec, uint64_t seed);
 
 }  // namespace onlooker::games

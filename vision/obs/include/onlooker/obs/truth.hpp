@@ -31,6 +31,9 @@ struct Truth {
     uint64_t seed = 0;
     bool has_goal = false, hand = false;
     double pace = 1;
+    // Two-player games only (absent from puzzles' files):
+    std::optional<Names> players;             // in turn order (x, o; white, black; ...)
+    std::optional<std::string> outcome;       // of the last state: "x wins", "draw", "not over"
   };
   struct Counts {
     uint64_t frames = 0, states = 0, moves = 0, pieces = 0, places = 0;
@@ -60,6 +63,8 @@ struct Truth {
     uint64_t index = 0;
     double x = 0, y = 0;                      // position (z = 0, the board's top)
     std::vector<int64_t> grid;                // [n] on 1-D boards, [col, row] on 2-D ones
+    std::optional<std::string> role;          // two-player games: board, supply or aside
+    std::optional<std::string> owner;         // supply and aside places: the player's name
   };
   struct Piece {
     std::string label, kind, colour;
@@ -70,6 +75,7 @@ struct Truth {
     std::optional<double> radius;             // cylinders and spheres
     double height = 0;
     bool movable = true;
+    std::optional<std::string> owner;         // two-player games: the player's name
   };
   struct State {
     uint64_t index = 0;
@@ -79,6 +85,8 @@ struct Truth {
     NamePairs assignment;                     // piece -> place
     NamePairs on;                             // upper, lower
     bool goal = false;
+    std::optional<std::string> turn;          // two-player games: the player to move
+    std::optional<std::string> outcome;       // two-player games: as Game::outcome
   };
   struct Move {
     uint64_t index = 0;
@@ -87,6 +95,9 @@ struct Truth {
     Names from_before, to_after;
     std::string fromto;                       // the thesis' fromto/5 fact as text
     std::optional<std::array<std::array<int64_t, 2>, 2>> grid;  // 2-D: [[col,row],[col,row]]
+    std::optional<std::string> player;        // two-player games: who moved
+    std::optional<std::string> captured;      // the piece taken from `to` (hexapawn) ...
+    std::optional<std::string> aside;         // ... and the put-aside place it went to
   };
   struct Frame {
     uint64_t index = 0;
@@ -97,7 +108,7 @@ struct Truth {
     std::optional<std::string> held, lifted;
     std::optional<Vec3> hand;                 // palm centre when the hand is in view
     std::vector<std::pair<std::string, Vec3>> poses;
-    NamePairs contacts;                       // upper, lower or "board"
+    NamePairs contacts;                       // upper, lower or "board" (or "table")
     std::optional<std::vector<std::pair<std::string, uint64_t>>> visible_pixels;
   };
 
