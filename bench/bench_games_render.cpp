@@ -1,7 +1,8 @@
 // bench_games_render: how fast the recorder ray-casts and writes 640x480 frames with the
 // hand, split into ray casting + sensor model, PCD compression + writing, and the whole
 // `games render` path on all cores; plus the size of a sequence on disk per frame.
-// Usage: bench_games_render [frames=120] [scratch-dir=/tmp] [noise=1]
+// Usage: bench_games_render [frames=120] [scratch-dir=/tmp] [noise=1] [game=hanoi]
+// (a two-player game plays one seeded random game, as `games render GAME --play random`)
 // Per-frame costs are thread CPU time (CLOCK_THREAD_CPUTIME_ID), which stays meaningful on a
 // machine shared with other work; the whole-recording figure is wall time.
 #include <time.h>
@@ -16,6 +17,7 @@
 #include "onlooker/games/pcd.hpp"
 #include "onlooker/games/play.hpp"
 #include "onlooker/games/recorder.hpp"
+#include "onlooker/games/two_player.hpp"
 
 using namespace onlooker::games;
 using Clock = std::chrono::steady_clock;
@@ -33,8 +35,10 @@ int main(int argc, char** argv) {
   const int frames = argc > 1 ? std::atoi(argv[1]) : 120;
   const std::string dir = argc > 2 ? argv[2] : "/tmp";
   const double noise = argc > 3 ? std::atof(argv[3]) : 1.0;
-  const auto game = make_game("hanoi", {});
-  const auto moves = choose_moves(*game, {true, 0}, 1);
+  const std::string name = argc > 4 ? argv[4] : "hanoi";
+  const auto game = make_game(name, {});
+  const auto moves = game->players() > 1 ? play_moves(*game, parse_play_spec("random"), 1)
+                                         : choose_moves(*game, {true, 0}, 1);
   RecordOptions o;
   o.noise = noise;
   const Timeline tl = build_timeline(*game, moves, o.fps, o.pace, true);
@@ -79,9 +83,9 @@ int main(int argc, char** argv) {
   o.force = true;
   std::filesystem::remove_all(o.out_dir);
   const RecordSummary s = record(*game, moves, o);
-  std::printf("games render hanoi --disks 4 (all cores): %zu frames in %.2f s = %.1f frames/s, "
+  std::printf("games render %s (defaults, all cores): %zu frames in %.2f s = %.1f frames/s, "
               "%.0f kB/frame, %.0f MB total\n",
-              s.frames, s.seconds, s.frames / s.seconds, s.bytes / 1e3 / s.frames, s.bytes / 1e6);
+              name.c_str(), s.frames, s.seconds, s.frames / s.seconds, s.bytes / 1e3 / s.frames, s.bytes / 1e6);
   std::filesystem::remove_all(o.out_dir);
   return 0;
 }
