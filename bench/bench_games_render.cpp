@@ -83,9 +83,11 @@ int main(int argc, char** argv) {
   o.force = true;
   std::filesystem::remove_all(o.out_dir);
   const RecordSummary s = record(*game, moves, o);
-  std::printf("games render %s (defaults, all cores): %zu frames in %.2f s = %.1f frames/s, "
-              "%.0f kB/frame, %.0f MB total\n",
-              name.c_str(), s.frames, s.seconds, s.frames / s.seconds, s.bytes / 1e3 / s.frames, s.bytes / 1e6);
+  std::printf(
+      "games render %s (defaults, all cores): %zu frames in %.2f s = %.1f frames/s, "
+      "%.0f kB/frame, %.0f MB total\n",
+      name.c_str(), s.frames, s.seconds, s.frames / s.seconds, s.bytes / 1e3 / s.frames,
+      s.bytes / 1e6);
   std::filesystem::remove_all(o.out_dir);
   return 0;
 }

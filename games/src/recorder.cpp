@@ -102,8 +102,7 @@ std::string frame_file(size_t index, const RecordOptions& o) {
 void check_renderable(const Game& g) {
   const GameSpec* spec = find_game(g.name());
   if (spec && !spec->renderable)
-    throw GameError(g.name() +
-                    " is not renderable yet (games solve " + g.name() +
+    throw GameError(g.name() + " is not renderable yet (games solve " + g.name() +
                     " --moves random:N prints a play)");
 }
 

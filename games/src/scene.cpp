@@ -285,7 +285,9 @@ float stack_height(const Game& g, const std::vector<int>& stack, size_t count) {
   return z;
 }
 
-bool spread_out(const Place& p) { return p.role != PlaceRole::Board; }
+bool spread_out(const Place& p) {
+  return p.role != PlaceRole::Board;
+}
 
 // Piece centres and support contacts of a state at rest (movable pieces where their places
 // put them, the others where they stand).
@@ -340,7 +342,8 @@ struct Carry {
 // from the target square to the put-aside place, then the mover's piece.
 std::vector<Carry> carries_of(const State& s, const Move& m, const State& next) {
   const auto& target = s.places[m.to];
-  if (target.empty() || next.places[m.to].size() != target.size()) return {{m.piece, m.from, m.to, s, next}};
+  if (target.empty() || next.places[m.to].size() != target.size())
+    return {{m.piece, m.from, m.to, s, next}};
   const int taken = target.back();
   int aside = -1;
   for (size_t p = 0; p < next.places.size(); ++p)
@@ -356,7 +359,8 @@ std::vector<Carry> carries_of(const State& s, const Move& m, const State& next) 
 Vec3 rest_position(const Game& g, const State& s, int place, int k) {
   const Place& pl = g.places()[place];
   if (!spread_out(pl))
-    return {static_cast<float>(pl.x), static_cast<float>(pl.y), stack_height(g, s.places[place], k)};
+    return {static_cast<float>(pl.x), static_cast<float>(pl.y),
+            stack_height(g, s.places[place], k)};
   int rows = 1;
   for (const Place& q : g.places()) rows = std::max(rows, q.gy);
   const double pitch = g.look().square > 0 ? g.look().square : 0.045;
@@ -404,9 +408,10 @@ Timeline build_timeline(const Game& g, const std::vector<Move>& moves, double fp
       const bool last = ci + 1 == carries.size();
       const Piece& pc = pieces[c.piece];
       const float h = static_cast<float>(pc.height);
-      const Vec3 src = rest_position(g, c.before, c.from,
-                                     static_cast<int>(c.before.places[c.from].size()) - 1);
-      const Vec3 dst = rest_position(g, c.before, c.to, static_cast<int>(c.before.places[c.to].size()));
+      const Vec3 src =
+          rest_position(g, c.before, c.from, static_cast<int>(c.before.places[c.from].size()) - 1);
+      const Vec3 dst =
+          rest_position(g, c.before, c.to, static_cast<int>(c.before.places[c.to].size()));
       const float clear_bottom = clearance_top(g, c.before) + kLiftMargin;
       const Vec3 up_src{src.x, src.y, clear_bottom + h + kPalmAbovePiece};
       const Vec3 grip_src{src.x, src.y, src.z + h + kPalmAbovePiece};

@@ -46,7 +46,9 @@ std::string truth_json(const Game& g, const Timeline& tl, const Camera& cam,
   t.game.pace = o.pace;
   const bool two_player = g.players() > 1;
   const auto players = g.player_names();
-  auto player = [&](int p) { return p >= 0 && p < static_cast<int>(players.size()) ? players[p] : std::string(); };
+  auto player = [&](int p) {
+    return p >= 0 && p < static_cast<int>(players.size()) ? players[p] : std::string();
+  };
   if (two_player) {
     t.game.players = players;
     t.game.outcome = outcome_text(g, g.outcome(tl.states.back()));
@@ -94,7 +96,9 @@ std::string truth_json(const Game& g, const Timeline& tl, const Camera& cam,
     obs::Truth::Place e{p.label, i, r4(p.x), r4(p.y), {}};
     e.grid = p.gy ? std::vector<int64_t>{p.gx, p.gy} : std::vector<int64_t>{p.gx};
     if (two_player) {
-      e.role = p.role == PlaceRole::Board ? "board" : p.role == PlaceRole::Supply ? "supply" : "aside";
+      e.role = p.role == PlaceRole::Board    ? "board"
+               : p.role == PlaceRole::Supply ? "supply"
+                                             : "aside";
       if (p.owner >= 0) e.owner = player(p.owner);
     }
     t.places.push_back(std::move(e));
@@ -172,7 +176,8 @@ std::string truth_json(const Game& g, const Timeline& tl, const Camera& cam,
         e.captured = g.pieces()[taken].label;
         for (size_t p = 0; p < after.places.size(); ++p)
           if (g.places()[p].role == PlaceRole::Aside &&
-              std::find(after.places[p].begin(), after.places[p].end(), taken) != after.places[p].end())
+              std::find(after.places[p].begin(), after.places[p].end(), taken) !=
+                  after.places[p].end())
             e.aside = g.places()[p].label;
       }
     }
@@ -194,8 +199,8 @@ std::string truth_json(const Game& g, const Timeline& tl, const Camera& cam,
     for (size_t p = 0; p < g.pieces().size(); ++p) e.poses.emplace_back(g.pieces()[p].label, vec(f.centres[p]));
     for (const auto& [up, low] : f.contacts)
       e.contacts.emplace_back(g.pieces()[up].label, low == kContactTable ? std::string("table")
-                                                    : low < 0 ? std::string("board")
-                                                              : g.pieces()[low].label);
+                                                    : low < 0            ? std::string("board")
+                                                                         : g.pieces()[low].label);
     if (visible) {
       std::vector<std::pair<std::string, uint64_t>> vis;
       for (size_t p = 0; p < g.pieces().size(); ++p) vis.emplace_back(g.pieces()[p].label, (*visible)[i][p]);

@@ -131,7 +131,8 @@ onlooker::obs::Truth record_and_replay(const Game& g, const std::vector<Move>& m
 
 }  // namespace
 
-TEST_CASE("two-player recordings replay legally: turns alternate, hands from each side, the outcome") {
+TEST_CASE(
+    "two-player recordings replay legally: turns alternate, hands from each side, the outcome") {
   TempDir tmp;
   const std::pair<const char*, const char*> cases[] = {
       {"tic-tac-toe", "random"}, {"hexapawn", "strong"}, {"connect-four", "strong,random"}};
@@ -166,7 +167,8 @@ TEST_CASE("two-player recordings replay legally: turns alternate, hands from eac
       CHECK(lower == (board ? "board" : "table"));
       for (const auto& [label, at] : rest.poses)
         if (label == upper) {
-          CHECK(std::fabs(at[2] - ((board ? 0 : t.world.table_top_z) + t.pieces[piece].height / 2)) < 1e-3);
+          CHECK(std::fabs(at[2] -
+                          ((board ? 0 : t.world.table_top_z) + t.pieces[piece].height / 2)) < 1e-3);
           if (!board) CHECK(std::fabs(at[0]) > t.world.board_size[0] / 2);  // off the board
         }
     }
@@ -210,10 +212,12 @@ TEST_CASE("hexapawn: a captured pawn is carried to the capturer's put-aside area
     for (const auto& [label, at] : after.poses)
       if (label == *m.captured) {
         CHECK(at[0] * side > t.world.board_size[0] / 2);
-        CHECK(std::fabs(at[2] - (t.world.table_top_z + t.pieces[g->piece_index(label)].height / 2)) < 1e-3);
+        CHECK(std::fabs(at[2] -
+                        (t.world.table_top_z + t.pieces[g->piece_index(label)].height / 2)) < 1e-3);
       }
     bool on_table = false;
-    for (const auto& [upper, lower] : after.contacts) on_table |= upper == *m.captured && lower == "table";
+    for (const auto& [upper, lower] : after.contacts)
+      on_table |= upper == *m.captured && lower == "table";
     CHECK(on_table);
   }
   CHECK(captures >= 1);  // the strong players' game captures (the test would be empty otherwise)
@@ -238,7 +242,8 @@ TEST_CASE("seeded play ends in wins of either player and in draws") {
     if (std::string(name) != "hexapawn") CHECK(seen["draw"] > 0);  // hexapawn has no draws
   }
   // Strong against strong: tic-tac-toe is a draw, hexapawn a win for black (the second player).
-  for (const auto& [name, outcome] : {std::pair{"tic-tac-toe", "draw"}, {"hexapawn", "black wins"}}) {
+  for (const auto& [name, outcome] :
+       {std::pair{"tic-tac-toe", "draw"}, {"hexapawn", "black wins"}}) {
     const auto g = make_game(name, {});
     State s = g->start();
     for (const Move& m : play_moves(*g, parse_play_spec("strong"), 1)) s = g->apply(s, m);
@@ -254,9 +259,11 @@ TEST_CASE("games render of a two-player game: the same seed gives byte-identical
   TempDir tmp;
   const std::string games = ONLOOKER_GAMES_BINARY;
   for (const char* run : {"a", "b"}) {
-    const std::string cmd = games + " render tic-tac-toe --play random --seed 5 --width 64 --height 48"
-                            " --pace 4 --quiet --threads " + (run[0] == 'a' ? "1" : "2") + " --out " +
-                            (tmp.dir / run).string() + " >/dev/null 2>&1";
+    const std::string cmd = games +
+                            " render tic-tac-toe --play random --seed 5 --width 64 --height 48"
+                            " --pace 4 --quiet --threads " +
+                            (run[0] == 'a' ? "1" : "2") + " --out " + (tmp.dir / run).string() +
+                            " >/dev/null 2>&1";
     REQUIRE(std::system(cmd.c_str()) == 0);
   }
   size_t files = 0;

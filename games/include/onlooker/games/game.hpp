@@ -112,8 +112,8 @@ struct BoardLook {
   Rgb pole_colour{190, 160, 110};
   double hole_radius = 0;      // peg holes drawn as dark disks (0 = none)
   Rgb hole_colour{35, 35, 35};
-  double grid_line = 0;        // > 0: lines this wide drawn around the squares of a grid
-                               // board (`square` apart), 1 mm proud of its top
+  double grid_line = 0;         // > 0: lines this wide drawn around the squares of a grid
+                                // board (`square` apart), 1 mm proud of its top
   Rgb line_colour{70, 70, 78};  // dark grey: above the sensor's dark-dropout luminance
 };
 

@@ -119,9 +119,10 @@ Timeline build_timeline(const Game& g, const std::vector<Move>& moves, double fp
                         bool hand, const Pace& pace = {});
 
 /// Where the k-th piece (0 = bottom; k = its size: the next piece put there) of place `place`
-/// of `s` rests: its x, y and bottom z. Board places stack their pieces; a supply or put-aside place lays them out side by side on the
-/// table beside the board, in columns of as many pieces as the board has rows, one square
-/// apart, the first column nearest the board and the others further out.
+/// of `s` rests: its x, y and bottom z. Board places stack their pieces; a supply or put-aside
+/// place lays them out side by side on the table beside the board, in columns of as many pieces as
+/// the board has rows, one square apart, the first column nearest the board and the others further
+/// out.
 Vec3 rest_position(const Game& g, const State& s, int place, int k);
 /// The world-frame centre of the bounding box of a piece at rest with its bottom at z.
 Vec3 piece_centre(const Piece& p, float x, float y, float bottom_z);
