@@ -274,7 +274,9 @@ TEST_CASE("games render of a two-player game: the same seed gives byte-identical
   }
   CHECK(files == static_cast<size_t>(std::distance(fs::directory_iterator(tmp.dir / "b"),
                                                    fs::directory_iterator())));
-  const auto t = onlooker::obs::read_truth((tmp.dir / "a" / "truth.json").string());
+  const std::string text = bytes_of(tmp.dir / "a" / "truth.json");
+  const auto t = onlooker::obs::truth_from_json(text, "truth.json");
+  CHECK(onlooker::obs::truth_to_json(t) == text);  // the new keys survive a read and a write
   CHECK(files == t.frames.size() + 1);
   CHECK(t.game.moves == "play:random");
   CHECK(t.game.seed == 5);
