@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "onlooker/games/game.hpp"
+#include "onlooker/games/learned_two_player.hpp"
 #include "onlooker/games/theory.hpp"
 #include "onlooker/logic/files.hpp"
 
@@ -84,12 +85,117 @@ void print_header(const Game& g, const LearnedRules& r, const TheorySources& s) 
   for (const auto& n : r.notes()) std::cout << "% " << n << "\n";
 }
 
+TwoPlayerCheckOptions two_player_check_options;
+
+// games check on a two-player game: the learned moves and outcomes against the model's.
+int check_two_player_command(const Game& g, LearnedRules& rules, const TheoryArgs& a, double min_p,
+                             double min_r) {
+  TwoPlayerCheckOptions o = two_player_check_options;
+  const TwoPlayerCheck r = check_two_player(g, rules, o);
+  if (a.json) {
+    nlohmann::ordered_json j;
+    j["game"] = g.name();
+    for (const auto& [k, v] : g.params()) j["params"][k] = v;
+    j["theory"] = a.src.theory_path;
+    j["states"] = r.states;
+    j["sampled"] = r.sampled;
+    j["moves"] = {{"tp", r.tp}, {"fp", r.fp}, {"fn", r.fn}, {"precision", r.precision()}, {"recall", r.recall()}};
+    j["outcomes"] = {{"over", r.over},         {"tp", r.otp}, {"fp", r.ofp}, {"fn", r.ofn},
+                     {"precision", r.outcome_precision()}, {"recall", r.outcome_recall()}};
+    j["impossible"] = r.impossible;
+    j["differences"] = nlohmann::ordered_json::array();
+    for (const auto& [s, what] : r.differences) j["differences"].push_back({{"state", state_text(g, s)}, {"what", what}});
+    j["seconds"] = r.seconds;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    print_header(g, rules, a.src);
+    std::cout << "states      " << r.states
+              << (r.sampled ? " (distinct states of seeded random games)" : " (all reachable)") << "\n"
+              << "moves       tp " << r.tp << ", fp " << r.fp << ", fn " << r.fn << "\n"
+              << "precision   " << fmt(r.precision()) << "\n"
+              << "recall      " << fmt(r.recall()) << "\n"
+              << "outcomes    " << r.over << " states over by the model; tp " << r.otp << ", fp " << r.ofp << ", fn "
+              << r.ofn << "\n"
+              << "precision   " << fmt(r.outcome_precision()) << "\n"
+              << "recall      " << fmt(r.outcome_recall()) << "\n";
+    if (r.impossible) std::cout << "% " << r.impossible << " generated moves no hand can make (dropped)\n";
+    for (const auto& [s, what] : r.differences) std::cout << "  " << what << "   in " << state_text(g, s) << "\n";
+    std::printf("%% %.2f s\n", r.seconds);
+  }
+  const bool low = std::min(r.precision(), r.outcome_precision()) < min_p ||
+                   std::min(r.recall(), r.outcome_recall()) < min_r;
+  return low ? 2 : 0;
+}
+
+// games play on a two-player game: the alpha-beta search over the learned rules alone against
+// a random or a perfect opponent, refereed by the model.
+struct TwoPlayerPlayArgs {
+  std::string opponent = "random";
+  std::string side;  // a player's name; empty: both
+  int games = 10;
+  int depth = 0;
+  uint64_t seed = 1;
+};
+TwoPlayerPlayArgs two_player_play_args;
+
+int play_two_player_command(const Game& g, LearnedRules& rules, const TheoryArgs& a) {
+  const TwoPlayerPlayArgs& o = two_player_play_args;
+  if (o.opponent != "random" && o.opponent != "perfect")
+    throw GameError("--opponent must be random or perfect (got " + o.opponent + ")");
+  if (o.games < 1) throw GameError("--games must be at least 1 (got " + std::to_string(o.games) + ")");
+  if (o.depth < 0) throw GameError("--depth must be 0 (to the end) or more (got " + std::to_string(o.depth) + ")");
+  const auto names = g.player_names();
+  std::vector<int> sides;
+  for (int p = 0; p < 2; ++p)
+    if (o.side.empty() || o.side == names[p]) sides.push_back(p);
+  if (sides.empty()) throw GameError("--side must be " + names[0] + " or " + names[1] + " (got " + o.side + ")");
+  const TurnRules model = model_rules(g);
+  std::unique_ptr<Solver> solver;
+  if (o.opponent == "perfect") solver = std::make_unique<Solver>(g, model);
+  LearnedTurns turns(g, rules);
+  AlphaBeta search(g, turns.rules(), learned_search_options(g, rules, o.depth));
+  if (!a.json) print_header(g, rules, a.src);
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (int side : sides) {
+    const MatchStats st = play_match(
+        g, model, checked_player(g, search_player(search)), side,
+        [&](int i) {
+          return solver ? perfect_player(*solver, o.seed + i) : random_player(model, o.seed + i);
+        },
+        o.games, solver.get());
+    if (a.json) {
+      rows.push_back({{"side", names[side]}, {"opponent", o.opponent}, {"games", st.games}, {"wins", st.wins},
+                      {"draws", st.draws}, {"losses", st.losses}, {"won_positions", st.won_positions},
+                      {"thrown", st.thrown_wins}});
+    } else {
+      std::printf("%s (learned rules, %s) against %s: %d games, %d won, %d drawn, %d lost", names[side].c_str(),
+                  o.depth ? ("depth " + std::to_string(o.depth)).c_str() : "full search", o.opponent.c_str(),
+                  st.games, st.wins, st.draws, st.losses);
+      if (solver) std::printf("; a forced win in %d, thrown %d", st.won_positions, st.thrown_wins);
+      std::printf("\n");
+    }
+  }
+  if (a.json) {
+    nlohmann::ordered_json j;
+    j["game"] = g.name();
+    j["theory"] = a.src.theory_path;
+    j["matches"] = rows;
+    j["positions_asked"] = turns.positions();
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("%% %zu positions asked of the learned rules, %zu generated moves no hand can make\n",
+                turns.positions(), turns.impossible());
+  }
+  return 0;
+}
+
 }  // namespace
 
 void register_theory_commands(CLI::App& app) {
   // --- games check
   static TheoryArgs ca;
   static CheckOptions co;
+  static TwoPlayerCheckOptions& tpo = two_player_check_options;
   static double min_p = 0, min_r = 0;
   CLI::App* check = app.add_subcommand(
       "check",
@@ -104,6 +210,13 @@ void register_theory_commands(CLI::App& app) {
       ->required();
   ca.flags.add_to(check);
   add_source_args(check, ca);
+  check->add_option("--sample", tpo.sample,
+                    "two-player games with more reachable states than --max-states: distinct states of "
+                    "seeded random games to compare")
+      ->capture_default_str();
+  check->add_option("--max-states", tpo.max_states,
+                    "two-player games: every reachable state when there are at most this many")
+      ->capture_default_str();
   check->add_option("--max-candidates", co.max_candidates, "candidate moves to examine at most")
       ->capture_default_str();
   check->add_option("--seed", co.seed, "seed of the state sample")->capture_default_str();
@@ -115,6 +228,7 @@ void register_theory_commands(CLI::App& app) {
     run_and_exit([] {
       const auto g = build(ca);
       LearnedRules rules(*g, ca.src);
+      if (g->players() == 2) return check_two_player_command(*g, rules, ca, min_p, min_r);
       const CheckReport r = check_theory(*g, rules, co);
       if (ca.json) {
         nlohmann::ordered_json j;
@@ -174,15 +288,30 @@ void register_theory_commands(CLI::App& app) {
       "the theory is not enough to play.\n"
       "  games play hanoi theory.pl --disks 4 --obs obs/hanoi4");
   play->add_option("game", pa.game, GameFlags::game_names())->required();
-  play->add_option("theory", pa.src.theory_path, "the learned theory (.pl)")->required();
+  play->add_option("theory", pa.src.theory_path, "the learned theory (.pl)");
+  play->add_option("--theory", pa.src.theory_path, "the learned theory (.pl), as the second argument");
+  static TwoPlayerPlayArgs& tpa = two_player_play_args;
+  play->add_option("--opponent", tpa.opponent,
+                   "two-player games: random (seeded) or perfect (the exact solver over the model's rules)")
+      ->capture_default_str();
+  play->add_option("--side", tpa.side, "two-player games: the player the learned rules play (default: each in turn)");
+  play->add_option("--games", tpa.games, "two-player games: games per side")->capture_default_str();
+  play->add_option("--depth", tpa.depth,
+                   "two-player games: plies searched (0: to the end of the game; else the open-lines heuristic "
+                   "of the learned line length where the search stops)")
+      ->capture_default_str();
+  play->add_option("--seed", tpa.seed, "two-player games: game i's opponent is seeded with seed + i")
+      ->capture_default_str();
   pa.flags.add_to(play);
   add_source_args(play, pa);
   play->add_option("--max-states", max_states, "stop the search after this many states")->capture_default_str();
   play->add_flag("--json", pa.json, "print the result as JSON");
   play->callback([] {
     run_and_exit([] {
+      if (pa.src.theory_path.empty()) throw GameError("play needs a theory (games play GAME THEORY.pl)");
       const auto g = build(pa);
       LearnedRules rules(*g, pa.src);
+      if (g->players() == 2) return play_two_player_command(*g, rules, pa);
       const PlayReport r = play_with_theory(*g, rules, max_states);
       if (pa.json) {
         nlohmann::ordered_json j;

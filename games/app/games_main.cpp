@@ -18,6 +18,8 @@ using namespace onlooker::games;
 // games check / play / export gdl (app/cmd_theory.cpp): they run from their subcommand
 // callbacks during parsing.
 void register_theory_commands(CLI::App& app);
+// games traces (app/cmd_two_player.cpp), the same way.
+void register_two_player_commands(CLI::App& app);
 
 namespace {
 
@@ -179,6 +181,7 @@ int main(int argc, char** argv) {
   render->add_flag("--quiet", quiet, "no progress output");
 
   register_theory_commands(app);
+  register_two_player_commands(app);
   CLI11_PARSE(app, argc, argv);
   try {
     if (app.got_subcommand("list")) return run_list();

@@ -10,6 +10,7 @@
 #include "onlooker/games/play.hpp"
 #include "onlooker/games/prolog.hpp"
 #include "onlooker/games/theory.hpp"
+#include "onlooker/games/traces.hpp"
 #include "onlooker/logic/clause_set.hpp"
 #include "onlooker/logic/engine.hpp"
 #include "onlooker/logic/files.hpp"
@@ -70,7 +71,9 @@ struct LearnedRules::Impl {
   bool has_legal = false;     // legal/4 reads the state: it alone generates the moves
   bool move_by_kind = false;  // move/3's first argument is the piece's kind (thesis chess)
   bool has_goal = false, has_start = false;  // goal/1, start/1: where play ends and begins
+  bool has_wins = false, has_draw = false;    // wins/2, draw/1: how a two-player game ends
   std::optional<State> asserted;  // the state whose at/4 facts are in the engine now
+  std::map<std::string, int> index_of_piece, index_of_place;  // generated_moves' answers
 
   explicit Impl(const Game& game) : g(game) {}
 
@@ -81,12 +84,8 @@ struct LearnedRules::Impl {
 
   // Game places as the theory sees them: 1D the number along the board, 2D pos(Row, Col).
   void number_places() {
-    for (size_t i = 0; i < g.places().size(); ++i) {
-      const Place& p = g.places()[i];
-      const int gx = p.gx ? p.gx : static_cast<int>(i) + 1;
-      place_terms.push_back(p.gy ? "pos(" + std::to_string(p.gy) + "," + std::to_string(gx) + ")"
-                                 : std::to_string(gx));
-    }
+    for (size_t i = 0; i < g.places().size(); ++i)
+      place_terms.push_back(theory_place_term(g, static_cast<int>(i)));
   }
 
   // The game's own facts, places as numbers (no project/2 or square/3 needed), and the
@@ -99,11 +98,13 @@ struct LearnedRules::Impl {
       if (line.rfind("project(", 0) != 0 && line.rfind("square(", 0) != 0) facts += line + "\n";
     std::set<int> xs, ys;
     for (size_t i = 0; i < g.places().size(); ++i) {
+      if (g.places()[i].role != PlaceRole::Board) continue;  // supplies, put-aside places
       xs.insert(g.places()[i].gx ? g.places()[i].gx : static_cast<int>(i) + 1);
       if (g.places()[i].gy) ys.insert(g.places()[i].gy);
     }
     for (int x : xs) facts += "x(" + std::to_string(x) + ").\n";
     for (int y : ys) facts += "y(" + std::to_string(y) + ").\n";
+    facts += home_row_facts(g);
     consult(facts, "<facts of " + g.name() + ">");
     notes.push_back("facts: the game model's (piece/1, size/2, colour/2, shape/2, kind/2)");
   }
@@ -236,6 +237,8 @@ struct LearnedRules::Impl {
       if (ind == "legal/4") has_legal = true;
       if (ind == "goal/1") has_goal = true;
       if (ind == "start/1") has_start = true;
+      if (ind == "wins/2") has_wins = true;
+      if (ind == "draw/1") has_draw = true;
       if (ind == "move/3") {
         has_move = true;
         const auto a0 = arena.arg(h, 0);
@@ -313,6 +316,8 @@ struct LearnedRules::Impl {
   void assert_state(const State& s) {
     if (asserted && *asserted == s) return;
     std::string goal = "retractall(at(game_state,_,_,_))";
+    if (g.players() == 2)
+      goal += ", retractall(turn(game_state,_)), assertz(turn(game_state," + g.player_names().at(s.turn) + "))";
     for (size_t i = 0; i < s.places.size(); ++i)
       for (size_t k = 0; k < s.places[i].size(); ++k)
         goal += ", assertz(at(game_state," + piece_names[s.places[i][k]] + "," + place_terms[i] + "," +
@@ -358,6 +363,14 @@ LearnedRules::LearnedRules(const Game& g, const TheorySources& src) : impl_(std:
   std::ostringstream sink;  // the theory's own output (print/1 in a directive) stays quiet
   I.engine.set_output(&sink);
   I.consult(read_text(src.kb_path, "background knowledge"), src.kb_path);
+  if (g.players() == 2) {
+    // Two-player games: kb/grid.pl beside the shared background (players, lines, directions).
+    const std::string slash = src.kb_path.find('/') == std::string::npos
+                                  ? std::string()
+                                  : src.kb_path.substr(0, src.kb_path.rfind('/') + 1);
+    const std::string grid = slash + "grid.pl";
+    I.consult(read_text(grid, "background knowledge"), grid);
+  }
   I.number_places();
   if (src.obs_dir.empty())
     I.game_facts();
@@ -415,6 +428,59 @@ const std::vector<std::string>& LearnedRules::notes() const { return impl_->note
 bool LearnedRules::reads_state() const { return impl_->has_legal; }
 bool LearnedRules::defines_goal() const { return impl_->has_goal; }
 bool LearnedRules::defines_start() const { return impl_->has_start; }
+bool LearnedRules::defines_wins() const { return impl_->has_wins; }
+bool LearnedRules::defines_draw() const { return impl_->has_draw; }
+
+int LearnedRules::learned_winner(const State& s) {
+  if (!impl_->has_wins) return -1;
+  impl_->assert_state(s);
+  const auto names = impl_->g.player_names();
+  for (size_t p = 0; p < names.size(); ++p) {
+    const std::string goal = "wins(game_state," + names[p] + ")";
+    lg::Query q = impl_->engine.query(goal, impl_->limits);
+    const bool yes = q.next();
+    if (q.outcome() == lg::Outcome::Error)
+      throw GameError("the theory raised an error on " + goal + ": " + q.error_text());
+    if (yes) return static_cast<int>(p);
+  }
+  return -1;
+}
+
+bool LearnedRules::draw_holds(const State& s) { return impl_->has_draw && impl_->holds("draw", s); }
+
+std::vector<Move> LearnedRules::generated_moves(const State& s) {
+  Impl& I = *impl_;
+  if (!I.has_legal) return moves(s);
+  I.assert_state(s);
+  if (I.index_of_piece.empty()) {
+    for (size_t i = 0; i < I.piece_names.size(); ++i) I.index_of_piece[I.piece_names[i]] = static_cast<int>(i);
+    for (size_t i = 0; i < I.place_terms.size(); ++i) I.index_of_place[I.place_terms[i]] = static_cast<int>(i);
+  }
+  lg::Query q = I.engine.query("legal(game_state,P__,F__,T__)", I.limits);
+  lg::OperatorTable ops;
+  lg::WriteOptions w;
+  w.quoted = true;
+  auto text = [&](const char* var) {
+    const auto t = q.value(var);
+    std::string out;
+    for (char c : lg::term_to_string(t.arena, t.root, ops, w))
+      if (c != ' ') out += c;
+    return out;
+  };
+  std::set<Move> out;
+  while (q.next()) {
+    const auto p = I.index_of_piece.find(text("P__"));
+    const auto f = I.index_of_place.find(text("F__"));
+    const auto t = I.index_of_place.find(text("T__"));
+    // An answer that names no piece or place of the game is no move anyone can make.
+    if (p == I.index_of_piece.end() || f == I.index_of_place.end() || t == I.index_of_place.end()) continue;
+    out.insert({p->second, f->second, t->second});
+  }
+  if (q.outcome() == lg::Outcome::Error)
+    throw GameError("the theory raised an error on legal/4: " + q.error_text());
+  return {out.begin(), out.end()};
+}
+
 bool LearnedRules::goal_holds(const State& s) { return impl_->holds("goal", s); }
 bool LearnedRules::start_holds(const State& s) { return impl_->holds("start", s); }
 

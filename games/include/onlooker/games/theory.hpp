@@ -71,6 +71,18 @@ class LearnedRules {
   bool goal_holds(const State& s);
   bool start_holds(const State& s);
 
+  /// Two-player games (kb/grid.pl is loaded beside the kb, the state's turn/2 asserted with
+  /// its at/4 facts): the moves legal/4 generates in `s`, asked once with piece, from and to
+  /// open (the engine enumerates them); answers that name no piece or place are dropped.
+  std::vector<Move> generated_moves(const State& s);
+  /// Whether the theory defines wins/2 and draw/1 (learned from the ends of games).
+  bool defines_wins() const;
+  bool defines_draw() const;
+  /// The first player (in turn order) for whom the learned wins(State, Player) holds, or -1.
+  int learned_winner(const State& s);
+  /// Whether the learned draw(State) holds (false when the theory defines no draw/1).
+  bool draw_holds(const State& s);
+
   /// Distinct instances (writeq text) of `goal` proved in the theory's engine, up to `max`;
   /// an error raised by the goal counts as failure.
   std::vector<std::string> solutions(const std::string& goal, size_t max = 100000);
