@@ -280,7 +280,11 @@ struct LearnedRules::Impl {
       for (const char* p : {"on/2", "fromto/5", "move/3"})
         if (flag_of(p)) ignored += std::string(ignored.empty() ? "" : ", ") + p;
       has_on = has_fromto = has_move = false;
-      notes.push_back("moves: legal/4 reads the state; every (piece, from, to) is asked, no filter" +
+      if (g.players() == 2)
+        notes.push_back("moves: legal/4 reads the state and turn/2; the engine generates them (piece, from "
+                        "and to open); none where the learned wins/2 or draw/1 holds");
+      else
+        notes.push_back("moves: legal/4 reads the state; every (piece, from, to) is asked, no filter" +
                       (ignored.empty() ? std::string() : " (" + ignored + " only where legal/4 calls them)"));
     } else {
       notes.push_back("moves: state-free rules; candidates are a top piece to another place (the "

@@ -1,0 +1,154 @@
+// Two-player games learned from seeded random games of their models (games traces) with the
+// generic background only (kb/games.pl, kb/grid.pl, kb/bias/two_player.pl), then checked
+// against the models in every reachable state (a seeded sample for Connect Four) and played
+// with the learned rules alone.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "onlooker/games/game.hpp"
+#include "onlooker/games/learned_two_player.hpp"
+#include "onlooker/games/traces.hpp"
+#include "onlooker/logic/learn/session.hpp"
+
+using namespace onlooker::games;
+namespace lrn = onlooker::logic::learn;
+
+namespace {
+
+std::string kb() { return std::string(ONLOOKER_SOURCE_DIR) + "/kb/games.pl"; }
+
+// The theory `ilp learn kb/games.pl clauses.json` learns from `games` random games (seed
+// `seed`) of `g`, written to a file; its clauses' text in `clauses`.
+std::string learn(const Game& g, int games, uint64_t seed, std::vector<std::string>& clauses) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("onlooker_test_learn2p_" + g.name() + "_" + std::to_string(g.places().size()) + "_" +
+                    std::to_string(games) + "_" + std::to_string(seed));
+  std::filesystem::create_directories(dir);
+  const Traces t = two_player_traces(g, {games, seed});
+  std::ofstream(dir / "clauses.json") << t.json;
+  lrn::LearnRequest req;
+  req.inputs = {kb(), (dir / "clauses.json").string()};
+  const auto s = lrn::learn_from_files(req);
+  REQUIRE(s->ok);
+  for (const auto& c : s->theory.clauses) clauses.push_back(c.text);
+  const auto path = (dir / "theory.pl").string();
+  std::ofstream(path) << lrn::theory_to_prolog(s->theory, s->problem);
+  return path;
+}
+
+TheorySources sources(const std::string& theory) {
+  TheorySources src;
+  src.theory_path = theory;
+  src.kb_path = kb();
+  return src;
+}
+
+bool has(const std::vector<std::string>& xs, const std::string& x) {
+  return std::find(xs.begin(), xs.end(), x) != xs.end();
+}
+
+}  // namespace
+
+TEST_CASE("traces: the learning input of a two-player game") {
+  const auto g = make_game("tic-tac-toe", {});
+  const Traces t = two_player_traces(*g, {3, 7});
+  CHECK(t.wins + t.draws == 3);
+  CHECK(t.prolog.find(":- ensure_loaded(bias/two_player).") != std::string::npos);
+  CHECK(t.prolog.find("supply(sx,x).") != std::string::npos);
+  CHECK(t.prolog.find("turn(s1,x).") != std::string::npos);
+  CHECK(t.prolog.find("at(s1,e,sx,5).") != std::string::npos);  // x's five pieces, e on top
+  // The same games from the same seed; a puzzle has no two-player traces.
+  CHECK(two_player_traces(*g, {3, 7}).json == t.json);
+  CHECK_THROWS_AS(two_player_traces(*make_game("hanoi", {}), {3, 7}), GameError);
+  CHECK_THROWS_AS(two_player_traces(*g, {0, 7}), GameError);
+  // Hexapawn's pawns start on the board: each player's home row.
+  const Traces h = two_player_traces(*make_game("hexapawn", {}), {1, 1});
+  CHECK(h.prolog.find("home_row(white,1).") != std::string::npos);
+  CHECK(h.prolog.find("home_row(black,3).") != std::string::npos);
+}
+
+TEST_CASE("tic-tac-toe learned from 2 random games: exact in all 5,478 positions, never loses to perfect play") {
+  const auto g = make_game("tic-tac-toe", {});
+  std::vector<std::string> clauses;
+  const std::string theory = learn(*g, 2, 1, clauses);
+  CHECK(has(clauses, "legal(A,B,C,D) :- own(A,B,C), supply(C,E), empty(A,D)."));
+  CHECK(has(clauses, "wins(A,B) :- in_line(A,B,3)."));
+  CHECK(has(clauses, "draw(A) :- full(A)."));
+  LearnedRules rules(*g, sources(theory));
+  const TwoPlayerCheck r = check_two_player(*g, rules, {});
+  CHECK_FALSE(r.sampled);
+  CHECK(r.states == 5478);
+  CHECK(r.fp == 0);
+  CHECK(r.fn == 0);
+  CHECK(r.over == 958);
+  CHECK(r.otp == 958);
+  CHECK(r.precision() == 1.0);
+  CHECK(r.recall() == 1.0);
+  CHECK(r.outcome_precision() == 1.0);
+  CHECK(r.outcome_recall() == 1.0);
+
+  // The search over the learned rules alone, from both sides, against 10 perfect games each.
+  LearnedTurns turns(*g, rules);
+  AlphaBeta search(*g, turns.rules());
+  const TurnRules model = model_rules(*g);
+  Solver solver(*g, model);
+  for (int side : {0, 1}) {
+    const MatchStats st = play_match(*g, model, checked_player(*g, search_player(search)), side,
+                                     [&](int i) { return perfect_player(solver, 100 + i); }, 10, &solver);
+    CHECK(st.losses == 0);
+    CHECK(st.draws == 10);  // tic-tac-toe is a draw with best play
+  }
+}
+
+TEST_CASE("hexapawn learned from 20 random games: exact in every reachable position, wins when it can") {
+  const auto g = make_game("hexapawn", {});
+  std::vector<std::string> clauses;
+  const std::string theory = learn(*g, 20, 1, clauses);
+  CHECK(has(clauses, "legal(A,B,C,D) :- own(A,B,C), empty(A,D), ahead(A,C,D,1), sideways(C,D,0)."));
+  CHECK(has(clauses, "legal(A,B,C,D) :- own(A,B,C), foe_at(A,D), ahead(A,C,D,1), sideways(C,D,1)."));
+  CHECK(has(clauses, "wins(A,B) :- at(A,C,D), owner(C,B), rank(B,D,3)."));
+  CHECK(has(clauses, "wins(A,B) :- opponent(B,C), stuck(A,C)."));
+  LearnedRules rules(*g, sources(theory));
+  const TwoPlayerCheck r = check_two_player(*g, rules, {});
+  CHECK_FALSE(r.sampled);
+  CHECK(r.precision() == 1.0);
+  CHECK(r.recall() == 1.0);
+  CHECK(r.outcome_precision() == 1.0);
+  CHECK(r.outcome_recall() == 1.0);
+  // As black (white cannot force a win), against perfect play: wins every game.
+  LearnedTurns turns(*g, rules);
+  AlphaBeta search(*g, turns.rules());
+  const TurnRules model = model_rules(*g);
+  Solver solver(*g, model);
+  const MatchStats st = play_match(*g, model, checked_player(*g, search_player(search)), 1,
+                                   [&](int i) { return perfect_player(solver, 100 + i); }, 10, &solver);
+  CHECK(st.wins == 10);
+  CHECK(st.thrown_wins == 0);
+}
+
+TEST_CASE("Connect Four learned on a 4x4 board (where draws occur) holds on 7x6") {
+  GameOptions small;
+  small.columns = 4;
+  small.rows = 4;
+  const auto g4 = make_game("connect-four", small);
+  std::vector<std::string> clauses;
+  const std::string theory = learn(*g4, 10, 1, clauses);
+  CHECK(has(clauses, "legal(A,B,C,D) :- own(A,B,C), supply(C,E), empty(A,D), row(D,1)."));
+  CHECK(has(clauses, "wins(A,B) :- in_line(A,B,4)."));
+  CHECK(has(clauses, "draw(A) :- full(A)."));
+  const auto g = make_game("connect-four", {});
+  LearnedRules rules(*g, sources(theory));
+  TwoPlayerCheckOptions o;
+  o.sample = 300;
+  const TwoPlayerCheck r = check_two_player(*g, rules, o);
+  CHECK(r.sampled);
+  CHECK(r.states == 300);
+  CHECK(r.precision() == 1.0);
+  CHECK(r.recall() == 1.0);
+  CHECK(r.outcome_precision() == 1.0);
+  CHECK(r.outcome_recall() == 1.0);
+}
