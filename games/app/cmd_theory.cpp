@@ -203,8 +203,11 @@ void register_theory_commands(CLI::App& app) {
       "reachable state, or a seeded sample when there are more than --max-candidates; prints "
       "precision, recall and the moves it gets wrong. A theory that defines legal/4 reads the "
       "state: every (piece, from, to) is a candidate, with no filter; otherwise a candidate is a "
-      "top piece to another place (the state-free path).\n"
-      "  games check hanoi theory.pl --disks 4 --obs obs/hanoi4");
+      "top piece to another place (the state-free path). Two-player games: the moves legal/4 "
+      "generates and the outcome wins/2 and draw/1 give, against the model's, in every reachable "
+      "state (at most --max-states) or --sample states of seeded random games.\n"
+      "  games check hanoi theory.pl --disks 4 --obs obs/hanoi4\n"
+      "  games check tic-tac-toe ttt.pl");
   check->add_option("game", ca.game, GameFlags::game_names())->required();
   check->add_option("theory", ca.src.theory_path, "the learned theory (.pl, as `ilp learn` prints it)")
       ->required();
@@ -219,7 +222,8 @@ void register_theory_commands(CLI::App& app) {
       ->capture_default_str();
   check->add_option("--max-candidates", co.max_candidates, "candidate moves to examine at most")
       ->capture_default_str();
-  check->add_option("--seed", co.seed, "seed of the state sample")->capture_default_str();
+  check->add_option("--seed", co.seed, "seed of the state sample (two-player games: of the random games)")
+      ->capture_default_str();
   check->add_option("--show", co.show, "wrong moves to print")->capture_default_str();
   check->add_option("--min-precision", min_p, "exit 2 when precision is below this");
   check->add_option("--min-recall", min_r, "exit 2 when recall is below this");
@@ -228,7 +232,11 @@ void register_theory_commands(CLI::App& app) {
     run_and_exit([] {
       const auto g = build(ca);
       LearnedRules rules(*g, ca.src);
-      if (g->players() == 2) return check_two_player_command(*g, rules, ca, min_p, min_r);
+      if (g->players() == 2) {
+        tpo.seed = co.seed;
+        tpo.show = co.show;
+        return check_two_player_command(*g, rules, ca, min_p, min_r);
+      }
       const CheckReport r = check_theory(*g, rules, co);
       if (ca.json) {
         nlohmann::ordered_json j;
@@ -285,8 +293,11 @@ void register_theory_commands(CLI::App& app) {
       "(breadth-first, so a solution is shortest under the theory) to the theory's goal/1 (else the "
       "model's goal), then verify it with the true rules; says whether the learned goal/1 and "
       "start/1 agree with the model's in every reachable state. Exit 0: solved and verified; 2: "
-      "the theory is not enough to play.\n"
-      "  games play hanoi theory.pl --disks 4 --obs obs/hanoi4");
+      "the theory is not enough to play. Two-player games: the alpha-beta search over the learned "
+      "rules only (legal/4 generates the moves, wins/2 and draw/1 end the game) against a random or "
+      "perfect opponent, the model refereeing; prints won, drawn and lost games per side.\n"
+      "  games play hanoi theory.pl --disks 4 --obs obs/hanoi4\n"
+      "  games play tic-tac-toe --theory ttt.pl --opponent perfect --games 20");
   play->add_option("game", pa.game, GameFlags::game_names())->required();
   play->add_option("theory", pa.src.theory_path, "the learned theory (.pl)");
   play->add_option("--theory", pa.src.theory_path, "the learned theory (.pl), as the second argument");
@@ -381,6 +392,9 @@ void register_theory_commands(CLI::App& app) {
         text = theory_to_gdl(ea.src.theory_path, nullptr, nullptr);
       } else {
         const auto g = build(ea);
+        if (g->players() == 2)
+          throw GameError(g->name() + ": the GDL export of two-player games (roles, turns, captures, "
+                          "wins/2 and draw/1 as goal and terminal) is not written yet");
         LearnedRules rules(*g, ea.src);
         text = theory_to_gdl(ea.src.theory_path, g.get(), &rules);
       }

@@ -5,9 +5,13 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <sys/wait.h>
 
 #include "onlooker/games/game.hpp"
 #include "onlooker/games/learned_two_player.hpp"
@@ -45,6 +49,18 @@ TheorySources sources(const std::string& theory) {
   src.theory_path = theory;
   src.kb_path = kb();
   return src;
+}
+
+// Runs `games ARGS` (the CLI) with standard output into `out`; returns the exit status.
+int games_cli(const std::string& args, std::string& out) {
+  const auto file = std::filesystem::temp_directory_path() / "onlooker_test_learn2p_cli.out";
+  const int rc = std::system((std::string(ONLOOKER_GAMES_BINARY) + " " + args + " >" + file.string() +
+                              " 2>/dev/null").c_str());
+  std::ifstream f(file);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  out = ss.str();
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
 bool has(const std::vector<std::string>& xs, const std::string& x) {
@@ -102,6 +118,20 @@ TEST_CASE("tic-tac-toe learned from 2 random games: exact in all 5,478 positions
     CHECK(st.losses == 0);
     CHECK(st.draws == 10);  // tic-tac-toe is a draw with best play
   }
+
+  // The same through the CLI: games check (exit 0 at precision and recall 1), games play.
+  std::string out;
+  CHECK(games_cli("check tic-tac-toe " + theory + " --kb " + kb() + " --min-precision 1 --min-recall 1", out) == 0);
+  CHECK(out.find("states      5478 (all reachable)") != std::string::npos);
+  REQUIRE(games_cli("play tic-tac-toe --theory " + theory + " --kb " + kb() +
+                        " --opponent perfect --games 3 --seed 5 --json", out) == 0);
+  const auto j = nlohmann::json::parse(out);
+  REQUIRE(j["matches"].size() == 2);
+  for (const auto& m : j["matches"]) {
+    CHECK(m["games"] == 3);
+    CHECK(m["losses"] == 0);
+  }
+  CHECK(games_cli("export gdl tic-tac-toe " + theory + " --kb " + kb(), out) == 1);  // not written yet
 }
 
 TEST_CASE("hexapawn learned from 20 random games: exact in every reachable position, wins when it can") {
