@@ -63,6 +63,26 @@ int games_cli(const std::string& args, std::string& out) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
+// Moves and outcomes exactly the model's.
+void check_exact(const TwoPlayerCheck& r) {
+  CHECK(r.precision() == 1.0);
+  CHECK(r.recall() == 1.0);
+  CHECK(r.outcome_precision() == 1.0);
+  CHECK(r.outcome_recall() == 1.0);
+  CHECK(r.impossible == 0);
+}
+
+// `n` games of the search over the learned rules alone as `side` against the perfect player
+// (seeds 100, 101, ...), refereed by the model.
+MatchStats against_perfect(const Game& g, LearnedRules& rules, int side, int n) {
+  LearnedTurns turns(g, rules);
+  AlphaBeta search(g, turns.rules());
+  const TurnRules model = model_rules(g);
+  Solver solver(g, model);
+  return play_match(g, model, checked_player(g, search_player(search)), side,
+                    [&](int i) { return perfect_player(solver, 100 + i); }, n, &solver);
+}
+
 bool has(const std::vector<std::string>& xs, const std::string& x) {
   return std::find(xs.begin(), xs.end(), x) != xs.end();
 }
@@ -102,19 +122,11 @@ TEST_CASE("tic-tac-toe learned from 2 random games: exact in all 5,478 positions
   CHECK(r.fn == 0);
   CHECK(r.over == 958);
   CHECK(r.otp == 958);
-  CHECK(r.precision() == 1.0);
-  CHECK(r.recall() == 1.0);
-  CHECK(r.outcome_precision() == 1.0);
-  CHECK(r.outcome_recall() == 1.0);
+  check_exact(r);
 
   // The search over the learned rules alone, from both sides, against 10 perfect games each.
-  LearnedTurns turns(*g, rules);
-  AlphaBeta search(*g, turns.rules());
-  const TurnRules model = model_rules(*g);
-  Solver solver(*g, model);
   for (int side : {0, 1}) {
-    const MatchStats st = play_match(*g, model, checked_player(*g, search_player(search)), side,
-                                     [&](int i) { return perfect_player(solver, 100 + i); }, 10, &solver);
+    const MatchStats st = against_perfect(*g, rules, side, 10);
     CHECK(st.losses == 0);
     CHECK(st.draws == 10);  // tic-tac-toe is a draw with best play
   }
@@ -145,17 +157,10 @@ TEST_CASE("hexapawn learned from 20 random games: exact in every reachable posit
   LearnedRules rules(*g, sources(theory));
   const TwoPlayerCheck r = check_two_player(*g, rules, {});
   CHECK_FALSE(r.sampled);
-  CHECK(r.precision() == 1.0);
-  CHECK(r.recall() == 1.0);
-  CHECK(r.outcome_precision() == 1.0);
-  CHECK(r.outcome_recall() == 1.0);
+  CHECK(r.states == 135);
+  check_exact(r);
   // As black (white cannot force a win), against perfect play: wins every game.
-  LearnedTurns turns(*g, rules);
-  AlphaBeta search(*g, turns.rules());
-  const TurnRules model = model_rules(*g);
-  Solver solver(*g, model);
-  const MatchStats st = play_match(*g, model, checked_player(*g, search_player(search)), 1,
-                                   [&](int i) { return perfect_player(solver, 100 + i); }, 10, &solver);
+  const MatchStats st = against_perfect(*g, rules, 1, 10);
   CHECK(st.wins == 10);
   CHECK(st.thrown_wins == 0);
 }
@@ -177,8 +182,5 @@ TEST_CASE("Connect Four learned on a 4x4 board (where draws occur) holds on 7x6"
   const TwoPlayerCheck r = check_two_player(*g, rules, o);
   CHECK(r.sampled);
   CHECK(r.states == 300);
-  CHECK(r.precision() == 1.0);
-  CHECK(r.recall() == 1.0);
-  CHECK(r.outcome_precision() == 1.0);
-  CHECK(r.outcome_recall() == 1.0);
+  check_exact(r);
 }
