@@ -87,7 +87,8 @@ int main(int argc, char** argv) {
         std::fflush(stdout);
       }
     }
-    if (turns) std::printf("%-13s %zu positions asked of the learned rules\n", name, turns->positions());
+    if (turns)
+      std::printf("%-13s %zu positions asked of the learned rules\n", name, turns->positions());
     if (solver)
       std::printf("%-13s the start is a %s for %s (%zu positions solved)\n", name,
                   solver->value(g->start()) > 0   ? "win"

@@ -99,27 +99,39 @@ int check_two_player_command(const Game& g, LearnedRules& rules, const TheoryArg
     j["theory"] = a.src.theory_path;
     j["states"] = r.states;
     j["sampled"] = r.sampled;
-    j["moves"] = {{"tp", r.tp}, {"fp", r.fp}, {"fn", r.fn}, {"precision", r.precision()}, {"recall", r.recall()}};
-    j["outcomes"] = {{"over", r.over},         {"tp", r.otp}, {"fp", r.ofp}, {"fn", r.ofn},
-                     {"precision", r.outcome_precision()}, {"recall", r.outcome_recall()}};
+    j["moves"] = {{"tp", r.tp},
+                  {"fp", r.fp},
+                  {"fn", r.fn},
+                  {"precision", r.precision()},
+                  {"recall", r.recall()}};
+    j["outcomes"] = {{"over", r.over},
+                     {"tp", r.otp},
+                     {"fp", r.ofp},
+                     {"fn", r.ofn},
+                     {"precision", r.outcome_precision()},
+                     {"recall", r.outcome_recall()}};
     j["impossible"] = r.impossible;
     j["differences"] = nlohmann::ordered_json::array();
-    for (const auto& [s, what] : r.differences) j["differences"].push_back({{"state", state_text(g, s)}, {"what", what}});
+    for (const auto& [s, what] : r.differences)
+      j["differences"].push_back({{"state", state_text(g, s)}, {"what", what}});
     j["seconds"] = r.seconds;
     std::cout << j.dump(2) << "\n";
   } else {
     print_header(g, rules, a.src);
     std::cout << "states      " << r.states
-              << (r.sampled ? " (distinct states of seeded random games)" : " (all reachable)") << "\n"
+              << (r.sampled ? " (distinct states of seeded random games)" : " (all reachable)")
+              << "\n"
               << "moves       tp " << r.tp << ", fp " << r.fp << ", fn " << r.fn << "\n"
               << "precision   " << fmt(r.precision()) << "\n"
               << "recall      " << fmt(r.recall()) << "\n"
-              << "outcomes    " << r.over << " states over by the model; tp " << r.otp << ", fp " << r.ofp << ", fn "
-              << r.ofn << "\n"
+              << "outcomes    " << r.over << " states over by the model; tp " << r.otp << ", fp "
+              << r.ofp << ", fn " << r.ofn << "\n"
               << "precision   " << fmt(r.outcome_precision()) << "\n"
               << "recall      " << fmt(r.outcome_recall()) << "\n";
-    if (r.impossible) std::cout << "% " << r.impossible << " generated moves no hand can make (dropped)\n";
-    for (const auto& [s, what] : r.differences) std::cout << "  " << what << "   in " << state_text(g, s) << "\n";
+    if (r.impossible)
+      std::cout << "% " << r.impossible << " generated moves no hand can make (dropped)\n";
+    for (const auto& [s, what] : r.differences)
+      std::cout << "  " << what << "   in " << state_text(g, s) << "\n";
     std::printf("%% %.2f s\n", r.seconds);
   }
   const bool low = std::min(r.precision(), r.outcome_precision()) < min_p ||
@@ -142,13 +154,16 @@ int play_two_player_command(const Game& g, LearnedRules& rules, const TheoryArgs
   const TwoPlayerPlayArgs& o = two_player_play_args;
   if (o.opponent != "random" && o.opponent != "perfect")
     throw GameError("--opponent must be random or perfect (got " + o.opponent + ")");
-  if (o.games < 1) throw GameError("--games must be at least 1 (got " + std::to_string(o.games) + ")");
-  if (o.depth < 0) throw GameError("--depth must be 0 (to the end) or more (got " + std::to_string(o.depth) + ")");
+  if (o.games < 1)
+    throw GameError("--games must be at least 1 (got " + std::to_string(o.games) + ")");
+  if (o.depth < 0)
+    throw GameError("--depth must be 0 (to the end) or more (got " + std::to_string(o.depth) + ")");
   const auto names = g.player_names();
   std::vector<int> sides;
   for (int p = 0; p < 2; ++p)
     if (o.side.empty() || o.side == names[p]) sides.push_back(p);
-  if (sides.empty()) throw GameError("--side must be " + names[0] + " or " + names[1] + " (got " + o.side + ")");
+  if (sides.empty())
+    throw GameError("--side must be " + names[0] + " or " + names[1] + " (got " + o.side + ")");
   const TurnRules model = model_rules(g);
   std::unique_ptr<Solver> solver;
   if (o.opponent == "perfect") solver = std::make_unique<Solver>(g, model);
@@ -164,13 +179,19 @@ int play_two_player_command(const Game& g, LearnedRules& rules, const TheoryArgs
         },
         o.games, solver.get());
     if (a.json) {
-      rows.push_back({{"side", names[side]}, {"opponent", o.opponent}, {"games", st.games}, {"wins", st.wins},
-                      {"draws", st.draws}, {"losses", st.losses}, {"won_positions", st.won_positions},
+      rows.push_back({{"side", names[side]},
+                      {"opponent", o.opponent},
+                      {"games", st.games},
+                      {"wins", st.wins},
+                      {"draws", st.draws},
+                      {"losses", st.losses},
+                      {"won_positions", st.won_positions},
                       {"thrown", st.thrown_wins}});
     } else {
-      std::printf("%s (learned rules, %s) against %s: %d games, %d won, %d drawn, %d lost", names[side].c_str(),
-                  o.depth ? ("depth " + std::to_string(o.depth)).c_str() : "full search", o.opponent.c_str(),
-                  st.games, st.wins, st.draws, st.losses);
+      std::printf("%s (learned rules, %s) against %s: %d games, %d won, %d drawn, %d lost",
+                  names[side].c_str(),
+                  o.depth ? ("depth " + std::to_string(o.depth)).c_str() : "full search",
+                  o.opponent.c_str(), st.games, st.wins, st.draws, st.losses);
       if (solver) std::printf("; a forced win in %d, thrown %d", st.won_positions, st.thrown_wins);
       std::printf("\n");
     }
@@ -183,8 +204,9 @@ int play_two_player_command(const Game& g, LearnedRules& rules, const TheoryArgs
     j["positions_asked"] = turns.positions();
     std::cout << j.dump(2) << "\n";
   } else {
-    std::printf("%% %zu positions asked of the learned rules, %zu generated moves no hand can make\n",
-                turns.positions(), turns.impossible());
+    std::printf(
+        "%% %zu positions asked of the learned rules, %zu generated moves no hand can make\n",
+        turns.positions(), turns.impossible());
   }
   return 0;
 }
@@ -213,16 +235,21 @@ void register_theory_commands(CLI::App& app) {
       ->required();
   ca.flags.add_to(check);
   add_source_args(check, ca);
-  check->add_option("--sample", tpo.sample,
-                    "two-player games with more reachable states than --max-states: distinct states of "
-                    "seeded random games to compare")
+  check
+      ->add_option(
+          "--sample", tpo.sample,
+          "two-player games with more reachable states than --max-states: distinct states of "
+          "seeded random games to compare")
       ->capture_default_str();
-  check->add_option("--max-states", tpo.max_states,
-                    "two-player games: every reachable state when there are at most this many")
+  check
+      ->add_option("--max-states", tpo.max_states,
+                   "two-player games: every reachable state when there are at most this many")
       ->capture_default_str();
   check->add_option("--max-candidates", co.max_candidates, "candidate moves to examine at most")
       ->capture_default_str();
-  check->add_option("--seed", co.seed, "seed of the state sample (two-player games: of the random games)")
+  check
+      ->add_option("--seed", co.seed,
+                   "seed of the state sample (two-player games: of the random games)")
       ->capture_default_str();
   check->add_option("--show", co.show, "wrong moves to print")->capture_default_str();
   check->add_option("--min-precision", min_p, "exit 2 when precision is below this");
@@ -290,28 +317,35 @@ void register_theory_commands(CLI::App& app) {
   CLI::App* play = app.add_subcommand(
       "play",
       "solve the puzzle from its start state with only the learned rules generating moves "
-      "(breadth-first, so a solution is shortest under the theory) to the theory's goal/1 (else the "
+      "(breadth-first, so a solution is shortest under the theory) to the theory's goal/1 (else "
+      "the "
       "model's goal), then verify it with the true rules; says whether the learned goal/1 and "
       "start/1 agree with the model's in every reachable state. Exit 0: solved and verified; 2: "
       "the theory is not enough to play. Two-player games: the alpha-beta search over the learned "
-      "rules only (legal/4 generates the moves, wins/2 and draw/1 end the game) against a random or "
+      "rules only (legal/4 generates the moves, wins/2 and draw/1 end the game) against a random "
+      "or "
       "perfect opponent, the model refereeing; prints won, drawn and lost games per side.\n"
       "  games play hanoi theory.pl --disks 4 --obs obs/hanoi4\n"
       "  games play tic-tac-toe --theory ttt.pl --opponent perfect --games 20");
   play->add_option("game", pa.game, GameFlags::game_names())->required();
   play->add_option("theory", pa.src.theory_path, "the learned theory (.pl)");
-  play->add_option("--theory", pa.src.theory_path, "the learned theory (.pl), as the second argument");
+  play->add_option("--theory", pa.src.theory_path,
+                   "the learned theory (.pl), as the second argument");
   static TwoPlayerPlayArgs& tpa = two_player_play_args;
-  play->add_option("--opponent", tpa.opponent,
-                   "two-player games: random (seeded) or perfect (the exact solver over the model's rules)")
+  play->add_option(
+          "--opponent", tpa.opponent,
+          "two-player games: random (seeded) or perfect (the exact solver over the model's rules)")
       ->capture_default_str();
-  play->add_option("--side", tpa.side, "two-player games: the player the learned rules play (default: each in turn)");
+  play->add_option("--side", tpa.side,
+                   "two-player games: the player the learned rules play (default: each in turn)");
   play->add_option("--games", tpa.games, "two-player games: games per side")->capture_default_str();
   play->add_option("--depth", tpa.depth,
-                   "two-player games: plies searched (0: to the end of the game; else the open-lines heuristic "
+                   "two-player games: plies searched (0: to the end of the game; else the "
+                   "open-lines heuristic "
                    "of the learned line length where the search stops)")
       ->capture_default_str();
-  play->add_option("--seed", tpa.seed, "two-player games: game i's opponent is seeded with seed + i")
+  play->add_option("--seed", tpa.seed,
+                   "two-player games: game i's opponent is seeded with seed + i")
       ->capture_default_str();
   pa.flags.add_to(play);
   add_source_args(play, pa);
@@ -319,7 +353,8 @@ void register_theory_commands(CLI::App& app) {
   play->add_flag("--json", pa.json, "print the result as JSON");
   play->callback([] {
     run_and_exit([] {
-      if (pa.src.theory_path.empty()) throw GameError("play needs a theory (games play GAME THEORY.pl)");
+      if (pa.src.theory_path.empty())
+        throw GameError("play needs a theory (games play GAME THEORY.pl)");
       const auto g = build(pa);
       LearnedRules rules(*g, pa.src);
       if (g->players() == 2) return play_two_player_command(*g, rules, pa);
@@ -393,7 +428,8 @@ void register_theory_commands(CLI::App& app) {
       } else {
         const auto g = build(ea);
         if (g->players() == 2)
-          throw GameError(g->name() + ": the GDL export of two-player games (roles, turns, captures, "
+          throw GameError(g->name() +
+                          ": the GDL export of two-player games (roles, turns, captures, "
                           "wins/2 and draw/1 as goal and terminal) is not written yet");
         LearnedRules rules(*g, ea.src);
         text = theory_to_gdl(ea.src.theory_path, g.get(), &rules);

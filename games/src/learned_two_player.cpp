@@ -38,18 +38,30 @@ std::vector<Move> LearnedTurns::moves(const State& s) {
   return out;
 }
 
-Outcome LearnedTurns::outcome(const State& s) { return entry(s).outcome; }
-
-TurnRules LearnedTurns::rules() {
-  return {[this](const State& s) { return moves(s); }, [this](const State& s) { return outcome(s); }};
+Outcome LearnedTurns::outcome(const State& s) {
+  return entry(s).outcome;
 }
 
-double TwoPlayerCheck::precision() const { return tp + fp ? double(tp) / double(tp + fp) : 1.0; }
-double TwoPlayerCheck::recall() const { return tp + fn ? double(tp) / double(tp + fn) : 1.0; }
-double TwoPlayerCheck::outcome_precision() const { return otp + ofp ? double(otp) / double(otp + ofp) : 1.0; }
-double TwoPlayerCheck::outcome_recall() const { return otp + ofn ? double(otp) / double(otp + ofn) : 1.0; }
+TurnRules LearnedTurns::rules() {
+  return {[this](const State& s) { return moves(s); },
+          [this](const State& s) { return outcome(s); }};
+}
 
-TwoPlayerCheck check_two_player(const Game& g, LearnedRules& rules, const TwoPlayerCheckOptions& o) {
+double TwoPlayerCheck::precision() const {
+  return tp + fp ? double(tp) / double(tp + fp) : 1.0;
+}
+double TwoPlayerCheck::recall() const {
+  return tp + fn ? double(tp) / double(tp + fn) : 1.0;
+}
+double TwoPlayerCheck::outcome_precision() const {
+  return otp + ofp ? double(otp) / double(otp + ofp) : 1.0;
+}
+double TwoPlayerCheck::outcome_recall() const {
+  return otp + ofn ? double(otp) / double(otp + ofn) : 1.0;
+}
+
+TwoPlayerCheck check_two_player(const Game& g, LearnedRules& rules,
+                                const TwoPlayerCheckOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   TwoPlayerCheck r;
   bool all = true;
@@ -61,7 +73,7 @@ TwoPlayerCheck check_two_player(const Game& g, LearnedRules& rules, const TwoPla
     std::set<State> seen;
     SplitMix64 rng(o.seed);
     for (size_t misses = 0; states.size() < o.sample && misses < 100 * o.sample;) {
-      for (State s = g.start();; ) {
+      for (State s = g.start();;) {
         if (seen.insert(g.canonical(s)).second)
           states.push_back(s);
         else
@@ -79,23 +91,29 @@ TwoPlayerCheck check_two_player(const Game& g, LearnedRules& rules, const TwoPla
     const auto truth = g.legal_moves(s);
     const auto said = turns.moves(s);
     std::vector<Move> both, extra, missed;
-    std::set_intersection(said.begin(), said.end(), truth.begin(), truth.end(), std::back_inserter(both));
-    std::set_difference(said.begin(), said.end(), truth.begin(), truth.end(), std::back_inserter(extra));
-    std::set_difference(truth.begin(), truth.end(), said.begin(), said.end(), std::back_inserter(missed));
+    std::set_intersection(said.begin(), said.end(), truth.begin(), truth.end(),
+                          std::back_inserter(both));
+    std::set_difference(said.begin(), said.end(), truth.begin(), truth.end(),
+                        std::back_inserter(extra));
+    std::set_difference(truth.begin(), truth.end(), said.begin(), said.end(),
+                        std::back_inserter(missed));
     r.tp += both.size();
     r.fp += extra.size();
     r.fn += missed.size();
     for (const Move& m : extra)
-      if (r.differences.size() < o.show) r.differences.push_back({s, "allows illegal " + move_text(g, m)});
+      if (r.differences.size() < o.show)
+        r.differences.push_back({s, "allows illegal " + move_text(g, m)});
     for (const Move& m : missed)
-      if (r.differences.size() < o.show) r.differences.push_back({s, "misses legal " + move_text(g, m)});
+      if (r.differences.size() < o.show)
+        r.differences.push_back({s, "misses legal " + move_text(g, m)});
     const Outcome mo = g.outcome(s), lo = turns.outcome(s);
     if (mo.over) ++r.over;
     if (mo.over && lo == mo) ++r.otp;
     if (lo.over && !(lo == mo)) ++r.ofp;
     if (mo.over && !(lo == mo)) ++r.ofn;
     if (!(lo == mo) && r.differences.size() < o.show)
-      r.differences.push_back({s, "learned outcome " + outcome_text(g, lo) + ", the model's " + outcome_text(g, mo)});
+      r.differences.push_back(
+          {s, "learned outcome " + outcome_text(g, lo) + ", the model's " + outcome_text(g, mo)});
   }
   r.impossible = turns.impossible();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -128,8 +146,8 @@ Player checked_player(const Game& g, Player p) {
   return [&g, p = std::move(p)](const State& s) {
     const Move m = p(s);
     if (!g.is_legal(s, m))
-      throw GameError("the learned rules chose " + move_text(g, m) + ", illegal by the true rules, in " +
-                      state_text(g, s));
+      throw GameError("the learned rules chose " + move_text(g, m) +
+                      ", illegal by the true rules, in " + state_text(g, s));
     return m;
   };
 }

@@ -71,7 +71,7 @@ struct LearnedRules::Impl {
   bool has_legal = false;     // legal/4 reads the state: it alone generates the moves
   bool move_by_kind = false;  // move/3's first argument is the piece's kind (thesis chess)
   bool has_goal = false, has_start = false;  // goal/1, start/1: where play ends and begins
-  bool has_wins = false, has_draw = false;    // wins/2, draw/1: how a two-player game ends
+  bool has_wins = false, has_draw = false;   // wins/2, draw/1: how a two-player game ends
   std::optional<State> asserted;  // the state whose at/4 facts are in the engine now
   std::map<std::string, int> index_of_piece, index_of_place;  // generated_moves' answers
 
@@ -281,11 +281,13 @@ struct LearnedRules::Impl {
         if (flag_of(p)) ignored += std::string(ignored.empty() ? "" : ", ") + p;
       has_on = has_fromto = has_move = false;
       if (g.players() == 2)
-        notes.push_back("moves: legal/4 reads the state and turn/2; the engine generates them (piece, from "
-                        "and to open); none where the learned wins/2 or draw/1 holds");
+        notes.push_back(
+            "moves: legal/4 reads the state and turn/2; the engine generates them (piece, from "
+            "and to open); none where the learned wins/2 or draw/1 holds");
       else
-        notes.push_back("moves: legal/4 reads the state; every (piece, from, to) is asked, no filter" +
-                      (ignored.empty() ? std::string() : " (" + ignored + " only where legal/4 calls them)"));
+        notes.push_back(
+            "moves: legal/4 reads the state; every (piece, from, to) is asked, no filter" +
+            (ignored.empty() ? std::string() : " (" + ignored + " only where legal/4 calls them)"));
     } else {
       notes.push_back("moves: state-free rules; candidates are a top piece to another place (the "
                       "model's filter)");
@@ -321,7 +323,8 @@ struct LearnedRules::Impl {
     if (asserted && *asserted == s) return;
     std::string goal = "retractall(at(game_state,_,_,_))";
     if (g.players() == 2)
-      goal += ", retractall(turn(game_state,_)), assertz(turn(game_state," + g.player_names().at(s.turn) + "))";
+      goal += ", retractall(turn(game_state,_)), assertz(turn(game_state," +
+              g.player_names().at(s.turn) + "))";
     for (size_t i = 0; i < s.places.size(); ++i)
       for (size_t k = 0; k < s.places[i].size(); ++k)
         goal += ", assertz(at(game_state," + piece_names[s.places[i][k]] + "," + place_terms[i] + "," +
@@ -432,8 +435,12 @@ const std::vector<std::string>& LearnedRules::notes() const { return impl_->note
 bool LearnedRules::reads_state() const { return impl_->has_legal; }
 bool LearnedRules::defines_goal() const { return impl_->has_goal; }
 bool LearnedRules::defines_start() const { return impl_->has_start; }
-bool LearnedRules::defines_wins() const { return impl_->has_wins; }
-bool LearnedRules::defines_draw() const { return impl_->has_draw; }
+bool LearnedRules::defines_wins() const {
+  return impl_->has_wins;
+}
+bool LearnedRules::defines_draw() const {
+  return impl_->has_draw;
+}
 
 int LearnedRules::learned_winner(const State& s) {
   if (!impl_->has_wins) return -1;
@@ -450,15 +457,19 @@ int LearnedRules::learned_winner(const State& s) {
   return -1;
 }
 
-bool LearnedRules::draw_holds(const State& s) { return impl_->has_draw && impl_->holds("draw", s); }
+bool LearnedRules::draw_holds(const State& s) {
+  return impl_->has_draw && impl_->holds("draw", s);
+}
 
 std::vector<Move> LearnedRules::generated_moves(const State& s) {
   Impl& I = *impl_;
   if (!I.has_legal) return moves(s);
   I.assert_state(s);
   if (I.index_of_piece.empty()) {
-    for (size_t i = 0; i < I.piece_names.size(); ++i) I.index_of_piece[I.piece_names[i]] = static_cast<int>(i);
-    for (size_t i = 0; i < I.place_terms.size(); ++i) I.index_of_place[I.place_terms[i]] = static_cast<int>(i);
+    for (size_t i = 0; i < I.piece_names.size(); ++i)
+      I.index_of_piece[I.piece_names[i]] = static_cast<int>(i);
+    for (size_t i = 0; i < I.place_terms.size(); ++i)
+      I.index_of_place[I.place_terms[i]] = static_cast<int>(i);
   }
   lg::Query q = I.engine.query("legal(game_state,P__,F__,T__)", I.limits);
   lg::OperatorTable ops;
@@ -477,7 +488,8 @@ std::vector<Move> LearnedRules::generated_moves(const State& s) {
     const auto f = I.index_of_place.find(text("F__"));
     const auto t = I.index_of_place.find(text("T__"));
     // An answer that names no piece or place of the game is no move anyone can make.
-    if (p == I.index_of_piece.end() || f == I.index_of_place.end() || t == I.index_of_place.end()) continue;
+    if (p == I.index_of_piece.end() || f == I.index_of_place.end() || t == I.index_of_place.end())
+      continue;
     out.insert({p->second, f->second, t->second});
   }
   if (q.outcome() == lg::Outcome::Error)

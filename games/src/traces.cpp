@@ -36,7 +36,8 @@ std::string home_row_facts(const Game& g) {
 
 Traces two_player_traces(const Game& g, const TraceOptions& o) {
   if (g.players() != 2) throw GameError(g.name() + " is not a two-player game");
-  if (o.games < 1) throw GameError("--games must be at least 1 (got " + std::to_string(o.games) + ")");
+  if (o.games < 1)
+    throw GameError("--games must be at least 1 (got " + std::to_string(o.games) + ")");
   const auto names = g.player_names();
   const TurnRules rules = model_rules(g);
   Traces t;
@@ -52,7 +53,8 @@ Traces two_player_traces(const Game& g, const TraceOptions& o) {
       for (size_t p = 0; p < s.places.size(); ++p)
         for (size_t k = 0; k < s.places[p].size(); ++k)
           at_text += "at(" + it->second + "," + g.pieces()[s.places[p][k]].label + "," +
-                     theory_place_term(g, static_cast<int>(p)) + "," + std::to_string(k + 1) + ").\n";
+                     theory_place_term(g, static_cast<int>(p)) + "," + std::to_string(k + 1) +
+                     ").\n";
     }
     return it->second;
   };
@@ -73,8 +75,9 @@ Traces two_player_traces(const Game& g, const TraceOptions& o) {
     (out.winner >= 0 ? t.wins : t.draws)++;
     if (ends.insert(e).second) ends_text += ":- example(pos, " + e + ").\n";
   }
-  std::string text = "% " + g.name() + ": " + std::to_string(o.games) + " seeded random games (seed " +
-                     std::to_string(o.seed) + "), written by games traces\n";
+  std::string text = "% " + g.name() + ": " + std::to_string(o.games) +
+                     " seeded random games (seed " + std::to_string(o.seed) +
+                     "), written by games traces\n";
   text += ":- ensure_loaded(grid).\n:- ensure_loaded(bias/two_player).\n";
   for (const Piece& p : g.pieces()) text += "piece(" + p.label + ").\n";
   for (const Piece& p : g.pieces()) text += "colour(" + p.label + "," + p.colour + ").\n";
@@ -82,9 +85,11 @@ Traces two_player_traces(const Game& g, const TraceOptions& o) {
   for (const Piece& p : g.pieces())
     if (p.owner >= 0) text += "owner(" + p.label + "," + names.at(p.owner) + ").\n";
   for (const Place& pl : g.places())
-    if (pl.role == PlaceRole::Supply) text += "supply(" + pl.label + "," + names.at(pl.owner) + ").\n";
+    if (pl.role == PlaceRole::Supply)
+      text += "supply(" + pl.label + "," + names.at(pl.owner) + ").\n";
   for (const Place& pl : g.places())
-    if (pl.role == PlaceRole::Aside) text += "aside(" + pl.label + "," + names.at(pl.owner) + ").\n";
+    if (pl.role == PlaceRole::Aside)
+      text += "aside(" + pl.label + "," + names.at(pl.owner) + ").\n";
   text += home_row_facts(g);
   std::set<int> xs, ys;
   for (const Place& pl : g.places())

@@ -4,6 +4,7 @@
 // with the learned rules alone.
 #include <doctest/doctest.h>
 
+#include <sys/wait.h>
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -11,7 +12,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 #include "onlooker/games/game.hpp"
 #include "onlooker/games/learned_two_player.hpp"
@@ -23,14 +23,16 @@ namespace lrn = onlooker::logic::learn;
 
 namespace {
 
-std::string kb() { return std::string(ONLOOKER_SOURCE_DIR) + "/kb/games.pl"; }
+std::string kb() {
+  return std::string(ONLOOKER_SOURCE_DIR) + "/kb/games.pl";
+}
 
 // The theory `ilp learn kb/games.pl clauses.json` learns from `games` random games (seed
 // `seed`) of `g`, written to a file; its clauses' text in `clauses`.
 std::string learn(const Game& g, int games, uint64_t seed, std::vector<std::string>& clauses) {
   const auto dir = std::filesystem::temp_directory_path() /
-                   ("onlooker_test_learn2p_" + g.name() + "_" + std::to_string(g.places().size()) + "_" +
-                    std::to_string(games) + "_" + std::to_string(seed));
+                   ("onlooker_test_learn2p_" + g.name() + "_" + std::to_string(g.places().size()) +
+                    "_" + std::to_string(games) + "_" + std::to_string(seed));
   std::filesystem::create_directories(dir);
   const Traces t = two_player_traces(g, {games, seed});
   std::ofstream(dir / "clauses.json") << t.json;
@@ -54,8 +56,9 @@ TheorySources sources(const std::string& theory) {
 // Runs `games ARGS` (the CLI) with standard output into `out`; returns the exit status.
 int games_cli(const std::string& args, std::string& out) {
   const auto file = std::filesystem::temp_directory_path() / "onlooker_test_learn2p_cli.out";
-  const int rc = std::system((std::string(ONLOOKER_GAMES_BINARY) + " " + args + " >" + file.string() +
-                              " 2>/dev/null").c_str());
+  const int rc = std::system(
+      (std::string(ONLOOKER_GAMES_BINARY) + " " + args + " >" + file.string() + " 2>/dev/null")
+          .c_str());
   std::ifstream f(file);
   std::stringstream ss;
   ss << f.rdbuf();
@@ -79,8 +82,9 @@ MatchStats against_perfect(const Game& g, LearnedRules& rules, int side, int n) 
   AlphaBeta search(g, turns.rules());
   const TurnRules model = model_rules(g);
   Solver solver(g, model);
-  return play_match(g, model, checked_player(g, search_player(search)), side,
-                    [&](int i) { return perfect_player(solver, 100 + i); }, n, &solver);
+  return play_match(
+      g, model, checked_player(g, search_player(search)), side,
+      [&](int i) { return perfect_player(solver, 100 + i); }, n, &solver);
 }
 
 bool has(const std::vector<std::string>& xs, const std::string& x) {
@@ -107,7 +111,9 @@ TEST_CASE("traces: the learning input of a two-player game") {
   CHECK(h.prolog.find("home_row(black,3).") != std::string::npos);
 }
 
-TEST_CASE("tic-tac-toe learned from 2 random games: exact in all 5,478 positions, never loses to perfect play") {
+TEST_CASE(
+    "tic-tac-toe learned from 2 random games: exact in all 5,478 positions, never loses to perfect "
+    "play") {
   const auto g = make_game("tic-tac-toe", {});
   std::vector<std::string> clauses;
   const std::string theory = learn(*g, 2, 1, clauses);
@@ -133,25 +139,31 @@ TEST_CASE("tic-tac-toe learned from 2 random games: exact in all 5,478 positions
 
   // The same through the CLI: games check (exit 0 at precision and recall 1), games play.
   std::string out;
-  CHECK(games_cli("check tic-tac-toe " + theory + " --kb " + kb() + " --min-precision 1 --min-recall 1", out) == 0);
+  CHECK(games_cli(
+            "check tic-tac-toe " + theory + " --kb " + kb() + " --min-precision 1 --min-recall 1",
+            out) == 0);
   CHECK(out.find("states      5478 (all reachable)") != std::string::npos);
   REQUIRE(games_cli("play tic-tac-toe --theory " + theory + " --kb " + kb() +
-                        " --opponent perfect --games 3 --seed 5 --json", out) == 0);
+                        " --opponent perfect --games 3 --seed 5 --json",
+                    out) == 0);
   const auto j = nlohmann::json::parse(out);
   REQUIRE(j["matches"].size() == 2);
   for (const auto& m : j["matches"]) {
     CHECK(m["games"] == 3);
     CHECK(m["losses"] == 0);
   }
-  CHECK(games_cli("export gdl tic-tac-toe " + theory + " --kb " + kb(), out) == 1);  // not written yet
+  CHECK(games_cli("export gdl tic-tac-toe " + theory + " --kb " + kb(), out) ==
+        1);  // not written yet
 }
 
-TEST_CASE("hexapawn learned from 20 random games: exact in every reachable position, wins when it can") {
+TEST_CASE(
+    "hexapawn learned from 20 random games: exact in every reachable position, wins when it can") {
   const auto g = make_game("hexapawn", {});
   std::vector<std::string> clauses;
   const std::string theory = learn(*g, 20, 1, clauses);
   CHECK(has(clauses, "legal(A,B,C,D) :- own(A,B,C), empty(A,D), ahead(A,C,D,1), sideways(C,D,0)."));
-  CHECK(has(clauses, "legal(A,B,C,D) :- own(A,B,C), foe_at(A,D), ahead(A,C,D,1), sideways(C,D,1)."));
+  CHECK(
+      has(clauses, "legal(A,B,C,D) :- own(A,B,C), foe_at(A,D), ahead(A,C,D,1), sideways(C,D,1)."));
   CHECK(has(clauses, "wins(A,B) :- at(A,C,D), owner(C,B), rank(B,D,3)."));
   CHECK(has(clauses, "wins(A,B) :- opponent(B,C), stuck(A,C)."));
   LearnedRules rules(*g, sources(theory));

@@ -57,12 +57,12 @@ struct TwoPlayerCheckOptions {
 /// The learned moves and outcomes against the model's.
 struct TwoPlayerCheck {
   size_t states = 0;
-  bool sampled = false;                 // a seeded sample (else every reachable state)
-  size_t tp = 0, fp = 0, fn = 0;        // moves: learned and legal, learned only, legal only
-  size_t otp = 0, ofp = 0, ofn = 0;     // ends: the same result, a learned end the model does
-                                        // not have (or another result), a model end missed
-  size_t over = 0;                      // states the model says are over
-  size_t impossible = 0;                // generated moves no hand can make (LearnedTurns)
+  bool sampled = false;              // a seeded sample (else every reachable state)
+  size_t tp = 0, fp = 0, fn = 0;     // moves: learned and legal, learned only, legal only
+  size_t otp = 0, ofp = 0, ofn = 0;  // ends: the same result, a learned end the model does
+                                     // not have (or another result), a model end missed
+  size_t over = 0;                   // states the model says are over
+  size_t impossible = 0;             // generated moves no hand can make (LearnedTurns)
   std::vector<std::pair<State, std::string>> differences;  // the first few, described
   double seconds = 0;
   double precision() const;

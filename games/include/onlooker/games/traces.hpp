@@ -19,10 +19,10 @@ struct TraceOptions {
 
 /// The clause set of `games` random games, in both encodings.
 struct Traces {
-  std::string prolog;  // Prolog text (Progol conventions; examples as example/2 directives)
-  std::string json;    // the same as an onlooker-clauses JSON document
-  size_t states = 0;   // distinct states (each one state/1 id)
-  size_t moves = 0;    // legal/4 positives (distinct)
+  std::string prolog;          // Prolog text (Progol conventions; examples as example/2 directives)
+  std::string json;            // the same as an onlooker-clauses JSON document
+  size_t states = 0;           // distinct states (each one state/1 id)
+  size_t moves = 0;            // legal/4 positives (distinct)
   size_t wins = 0, draws = 0;  // games won (either player) and drawn
 };
 
