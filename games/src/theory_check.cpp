@@ -106,7 +106,9 @@ struct LearnedRules::Impl {
     for (int y : ys) facts += "y(" + std::to_string(y) + ").\n";
     facts += home_row_facts(g);
     consult(facts, "<facts of " + g.name() + ">");
-    notes.push_back("facts: the game model's (piece/1, size/2, colour/2, shape/2, kind/2)");
+    notes.push_back(g.players() == 2 ? "facts: the game model's (piece/1, colour/2, kind/2, player/1, "
+                                       "owner/2, supply/2, aside/2, home_row/2, x/1, y/1) and kb/grid.pl"
+                                     : "facts: the game model's (piece/1, size/2, colour/2, shape/2, kind/2)");
   }
 
   static std::vector<std::string> split_lines(const std::string& s) {
