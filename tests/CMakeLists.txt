@@ -65,6 +65,15 @@ if(TARGET ilp)
   add_dependencies(test_logic_signal_flush ilp)
   add_test(NAME logic.signal_flush COMMAND test_logic_signal_flush)
   set_tests_properties(logic.signal_flush PROPERTIES LABELS logic)
+
+  # `ilp learn --node-limit/--time-limit`: exit 3, the message, the theory so far written.
+  add_executable(test_logic_learn_limit logic/cli/test_learn_limit.cpp)
+  target_link_libraries(test_logic_learn_limit PRIVATE onlooker_doctest_main onlooker_warnings)
+  target_compile_definitions(test_logic_learn_limit PRIVATE ONLOOKER_ILP="$<TARGET_FILE:ilp>"
+                             ONLOOKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_logic_learn_limit ilp)
+  add_test(NAME logic.learn_limit COMMAND test_logic_learn_limit)
+  set_tests_properties(logic.learn_limit PROPERTIES LABELS logic)
 endif()
 
 # Golden tests: tests/golden/<module>/<case>.pl run with `ilp run <case>.pl -g main`

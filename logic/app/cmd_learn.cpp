@@ -1,6 +1,7 @@
 // `ilp learn` and `ilp settings`: argument parsing and printing over learn/session.hpp.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -23,6 +24,7 @@ struct LearnArgs {
   std::vector<std::string> inputs;
   std::vector<std::string> sets;
   std::string output;
+  std::string time_limit, node_limit;  // --time-limit, --node-limit: timelimit, total_nodes
   bool json = false;
   bool trace = false;
   bool quiet = false;
@@ -45,6 +47,10 @@ bool check_inputs(const std::vector<std::string>& inputs) {
   return ok;
 }
 
+// Exit status when a run-wide limit (timelimit, total_nodes) stopped learning: the theory
+// so far was still written. 1 is input errors, 0 a finished run.
+constexpr int kExitLimit = 3;
+
 int run_learn(const LearnArgs& a) {
   if (!check_inputs(a.inputs)) {
     std::cerr << "ilp learn: nothing learned\n";
@@ -55,6 +61,8 @@ int run_learn(const LearnArgs& a) {
   req.overrides = a.sets;
   if (a.posonly) req.overrides.push_back("evalfn=posonly");
   if (a.closed_world) req.overrides.push_back("closed_world=true");
+  if (!a.time_limit.empty()) req.overrides.push_back("timelimit=" + a.time_limit);
+  if (!a.node_limit.empty()) req.overrides.push_back("total_nodes=" + a.node_limit);
   // On a terminal, learning that takes more than two seconds shows which target it is on
   // and how many of its positives are still open (one line, redrawn at most 5 times a
   // second, erased at the end).
@@ -89,6 +97,21 @@ int run_learn(const LearnArgs& a) {
     return 1;
   }
   if (!a.quiet) std::cerr << theory_summary(s->theory) << "\n";
+  if (!s->theory.stopped.empty()) {
+    // Said even with --quiet: the theory is not what learning to the end would give.
+    const Settings& st = s->problem.settings;
+    const size_t covered =
+        s->theory.positives - std::min(s->theory.positives, s->theory.uncovered.size());
+    std::cerr << "ilp learn: stopped by the "
+              << (s->theory.stopped == "timelimit"
+                      ? "time limit (timelimit=" + *setting_value(st, "timelimit") + " s)"
+                      : "node budget (total_nodes=" + *setting_value(st, "total_nodes") + ")")
+              << " before learning finished; the theory so far ("
+              << s->theory.clauses.size() << " clause" << (s->theory.clauses.size() == 1 ? "" : "s")
+              << ", " << covered << " of " << s->theory.positives << " positives covered) was "
+              << (a.output.empty() ? "printed" : "written to " + a.output) << "\n";
+    return kExitLimit;
+  }
   return 0;
 }
 
@@ -115,6 +138,10 @@ void register_learn_commands(CLI::App& app) {
       "  ilp learn kb/games.pl obs/a/clauses.json obs/b/clauses.json   (several recordings: each one's\n"
       "             pieces and states renamed by a hash of its file, read in hash order)\n"
       "  ilp learn kb/peg.pl --set i=2 --set nodes=2000 --trace\n"
+      "  ilp learn kb/games.pl obs/clauses.json --time-limit 300 -o theory.pl\n"
+      "Exit status: 0 learned, 1 input errors (nothing learned), 3 a run-wide limit (--time-limit,\n"
+      "--node-limit; set(timelimit, S), set(total_nodes, N)) stopped learning: the theory so far\n"
+      "was written.\n"
       "See `ilp settings` for every setting, its domain and its default.");
   learn->add_option("inputs", args->inputs, "input files or Aleph stems")->required();
   learn->add_option("-s,--set", args->sets, "override a setting, NAME=VALUE (repeatable)")
@@ -125,6 +152,13 @@ void register_learn_commands(CLI::App& app) {
   learn->add_flag("--posonly", args->posonly, "learn from positives alone (set evalfn=posonly)");
   learn->add_flag("--closed-world", args->closed_world,
                   "treat every type tuple that is not a positive as a negative");
+  learn->add_option("--time-limit", args->time_limit,
+                    "stop learning after SECONDS (timelimit): the theory so far is written, exit 3")
+      ->type_name("SECONDS");
+  learn->add_option("--node-limit", args->node_limit,
+                    "stop learning after N clauses evaluated in all (total_nodes), the same point on "
+                    "every machine: the theory so far is written, exit 3")
+      ->type_name("N");
   learn->add_flag("-q,--quiet", args->quiet, "no summary line on stderr");
   learn->callback([args] {
     int rc = run_learn(*args);

@@ -108,6 +108,40 @@ LearnedClause learned_clause(const BottomClause& bottom, const Candidate& best, 
   return lc;
 }
 
+// The whole run's limits: timelimit (a deadline from the start of learning) and total_nodes
+// (a budget of clauses evaluated, covering searches and revision alike). Once one is
+// reached, `stopped` names it and nothing more is searched; everything before that point is
+// what an unlimited run does, so a run that ends within its limits is unchanged by them.
+struct RunLimit {
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  uint64_t budget = 0;  // 0: none
+  std::string stopped;  // "", "timelimit" or "total_nodes"
+
+  RunLimit(const Settings& s, std::chrono::steady_clock::time_point start) : budget(s.total_nodes) {
+    if (s.timelimit > 0)
+      deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(s.timelimit));
+  }
+  // Whether the run must stop, `used` clauses evaluated so far.
+  bool reached(uint64_t used) {
+    if (stopped.empty() && budget && used >= budget) stopped = "total_nodes";
+    if (stopped.empty() && deadline && std::chrono::steady_clock::now() >= *deadline)
+      stopped = "timelimit";
+    return !stopped.empty();
+  }
+  // The next search's options: `nodes`, or what is left of the budget when that is less,
+  // and the deadline.
+  void limit(SearchOptions& o, uint64_t nodes, uint64_t used) const {
+    o.nodes = budget ? std::min(nodes, budget - std::min(budget, used)) : nodes;
+    o.deadline = deadline;
+  }
+  // After a search limited by limit(o, nodes, ...): whether the run's limits stopped it.
+  void after(const SearchResult& r, const SearchOptions& o, uint64_t nodes) {
+    if (stopped.empty() && r.deadline) stopped = "timelimit";
+    if (stopped.empty() && r.node_limit && o.nodes < nodes) stopped = "total_nodes";
+  }
+};
+
 // Posonly theory revision. One clause of a non-recursive target's theory: its bottom
 // clause and literals, and which of the target's positives and generality examples it covers.
 struct HeldClause {
@@ -130,7 +164,11 @@ struct Reviser {
   SearchOptions opt;  // the covering loop's, theory context and trace reset per search
   PredKey target;
   std::ostream* trace;
+  RunLimit& run;
   uint64_t nodes = 0;  // clauses tested: one test each, and the re-covering searches' nodes
+  uint64_t others = 0;  // the run's clauses evaluated outside the revision (the covering's)
+
+  bool stop() { return run.reached(others + nodes); }
 
   // Which of the positives `pi` and generality examples `ni` (indices) `c` covers: one test.
   void test_on(const Clause& c, const std::vector<uint32_t>& pi, const std::vector<uint32_t>& ni,
@@ -195,7 +233,7 @@ struct Reviser {
     ScoreContext ctx = context(th, tuples, covered, literals);
     std::vector<HeldClause> added;
     std::vector<uint32_t> given_up;
-    while (!seeds.empty()) {
+    while (!seeds.empty() && !stop()) {
       const uint32_t seed = seeds.front();
       std::optional<BottomClause> bottom = saturate_seed(pos[seed], heads, body, prover, bank, so);
       // Every open positive counts: the seeds left first (the seed at 0), then the others.
@@ -212,7 +250,9 @@ struct Reviser {
         o.score.open_positives = static_cast<double>(open.size());
         o.score.theory_positives = static_cast<double>(pos.size() - open.size());
         o.theory_cover = &tuples;
+        run.limit(o, opt.nodes, others + nodes);
         r = search_clause(*bottom, search_pos, neg, tester, bank, o);
+        run.after(*r, o, opt.nodes);
         nodes += r->nodes;
       }
       bool seed_covered = false;
@@ -252,7 +292,9 @@ struct Reviser {
       return view;
     };
     double current = length(all());
-    for (size_t i = 0; i < th.size();) {
+    // A run-wide limit ends the revision before the next refinement is tested or applied:
+    // `th` is then the theory after the revisions made so far.
+    for (size_t i = 0; i < th.size() && !stop();) {
       struct Option {
         double bound;
         uint32_t literal;
@@ -269,6 +311,7 @@ struct Reviser {
         if (std::find(c.lits.begin(), c.lits.end(), j) != c.lits.end()) continue;
         const BottomLiteral& l = c.bottom.body[j];
         if (l.lazy != Lazy::No) continue;  // a placeholder: its constants are the search's
+        if (stop()) return;
         if (!std::all_of(l.inputs.begin(), l.inputs.end(), [&](uint32_t v) { return bound_vars[v]; }))
           continue;
         Option o{0, j, HeldClause{}, {}};
@@ -311,6 +354,7 @@ struct Reviser {
           if (m != i) rest.push_back(&th[m]);
         rest.push_back(&options[k].clause);
         std::vector<HeldClause> added = cover(rest, options[k].dropped);
+        if (!run.stopped.empty()) return;  // a cover cut short: not a revision
         for (const HeldClause& a : added) rest.push_back(&a);
         double len = length(rest);
         if (len < best - 1e-9) {
@@ -539,6 +583,8 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
   auto t0 = std::chrono::steady_clock::now();
   const Settings& s = problem.settings;
   Theory th;
+  RunLimit run(s, t0);
+  size_t unsearched = 0;  // positives of targets a run-wide limit left alone
   // The negatives of lgg targets (lgg.hpp: every state but the final one) say nothing of
   // the other targets: they do not switch the default away from posonly.
   auto is_lgg = [&](TermId e) {
@@ -561,6 +607,11 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
       if (pred_of_term(e, problem.bank) == target && seen.insert(e).second) pos.push_back(e);
     if (pos.empty()) continue;
     th.positives += pos.size();
+    if (run.reached(th.nodes + th.revision_nodes)) {
+      th.uncovered.insert(th.uncovered.end(), pos.begin(), pos.end());
+      unsearched += pos.size();
+      continue;
+    }
     std::vector<const Mode*> heads, body = body_modes(problem, target);
     for (const Mode& m : problem.modes)
       if (m.head && m.pred == target) heads.push_back(&m);
@@ -641,13 +692,13 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
     const size_t first_clause = th.clauses.size();
     // Posonly, non-recursive: the clauses as the revision holds them (see Reviser::revise).
     const bool revising = th.evalfn == EvalFn::PosOnly && !recursive;
-    Reviser reviser{pos, neg, heads, body, prover, tester, problem.bank, so, opt, target, trace};
+    Reviser reviser{pos, neg, heads, body, prover, tester, problem.bank, so, opt, target, trace, run};
     reviser.nodes = th.revision_nodes;
     std::vector<HeldClause> held;
     std::vector<TermId> given_up;  // seeds no clause covered (yet)
     while (true) {  // passes over the seeds (one unless the target is recursive)
       const size_t clauses_before_pass = th.clauses.size();
-      while (!remaining.empty()) {
+      while (!remaining.empty() && !run.reached(th.nodes + reviser.nodes)) {
         TermId seed = remaining.front();
         if (progress) progress(target, remaining.size() + given_up.size(), pos.size());
         // A recursive call in the bottom clause is answered by the other positives (never by
@@ -692,13 +743,15 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
           opt.score.open_positives = static_cast<double>(search_pos.size());
           opt.score.theory_positives = static_cast<double>(pos.size() - search_pos.size());
         }
+        run.limit(opt, s.nodes, th.nodes + reviser.nodes);
         SearchResult r = search_clause(*bottom, search_pos, neg, tester, problem.bank, opt);
+        run.after(r, opt, s.nodes);
         th.nodes += r.nodes;
         th.limit_proofs += r.limit_proofs;
         for (const std::string& n : r.lazy_notes)
           if (std::find(th.notes.begin(), th.notes.end(), n) == th.notes.end())
             th.notes.push_back(n);
-        if (r.node_limit)
+        if (r.node_limit && opt.nodes == s.nodes)
           th.notes.push_back("search from " + problem.bank.text(seed) + " stopped at nodes=" +
                              std::to_string(s.nodes));
         if (r.time_limit)
@@ -733,6 +786,11 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
             }
         th.clauses.push_back(std::move(lc));
       }
+      if (!run.stopped.empty()) {  // the seeds not searched stay open
+        given_up.insert(given_up.end(), remaining.begin(), remaining.end());
+        remaining.clear();
+        break;
+      }
       // A recursive clause found later can cover a seed given up earlier (its base case was
       // missing then): while a pass adds clauses, retry the seeds the theory still misses.
       if (!recursive || given_up.empty() || th.clauses.size() == clauses_before_pass) break;
@@ -743,11 +801,12 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
       given_up.clear();
       if (remaining.empty()) break;
     }
-    if (revising && !held.empty()) {
+    opt.nodes = s.nodes;
+    if (revising && !held.empty() && run.stopped.empty()) {
       reviser.opt = opt;
       reviser.opt.theory_cover = nullptr;
+      reviser.others = th.nodes;
       reviser.revise(held);
-      th.revision_nodes = reviser.nodes;
       th.clauses.resize(first_clause);
       std::vector<bool> covered(pos.size(), false);
       for (HeldClause& h : held) {
@@ -763,6 +822,7 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
           open.push_back(pos[k]);
       given_up = std::move(open);
     }
+    th.revision_nodes = reviser.nodes;  // with the covering's tests of accepted clauses
     if (!recursive) reduce_theory(th, first_clause, pos, tester, problem.bank, trace);
     else reduce_recursive_theory(th, first_clause, pos, prover, tester, problem.bank, trace);
     // A seed given up early (its own clauses scored too little) may be covered by a clause
@@ -785,13 +845,26 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
       for (size_t k = first_clause; k < th.clauses.size(); ++k)
         prover.add_to_background(th.clauses[k].clause, problem.bank);
   }
+  th.stopped = run.stopped;
+  if (!th.stopped.empty()) {
+    const std::string limit = th.stopped == "timelimit"
+                                  ? "timelimit=" + fmt(s.timelimit) + " s"
+                                  : "total_nodes=" + std::to_string(s.total_nodes);
+    th.notes.push_back("learning stopped at " + limit + ": the clauses accepted until then" +
+                       (unsearched ? ", " + std::to_string(unsearched) +
+                                         " positives of targets not searched"
+                                   : std::string()));
+  }
   th.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return th;
 }
 
 std::string theory_to_prolog(const Theory& t, const Problem& problem) {
   std::string out = "% learned by ilp learn: evalfn " + std::string(evalfn_name(t.evalfn));
-  if (t.evalfn == EvalFn::PosOnly && t.sampled_targets.empty() && t.exact_targets.empty())
+  const bool none_searched = t.sampled_targets.empty() && t.exact_targets.empty();
+  if (t.evalfn == EvalFn::PosOnly && none_searched && !t.stopped.empty() && !t.negatives)
+    out += ", stopped before any target was searched";
+  else if (t.evalfn == EvalFn::PosOnly && none_searched)
     out += ", " + std::to_string(t.negatives) + " negative examples of lgg targets";
   else if (t.evalfn == EvalFn::PosOnly && t.sampled_targets.empty())
     out += ", generality counted exactly over all " + std::to_string(t.random) + " head tuples";
@@ -836,7 +909,7 @@ std::string theory_summary(const Theory& t) {
                 t.clauses.size(), t.clauses.size() == 1 ? "" : "s", covered, t.positives,
                 static_cast<unsigned long long>(t.nodes), std::string(evalfn_name(t.evalfn)).c_str(),
                 t.seconds);
-  return buf;
+  return t.stopped.empty() ? std::string(buf) : std::string(buf) + ", stopped at " + t.stopped;
 }
 
 }  // namespace onlooker::logic::learn

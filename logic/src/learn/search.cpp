@@ -166,7 +166,8 @@ class Searcher {
     r.nodes = evaluated_;
     r.limit_proofs = limit_proofs_;
     r.node_limit = node_limit_;
-    r.time_limit = time_limit_;
+    r.time_limit = time_limit_ && !deadline_;
+    r.deadline = deadline_;
     r.table_nodes = table_nodes_;
     r.memo_nodes = memo_nodes_;
     r.lazy_notes = lazy_notes_;
@@ -639,9 +640,10 @@ class Searcher {
   }
 
   bool out_of_time() {
-    if (o_.searchtime <= 0) return false;
-    double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    return s > o_.searchtime;
+    if (o_.searchtime <= 0 && !o_.deadline) return false;
+    const auto now = std::chrono::steady_clock::now();
+    if (o_.deadline && now >= *o_.deadline) return deadline_ = true;
+    return o_.searchtime > 0 && std::chrono::duration<double>(now - start_).count() > o_.searchtime;
   }
 
   // The lattice is searched as a tree: each clause (a set of bottom-clause literals that
@@ -1033,7 +1035,7 @@ class Searcher {
   std::vector<TermId> open_;
   std::vector<size_t> open_at_;
   uint64_t evaluated_ = 0, limit_proofs_ = 0;
-  bool stop_ = false, node_limit_ = false, time_limit_ = false;
+  bool stop_ = false, node_limit_ = false, time_limit_ = false, deadline_ = false;
   std::chrono::steady_clock::time_point start_;
 };
 

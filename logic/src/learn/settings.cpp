@@ -32,6 +32,10 @@ const std::vector<SettingDef>& setting_defs() {
       {"depth", "h", "integer 1..1000000000", "proof depth limit for background calls and coverage"},
       {"resolutions", "r", "integer >= 1", "inference limit of one proof (a loop counts as a failed proof)"},
       {"searchtime", "", "float >= 0", "seconds allowed for one clause search; 0 = unlimited"},
+      {"timelimit", "", "float >= 0",
+       "seconds allowed for the whole run (from the start of learning); on expiry the theory so far is the result (ilp learn exits 3); 0 = unlimited"},
+      {"total_nodes", "", "integer >= 0",
+       "most candidate clauses evaluated over the whole run (searches and revision), a budget that stops at the same point on every machine (exit 3, the theory so far); 0 = unlimited"},
       {"evalfn", "", "coverage|compression|posonly|laplace|mestimate|auto",
        "clause score; auto = coverage for Aleph's inputs (Aleph's default), else posonly when there are no negatives, else compression"},
       {"gsamplesize", "", "integer 1..1000000",
@@ -109,6 +113,8 @@ std::optional<std::string> setting_value(const Settings& s, std::string_view nam
   if (n == "depth") return std::to_string(s.depth);
   if (n == "resolutions") return std::to_string(s.resolutions);
   if (n == "searchtime") return format_double(s.searchtime);
+  if (n == "timelimit") return format_double(s.timelimit);
+  if (n == "total_nodes") return std::to_string(s.total_nodes);
   if (n == "evalfn") return s.evalfn ? std::string(evalfn_name(*s.evalfn)) : std::string("auto");
   if (n == "gsamplesize") return std::to_string(s.gsamplesize);
   if (n == "exact_generality") return std::to_string(s.exact_generality);
@@ -155,6 +161,8 @@ std::string apply_setting(Settings& s, std::string_view name, std::string_view v
   if (n == "depth") return int_in(1, 1000000000, s.depth);
   if (n == "resolutions") return int_in(1, big, s.resolutions);
   if (n == "searchtime") return float_in(0, 1e9, s.searchtime);
+  if (n == "timelimit") return float_in(0, 1e9, s.timelimit);
+  if (n == "total_nodes") return int_in(0, big, s.total_nodes);
   if (n == "gsamplesize") return int_in(1, 1000000, s.gsamplesize);
   if (n == "exact_generality") return int_in(0, 100000000, s.exact_generality);
   if (n == "gsample_epsilon") {

@@ -48,6 +48,7 @@ std::string theory_to_json(const Theory& t, const Problem& problem) {
   s["limit_proofs"] = t.limit_proofs;
   s["background_calls"] = t.background_calls;
   s["seconds"] = t.seconds;
+  if (!t.stopped.empty()) s["stopped"] = t.stopped;  // a run-wide limit ended learning early
   j["summary"] = std::move(s);
   j["notes"] = t.notes;
   if (!t.warnings.empty()) j["warnings"] = t.warnings;

@@ -69,6 +69,9 @@ struct Theory {
   uint64_t revision_nodes = 0;
   double seconds = 0;
   std::vector<std::string> notes;  // limits hit, truncations: shown to the user
+  // The run-wide limit that ended learning early ("timelimit" or "total_nodes"; "" when
+  // learning finished): the clauses are those accepted before it, the rest uncovered.
+  std::string stopped;
   std::vector<std::string> warnings;  // what the user should fix (lgg: a positive equal to a negative)
 };
 

@@ -7,6 +7,7 @@
 // the order of the modes).
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <iosfwd>
 #include <optional>
@@ -29,6 +30,8 @@ struct SearchOptions {
   double minacc = 0;           // not applied to posonly
   uint64_t minpos = 1;
   double searchtime = 0;       // seconds; 0 = none
+  /// The whole run's end (the timelimit setting): the search stops there as at searchtime.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
   std::ostream* trace = nullptr;
   /// When set, clauses made only of depth-1 literals that are determinate on every example
   /// (at most one answer, no limit hit) are tested from a table of each literal's answer
@@ -70,6 +73,7 @@ struct SearchResult {
   uint64_t limit_proofs = 0;    // proofs a limit stopped, over all nodes
   bool node_limit = false;      // stopped by `nodes`
   bool time_limit = false;      // stopped by `searchtime`
+  bool deadline = false;        // stopped by SearchOptions::deadline (the run's timelimit)
   uint64_t table_nodes = 0;     // nodes tested from the literal tables
   uint64_t memo_nodes = 0;      // nodes tested over memoised literal answers
   std::vector<std::string> lazy_notes;  // lazy calls that raised an error or hit a limit

@@ -28,6 +28,8 @@ struct Settings {
   uint32_t depth = 30;            // proof depth limit (Progol's h)
   uint64_t resolutions = 400;     // inference limit of one proof (Progol's r)
   double searchtime = 0;          // seconds for one clause search; 0 = no limit
+  double timelimit = 0;           // seconds for the whole learning run; 0 = no limit
+  uint64_t total_nodes = 0;       // most clauses evaluated over the whole run; 0 = no limit
   std::optional<EvalFn> evalfn;   // unset: posonly without negatives, else compression
   uint64_t gsamplesize = 100;     // posonly, gsample_epsilon 0: tuples drawn when not counting
   uint64_t exact_generality = 1000000;  // largest head universe whose tuples posonly counts exactly (0: always sample)
