@@ -68,7 +68,8 @@ if(TARGET ilp)
 
   # `ilp learn --node-limit/--time-limit`: exit 3, the message, the theory so far written.
   add_executable(test_logic_learn_limit logic/cli/test_learn_limit.cpp)
-  target_link_libraries(test_logic_learn_limit PRIVATE onlooker_doctest_main onlooker_warnings)
+  target_link_libraries(test_logic_learn_limit PRIVATE onlooker_doctest_main onlooker_logic
+                                                       onlooker_warnings)
   target_compile_definitions(test_logic_learn_limit PRIVATE ONLOOKER_ILP="$<TARGET_FILE:ilp>"
                              ONLOOKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_logic_learn_limit ilp)

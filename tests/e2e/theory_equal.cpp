@@ -5,6 +5,11 @@
 // lacks and exits 1 (2 on unreadable input). Learned predicates EXPECTED does not define
 // (e.g. fromto/5 where the thesis learned only move/3) are listed, not compared: the suite
 // checks them through `games check`.
+// The comparison is syntactic, and strict on purpose: a clause with one literal more or less
+// than the expected one differs even where it generates the same moves in every state of the
+// game (coloured Hanoi's legal/4 with a literal that holds in every reachable state). That
+// semantic measure is `games check` (precision and recall over every reachable state);
+// bench_pipeline --matrix reports both.
 #include <algorithm>
 #include <fstream>
 #include <iostream>
@@ -141,5 +146,9 @@ int main(int argc, char** argv) {
     if (!expected.count(pred) && !got.empty())
       std::cout << "  not compared (no expected rule): " << pred << ", " << got.size() << " clause(s)\n";
   if (same) std::cout << "theory_equal: " << n << " expected clauses, all learned\n";
+  else
+    std::cout << "theory_equal: not the expected clauses (compared up to variable names and the "
+                 "order of literals and clauses; a literal more or less is a difference even "
+                 "where games check finds the same moves in every state)\n";
   return same ? 0 : 1;
 }

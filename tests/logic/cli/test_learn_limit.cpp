@@ -9,19 +9,18 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "onlooker/logic/files.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
 std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  std::string text;
+  onlooker::logic::read_whole_file(p.string(), text);
+  return text;
 }
 
 struct Result {
