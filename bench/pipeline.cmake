@@ -1,8 +1,9 @@
 # The full-size pipeline benchmark (included from bench/CMakeLists.txt): bench_pipeline runs
 # games render, vision extract, ilp learn, games check and games play on each game and prints
 # the time of every stage. Timings only, never pass/fail. `bench_pipeline --matrix N` runs the
-# vision matrix's seeded configurations through the same stages and prints how often the
-# learned rules are the true ones.
+# vision matrix's seeded configurations through the same stages (ilp learn under its run-wide
+# limits) and prints how often the learned rules are the true ones (theory_equal) and right in
+# every reachable state (games check), with each failure's class, by game and by factor.
 if(TARGET games AND TARGET vision AND TARGET ilp)
   add_executable(bench_pipeline ${CMAKE_CURRENT_LIST_DIR}/bench_pipeline.cpp)
   target_link_libraries(bench_pipeline PRIVATE onlooker_warnings)
