@@ -19,9 +19,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <sstream>
-#include <map>
 #include <string>
 #include <thread>
 #include <vector>
@@ -160,14 +160,14 @@ struct Outcome {
 };
 
 // The failure classes, in the order the summary prints them.
-const char* const kClasses[] = {"vision wrong", "vision refused", "learned wrong, checks 1.0/1.0",
+const char* const kClasses[] = {"vision wrong",  "vision refused",  "learned wrong, checks 1.0/1.0",
                                 "learned wrong", "learned nothing", "pipeline error"};
 
 // One recording of a configuration: render and extract into `dir`; "" when vision's output
 // is usable (then `exact` says whether it matches the truth), else the failure class or
 // "refused" (rightly: the truth's least visible piece is under kLeastPiecePixels).
-std::string record(const Config& c, const Paths& p, const std::string& ropts, const std::string& dir,
-                   bool& exact, std::string& frames, std::string& states) {
+std::string record(const Config& c, const Paths& p, const std::string& ropts,
+                   const std::string& dir, bool& exact, std::string& frames, std::string& states) {
   std::filesystem::create_directories(dir);
   const std::string rec = dir + "/rec", obs = dir + "/obs";
   if (timed(p.games + " render " + c.game + " " + c.gopts + " " + ropts + " --quiet --out " + rec,
@@ -181,7 +181,8 @@ std::string record(const Config& c, const Paths& p, const std::string& ropts, co
     return px >= 0 && px < kLeastPiecePixels ? "refused" : "vision refused";
   }
   vision_summary(dir + "/extract.log", frames, states);
-  exact = timed(p.check + " " + rec + "/truth.json " + obs + "/states.json", dir + "/truth.log") >= 0;
+  exact =
+      timed(p.check + " " + rec + "/truth.json " + obs + "/states.json", dir + "/truth.log") >= 0;
   return "";
 }
 
@@ -212,8 +213,9 @@ Outcome learn_and_check(const Config& c, const Paths& p, const MatrixOptions& m,
   const int rc = run_logged(p.ilp + " learn " + p.kb + inputs + " -q" + limits + " -o " + theory,
                             dir + "/learn.log");
   // 3: a run-wide limit stopped learning; the theory so far is written and measured.
-  o.learn = rc == 0 ? "ok" : rc == 3 ? (file_has(dir + "/learn.log", "node budget") ? "nodes" : "time")
-                           : "failed";
+  o.learn = rc == 0   ? "ok"
+            : rc == 3 ? (file_has(dir + "/learn.log", "node budget") ? "nodes" : "time")
+                      : "failed";
   if (rc != 0 && rc != 3) {
     o.cls = vision_exact ? "learned nothing" : "vision wrong";
     return o;
@@ -227,15 +229,15 @@ Outcome learn_and_check(const Config& c, const Paths& p, const MatrixOptions& m,
                             " --obs " + obs.front() + " --kb " + p.kb +
                             " --max-candidates 1000000 --min-precision 1 --min-recall 1";
   const bool hanoi_like = c.game == "hanoi" || c.game == "coloured-hanoi";
-  const bool free_ok = timed(check + (hanoi_like ? " --use on/2 --use fromto/5"
-                                                 : " --use move/3 --use fromto/5"),
-                             dir + "/check.log") >= 0;
+  const bool free_ok =
+      timed(check + (hanoi_like ? " --use on/2 --use fromto/5" : " --use move/3 --use fromto/5"),
+            dir + "/check.log") >= 0;
   const bool legal_ok = timed(check + " --use legal/4", dir + "/check_legal.log") >= 0;
   o.free_pr = precision_recall(dir + "/check.log");
   o.legal_pr = precision_recall(dir + "/check_legal.log");
   o.semantic = free_ok && legal_ok;
   // The rules are the true ones even where vision missed a detail.
-  o.cls = equal ? "exact"
+  o.cls = equal           ? "exact"
           : !vision_exact ? "vision wrong"
           : o.semantic    ? "learned wrong, checks 1.0/1.0"
                           : "learned wrong";
@@ -253,9 +255,12 @@ std::vector<std::string> second_recording(const Config& c, const std::string& re
   unsigned long long seed = 1;
   std::string moves;
   while (in >> w) {
-    if (w == "--seed" && in >> w) seed = std::strtoull(w.c_str(), nullptr, 10);
-    else if (w == "--moves" && in >> w) moves = w;
-    else out += (out.empty() ? "" : " ") + w;
+    if (w == "--seed" && in >> w)
+      seed = std::strtoull(w.c_str(), nullptr, 10);
+    else if (w == "--moves" && in >> w)
+      moves = w;
+    else
+      out += (out.empty() ? "" : " ") + w;
   }
   const std::string common = out + " --seed " + std::to_string(seed + 1) + " --moves ";
   if (!moves.empty()) return {common + moves};
@@ -303,7 +308,8 @@ void run_config(const Config& c, const Paths& p, const MatrixOptions& m, const s
           break;
       }
       Outcome o;
-      if (!cls2.empty()) o.cls = cls2;
+      if (!cls2.empty())
+        o.cls = cls2;
       else
         o = learn_and_check(c, p, m, {dir + "/r1/obs", dir + "/r2/obs"}, exact1 && exact2,
                             dir + "/both");
@@ -356,15 +362,19 @@ void print_classes(const std::vector<Config>& configs, const std::vector<std::ve
     if (o.cls != "exact" && o.cls != "refused") ++by_class[o.cls];
   }
   const size_t n = configs.size();
-  std::printf("\n%s: %d of %zu with the true rules (theory_equal), %d of %zu right in every reachable "
-              "state (games check 1.0/1.0), %d rightly refused\n",
-              what.c_str(), exact, n, semantic, n, refused);
-  std::printf("| class | configs |\n|---|---:|\n| true rules | %d |\n| rightly refused | %d |\n", exact,
-              refused);
+  std::printf(
+      "\n%s: %d of %zu with the true rules (theory_equal), %d of %zu right in every reachable "
+      "state (games check 1.0/1.0), %d rightly refused\n",
+      what.c_str(), exact, n, semantic, n, refused);
+  std::printf("| class | configs |\n|---|---:|\n| true rules | %d |\n| rightly refused | %d |\n",
+              exact, refused);
   for (const char* cls : kClasses) std::printf("| %s | %d |\n", cls, by_class[cls]);
-  std::printf("\n| game | configs | true rules | right by games check | refused |\n|---|---:|---:|---:|---:|\n");
+  std::printf(
+      "\n| game | configs | true rules | right by games check | refused "
+      "|\n|---|---:|---:|---:|---:|\n");
   for (const auto& [name, gm] : by_game)
-    std::printf("| %s | %d | %d | %d | %d |\n", name.c_str(), gm.n, gm.exact, gm.semantic, gm.refused);
+    std::printf("| %s | %d | %d | %d | %d |\n", name.c_str(), gm.n, gm.exact, gm.semantic,
+                gm.refused);
 }
 
 // bench_pipeline --matrix: N configurations of the vision matrix's sample (only the games in
@@ -529,15 +539,18 @@ int main(int argc, char** argv) {
           "  rendered, extracted, learned and checked; --games keeps the first N of those games\n"
           "  (hanoi, coloured-hanoi, peg, chess); --max-mpixels caps a recording (frames x "
           "pixels,\n"
-          "  default %g million, bench_vision_matrix's); --recordings 2 also records a second game\n"
-          "  (another seed, random legal play as long as the first, a puzzle then solved) and learns\n"
+          "  default %g million, bench_vision_matrix's); --recordings 2 also records a second "
+          "game\n"
+          "  (another seed, random legal play as long as the first, a puzzle then solved) and "
+          "learns\n"
           "  from both; --learn-nodes, --learn-time: ilp learn's --node-limit (default 20000) and\n"
           "  --time-limit (default 300 s; 0: none)\n",
           static_cast<double>(ONLOOKER_MATRIX_MPIXELS));
       return a == "-h" || a == "--help" ? 0 : 1;
     }
   }
-  if (matrix > 0) return run_matrix(matrix, seed, jobs, matrix_games, max_mpixels, out, keep, mopts);
+  if (matrix > 0)
+    return run_matrix(matrix, seed, jobs, matrix_games, max_mpixels, out, keep, mopts);
   const std::string games = ONLOOKER_GAMES_BIN, vision = ONLOOKER_VISION_BIN,
                     ilp = ONLOOKER_ILP_BIN;
   const std::string kb = std::string(ONLOOKER_SOURCE_DIR) + "/kb/games.pl";

@@ -106,9 +106,9 @@ int run_learn(const LearnArgs& a) {
               << (s->theory.stopped == "timelimit"
                       ? "time limit (timelimit=" + *setting_value(st, "timelimit") + " s)"
                       : "node budget (total_nodes=" + *setting_value(st, "total_nodes") + ")")
-              << " before learning finished; the theory so far ("
-              << s->theory.clauses.size() << " clause" << (s->theory.clauses.size() == 1 ? "" : "s")
-              << ", " << covered << " of " << s->theory.positives << " positives covered) was "
+              << " before learning finished; the theory so far (" << s->theory.clauses.size()
+              << " clause" << (s->theory.clauses.size() == 1 ? "" : "s") << ", " << covered
+              << " of " << s->theory.positives << " positives covered) was "
               << (a.output.empty() ? "printed" : "written to " + a.output) << "\n";
     return kExitLimit;
   }
@@ -139,9 +139,9 @@ void register_learn_commands(CLI::App& app) {
       "             pieces and states renamed by a hash of its file, read in hash order)\n"
       "  ilp learn kb/peg.pl --set i=2 --set nodes=2000 --trace\n"
       "  ilp learn kb/games.pl obs/clauses.json --time-limit 300 -o theory.pl\n"
-      "Exit status: 0 learned, 1 input errors (nothing learned), 3 a run-wide limit (--time-limit,\n"
-      "--node-limit; set(timelimit, S), set(total_nodes, N)) stopped learning: the theory so far\n"
-      "was written.\n"
+      "Exit status: 0 learned, 1 input errors (nothing learned), 3 a run-wide limit\n"
+      "(--time-limit, --node-limit; set(timelimit, S), set(total_nodes, N)) stopped learning:\n"
+      "the theory so far was written.\n"
       "See `ilp settings` for every setting, its domain and its default.");
   learn->add_option("inputs", args->inputs, "input files or Aleph stems")->required();
   learn->add_option("-s,--set", args->sets, "override a setting, NAME=VALUE (repeatable)")
@@ -152,12 +152,15 @@ void register_learn_commands(CLI::App& app) {
   learn->add_flag("--posonly", args->posonly, "learn from positives alone (set evalfn=posonly)");
   learn->add_flag("--closed-world", args->closed_world,
                   "treat every type tuple that is not a positive as a negative");
-  learn->add_option("--time-limit", args->time_limit,
-                    "stop learning after SECONDS (timelimit): the theory so far is written, exit 3")
+  learn
+      ->add_option("--time-limit", args->time_limit,
+                   "stop learning after SECONDS (timelimit): the theory so far is written, exit 3")
       ->type_name("SECONDS");
-  learn->add_option("--node-limit", args->node_limit,
-                    "stop learning after N clauses evaluated in all (total_nodes), the same point on "
-                    "every machine: the theory so far is written, exit 3")
+  learn
+      ->add_option(
+          "--node-limit", args->node_limit,
+          "stop learning after N clauses evaluated in all (total_nodes), the same point on "
+          "every machine: the theory so far is written, exit 3")
       ->type_name("N");
   learn->add_flag("-q,--quiet", args->quiet, "no summary line on stderr");
   learn->callback([args] {

@@ -19,10 +19,14 @@ using namespace onlooker::logic::learn::testing;
 
 namespace {
 
-std::string kb(const char* name) { return std::string(ONLOOKER_SOURCE_DIR) + "/kb/" + name; }
+std::string kb(const char* name) {
+  return std::string(ONLOOKER_SOURCE_DIR) + "/kb/" + name;
+}
 
 // Clauses the run evaluated in all: the covering searches' and the revision's.
-uint64_t evaluated(const Run& r) { return r.s->theory.nodes + r.s->theory.revision_nodes; }
+uint64_t evaluated(const Run& r) {
+  return r.s->theory.nodes + r.s->theory.revision_nodes;
+}
 
 // The theory text is a Prolog program: it consults without errors.
 void consults(const std::string& theory) {
@@ -59,7 +63,8 @@ TEST_CASE("total_nodes: a budget the run ends within changes nothing") {
   CHECK(evaluated(within) == used);
 }
 
-TEST_CASE("total_nodes: a smaller budget stops at the same point every time, with the theory so far") {
+TEST_CASE(
+    "total_nodes: a smaller budget stops at the same point every time, with the theory so far") {
   const Run full = run({kb("chess.pl")});
   REQUIRE(full.s->ok);
   const std::string budget = "total_nodes=" + std::to_string(evaluated(full) / 2);
@@ -99,9 +104,8 @@ TEST_CASE("timelimit: a limit far above what the problem needs changes nothing")
 }
 
 TEST_CASE("limits: set/2 in an input file sets them as --set does") {
-  const std::string settings =
-      temp_file("onlooker_test_learn_limits", "limits.pl",
-                ":- set(total_nodes, 1).\n:- set(timelimit, 3600).\n");
+  const std::string settings = temp_file("onlooker_test_learn_limits", "limits.pl",
+                                         ":- set(total_nodes, 1).\n:- set(timelimit, 3600).\n");
   const Run r = run({kb("hanoi.pl"), settings});
   REQUIRE(r.s->ok);
   CHECK(r.s->problem.settings.timelimit == 3600);

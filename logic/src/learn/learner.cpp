@@ -692,7 +692,8 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
     const size_t first_clause = th.clauses.size();
     // Posonly, non-recursive: the clauses as the revision holds them (see Reviser::revise).
     const bool revising = th.evalfn == EvalFn::PosOnly && !recursive;
-    Reviser reviser{pos, neg, heads, body, prover, tester, problem.bank, so, opt, target, trace, run};
+    Reviser reviser{pos, neg, heads, body, prover, tester, problem.bank, so, opt, target, trace,
+                    run};
     reviser.nodes = th.revision_nodes;
     std::vector<HeldClause> held;
     std::vector<TermId> given_up;  // seeds no clause covered (yet)
@@ -850,10 +851,10 @@ Theory learn_theory(Problem& problem, BackgroundProver& prover, CoverageTester& 
     const std::string limit = th.stopped == "timelimit"
                                   ? "timelimit=" + fmt(s.timelimit) + " s"
                                   : "total_nodes=" + std::to_string(s.total_nodes);
-    th.notes.push_back("learning stopped at " + limit + ": the clauses accepted until then" +
-                       (unsearched ? ", " + std::to_string(unsearched) +
-                                         " positives of targets not searched"
-                                   : std::string()));
+    th.notes.push_back(
+        "learning stopped at " + limit + ": the clauses accepted until then" +
+        (unsearched ? ", " + std::to_string(unsearched) + " positives of targets not searched"
+                    : std::string()));
   }
   th.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return th;

@@ -37,8 +37,8 @@ fs::path work_dir() {
 // Runs `ilp ARGS`, stderr to a file.
 Result ilp(const std::string& args, const std::string& tag) {
   const fs::path err = work_dir() / (tag + ".err");
-  const std::string cmd = std::string("'") + ONLOOKER_ILP + "' " + args + " > /dev/null 2> '" +
-                          err.string() + "'";
+  const std::string cmd =
+      std::string("'") + ONLOOKER_ILP + "' " + args + " > /dev/null 2> '" + err.string() + "'";
   const int rc = std::system(cmd.c_str());
   Result r;
   r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
@@ -69,7 +69,8 @@ TEST_CASE("ilp learn --time-limit: exit 3, the message, and a valid theory in -o
   fs::remove(out);
   Result r = ilp("learn " + kChess + " --time-limit 0.000001 -o '" + out.string() + "'", "time");
   CHECK(r.status == 3);
-  CHECK(r.err.find("ilp learn: stopped by the time limit (timelimit=1e-06 s)") != std::string::npos);
+  CHECK(r.err.find("ilp learn: stopped by the time limit (timelimit=1e-06 s)") !=
+        std::string::npos);
   CHECK(r.err.find("was written to " + out.string()) != std::string::npos);
   REQUIRE(fs::exists(out));
   CHECK(ilp("check '" + out.string() + "'", "time_check").status == 0);
