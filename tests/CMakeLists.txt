@@ -29,6 +29,8 @@ if(TARGET onlooker_games)
 endif()
 if(TARGET onlooker_vision)
   onlooker_module_tests(vision onlooker_obs)
+  # Unit tests of the sequence stages (test_refusals.cpp) read their internal header.
+  target_include_directories(test_vision PRIVATE ${PROJECT_SOURCE_DIR}/vision/src)
 endif()
 
 # `vision report` in headless Chromium (tests/vision/report_browser.sh): a rendered Hanoi

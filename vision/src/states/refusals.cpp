@@ -26,9 +26,15 @@ void refuse_unseen(const std::string& dir, const std::vector<int>& pieces, const
 
 // A piece the camera keeps losing: a track that rests at two places more than
 // --move-distance apart, as only a piece does, but is seen in too few frames to be one, in a
-// median of fewer than twice the points of the smallest cluster (so that the noise or a
-// partial view takes it under that threshold). The game it plays in is not seen whole;
-// refused like a piece under --min-piece-points.
+// median of fewer than twice --min-piece-points (so that the noise or a partial view takes
+// it under the points a piece is measured from). The game it plays in is not seen whole;
+// refused like a piece under --min-piece-points. The bound is the camera's (what a piece is
+// measured from), not the segmentation's smallest cluster: that is 40 points for a camera
+// that resolves more than the truth suite's (to merge fragments, camera_scale.cpp), and a
+// track of 40-80 points there is a piece the camera resolves, or a fragment of the board
+// that noise lifts above the table, never a piece too small for the camera (refused so, 6
+// of the first 48 configurations of bench_vision_matrix's seed 1 whose least visible piece
+// had 35-210 pixels).
 void refuse_lost(const std::string& dir, const Sequence& seq, const Thresholds& th, const RefusalParams& p) {
   if (th.scene.min_piece_points > 0 && !th.scene.all_objects_are_pieces && th.scale.focal > 0)
     for (const auto& t : seq.tracks) {
@@ -38,15 +44,17 @@ void refuse_lost(const std::string& dir, const Sequence& seq, const Thresholds& 
       for (int f = 0; f < seq.frames(); ++f)
         if (const Object* o = seq.obj(t.id, f)) pts.push_back(o->points);
       const int m = static_cast<int>(median(pts));
-      if (m >= p.lost_cluster_factor * th.segment.min_points) continue;
+      const int bound = p.lost_piece_factor * th.scene.min_piece_points;
+      if (m >= bound) continue;
       char line[500];
       std::snprintf(line, sizeof line,
                     "%s: refused: a %s object (track %d) moves like a piece but is seen in only %d of %d frames, "
-                    "in %d points (median), near the %d a cluster needs: a pixel is %.1f mm wide at the table, "
+                    "in %d points (median), fewer than twice the %d a piece is measured from: a pixel is %.1f mm "
+                    "wide at the table, "
                     "%.2f m away (focal length %.0f px); bring the camera closer, use a longer focal length or a "
                     "higher resolution, or accept it with --min-piece-points 0",
                     dir.c_str(), colour_names()[t.colour_class].c_str(), t.id, t.frames_seen, seq.frames(), m,
-                    th.segment.min_points, 1000 * th.scale.pixel(th.scale.table_depth), th.scale.table_depth,
+                    th.scene.min_piece_points, 1000 * th.scale.pixel(th.scale.table_depth), th.scale.table_depth,
                     th.scale.focal);
       throw Refused(line);
     }
