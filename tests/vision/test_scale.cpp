@@ -113,3 +113,26 @@ TEST_CASE("a pole's tip above a disk of its colour class is cut off the disk") {
   REQUIRE(lone.objects.size() == 1);
   CHECK(lone.objects[0].top > 0.06);
 }
+
+TEST_CASE("a 15 mm disk under depth noise whose 3 sigma exceeds its height is found whole") {
+  synthetic::Scene scene;  // a grey table
+  scene.cylinders.push_back({0.0, 0.05, 0.03, 0.0, 0.015, {215, 30, 35}});  // a red disk, 15 mm tall
+  const synthetic::Camera cam;  // 320x240, 262 px, 0.85 m
+  const Frame clean = synthetic::render(scene, cam, "disk.pcd");
+  SegmentParams p;
+  p.focal_px = 262;
+  const Segmentation exact = segment_frame(clean, p);
+  REQUIRE(exact.objects.size() == 1);
+  // Noise along the ray of sigma(z) = k z^2 with 3 sigma 18 mm at the disk (0.85 m away):
+  // higher than the disk, so only a quarter of its top face stands clear of 3 sigma, in
+  // scattered points; the rest lies between 1 and 3 sigma, next to them.
+  const double k = 0.006 / (0.85 * 0.85);
+  Frame noisy = clean;
+  add_depth_noise(noisy, k, 11);
+  p.noise_k = k;
+  const Segmentation seg = segment_frame(noisy, p);
+  REQUIRE(seg.objects.size() == 1);
+  CHECK(seg.objects[0].colour_class == 0);  // red
+  CHECK(seg.objects[0].points > 0.6 * exact.objects[0].points);
+  CHECK(seg.objects[0].extent == doctest::Approx(exact.objects[0].extent).epsilon(0.2));
+}

@@ -50,18 +50,56 @@ AboveParams above_params(const SegmentParams& params) {
 }
 
 void classify_above(FrameWork& w, const AboveParams& p) {
-  const double noise = p.noise_sigmas * w.params.noise_k;
+  // Hysteresis on the height: a point at least 3 sigma(z) above the plane is above the table
+  // (a table point is that high in 0.13% of cases); one between 1 and 3 sigma only where a
+  // chain of such points of its hue class joins it to one of those. Table and board noise is
+  // that high in 16% of their points, scattered, and of their own colour (the achromatic
+  // classes, which boards are, never grow); a piece's noisy points lie together, round the
+  // points of it that stand clear. Without a noise model, or where 3 sigma is under
+  // --min-height, there is no band and nothing changes.
+  const double noise = p.noise_sigmas * w.params.noise_k, grow = p.grow_sigmas * w.params.noise_k;
+  std::vector<int> band, queue;
   for (size_t i = 0; i < w.n; ++i) {
     if (!w.mask[i]) continue;
     const float* q = &w.xyz[3 * i];
     const double h = w.plane.height(q[0], q[1], q[2]);
     if (h < p.min_height || h > p.max_height) continue;
-    if (noise > 0 && h < noise * q[2] * q[2]) continue;
+    const double z2 = static_cast<double>(q[2]) * q[2];
+    const bool clear = !(noise > 0 && h < noise * z2);
+    if (!clear && !(grow > 0 && h >= grow * z2)) continue;
     const auto hsv = rgb_to_hsv(w.frame.rgb[3 * i], w.frame.rgb[3 * i + 1], w.frame.rgb[3 * i + 2]);
-    w.cls[i] = static_cast<int8_t>(colour_class(hsv[0], hsv[1], hsv[2], w.params));
+    const int c = colour_class(hsv[0], hsv[1], hsv[2], w.params);
     w.heights[i] = static_cast<float>(h);
-    w.above.push_back(static_cast<int>(i));
+    if (clear) {
+      w.cls[i] = static_cast<int8_t>(c);
+      w.above.push_back(static_cast<int>(i));
+      if (c < kWhite) queue.push_back(static_cast<int>(i));
+    } else if (c < kWhite) {
+      w.cls[i] = static_cast<int8_t>(-2 - c);  // in the band, not (yet) above
+      band.push_back(static_cast<int>(i));
+    }
   }
+  if (band.empty()) return;
+  const int W = w.W, H = w.H;
+  while (!queue.empty()) {
+    const int i = queue.back();
+    queue.pop_back();
+    const int r = i / W, c = i - r * W;
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        const int rr = r + dr, cc = c + dc;
+        if ((dr == 0 && dc == 0) || rr < 0 || rr >= H || cc < 0 || cc >= W) continue;
+        const int j = rr * W + cc;
+        if (w.cls[j] != -2 - w.cls[i]) continue;
+        if (dist2(&w.xyz[3 * i], &w.xyz[3 * j]) >= w.tol.squared(&w.xyz[3 * i], &w.xyz[3 * j])) continue;
+        w.cls[j] = static_cast<int8_t>(-2 - w.cls[j]);
+        w.above.push_back(j);
+        queue.push_back(j);
+      }
+  }
+  for (int i : band)
+    if (w.cls[i] < -1) w.cls[i] = -1;  // never joined: the table's noise
+  std::sort(w.above.begin(), w.above.end());  // row-major, as the later stages read it
 }
 
 }  // namespace segment_stages

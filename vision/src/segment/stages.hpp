@@ -117,6 +117,10 @@ struct AboveParams {
   double max_height = 0.6;         // --max-height, metres
   double noise_sigmas = 3;         // with a noise model, above from 3 sigma(z) (0.13% of the
                                    // table's points, one-sided), never below min_height
+  double grow_sigmas = 1;          // ... and from 1 sigma(z) (never below min_height) where
+                                   // joined on the grid, within the neighbour tolerance, to
+                                   // such a point of its hue class: a piece's points the noise
+                                   // took under 3 sigma (a 15 mm disk at 3 sigma = 18 mm)
 };
 AboveParams above_params(const SegmentParams& params);
 void classify_above(FrameWork& w, const AboveParams& p);
