@@ -2,7 +2,7 @@
 // frames of boxes, stacked boxes, occluded, cylindric, mixed objects and complex scenes,
 // every object part labelled). Per category: labelled objects found as exactly one object,
 // over-segmented, merged, missed, too small to score, and frames refused.
-// Usage: bench_mosd DIR [--segment geometry|colour] [--share S] [--crease-angle DEG] [--verbose]
+// Usage: bench_mosd DIR [--segment geometry|colour] [--share S] [--crease-angle DEG] [--convex-tolerance DEG] [--ppm DIR] [--max-objects N] [--verbose]
 //   DIR holds learn/ and test/ (learnN.pcd, testN.pcd: PCD with a label field).
 // Scoring (segment_score.hpp): each label >= 20 is one object part (mOSD's modified labels
 // give disjoint parts of one object different labels, as a model-free segmenter must see
@@ -40,7 +40,7 @@ struct Row {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_mosd DIR [--segment geometry|colour] [--share S] [--crease-angle DEG] [--verbose]\n");
+    std::fprintf(stderr, "usage: bench_mosd DIR [--segment geometry|colour] [--share S] [--crease-angle DEG] [--convex-tolerance DEG] [--ppm DIR] [--max-objects N] [--verbose]\n");
     return 2;
   }
   const std::string dir = argv[1];
@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   ScoreRule rule;
   double crease_angle = 0;
   bool verbose = false;
+  std::string ppm_dir;  // --ppm DIR: each frame's segments as DIR/<set><k>.ppm
   for (int i = 2; i < argc; i += 2) {
     if (std::string(argv[i]) == "--verbose") {
       verbose = true;
@@ -58,9 +59,12 @@ int main(int argc, char** argv) {
     }
     if (i + 1 >= argc) break;
     const std::string flag = argv[i], value = argv[i + 1];
-    if (flag == "--segment") base.segment_by = value == "colour" ? SegmentBy::Colour : SegmentBy::Geometry;
+    if (flag == "--ppm") ppm_dir = value;
+    else if (flag == "--max-objects") base.max_objects = std::atoi(value.c_str());
+    else if (flag == "--segment") base.segment_by = value == "colour" ? SegmentBy::Colour : SegmentBy::Geometry;
     else if (flag == "--share") rule.share = std::atof(value.c_str());
     else if (flag == "--crease-angle") crease_angle = std::atof(value.c_str());
+    else if (flag == "--convex-tolerance") base.convex_tolerance = std::atof(value.c_str());
     else {
       std::fprintf(stderr, "bench_mosd: unknown flag %s\n", flag.c_str());
       return 2;
@@ -97,6 +101,22 @@ int main(int argc, char** argv) {
         rule.min_points = p.min_points > 0 ? p.min_points : 40;
         const auto scores =
             score_segments(labels, segment_of_pixels(frame, seg), above_plane(frame, seg.plane, p), 20, rule);
+        if (!ppm_dir.empty()) {
+          // The segments as an image: each its own colour, the rest dark.
+          const auto seg_of = segment_of_pixels(frame, seg);
+          std::FILE* out = std::fopen((fs::path(ppm_dir) / (set + std::to_string(k) + ".ppm")).string().c_str(), "wb");
+          if (out) {
+            std::fprintf(out, "P6\n%u %u\n255\n", frame.width, frame.height);
+            for (size_t i = 0; i < seg_of.size(); ++i) {
+              const uint32_t h = seg_of[i] < 0 ? 0 : (static_cast<uint32_t>(seg_of[i]) + 1) * 2654435761u;
+              const unsigned char rgb[3] = {static_cast<unsigned char>(seg_of[i] < 0 ? frame.rgb[3 * i] / 4 : 64 + (h >> 24) % 192),
+                                            static_cast<unsigned char>(seg_of[i] < 0 ? frame.rgb[3 * i + 1] / 4 : 64 + (h >> 16) % 192),
+                                            static_cast<unsigned char>(seg_of[i] < 0 ? frame.rgb[3 * i + 2] / 4 : 64 + (h >> 8) % 192)};
+              std::fwrite(rgb, 1, 3, out);
+            }
+            std::fclose(out);
+          }
+        }
         if (verbose) {
           // What the segment of each object not found as one holds besides it.
           const auto seg_of = segment_of_pixels(frame, seg);

@@ -7,11 +7,17 @@
 //      than the depth noise allows), the point sits in a concave edge, where one object
 //      meets another (a box on a box, a can against a box); convex edges (a box's own
 //      corners) and smooth curvature (a can) stay joined;
-//   b. connected components of the other points on the organized grid, neighbours joined
-//      within the depth-gap tolerance (Tolerance: pixel footprint z / f and the depth noise
-//      sigma(z) = k z^2), the organized counterpart of Euclidean clustering;
-//   c. the crease points given to the nearest component across the grid, and components
-//      too small to be an object (below --min-points) to the neighbour they border most.
+//   b. patches: connected components of the other points on the organized grid, neighbours
+//      joined within the depth-gap tolerance (Tolerance: pixel footprint z / f and the depth
+//      noise sigma(z) = k z^2) and within one cell of a grid of side R laid on the table;
+//   c. the crease points given to the nearest patch across the grid; slivers without a
+//      plane to the patch they border most; every patch's plane fitted to its points;
+//   d. region-level convexity (convexity.cpp, after Stein et al.'s LCCP): patches that meet
+//      off the creases join; patches that meet in a crease band join only when the edge
+//      between them is convex (or concave by less than SegmentParams::convex_tolerance):
+//      the band's own patches no longer bridge two objects at its gaps;
+//   e. segments too small to be an object (below --min-points) to the neighbour they border
+//      most.
 // O(pixels x window samples); no kd-tree. The groups it leaves are what hand removal and
 // measurement (steps 7-8) take as objects.
 #include <algorithm>
@@ -22,6 +28,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "onlooker/vision/scale.hpp"
+#include "segment/convexity.hpp"
 #include "segment/stages.hpp"
 
 namespace onlooker::vision::segment_stages {
@@ -31,6 +38,18 @@ namespace {
 // The grid neighbours a pixel is joined with (the later half of its 8-neighbourhood and the
 // pixels two steps right and down, which bridge a single missing return), as components.cpp.
 constexpr int kOffsets[6][2] = {{1, 0}, {0, 1}, {1, 1}, {-1, 1}, {2, 0}, {0, 2}};
+
+// Calls f(j) for each of pixel i's grid neighbours j above the table (every pair once).
+template <class F>
+void for_each_neighbour(const FrameWork& w, int i, F&& f) {
+  const int r = i / w.W, c = i - r * w.W;
+  for (const auto& o : kOffsets) {
+    const int cc = c + o[0], rr = r + o[1];
+    if (cc < 0 || cc >= w.W || rr >= w.H) continue;
+    const int j = rr * w.W + cc;
+    if (w.cls[j] >= 0) f(j);
+  }
+}
 
 }  // namespace
 
@@ -43,6 +62,7 @@ GeometryParams geometry_params(const SegmentParams& params, const Frame& frame) 
   }
   if (params.noise_k > 0) p.noise_k = params.noise_k;
   p.min_crease_angle = params.crease_angle;
+  p.convexity.concave_tolerance = params.convex_tolerance;
   return p;
 }
 
@@ -95,27 +115,30 @@ void segment_geometry(FrameWork& w, const GeometryParams& p) {
     // The neighbours' plane lies in front of the inner disk's centroid: a valley.
     if (n.dot(mean - inner_sum / inner) > p.crease_offset(q[2], inner)) crease[i] = 1;
   }
-  // b. Components of the points off the creases.
+  // b. Patches: the points off the creases joined with grid neighbours within the tolerance
+  // and in the same cell of a grid of side `patch_size` laid on the table (height, u, v).
   int* parent = w.parent;
   auto find = [parent](int x) {
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
     return x;
   };
   auto joined = [&](int i, int j) { return dist2(&xyz[3 * i], &xyz[3 * j]) < w.tol.squared(&xyz[3 * i], &xyz[3 * j]); };
+  const double inv_cell = 1 / p.patch_size;
+  auto cell = [&](int i) {
+    const float* q = &xyz[3 * i];
+    return std::array<int64_t, 3>{static_cast<int64_t>(std::floor(w.pu(q) * inv_cell)),
+                                  static_cast<int64_t>(std::floor(w.pv(q) * inv_cell)),
+                                  static_cast<int64_t>(std::floor(w.heights[i] * inv_cell))};
+  };
   for (int i : above) parent[i] = i;
-  for (int i : above) {
-    const int r = i / W, c = i - r * W;
-    for (const auto& o : kOffsets) {
-      const int cc = c + o[0], rr = r + o[1];
-      if (cc < 0 || cc >= W || rr >= H) continue;
-      const int j = rr * W + cc;
-      if (w.cls[j] < 0 || crease[i] != crease[j] || !joined(i, j)) continue;
+  for (int i : above)
+    for_each_neighbour(w, i, [&](int j) {
+      if (crease[i] != crease[j] || !joined(i, j) || (!crease[i] && cell(i) != cell(j))) return;
       const int a = find(i), b = find(j);
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-  // c. Crease points to the nearest component off the creases, breadth first over the grid
-  // (each crease band is split down its middle); crease points that reach none keep theirs.
+    });
+  // c. Crease points to the nearest patch, breadth first over the grid (each crease band is
+  // split down its middle); crease points that reach none keep theirs.
   int* label = w.comp_index;
   for (int i : above) label[i] = crease[i] ? -1 : find(i);
   std::deque<int> queue;
@@ -137,22 +160,87 @@ void segment_geometry(FrameWork& w, const GeometryParams& p) {
   }
   for (int i : above)
     if (label[i] < 0) label[i] = find(i);
-  // Components too small for an object join the neighbour they share the longest border with.
+  // d. Each patch's plane, from its points off the creases; the patches' graph.
+  struct Graph {
+    std::unordered_map<int, int> patch_of;  // label: patch (numbered in row-major order)
+    std::vector<int> label_of;              // patch: its label
+    std::vector<Patch> patches;
+    std::vector<PatchEdge> edges;
+  };
+  auto patch_graph = [&] {
+    Graph g;
+    for (int i : above)
+      if (g.patch_of.try_emplace(label[i], static_cast<int>(g.label_of.size())).second) g.label_of.push_back(label[i]);
+    const int patches = static_cast<int>(g.label_of.size());
+    std::vector<Eigen::Vector3d> origin(patches), sum(patches, Eigen::Vector3d::Zero());
+    std::vector<Eigen::Matrix3d> outer(patches, Eigen::Matrix3d::Zero());
+    g.patches.resize(patches);
+    for (int i : above) {
+      if (crease[i]) continue;
+      const int k = g.patch_of[label[i]];
+      const Eigen::Vector3d q(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+      if (!g.patches[k].points) origin[k] = q;  // relative to a member: no cancellation
+      const Eigen::Vector3d d = q - origin[k];
+      sum[k] += d;
+      outer[k] += d * d.transpose();
+      ++g.patches[k].points;
+    }
+    for (int k = 0; k < patches; ++k) {
+      Patch& pk = g.patches[k];
+      if (pk.points < p.min_samples) continue;
+      const Eigen::Vector3d mean = sum[k] / pk.points;
+      const Eigen::Matrix3d cov = outer[k] / pk.points - mean * mean.transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+      eig.computeDirect(cov);
+      pk.centroid = origin[k] + mean;
+      pk.normal = eig.eigenvectors().col(0);
+      if (pk.normal.dot(pk.centroid) > 0) pk.normal = -pk.normal;  // towards the camera
+      const Eigen::Vector3d lambda = eig.eigenvalues().cwiseMax(0);
+      // The tilt's standard error: the residual over the root of the points and the spread
+      // across the patch's narrow direction (a line's slope); a patch narrower than two
+      // pixel widths has no plane.
+      const double pixel = pk.centroid.z() / p.focal_px;
+      pk.planar = lambda[1] > pixel * pixel;
+      pk.normal_error = pk.planar ? std::sqrt(lambda[0] / (pk.points * lambda[1])) : 0;
+    }
+    std::unordered_map<uint64_t, std::pair<int, int>> shared;  // patch a << 32 | b (a < b): border, smooth
+    for (int i : above)
+      for_each_neighbour(w, i, [&](int j) {
+        if (label[i] == label[j] || !joined(i, j)) return;
+        int a = g.patch_of[label[i]], b = g.patch_of[label[j]];
+        if (a > b) std::swap(a, b);
+        auto& e = shared[(uint64_t(uint32_t(a)) << 32) | uint32_t(b)];
+        ++e.first;
+        e.second += !crease[i] && !crease[j];
+      });
+    for (const auto& [key, count] : shared)
+      g.edges.push_back({static_cast<int>(key >> 32), static_cast<int>(key & 0xffffffffu), count.first, count.second});
+    std::sort(g.edges.begin(), g.edges.end(), [](const PatchEdge& x, const PatchEdge& y) {
+      return std::pair{x.a, x.b} < std::pair{y.a, y.b};
+    });
+    return g;
+  };
+  Graph g = patch_graph();
+  // Slivers the cells cut off (too few points, or a line of them: no plane) join the patch
+  // with a plane they border most, and the planes are fitted again: a sliver left alone
+  // would stand between two patches of one surface (a cup's rim) and keep them apart.
+  const std::vector<int> to = planar_neighbour(g.patches, g.edges);
+  for (int i : above) label[i] = g.label_of[to[g.patch_of[label[i]]]];
+  g = patch_graph();
+  // e. Objects: patches joined across convex edges.
+  const std::vector<int> segment = convex_segments(g.patches, g.edges, p.convexity);
+  for (int i : above) label[i] = segment[g.patch_of[label[i]]];
+  // Segments too small for an object join the neighbour they share the longest border with.
   std::unordered_map<int, int> size;
   for (int i : above) ++size[label[i]];
-  std::unordered_map<uint64_t, int> border;  // small component << 32 | neighbour
-  for (int i : above) {
-    const int r = i / W, c = i - r * W;
-    for (const auto& o : kOffsets) {
-      const int cc = c + o[0], rr = r + o[1];
-      if (cc < 0 || cc >= W || rr >= H) continue;
-      const int j = rr * W + cc;
-      if (w.cls[j] < 0 || label[i] == label[j] || !joined(i, j)) continue;
+  std::unordered_map<uint64_t, int> border;  // small segment << 32 | neighbour
+  for (int i : above)
+    for_each_neighbour(w, i, [&](int j) {
+      if (label[i] == label[j] || !joined(i, j)) return;
       for (auto [a, b] : {std::pair{label[i], label[j]}, std::pair{label[j], label[i]}})
         if (size[a] < w.min_points) ++border[(uint64_t(uint32_t(a)) << 32) | uint32_t(b)];
-    }
-  }
-  std::unordered_map<int, std::pair<int, int>> best;  // small component: (border, neighbour)
+    });
+  std::unordered_map<int, std::pair<int, int>> best;  // small segment: (border, neighbour)
   for (const auto& [key, count] : border) {
     const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
     auto& e = best[a];

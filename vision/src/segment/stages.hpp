@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "onlooker/vision/segment.hpp"
+#include "segment/convexity.hpp"
 
 namespace onlooker::vision::segment_stages {
 
@@ -136,6 +137,9 @@ struct GeometryParams {
   double noise_sigmas = 3;         // ... and the offset is at least 3 sigma(z) of depth noise
   int window_steps = 5;            // window samples per side of the centre (11 x 11 at most)
   int min_samples = 8;             // fewer neighbours within R: no plane, no crease
+  double patch_size = 0.02;        // metres: patches lie in cells of this side (R: a face 2R
+                                   // wide, the narrowest told apart, spans two)
+  ConvexityParams convexity;       // how patches join (convexity.hpp)
   /// The least offset of the centroid of `inner` points within R/2 (at depth z) behind the
   /// plane of all within R that puts the centre in a crease.
   double crease_offset(double z, int inner) const;

@@ -26,6 +26,8 @@ struct SegmentParams {
   SegmentBy segment_by = SegmentBy::Colour;  // --segment colour|geometry
   double crease_angle = 40;        // --crease-angle (geometry): concave edges bending at least
                                    // this many degrees part two objects
+  double convex_tolerance = 20;    // no flag (geometry): patches bending concavely by less than
+                                   // this many degrees still join (surface noise, a smooth dent)
   double min_depth = 0.2;          // pass-through on camera z, metres
   double max_depth = 3.0;
   int max_lateral_depths = 10;     // no flag: farther off the optical axis than this many times
