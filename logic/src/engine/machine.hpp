@@ -389,8 +389,9 @@ Cell clause_arg_key(const Clause* c, int arg);
 /// never stands in an argument position, so the tag is free there.
 inline constexpr Tag kFirst = kFun;
 
-/// Fills `c->hcells` and `c->init_vars` from its stored head (compile_clause does this).
-void mark_first_occurrences(Clause* c);
+/// Fills `c->hcells` and `c->init_vars` from its stored head and `heap_head`, the heap term
+/// it was stored from (compile_clause does this).
+void mark_first_occurrences(Machine& m, Cell heap_head, Clause* c);
 
 /// Builds the stored form of a clause term (H :- B or H) from the heap; validates it and
 /// raises ISO errors (instantiation_error, type_error(callable, ...)).

@@ -1,6 +1,7 @@
 // The clause database: predicates, compiled clauses, generations (the logical update
 // view), and lazily built argument indexes.
 #include <algorithm>
+#include <unordered_set>
 
 #include "engine/machine.hpp"
 
@@ -478,54 +479,56 @@ std::unique_ptr<Clause> compile_clause(Machine& m, Cell term, bool local) {
     }
   }
   c->key0 = clause_arg_key(c.get(), 0);
-  mark_first_occurrences(c.get());
+  mark_first_occurrences(m, head, c.get());
   return c;
 }
 
-void mark_first_occurrences(Clause* c) {
+void mark_first_occurrences(Machine& m, Cell heap_head, Clause* c) {
   // Walks the head in the order Machine::unify_head_arg and build_stored meet its cells
   // (arguments left to right, a compound argument's arguments left to right, deeper
   // subterms depth first): a variable met first at depth 0 or 1 is marked, every other
-  // one is initialised.
+  // one is initialised. The stored head and the heap head it was stored from have the same
+  // shape; a deeper subterm's variables are found on the heap by Machine::term_vars.
   if (c->nvars == 0) return;
   uint8_t small[64] = {};  // most clauses: no allocation for the analysis
   std::vector<uint8_t> large;
   if (c->nvars > 64) large.assign(c->nvars, 0);
   uint8_t* seen = c->nvars > 64 ? large.data() : small;
   std::vector<Cell> marked;  // the copy, made at the first mark
-  auto first = [&](size_t at) {
+  std::unordered_set<Cell> deep_vars;  // heap variables met in a deeper subterm
+  std::vector<Cell> found;
+  auto first = [&](size_t at, Cell heap_var) {
     uint64_t n = payload(c->cells[at]);
     if (seen[n]) return;
+    if (!deep_vars.empty() && deep_vars.count(deref(heap_var))) {
+      seen[n] = 1;  // met before, deeper: not marked
+      return;
+    }
     seen[n] = 2;  // marked: takes its value here
     if (marked.empty()) marked = c->cells;
     marked[at] = (n << 3) | kFirst;
   };
-  auto deep = [&](Cell t) {  // every variable of a deeper subterm: met, not marked
-    std::vector<Cell> todo{t};
-    while (!todo.empty()) {
-      Cell s = todo.back();
-      todo.pop_back();
-      if (tag_of(s) == kVar) {
-        if (!seen[payload(s)]) seen[payload(s)] = 1;
-      } else if (tag_of(s) == kStr) {
-        const Cell* sp = c->cells.data() + payload(s);
-        for (uint32_t i = arity_of(sp[0]); i > 0; --i) todo.push_back(sp[i]);
-      }
-    }
+  auto deep = [&](Cell heap_sub) {  // every variable of a deeper subterm: met, not marked
+    found.clear();
+    m.term_vars(heap_sub, found);
+    deep_vars.insert(found.begin(), found.end());
   };
+  Cell hh = deref(heap_head);
   if (tag_of(c->head) == kStr) {
     size_t hp = payload(c->head);
     uint32_t arity = arity_of(c->cells[hp]);
+    const Cell* ha = ptr_of(hh);
     for (uint32_t i = 1; i <= arity; ++i) {
       Cell t = c->cells[hp + i];
       if (tag_of(t) == kVar) {
-        first(hp + i);
+        first(hp + i, ha[i]);
       } else if (tag_of(t) == kStr) {
         size_t tp = payload(t);
+        const Cell* hs = ptr_of(deref(ha[i]));
         for (uint32_t j = 1; j <= arity_of(c->cells[tp]); ++j) {
           Cell s = c->cells[tp + j];
-          if (tag_of(s) == kVar) first(tp + j);
-          else if (tag_of(s) == kStr) deep(s);
+          if (tag_of(s) == kVar) first(tp + j, hs[j]);
+          else if (tag_of(s) == kStr) deep(hs[j]);
         }
       }
     }
