@@ -103,6 +103,21 @@ TEST_CASE("cyclic: assert of a cyclic term raises representation_error(cyclic_te
   CHECK(run(e, "p(_)") == "false");
 }
 
+TEST_CASE("cyclic: a cycle at any depth is found (acyclic_term/1, assertz/1)") {
+  // Terms whose arguments and their arguments hold no compound are acyclic without a walk;
+  // a cycle through the first, second or a deeper level of arguments is still found.
+  Engine e;
+  load(e, ":- dynamic(p/1).\n");
+  CHECK(run(e, "acyclic_term(f(g(A, b), c, h(1)))") == "true");
+  CHECK(run(e, "X = f(a, X), acyclic_term(X)") == "false");
+  CHECK(run(e, "X = g(h(X)), acyclic_term(X)") == "false");
+  CHECK(run(e, "X = g(b, h(c, k(X))), acyclic_term(X)") == "false");
+  CHECK(run(e, "X = g(h(k(X))), acyclic_term(f(X))") == "false");
+  CHECK(iso_error(e, "X = g(h(X)), assertz(p(X))") == "representation_error(cyclic_term)");
+  CHECK(iso_error(e, "X = g(h(k(X))), assertz(p(f(X)))") == "representation_error(cyclic_term)");
+  CHECK(run(e, "assertz(p(f(g(A, b)))), p(f(g(x, B))), B == b") == "true");
+}
+
 TEST_CASE("cyclic: arithmetic on a cyclic expression raises; ** of integers as SWI-Prolog") {
   Engine e;
   CHECK(error_kind(e, "X = X + 1, Y is X") == "type_error(expression)");

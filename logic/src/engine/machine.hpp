@@ -385,6 +385,12 @@ inline Cell heap_index_key(Cell a) {
 /// The index key of a clause's argument `arg` (0 when it is a variable).
 Cell clause_arg_key(const Clause* c, int arg);
 
+/// ',', ';', '->' or '*->': the control constructs whose arguments are goals in a body.
+inline bool is_control_functor(Cell fun) {
+  return fun == make_fun(functors::comma2, 2) || fun == make_fun(functors::semicolon2, 2) ||
+         fun == make_fun(functors::arrow2, 2) || fun == make_fun(functors::soft_arrow2, 2);
+}
+
 /// The tag of a first occurrence in Clause::hcells (kFirst n: payload n). A FUN header
 /// never stands in an argument position, so the tag is free there.
 inline constexpr Tag kFirst = kFun;

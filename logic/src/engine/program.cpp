@@ -376,15 +376,13 @@ bool Machine::holds_cursor(const Predicate* p, size_t& cps) const {
 // compiling a clause
 
 namespace {
-bool is_control(Cell fun) {
-  return fun == make_fun(functors::comma2, 2) || fun == make_fun(functors::semicolon2, 2) ||
-         fun == make_fun(functors::arrow2, 2) || fun == make_fun(functors::soft_arrow2, 2);
-}
 
 // ISO 7.6.2: a variable in a control position of a body stands for call(V). Post-order
 // over the control constructs on a work stack (bodies may be a million goals deep);
 // only what changes is rebuilt.
 Cell wrap_body_vars(Machine& m, Cell body) {
+  if (Cell b = deref(body); tag_of(b) != kRef && (tag_of(b) != kStr || !is_control_functor(*ptr_of(b))))
+    return b;  // one goal, not a variable (facts and most clauses): nothing to wrap
   struct Item {
     Cell t;
     bool built;  // arguments done: rebuild from the two results on `out`
@@ -399,7 +397,7 @@ Cell wrap_body_vars(Machine& m, Cell body) {
       if (tag_of(b) == kRef) {
         Cell arg[1] = {b};
         out.push_back(m.make_compound(functors::call1, arg));
-      } else if (tag_of(b) != kStr || !is_control(*ptr_of(b))) {
+      } else if (tag_of(b) != kStr || !is_control_functor(*ptr_of(b))) {
         out.push_back(b);
       } else {
         todo.push_back({b, true});
@@ -438,7 +436,8 @@ std::unique_ptr<Clause> compile_clause(Machine& m, Cell term, bool local) {
   if (Predicate* p = m.prog().lookup(f); p && p->builtin)
     m.permission_error("modify", "static_procedure", m.indicator(f));
   // The body must be callable in every control position.
-  {
+  if (Cell b = deref(body); tag_of(b) != kStr || is_control_functor(*ptr_of(b))) {
+    // (A single goal that is a compound needs no walk: facts and most asserted clauses.)
     std::vector<Cell> todo{body};
     while (!todo.empty()) {
       Cell g = deref(todo.back());
@@ -447,8 +446,7 @@ std::unique_ptr<Clause> compile_clause(Machine& m, Cell term, bool local) {
       if (tg == kRef || tg == kAtm) continue;
       if (tg != kStr) m.type_error("callable", body);
       Cell fun = *ptr_of(g);
-      if (fun == make_fun(functors::comma2, 2) || fun == make_fun(functors::semicolon2, 2) ||
-          fun == make_fun(functors::arrow2, 2) || fun == make_fun(functors::soft_arrow2, 2)) {
+      if (is_control_functor(fun)) {
         todo.push_back(ptr_of(g)[1]);
         todo.push_back(ptr_of(g)[2]);
       }

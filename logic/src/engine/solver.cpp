@@ -591,13 +591,15 @@ bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* 
   uint32_t n = arity_of(tp[0]);
   Cell* p = alloc(n + 1);
   p[0] = tp[0];
-  for (uint32_t i = 1; i <= n; ++i) {
-    Cell s = tp[i];
+  Cell* end = p + n + 1;
+  const Cell* from = tp + 1;
+  for (Cell* to = p + 1; to != end; ++to, ++from) {
+    Cell s = *from;
     switch (tag_of(s)) {
-      case kVar: p[i] = env[payload(s)]; break;
-      case kFirst: p[i] = env[payload(s)] = make_ref(p + i); break;
-      case kAtm: case kInt: p[i] = s; break;
-      default: p[i] = load(base, s, env);
+      case kVar: *to = env[payload(s)]; break;
+      case kFirst: *to = env[payload(s)] = make_ref(to); break;
+      case kAtm: case kInt: *to = s; break;
+      default: *to = load(base, s, env);
     }
   }
   return make_str(p);
@@ -622,17 +624,18 @@ inline bool Machine::unify_head_arg(const Cell* base, Cell t, Cell a, Cell* env)
       if (tag_of(d) != kStr) return false;
       Cell* dp = ptr_of(d);
       if (dp[0] != tp[0]) return false;
-      uint32_t n = arity_of(tp[0]);
-      for (uint32_t i = 1; i <= n; ++i) {
-        Cell s = tp[i];
+      const Cell* end = tp + arity_of(tp[0]) + 1;
+      for (const Cell* from = tp + 1; from != end; ++from) {
+        Cell s = *from;
+        Cell x = *++dp;
         Tag ts = tag_of(s);
         if (ts == kFirst) {
-          env[payload(s)] = dp[i];
+          env[payload(s)] = x;
           continue;
         }
-        if (!(ts == kVar   ? head_var(*this, env + payload(s), dp[i])
-              : ts == kAtm || ts == kInt ? head_const(*this, s, dp[i])
-                                         : unify_head(base, s, dp[i], env)))
+        if (!(ts == kVar   ? head_var(*this, env + payload(s), x)
+              : ts == kAtm || ts == kInt ? head_const(*this, s, x)
+                                         : unify_head(base, s, x, env)))
           return false;
       }
       return true;
@@ -661,13 +664,25 @@ bool Machine::resolve_clause(Clause* c, Cell* args, uint32_t arity, uint32_t nex
   // The first body goal is the next to run: the solver loop takes it from here, without
   // the round trip through a frame.
   if (n) {
-    pending_ = Frame{c->goals[0], env, c, nxt, cut_b, depth, 0, FrameKind::Goal};
+    // Only the fields the pending goal uses (its kind is Goal and its aux 0 for good).
+    pending_.goal = c->goals[0];
+    pending_.env = env;
+    pending_.clause = c;
+    pending_.next = nxt;
+    pending_.cut_b = cut_b;
+    pending_.depth = depth;
     has_pending_ = true;
   }
   return true;
 }
 
 void Machine::check_callable_body(Cell goal) {
+  {
+    // The common case: no control construct at the top (one goal), nothing to walk.
+    Cell g = deref(goal);
+    if (tag_of(g) == kRef || tag_of(g) == kAtm) return;
+    if (tag_of(g) == kStr && !is_control_functor(*ptr_of(g))) return;
+  }
   std::vector<Cell> todo{goal};
   std::unordered_set<Cell*> seen;  // a cyclic control structure is checked once round
   size_t steps = 0;
@@ -679,8 +694,7 @@ void Machine::check_callable_body(Cell goal) {
       case kStr: {
         Cell* p = ptr_of(g);
         if (++steps > 4096 && !seen.insert(p).second) break;
-        if (p[0] == make_fun(functors::comma2, 2) || p[0] == make_fun(functors::semicolon2, 2) ||
-            p[0] == make_fun(functors::arrow2, 2) || p[0] == make_fun(functors::soft_arrow2, 2)) {
+        if (is_control_functor(p[0])) {
           todo.push_back(p[1]);
           todo.push_back(p[2]);
         }
@@ -762,6 +776,17 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
       pred = prog_->lookup(f);
     }
 
+    // The goal's arguments as heap cells: stored goals are instantiated into the argument
+    // registers (or, past 256 arguments, as a whole term on the heap).
+    auto load_args = [&]() -> Cell* {
+      if (!arity) return nullptr;
+      if (!env) return const_cast<Cell*>(sub);
+      if (arity > 256) return ptr_of(load(base, g, env)) + 1;
+      const Cell* from = sub;
+      for (Cell *to = areg_, *end = areg_ + arity; to != end; ++to, ++from)
+        *to = load_arg(base, *from, env);
+      return areg_;
+    };
     if (pred && pred->builtin) {
       const BuiltinDef* b = pred->builtin;
       if (b->control != Control::None)
@@ -774,22 +799,9 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
           return true;
         }
       }
+      return call_builtin(b, load_args(), arity, next, depth);
     }
-
-    // The goal's arguments as heap cells: stored goals are instantiated into the argument
-    // registers (or, past 256 arguments, as a whole term on the heap).
-    Cell* args = nullptr;
-    if (arity) {
-      if (!env) {
-        args = const_cast<Cell*>(sub);
-      } else if (arity > 256) {
-        args = ptr_of(load(base, g, env)) + 1;
-      } else {
-        for (uint32_t i = 0; i < arity; ++i) areg_[i] = load_arg(base, sub[i], env);
-        args = areg_;
-      }
-    }
-    if (pred && pred->builtin) return call_builtin(pred->builtin, args, arity, next, depth);
+    Cell* args = load_args();
     if (!pred || (pred->live == 0 && !pred->defined)) {
       bool local = false;
       if (!local_clauses.empty() && has_local(f)) {

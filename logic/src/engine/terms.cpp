@@ -129,6 +129,20 @@ void Machine::term_vars(Cell t, std::vector<Cell>& out, bool stop_at_first) {
 bool Machine::is_acyclic(Cell t) {
   Cell d = deref(t);
   if (tag_of(d) != kStr) return true;
+  // A cycle runs through compound arguments: a compound whose arguments, and their
+  // arguments, are not compounds has none (most facts: no allocation for the walk).
+  auto flat = [](const Cell* p) {
+    for (uint32_t i = arity_of(p[0]); i > 0; --i)
+      if (tag_of(deref(p[i])) == kStr) return false;
+    return true;
+  };
+  const Cell* p = ptr_of(d);
+  bool shallow = true;
+  for (uint32_t i = arity_of(p[0]); i > 0 && shallow; --i) {
+    Cell a = deref(p[i]);
+    if (tag_of(a) == kStr) shallow = flat(ptr_of(a));
+  }
+  if (shallow) return true;
   FunMarks marks;
   bool cyclic = false;
   walk_cycles(d, marks, [&](Cell*) { cyclic = true; });
@@ -509,7 +523,13 @@ Cell Machine::store_impl(Cell term, std::vector<Cell>& cells, uint32_t& nvars, b
   copied.out = &cells;
   size_t root = cells.size();
   cells.push_back(0);
-  std::vector<std::pair<size_t, Cell>> todo{{root, term}};
+  // The work stack is kept from one call to the next (a clause or an answer stored per call
+  // of assertz or findall); a nested call, or one on another thread, gets its own.
+  thread_local std::vector<std::pair<size_t, Cell>> spare;
+  std::vector<std::pair<size_t, Cell>> todo;
+  todo.swap(spare);
+  todo.clear();
+  todo.emplace_back(root, term);
   size_t compounds = 0;
   size_t cap = static_cast<size_t>(heap_end_ - heap_base_);
   while (!todo.empty()) {
@@ -565,6 +585,7 @@ Cell Machine::store_impl(Cell term, std::vector<Cell>& cells, uint32_t& nvars, b
         cells[idx] = t;
     }
   }
+  if (todo.capacity() <= 4096) spare.swap(todo);  // (a huge one is given back)
   if (vars) *vars = marked.cells;
   if (shared) charge((cells.size() - root) >> 10);
   return cells[root];
