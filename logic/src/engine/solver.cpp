@@ -513,7 +513,8 @@ bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env, int budget
   uint64_t gen = prog_->generation();
   Cell key = arity ? heap_index_key(args[0]) : 0;
   auto candidate = [gen, key](const Clause* k) {
-    return k->visible(gen) && !(key && k->key0 && k->key0 != key);
+    // The key first: a clause it rejects is not read further.
+    return !(key && k->key0 && k->key0 != key) && k->visible(gen);
   };
   Clause* c = nullptr;
   while (pos < end) {
