@@ -684,7 +684,13 @@ void Machine::check_callable_body(Cell goal) {
     if (tag_of(g) == kRef || tag_of(g) == kAtm) return;
     if (tag_of(g) == kStr && !is_control_functor(*ptr_of(g))) return;
   }
-  std::vector<Cell> todo{goal};
+  // The work stack is kept from one call to the next (call/1 of a conjunction in a loop);
+  // a nested call, or one on another thread, gets its own.
+  thread_local std::vector<Cell> spare;
+  std::vector<Cell> todo;
+  todo.swap(spare);
+  todo.clear();
+  todo.push_back(goal);
   std::unordered_set<Cell*> seen;  // a cyclic control structure is checked once round
   size_t steps = 0;
   while (!todo.empty()) {
@@ -705,6 +711,7 @@ void Machine::check_callable_body(Cell goal) {
         type_error("callable", goal);
     }
   }
+  if (todo.capacity() <= 4096) spare.swap(todo);  // (a huge one is given back)
 }
 
 bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next, uint32_t cut_b,

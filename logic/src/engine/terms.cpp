@@ -522,6 +522,7 @@ Cell Machine::store_impl(Cell term, std::vector<Cell>& cells, uint32_t& nvars, b
   StoredMarks copied;
   copied.out = &cells;
   size_t root = cells.size();
+  if (cells.empty()) cells.reserve(8);  // a small term (most facts) without regrowing from one cell
   cells.push_back(0);
   // The work stack is kept from one call to the next (a clause or an answer stored per call
   // of assertz or findall); a nested call, or one on another thread, gets its own.
