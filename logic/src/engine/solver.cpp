@@ -784,17 +784,6 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
       pred = prog_->lookup(f);
     }
 
-    // The goal's arguments as heap cells: stored goals are instantiated into the argument
-    // registers (or, past 256 arguments, as a whole term on the heap).
-    auto load_args = [&]() -> Cell* {
-      if (!arity) return nullptr;
-      if (!env) return const_cast<Cell*>(sub);
-      if (arity > 256) return ptr_of(load(base, g, env)) + 1;
-      const Cell* from = sub;
-      for (Cell *to = areg_, *end = areg_ + arity; to != end; ++to, ++from)
-        *to = load_arg(base, *from, env);
-      return areg_;
-    };
     if (pred && pred->builtin) {
       const BuiltinDef* b = pred->builtin;
       if (b->control != Control::None)
@@ -807,9 +796,22 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
           return true;
         }
       }
-      return call_builtin(b, load_args(), arity, next, depth);
     }
-    Cell* args = load_args();
+
+    // The goal's arguments as heap cells: stored goals are instantiated into the argument
+    // registers (or, past 256 arguments, as a whole term on the heap).
+    Cell* args = nullptr;
+    if (arity) {
+      if (!env) {
+        args = const_cast<Cell*>(sub);
+      } else if (arity > 256) {
+        args = ptr_of(load(base, g, env)) + 1;
+      } else {
+        for (uint32_t i = 0; i < arity; ++i) areg_[i] = load_arg(base, sub[i], env);
+        args = areg_;
+      }
+    }
+    if (pred && pred->builtin) return call_builtin(pred->builtin, args, arity, next, depth);
     if (!pred || (pred->live == 0 && !pred->defined)) {
       bool local = false;
       if (!local_clauses.empty() && has_local(f)) {
