@@ -381,8 +381,9 @@ namespace {
 // over the control constructs on a work stack (bodies may be a million goals deep);
 // only what changes is rebuilt.
 Cell wrap_body_vars(Machine& m, Cell body) {
-  if (Cell b = deref(body); tag_of(b) != kRef && (tag_of(b) != kStr || !is_control_functor(*ptr_of(b))))
-    return b;  // one goal, not a variable (facts and most clauses): nothing to wrap
+  Cell b0 = deref(body);
+  if (tag_of(b0) != kRef && (tag_of(b0) != kStr || !is_control_functor(*ptr_of(b0))))
+    return b0;  // one goal, not a variable (facts and most clauses): nothing to wrap
   struct Item {
     Cell t;
     bool built;  // arguments done: rebuild from the two results on `out`
