@@ -385,12 +385,19 @@ inline Cell heap_index_key(Cell a) {
 /// The index key of a clause's argument `arg` (0 when it is a variable).
 Cell clause_arg_key(const Clause* c, int arg);
 
+/// ',', ';', '->' or '*->': the control constructs whose arguments are goals in a body.
+inline bool is_control_functor(Cell fun) {
+  return fun == make_fun(functors::comma2, 2) || fun == make_fun(functors::semicolon2, 2) ||
+         fun == make_fun(functors::arrow2, 2) || fun == make_fun(functors::soft_arrow2, 2);
+}
+
 /// The tag of a first occurrence in Clause::hcells (kFirst n: payload n). A FUN header
 /// never stands in an argument position, so the tag is free there.
 inline constexpr Tag kFirst = kFun;
 
-/// Fills `c->hcells` and `c->init_vars` from its stored head (compile_clause does this).
-void mark_first_occurrences(Clause* c);
+/// Fills `c->hcells` and `c->init_vars` from its stored head and `heap_head`, the heap term
+/// it was stored from (compile_clause does this).
+void mark_first_occurrences(Machine& m, Cell heap_head, Clause* c);
 
 /// Builds the stored form of a clause term (H :- B or H) from the heap; validates it and
 /// raises ISO errors (instantiation_error, type_error(callable, ...)).

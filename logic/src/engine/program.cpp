@@ -1,6 +1,7 @@
 // The clause database: predicates, compiled clauses, generations (the logical update
 // view), and lazily built argument indexes.
 #include <algorithm>
+#include <unordered_set>
 
 #include "engine/machine.hpp"
 
@@ -375,15 +376,14 @@ bool Machine::holds_cursor(const Predicate* p, size_t& cps) const {
 // compiling a clause
 
 namespace {
-bool is_control(Cell fun) {
-  return fun == make_fun(functors::comma2, 2) || fun == make_fun(functors::semicolon2, 2) ||
-         fun == make_fun(functors::arrow2, 2) || fun == make_fun(functors::soft_arrow2, 2);
-}
 
 // ISO 7.6.2: a variable in a control position of a body stands for call(V). Post-order
 // over the control constructs on a work stack (bodies may be a million goals deep);
 // only what changes is rebuilt.
 Cell wrap_body_vars(Machine& m, Cell body) {
+  Cell b0 = deref(body);
+  if (tag_of(b0) != kRef && (tag_of(b0) != kStr || !is_control_functor(*ptr_of(b0))))
+    return b0;  // one goal, not a variable (facts and most clauses): nothing to wrap
   struct Item {
     Cell t;
     bool built;  // arguments done: rebuild from the two results on `out`
@@ -398,7 +398,7 @@ Cell wrap_body_vars(Machine& m, Cell body) {
       if (tag_of(b) == kRef) {
         Cell arg[1] = {b};
         out.push_back(m.make_compound(functors::call1, arg));
-      } else if (tag_of(b) != kStr || !is_control(*ptr_of(b))) {
+      } else if (tag_of(b) != kStr || !is_control_functor(*ptr_of(b))) {
         out.push_back(b);
       } else {
         todo.push_back({b, true});
@@ -437,7 +437,8 @@ std::unique_ptr<Clause> compile_clause(Machine& m, Cell term, bool local) {
   if (Predicate* p = m.prog().lookup(f); p && p->builtin)
     m.permission_error("modify", "static_procedure", m.indicator(f));
   // The body must be callable in every control position.
-  {
+  if (Cell b = deref(body); tag_of(b) != kStr || is_control_functor(*ptr_of(b))) {
+    // (A single goal that is a compound needs no walk: facts and most asserted clauses.)
     std::vector<Cell> todo{body};
     while (!todo.empty()) {
       Cell g = deref(todo.back());
@@ -446,8 +447,7 @@ std::unique_ptr<Clause> compile_clause(Machine& m, Cell term, bool local) {
       if (tg == kRef || tg == kAtm) continue;
       if (tg != kStr) m.type_error("callable", body);
       Cell fun = *ptr_of(g);
-      if (fun == make_fun(functors::comma2, 2) || fun == make_fun(functors::semicolon2, 2) ||
-          fun == make_fun(functors::arrow2, 2) || fun == make_fun(functors::soft_arrow2, 2)) {
+      if (is_control_functor(fun)) {
         todo.push_back(ptr_of(g)[1]);
         todo.push_back(ptr_of(g)[2]);
       }
@@ -478,54 +478,56 @@ std::unique_ptr<Clause> compile_clause(Machine& m, Cell term, bool local) {
     }
   }
   c->key0 = clause_arg_key(c.get(), 0);
-  mark_first_occurrences(c.get());
+  mark_first_occurrences(m, head, c.get());
   return c;
 }
 
-void mark_first_occurrences(Clause* c) {
+void mark_first_occurrences(Machine& m, Cell heap_head, Clause* c) {
   // Walks the head in the order Machine::unify_head_arg and build_stored meet its cells
   // (arguments left to right, a compound argument's arguments left to right, deeper
   // subterms depth first): a variable met first at depth 0 or 1 is marked, every other
-  // one is initialised.
+  // one is initialised. The stored head and the heap head it was stored from have the same
+  // shape; a deeper subterm's variables are found on the heap by Machine::term_vars.
   if (c->nvars == 0) return;
   uint8_t small[64] = {};  // most clauses: no allocation for the analysis
   std::vector<uint8_t> large;
   if (c->nvars > 64) large.assign(c->nvars, 0);
   uint8_t* seen = c->nvars > 64 ? large.data() : small;
   std::vector<Cell> marked;  // the copy, made at the first mark
-  auto first = [&](size_t at) {
+  std::unordered_set<Cell> deep_vars;  // heap variables met in a deeper subterm
+  std::vector<Cell> found;
+  auto first = [&](size_t at, Cell heap_var) {
     uint64_t n = payload(c->cells[at]);
     if (seen[n]) return;
+    if (!deep_vars.empty() && deep_vars.count(deref(heap_var))) {
+      seen[n] = 1;  // met before, deeper: not marked
+      return;
+    }
     seen[n] = 2;  // marked: takes its value here
     if (marked.empty()) marked = c->cells;
     marked[at] = (n << 3) | kFirst;
   };
-  auto deep = [&](Cell t) {  // every variable of a deeper subterm: met, not marked
-    std::vector<Cell> todo{t};
-    while (!todo.empty()) {
-      Cell s = todo.back();
-      todo.pop_back();
-      if (tag_of(s) == kVar) {
-        if (!seen[payload(s)]) seen[payload(s)] = 1;
-      } else if (tag_of(s) == kStr) {
-        const Cell* sp = c->cells.data() + payload(s);
-        for (uint32_t i = arity_of(sp[0]); i > 0; --i) todo.push_back(sp[i]);
-      }
-    }
+  auto deep = [&](Cell heap_sub) {  // every variable of a deeper subterm: met, not marked
+    found.clear();
+    m.term_vars(heap_sub, found);
+    deep_vars.insert(found.begin(), found.end());
   };
+  Cell hh = deref(heap_head);
   if (tag_of(c->head) == kStr) {
     size_t hp = payload(c->head);
     uint32_t arity = arity_of(c->cells[hp]);
+    const Cell* ha = ptr_of(hh);
     for (uint32_t i = 1; i <= arity; ++i) {
       Cell t = c->cells[hp + i];
       if (tag_of(t) == kVar) {
-        first(hp + i);
+        first(hp + i, ha[i]);
       } else if (tag_of(t) == kStr) {
         size_t tp = payload(t);
+        const Cell* hs = ptr_of(deref(ha[i]));
         for (uint32_t j = 1; j <= arity_of(c->cells[tp]); ++j) {
           Cell s = c->cells[tp + j];
-          if (tag_of(s) == kVar) first(tp + j);
-          else if (tag_of(s) == kStr) deep(s);
+          if (tag_of(s) == kVar) first(tp + j, hs[j]);
+          else if (tag_of(s) == kStr) deep(hs[j]);
         }
       }
     }

@@ -513,7 +513,8 @@ bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env, int budget
   uint64_t gen = prog_->generation();
   Cell key = arity ? heap_index_key(args[0]) : 0;
   auto candidate = [gen, key](const Clause* k) {
-    return k->visible(gen) && !(key && k->key0 && k->key0 != key);
+    // The key first: a clause it rejects is not read further.
+    return !(key && k->key0 && k->key0 != key) && k->visible(gen);
   };
   Clause* c = nullptr;
   while (pos < end) {
@@ -591,13 +592,15 @@ bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* 
   uint32_t n = arity_of(tp[0]);
   Cell* p = alloc(n + 1);
   p[0] = tp[0];
-  for (uint32_t i = 1; i <= n; ++i) {
-    Cell s = tp[i];
+  Cell* end = p + n + 1;
+  const Cell* from = tp + 1;
+  for (Cell* to = p + 1; to != end; ++to, ++from) {
+    Cell s = *from;
     switch (tag_of(s)) {
-      case kVar: p[i] = env[payload(s)]; break;
-      case kFirst: p[i] = env[payload(s)] = make_ref(p + i); break;
-      case kAtm: case kInt: p[i] = s; break;
-      default: p[i] = load(base, s, env);
+      case kVar: *to = env[payload(s)]; break;
+      case kFirst: *to = env[payload(s)] = make_ref(to); break;
+      case kAtm: case kInt: *to = s; break;
+      default: *to = load(base, s, env);
     }
   }
   return make_str(p);
@@ -622,17 +625,18 @@ inline bool Machine::unify_head_arg(const Cell* base, Cell t, Cell a, Cell* env)
       if (tag_of(d) != kStr) return false;
       Cell* dp = ptr_of(d);
       if (dp[0] != tp[0]) return false;
-      uint32_t n = arity_of(tp[0]);
-      for (uint32_t i = 1; i <= n; ++i) {
-        Cell s = tp[i];
+      const Cell* end = tp + arity_of(tp[0]) + 1;
+      for (const Cell* from = tp + 1; from != end; ++from) {
+        Cell s = *from;
+        Cell x = *++dp;
         Tag ts = tag_of(s);
         if (ts == kFirst) {
-          env[payload(s)] = dp[i];
+          env[payload(s)] = x;
           continue;
         }
-        if (!(ts == kVar   ? head_var(*this, env + payload(s), dp[i])
-              : ts == kAtm || ts == kInt ? head_const(*this, s, dp[i])
-                                         : unify_head(base, s, dp[i], env)))
+        if (!(ts == kVar   ? head_var(*this, env + payload(s), x)
+              : ts == kAtm || ts == kInt ? head_const(*this, s, x)
+                                         : unify_head(base, s, x, env)))
           return false;
       }
       return true;
@@ -661,14 +665,32 @@ bool Machine::resolve_clause(Clause* c, Cell* args, uint32_t arity, uint32_t nex
   // The first body goal is the next to run: the solver loop takes it from here, without
   // the round trip through a frame.
   if (n) {
-    pending_ = Frame{c->goals[0], env, c, nxt, cut_b, depth, 0, FrameKind::Goal};
+    // Only the fields the pending goal uses (its kind is Goal and its aux 0 for good).
+    pending_.goal = c->goals[0];
+    pending_.env = env;
+    pending_.clause = c;
+    pending_.next = nxt;
+    pending_.cut_b = cut_b;
+    pending_.depth = depth;
     has_pending_ = true;
   }
   return true;
 }
 
 void Machine::check_callable_body(Cell goal) {
-  std::vector<Cell> todo{goal};
+  {
+    // The common case: no control construct at the top (one goal), nothing to walk.
+    Cell g = deref(goal);
+    if (tag_of(g) == kRef || tag_of(g) == kAtm) return;
+    if (tag_of(g) == kStr && !is_control_functor(*ptr_of(g))) return;
+  }
+  // The work stack is kept from one call to the next (call/1 of a conjunction in a loop);
+  // a nested call, or one on another thread, gets its own.
+  thread_local std::vector<Cell> spare;
+  std::vector<Cell> todo;
+  todo.swap(spare);
+  todo.clear();
+  todo.push_back(goal);
   std::unordered_set<Cell*> seen;  // a cyclic control structure is checked once round
   size_t steps = 0;
   while (!todo.empty()) {
@@ -679,8 +701,7 @@ void Machine::check_callable_body(Cell goal) {
       case kStr: {
         Cell* p = ptr_of(g);
         if (++steps > 4096 && !seen.insert(p).second) break;
-        if (p[0] == make_fun(functors::comma2, 2) || p[0] == make_fun(functors::semicolon2, 2) ||
-            p[0] == make_fun(functors::arrow2, 2) || p[0] == make_fun(functors::soft_arrow2, 2)) {
+        if (is_control_functor(p[0])) {
           todo.push_back(p[1]);
           todo.push_back(p[2]);
         }
@@ -690,6 +711,7 @@ void Machine::check_callable_body(Cell goal) {
         type_error("callable", goal);
     }
   }
+  if (todo.capacity() <= 4096) spare.swap(todo);  // (a huge one is given back)
 }
 
 bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next, uint32_t cut_b,
