@@ -194,7 +194,7 @@ int main(int argc, char** argv) {
                      "two-player games: one game to its end, played by random (seeded) or strong "
                      "(alpha-beta) players: random, strong, or FIRST,SECOND such as strong,random "
                      "(default random)");
-  render->add_option("--out", ro.out_dir, "output folder (created; written atomically)")->required();
+  render->add_option("-o,--out", ro.out_dir, "output folder (created; written atomically)")->required();
   render->add_option("--format", ro.format,
                      "pcd: frame_000000.pcd, ...; tum: a TUM RGB-D folder (rgb/ and depth/ PNGs, rgb.txt, "
                      "depth.txt, groundtruth.txt, camera.json; depth in 1/5000 m)")

@@ -32,13 +32,14 @@ bool parse_range(const std::string& text, double& a, double& b, bool& has_a, boo
 }
 
 void add_segment_flags(CLI::App& app, SegmentParams& p, std::vector<std::string>& crops) {
-  app.add_option("--segment", p.segment_by,
-                 "what makes one object: colour (the games' pieces: one colour class each, textured objects "
-                 "joined by their borders) or geometry (real table-top scenes: one connected surface above "
-                 "the table, cut at concave edges, whatever its texture or shading); default colour")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, SegmentBy>{{"colour", SegmentBy::Colour},
-                                                                           {"geometry", SegmentBy::Geometry}},
-                                          CLI::ignore_case));
+  // Read as text so that --help shows the choices and a wrong value names them.
+  app.add_option_function<std::string>(
+         "--segment",
+         [&p](const std::string& v) { p.segment_by = v == "geometry" ? SegmentBy::Geometry : SegmentBy::Colour; },
+         "what makes one object: colour (the games' pieces: one colour class each, textured objects "
+         "joined by their borders) or geometry (real table-top scenes: one connected surface above "
+         "the table, cut at concave edges, whatever its texture or shading); default colour")
+      ->transform(CLI::IsMember({"colour", "geometry"}, CLI::ignore_case));
   app.add_option("--crease-angle", p.crease_angle,
                  "geometry: a concave edge bending at least this many degrees parts two objects (a box on a "
                  "box bends 90)")

@@ -187,3 +187,24 @@ TEST_CASE(
   CHECK_FALSE(fs::exists(strict));
   fs::remove_all(base);
 }
+
+TEST_CASE("vision inspect --segment: the choices in --help, a wrong one named, any letter case") {
+  const fs::path base = temp_dir("segment");
+  const fs::path err_file = base / "stderr.txt", frame = base / "frame_000000.pcd";
+  REQUIRE(onlooker::vision::write_frame(disk_frame(frame.filename().string(), 0.0), frame.string()).empty());
+  std::string err;
+  CHECK(run_vision("inspect --help > " + quoted(base / "help.txt"), err_file, err) == 0);
+  CHECK(read_all(base / "help.txt").find("--segment TEXT:{colour,geometry}") != std::string::npos);
+
+  const int rc = run_vision("inspect " + quoted(frame) + " --segment shape", err_file, err);
+  CHECK(rc != 0);
+  CHECK(err.find("shape not in {colour,geometry}") != std::string::npos);
+
+  for (const char* by : {"geometry", "Geometry", "COLOUR"}) {
+    INFO(by);
+    CHECK(run_vision("inspect " + quoted(frame) + " --segment " + by + " > " + quoted(base / "out.txt"),
+                     err_file, err) == 0);
+    CHECK(read_all(base / "out.txt").find("object") != std::string::npos);
+  }
+  fs::remove_all(base);
+}
