@@ -1,7 +1,8 @@
 // bench_games_render: how fast the recorder ray-casts and writes 640x480 frames with the
 // hand, split into ray casting + sensor model, PCD compression + writing, and the whole
 // `games render` path on all cores; plus the size of a sequence on disk per frame.
-// Usage: bench_games_render [frames=120] [scratch-dir=/tmp] [noise=1] [game=hanoi]
+// Usage: bench_games_render [frames=120] [scratch-dir=/tmp] [noise=1] [game=hanoi] [whole=1]
+// (whole=0 skips the whole-recording run, for profiling the per-frame part)
 // (a two-player game plays one seeded random game, as `games render GAME --play random`)
 // Per-frame costs are thread CPU time (CLOCK_THREAD_CPUTIME_ID), which stays meaningful on a
 // machine shared with other work; the whole-recording figure is wall time.
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   const std::string dir = argc > 2 ? argv[2] : "/tmp";
   const double noise = argc > 3 ? std::atof(argv[3]) : 1.0;
   const std::string name = argc > 4 ? argv[4] : "hanoi";
+  const bool whole = argc > 5 ? std::atoi(argv[5]) != 0 : true;
   const auto game = make_game(name, {});
   const auto moves = game->players() > 1 ? play_moves(*game, parse_play_spec("random"), 1)
                                          : choose_moves(*game, {true, 0}, 1);
@@ -79,6 +81,7 @@ int main(int argc, char** argv) {
   std::printf("  total %.2f ms/frame = %.1f frames/s per core, %.1f frames/s on 2 free cores\n",
               per * 1e3, 1 / per, 2 / per);
 
+  if (!whole) return 0;
   o.out_dir = dir + "/bench_games_recording";
   o.force = true;
   std::filesystem::remove_all(o.out_dir);

@@ -4,6 +4,7 @@
 #include "lzf.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 
 namespace onlooker::games::detail {
@@ -13,9 +14,29 @@ constexpr int kHashLog = 14;
 constexpr size_t kMaxOffset = 1 << 13;
 constexpr size_t kMaxMatch = 7 + 255 + 2;
 
-inline uint32_t hash3(const uint8_t* p) {
-  const uint32_t v = uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16;
-  return (v * 2654435761u) >> (32 - kHashLog);
+inline uint32_t first3(const uint8_t* p) {
+  return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16;
+}
+inline uint32_t hash_of(uint32_t v) { return (v * 2654435761u) >> (32 - kHashLog); }
+inline uint32_t hash3(const uint8_t* p) { return hash_of(first3(p)); }
+
+// Length of the common prefix of a and b, at most `limit`, compared 8 bytes at a time.
+inline size_t common_prefix(const uint8_t* a, const uint8_t* b, size_t limit) {
+  size_t len = 0;
+  while (len + 8 <= limit) {
+    uint64_t x, y;
+    std::memcpy(&x, a + len, 8);
+    std::memcpy(&y, b + len, 8);
+    if (const uint64_t d = x ^ y) {
+      if constexpr (std::endian::native == std::endian::little)
+        return len + static_cast<size_t>(std::countr_zero(d)) / 8;
+      else
+        return len + static_cast<size_t>(std::countl_zero(d)) / 8;
+    }
+    len += 8;
+  }
+  while (len < limit && a[len] == b[len]) ++len;
+  return len;
 }
 
 }  // namespace
@@ -37,18 +58,19 @@ size_t lzf_compress(const uint8_t* in, size_t n, std::vector<uint8_t>& out,
   };
   size_t ip = 0, misses = 0;
   while (ip + 3 <= n) {
-    const uint32_t h = hash3(in + ip);
+    const uint32_t here = first3(in + ip);
+    const uint32_t h = hash_of(here);
     const size_t ref1 = table[h];
     table[h] = static_cast<uint32_t>(ip + 1);
     if (ref1) {
       const size_t ref = ref1 - 1;
       const size_t dist = ip - ref;
-      if (dist <= kMaxOffset && std::memcmp(in + ref, in + ip, 3) == 0) {
+      if (dist <= kMaxOffset && first3(in + ref) == here) {
         // Matches may overlap their source (dist < len), as in every LZF coder: decoders
-        // copy byte by byte then (ours below; PCL's too, tested).
+        // copy byte by byte then (ours below; PCL's too, tested). Comparing words of an
+        // overlapping match is still a byte-wise comparison of the input.
         const size_t limit = std::min(kMaxMatch, n - ip);
-        size_t len = 3;
-        while (len < limit && in[ref + len] == in[ip + len]) ++len;
+        const size_t len = 3 + common_prefix(in + ref + 3, in + ip + 3, limit - 3);
         flush(ip);
         const size_t off = dist - 1;
         const size_t l = len - 2;

@@ -15,11 +15,21 @@ inline uint64_t mix64(uint64_t z) {
   return z ^ (z >> 31);
 }
 
+// std::round without a libm call (baseline x86-64 has no rounding instruction, so the
+// compiler cannot inline std::round; it was a tenth of the frame). Exact, ties away from
+// zero: t = trunc(x) and x - t (the fractional part of a float) are both representable.
+inline float round_half_away(float x) {
+  if (!(std::fabs(x) < 8388608.0f)) return x;  // integral already (or NaN / inf)
+  const float t = static_cast<float>(static_cast<int32_t>(x));
+  const float f = x - t;
+  return f >= 0.5f ? t + 1 : f <= -0.5f ? t - 1 : t;
+}
+
 // Lambert shading under a fixed light from above and slightly in front of the board.
 inline uint32_t shade(Rgb c, const Vec3& n) {
   static const Vec3 light = normalized(Vec3{0.3f, -0.5f, 1.0f});
   const float s = 0.6f + 0.4f * std::max(0.0f, dot(n, light));
-  auto ch = [s](uint8_t v) { return static_cast<uint8_t>(std::lround(v * s)); };
+  auto ch = [s](uint8_t v) { return static_cast<uint8_t>(round_half_away(v * s)); };
   return pack_rgb(ch(c.r), ch(c.g), ch(c.b));
 }
 
@@ -37,7 +47,7 @@ inline float gauss2(uint64_t bits) {
 }
 
 inline uint8_t clamp_u8(float v) {
-  return static_cast<uint8_t>(std::lround(std::min(255.0f, std::max(0.0f, v))));
+  return static_cast<uint8_t>(round_half_away(std::min(255.0f, std::max(0.0f, v))));
 }
 
 }  // namespace
@@ -173,7 +183,21 @@ void Renderer::render(const std::vector<Primitive>& dynamics, const SensorOption
   const float inv_fx = static_cast<float>(1.0 / cam_.fx), inv_fy = static_cast<float>(1.0 / cam_.fy);
   const float cx = static_cast<float>(cam_.cx), cy = static_cast<float>(cam_.cy);
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (int v = 0; v < H; ++v)
+  // The noise draws are per 4x4 block (depth) and per 2x2 block (colour), so each block's
+  // draw is made once per block row, not once per pixel.
+  std::vector<float> depth_draw(effects && sensor.depth_noise ? (W + 3) / 4 : 0);
+  std::vector<uint64_t> colour_bits(effects && sensor.colour_noise ? (W + 1) / 2 : 0);
+  for (int v = 0; v < H; ++v) {
+    if (v % 4 == 0)
+      for (size_t b = 0; b < depth_draw.size(); ++b) {
+        const uint64_t block4 = static_cast<uint64_t>(v / 4) * 4096 + b;
+        depth_draw[b] = gauss4(mix64(base + block4 * 0x9E3779B97F4A7C15ull + 1));
+      }
+    if (v % 2 == 0)
+      for (size_t b = 0; b < colour_bits.size(); ++b) {
+        const uint64_t block2 = static_cast<uint64_t>(v / 2) * 4096 + b;
+        colour_bits[b] = mix64(base + block2 * 0x9E3779B97F4A7C15ull + 2);
+      }
     for (int u = 0; u < W; ++u) {
       const size_t i = static_cast<size_t>(v) * W + u;
       float z = depth[i];
@@ -186,13 +210,10 @@ void Renderer::render(const std::vector<Primitive>& dynamics, const SensorOption
         // Depth noise is correlated over 4x4 pixel blocks (a structured-light sensor
         // matches correlation windows, so neighbours err together) and colour noise over
         // 2x2 blocks (Bayer demosaicing); this also keeps the PCD files compressible.
-        const uint64_t block4 = static_cast<uint64_t>(v / 4) * 4096 + u / 4;
-        const uint64_t block2 = static_cast<uint64_t>(v / 2) * 4096 + u / 2;
-        const uint64_t h1 = mix64(base + block4 * 0x9E3779B97F4A7C15ull + 1);
-        if (sensor.depth_noise) z += gauss4(h1) * level * 1.425e-3f * z * z;
-        if (sensor.quantise) z = fb / (std::round(8 * fb / z) / 8);
+        if (sensor.depth_noise) z += depth_draw[u / 4] * level * 1.425e-3f * z * z;
+        if (sensor.quantise) z = fb / (round_half_away(8 * fb / z) / 8);
         if (sensor.colour_noise) {
-          const uint64_t h2 = mix64(base + block2 * 0x9E3779B97F4A7C15ull + 2);
+          const uint64_t h2 = colour_bits[u / 2];
           const uint32_t c = out.rgb[i];
           const float sd = 4 * level;
           out.rgb[i] = pack_rgb(clamp_u8(((c >> 16) & 0xFF) + sd * gauss2(h2)),
@@ -200,11 +221,12 @@ void Renderer::render(const std::vector<Primitive>& dynamics, const SensorOption
                                 clamp_u8((c & 0xFF) + sd * gauss2(h2 >> 40)));
         }
       }
-      z = std::round(z * 1000.0f) * 0.001f;  // depth to the millimetre
+      z = round_half_away(z * 1000.0f) * 0.001f;  // depth to the millimetre
       out.z[i] = z;
       out.x[i] = (static_cast<float>(u) - cx) * z * inv_fx;
       out.y[i] = (static_cast<float>(v) - cy) * z * inv_fy;
     }
+  }
 }
 
 }  // namespace onlooker::games
