@@ -14,11 +14,20 @@ constexpr int kHashLog = 14;
 constexpr size_t kMaxOffset = 1 << 13;
 constexpr size_t kMaxMatch = 7 + 255 + 2;
 
-inline uint32_t first3(const uint8_t* p) {
+// The first three bytes at p as a little-endian number. `wide` says four bytes may be read
+// there, which lets one load (and a mask) replace three.
+inline uint32_t first3(const uint8_t* p, bool wide) {
+  if constexpr (std::endian::native == std::endian::little) {
+    if (wide) {
+      uint32_t v;
+      std::memcpy(&v, p, 4);
+      return v & 0xFFFFFFu;
+    }
+  }
   return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16;
 }
 inline uint32_t hash_of(uint32_t v) { return (v * 2654435761u) >> (32 - kHashLog); }
-inline uint32_t hash3(const uint8_t* p) { return hash_of(first3(p)); }
+inline uint32_t hash3(const uint8_t* p) { return hash_of(first3(p, false)); }
 
 // Length of the common prefix of a and b, at most `limit`, compared 8 bytes at a time.
 inline size_t common_prefix(const uint8_t* a, const uint8_t* b, size_t limit) {
@@ -58,14 +67,15 @@ size_t lzf_compress(const uint8_t* in, size_t n, std::vector<uint8_t>& out,
   };
   size_t ip = 0, misses = 0;
   while (ip + 3 <= n) {
-    const uint32_t here = first3(in + ip);
+    const bool wide = ip + 4 <= n;  // then ref + 4 <= n too, as ref < ip
+    const uint32_t here = first3(in + ip, wide);
     const uint32_t h = hash_of(here);
     const size_t ref1 = table[h];
     table[h] = static_cast<uint32_t>(ip + 1);
     if (ref1) {
       const size_t ref = ref1 - 1;
       const size_t dist = ip - ref;
-      if (dist <= kMaxOffset && first3(in + ref) == here) {
+      if (dist <= kMaxOffset && first3(in + ref, wide) == here) {
         // Matches may overlap their source (dist < len), as in every LZF coder: decoders
         // copy byte by byte then (ours below; PCL's too, tested). Comparing words of an
         // overlapping match is still a byte-wise comparison of the input.
