@@ -112,6 +112,7 @@ if(TARGET games AND TARGET ilp AND TARGET onlooker_games)
   add_executable(gdl_clingo_check gdl/gdl_clingo_check.cpp)
   target_link_libraries(gdl_clingo_check PRIVATE onlooker_games onlooker_warnings)
   set(GDL_STATES ${CMAKE_CURRENT_SOURCE_DIR}/data/games/states)
+  set(GDL_TWO ${CMAKE_CURRENT_SOURCE_DIR}/gdl/two_player)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/gdl_wrong_hanoi.pl
        "legal(A,B,C,D) :- top_at(A,B,C), empty(A,D).\nlegal(A,B,C,D) :- top_at(A,B,C), top_at(A,_,D).\n")
   set(GDL_CASES
@@ -125,7 +126,21 @@ if(TARGET games AND TARGET ilp AND TARGET onlooker_games)
     # a disk moved in init, the goal in another state.
     "broken-next|hanoi|--disks 3|learn:${GDL_STATES}/hanoi3|${GDL_STATES}/hanoi3|--expect-different|s/(height ?t ?h) (succ ?h ?h1))/(height ?t ?h1) (succ ?h ?h1))/"
     "broken-init|hanoi|--disks 3|learn:${GDL_STATES}/hanoi3|${GDL_STATES}/hanoi3|--expect-different|s/(init (at c 1 3))/(init (at c 2 1))/"
-    "broken-goal|hanoi|--disks 3|learn:${GDL_STATES}/hanoi3|${GDL_STATES}/hanoi3|--expect-different|s/(true (at a 3 1))/(true (at a 1 1))/")
+    "broken-goal|hanoi|--disks 3|learn:${GDL_STATES}/hanoi3|${GDL_STATES}/hanoi3|--expect-different|s/(true (at a 3 1))/(true (at a 1 1))/"
+    # Two-player games (two roles, noop for the one not to move): the theories `ilp learn`
+    # learns from `games traces` (tests/gdl/two_player/; games.two_player.* learns them again),
+    # compared in every reachable state (Connect Four 7x6: 300 states of seeded random games);
+    # two theories wrong on purpose, whose exports must still be their own rules; and the
+    # tic-tac-toe and hexapawn exports broken by hand: a draw that outranks a win, the taken
+    # pawn left on the board, the turn not passed on.
+    "tic-tac-toe|tic-tac-toe||${GDL_TWO}/tic_tac_toe.pl|"
+    "hexapawn|hexapawn||${GDL_TWO}/hexapawn.pl|"
+    "connect-four|connect-four|--columns 7 --rows 6|${GDL_TWO}/connect_four.pl||||--sample 300"
+    "wrong-tic-tac-toe|tic-tac-toe||${GDL_TWO}/wrong_tic_tac_toe.pl||--expect-different"
+    "wrong-hexapawn|hexapawn||${GDL_TWO}/wrong_hexapawn.pl||--expect-different"
+    "broken-draw|tic-tac-toe||${GDL_TWO}/tic_tac_toe.pl||--expect-different|s/(role ?r) (not decided))/(role ?r) draw)/"
+    "broken-capture|hexapawn||${GDL_TWO}/hexapawn.pl||--expect-different|s/(aside ?a ?op) //"
+    "broken-turn|tic-tac-toe||${GDL_TWO}/tic_tac_toe.pl||--expect-different|s/(turn_after o x)/(turn_after o o)/")
   foreach(spec ${GDL_CASES})
     string(REPLACE "|" ";" f "${spec}")
     list(GET f 0 name)
@@ -142,10 +157,14 @@ if(TARGET games AND TARGET ilp AND TARGET onlooker_games)
     if(nf GREATER 6)
       list(GET f 6 edit)
     endif()
+    set(check_opts "")
+    if(nf GREATER 7)
+      list(GET f 7 check_opts)
+    endif()
     add_test(NAME games.gdl.${name}
              COMMAND ${CMAKE_COMMAND} -E env GAMES=$<TARGET_FILE:games> ILP=$<TARGET_FILE:ilp>
                      CHECK=$<TARGET_FILE:gdl_clingo_check> SRC=${PROJECT_SOURCE_DIR}
-                     WORK=${CMAKE_CURRENT_BINARY_DIR}/work
+                     WORK=${CMAKE_CURRENT_BINARY_DIR}/work "CHECK_OPTS=${check_opts}"
                      bash ${CMAKE_CURRENT_SOURCE_DIR}/gdl/gdl_clingo.sh ${name} ${game} "${gopts}"
                      "${theory}" "${obs}" ${expect} "${edit}")
     set_tests_properties(games.gdl.${name} PROPERTIES LABELS games TIMEOUT 300 SKIP_RETURN_CODE 77

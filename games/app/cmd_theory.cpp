@@ -403,7 +403,9 @@ void register_theory_commands(CLI::App& app) {
       "a whole game: role, init, legal, next, goal and terminal. A theory with legal/4 gives "
       "legal over (at Piece Place Level) fluents, kb/games.pl's state predicates as GDL rules; "
       "otherwise (or with --use on/2 ...) the state-free export, named as such. Background "
-      "the rules use is ground facts over the game's pieces and places.\n"
+      "the rules use is ground facts over the game's pieces and places. Two-player games: "
+      "legal/4, wins/2 and draw/1 as two roles taking turns ((control Player); noop for the "
+      "role not to move; goal 100/0 for a win, 50 each otherwise).\n"
       "  games export gdl hanoi theory.pl --disks 4 -o hanoi.kif   (or: theory.pl --game hanoi)");
   static std::vector<std::string> positional;
   gdl->add_option("[game] theory", positional, "the game (as in games check) and the learned theory (.pl)")
@@ -427,10 +429,6 @@ void register_theory_commands(CLI::App& app) {
         text = theory_to_gdl(ea.src.theory_path, nullptr, nullptr);
       } else {
         const auto g = build(ea);
-        if (g->players() == 2)
-          throw GameError(g->name() +
-                          ": the GDL export of two-player games (roles, turns, captures, "
-                          "wins/2 and draw/1 as goal and terminal) is not written yet");
         LearnedRules rules(*g, ea.src);
         text = theory_to_gdl(ea.src.theory_path, g.get(), &rules);
       }

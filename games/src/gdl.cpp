@@ -288,6 +288,15 @@ bool kb_state_predicate(const std::string& name, uint32_t arity) {
 
 using Indicator = std::pair<std::string, uint32_t>;
 
+// kb/grid.pl's predicates that read a state (two-player games; the state is their first
+// argument): each has a GDL definition in two_player_gdl's table.
+bool grid_state_predicate(const std::string& name, uint32_t arity) {
+  static const std::set<Indicator> preds = {{"turn", 2},    {"own", 3},     {"foe_at", 2},
+                                            {"holds", 3},   {"ahead", 4},   {"in_line", 3},
+                                            {"stuck", 2},   {"full", 1}};
+  return preds.count({name, arity}) > 0;
+}
+
 Indicator indicator_of(const Arena& a, NodeId t) {
   const auto& n = a.node(t);
   if (n.kind != Kind::Atom && n.kind != Kind::Compound) return {"", 0};
@@ -319,13 +328,24 @@ struct StateKif {
   const Arena& a;
   std::set<Indicator> reads_state;  // theory predicates whose first argument is a state
   std::string where;                // the theory's file, for messages
+  bool two_player = false;          // kb/grid.pl's state predicates too; wins/2, draw/1 heads
   Kif k{a};
+
+  // A background predicate that reads the state given as its first argument.
+  bool state_background(const Indicator& ind) const {
+    return kb_state_predicate(ind.first, ind.second) ||
+           (two_player && grid_state_predicate(ind.first, ind.second));
+  }
+  // A head whose first argument is the state (besides the learned predicates that pass it on).
+  bool state_head(const Indicator& ind) const {
+    return ind == Indicator{"legal", 4} || ind == Indicator{"goal", 1} ||
+           (two_player && (ind == Indicator{"wins", 2} || ind == Indicator{"draw", 1}));
+  }
 
   // The state variable of a clause head, or nullopt when the head takes no state.
   std::optional<uint32_t> state_var(NodeId h) const {
     const Indicator ind = indicator_of(a, h);
-    const bool takes =
-        (ind == Indicator{"legal", 4}) || (ind == Indicator{"goal", 1}) || reads_state.count(ind);
+    const bool takes = state_head(ind) || reads_state.count(ind);
     if (!takes) return std::nullopt;
     const NodeId s = a.arg(h, 0);
     if (a.kind(s) != Kind::Var)
@@ -346,9 +366,11 @@ struct StateKif {
 
   std::string head(NodeId h) const {
     const Indicator ind = indicator_of(a, h);
-    if (ind == Indicator{"legal", 4}) return "(legal player (move_piece" + args_from(h, 1) + "))";
+    if (ind == Indicator{"legal", 4})
+      return two_player ? "(legal_move" + args_from(h, 1) + ")"
+                        : "(legal player (move_piece" + args_from(h, 1) + "))";
     if (ind == Indicator{"goal", 1}) return "goal_reached";
-    if (reads_state.count(ind))
+    if (reads_state.count(ind) || state_head(ind))
       return ind.second == 1 ? symbol(ind.first) : "(" + symbol(ind.first) + args_from(h, 1) + ")";
     return k.term(h);
   }
@@ -363,7 +385,7 @@ struct StateKif {
     const bool state_arg =
         s && ind.second >= 1 && a.kind(a.arg(t, 0)) == Kind::Var && a.node(a.arg(t, 0)).var == *s;
     auto neg = [&](const std::string& x) { return negated ? "(not " + x + ")" : x; };
-    if (state_arg && (kb_state_predicate(ind.first, ind.second) || reads_state.count(ind))) {
+    if (state_arg && (state_background(ind) || reads_state.count(ind))) {
       for (uint32_t i = 1; i < ind.second; ++i)
         if (mentions_var(a, a.arg(t, i), *s))
           throw GameError(where + ": the state is used as a value in " + k.term(t) +
@@ -373,6 +395,7 @@ struct StateKif {
         return "";
       }
       if (ind == Indicator{"at", 4}) return neg("(true (at" + args_from(t, 1) + "))");
+      if (ind == Indicator{"turn", 2}) return neg("(true (control" + args_from(t, 1) + "))");
       if (ind == Indicator{"at", 3}) return neg("(stands" + args_from(t, 1) + ")");
       // path_clear(S, A, B) is \+ blocked(A, B): written so, a bottom-up reasoner grounds it
       // only for the places the rule's other literals name.
@@ -386,7 +409,11 @@ struct StateKif {
       throw GameError(
           where + ": the state reaches " + k.term(t) +
           ", which is not one of kb/games.pl's state predicates (state/1, at/3, at/4, top_at/3, "
-          "occupied/2, empty/2, path_clear/3) or a rule that passes it on to them");
+          "occupied/2, empty/2, path_clear/3)" +
+          std::string(two_player ? " or kb/grid.pl's (turn/2, own/3, foe_at/2, holds/3, ahead/4, "
+                                   "in_line/3, stuck/2, full/1)"
+                                 : "") +
+          " or a rule that passes it on to them");
     return neg(k.term(t));
   }
 
@@ -426,26 +453,32 @@ std::vector<std::string> state_fluents(const State& s, const LearnedRules& rules
   return out;
 }
 
-std::string state_gdl(const std::string& theory_path, const Arena& a,
-                      const std::vector<lg::ReadTerm>& terms, const Game* g, LearnedRules* rules) {
-  // The clauses by predicate, and which of them take a state (to a fixpoint: a predicate
-  // whose clause passes its first argument on to a state-reading literal reads the state).
+// The theory's clauses by predicate, which of them read the state, and what the roots
+// (legal/4, goal/1, wins/2, draw/1) need, transitively: the learned predicates to export and
+// the background to give as ground facts.
+struct Analysis {
   std::map<Indicator, std::vector<NodeId>> defs;
-  std::vector<Indicator> order;
+  std::vector<Indicator> order;           // of first definition
+  std::set<Indicator> needed, ground_set;  // reached from the roots; static background
+};
+
+Analysis analyse(const Arena& a, const std::vector<lg::ReadTerm>& terms, StateKif& sk,
+                 const std::vector<Indicator>& roots) {
+  Analysis an;
+  auto& defs = an.defs;
   for (const auto& t : terms) {
     if (a.is_compound(t.term, ":-", 1)) continue;
     const NodeId h = a.is_compound(t.term, ":-", 2) ? a.arg(t.term, 0) : t.term;
     const Indicator ind = indicator_of(a, h);
-    if (!defs.count(ind)) order.push_back(ind);
+    if (!defs.count(ind)) an.order.push_back(ind);
     defs[ind].push_back(t.term);
   }
-  StateKif sk{a, {}, theory_path};
+  // To a fixpoint: a predicate whose clause passes its first argument on to a state-reading
+  // literal reads the state.
   for (bool grew = true; grew;) {
     grew = false;
     for (const auto& [ind, cls] : defs) {
-      if (ind.second == 0 || ind == Indicator{"legal", 4} || ind == Indicator{"goal", 1} ||
-          sk.reads_state.count(ind))
-        continue;
+      if (ind.second == 0 || sk.state_head(ind) || sk.reads_state.count(ind)) continue;
       for (NodeId c : cls) {
         if (!a.is_compound(c, ":-", 2)) continue;
         const NodeId h = a.arg(c, 0), s = a.arg(h, 0);
@@ -455,7 +488,7 @@ std::string state_gdl(const std::string& theory_path, const Arena& a,
         for (NodeId l : body) {
           while (a.is_compound(l, "\\+", 1)) l = a.arg(l, 0);
           const Indicator li = indicator_of(a, l);
-          if ((kb_state_predicate(li.first, li.second) || sk.reads_state.count(li) ||
+          if ((sk.state_background(li) || sk.reads_state.count(li) ||
                li == Indicator{"legal", 4}) &&
               a.kind(a.arg(l, 0)) == Kind::Var && a.node(a.arg(l, 0)).var == a.node(s).var) {
             sk.reads_state.insert(ind);
@@ -467,15 +500,11 @@ std::string state_gdl(const std::string& theory_path, const Arena& a,
       }
     }
   }
-  // What legal/4 (and a learned goal/1) need, transitively.
-  std::set<Indicator> needed, ground_set;
-  std::vector<Indicator> to_visit = {{"legal", 4}};
-  const bool learned_goal = defs.count({"goal", 1}) > 0;
-  if (learned_goal) to_visit.push_back({"goal", 1});
+  std::vector<Indicator> to_visit = roots;
   while (!to_visit.empty()) {
     const Indicator p = to_visit.back();
     to_visit.pop_back();
-    if (!needed.insert(p).second) continue;
+    if (!an.needed.insert(p).second) continue;
     if (!defs.count(p)) continue;
     for (NodeId c : defs[p]) {
       if (!a.is_compound(c, ":-", 2)) continue;
@@ -485,9 +514,39 @@ std::string state_gdl(const std::string& theory_path, const Arena& a,
     }
   }
   static const std::set<std::string> kNotPredicates = {"\\==", "distinct", "true", "place", ""};
-  for (const auto& p : needed)
-    if (!defs.count(p) && !kb_state_predicate(p.first, p.second) && !kNotPredicates.count(p.first))
-      ground_set.insert(p);
+  for (const auto& p : an.needed)
+    if (!defs.count(p) && !sk.state_background(p) && !kNotPredicates.count(p.first))
+      an.ground_set.insert(p);
+  return an;
+}
+
+// The learned clauses the roots need, as GDL, and a comment naming the ones left out.
+std::string learned_rules(const Analysis& an, const StateKif& sk, const std::string& roots) {
+  std::string out, skipped;
+  for (const auto& ind : an.order) {
+    if (!an.needed.count(ind)) {
+      skipped += " " + ind.first + "/" + std::to_string(ind.second);
+      continue;
+    }
+    for (NodeId c : an.defs.at(ind)) out += sk.clause(c) + "\n";
+  }
+  if (!skipped.empty()) out += ";; not used by " + roots + ", not exported:" + skipped + "\n";
+  return out;
+}
+
+std::string state_gdl(const std::string& theory_path, const Arena& a,
+                      const std::vector<lg::ReadTerm>& terms, const Game* g, LearnedRules* rules) {
+  StateKif sk{a, {}, theory_path};
+  const bool learned_goal = std::any_of(terms.begin(), terms.end(), [&](const lg::ReadTerm& t) {
+    return !a.is_compound(t.term, ":-", 1) &&
+           indicator_of(a, a.is_compound(t.term, ":-", 2) ? a.arg(t.term, 0) : t.term) ==
+               Indicator{"goal", 1};
+  });
+  std::vector<Indicator> roots = {{"legal", 4}};
+  if (learned_goal) roots.push_back({"goal", 1});
+  Analysis an = analyse(a, terms, sk, roots);
+  const std::set<Indicator>& needed = an.needed;
+  std::set<Indicator>& ground_set = an.ground_set;
   const bool uses_path = needed.count({"path_clear", 3}) > 0;
   if (uses_path) ground_set.insert({"strictly_between", 3});
 
@@ -500,17 +559,7 @@ std::string state_gdl(const std::string& theory_path, const Arena& a,
       ";; The move (move_piece Piece From To): the piece leaves From and goes on top of To;\n"
       ";; every other piece stays where it is (a peg jumped over stays too).\n";
   out += "\n;; --- the learned rules (the state argument dropped: they read the current state)\n";
-  std::string skipped;
-  for (const auto& ind : order) {
-    if (!needed.count(ind)) {
-      skipped += " " + ind.first + "/" + std::to_string(ind.second);
-      continue;
-    }
-    for (NodeId c : defs[ind]) out += sk.clause(c) + "\n";
-  }
-  if (!skipped.empty())
-    out += ";; not used by legal/4" + std::string(learned_goal ? " or goal/1" : "") +
-           ", not exported:" + skipped + "\n";
+  out += learned_rules(an, sk, learned_goal ? "legal/4 or goal/1" : "legal/4");
 
   out +=
       "\n;; --- kb/games.pl's state predicates over the fluents\n"
@@ -593,6 +642,245 @@ std::string state_gdl(const std::string& theory_path, const Arena& a,
   return out;
 }
 
+// --- the two-player export ---------------------------------------------------------------
+
+// The KIF text of each argument of a Prolog term's text.
+std::vector<std::string> kif_args(const std::string& text) {
+  Arena a;
+  lg::OperatorTable ops;
+  lg::Diagnostics d;
+  auto t = lg::read_one(text, a, ops, d);
+  if (!t) throw GameError("internal: cannot read back " + text);
+  std::vector<std::string> out;
+  for (NodeId x : a.args(t->term)) out.push_back(Kif{a}.term(x));
+  return out;
+}
+
+// Background predicates that do not read the state, as ground facts: each asked in the
+// engine with every argument open (kb/grid.pl's enumerate the board), else as
+// ground_facts does (every argument but the last from the game's constants).
+std::string static_facts(const Game& g, LearnedRules& rules, const std::set<Indicator>& preds) {
+  std::string out;
+  for (const auto& p : preds) {
+    if (p.second == 0) continue;
+    std::string goal = p.first + "(";
+    for (uint32_t i = 0; i < p.second; ++i) goal += i ? ",_" : "_";
+    std::set<std::string> facts;
+    for (const auto& sol : rules.solutions(goal + ")")) {
+      const std::string f = kif_of_text(sol);
+      if (f.find('?') != std::string::npos)
+        throw GameError("the background proves " + sol + ", not ground: no GDL fact");
+      facts.insert(f);
+    }
+    if (facts.empty()) {
+      out += ground_facts(g, rules, {p});
+      continue;
+    }
+    for (const auto& f : facts) out += f + "\n";
+  }
+  return out;
+}
+
+// kb/grid.pl's state predicates as GDL rules over (at Piece Place Level) and (control
+// Player), each with the static background it needs and the grid predicates it calls.
+struct GridRule {
+  Indicator ind;
+  const char* gdl;
+  std::vector<Indicator> facts, calls;
+};
+
+const std::vector<GridRule>& grid_rules() {
+  static const std::vector<GridRule> table = {
+      {{"own", 3},
+       "(<= (own ?p ?l) (true (control ?r)) (top_at ?p ?l) (owner ?p ?r))\n",
+       {{"owner", 2}},
+       {}},
+      {{"foe_at", 2},
+       "(<= (foe_at ?l) (true (control ?r)) (place ?l) (top_at ?p ?l) (owner ?p ?o)\n"
+       "    (distinct ?o ?r))\n",
+       {{"owner", 2}},
+       {}},
+      {{"holds", 3},
+       "(<= (holds ?r ?l) (place ?l) (top_at ?p ?l) (owner ?p ?r))\n",
+       {{"owner", 2}},
+       {}},
+      // ahead_of: kb/grid.pl's ahead/4 asked with each player to move (it reads only turn/2).
+      {{"ahead", 4}, "(<= (ahead ?f ?t ?n) (true (control ?r)) (ahead_of ?r ?f ?t ?n))\n", {}, {}},
+      // A run of n >= 1 of a player's pieces from ?l on in a line direction; in_line(S, Pl, K)
+      // holds when some run is at least K long (a longer run holds every shorter one).
+      {{"in_line", 3},
+       "(<= (run ?r ?l ?dr ?dc 1) (holds ?r ?l) (line_direction ?dr ?dc))\n"
+       "(<= (run ?r ?l ?dr ?dc ?n1) (holds ?r ?l) (step ?l ?m ?dr ?dc) (run ?r ?m ?dr ?dc ?n)\n"
+       "    (succ ?n ?n1))\n"
+       "(<= (in_line ?r ?k) (run ?r ?l ?dr ?dc ?k))\n",
+       {{"step", 4}, {"line_direction", 2}},
+       {{"holds", 3}}},
+      // stuck/2 asks the learned legal/4, as kb/grid.pl's does.
+      {{"stuck", 2},
+       "(<= (stuck ?r) (true (control ?r)) (not any_learned_move))\n"
+       "(<= any_learned_move (legal_move ?p ?f ?t))\n",
+       {},
+       {}},
+      {{"full", 1}, "(<= full (not any_empty))\n(<= any_empty (empty ?l))\n", {}, {}},
+  };
+  return table;
+}
+
+std::string two_player_gdl(const std::string& theory_path, const Arena& a,
+                           const std::vector<lg::ReadTerm>& terms, const Game& g,
+                           LearnedRules& rules) {
+  StateKif sk{a, {}, theory_path};
+  sk.two_player = true;
+  Analysis an = analyse(a, terms, sk, {{"legal", 4}, {"wins", 2}, {"draw", 1}});
+  const bool has_wins = an.defs.count({"wins", 2}) > 0, has_draw = an.defs.count({"draw", 1}) > 0;
+  const auto names = g.player_names();
+
+  std::string out = ";; GDL (KIF) from the learned theory " + theory_path + ": the game " +
+                    g.name() + " whole, two roles taking turns\n";
+  out +=
+      ";; (docs/e2e.md, \"GDL of two-player games\"). Fluents: (at Piece Place Level), level 1 at\n"
+      ";; the bottom of a place's stack, and (control Player), the player to move. The player to\n"
+      ";; move does (move_piece Piece From To), as the learned legal/4 allows; the other does noop.\n"
+      ";; The end: the first player (in turn order) for whom the learned wins/2 holds has won;\n"
+      ";; else the learned draw/1, or no move for the player to move, is a draw.\n";
+  out += "\n;; --- the learned rules (the state argument dropped: they read the current state)\n";
+  out += learned_rules(an, sk, "legal/4, wins/2 or draw/1");
+
+  // The grid predicates the learned rules reach, with those they call.
+  std::set<Indicator> facts = an.ground_set;
+  facts.insert({"owner", 2});
+  std::string grid_text;
+  bool ahead = false;
+  std::set<Indicator> done;
+  std::vector<Indicator> visit(an.needed.begin(), an.needed.end());
+  while (!visit.empty()) {
+    const Indicator p = visit.back();
+    visit.pop_back();
+    if (!done.insert(p).second) continue;
+    for (const GridRule& r : grid_rules())
+      if (r.ind == p) {
+        grid_text += r.gdl;
+        facts.insert(r.facts.begin(), r.facts.end());
+        visit.insert(visit.end(), r.calls.begin(), r.calls.end());
+        ahead = ahead || p == Indicator{"ahead", 4};
+      }
+  }
+  out +=
+      "\n;; --- kb/games.pl's and kb/grid.pl's state predicates over the fluents\n"
+      "(<= (stands ?p ?l) (true (at ?p ?l ?h)))\n"
+      "(<= (filled ?l ?h) (true (at ?p ?l ?h)))\n"
+      "(<= (top_at ?p ?l) (true (at ?p ?l ?h)) (succ ?h ?h1) (not (filled ?l ?h1)))\n"
+      "(<= (has_piece ?l) (true (at ?p ?l ?h)))\n"
+      ";; occupied and empty: board places only, as kb/games.pl's place/1\n"
+      "(<= (occupied ?l) (place ?l) (has_piece ?l))\n"
+      "(<= (empty ?l) (place ?l) (not (has_piece ?l)))\n"
+      ";; the number of pieces at any place (board, supply, put-aside)\n"
+      "(<= (height ?l 0) (loc ?l) (not (has_piece ?l)))\n"
+      "(<= (height ?l ?h) (true (at ?p ?l ?h)) (succ ?h ?h1) (not (filled ?l ?h1)))\n" +
+      grid_text;
+
+  out += "\n;; --- the game's constants\n";
+  for (const auto& n : names) out += "(role " + symbol(n) + ")\n";
+  for (size_t i = 0; i < names.size(); ++i)
+    out += "(turn_after " + symbol(names[i]) + " " + symbol(names[(i + 1) % names.size()]) + ")\n";
+  for (const auto& p : rules.solutions("place(_)")) out += "(" + kif_of_text(p).substr(1) + "\n";
+  for (size_t i = 0; i < g.places().size(); ++i)
+    out += "(loc " + kif_of_text(rules.place_term(static_cast<int>(i))) + ")\n";
+  for (size_t h = 0; h <= g.pieces().size(); ++h)
+    out += "(succ " + std::to_string(h) + " " + std::to_string(h + 1) + ")\n";
+  bool has_aside = false;
+  for (const Place& p : g.places()) has_aside = has_aside || p.role == PlaceRole::Aside;
+  if (has_aside) facts.insert({"aside", 2});
+  out += "\n;; --- background facts, ground over the game (computed with kb/games.pl, kb/grid.pl)\n";
+  out += static_facts(g, rules, facts);
+  if (ahead) {
+    // ahead(S, F, T, N) reads only whose turn it is in S.
+    for (size_t p = 0; p < names.size(); ++p) {
+      State turn = g.start();
+      turn.turn = static_cast<int>(p);
+      std::set<std::string> rows;
+      for (const auto& sol : rules.solutions("ahead(game_state,_,_,_)", 100000, &turn)) {
+        const auto args = kif_args(sol);
+        rows.insert("(ahead_of " + symbol(names[p]) + " " + args.at(1) + " " + args.at(2) + " " +
+                    args.at(3) + ")");
+      }
+      for (const auto& r : rows) out += r + "\n";
+    }
+  }
+
+  out += "\n;; --- base and input: the fluents and moves there can be\n";
+  for (size_t i = 0; i < g.pieces().size(); ++i)
+    if (g.pieces()[i].movable)
+      out += "(movable " + symbol(rules.piece_name(static_cast<int>(i))) + ")\n";
+  for (size_t h = 1; h <= g.pieces().size(); ++h) out += "(level " + std::to_string(h) + ")\n";
+  out +=
+      "(<= (base (at ?p ?l ?h)) (movable ?p) (loc ?l) (level ?h))\n"
+      "(<= (base (control ?r)) (role ?r))\n"
+      "(<= (input ?r (move_piece ?p ?f ?t)) (role ?r) (movable ?p) (loc ?f) (loc ?t))\n"
+      "(<= (input ?r noop) (role ?r))\n";
+
+  out +=
+      "\n;; --- legal: the learned legal/4 for the player to move, the moves a hand can make (the\n"
+      ";; piece on top of its source, to another of the game's places); noop for the other\n"
+      "(<= (legal ?r (move_piece ?p ?f ?t)) (true (control ?r)) (legal_move ?p ?f ?t)\n"
+      "    (top_at ?p ?f) (loc ?t) (distinct ?f ?t))\n"
+      "(<= (legal ?r noop) (role ?r) (not (true (control ?r))))\n";
+
+  out +=
+      "\n;; --- next: as every game model applies a move (Game::apply). The piece leaves From and\n"
+      ";; goes on top of To; the turn passes on; every other piece stays.\n"
+      "(<= (next (control ?o)) (true (control ?r)) (turn_after ?r ?o))\n";
+  if (has_aside) {
+    out +=
+        ";; A move onto a board place whose top piece is another player's captures it: the taken\n"
+        ";; piece goes on top of the mover's put-aside place, the moved piece takes its level.\n"
+        "(<= (taken ?q) (does ?r (move_piece ?p ?f ?t)) (place ?t) (top_at ?q ?t) (owner ?p ?op)\n"
+        "    (owner ?q ?oq) (distinct ?op ?oq))\n"
+        "(<= capture (taken ?q))\n"
+        "(<= (next (at ?p ?t ?h1)) (does ?r (move_piece ?p ?f ?t)) (not capture) (height ?t ?h)\n"
+        "    (succ ?h ?h1))\n"
+        "(<= (next (at ?p ?t ?h)) (does ?r (move_piece ?p ?f ?t)) (taken ?q) (true (at ?q ?t ?h)))\n"
+        "(<= (next (at ?q ?a ?h1)) (does ?r (move_piece ?p ?f ?t)) (taken ?q) (owner ?p ?op)\n"
+        "    (aside ?a ?op) (height ?a ?h) (succ ?h ?h1))\n"
+        "(<= (next (at ?q ?l ?h)) (true (at ?q ?l ?h)) (does ?r (move_piece ?p ?f ?t))\n"
+        "    (distinct ?q ?p) (not (taken ?q)))\n";
+  } else {
+    out +=
+        ";; (no put-aside places: nothing is captured)\n"
+        "(<= (next (at ?p ?t ?h1)) (does ?r (move_piece ?p ?f ?t)) (height ?t ?h) (succ ?h ?h1))\n"
+        "(<= (next (at ?q ?l ?h)) (true (at ?q ?l ?h)) (does ?r (move_piece ?p ?f ?t))\n"
+        "    (distinct ?q ?p))\n";
+  }
+
+  out += "\n;; --- the game's start\n";
+  for (const auto& f : state_fluents(g.start(), rules)) out += "(init " + f + ")\n";
+  out += "(init (control " + symbol(names.at(g.start().turn)) + "))\n";
+
+  out += "\n;; --- goal and end: a win counts before a draw, the first player's before the second's\n";
+  if (has_wins) {
+    for (size_t i = 0; i < names.size(); ++i) {
+      out += "(<= (winner " + symbol(names[i]) + ") (wins " + symbol(names[i]) + ")";
+      for (size_t j = 0; j < i; ++j) out += " (not (wins " + symbol(names[j]) + "))";
+      out += ")\n";
+    }
+    out +=
+        "(<= decided (winner ?r))\n"
+        "(<= (goal ?r 100) (winner ?r))\n"
+        "(<= (goal ?r 0) (role ?r) (winner ?w) (distinct ?r ?w))\n"
+        "(<= (goal ?r 50) (role ?r) (not decided))\n"
+        "(<= terminal decided)\n";
+  } else {
+    out += ";; the theory defines no wins/2: no one wins\n(<= (goal ?r 50) (role ?r))\n";
+  }
+  if (has_draw) out += "(<= terminal draw)\n";
+  else out += ";; the theory defines no draw/1\n";
+  out +=
+      ";; no move for the player to move: over, a draw (as the learned rules' search has it)\n"
+      "(<= terminal (not any_move))\n"
+      "(<= any_move (legal ?r (move_piece ?p ?f ?t)))\n";
+  return out;
+}
+
 }  // namespace
 
 std::string gdl_term(const std::string& prolog_text) {
@@ -618,6 +906,13 @@ std::string theory_to_gdl(const std::string& theory_path, const Game* g, Learned
     const NodeId h = a.is_compound(t.term, ":-", 2) ? a.arg(t.term, 0) : t.term;
     if (!a.is_compound(t.term, ":-", 1) && indicator_of(a, h) == Indicator{"legal", 4})
       has_legal = true;
+  }
+  if (g && rules && g->players() == 2) {
+    if (!has_legal || !rules->reads_state())
+      throw GameError(theory_path +
+                      ": the GDL export of a two-player game needs the state-reading legal/4 "
+                      "(as `ilp learn` learns it with kb/bias/two_player.pl)");
+    return two_player_gdl(theory_path, a, terms, *g, *rules);
   }
   // legal/4 unless --use chose the state-free predicates.
   if (has_legal && (!rules || rules->reads_state()))

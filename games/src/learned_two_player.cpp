@@ -60,31 +60,36 @@ double TwoPlayerCheck::outcome_recall() const {
   return otp + ofn ? double(otp) / double(otp + ofn) : 1.0;
 }
 
+std::vector<State> two_player_states(const Game& g, const TwoPlayerCheckOptions& o,
+                                     bool* sampled) {
+  bool all = true;
+  std::vector<State> states = reachable_states(g, o.max_states, &all);
+  if (sampled) *sampled = !all;
+  if (all) return states;
+  // Too many: the distinct states of seeded random games, each played to its end.
+  states.clear();
+  std::set<State> seen;
+  SplitMix64 rng(o.seed);
+  for (size_t misses = 0; states.size() < o.sample && misses < 100 * o.sample;) {
+    for (State s = g.start();;) {
+      if (seen.insert(g.canonical(s)).second)
+        states.push_back(s);
+      else
+        ++misses;
+      if (states.size() >= o.sample) break;
+      const auto legal = g.legal_moves(s);
+      if (legal.empty()) break;
+      s = g.apply(s, legal[rng.below(legal.size())]);
+    }
+  }
+  return states;
+}
+
 TwoPlayerCheck check_two_player(const Game& g, LearnedRules& rules,
                                 const TwoPlayerCheckOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   TwoPlayerCheck r;
-  bool all = true;
-  std::vector<State> states = reachable_states(g, o.max_states, &all);
-  if (!all) {
-    // Too many: the distinct states of seeded random games, each played to its end.
-    r.sampled = true;
-    states.clear();
-    std::set<State> seen;
-    SplitMix64 rng(o.seed);
-    for (size_t misses = 0; states.size() < o.sample && misses < 100 * o.sample;) {
-      for (State s = g.start();;) {
-        if (seen.insert(g.canonical(s)).second)
-          states.push_back(s);
-        else
-          ++misses;
-        if (states.size() >= o.sample) break;
-        const auto legal = g.legal_moves(s);
-        if (legal.empty()) break;
-        s = g.apply(s, legal[rng.below(legal.size())]);
-      }
-    }
-  }
+  const std::vector<State> states = two_player_states(g, o, &r.sampled);
   LearnedTurns turns(g, rules);
   r.states = states.size();
   for (const State& s : states) {

@@ -516,7 +516,9 @@ std::string LearnedRules::move_text(const Move& m) const {
          impl_->place_terms[m.to];
 }
 
-std::vector<std::string> LearnedRules::solutions(const std::string& goal, size_t max) {
+std::vector<std::string> LearnedRules::solutions(const std::string& goal, size_t max,
+                                                 const State* in) {
+  if (in) impl_->assert_state(*in);
   std::vector<std::string> out;
   lg::Query q = impl_->engine.query("G__ = (" + goal + "), catch(G__, _, fail)", impl_->limits);
   lg::OperatorTable ops;

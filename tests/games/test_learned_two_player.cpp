@@ -152,8 +152,12 @@ TEST_CASE(
     CHECK(m["games"] == 3);
     CHECK(m["losses"] == 0);
   }
-  CHECK(games_cli("export gdl tic-tac-toe " + theory + " --kb " + kb(), out) ==
-        1);  // not written yet
+  // The GDL export: two roles taking turns (tests/gdl: clingo reads it).
+  REQUIRE(games_cli("export gdl tic-tac-toe " + theory + " --kb " + kb(), out) == 0);
+  for (const char* rel : {"(role x)", "(role o)", "(init (control x))",
+                          "(<= (legal ?r noop) (role ?r) (not (true (control ?r))))",
+                          "(<= (goal ?r 50) (role ?r) (not decided))"})
+    CHECK(out.find(rel) != std::string::npos);
 }
 
 TEST_CASE(

@@ -11,7 +11,11 @@
 # the model.
 # --summary (the e2e scripts' stage): the output goes to WORK/gdl-NAME.log and one line
 # "gdl: ..." is printed; a missing clingo is a skip there, not a failure (exit 0).
-# Environment: GAMES ILP CHECK SRC WORK (set by tests/CMakeLists.txt or tests/e2e/*.sh).
+# Two-player games: clingo is asked about the model's states (every reachable one, or a
+# sample: CHECK_OPTS="--sample N"), compared with the model and with the theory's own rules
+# (which a wrong theory's export must still match).
+# Environment: GAMES ILP CHECK SRC WORK (set by tests/CMakeLists.txt or tests/e2e/*.sh),
+# CHECK_OPTS (more options for gdl_clingo_check).
 set -u -o pipefail
 if [ "${1:-}" = --summary ]; then
   shift
@@ -52,7 +56,7 @@ obsarg=()
 # shellcheck disable=SC2086  # game options are a word list
 "$GAMES" export gdl "$game" "$theory" $gopts "${obsarg[@]}" --kb "$kb" -o "$dir/game.kif" ||
   fail "games export gdl"
-grep -q '^(<= (legal player (move_piece' "$dir/game.kif" || fail "legal is not the theory's legal/4"
+grep -qE '^\(<= \(legal(_move| player \(move_piece)' "$dir/game.kif" || fail "legal is not the theory's legal/4"
 for rel in '(role ' '(init ' '(<= (next ' '(<= (goal ' '(<= terminal'; do
   grep -qF "$rel" "$dir/game.kif" || fail "no $rel in the description"
 done
@@ -62,13 +66,19 @@ if [ -n "$edit" ]; then
   ! cmp -s "$dir/exported.kif" "$dir/game.kif" || fail "the sed script changed nothing: $edit"
 fi
 # shellcheck disable=SC2086
-"$CHECK" "$dir/game.kif" "$game" "$theory" $gopts "${obsarg[@]}" --kb "$kb" > "$dir/check.log" 2>&1
+"$CHECK" "$dir/game.kif" "$game" "$theory" $gopts "${obsarg[@]}" --kb "$kb" ${CHECK_OPTS:-} > "$dir/check.log" 2>&1
 rc=$?
 cat "$dir/check.log"
 if [ "$expect" = --expect-different ]; then
   [ $rc = 1 ] && grep -q 'DIFFERENT' "$dir/check.log" || fail "clingo did not find the wrong description different (exit $rc)"
+  # A two-player theory wrong on purpose: its export must still be the theory's own rules.
+  if [ -z "$edit" ] && grep -q 'against its learned rules' "$dir/check.log"; then
+    grep -q 'against its learned rules.*: identical$' "$dir/check.log" ||
+      fail "the description of the wrong theory is not the theory's rules"
+  fi
 else
   [ $rc = 77 ] && exit 77
-  [ $rc = 0 ] && grep -q ': identical$' "$dir/check.log" || fail "clingo and the model differ (exit $rc)"
+  [ $rc = 0 ] && ! grep -q 'DIFFERENT' "$dir/check.log" && grep -q ': identical$' "$dir/check.log" ||
+    fail "clingo and the model differ (exit $rc)"
 fi
 echo "GDL PASS [$name]"

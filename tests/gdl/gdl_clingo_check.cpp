@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "onlooker/games/game.hpp"
+#include "onlooker/games/learned_two_player.hpp"
 #include "onlooker/games/play.hpp"
 #include "onlooker/games/theory.hpp"
 
@@ -196,8 +197,7 @@ struct Translator {
 
   std::string program(const std::vector<Sx>& desc) {
     levels(desc);
-    if (roles.size() != 1)
-      throw Error("one role expected, the description has " + std::to_string(roles.size()));
+    if (roles.empty()) throw Error("the description has no role");
     std::string out;
     for (const Sx& s : desc) {
       const Sx& h = rule_head(s);
@@ -211,8 +211,27 @@ struct Translator {
       for (size_t i = 0; i < body.size(); ++i) out += (i ? ", " : " :- ") + body[i];
       out += ".\n";
     }
-    out += "trans(I,M) :- legal(I," + asp_constant(roles[0]) + ",M).\n";
-    out += "does(I,M," + asp_constant(roles[0]) + ",M) :- trans(I,M).\n";
+    if (roles.size() == 1) {
+      out += "trans(I,M) :- legal(I," + asp_constant(roles[0]) + ",M).\n";
+      out += "does(I,M," + asp_constant(roles[0]) + ",M) :- trans(I,M).\n";
+    } else {
+      // Several roles: a joint move j(M1, ..., Mn) takes one legal move of each role.
+      std::vector<std::string> ms, legals;
+      for (size_t k = 0; k < roles.size(); ++k) {
+        ms.push_back("M" + std::to_string(k));
+        legals.push_back("legal(I," + asp_constant(roles[k]) + "," + ms.back() + ")");
+      }
+      std::string j = "j(" + ms[0], body = legals[0];
+      for (size_t k = 1; k < roles.size(); ++k) {
+        j += "," + ms[k];
+        body += ", " + legals[k];
+      }
+      j += ")";
+      out += "trans(I," + j + ") :- " + body + ".\n";
+      for (size_t k = 0; k < roles.size(); ++k)
+        out += "does(I," + j + "," + asp_constant(roles[k]) + "," + ms[k] + ") :- trans(I," + j +
+               ").\n";
+    }
     out +=
         "#show init/1.\n#show base/1.\n#show input/2.\n#show legal/3.\n#show next/3.\n#show "
         "goal/3.\n"
@@ -325,11 +344,191 @@ struct ModelView {
   }
 };
 
+// --- two-player games ------------------------------------------------------------------------
+
+struct TwoPlayerView {
+  const ModelView& mv;
+  std::vector<std::string> roles;  // the description's, = the model's players in turn order
+  Fluents fluents(const og::State& s) const {
+    Fluents f = mv.fluents(s);
+    f.insert("control(" + roles.at(s.turn) + ")");
+    return f;
+  }
+  // The joint move: the player to move's move, noop for the others.
+  std::string joint(const og::State& s, const og::Move& m) const {
+    std::string out = "j(";
+    for (size_t k = 0; k < roles.size(); ++k) {
+      if (k) out += ',';
+      out += static_cast<int>(k) == s.turn ? mv.move(m) : "noop";
+    }
+    return out + ")";
+  }
+};
+
+// What an outcome means as goal values: the winner 100, the others 0; a draw 50 each.
+std::map<std::string, std::string> goals_of(const og::Outcome& o,
+                                            const std::vector<std::string>& roles) {
+  std::map<std::string, std::string> out;
+  for (size_t k = 0; k < roles.size(); ++k)
+    out[roles[k]] = o.winner < 0 ? "50" : static_cast<int>(k) == o.winner ? "100" : "0";
+  return out;
+}
+
+// The model's states (every reachable one, or a seeded sample of random games' states, as
+// games check takes them) given to clingo in batches; in each, clingo's terminal, goal
+// values, legal moves of both roles and the successor of every legal move are compared twice:
+// with the game model, and with the learned rules as games check and games play read them
+// (LearnedTurns: the moves legal/4 generates, the outcome wins/2 and draw/1 give).
+int run_two_player(const og::Game& g, og::LearnedRules& rules, const ModelView& mv,
+                   const std::vector<std::string>& roles, const std::string& clingo,
+                   const std::string& prog_path, const std::string& states_path,
+                   const std::string& err_path, size_t batch, const og::TwoPlayerCheckOptions& o) {
+  const auto names = g.player_names();
+  if (roles.size() != names.size())
+    throw Error("the description has " + std::to_string(roles.size()) + " roles, " + g.name() +
+                " " + std::to_string(names.size()) + " players");
+  TwoPlayerView tv{mv, {}};
+  for (const auto& n : names) tv.roles.push_back(asp_of_prolog(n));
+  if (tv.roles != roles) throw Error("the roles are not the players in turn order");
+
+  bool sampled = false;
+  const std::vector<og::State> states = og::two_player_states(g, o, &sampled);
+  og::LearnedTurns turns(g, rules);
+  struct Said {
+    std::map<std::string, std::set<std::string>> legal;  // per role
+    std::map<std::string, Fluents> next;                  // per joint move
+    std::map<std::string, std::string> goal;              // per role ("a|b": several)
+    bool terminal = false;
+  };
+  size_t diffs[2] = {0, 0}, moves = 0, over = 0, calls = 0;
+  const char* side[2] = {"model", "learned rules"};
+  auto report = [&](int who, const std::string& what) {
+    if (++diffs[who] <= 10) std::cout << "DIFF (" << side[who] << "): " << what << "\n";
+  };
+  Fluents base, input;
+  {
+    { std::ofstream(states_path) << ""; }
+    Fluents init;
+    for (const auto& a : run_clingo(clingo, {prog_path, states_path}, err_path)) {
+      const auto [name, args] = split_atom(a);
+      if (name == "init" && args.size() == 1) init.insert(args[0]);
+      if (name == "base" && args.size() == 1) base.insert(args[0]);
+      if (name == "input" && args.size() == 2) input.insert(args[0] + " " + args[1]);
+    }
+    ++calls;
+    if (init != tv.fluents(g.start())) report(0, "init is not the model's start state");
+  }
+  for (size_t done = 0; done < states.size(); done += batch) {
+    const size_t end = std::min(states.size(), done + batch);
+    {
+      std::ofstream out(states_path);
+      for (size_t i = done; i < end; ++i) {
+        out << "state(" << i << ").\n";
+        for (const auto& f : tv.fluents(states[i])) out << "true(" << i << "," << f << ").\n";
+      }
+    }
+    std::vector<Said> said(end - done);
+    for (const auto& a : run_clingo(clingo, {prog_path, states_path}, err_path)) {
+      const auto [name, args] = split_atom(a);
+      if (name == "init" || name == "base" || name == "input") continue;
+      const size_t i = std::stoul(args.at(0));
+      if (i < done || i >= end) throw Error("clingo answered about state " + args[0]);
+      Said& f = said[i - done];
+      if (name == "legal")
+        f.legal[args.at(1)].insert(args.at(2));
+      else if (name == "next")
+        f.next[args.at(1)].insert(args.at(2));
+      else if (name == "terminal")
+        f.terminal = true;
+      else if (name == "goal")
+        f.goal[args.at(1)] += (f.goal[args.at(1)].empty() ? "" : "|") + args.at(2);
+    }
+    ++calls;
+    for (size_t i = done; i < end; ++i) {
+      const og::State& s = states[i];
+      const Said& f = said[i - done];
+      const Fluents fl = tv.fluents(s);
+      const std::string where = " in " + og::state_text(g, s);
+      for (const auto& x : fl)
+        if (!base.empty() && !base.count(x)) report(0, "fluent " + x + " is not in base");
+      // The two references: the model's moves and outcome, and the learned rules'.
+      const std::vector<og::Move> ref_moves[2] = {g.legal_moves(s), turns.moves(s)};
+      // No learned move and not over: play ends there in a draw (play_game, AlphaBeta).
+      const og::Outcome learned = turns.outcome(s);
+      const og::Outcome ref_outcome[2] = {
+          g.outcome(s), learned.over || !ref_moves[1].empty() ? learned : og::Outcome::draw()};
+      over += ref_outcome[0].over;
+      for (int who = 0; who < 2; ++who) {
+        const og::Outcome& ro = ref_outcome[who];
+        if (f.terminal != ro.over) {
+          report(who, std::string("terminal is ") + (f.terminal ? "true" : "false") + ", " +
+                          side[who] + ": " + og::outcome_text(g, ro) + where);
+          continue;
+        }
+        if (ro.over) {
+          if (f.goal != goals_of(ro, roles)) {
+            std::string got;
+            for (const auto& [r, v] : f.goal) got += " " + r + "=" + v;
+            report(who, "goal" + got + ", " + side[who] + ": " + og::outcome_text(g, ro) + where);
+          }
+          continue;  // GDL says nothing of moves in a terminal state
+        }
+        std::set<std::string> want;
+        for (const og::Move& m : ref_moves[who]) want.insert(mv.move(m));
+        for (size_t k = 0; k < roles.size(); ++k) {
+          const auto it = f.legal.find(roles[k]);
+          const std::set<std::string> got = it == f.legal.end() ? std::set<std::string>{} : it->second;
+          const std::set<std::string> expect =
+              static_cast<int>(k) == s.turn ? want : std::set<std::string>{"noop"};
+          if (got != expect) {
+            std::string w;
+            for (const auto& m : got)
+              if (!expect.count(m)) w += " +" + m;
+            for (const auto& m : expect)
+              if (!got.count(m)) w += " -" + m;
+            report(who, "legal moves of " + roles[k] + " differ (+clingo only, -" + side[who] +
+                            " only):" + w + where);
+          }
+          for (const auto& m : got)
+            if (!input.empty() && !input.count(roles[k] + " " + m))
+              report(0, "legal move " + m + " of " + roles[k] + " is not in input");
+        }
+        for (const og::Move& m : ref_moves[who]) {
+          const auto nx = f.next.find(tv.joint(s, m));
+          if (nx == f.next.end()) continue;  // reported as a legal-move difference
+          try {
+            if (nx->second != tv.fluents(g.apply(s, m)))
+              report(who, "next of " + mv.move(m) + " is not the model's successor" + where);
+          } catch (const std::logic_error& e) {
+            report(who, "the model cannot make the move " + mv.move(m) + where + ": " + e.what());
+          }
+        }
+        if (who == 0) moves += ref_moves[0].size();
+      }
+    }
+  }
+  std::cout << g.name();
+  for (const auto& [k, v] : g.params()) std::cout << " " << k << "=" << v;
+  std::cout << ": " << states.size()
+            << (sampled ? " states of seeded random games" : " reachable states") << ", "
+            << moves << " legal moves of the model compared, " << over
+            << " terminal states; base " << base.size() << " fluents, input " << input.size()
+            << " moves; " << calls << " clingo calls: "
+            << (diffs[0] ? "DIFFERENT (" + std::to_string(diffs[0]) + " differences)"
+                         : "identical")
+            << "\n";
+  std::cout << g.name() << " against its learned rules (LearnedTurns: legal/4, wins/2, draw/1): "
+            << (diffs[1] ? "DIFFERENT (" + std::to_string(diffs[1]) + " differences)"
+                         : "identical")
+            << "\n";
+  return diffs[0] || diffs[1] ? 1 : 0;
+}
+
 int run(int argc, char** argv) {
   if (argc < 4) {
     std::cerr << "usage: gdl_clingo_check FILE.kif GAME THEORY.pl [--obs DIR] [--kb FILE] "
                  "[--OPTION N]... "
-                 "[--clingo PATH] [--batch N]\n";
+                 "[--clingo PATH] [--batch N] [--sample N --seed S --max-states N]\n";
     return 2;
   }
   const std::string kif_path = argv[1], game = argv[2];
@@ -338,6 +537,7 @@ int run(int argc, char** argv) {
   std::string clingo = "clingo";
   size_t batch = 2000;
   og::GameOptions opts;
+  og::TwoPlayerCheckOptions tpo;  // which states a two-player game is compared in
   const og::GameSpec* spec = og::find_game(game);
   if (!spec) throw Error("unknown game " + game);
   for (int i = 4; i < argc; ++i) {
@@ -352,6 +552,12 @@ int run(int argc, char** argv) {
       clingo = v;
     else if (a == "--batch")
       batch = std::stoul(v);
+    else if (a == "--sample")
+      tpo.sample = std::stoul(v);
+    else if (a == "--seed")
+      tpo.seed = std::stoull(v);
+    else if (a == "--max-states")
+      tpo.max_states = std::stoul(v);
     else if (a.rfind("--", 0) == 0 && spec->param(a.substr(2)))
       opts.*(spec->param(a.substr(2))->field) = std::stoi(v);
     else
@@ -383,6 +589,9 @@ int run(int argc, char** argv) {
                     states_path = (dir / "states.lp").string(),
                     err_path = (dir / "clingo.err").string();
   { std::ofstream(prog_path) << program; }
+  if (g->players() == 2)
+    return run_two_player(*g, rules, mv, tr.roles, clingo, prog_path, states_path, err_path, batch,
+                          tpo);
 
   // clingo's side: init, then breadth first over its own legal and next.
   std::vector<Fluents> states;

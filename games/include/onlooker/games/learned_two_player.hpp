@@ -71,6 +71,12 @@ struct TwoPlayerCheck {
   double outcome_recall() const;
 };
 
+/// The states check_two_player examines: every reachable one (at most o.max_states, breadth
+/// first), or when there are more (`*sampled` true) o.sample distinct states (by
+/// Game::canonical) of seeded random games, each played to its end.
+std::vector<State> two_player_states(const Game& g, const TwoPlayerCheckOptions& o,
+                                     bool* sampled);
+
 /// Compares LearnedTurns' moves and outcome with the model's in every reachable state (at
 /// most o.max_states, breadth first) or, when there are more, in a sample of distinct states
 /// of seeded random games (each played to its end).

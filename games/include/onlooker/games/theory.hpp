@@ -84,8 +84,10 @@ class LearnedRules {
   bool draw_holds(const State& s);
 
   /// Distinct instances (writeq text) of `goal` proved in the theory's engine, up to `max`;
-  /// an error raised by the goal counts as failure.
-  std::vector<std::string> solutions(const std::string& goal, size_t max = 100000);
+  /// an error raised by the goal counts as failure. With `in`, that state's at/4 (and turn/2)
+  /// facts are the state `game_state`'s while the goal runs.
+  std::vector<std::string> solutions(const std::string& goal, size_t max = 100000,
+                                     const State* in = nullptr);
 
  private:
   struct Impl;
