@@ -85,6 +85,13 @@ void print_header(const Game& g, const LearnedRules& r, const TheorySources& s) 
   for (const auto& n : r.notes()) std::cout << "% " << n << "\n";
 }
 
+// The run's time goes to standard error, so that the report on standard output (text or
+// JSON) is the same bytes on every run.
+void print_seconds(double seconds) {
+  std::cout.flush();
+  std::fprintf(stderr, "%% %.2f s\n", seconds);
+}
+
 TwoPlayerCheckOptions two_player_check_options;
 
 // games check on a two-player game: the learned moves and outcomes against the model's.
@@ -114,7 +121,6 @@ int check_two_player_command(const Game& g, LearnedRules& rules, const TheoryArg
     j["differences"] = nlohmann::ordered_json::array();
     for (const auto& [s, what] : r.differences)
       j["differences"].push_back({{"state", state_text(g, s)}, {"what", what}});
-    j["seconds"] = r.seconds;
     std::cout << j.dump(2) << "\n";
   } else {
     print_header(g, rules, a.src);
@@ -132,8 +138,8 @@ int check_two_player_command(const Game& g, LearnedRules& rules, const TheoryArg
       std::cout << "% " << r.impossible << " generated moves no hand can make (dropped)\n";
     for (const auto& [s, what] : r.differences)
       std::cout << "  " << what << "   in " << state_text(g, s) << "\n";
-    std::printf("%% %.2f s\n", r.seconds);
   }
+  print_seconds(r.seconds);
   const bool low = std::min(r.precision(), r.outcome_precision()) < min_p ||
                    std::min(r.recall(), r.outcome_recall()) < min_r;
   return low ? 2 : 0;
@@ -227,7 +233,8 @@ void register_theory_commands(CLI::App& app) {
       "state: every (piece, from, to) is a candidate, with no filter; otherwise a candidate is a "
       "top piece to another place (the state-free path). Two-player games: the moves legal/4 "
       "generates and the outcome wins/2 and draw/1 give, against the model's, in every reachable "
-      "state (at most --max-states) or --sample states of seeded random games.\n"
+      "state (at most --max-states) or --sample states of seeded random games. Standard output "
+      "is the same on every run; the run's time goes to standard error.\n"
       "  games check hanoi theory.pl --disks 4 --obs obs/hanoi4\n"
       "  games check tic-tac-toe ttt.pl");
   check->add_option("game", ca.game, GameFlags::game_names())->required();
@@ -254,7 +261,8 @@ void register_theory_commands(CLI::App& app) {
   check->add_option("--show", co.show, "wrong moves to print")->capture_default_str();
   check->add_option("--min-precision", min_p, "exit 2 when precision is below this");
   check->add_option("--min-recall", min_r, "exit 2 when recall is below this");
-  check->add_flag("--json", ca.json, "print the report as JSON");
+  check->add_flag("--json", ca.json,
+                  "print the report as JSON (the run's time goes to standard error, as in text)");
   check->callback([] {
     run_and_exit([] {
       const auto g = build(ca);
@@ -288,7 +296,6 @@ void register_theory_commands(CLI::App& app) {
                                 {"theory", w.theory_allows ? "allows" : "forbids"}});
         j["goal"] = agreement_json(r.goal, *g);
         j["start"] = agreement_json(r.start, *g);
-        j["seconds"] = r.seconds;
         std::cout << j.dump(2) << "\n";
       } else {
         print_header(*g, rules, ca.src);
@@ -305,8 +312,8 @@ void register_theory_commands(CLI::App& app) {
           std::cout << "  ... " << (r.fp + r.fn - r.wrong.size()) << " more wrong (--show N)\n";
         std::cout << "goal        " << r.goal.text(*g) << "\n"
                   << "start       " << r.start.text(*g) << "\n";
-        std::printf("%% %.2f s\n", r.seconds);
       }
+      print_seconds(r.seconds);
       return r.precision() < min_p || r.recall() < min_r ? 2 : 0;
     });
   });

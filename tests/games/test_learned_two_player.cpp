@@ -53,16 +53,23 @@ TheorySources sources(const std::string& theory) {
   return src;
 }
 
-// Runs `games ARGS` (the CLI) with standard output into `out`; returns the exit status.
-int games_cli(const std::string& args, std::string& out) {
-  const auto file = std::filesystem::temp_directory_path() / "onlooker_test_learn2p_cli.out";
-  const int rc = std::system(
-      (std::string(ONLOOKER_GAMES_BINARY) + " " + args + " >" + file.string() + " 2>/dev/null")
-          .c_str());
-  std::ifstream f(file);
+std::string read_file(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
   std::stringstream ss;
   ss << f.rdbuf();
-  out = ss.str();
+  return ss.str();
+}
+
+// Runs `games ARGS` (the CLI) with standard output into `out` (and standard error into `err`
+// when given); returns the exit status.
+int games_cli(const std::string& args, std::string& out, std::string* err = nullptr) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto file = dir / "onlooker_test_learn2p_cli.out", efile = dir / "onlooker_test_learn2p_cli.err";
+  const int rc = std::system((std::string(ONLOOKER_GAMES_BINARY) + " " + args + " >" +
+                              file.string() + " 2>" + efile.string())
+                                 .c_str());
+  out = read_file(file);
+  if (err) *err = read_file(efile);
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
@@ -199,4 +206,25 @@ TEST_CASE("Connect Four learned on a 4x4 board (where draws occur) holds on 7x6"
   CHECK(r.sampled);
   CHECK(r.states == 300);
   check_exact(r);
+}
+
+TEST_CASE("games check: the same standard output on every run, text and JSON; its time on stderr") {
+  const std::string src = ONLOOKER_SOURCE_DIR;
+  const std::string cases[] = {
+      // a puzzle (candidate by candidate) and a two-player game (legal/4 generates)
+      "check hanoi " + src + "/tests/e2e/expected/hanoi.pl --disks 3 --use legal/4",
+      "check hexapawn " + src + "/tests/gdl/two_player/hexapawn.pl",
+      "check connect-four " + src + "/tests/gdl/two_player/connect_four.pl --sample 50"};
+  for (const std::string& c : cases)
+    for (const char* json : {"", " --json"}) {
+      CAPTURE(c);
+      CAPTURE(json);
+      std::string first, second, err;
+      REQUIRE(games_cli(c + json + " --kb " + kb(), first, &err) == 0);
+      REQUIRE(games_cli(c + json + " --kb " + kb(), second) == 0);
+      CHECK(first == second);
+      CHECK(first.find("seconds") == std::string::npos);
+      CHECK(first.find(" s\n") == std::string::npos);
+      CHECK(err.find(" s\n") != std::string::npos);  // the run's time, "% 0.12 s"
+    }
 }
