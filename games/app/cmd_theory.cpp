@@ -252,6 +252,11 @@ void register_theory_commands(CLI::App& app) {
       ->add_option("--max-states", tpo.max_states,
                    "two-player games: every reachable state when there are at most this many")
       ->capture_default_str();
+  static bool each_candidate = false;
+  check->add_flag("--each-candidate", each_candidate,
+                  "two-player games: ask legal/4 about each candidate (piece, from, to) in turn, "
+                  "as the puzzles' check does, instead of once per state with them open (slower; "
+                  "the report is the same where legal/4 enumerates its answers)");
   check->add_option("--max-candidates", co.max_candidates, "candidate moves to examine at most")
       ->capture_default_str();
   check
@@ -270,6 +275,7 @@ void register_theory_commands(CLI::App& app) {
       if (g->players() == 2) {
         tpo.seed = co.seed;
         tpo.show = co.show;
+        tpo.query = each_candidate ? MoveQuery::EachCandidate : MoveQuery::Open;
         return check_two_player_command(*g, rules, ca, min_p, min_r);
       }
       const CheckReport r = check_theory(*g, rules, co);

@@ -10,7 +10,8 @@
 
 namespace onlooker::games {
 
-LearnedTurns::LearnedTurns(const Game& g, LearnedRules& rules) : game_(g), rules_(rules) {}
+LearnedTurns::LearnedTurns(const Game& g, LearnedRules& rules, MoveQuery query)
+    : game_(g), rules_(rules), query_(query) {}
 
 const LearnedTurns::Entry& LearnedTurns::entry(const State& s) {
   const State key = game_.canonical(s);
@@ -21,7 +22,7 @@ const LearnedTurns::Entry& LearnedTurns::entry(const State& s) {
   else if (rules_.draw_holds(key))
     e.outcome = Outcome::draw();
   if (!e.outcome.over)
-    for (const Move& m : rules_.generated_moves(key)) {
+    for (const Move& m : query_ == MoveQuery::Open ? rules_.generated_moves(key) : rules_.moves(key)) {
       if (m.from == m.to || key.places[m.from].empty() || key.places[m.from].back() != m.piece) {
         ++impossible_;
         continue;
@@ -90,7 +91,7 @@ TwoPlayerCheck check_two_player(const Game& g, LearnedRules& rules,
   const auto t0 = std::chrono::steady_clock::now();
   TwoPlayerCheck r;
   const std::vector<State> states = two_player_states(g, o, &r.sampled);
-  LearnedTurns turns(g, rules);
+  LearnedTurns turns(g, rules, o.query);
   r.states = states.size();
   for (const State& s : states) {
     const auto truth = g.legal_moves(s);

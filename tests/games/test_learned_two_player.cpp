@@ -228,3 +228,59 @@ TEST_CASE("games check: the same standard output on every run, text and JSON; it
       CHECK(err.find(" s\n") != std::string::npos);  // the run's time, "% 0.12 s"
     }
 }
+
+// Two check reports, field by field, the differences listed included.
+void check_same_report(const TwoPlayerCheck& a, const TwoPlayerCheck& b) {
+  CHECK(a.states == b.states);
+  CHECK(a.sampled == b.sampled);
+  CHECK(a.tp == b.tp);
+  CHECK(a.fp == b.fp);
+  CHECK(a.fn == b.fn);
+  CHECK(a.otp == b.otp);
+  CHECK(a.ofp == b.ofp);
+  CHECK(a.ofn == b.ofn);
+  CHECK(a.over == b.over);
+  CHECK(a.impossible == b.impossible);
+  CHECK(a.differences == b.differences);
+}
+
+TEST_CASE(
+    "two-player check: legal/4 asked open (games check) and candidate by candidate (the puzzles' "
+    "way) give the same report, right and wrong theories") {
+  const std::string dir = std::string(ONLOOKER_SOURCE_DIR) + "/tests/gdl/two_player/";
+  struct Case {
+    const char* game;
+    const char* theory;
+    size_t max_states, sample;  // every reachable state up to max_states, else a sample
+    bool exact;                 // the theory is right (else it must be found wrong)
+  };
+  GameOptions c4;
+  c4.columns = c4.rows = 4;
+  // Every reachable tic-tac-toe and hexapawn state; samples of random games for the wrong
+  // tic-tac-toe theory and Connect Four (1,089 and 5,184 candidates a state: 16 and 18 places).
+  for (const Case c : {Case{"tic-tac-toe", "tic_tac_toe.pl", 20000, 0, true},
+                       Case{"hexapawn", "hexapawn.pl", 20000, 0, true},
+                       Case{"connect-four", "connect_four.pl", 0, 50, true},
+                       Case{"hexapawn", "wrong_hexapawn.pl", 20000, 0, false},
+                       Case{"tic-tac-toe", "wrong_tic_tac_toe.pl", 0, 300, false}}) {
+    CAPTURE(c.theory);
+    const auto g = make_game(c.game, std::string(c.game) == "connect-four" ? c4 : GameOptions{});
+    LearnedRules rules(*g, sources(dir + c.theory));
+    TwoPlayerCheckOptions open;
+    open.max_states = c.max_states;
+    open.sample = c.sample;
+    open.show = 1000000;  // every difference
+    TwoPlayerCheckOptions each = open;
+    each.query = MoveQuery::EachCandidate;
+    const TwoPlayerCheck a = check_two_player(*g, rules, open);
+    const TwoPlayerCheck b = check_two_player(*g, rules, each);
+    check_same_report(a, b);
+    CHECK(a.sampled == (c.sample > 0));
+    if (c.exact) {
+      check_exact(a);
+    } else {
+      CHECK(a.fp + a.fn > 0);
+      CHECK(!a.differences.empty());
+    }
+  }
+}

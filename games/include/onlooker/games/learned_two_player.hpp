@@ -22,9 +22,15 @@ namespace onlooker::games {
 /// source, to another place (the others are dropped and counted). Each position
 /// (Game::canonical) is asked once; the answers are mapped back to the state's own pieces
 /// (the top piece of the source place).
+/// How the moves of legal/4 are read: one query per state with piece, from and to open
+/// (LearnedRules::generated_moves; games check and play on two-player games), or each
+/// candidate (piece, from, to) asked in turn (LearnedRules::moves, as the puzzles' check
+/// asks). The two agree wherever legal/4 enumerates its answers (tests/games).
+enum class MoveQuery { Open, EachCandidate };
+
 class LearnedTurns {
  public:
-  LearnedTurns(const Game& g, LearnedRules& rules);
+  LearnedTurns(const Game& g, LearnedRules& rules, MoveQuery query = MoveQuery::Open);
   std::vector<Move> moves(const State& s);
   Outcome outcome(const State& s);
   /// moves() and outcome() as TurnRules (they refer to this object).
@@ -42,6 +48,7 @@ class LearnedTurns {
   const Entry& entry(const State& s);
   const Game& game_;
   LearnedRules& rules_;
+  MoveQuery query_;
   std::map<State, Entry> cache_;
   size_t impossible_ = 0;
 };
@@ -52,6 +59,7 @@ struct TwoPlayerCheckOptions {
   size_t sample = 2000;       // otherwise this many distinct states of seeded random games
   uint64_t seed = 1;          // of the sample
   size_t show = 10;           // differences to keep for printing
+  MoveQuery query = MoveQuery::Open;  // how legal/4 is asked
 };
 
 /// The learned moves and outcomes against the model's.
