@@ -130,7 +130,8 @@ if(TARGET games AND TARGET ilp AND TARGET onlooker_games)
     # Two-player games (two roles, noop for the one not to move): the theories `ilp learn`
     # learns from `games traces` (tests/gdl/two_player/; games.two_player.* learns them again),
     # compared in every reachable state (Connect Four 7x6: 300 states of seeded random games);
-    # two theories wrong on purpose, whose exports must still be their own rules; and the
+    # three theories wrong on purpose, whose exports must still be their own rules (two in a
+    # line wins: both players' wins/2 hold, the first player's counts); and the
     # tic-tac-toe and hexapawn exports broken by hand: a draw that outranks a win, the taken
     # pawn left on the board, the turn not passed on.
     "tic-tac-toe|tic-tac-toe||${GDL_TWO}/tic_tac_toe.pl|"
@@ -138,6 +139,7 @@ if(TARGET games AND TARGET ilp AND TARGET onlooker_games)
     "connect-four|connect-four|--columns 7 --rows 6|${GDL_TWO}/connect_four.pl||||--sample 300"
     "wrong-tic-tac-toe|tic-tac-toe||${GDL_TWO}/wrong_tic_tac_toe.pl||--expect-different"
     "wrong-hexapawn|hexapawn||${GDL_TWO}/wrong_hexapawn.pl||--expect-different"
+    "wrong-two-in-line|tic-tac-toe||${GDL_TWO}/wrong_tic_tac_toe_two.pl||--expect-different"
     "broken-draw|tic-tac-toe||${GDL_TWO}/tic_tac_toe.pl||--expect-different|s/(role ?r) (not decided))/(role ?r) draw)/"
     "broken-capture|hexapawn||${GDL_TWO}/hexapawn.pl||--expect-different|s/(aside ?a ?op) //"
     "broken-turn|tic-tac-toe||${GDL_TWO}/tic_tac_toe.pl||--expect-different|s/(turn_after o x)/(turn_after o o)/")

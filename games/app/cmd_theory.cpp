@@ -118,6 +118,7 @@ int check_two_player_command(const Game& g, LearnedRules& rules, const TheoryArg
                      {"precision", r.outcome_precision()},
                      {"recall", r.outcome_recall()}};
     j["impossible"] = r.impossible;
+    j["overlaps"] = {{"win_and_draw", r.win_and_draw}, {"several_winners", r.several_winners}};
     j["differences"] = nlohmann::ordered_json::array();
     for (const auto& [s, what] : r.differences)
       j["differences"].push_back({{"state", state_text(g, s)}, {"what", what}});
@@ -136,6 +137,9 @@ int check_two_player_command(const Game& g, LearnedRules& rules, const TheoryArg
               << "recall      " << fmt(r.outcome_recall()) << "\n";
     if (r.impossible)
       std::cout << "% " << r.impossible << " generated moves no hand can make (dropped)\n";
+    std::cout << "overlaps    wins/2 and draw/1 both hold in " << r.win_and_draw
+              << " states, wins/2 for more than one player in " << r.several_winners
+              << " (a win counts before a draw, the first player's before the next's)\n";
     for (const auto& [s, what] : r.differences)
       std::cout << "  " << what << "   in " << state_text(g, s) << "\n";
   }

@@ -17,9 +17,15 @@ const LearnedTurns::Entry& LearnedTurns::entry(const State& s) {
   const State key = game_.canonical(s);
   if (auto it = cache_.find(key); it != cache_.end()) return it->second;
   Entry e;
-  if (const int w = rules_.learned_winner(key); w >= 0)
-    e.outcome = Outcome::win(w);
-  else if (rules_.draw_holds(key))
+  // The learned outcome as GDL's terminal and goal read it (the GDL export writes the same):
+  // the first player in turn order for whom wins/2 holds has won, whatever draw/1 says;
+  // else draw/1 is a draw. Both answers are kept, to report where the theory says both.
+  const std::vector<int> winners = rules_.learned_winners(key);
+  e.winners = winners.size();
+  e.draw = rules_.draw_holds(key);
+  if (!winners.empty())
+    e.outcome = Outcome::win(winners.front());
+  else if (e.draw)
     e.outcome = Outcome::draw();
   if (!e.outcome.over)
     for (const Move& m : query_ == MoveQuery::Open ? rules_.generated_moves(key) : rules_.moves(key)) {
@@ -41,6 +47,11 @@ std::vector<Move> LearnedTurns::moves(const State& s) {
 
 Outcome LearnedTurns::outcome(const State& s) {
   return entry(s).outcome;
+}
+
+LearnedTurns::Overlap LearnedTurns::overlap(const State& s) {
+  const Entry& e = entry(s);
+  return {e.winners > 0 && e.draw, e.winners > 1};
 }
 
 TurnRules LearnedTurns::rules() {
@@ -112,6 +123,9 @@ TwoPlayerCheck check_two_player(const Game& g, LearnedRules& rules,
     for (const Move& m : missed)
       if (r.differences.size() < o.show)
         r.differences.push_back({s, "misses legal " + move_text(g, m)});
+    const LearnedTurns::Overlap ov = turns.overlap(s);
+    r.win_and_draw += ov.win_and_draw;
+    r.several_winners += ov.several_winners;
     const Outcome mo = g.outcome(s), lo = turns.outcome(s);
     if (mo.over) ++r.over;
     if (mo.over && lo == mo) ++r.otp;

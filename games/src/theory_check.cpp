@@ -444,8 +444,9 @@ bool LearnedRules::defines_draw() const {
   return impl_->has_draw;
 }
 
-int LearnedRules::learned_winner(const State& s) {
-  if (!impl_->has_wins) return -1;
+std::vector<int> LearnedRules::learned_winners(const State& s) {
+  std::vector<int> out;
+  if (!impl_->has_wins) return out;
   impl_->assert_state(s);
   const auto names = impl_->g.player_names();
   for (size_t p = 0; p < names.size(); ++p) {
@@ -454,9 +455,9 @@ int LearnedRules::learned_winner(const State& s) {
     const bool yes = q.next();
     if (q.outcome() == lg::Outcome::Error)
       throw GameError("the theory raised an error on " + goal + ": " + q.error_text());
-    if (yes) return static_cast<int>(p);
+    if (yes) out.push_back(static_cast<int>(p));
   }
-  return -1;
+  return out;
 }
 
 bool LearnedRules::draw_holds(const State& s) {

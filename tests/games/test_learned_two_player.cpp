@@ -135,6 +135,10 @@ TEST_CASE(
   CHECK(r.fn == 0);
   CHECK(r.over == 958);
   CHECK(r.otp == 958);
+  // The 62 full boards that x's ninth piece completes a line: wins/2 and draw/1 both hold,
+  // and the win counts, as the model says.
+  CHECK(r.win_and_draw == 62);
+  CHECK(r.several_winners == 0);
   check_exact(r);
 
   // The search over the learned rules alone, from both sides, against 10 perfect games each.
@@ -283,4 +287,35 @@ TEST_CASE(
       CHECK(!a.differences.empty());
     }
   }
+}
+
+TEST_CASE("learned ends that overlap: a win counts before a draw, the first player's first") {
+  const auto g = make_game("tic-tac-toe", {});
+  // Two in a line wins, for each player: states where both have two in a line are won by x.
+  const std::string path =
+      std::string(ONLOOKER_SOURCE_DIR) + "/tests/gdl/two_player/wrong_tic_tac_toe_two.pl";
+  LearnedRules rules(*g, sources(path));
+  const TwoPlayerCheck r = check_two_player(*g, rules, {});
+  CHECK(r.several_winners > 0);
+  CHECK(r.ofp > 0);  // ends the model does not have
+  // x at (1,1), (1,2); o at (2,1), (2,2): both have two in a row; x to move.
+  State s = g->start();
+  for (int to : {0, 3, 1, 4}) {  // board places row by row: 0, 1 row 1; 3, 4 row 2
+    const auto legal = g->legal_moves(s);
+    const auto it =
+        std::find_if(legal.begin(), legal.end(), [&](const Move& m) { return m.to == to; });
+    REQUIRE(it != legal.end());
+    s = g->apply(s, *it);
+  }
+  LearnedTurns turns(*g, rules);
+  CHECK(turns.overlap(s).several_winners);
+  CHECK_FALSE(turns.overlap(s).win_and_draw);
+  CHECK(turns.outcome(s) == Outcome::win(0));
+  CHECK(turns.moves(s).empty());  // over: no moves
+
+  std::string out;
+  REQUIRE(games_cli("check tic-tac-toe " + path + " --kb " + kb() + " --json", out) == 0);
+  const auto j = nlohmann::json::parse(out);
+  CHECK(j["overlaps"]["several_winners"] == r.several_winners);
+  CHECK(j["overlaps"]["win_and_draw"] == r.win_and_draw);
 }

@@ -15,9 +15,13 @@
 
 namespace onlooker::games {
 
-/// A learned theory as the rules of a two-player game. A state's outcome is the learned one:
-/// won by the first player (turn order) for whom wins/2 holds, else drawn where draw/1 holds,
-/// else not over. Its moves: none where that outcome is over; otherwise the moves legal/4
+/// A learned theory as the rules of a two-player game. A state's outcome is the learned one,
+/// as GDL's terminal and goal read it (the GDL export writes the same rules, docs/e2e.md): a
+/// state where wins/2 holds is over, won by the first player in turn order for whom it holds,
+/// whether draw/1 holds there or not; else drawn where draw/1 holds; else not over (and where
+/// no move is left, play ends in a draw: play_game, AlphaBeta, and GDL's terminal). Where
+/// wins/2 holds for several players or together with draw/1, overlap() says so and
+/// check_two_player counts it. Its moves: none where that outcome is over; otherwise the moves legal/4
 /// generates (LearnedRules::generated_moves) that a hand can make — a piece on top of its
 /// source, to another place (the others are dropped and counted). Each position
 /// (Game::canonical) is asked once; the answers are mapped back to the state's own pieces
@@ -33,6 +37,12 @@ class LearnedTurns {
   LearnedTurns(const Game& g, LearnedRules& rules, MoveQuery query = MoveQuery::Open);
   std::vector<Move> moves(const State& s);
   Outcome outcome(const State& s);
+  /// Where the learned ends overlap: wins/2 and draw/1 both hold; wins/2 holds for several
+  /// players.
+  struct Overlap {
+    bool win_and_draw = false, several_winners = false;
+  };
+  Overlap overlap(const State& s);
   /// moves() and outcome() as TurnRules (they refer to this object).
   TurnRules rules();
   /// Positions asked of the engine so far.
@@ -44,6 +54,8 @@ class LearnedTurns {
   struct Entry {
     std::vector<std::pair<int, int>> moves;  // (from, to); the piece is the top of `from`
     Outcome outcome;
+    size_t winners = 0;  // players for whom wins/2 holds
+    bool draw = false;   // draw/1 holds
   };
   const Entry& entry(const State& s);
   const Game& game_;
@@ -71,6 +83,8 @@ struct TwoPlayerCheck {
                                      // not have (or another result), a model end missed
   size_t over = 0;                   // states the model says are over
   size_t impossible = 0;             // generated moves no hand can make (LearnedTurns)
+  size_t win_and_draw = 0;           // states where wins/2 and draw/1 both hold (a win)
+  size_t several_winners = 0;        // states where wins/2 holds for more than one player
   std::vector<std::pair<State, std::string>> differences;  // the first few, described
   double seconds = 0;
   double precision() const;

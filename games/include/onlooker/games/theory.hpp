@@ -78,8 +78,8 @@ class LearnedRules {
   /// Whether the theory defines wins/2 and draw/1 (learned from the ends of games).
   bool defines_wins() const;
   bool defines_draw() const;
-  /// The first player (in turn order) for whom the learned wins(State, Player) holds, or -1.
-  int learned_winner(const State& s);
+  /// The players (in turn order) for whom the learned wins(State, Player) holds.
+  std::vector<int> learned_winners(const State& s);
   /// Whether the learned draw(State) holds (false when the theory defines no draw/1).
   bool draw_holds(const State& s);
 
