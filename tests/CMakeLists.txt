@@ -174,6 +174,41 @@ if(TARGET games AND TARGET ilp AND TARGET onlooker_games)
   endforeach()
 endif()
 
+# Two-player games from traces to play through the command-line tools
+# (tests/games/two_player_pipeline.sh): games traces, ilp learn (the theory must be the one
+# stored in tests/gdl/two_player/, which games.gdl.* gives clingo), games check at precision
+# and recall 1, games play over the learned rules against random (and perfect) opponents, 3
+# games a side. Tic-tac-toe never loses; hexapawn throws no forced win against the perfect
+# player; Connect Four is learned on 4x4, checked on 300 sampled 7x6 states, and plays 7x6
+# at depth 2 without a loss against random play.
+# name | traces options | game options | stored theory | check options | play options |
+# opponents | opponents it must not lose to
+if(TARGET games AND TARGET ilp)
+  set(TWO_PLAYER_CASES
+    "tic-tac-toe|--games 2 --seed 1||tic_tac_toe.pl|||random perfect|random perfect"
+    "hexapawn|--games 20 --seed 1||hexapawn.pl|||random perfect|"
+    "connect-four|--columns 4 --rows 4 --games 10 --seed 1|--columns 7 --rows 6|connect_four.pl|--sample 300|--depth 2|random|random")
+  foreach(spec ${TWO_PLAYER_CASES})
+    string(REPLACE "|" ";" f "${spec}")
+    list(GET f 0 game)
+    list(GET f 1 topts)
+    list(GET f 2 gopts)
+    list(GET f 3 expected)
+    list(GET f 4 copts)
+    list(GET f 5 popts)
+    list(GET f 6 opponents)
+    list(GET f 7 no_loss)
+    add_test(NAME games.two_player.${game}
+             COMMAND ${CMAKE_COMMAND} -E env GAMES=$<TARGET_FILE:games> ILP=$<TARGET_FILE:ilp>
+                     SRC=${PROJECT_SOURCE_DIR} WORK=${CMAKE_CURRENT_BINARY_DIR}/work
+                     bash ${CMAKE_CURRENT_SOURCE_DIR}/games/two_player_pipeline.sh ${game} "${topts}"
+                     "${gopts}" ${CMAKE_CURRENT_SOURCE_DIR}/gdl/two_player/${expected} "${copts}"
+                     "${popts}" "${opponents}" "${no_loss}")
+    set_tests_properties(games.two_player.${game} PROPERTIES LABELS games TIMEOUT 600
+                         FAIL_REGULAR_EXPRESSION "PIPELINE FAIL")
+  endforeach()
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/CMakeLists.txt)
   add_subdirectory(conformance)
 endif()

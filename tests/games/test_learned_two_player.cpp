@@ -148,12 +148,9 @@ TEST_CASE(
     CHECK(st.draws == 10);  // tic-tac-toe is a draw with best play
   }
 
-  // The same through the CLI: games check (exit 0 at precision and recall 1), games play.
+  // games play --theory ... --json (traces to check and play through the command-line tools:
+  // games.two_player.*, tests/games/two_player_pipeline.sh; the GDL export: games.gdl.*).
   std::string out;
-  CHECK(games_cli(
-            "check tic-tac-toe " + theory + " --kb " + kb() + " --min-precision 1 --min-recall 1",
-            out) == 0);
-  CHECK(out.find("states      5478 (all reachable)") != std::string::npos);
   REQUIRE(games_cli("play tic-tac-toe --theory " + theory + " --kb " + kb() +
                         " --opponent perfect --games 3 --seed 5 --json",
                     out) == 0);
@@ -163,12 +160,6 @@ TEST_CASE(
     CHECK(m["games"] == 3);
     CHECK(m["losses"] == 0);
   }
-  // The GDL export: two roles taking turns (tests/gdl: clingo reads it).
-  REQUIRE(games_cli("export gdl tic-tac-toe " + theory + " --kb " + kb(), out) == 0);
-  for (const char* rel : {"(role x)", "(role o)", "(init (control x))",
-                          "(<= (legal ?r noop) (role ?r) (not (true (control ?r))))",
-                          "(<= (goal ?r 50) (role ?r) (not decided))"})
-    CHECK(out.find(rel) != std::string::npos);
 }
 
 TEST_CASE(

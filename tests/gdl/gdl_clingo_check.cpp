@@ -344,6 +344,25 @@ struct ModelView {
   }
 };
 
+// What the description says before any state: init, base and input (role, move).
+struct Declared {
+  Fluents init, base;
+  std::set<std::pair<std::string, std::string>> input;
+};
+
+Declared declared(const std::string& clingo, const std::string& prog_path,
+                  const std::string& states_path, const std::string& err_path) {
+  { std::ofstream(states_path) << ""; }
+  Declared d;
+  for (const auto& a : run_clingo(clingo, {prog_path, states_path}, err_path)) {
+    const auto [name, args] = split_atom(a);
+    if (name == "init" && args.size() == 1) d.init.insert(args[0]);
+    if (name == "base" && args.size() == 1) d.base.insert(args[0]);
+    if (name == "input" && args.size() == 2) d.input.insert({args[0], args[1]});
+  }
+  return d;
+}
+
 // --- two-player games ------------------------------------------------------------------------
 
 struct TwoPlayerView {
@@ -405,19 +424,12 @@ int run_two_player(const og::Game& g, og::LearnedRules& rules, const ModelView& 
   auto report = [&](int who, const std::string& what) {
     if (++diffs[who] <= 10) std::cout << "DIFF (" << side[who] << "): " << what << "\n";
   };
-  Fluents base, input;
-  {
-    { std::ofstream(states_path) << ""; }
-    Fluents init;
-    for (const auto& a : run_clingo(clingo, {prog_path, states_path}, err_path)) {
-      const auto [name, args] = split_atom(a);
-      if (name == "init" && args.size() == 1) init.insert(args[0]);
-      if (name == "base" && args.size() == 1) base.insert(args[0]);
-      if (name == "input" && args.size() == 2) input.insert(args[0] + " " + args[1]);
-    }
-    ++calls;
-    if (init != tv.fluents(g.start())) report(0, "init is not the model's start state");
-  }
+  const Declared d = declared(clingo, prog_path, states_path, err_path);
+  const Fluents& base = d.base;
+  Fluents input;  // "role move"
+  for (const auto& [r, m] : d.input) input.insert(r + " " + m);
+  ++calls;
+  if (d.init != tv.fluents(g.start())) report(0, "init is not the model's start state");
   for (size_t done = 0; done < states.size(); done += batch) {
     const size_t end = std::min(states.size(), done + batch);
     {
@@ -597,19 +609,12 @@ int run(int argc, char** argv) {
   std::vector<Fluents> states;
   std::map<std::string, size_t> index;
   std::vector<Facts> facts;
-  Fluents base, input;  // (base F) and (input R M), when the description has them
-  {
-    { std::ofstream(states_path) << ""; }
-    Fluents init;
-    for (const auto& a : run_clingo(clingo, {prog_path, states_path}, err_path)) {
-      const auto [name, args] = split_atom(a);
-      if (name == "init" && args.size() == 1) init.insert(args[0]);
-      if (name == "base" && args.size() == 1) base.insert(args[0]);
-      if (name == "input" && args.size() == 2) input.insert(args[1]);
-    }
-    states.push_back(init);
-    index[key(init)] = 0;
-  }
+  const Declared d = declared(clingo, prog_path, states_path, err_path);
+  const Fluents& base = d.base;  // (base F) and (input R M), when the description has them
+  Fluents input;
+  for (const auto& rm : d.input) input.insert(rm.second);
+  states.push_back(d.init);
+  index[key(d.init)] = 0;
   size_t calls = 1;
   for (size_t done = 0; done < states.size();) {
     const size_t end = std::min(states.size(), done + batch);
