@@ -291,9 +291,9 @@ using Indicator = std::pair<std::string, uint32_t>;
 // kb/grid.pl's predicates that read a state (two-player games; the state is their first
 // argument): each has a GDL definition in two_player_gdl's table.
 bool grid_state_predicate(const std::string& name, uint32_t arity) {
-  static const std::set<Indicator> preds = {{"turn", 2},    {"own", 3},     {"foe_at", 2},
-                                            {"holds", 3},   {"ahead", 4},   {"in_line", 3},
-                                            {"stuck", 2},   {"full", 1}};
+  static const std::set<Indicator> preds = {{"turn", 2},  {"own", 3},   {"foe_at", 2},
+                                            {"holds", 3}, {"ahead", 4}, {"in_line", 3},
+                                            {"stuck", 2}, {"full", 1}};
   return preds.count({name, arity}) > 0;
 }
 
@@ -458,7 +458,7 @@ std::vector<std::string> state_fluents(const State& s, const LearnedRules& rules
 // the background to give as ground facts.
 struct Analysis {
   std::map<Indicator, std::vector<NodeId>> defs;
-  std::vector<Indicator> order;           // of first definition
+  std::vector<Indicator> order;            // of first definition
   std::set<Indicator> needed, ground_set;  // reached from the roots; static background
 };
 
@@ -740,7 +740,8 @@ std::string two_player_gdl(const std::string& theory_path, const Arena& a,
   out +=
       ";; (docs/e2e.md, \"GDL of two-player games\"). Fluents: (at Piece Place Level), level 1 at\n"
       ";; the bottom of a place's stack, and (control Player), the player to move. The player to\n"
-      ";; move does (move_piece Piece From To), as the learned legal/4 allows; the other does noop.\n"
+      ";; move does (move_piece Piece From To), as the learned legal/4 allows; the other does "
+      "noop.\n"
       ";; The end: the first player (in turn order) for whom the learned wins/2 holds has won;\n"
       ";; else the learned draw/1, or no move for the player to move, is a draw.\n";
   out += "\n;; --- the learned rules (the state argument dropped: they read the current state)\n";
@@ -791,7 +792,8 @@ std::string two_player_gdl(const std::string& theory_path, const Arena& a,
   bool has_aside = false;
   for (const Place& p : g.places()) has_aside = has_aside || p.role == PlaceRole::Aside;
   if (has_aside) facts.insert({"aside", 2});
-  out += "\n;; --- background facts, ground over the game (computed with kb/games.pl, kb/grid.pl)\n";
+  out +=
+      "\n;; --- background facts, ground over the game (computed with kb/games.pl, kb/grid.pl)\n";
   out += static_facts(g, rules, facts);
   if (ahead) {
     // ahead(S, F, T, N) reads only whose turn it is in S.
@@ -839,7 +841,8 @@ std::string two_player_gdl(const std::string& theory_path, const Arena& a,
         "(<= capture (taken ?q))\n"
         "(<= (next (at ?p ?t ?h1)) (does ?r (move_piece ?p ?f ?t)) (not capture) (height ?t ?h)\n"
         "    (succ ?h ?h1))\n"
-        "(<= (next (at ?p ?t ?h)) (does ?r (move_piece ?p ?f ?t)) (taken ?q) (true (at ?q ?t ?h)))\n"
+        "(<= (next (at ?p ?t ?h)) (does ?r (move_piece ?p ?f ?t)) (taken ?q) (true (at ?q ?t "
+        "?h)))\n"
         "(<= (next (at ?q ?a ?h1)) (does ?r (move_piece ?p ?f ?t)) (taken ?q) (owner ?p ?op)\n"
         "    (aside ?a ?op) (height ?a ?h) (succ ?h ?h1))\n"
         "(<= (next (at ?q ?l ?h)) (true (at ?q ?l ?h)) (does ?r (move_piece ?p ?f ?t))\n"
@@ -856,7 +859,8 @@ std::string two_player_gdl(const std::string& theory_path, const Arena& a,
   for (const auto& f : state_fluents(g.start(), rules)) out += "(init " + f + ")\n";
   out += "(init (control " + symbol(names.at(g.start().turn)) + "))\n";
 
-  out += "\n;; --- goal and end: a win counts before a draw, the first player's before the second's\n";
+  out +=
+      "\n;; --- goal and end: a win counts before a draw, the first player's before the second's\n";
   if (has_wins) {
     for (size_t i = 0; i < names.size(); ++i) {
       out += "(<= (winner " + symbol(names[i]) + ") (wins " + symbol(names[i]) + ")";
@@ -872,8 +876,10 @@ std::string two_player_gdl(const std::string& theory_path, const Arena& a,
   } else {
     out += ";; the theory defines no wins/2: no one wins\n(<= (goal ?r 50) (role ?r))\n";
   }
-  if (has_draw) out += "(<= terminal draw)\n";
-  else out += ";; the theory defines no draw/1\n";
+  if (has_draw)
+    out += "(<= terminal draw)\n";
+  else
+    out += ";; the theory defines no draw/1\n";
   out +=
       ";; no move for the player to move: over, a draw (as the learned rules' search has it)\n"
       "(<= terminal (not any_move))\n"

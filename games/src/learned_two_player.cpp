@@ -28,7 +28,8 @@ const LearnedTurns::Entry& LearnedTurns::entry(const State& s) {
   else if (e.draw)
     e.outcome = Outcome::draw();
   if (!e.outcome.over)
-    for (const Move& m : query_ == MoveQuery::Open ? rules_.generated_moves(key) : rules_.moves(key)) {
+    for (const Move& m :
+         query_ == MoveQuery::Open ? rules_.generated_moves(key) : rules_.moves(key)) {
       if (m.from == m.to || key.places[m.from].empty() || key.places[m.from].back() != m.piece) {
         ++impossible_;
         continue;
@@ -72,8 +73,7 @@ double TwoPlayerCheck::outcome_recall() const {
   return otp + ofn ? double(otp) / double(otp + ofn) : 1.0;
 }
 
-std::vector<State> two_player_states(const Game& g, const TwoPlayerCheckOptions& o,
-                                     bool* sampled) {
+std::vector<State> two_player_states(const Game& g, const TwoPlayerCheckOptions& o, bool* sampled) {
   bool all = true;
   std::vector<State> states = reachable_states(g, o.max_states, &all);
   if (sampled) *sampled = !all;

@@ -64,7 +64,8 @@ std::string read_file(const std::filesystem::path& p) {
 // when given); returns the exit status.
 int games_cli(const std::string& args, std::string& out, std::string* err = nullptr) {
   const auto dir = std::filesystem::temp_directory_path();
-  const auto file = dir / "onlooker_test_learn2p_cli.out", efile = dir / "onlooker_test_learn2p_cli.err";
+  const auto file = dir / "onlooker_test_learn2p_cli.out",
+             efile = dir / "onlooker_test_learn2p_cli.err";
   const int rc = std::system((std::string(ONLOOKER_GAMES_BINARY) + " " + args + " >" +
                               file.string() + " 2>" + efile.string())
                                  .c_str());

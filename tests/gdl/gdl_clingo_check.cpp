@@ -415,8 +415,8 @@ int run_two_player(const og::Game& g, og::LearnedRules& rules, const ModelView& 
   og::LearnedTurns turns(g, rules);
   struct Said {
     std::map<std::string, std::set<std::string>> legal;  // per role
-    std::map<std::string, Fluents> next;                  // per joint move
-    std::map<std::string, std::string> goal;              // per role ("a|b": several)
+    std::map<std::string, Fluents> next;                 // per joint move
+    std::map<std::string, std::string> goal;             // per role ("a|b": several)
     bool terminal = false;
   };
   size_t diffs[2] = {0, 0}, moves = 0, over = 0, calls = 0;
@@ -489,7 +489,8 @@ int run_two_player(const og::Game& g, og::LearnedRules& rules, const ModelView& 
         for (const og::Move& m : ref_moves[who]) want.insert(mv.move(m));
         for (size_t k = 0; k < roles.size(); ++k) {
           const auto it = f.legal.find(roles[k]);
-          const std::set<std::string> got = it == f.legal.end() ? std::set<std::string>{} : it->second;
+          const std::set<std::string> got =
+              it == f.legal.end() ? std::set<std::string>{} : it->second;
           const std::set<std::string> expect =
               static_cast<int>(k) == s.turn ? want : std::set<std::string>{"noop"};
           if (got != expect) {
@@ -522,16 +523,14 @@ int run_two_player(const og::Game& g, og::LearnedRules& rules, const ModelView& 
   std::cout << g.name();
   for (const auto& [k, v] : g.params()) std::cout << " " << k << "=" << v;
   std::cout << ": " << states.size()
-            << (sampled ? " states of seeded random games" : " reachable states") << ", "
-            << moves << " legal moves of the model compared, " << over
-            << " terminal states; base " << base.size() << " fluents, input " << input.size()
-            << " moves; " << calls << " clingo calls: "
-            << (diffs[0] ? "DIFFERENT (" + std::to_string(diffs[0]) + " differences)"
-                         : "identical")
+            << (sampled ? " states of seeded random games" : " reachable states") << ", " << moves
+            << " legal moves of the model compared, " << over << " terminal states; base "
+            << base.size() << " fluents, input " << input.size() << " moves; " << calls
+            << " clingo calls: "
+            << (diffs[0] ? "DIFFERENT (" + std::to_string(diffs[0]) + " differences)" : "identical")
             << "\n";
   std::cout << g.name() << " against its learned rules (LearnedTurns: legal/4, wins/2, draw/1): "
-            << (diffs[1] ? "DIFFERENT (" + std::to_string(diffs[1]) + " differences)"
-                         : "identical")
+            << (diffs[1] ? "DIFFERENT (" + std::to_string(diffs[1]) + " differences)" : "identical")
             << "\n";
   return diffs[0] || diffs[1] ? 1 : 0;
 }

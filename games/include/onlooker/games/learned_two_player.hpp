@@ -21,8 +21,8 @@ namespace onlooker::games {
 /// whether draw/1 holds there or not; else drawn where draw/1 holds; else not over (and where
 /// no move is left, play ends in a draw: play_game, AlphaBeta, and GDL's terminal). Where
 /// wins/2 holds for several players or together with draw/1, overlap() says so and
-/// check_two_player counts it. Its moves: none where that outcome is over; otherwise the moves legal/4
-/// generates (LearnedRules::generated_moves) that a hand can make — a piece on top of its
+/// check_two_player counts it. Its moves: none where that outcome is over; otherwise the moves
+/// legal/4 generates (LearnedRules::generated_moves) that a hand can make — a piece on top of its
 /// source, to another place (the others are dropped and counted). Each position
 /// (Game::canonical) is asked once; the answers are mapped back to the state's own pieces
 /// (the top piece of the source place).
@@ -96,8 +96,7 @@ struct TwoPlayerCheck {
 /// The states check_two_player examines: every reachable one (at most o.max_states, breadth
 /// first), or when there are more (`*sampled` true) o.sample distinct states (by
 /// Game::canonical) of seeded random games, each played to its end.
-std::vector<State> two_player_states(const Game& g, const TwoPlayerCheckOptions& o,
-                                     bool* sampled);
+std::vector<State> two_player_states(const Game& g, const TwoPlayerCheckOptions& o, bool* sampled);
 
 /// Compares LearnedTurns' moves and outcome with the model's in every reachable state (at
 /// most o.max_states, breadth first) or, when there are more, in a sample of distinct states
