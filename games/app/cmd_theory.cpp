@@ -85,6 +85,13 @@ void print_header(const Game& g, const LearnedRules& r, const TheorySources& s) 
   for (const auto& n : r.notes()) std::cout << "% " << n << "\n";
 }
 
+// The run's time goes to standard error, so that the report on standard output (text or
+// JSON) is the same bytes on every run.
+void print_seconds(double seconds) {
+  std::cout.flush();
+  std::fprintf(stderr, "%% %.2f s\n", seconds);
+}
+
 TwoPlayerCheckOptions two_player_check_options;
 
 // games check on a two-player game: the learned moves and outcomes against the model's.
@@ -111,10 +118,10 @@ int check_two_player_command(const Game& g, LearnedRules& rules, const TheoryArg
                      {"precision", r.outcome_precision()},
                      {"recall", r.outcome_recall()}};
     j["impossible"] = r.impossible;
+    j["overlaps"] = {{"win_and_draw", r.win_and_draw}, {"several_winners", r.several_winners}};
     j["differences"] = nlohmann::ordered_json::array();
     for (const auto& [s, what] : r.differences)
       j["differences"].push_back({{"state", state_text(g, s)}, {"what", what}});
-    j["seconds"] = r.seconds;
     std::cout << j.dump(2) << "\n";
   } else {
     print_header(g, rules, a.src);
@@ -130,10 +137,13 @@ int check_two_player_command(const Game& g, LearnedRules& rules, const TheoryArg
               << "recall      " << fmt(r.outcome_recall()) << "\n";
     if (r.impossible)
       std::cout << "% " << r.impossible << " generated moves no hand can make (dropped)\n";
+    std::cout << "overlaps    wins/2 and draw/1 both hold in " << r.win_and_draw
+              << " states, wins/2 for more than one player in " << r.several_winners
+              << " (a win counts before a draw, the first player's before the next's)\n";
     for (const auto& [s, what] : r.differences)
       std::cout << "  " << what << "   in " << state_text(g, s) << "\n";
-    std::printf("%% %.2f s\n", r.seconds);
   }
+  print_seconds(r.seconds);
   const bool low = std::min(r.precision(), r.outcome_precision()) < min_p ||
                    std::min(r.recall(), r.outcome_recall()) < min_r;
   return low ? 2 : 0;
@@ -227,7 +237,8 @@ void register_theory_commands(CLI::App& app) {
       "state: every (piece, from, to) is a candidate, with no filter; otherwise a candidate is a "
       "top piece to another place (the state-free path). Two-player games: the moves legal/4 "
       "generates and the outcome wins/2 and draw/1 give, against the model's, in every reachable "
-      "state (at most --max-states) or --sample states of seeded random games.\n"
+      "state (at most --max-states) or --sample states of seeded random games. Standard output "
+      "is the same on every run; the run's time goes to standard error.\n"
       "  games check hanoi theory.pl --disks 4 --obs obs/hanoi4\n"
       "  games check tic-tac-toe ttt.pl");
   check->add_option("game", ca.game, GameFlags::game_names())->required();
@@ -245,6 +256,11 @@ void register_theory_commands(CLI::App& app) {
       ->add_option("--max-states", tpo.max_states,
                    "two-player games: every reachable state when there are at most this many")
       ->capture_default_str();
+  static bool each_candidate = false;
+  check->add_flag("--each-candidate", each_candidate,
+                  "two-player games: ask legal/4 about each candidate (piece, from, to) in turn, "
+                  "as the puzzles' check does, instead of once per state with them open (slower; "
+                  "the report is the same where legal/4 enumerates its answers)");
   check->add_option("--max-candidates", co.max_candidates, "candidate moves to examine at most")
       ->capture_default_str();
   check
@@ -254,7 +270,8 @@ void register_theory_commands(CLI::App& app) {
   check->add_option("--show", co.show, "wrong moves to print")->capture_default_str();
   check->add_option("--min-precision", min_p, "exit 2 when precision is below this");
   check->add_option("--min-recall", min_r, "exit 2 when recall is below this");
-  check->add_flag("--json", ca.json, "print the report as JSON");
+  check->add_flag("--json", ca.json,
+                  "print the report as JSON (the run's time goes to standard error, as in text)");
   check->callback([] {
     run_and_exit([] {
       const auto g = build(ca);
@@ -262,6 +279,7 @@ void register_theory_commands(CLI::App& app) {
       if (g->players() == 2) {
         tpo.seed = co.seed;
         tpo.show = co.show;
+        tpo.query = each_candidate ? MoveQuery::EachCandidate : MoveQuery::Open;
         return check_two_player_command(*g, rules, ca, min_p, min_r);
       }
       const CheckReport r = check_theory(*g, rules, co);
@@ -288,7 +306,6 @@ void register_theory_commands(CLI::App& app) {
                                 {"theory", w.theory_allows ? "allows" : "forbids"}});
         j["goal"] = agreement_json(r.goal, *g);
         j["start"] = agreement_json(r.start, *g);
-        j["seconds"] = r.seconds;
         std::cout << j.dump(2) << "\n";
       } else {
         print_header(*g, rules, ca.src);
@@ -305,8 +322,8 @@ void register_theory_commands(CLI::App& app) {
           std::cout << "  ... " << (r.fp + r.fn - r.wrong.size()) << " more wrong (--show N)\n";
         std::cout << "goal        " << r.goal.text(*g) << "\n"
                   << "start       " << r.start.text(*g) << "\n";
-        std::printf("%% %.2f s\n", r.seconds);
       }
+      print_seconds(r.seconds);
       return r.precision() < min_p || r.recall() < min_r ? 2 : 0;
     });
   });
@@ -403,7 +420,9 @@ void register_theory_commands(CLI::App& app) {
       "a whole game: role, init, legal, next, goal and terminal. A theory with legal/4 gives "
       "legal over (at Piece Place Level) fluents, kb/games.pl's state predicates as GDL rules; "
       "otherwise (or with --use on/2 ...) the state-free export, named as such. Background "
-      "the rules use is ground facts over the game's pieces and places.\n"
+      "the rules use is ground facts over the game's pieces and places. Two-player games: "
+      "legal/4, wins/2 and draw/1 as two roles taking turns ((control Player); noop for the "
+      "role not to move; goal 100/0 for a win, 50 each otherwise).\n"
       "  games export gdl hanoi theory.pl --disks 4 -o hanoi.kif   (or: theory.pl --game hanoi)");
   static std::vector<std::string> positional;
   gdl->add_option("[game] theory", positional, "the game (as in games check) and the learned theory (.pl)")
@@ -427,10 +446,6 @@ void register_theory_commands(CLI::App& app) {
         text = theory_to_gdl(ea.src.theory_path, nullptr, nullptr);
       } else {
         const auto g = build(ea);
-        if (g->players() == 2)
-          throw GameError(g->name() +
-                          ": the GDL export of two-player games (roles, turns, captures, "
-                          "wins/2 and draw/1 as goal and terminal) is not written yet");
         LearnedRules rules(*g, ea.src);
         text = theory_to_gdl(ea.src.theory_path, g.get(), &rules);
       }

@@ -10,18 +10,26 @@
 
 namespace onlooker::games {
 
-LearnedTurns::LearnedTurns(const Game& g, LearnedRules& rules) : game_(g), rules_(rules) {}
+LearnedTurns::LearnedTurns(const Game& g, LearnedRules& rules, MoveQuery query)
+    : game_(g), rules_(rules), query_(query) {}
 
 const LearnedTurns::Entry& LearnedTurns::entry(const State& s) {
   const State key = game_.canonical(s);
   if (auto it = cache_.find(key); it != cache_.end()) return it->second;
   Entry e;
-  if (const int w = rules_.learned_winner(key); w >= 0)
-    e.outcome = Outcome::win(w);
-  else if (rules_.draw_holds(key))
+  // The learned outcome as GDL's terminal and goal read it (the GDL export writes the same):
+  // the first player in turn order for whom wins/2 holds has won, whatever draw/1 says;
+  // else draw/1 is a draw. Both answers are kept, to report where the theory says both.
+  const std::vector<int> winners = rules_.learned_winners(key);
+  e.winners = winners.size();
+  e.draw = rules_.draw_holds(key);
+  if (!winners.empty())
+    e.outcome = Outcome::win(winners.front());
+  else if (e.draw)
     e.outcome = Outcome::draw();
   if (!e.outcome.over)
-    for (const Move& m : rules_.generated_moves(key)) {
+    for (const Move& m :
+         query_ == MoveQuery::Open ? rules_.generated_moves(key) : rules_.moves(key)) {
       if (m.from == m.to || key.places[m.from].empty() || key.places[m.from].back() != m.piece) {
         ++impossible_;
         continue;
@@ -42,6 +50,11 @@ Outcome LearnedTurns::outcome(const State& s) {
   return entry(s).outcome;
 }
 
+LearnedTurns::Overlap LearnedTurns::overlap(const State& s) {
+  const Entry& e = entry(s);
+  return {e.winners > 0 && e.draw, e.winners > 1};
+}
+
 TurnRules LearnedTurns::rules() {
   return {[this](const State& s) { return moves(s); },
           [this](const State& s) { return outcome(s); }};
@@ -60,32 +73,36 @@ double TwoPlayerCheck::outcome_recall() const {
   return otp + ofn ? double(otp) / double(otp + ofn) : 1.0;
 }
 
+std::vector<State> two_player_states(const Game& g, const TwoPlayerCheckOptions& o, bool* sampled) {
+  bool all = true;
+  std::vector<State> states = reachable_states(g, o.max_states, &all);
+  if (sampled) *sampled = !all;
+  if (all) return states;
+  // Too many: the distinct states of seeded random games, each played to its end.
+  states.clear();
+  std::set<State> seen;
+  SplitMix64 rng(o.seed);
+  for (size_t misses = 0; states.size() < o.sample && misses < 100 * o.sample;) {
+    for (State s = g.start();;) {
+      if (seen.insert(g.canonical(s)).second)
+        states.push_back(s);
+      else
+        ++misses;
+      if (states.size() >= o.sample) break;
+      const auto legal = g.legal_moves(s);
+      if (legal.empty()) break;
+      s = g.apply(s, legal[rng.below(legal.size())]);
+    }
+  }
+  return states;
+}
+
 TwoPlayerCheck check_two_player(const Game& g, LearnedRules& rules,
                                 const TwoPlayerCheckOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   TwoPlayerCheck r;
-  bool all = true;
-  std::vector<State> states = reachable_states(g, o.max_states, &all);
-  if (!all) {
-    // Too many: the distinct states of seeded random games, each played to its end.
-    r.sampled = true;
-    states.clear();
-    std::set<State> seen;
-    SplitMix64 rng(o.seed);
-    for (size_t misses = 0; states.size() < o.sample && misses < 100 * o.sample;) {
-      for (State s = g.start();;) {
-        if (seen.insert(g.canonical(s)).second)
-          states.push_back(s);
-        else
-          ++misses;
-        if (states.size() >= o.sample) break;
-        const auto legal = g.legal_moves(s);
-        if (legal.empty()) break;
-        s = g.apply(s, legal[rng.below(legal.size())]);
-      }
-    }
-  }
-  LearnedTurns turns(g, rules);
+  const std::vector<State> states = two_player_states(g, o, &r.sampled);
+  LearnedTurns turns(g, rules, o.query);
   r.states = states.size();
   for (const State& s : states) {
     const auto truth = g.legal_moves(s);
@@ -106,6 +123,9 @@ TwoPlayerCheck check_two_player(const Game& g, LearnedRules& rules,
     for (const Move& m : missed)
       if (r.differences.size() < o.show)
         r.differences.push_back({s, "misses legal " + move_text(g, m)});
+    const LearnedTurns::Overlap ov = turns.overlap(s);
+    r.win_and_draw += ov.win_and_draw;
+    r.several_winners += ov.several_winners;
     const Outcome mo = g.outcome(s), lo = turns.outcome(s);
     if (mo.over) ++r.over;
     if (mo.over && lo == mo) ++r.otp;

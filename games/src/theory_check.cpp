@@ -444,8 +444,9 @@ bool LearnedRules::defines_draw() const {
   return impl_->has_draw;
 }
 
-int LearnedRules::learned_winner(const State& s) {
-  if (!impl_->has_wins) return -1;
+std::vector<int> LearnedRules::learned_winners(const State& s) {
+  std::vector<int> out;
+  if (!impl_->has_wins) return out;
   impl_->assert_state(s);
   const auto names = impl_->g.player_names();
   for (size_t p = 0; p < names.size(); ++p) {
@@ -454,9 +455,9 @@ int LearnedRules::learned_winner(const State& s) {
     const bool yes = q.next();
     if (q.outcome() == lg::Outcome::Error)
       throw GameError("the theory raised an error on " + goal + ": " + q.error_text());
-    if (yes) return static_cast<int>(p);
+    if (yes) out.push_back(static_cast<int>(p));
   }
-  return -1;
+  return out;
 }
 
 bool LearnedRules::draw_holds(const State& s) {
@@ -516,7 +517,9 @@ std::string LearnedRules::move_text(const Move& m) const {
          impl_->place_terms[m.to];
 }
 
-std::vector<std::string> LearnedRules::solutions(const std::string& goal, size_t max) {
+std::vector<std::string> LearnedRules::solutions(const std::string& goal, size_t max,
+                                                 const State* in) {
+  if (in) impl_->assert_state(*in);
   std::vector<std::string> out;
   lg::Query q = impl_->engine.query("G__ = (" + goal + "), catch(G__, _, fail)", impl_->limits);
   lg::OperatorTable ops;

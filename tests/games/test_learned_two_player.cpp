@@ -53,16 +53,24 @@ TheorySources sources(const std::string& theory) {
   return src;
 }
 
-// Runs `games ARGS` (the CLI) with standard output into `out`; returns the exit status.
-int games_cli(const std::string& args, std::string& out) {
-  const auto file = std::filesystem::temp_directory_path() / "onlooker_test_learn2p_cli.out";
-  const int rc = std::system(
-      (std::string(ONLOOKER_GAMES_BINARY) + " " + args + " >" + file.string() + " 2>/dev/null")
-          .c_str());
-  std::ifstream f(file);
+std::string read_file(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
   std::stringstream ss;
   ss << f.rdbuf();
-  out = ss.str();
+  return ss.str();
+}
+
+// Runs `games ARGS` (the CLI) with standard output into `out` (and standard error into `err`
+// when given); returns the exit status.
+int games_cli(const std::string& args, std::string& out, std::string* err = nullptr) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto file = dir / "onlooker_test_learn2p_cli.out",
+             efile = dir / "onlooker_test_learn2p_cli.err";
+  const int rc = std::system((std::string(ONLOOKER_GAMES_BINARY) + " " + args + " >" +
+                              file.string() + " 2>" + efile.string())
+                                 .c_str());
+  out = read_file(file);
+  if (err) *err = read_file(efile);
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
@@ -128,6 +136,10 @@ TEST_CASE(
   CHECK(r.fn == 0);
   CHECK(r.over == 958);
   CHECK(r.otp == 958);
+  // The 62 full boards that x's ninth piece completes a line: wins/2 and draw/1 both hold,
+  // and the win counts, as the model says.
+  CHECK(r.win_and_draw == 62);
+  CHECK(r.several_winners == 0);
   check_exact(r);
 
   // The search over the learned rules alone, from both sides, against 10 perfect games each.
@@ -137,12 +149,9 @@ TEST_CASE(
     CHECK(st.draws == 10);  // tic-tac-toe is a draw with best play
   }
 
-  // The same through the CLI: games check (exit 0 at precision and recall 1), games play.
+  // games play --theory ... --json (traces to check and play through the command-line tools:
+  // games.two_player.*, tests/games/two_player_pipeline.sh; the GDL export: games.gdl.*).
   std::string out;
-  CHECK(games_cli(
-            "check tic-tac-toe " + theory + " --kb " + kb() + " --min-precision 1 --min-recall 1",
-            out) == 0);
-  CHECK(out.find("states      5478 (all reachable)") != std::string::npos);
   REQUIRE(games_cli("play tic-tac-toe --theory " + theory + " --kb " + kb() +
                         " --opponent perfect --games 3 --seed 5 --json",
                     out) == 0);
@@ -152,8 +161,6 @@ TEST_CASE(
     CHECK(m["games"] == 3);
     CHECK(m["losses"] == 0);
   }
-  CHECK(games_cli("export gdl tic-tac-toe " + theory + " --kb " + kb(), out) ==
-        1);  // not written yet
 }
 
 TEST_CASE(
@@ -195,4 +202,112 @@ TEST_CASE("Connect Four learned on a 4x4 board (where draws occur) holds on 7x6"
   CHECK(r.sampled);
   CHECK(r.states == 300);
   check_exact(r);
+}
+
+TEST_CASE("games check: the same standard output on every run, text and JSON; its time on stderr") {
+  const std::string src = ONLOOKER_SOURCE_DIR;
+  const std::string cases[] = {
+      // a puzzle (candidate by candidate) and a two-player game (legal/4 generates)
+      "check hanoi " + src + "/tests/e2e/expected/hanoi.pl --disks 3 --use legal/4",
+      "check hexapawn " + src + "/tests/gdl/two_player/hexapawn.pl",
+      "check connect-four " + src + "/tests/gdl/two_player/connect_four.pl --sample 50"};
+  for (const std::string& c : cases)
+    for (const char* json : {"", " --json"}) {
+      CAPTURE(c);
+      CAPTURE(json);
+      std::string first, second, err;
+      REQUIRE(games_cli(c + json + " --kb " + kb(), first, &err) == 0);
+      REQUIRE(games_cli(c + json + " --kb " + kb(), second) == 0);
+      CHECK(first == second);
+      CHECK(first.find("seconds") == std::string::npos);
+      CHECK(first.find(" s\n") == std::string::npos);
+      CHECK(err.find(" s\n") != std::string::npos);  // the run's time, "% 0.12 s"
+    }
+}
+
+// Two check reports, field by field, the differences listed included.
+void check_same_report(const TwoPlayerCheck& a, const TwoPlayerCheck& b) {
+  CHECK(a.states == b.states);
+  CHECK(a.sampled == b.sampled);
+  CHECK(a.tp == b.tp);
+  CHECK(a.fp == b.fp);
+  CHECK(a.fn == b.fn);
+  CHECK(a.otp == b.otp);
+  CHECK(a.ofp == b.ofp);
+  CHECK(a.ofn == b.ofn);
+  CHECK(a.over == b.over);
+  CHECK(a.impossible == b.impossible);
+  CHECK(a.differences == b.differences);
+}
+
+TEST_CASE(
+    "two-player check: legal/4 asked open (games check) and candidate by candidate (the puzzles' "
+    "way) give the same report, right and wrong theories") {
+  const std::string dir = std::string(ONLOOKER_SOURCE_DIR) + "/tests/gdl/two_player/";
+  struct Case {
+    const char* game;
+    const char* theory;
+    size_t max_states, sample;  // every reachable state up to max_states, else a sample
+    bool exact;                 // the theory is right (else it must be found wrong)
+  };
+  GameOptions c4;
+  c4.columns = c4.rows = 4;
+  // Every reachable tic-tac-toe and hexapawn state; samples of random games for the wrong
+  // tic-tac-toe theory and Connect Four (1,089 and 5,184 candidates a state: 16 and 18 places).
+  for (const Case c : {Case{"tic-tac-toe", "tic_tac_toe.pl", 20000, 0, true},
+                       Case{"hexapawn", "hexapawn.pl", 20000, 0, true},
+                       Case{"connect-four", "connect_four.pl", 0, 50, true},
+                       Case{"hexapawn", "wrong_hexapawn.pl", 20000, 0, false},
+                       Case{"tic-tac-toe", "wrong_tic_tac_toe.pl", 0, 300, false}}) {
+    CAPTURE(c.theory);
+    const auto g = make_game(c.game, std::string(c.game) == "connect-four" ? c4 : GameOptions{});
+    LearnedRules rules(*g, sources(dir + c.theory));
+    TwoPlayerCheckOptions open;
+    open.max_states = c.max_states;
+    open.sample = c.sample;
+    open.show = 1000000;  // every difference
+    TwoPlayerCheckOptions each = open;
+    each.query = MoveQuery::EachCandidate;
+    const TwoPlayerCheck a = check_two_player(*g, rules, open);
+    const TwoPlayerCheck b = check_two_player(*g, rules, each);
+    check_same_report(a, b);
+    CHECK(a.sampled == (c.sample > 0));
+    if (c.exact) {
+      check_exact(a);
+    } else {
+      CHECK(a.fp + a.fn > 0);
+      CHECK(!a.differences.empty());
+    }
+  }
+}
+
+TEST_CASE("learned ends that overlap: a win counts before a draw, the first player's first") {
+  const auto g = make_game("tic-tac-toe", {});
+  // Two in a line wins, for each player: states where both have two in a line are won by x.
+  const std::string path =
+      std::string(ONLOOKER_SOURCE_DIR) + "/tests/gdl/two_player/wrong_tic_tac_toe_two.pl";
+  LearnedRules rules(*g, sources(path));
+  const TwoPlayerCheck r = check_two_player(*g, rules, {});
+  CHECK(r.several_winners > 0);
+  CHECK(r.ofp > 0);  // ends the model does not have
+  // x at (1,1), (1,2); o at (2,1), (2,2): both have two in a row; x to move.
+  State s = g->start();
+  for (int to : {0, 3, 1, 4}) {  // board places row by row: 0, 1 row 1; 3, 4 row 2
+    const auto legal = g->legal_moves(s);
+    const auto it =
+        std::find_if(legal.begin(), legal.end(), [&](const Move& m) { return m.to == to; });
+    REQUIRE(it != legal.end());
+    s = g->apply(s, *it);
+  }
+  LearnedTurns turns(*g, rules);
+  CHECK(turns.overlap(s).several_winners);
+  CHECK_FALSE(turns.overlap(s).win_and_draw);
+  CHECK(turns.outcome(s) == Outcome::win(0));
+  CHECK(turns.moves(s).empty());  // over: no moves
+
+  std::string out;
+  REQUIRE(games_cli("check tic-tac-toe " + path + " --kb " + kb() + " --json", out) == 0);
+  const auto j = nlohmann::json::parse(out);
+  CHECK(j["overlaps"]["several_winners"] == r.several_winners);
+  CHECK(j["overlaps"]["win_and_draw"] == r.win_and_draw);
 }

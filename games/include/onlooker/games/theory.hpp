@@ -78,14 +78,16 @@ class LearnedRules {
   /// Whether the theory defines wins/2 and draw/1 (learned from the ends of games).
   bool defines_wins() const;
   bool defines_draw() const;
-  /// The first player (in turn order) for whom the learned wins(State, Player) holds, or -1.
-  int learned_winner(const State& s);
+  /// The players (in turn order) for whom the learned wins(State, Player) holds.
+  std::vector<int> learned_winners(const State& s);
   /// Whether the learned draw(State) holds (false when the theory defines no draw/1).
   bool draw_holds(const State& s);
 
   /// Distinct instances (writeq text) of `goal` proved in the theory's engine, up to `max`;
-  /// an error raised by the goal counts as failure.
-  std::vector<std::string> solutions(const std::string& goal, size_t max = 100000);
+  /// an error raised by the goal counts as failure. With `in`, that state's at/4 (and turn/2)
+  /// facts are the state `game_state`'s while the goal runs.
+  std::vector<std::string> solutions(const std::string& goal, size_t max = 100000,
+                                     const State* in = nullptr);
 
  private:
   struct Impl;
