@@ -92,16 +92,30 @@ std::vector<FrameResult> segment_frames(const FrameSource& source, size_t first,
           Segmentation seg = segment_on_plane(frame, th.segment, mask, std::move(base));
           r.plane = seg.plane;
           r.hand_clusters = seg.hand_clusters;
-          // The board's top: what does not rise above it by a piece's height (its side
-          // faces, a square's edge) is part of the board.
+          // The board's top: what stands over a board surface and does not rise above that
+          // top by a piece's height (its side faces, a square's edge) is part of the board.
+          // A piece waiting on the table beside the board (a player's supply) is lower than
+          // the board's top and still a piece.
           double board_top = 0;
+          std::vector<const Object*> boards;
           for (const auto& o : seg.objects)
-            if (o.kind == Object::Kind::Surface) board_top = std::max(board_top, o.top);
+            if (o.kind == Object::Kind::Surface) {
+              board_top = std::max(board_top, o.top);
+              boards.push_back(&o);
+            }
+          auto over_a_board = [&](const Object& o) {
+            for (const Object* b : boards)
+              if (o.plane_u >= b->plane_box[0] && o.plane_u <= b->plane_box[1] && o.plane_v >= b->plane_box[2] &&
+                  o.plane_v <= b->plane_box[3])
+                return true;
+            return false;
+          };
           for (auto& o : seg.objects) {
             // Board parts, marks, poles and slivers are fixtures: never tracked, but a
             // piece may rest on them.
             if (o.kind == Object::Kind::Surface || o.extent < th.scene.min_piece_width ||
-                o.top - o.bottom < th.scene.min_piece_height || o.top < board_top + th.scene.min_piece_height) {
+                standing_height(o, th.scene) < th.scene.min_piece_height ||
+                (o.top < board_top + th.scene.min_piece_height && over_a_board(o))) {
               o.xyz.clear();
               r.surfaces.push_back(std::move(o));
               continue;
