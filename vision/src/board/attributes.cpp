@@ -11,10 +11,16 @@
 namespace onlooker::vision::pipeline {
 
 Board find_board(const Sequence& seq, const std::vector<int>& pieces, const Permanence& perm,
-                 const std::vector<int>& rep, const Vec3& normal, const Thresholds& th, const AttributeParams& p) {
+                 const std::vector<int>& rep, const Vec3& normal, const Thresholds& th, const TableSides& sides,
+                 const AttributeParams& p) {
   std::vector<Vec3> feet;
   for (int f : rep)
-    for (int t : pieces) feet.push_back(perm.piece_at(seq, t, f)->foot);
+    for (int t : pieces)
+      if (const Vec3& foot = perm.piece_at(seq, t, f)->foot; !sides.two_player || sides.on_board(foot))
+        feet.push_back(foot);
+  if (feet.empty())  // no piece ever on the board: the places are where they rest
+    for (int f : rep)
+      for (int t : pieces) feet.push_back(perm.piece_at(seq, t, f)->foot);
   BoardParams board_params = th.board;
   if (board_params.min_place_gap <= 0) {
     // Places are at least p.place_gap of the narrowest piece apart (pieces cannot overlap).
@@ -26,7 +32,10 @@ Board find_board(const Sequence& seq, const std::vector<int>& pieces, const Perm
     }
     if (std::isfinite(narrowest)) board_params.min_place_gap = p.place_gap * narrowest;
   }
-  return discover_board(feet, normal, board_params);
+  board_params.fewest_places = sides.two_player;
+  Board board = discover_board(feet, normal, board_params);
+  board.sides = sides;
+  return board;
 }
 
 std::vector<PieceInfo> piece_attributes(const Sequence& seq, const std::vector<int>& pieces, const Permanence& perm,
@@ -37,8 +46,8 @@ std::vector<PieceInfo> piece_attributes(const Sequence& seq, const std::vector<i
   std::vector<Key> order;
   for (int t : pieces) {
     const Object* o = perm.piece_at(seq, t, rep.front());
-    const Vec3 q = board.to_board(o->foot);
-    order.push_back({board.x_place(q.x), board.y_place(q.y), o->bottom, t});
+    const auto [px, py] = board.place(o->foot);
+    order.push_back({px, py, o->bottom, t});
   }
   std::sort(order.begin(), order.end(), [](const Key& p, const Key& q) {
     return std::tie(p.py, p.px, p.z, p.track) < std::tie(q.py, q.px, q.z, q.track);
@@ -65,12 +74,16 @@ std::vector<PieceInfo> piece_attributes(const Sequence& seq, const std::vector<i
     for (int f : whole) {
       const Object* o = perm.piece_at(seq, info.track, f);
       const auto& bx = o->plane_box;
+      // Two players: a piece beside the board stands on the table, where segmentation's
+      // floor hides its foot: it is as tall as its top.
+      const bool on_table = board.sides.two_player && !board.sides.on_board(o->foot);
+      const double height = on_table ? o->top : o->top - o->bottom;
       // The footprint's side across the view (the plane's u, the camera's x on the table)
       // stands for both sides: the one along the view loses the far rim behind a piece on
       // it or the foot behind a piece before it, and its pixels are the table's stretched
       // ones (at 25 degrees of pitch, 2.4 times as long).
-      sizes.push_back((2 * (bx[1] - bx[0]) + (o->top - o->bottom)) / 3.0);
-      heights.push_back(o->top - o->bottom);
+      sizes.push_back((2 * (bx[1] - bx[0]) + height) / 3.0);
+      heights.push_back(height);
       for (int c = 0; c < 3; ++c) rgb[c].push_back(o->mean_rgb[c]);
     }
     info.size_mm = static_cast<int>(std::lround(1000 * median(sizes)));

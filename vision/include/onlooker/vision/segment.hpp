@@ -118,6 +118,8 @@ struct Segmentation {
   size_t plane_inliers = 0;      // of the sampled points
   std::vector<Object> objects;   // pieces and surfaces (hand removed unless keep_hand)
   int hand_clusters = 0;         // clusters removed as hand/arm
+  double hand_u = 0;             // their footprint centre's in-plane u, weighted by points
+  int hand_points = 0;           // ... and their points (0: no hand)
   std::array<double, 4> footprint{};  // table footprint u0,u1,v0,v1 in the in-plane frame
 };
 
