@@ -52,6 +52,28 @@ std::vector<std::string> state_ids(const Extraction& x) {
 
 namespace {
 
+// The x.states index that introduced each state id.
+std::vector<size_t> first_of_ids(const std::vector<std::string>& id_of_state) {
+  std::vector<size_t> first;
+  for (size_t i = 0; i < id_of_state.size(); ++i)
+    if (id_of_state[i] == "s" + std::to_string(first.size() + 1)) first.push_back(i);
+  return first;
+}
+
+// legal(State, Piece, From, To): each move in the state before it, once.
+template <class PlaceTerm>
+void add_legal_examples(logic::ClauseSet& cs, Builder& B, const Extraction& x,
+                        const std::vector<std::string>& id_of_state, PlaceTerm place) {
+  std::set<std::tuple<std::string, std::string, int, int, int, int>> legal_seen;
+  for (const auto& m : x.moves) {
+    if (m.state < 1 || static_cast<size_t>(m.state) > id_of_state.size()) continue;
+    const std::string& sid = id_of_state[m.state - 1];
+    if (legal_seen.insert({sid, m.piece, m.from_x, m.from_y, m.to_x, m.to_y}).second)
+      cs.positives.push_back(B.f("legal", {B.atom(sid), B.atom(m.piece), place(m.from_x, m.from_y),
+                                           place(m.to_x, m.to_y)}));
+  }
+}
+
 // The clause set of a two-player recording, in `games traces`' vocabulary (docs/two-player.md):
 // piece/1, colour/2, player/1 (turn order), owner/2, supply/2, aside/2, home_row/2, x/1, y/1,
 // state/1, turn/2, at/4 (off-board places by name, their pieces side by side: level 1) and
@@ -96,9 +118,7 @@ logic::ClauseSet two_player_clauses(const Extraction& x) {
   if (two_d)
     for (int i = 1; i <= max_y; ++i) cs.background.push_back(B.f("y", {B.num(i)}));
   const std::vector<std::string> id_of_state = state_ids(x);
-  std::vector<size_t> first_of_id;
-  for (size_t i = 0; i < x.states.size(); ++i)
-    if (id_of_state[i] == "s" + std::to_string(first_of_id.size() + 1)) first_of_id.push_back(i);
+  const std::vector<size_t> first_of_id = first_of_ids(id_of_state);
   for (size_t i : first_of_id) cs.background.push_back(B.f("state", {B.atom(id_of_state[i])}));
   for (size_t i : first_of_id)
     if (x.states[i].turn >= 0)
@@ -108,14 +128,7 @@ logic::ClauseSet two_player_clauses(const Extraction& x) {
       for (size_t level = 0; level < names.size(); ++level)
         cs.background.push_back(B.f("at", {B.atom(id_of_state[i]), B.atom(names[level]), place(xy.first, xy.second),
                                            B.num(xy.first < 0 ? 1 : static_cast<int64_t>(level) + 1)}));
-  std::set<std::tuple<std::string, std::string, int, int, int, int>> legal_seen;
-  for (const auto& m : x.moves) {
-    if (m.state < 1 || static_cast<size_t>(m.state) > id_of_state.size()) continue;
-    const std::string& sid = id_of_state[m.state - 1];
-    if (legal_seen.insert({sid, m.piece, m.from_x, m.from_y, m.to_x, m.to_y}).second)
-      cs.positives.push_back(B.f("legal", {B.atom(sid), B.atom(m.piece), place(m.from_x, m.from_y),
-                                           place(m.to_x, m.to_y)}));
-  }
+  add_legal_examples(cs, B, x, id_of_state, place);
   return cs;
 }
 
@@ -154,9 +167,7 @@ logic::ClauseSet make_clauses(const Extraction& x) {
   // observation; a configuration seen again keeps its id), state/1 and, per piece,
   // at(State, Piece, Place, Level) with level 1 at the bottom of its stack.
   const std::vector<std::string> id_of_state = state_ids(x);
-  std::vector<size_t> first_of_id;  // x.states index that introduced each id
-  for (size_t i = 0; i < x.states.size(); ++i)
-    if (id_of_state[i] == "s" + std::to_string(first_of_id.size() + 1)) first_of_id.push_back(i);
+  const std::vector<size_t> first_of_id = first_of_ids(id_of_state);
   for (size_t i : first_of_id) cs.background.push_back(B.f("state", {B.atom(id_of_state[i])}));
   for (size_t i : first_of_id)
     for (const auto& [xy, names] : x.states[i].stacks)
@@ -188,14 +199,7 @@ logic::ClauseSet make_clauses(const Extraction& x) {
   }
 
   // legal(State, Piece, From, To): the move in the state before it.
-  std::set<std::tuple<std::string, std::string, int, int, int, int>> legal_seen;
-  for (const auto& m : x.moves) {
-    if (m.state < 1 || static_cast<size_t>(m.state) > id_of_state.size()) continue;
-    const std::string& sid = id_of_state[m.state - 1];
-    if (legal_seen.insert({sid, m.piece, m.from_x, m.from_y, m.to_x, m.to_y}).second)
-      cs.positives.push_back(B.f("legal", {B.atom(sid), B.atom(m.piece), place(m.from_x, m.from_y),
-                                           place(m.to_x, m.to_y)}));
-  }
+  add_legal_examples(cs, B, x, id_of_state, place);
 
   // The bias: `:- ensure_loaded(bias/NAME).` for each file of kb/bias/ that applies.
   obs::Discovery found;
