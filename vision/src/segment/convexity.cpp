@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <unordered_map>
 
 #include "segment/stages.hpp"
@@ -69,17 +70,84 @@ std::vector<int> convex_segments(const std::vector<Patch>& patches, const std::v
                                  const ConvexityParams& p) {
   const int n = static_cast<int>(patches.size());
   UnionFind sets(n);
-  ConvexityParams smooth = p;
-  smooth.concave_tolerance = std::max(p.concave_tolerance, p.smooth_tolerance);
-  smooth.sanity_min_bend = 180;  // off the creases the surface runs on: no line to cross
   for (const auto& e : edges) {
     if (!patches[e.a].planar || !patches[e.b].planar) continue;
-    if (classify_edge(patches[e.a], patches[e.b], 2 * e.smooth > e.border ? smooth : p) == EdgeKind::Convex)
-      sets.unite(e.a, e.b);
+    if (classify_edge(patches[e.a], patches[e.b], p) == EdgeKind::Convex) sets.unite(e.a, e.b);
   }
   std::vector<int> segment = planar_neighbour(patches, edges);
   for (int& s : segment) s = sets.find(s);
   return segment;
+}
+
+std::vector<int> join_insides(const std::vector<SegmentTop>& tops, const std::vector<SegmentContact>& contacts,
+                              const ConvexityParams& p) {
+  const int n = static_cast<int>(tops.size());
+  auto smooth = [](const SegmentContact& c) { return c.border > 0 && 2 * c.smooth > c.border; };
+  // Segments linked by contacts off the creases: an inside and the rim it is seen through
+  // are linked so (round the rim), two objects in contact are not (their contact is a crease).
+  UnionFind linked(n);
+  for (const auto& c : contacts)
+    if (smooth(c)) linked.unite(c.a, c.b);
+  UnionFind sets(n);
+  std::vector<char> inside(n, 0);
+  for (bool changed = true; changed;) {
+    changed = false;
+    // The tops and contacts of the segments joined so far (a top: the highest of its members').
+    std::vector<SegmentTop> top(n, {-1e9, 0});
+    for (int i = 0; i < n; ++i) {
+      SegmentTop& t = top[sets.find(i)];
+      t.top = std::max(t.top, tops[i].top), t.noise = std::max(t.noise, tops[i].noise);
+    }
+    std::map<std::pair<int, int>, std::pair<int, int>> hidden;  // (a, b): (a hidden by b, b by a)
+    for (const auto& c : contacts) {
+      const int a = sets.find(c.a), b = sets.find(c.b);
+      if (a == b) continue;
+      auto& h = hidden[{std::min(a, b), std::max(a, b)}];
+      (a < b ? h.first : h.second) += c.a_hidden;
+      (a < b ? h.second : h.first) += c.b_hidden;
+    }
+    auto hidden_by = [&](int s, int o) {  // s's pixels that o hides, and o's that s hides
+      const auto it = hidden.find({std::min(s, o), std::max(s, o)});
+      if (it == hidden.end()) return std::pair{0, 0};
+      return s < o ? it->second : std::pair{it->second.second, it->second.first};
+    };
+    auto join = [&](int s, int o) {
+      for (int i = 0; i < n; ++i)
+        if (sets.find(i) == s) inside[i] = 1;
+      sets.unite(s, o);
+      changed = true;
+    };
+    // Seen through the opening: o hides s, s hides o nowhere, s reaches up to o's top (an
+    // inside meets its rim; a box that another stands on or before ends lower).
+    for (auto it = hidden.begin(); it != hidden.end() && !changed; ++it) {
+      const auto [a, b] = it->first;
+      if (linked.find(a) != linked.find(b)) continue;
+      for (auto [s, o] : {std::pair{a, b}, std::pair{b, a}}) {
+        const auto [s_hidden, o_hidden] = hidden_by(s, o);
+        if (s_hidden >= p.min_occlusion && o_hidden == 0 && std::abs(top[s].top - top[o].top) <= top[s].noise) {
+          join(s, o);
+          break;
+        }
+      }
+    }
+    if (changed) continue;
+    // The rest of an inside: segments meeting a joined inside off the creases, below the
+    // top of what it joined and hiding none of it.
+    for (auto it = contacts.begin(); it != contacts.end() && !changed; ++it) {
+      if (!smooth(*it)) continue;
+      for (auto [x, y] : {std::pair{it->a, it->b}, std::pair{it->b, it->a}}) {
+        const int s = sets.find(x), o = sets.find(y);
+        if (s == o || inside[x] || !inside[y]) continue;
+        if (hidden_by(s, o).second == 0 && top[s].top <= top[o].top + top[s].noise) {
+          join(s, o);
+          break;
+        }
+      }
+    }
+  }
+  std::vector<int> out(n);
+  for (int i = 0; i < n; ++i) out[i] = sets.find(i);
+  return out;
 }
 
 }  // namespace onlooker::vision::segment_stages

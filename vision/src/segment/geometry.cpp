@@ -12,17 +12,22 @@
 //      noise sigma(z) = k z^2) and within one cell of a grid of side R laid on the table;
 //   c. the crease points given to the nearest patch across the grid; slivers without a
 //      plane to the patch they border most; every patch's plane fitted to its points;
-//   d. region-level convexity (convexity.cpp, after Stein et al.'s LCCP): patches that meet
-//      off the creases join; patches that meet in a crease band join only when the edge
-//      between them is convex (or concave by less than SegmentParams::convex_tolerance):
-//      the band's own patches no longer bridge two objects at its gaps;
-//   e. segments too small to be an object (below --min-points) to the neighbour they border
+//   d. region-level convexity (convexity.cpp, after Stein et al.'s LCCP): patches join only
+//      across a convex edge (or one concave by less than SegmentParams::convex_tolerance or
+//      3 standard errors of the two normals), wherever they meet: a stretch of contact the
+//      crease test missed no longer joins two objects;
+//   e. the inside of a cup or bowl, concave and so apart from its outside, joins the segment
+//      whose rim it is seen through: they meet mostly off the creases, the rim hides it and
+//      it hides the rim nowhere, and it reaches up to the rim's top (convexity.hpp,
+//      join_insides); the rest of an inside joins after it;
+//   f. segments too small to be an object (below --min-points) to the neighbour they border
 //      most.
 // O(pixels x window samples); no kd-tree. The groups it leaves are what hand removal and
 // measurement (steps 7-8) take as objects.
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <map>
 #include <unordered_map>
 
 #include <Eigen/Eigenvalues>
@@ -203,18 +208,16 @@ void segment_geometry(FrameWork& w, const GeometryParams& p) {
       pk.planar = lambda[1] > pixel * pixel;
       pk.normal_error = pk.planar ? std::sqrt(lambda[0] / (pk.points * lambda[1])) : 0;
     }
-    std::unordered_map<uint64_t, std::pair<int, int>> shared;  // patch a << 32 | b (a < b): border, smooth
+    std::unordered_map<uint64_t, int> shared;  // patch a << 32 | b (a < b): border
     for (int i : above)
       for_each_neighbour(w, i, [&](int j) {
         if (label[i] == label[j] || !joined(i, j)) return;
         int a = g.patch_of[label[i]], b = g.patch_of[label[j]];
         if (a > b) std::swap(a, b);
-        auto& e = shared[(uint64_t(uint32_t(a)) << 32) | uint32_t(b)];
-        ++e.first;
-        e.second += !crease[i] && !crease[j];
+        ++shared[(uint64_t(uint32_t(a)) << 32) | uint32_t(b)];
       });
     for (const auto& [key, count] : shared)
-      g.edges.push_back({static_cast<int>(key >> 32), static_cast<int>(key & 0xffffffffu), count.first, count.second});
+      g.edges.push_back({static_cast<int>(key >> 32), static_cast<int>(key & 0xffffffffu), count});
     std::sort(g.edges.begin(), g.edges.end(), [](const PatchEdge& x, const PatchEdge& y) {
       return std::pair{x.a, x.b} < std::pair{y.a, y.b};
     });
@@ -227,10 +230,53 @@ void segment_geometry(FrameWork& w, const GeometryParams& p) {
   const std::vector<int> to = planar_neighbour(g.patches, g.edges);
   for (int i : above) label[i] = g.label_of[to[g.patch_of[label[i]]]];
   g = patch_graph();
-  // e. Objects: patches joined across convex edges.
+  // Objects: patches joined across convex edges.
   const std::vector<int> segment = convex_segments(g.patches, g.edges, p.convexity);
   for (int i : above) label[i] = segment[g.patch_of[label[i]]];
-  // Segments too small for an object join the neighbour they share the longest border with.
+  // e. Insides seen through a rim's opening join the segment of their rim: each segment's top
+  // (its noise: the largest gap between grid neighbours of one surface, at its mean depth)
+  // and, for every two that neighbour on the grid, where they join and where one hides the
+  // other (neighbours too far apart in depth to join, the farther one hidden).
+  {
+    std::unordered_map<int, int> index;  // segment label: 0, 1, ...
+    std::vector<int> label_of;
+    for (int i : above)
+      if (index.try_emplace(label[i], static_cast<int>(label_of.size())).second) label_of.push_back(label[i]);
+    const int n = static_cast<int>(label_of.size());
+    std::vector<std::vector<float>> heights(n);
+    std::vector<double> depth(n, 0);
+    for (int i : above) {
+      const int k = index[label[i]];
+      heights[k].push_back(w.heights[i]);
+      depth[k] += xyz[3 * i + 2];
+    }
+    std::vector<SegmentTop> tops(n);
+    for (int k = 0; k < n; ++k) {
+      const double z = depth[k] / static_cast<double>(heights[k].size());
+      tops[k] = {percentiles(heights[k], p.convexity.top_percentile, p.convexity.top_percentile).second, w.tol.at(static_cast<float>(z))};
+    }
+    std::map<std::pair<int, int>, SegmentContact> contact;
+    for (int i : above)
+      for_each_neighbour(w, i, [&](int j) {
+        int a = index[label[i]], b = index[label[j]];
+        if (a == b) return;
+        int ia = i, ib = j;
+        if (a > b) std::swap(a, b), std::swap(ia, ib);
+        auto& c = contact[{a, b}];
+        c.a = a, c.b = b;
+        if (joined(i, j)) {
+          ++c.border;
+          c.smooth += !crease[i] && !crease[j];
+        } else {
+          (xyz[3 * ia + 2] > xyz[3 * ib + 2] ? c.a_hidden : c.b_hidden) += 1;
+        }
+      });
+    std::vector<SegmentContact> contacts;
+    for (const auto& [key, c] : contact) contacts.push_back(c);
+    const std::vector<int> joined_to = join_insides(tops, contacts, p.convexity);
+    for (int i : above) label[i] = label_of[joined_to[index[label[i]]]];
+  }
+  // f. Segments too small for an object join the neighbour they share the longest border with.
   std::unordered_map<int, int> size;
   for (int i : above) ++size[label[i]];
   std::unordered_map<uint64_t, int> border;  // small segment << 32 | neighbour
