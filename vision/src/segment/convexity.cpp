@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <unordered_map>
 
 #include "segment/stages.hpp"
@@ -84,7 +85,9 @@ std::vector<int> join_insides(const std::vector<SegmentTop>& tops, const std::ve
   const int n = static_cast<int>(tops.size());
   auto smooth = [](const SegmentContact& c) { return c.border > 0 && 2 * c.smooth > c.border; };
   // Segments linked by contacts off the creases: an inside and the rim it is seen through
-  // are linked so (round the rim), two objects in contact are not (their contact is a crease).
+  // are linked so (round the rim), two objects in contact are not (their contact is a
+  // crease); an inside may also touch its rim only in a crease band (a thin rim's fold,
+  // where the crease test's neighbourhood spans the wall's both faces).
   UnionFind linked(n);
   for (const auto& c : contacts)
     if (smooth(c)) linked.unite(c.a, c.b);
@@ -106,6 +109,11 @@ std::vector<int> join_insides(const std::vector<SegmentTop>& tops, const std::ve
       (a < b ? h.first : h.second) += c.a_hidden;
       (a < b ? h.second : h.first) += c.b_hidden;
     }
+    std::set<std::pair<int, int>> touching;  // joined on the grid somewhere, creased or not
+    for (const auto& c : contacts) {
+      const int a = sets.find(c.a), b = sets.find(c.b);
+      if (a != b && c.border > 0) touching.insert({std::min(a, b), std::max(a, b)});
+    }
     auto hidden_by = [&](int s, int o) {  // s's pixels that o hides, and o's that s hides
       const auto it = hidden.find({std::min(s, o), std::max(s, o)});
       if (it == hidden.end()) return std::pair{0, 0};
@@ -121,7 +129,7 @@ std::vector<int> join_insides(const std::vector<SegmentTop>& tops, const std::ve
     // inside meets its rim; a box that another stands on or before ends lower).
     for (auto it = hidden.begin(); it != hidden.end() && !changed; ++it) {
       const auto [a, b] = it->first;
-      if (linked.find(a) != linked.find(b)) continue;
+      if (linked.find(a) != linked.find(b) && touching.count({a, b}) == 0) continue;
       for (auto [s, o] : {std::pair{a, b}, std::pair{b, a}}) {
         const auto [s_hidden, o_hidden] = hidden_by(s, o);
         if (s_hidden >= p.min_occlusion && o_hidden == 0 && std::abs(top[s].top - top[o].top) <= top[s].noise) {

@@ -69,19 +69,23 @@ struct SegmentContact {
 };
 
 /// One segment as seen from the table: the height of its top (a high percentile) and how
-/// far that may lie above another's by noise alone (metres).
+/// far the tops of two segments ending at one rim may differ (metres: the largest gap between
+/// grid neighbours of one surface at the segment's depth, Tolerance).
 struct SegmentTop {
   double top = 0;
   double noise = 0;
 };
 
 /// The inside of a cup or bowl is concave, so the convex rule keeps it apart from the
-/// outside; it is seen through the rim's opening. Segment s joins segment o when: they meet
-/// mostly off the creases (a rim, no contact line between two objects); o hides s in at least
-/// `min_occlusion` places (the front rim in front of the inside) and s hides o nowhere (seen
-/// through o, not standing before it); and s's top is not above o's (the inside lies below
-/// the rim). Repeated over the joined segments until nothing joins (the strips of an inside
-/// join one after another). Returns each segment's new segment (its smallest member).
+/// outside; it is seen through the rim's opening. Segment s joins segment o when: they touch,
+/// or are linked by contacts mostly off the creases (round a rim; two objects in contact
+/// meet in a crease); o hides s in at least `min_occlusion` places (the front rim before the inside)
+/// and s hides o nowhere (seen through o, not standing before it); and s reaches up to o's
+/// top, within the noise (an inside meets its rim; a box that another stands on or stands
+/// before ends lower). Then a segment meeting a joined inside mostly off the creases, hiding
+/// none of what it joined and not above its top, joins it too (the inside's other strips,
+/// its floor). Repeated until nothing joins. Returns each segment's new segment (the
+/// smallest of those joined).
 std::vector<int> join_insides(const std::vector<SegmentTop>& tops, const std::vector<SegmentContact>& contacts,
                               const ConvexityParams& p);
 
