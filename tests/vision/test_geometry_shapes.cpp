@@ -13,20 +13,15 @@ using synthetic::Rgb;
 
 namespace {
 
-// A Kinect-like camera 1 m from the table's centre, looking down about 50 degrees.
-synthetic::Camera kinect() {
-  synthetic::Camera cam;
-  cam.width = 640, cam.height = 480, cam.f = 525;
-  cam.eye = {-0.25, -0.6, 0.75};
-  cam.target = {0, 0.05, 0};
-  return cam;
-}
+// A Kinect-like camera (640 x 480, f = 525 px) 1 m from the table's centre, off to the left
+// and looking down about 50 degrees, as test_geometry.cpp's.
+const synthetic::Camera kKinect{640, 480, 525, {-0.25, -0.6, 0.75}, {0, 0.05, 0}};
 
 // Every labelled object's score, segmented by geometry with the camera scale measured as
 // `vision extract` does (no hand: --keep-hand).
 std::vector<ObjectScore> segment_and_score(const synthetic::Scene& scene, const synthetic::Vessels& vessels,
                                            unsigned seed) {
-  const auto cam = kinect();
+  const auto& cam = kKinect;
   Frame f = synthetic::render(scene, cam, "shapes.pcd");
   std::vector<uint32_t> labels = synthetic::scene_labels(f, scene);
   synthetic::add_vessels(f, labels, vessels, cam, seed);
