@@ -15,6 +15,30 @@ namespace onlooker::vision::segment_stages {
 
 namespace {
 
+// z of the 98th percentile of a normal distribution (MeasureParams::box_hi).
+constexpr double kBoxPercentileZ = 2.054;
+
+// What the depth noise adds to the span of points px along the plane's u and v: a point
+// moves along its ray by sigma(z), so its u by sigma(z) times |u| / z (the ray's slope on
+// that axis) and likewise its v; the span's ends lie `sigmas` of that out either side. Along
+// the view (v) this is most of sigma, across it (u) little.
+std::pair<double, double> noise_spread(const FrameWork& w, const std::vector<int>& px, double sigmas,
+                                       const MeasureParams& p) {
+  if (!(p.noise_k > 0) || px.empty()) return {0, 0};
+  std::vector<double> zs, slope_u, slope_v;
+  zs.reserve(px.size());
+  slope_u.reserve(px.size());
+  slope_v.reserve(px.size());
+  for (int i : px) {
+    const float* q = &w.xyz[3 * i];
+    zs.push_back(q[2]);
+    slope_u.push_back(std::abs(w.pu(q)) / q[2]);
+    slope_v.push_back(std::abs(w.pv(q)) / q[2]);
+  }
+  const double z = median(zs), spread = 2 * sigmas * p.noise_k * z * z;
+  return {spread * median(slope_u), spread * median(slope_v)};
+}
+
 // Cuts off what rises narrow above an object's wide part: the tip of a pole above a disk
 // threaded on it, when pole and disk fall in one colour class (a wooden pole and an orange
 // disk), would make the disk as tall as the pole. The points are sliced by height (each
@@ -22,6 +46,9 @@ namespace {
 // fixture_min_slice); the object's top is the highest slice at least `fixture_max_width`
 // wide. Only a narrow part at least --min-height tall over a wide part at least as tall is
 // cut: the cap of a sphere narrows over a millimetre or two, a lone pole has no wide part.
+// A slice's width along each in-plane axis is its points' span less what the depth noise
+// adds to it (noise_spread, its extremes fixture_slice_sigmas out either side). Seen 1 m away at twice a Kinect's noise, a 10 mm pole spans 20 mm along
+// the view and was as wide as the disk under it.
 void cut_narrow_top(std::vector<int>& px, const FrameWork& w, const MeasureParams& p) {
   if (px.size() < p.fixture_min_points) return;
   const float* heights = w.heights;
@@ -50,10 +77,14 @@ void cut_narrow_top(std::vector<int>& px, const FrameWork& w, const MeasureParam
     bx = {std::min(bx[0], u), std::max(bx[1], u), std::min(bx[2], v), std::max(bx[3], v)};
     ++count[b];
   }
+  const auto [noise_u, noise_v] = noise_spread(w, px, p.fixture_slice_sigmas, p);
+  auto width = [&](const std::array<double, 4>& bx) {
+    return std::max(bx[1] - bx[0] - noise_u, bx[3] - bx[2] - noise_v);
+  };
   int top = -1;  // the highest wide slice
   for (int b = bins - 1; b >= 0 && top < 0; --b)
     if (count[b] >= p.fixture_slice_points &&
-        std::max(box[b][1] - box[b][0], box[b][3] - box[b][2]) >= p.fixture_max_width)
+        width(box[b]) >= p.fixture_max_width)
       top = b;
   if (top < 0) return;
   const double wide_height = (top + 1) * slice, narrow_height = (bins - 1 - top) * slice;
@@ -161,7 +192,11 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
     const auto [v0, v1] = percentiles(vs, p.box_lo, p.box_hi);
     o.plane_u = 0.5 * (u0 + u1);
     o.plane_v = 0.5 * (v0 + v1);
-    o.extent = std::max(u1 - u0, v1 - v0);
+    // The extent is the footprint's less what the depth noise adds to its percentiles (a
+    // 10 mm pole seen through twice a Kinect's noise 1.4 m away spans 25 mm along the view,
+    // as wide as a piece); the box keeps the points' own span.
+    const auto [noise_u, noise_v] = noise_spread(w, px, kBoxPercentileZ, p);
+    o.extent = std::max({u1 - u0 - noise_u, v1 - v0 - noise_v, 0.0});
     o.plane_box = {u0, u1, v0, v1};
     o.foot_hidden = foot_hidden(w, o, px, p);
     const double d = w.plane.d;
