@@ -5,11 +5,11 @@
 // threaded on a pole of its colour must be measured 15 mm tall, not the pole's height.
 #include <doctest/doctest.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <random>
-#include <unistd.h>
 
 #include "onlooker/vision/extract.hpp"
 #include "synthetic_scene.hpp"
@@ -26,12 +26,20 @@ constexpr double kDiskHeight = 0.015;      // a Hanoi disk
 // taken for a flat fixture in some frames (pipeline/frames.cpp), which is not what is tested.
 constexpr double kSizeDiskHeight = 0.02;
 
-fs::path temp_dir(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("onlooker_measure_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+// A recording's folder under the system's temporary one, removed again however the test
+// ends (a failed REQUIRE too).
+struct Recording {
+  fs::path dir;
+  explicit Recording(const std::string& name)
+      : dir(fs::temp_directory_path() /
+            ("onlooker_measure_" + name + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Recording() { fs::remove_all(dir); }
+  Recording(const Recording&) = delete;
+  Recording& operator=(const Recording&) = delete;
+};
 
 struct Disk {
   double radius, height;
@@ -74,16 +82,18 @@ void add_noise(Frame& f, double level, std::mt19937& rng) {
 }
 
 // Renders the disks at their places, then every move (disk, to-place) in turn: the disk rises
-// 8 cm above the poles (or the table), slides over and comes down (pieces that move by themselves, no hand), each state
-// held for 8 frames. A disk lands on the table (or on its place's pole).
-void render(const fs::path& dir, std::vector<Disk> disks, const std::vector<std::pair<int, int>>& moves,
-            const Row& row, const synthetic::Camera& cam, double noise, std::mt19937& rng) {
+// 8 cm above the poles (or the table), slides over and comes down (pieces that move by themselves,
+// no hand), each state held for 8 frames. A disk lands on the table (or on its place's pole).
+void render(const fs::path& dir, std::vector<Disk> disks,
+            const std::vector<std::pair<int, int>>& moves, const Row& row,
+            const synthetic::Camera& cam, double noise, std::mt19937& rng) {
   int frame = 0;
   auto shoot = [&](const std::vector<Disk>& ds, int moving, double mx, double mz) {
     synthetic::Scene s;
     s.table_x = 0.33, s.table_y0 = -0.18, s.table_y1 = 0.18;
     if (row.pole_height > 0)
-      for (int p = 0; p < row.places; ++p) s.cylinders.push_back({row.x(p), 0, 0.005, 0, row.pole_height, row.pole_colour});
+      for (int p = 0; p < row.places; ++p)
+        s.cylinders.push_back({row.x(p), 0, 0.005, 0, row.pole_height, row.pole_colour});
     for (int i = 0; i < static_cast<int>(ds.size()); ++i) {
       const double x = i == moving ? mx : row.x(ds[i].place), z = i == moving ? mz : 0;
       s.cylinders.push_back({x, 0, ds[i].radius, z, z + ds[i].height, ds[i].colour});
@@ -115,7 +125,8 @@ Extraction extract_quiet(const fs::path& dir) {
 std::vector<const PieceInfo*> by_disk(const Extraction& x, const std::vector<Disk>& disks) {
   std::vector<int> order(disks.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return disks[a].place < disks[b].place; });
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return disks[a].place < disks[b].place; });
   std::vector<const PieceInfo*> out(disks.size(), nullptr);
   for (size_t k = 0; k < order.size() && k < x.pieces.size(); ++k) out[order[k]] = &x.pieces[k];
   return out;
@@ -123,7 +134,9 @@ std::vector<const PieceInfo*> by_disk(const Extraction& x, const std::vector<Dis
 
 }  // namespace
 
-TEST_CASE("measure: disks 8 mm apart in diameter are ordered and told apart, equal ones equal, under depth noise") {
+TEST_CASE(
+    "measure: disks 8 mm apart in diameter are ordered and told apart, equal ones equal, under "
+    "depth noise") {
   const synthetic::Rgb colours[] = {{210, 30, 30}, {30, 160, 50}, {30, 60, 220}, {220, 200, 30}};
   for (unsigned seed = 1; seed <= 4; ++seed) {
     std::mt19937 rng(seed);
@@ -135,12 +148,13 @@ TEST_CASE("measure: disks 8 mm apart in diameter are ordered and told apart, equ
     std::vector<int> places = {0, 1, 2, 3};
     std::shuffle(places.begin(), places.end(), rng);
     std::vector<Disk> disks;
-    for (int i = 0; i < 4; ++i) disks.push_back({diameters[i] / 2, kSizeDiskHeight, colours[i], places[i]});
+    for (int i = 0; i < 4; ++i)
+      disks.push_back({diameters[i] / 2, kSizeDiskHeight, colours[i], places[i]});
     CAPTURE(seed);
     CAPTURE(distance);
     CAPTURE(noise);
     CAPTURE(d0);
-    const fs::path dir = temp_dir("sizes");
+    const Recording rec("sizes");
     // Every disk moves once, to the free place: each is seen at two places.
     std::vector<std::pair<int, int>> moves;
     std::vector<int> at = places;
@@ -149,19 +163,20 @@ TEST_CASE("measure: disks 8 mm apart in diameter are ordered and told apart, equ
       moves.push_back({k, free_place});
       std::swap(free_place, at[k]);
     }
-    render(dir, disks, moves, Row{}, camera(distance, 50), noise, rng);
-    const Extraction x = extract_quiet(dir);
+    render(rec.dir, disks, moves, Row{}, camera(distance, 50), noise, rng);
+    const Extraction x = extract_quiet(rec.dir);
     REQUIRE(x.pieces.size() == 4);
     const auto p = by_disk(x, disks);
-    for (int i = 0; i < 4; ++i) MESSAGE("disk ", 1000 * diameters[i], " mm: size ", p[i]->size_mm, " mm");
+    for (int i = 0; i < 4; ++i)
+      MESSAGE("disk ", 1000 * diameters[i], " mm: size ", p[i]->size_mm, " mm");
     CHECK(p[0]->size_mm < p[1]->size_mm);
     CHECK(p[1]->size_mm < p[2]->size_mm);
     CHECK(p[1]->size_mm == p[3]->size_mm);
-    fs::remove_all(dir);
   }
 }
 
-TEST_CASE("measure: a 15 mm disk threaded on a pole of its colour is 15 mm tall under depth noise") {
+TEST_CASE(
+    "measure: a 15 mm disk threaded on a pole of its colour is 15 mm tall under depth noise") {
   for (unsigned seed = 1; seed <= 3; ++seed) {
     std::mt19937 rng(100 + seed);
     const double distance = std::uniform_real_distribution<double>(0.6, 2.0)(rng);
@@ -174,10 +189,11 @@ TEST_CASE("measure: a 15 mm disk threaded on a pole of its colour is 15 mm tall 
     row.spacing = 0.125;
     row.pole_height = 0.06;
     row.pole_colour = {230, 120, 20};  // orange, like the disk: one colour class
-    std::vector<Disk> disks = {{0.03, kDiskHeight, {230, 120, 20}, 0}, {0.022, kDiskHeight, {30, 60, 220}, 2}};
-    const fs::path dir = temp_dir("pole");
-    render(dir, disks, {{0, 1}, {1, 0}, {0, 2}}, row, camera(distance, 50), noise, rng);
-    const Extraction x = extract_quiet(dir);
+    std::vector<Disk> disks = {{0.03, kDiskHeight, {230, 120, 20}, 0},
+                               {0.022, kDiskHeight, {30, 60, 220}, 2}};
+    const Recording rec("pole");
+    render(rec.dir, disks, {{0, 1}, {1, 0}, {0, 2}}, row, camera(distance, 50), noise, rng);
+    const Extraction x = extract_quiet(rec.dir);
     REQUIRE(x.pieces.size() == 2);
     const auto p = by_disk(x, disks);
     // The stated bound: a height is the span of two height percentiles, each within half a
@@ -189,6 +205,5 @@ TEST_CASE("measure: a 15 mm disk threaded on a pole of its colour is 15 mm tall 
       CHECK(std::abs(p[i]->height_mm - 1000 * kDiskHeight) <= 1000 * bound);
     }
     CHECK(p[0]->height_mm == p[1]->height_mm);
-    fs::remove_all(dir);
   }
 }

@@ -45,7 +45,8 @@ Measured summarise(const std::vector<Observed>& obs) {
   for (double v : values) dev.push_back(std::abs(v - m.value));
   // The spread is only known from three observations on.
   const double spread = values.size() >= 3 ? kMadToSigma * median(dev) : 0;
-  m.error = kMedianEfficiency * std::max(median(model), spread) / std::sqrt(static_cast<double>(values.size()));
+  m.error = kMedianEfficiency * std::max(median(model), spread) /
+            std::sqrt(static_cast<double>(values.size()));
   return m;
 }
 
@@ -79,8 +80,8 @@ Observed size_of(const Object& o, const CameraScale& scale) {
 // percentile (the depth model's sigma at the piece, 2.05 of them) is taken off instead. The
 // piece's own bottom percentile is not used: at a high noise its lowest points are the edge's
 // mixed pixels down to the table below it.
-double level_below(const Sequence& seq, const std::vector<int>& pieces, const Permanence& perm, int f, int track,
-                   const Thresholds& th) {
+double level_below(const Sequence& seq, const std::vector<int>& pieces, const Permanence& perm,
+                   int f, int track, const Thresholds& th) {
   const Object* o = perm.piece_at(seq, track, f);
   auto under = [&](const Object& q) {
     const auto &a = o->plane_box, &b = q.plane_box;
@@ -90,14 +91,17 @@ double level_below(const Sequence& seq, const std::vector<int>& pieces, const Pe
   double level = -std::numeric_limits<double>::infinity();
   for (int p : pieces)
     if (p != track)
-      if (const Object* q = perm.piece_at(seq, p, f); q && under(*q)) level = std::max(level, q->top);
+      if (const Object* q = perm.piece_at(seq, p, f); q && under(*q))
+        level = std::max(level, q->top);
   for (const Object& s : seq.at(f).surfaces)
     if (under(s)) level = std::max(level, s.top);
   if (std::isfinite(level)) return level;
   return kTopPercentileZ * th.scale.sigma(o->centroid.z);
 }
 
-Observed height_of(const Object& o, double level) { return {o.top - level, 0}; }
+Observed height_of(const Object& o, double level) {
+  return {o.top - level, 0};
+}
 
 // Merges values of `member` that `same` says are one: sorted, they split where two
 // neighbours are not; each run takes its median.
@@ -105,7 +109,8 @@ template <class Same>
 void same_value(std::vector<PieceInfo>& pieces, int PieceInfo::*member, Same same) {
   std::vector<size_t> order(pieces.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](size_t p, size_t q) { return pieces[p].*member < pieces[q].*member; });
+  std::sort(order.begin(), order.end(),
+            [&](size_t p, size_t q) { return pieces[p].*member < pieces[q].*member; });
   for (size_t i = 0; i < order.size();) {
     size_t j = i + 1;
     while (j < order.size() && same(order[j - 1], order[j])) ++j;
@@ -189,10 +194,11 @@ std::vector<PieceInfo> piece_attributes(const Sequence& seq, const std::vector<i
     seen.clear();
     for (int f : rep) {
       const int at = perm.seen_at[info.track][f];
-      if (std::find(seen.begin(), seen.end(), at) != seen.end() || !seq.rests(info.track, at)) continue;
+      if (std::find(seen.begin(), seen.end(), at) != seen.end() || !seq.rests(info.track, at))
+        continue;
       seen.push_back(at);
-      height_obs.push_back(height_of(*perm.piece_at(seq, info.track, f), level_below(seq, pieces, perm, f,
-                                                                                   info.track, th)));
+      height_obs.push_back(height_of(*perm.piece_at(seq, info.track, f),
+                                     level_below(seq, pieces, perm, f, info.track, th)));
     }
     if (height_obs.empty()) {
       const Object* o = perm.piece_at(seq, info.track, whole.front());

@@ -22,8 +22,8 @@ constexpr double kBoxPercentileZ = 2.054;
 // moves along its ray by sigma(z), so its u by sigma(z) times |u| / z (the ray's slope on
 // that axis) and likewise its v; the span's ends lie `sigmas` of that out either side. Along
 // the view (v) this is most of sigma, across it (u) little.
-std::pair<double, double> noise_spread(const FrameWork& w, const std::vector<int>& px, double sigmas,
-                                       const MeasureParams& p) {
+std::pair<double, double> noise_spread(const FrameWork& w, const std::vector<int>& px,
+                                       double sigmas, const MeasureParams& p) {
   if (!(p.noise_k > 0) || px.empty()) return {0, 0};
   std::vector<double> zs, slope_u, slope_v;
   zs.reserve(px.size());
@@ -47,8 +47,9 @@ std::pair<double, double> noise_spread(const FrameWork& w, const std::vector<int
 // wide. Only a narrow part at least --min-height tall over a wide part at least as tall is
 // cut: the cap of a sphere narrows over a millimetre or two, a lone pole has no wide part.
 // A slice's width along each in-plane axis is its points' span less what the depth noise
-// adds to it (noise_spread, its extremes fixture_slice_sigmas out either side). Seen 1 m away at twice a Kinect's noise, a 10 mm pole spans 20 mm along
-// the view and was as wide as the disk under it.
+// adds to it (noise_spread, its extremes fixture_slice_sigmas out either side). Seen 1 m away at
+// twice a Kinect's noise, a 10 mm pole spans 20 mm along the view and was as wide as the disk under
+// it.
 void cut_narrow_top(std::vector<int>& px, const FrameWork& w, const MeasureParams& p) {
   if (px.size() < p.fixture_min_points) return;
   const float* heights = w.heights;
@@ -83,9 +84,7 @@ void cut_narrow_top(std::vector<int>& px, const FrameWork& w, const MeasureParam
   };
   int top = -1;  // the highest wide slice
   for (int b = bins - 1; b >= 0 && top < 0; --b)
-    if (count[b] >= p.fixture_slice_points &&
-        width(box[b]) >= p.fixture_max_width)
-      top = b;
+    if (count[b] >= p.fixture_slice_points && width(box[b]) >= p.fixture_max_width) top = b;
   if (top < 0) return;
   const double wide_height = (top + 1) * slice, narrow_height = (bins - 1 - top) * slice;
   if (narrow_height < p.min_height || wide_height < p.min_height) return;
