@@ -191,11 +191,13 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
     const auto [v0, v1] = percentiles(vs, p.box_lo, p.box_hi);
     o.plane_u = 0.5 * (u0 + u1);
     o.plane_v = 0.5 * (v0 + v1);
-    // The extent is the footprint's less what the depth noise adds to its percentiles (a
-    // 10 mm pole seen through twice a Kinect's noise 1.4 m away spans 25 mm along the view,
-    // as wide as a piece); the box keeps the points' own span.
-    const auto [noise_u, noise_v] = noise_spread(w, px, kBoxPercentileZ, p);
-    o.extent = std::max({u1 - u0 - noise_u, v1 - v0 - noise_v, 0.0});
+    // The extent: the footprint's side along the view less what the depth noise adds to its
+    // percentiles (a 10 mm pole seen through twice a Kinect's noise 1.4 m away spans 25 mm
+    // along the view, as wide as a piece), the side across it as it is (its noise is small
+    // beside the pixel: taken off too, 24 mm pegs 2 m away were narrower than a piece); the
+    // box keeps the points' own span.
+    const double noise_v = noise_spread(w, px, kBoxPercentileZ, p).second;
+    o.extent = std::max(u1 - u0, v1 - v0 - noise_v);
     o.plane_box = {u0, u1, v0, v1};
     o.foot_hidden = foot_hidden(w, o, px, p);
     const double d = w.plane.d;
