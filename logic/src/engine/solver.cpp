@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "engine/machine.hpp"
+#include "engine/work_stack.hpp"
 
 namespace onlooker::logic::engine {
 
@@ -684,26 +685,23 @@ void Machine::check_callable_body(Cell goal) {
     if (tag_of(g) == kRef || tag_of(g) == kAtm) return;
     if (tag_of(g) == kStr && !is_control_functor(*ptr_of(g))) return;
   }
-  // The work stack is kept from one call to the next (call/1 of a conjunction in a loop);
-  // a nested call, or one on another thread, gets its own.
-  thread_local std::vector<Cell> spare;
-  std::vector<Cell> todo;
-  todo.swap(spare);
-  todo.clear();
-  todo.push_back(goal);
+  // The storage is kept from one call to the next (call/1 of a conjunction in a loop).
+  ReusedStack<Cell> reused;
+  std::vector<Cell>& stack = *reused;
+  stack.push_back(goal);
   std::unordered_set<Cell*> seen;  // a cyclic control structure is checked once round
   size_t steps = 0;
-  while (!todo.empty()) {
-    Cell g = deref(todo.back());
-    todo.pop_back();
+  while (!stack.empty()) {
+    Cell g = deref(stack.back());
+    stack.pop_back();
     switch (tag_of(g)) {
       case kRef: case kAtm: break;
       case kStr: {
         Cell* p = ptr_of(g);
         if (++steps > 4096 && !seen.insert(p).second) break;
         if (is_control_functor(p[0])) {
-          todo.push_back(p[1]);
-          todo.push_back(p[2]);
+          stack.push_back(p[1]);
+          stack.push_back(p[2]);
         }
         break;
       }
@@ -711,7 +709,6 @@ void Machine::check_callable_body(Cell goal) {
         type_error("callable", goal);
     }
   }
-  if (todo.capacity() <= 4096) spare.swap(todo);  // (a huge one is given back)
 }
 
 bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next, uint32_t cut_b,

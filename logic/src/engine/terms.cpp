@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "engine/machine.hpp"
+#include "engine/work_stack.hpp"
 
 namespace onlooker::logic::engine {
 
@@ -524,18 +525,16 @@ Cell Machine::store_impl(Cell term, std::vector<Cell>& cells, uint32_t& nvars, b
   size_t root = cells.size();
   if (cells.empty()) cells.reserve(8);  // a small term (most facts) without regrowing from one cell
   cells.push_back(0);
-  // The work stack is kept from one call to the next (a clause or an answer stored per call
-  // of assertz or findall); a nested call, or one on another thread, gets its own.
-  thread_local std::vector<std::pair<size_t, Cell>> spare;
-  std::vector<std::pair<size_t, Cell>> todo;
-  todo.swap(spare);
-  todo.clear();
-  todo.emplace_back(root, term);
+  // The storage is kept from one call to the next (a clause or an answer stored per call
+  // of assertz or findall).
+  ReusedStack<std::pair<size_t, Cell>> reused;
+  auto& stack = *reused;
+  stack.emplace_back(root, term);
   size_t compounds = 0;
   size_t cap = static_cast<size_t>(heap_end_ - heap_base_);
-  while (!todo.empty()) {
-    auto [idx, t] = todo.back();
-    todo.pop_back();
+  while (!stack.empty()) {
+    auto [idx, t] = stack.back();
+    stack.pop_back();
     t = deref(t);
     switch (tag_of(t)) {
       case kRef: {
@@ -579,14 +578,13 @@ Cell Machine::store_impl(Cell term, std::vector<Cell>& cells, uint32_t& nvars, b
           p[0] = kGrey | (static_cast<Cell>(off) << 3) | kFun;
           copied.cells.push_back(p);
         }
-        for (uint32_t i = n; i > 0; --i) todo.emplace_back(off + i, p[i]);
+        for (uint32_t i = n; i > 0; --i) stack.emplace_back(off + i, p[i]);
         break;
       }
       default:
         cells[idx] = t;
     }
   }
-  if (todo.capacity() <= 4096) spare.swap(todo);  // (a huge one is given back)
   if (vars) *vars = marked.cells;
   if (shared) charge((cells.size() - root) >> 10);
   return cells[root];
