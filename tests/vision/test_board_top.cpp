@@ -64,3 +64,34 @@ TEST_CASE("a counter on the table beside the board is a piece; the board is a fi
     }
   }
 }
+
+TEST_CASE("a low mark at the board's top whose centre lies off the board surface's footprint is a fixture") {
+  // Where the hand hides part of the board, the board surfaces' footprints shrink and a mark
+  // on the board's top can lie outside them: its lowest points, at the board's top and not at
+  // the seen floor, still say it is on the board. Here a flat 4 mm green tile juts over the
+  // board's right edge, so its centre lies beyond the board surface's footprint.
+  const fs::path dir = fs::temp_directory_path() / ("onlooker_vision_test_board_mark_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  synthetic::Scene s;
+  const double board = 0.02;
+  s.boxes.push_back({{-0.12, -0.07, 0}, {0.12, 0.17, board}, {185, 140, 90}});
+  s.boxes.push_back({{0.10, 0.03, board}, {0.15, 0.08, board + 0.004}, {40, 170, 60}});
+  s.cylinders.push_back({0.0, 0.05, 0.016, board, board + 0.012, {210, 30, 30}});
+  const synthetic::Camera cam;
+  for (int i = 0; i < 3; ++i) {
+    const std::string name = "frame_00000" + std::to_string(i) + ".pcd";
+    REQUIRE(write_frame(synthetic::render(s, cam, name, 89), (dir / name).string()).empty());
+  }
+  ExtractOptions opt;
+  const auto source = open_source(dir.string(), opt.source);
+  const Thresholds th = derive_thresholds(*source, 0, source->size(), opt);
+  const std::vector<FrameResult> results = segment_frames(*source, 0, source->size(), th, opt);
+  fs::remove_all(dir);
+  for (const FrameResult& r : results) {
+    REQUIRE(r.read_error.empty());
+    std::vector<std::string> pieces;
+    for (const Object& o : r.objects) pieces.push_back(o.colour);
+    CHECK(pieces == std::vector<std::string>{"red"});
+  }
+}

@@ -113,11 +113,16 @@ std::vector<FrameResult> segment_frames(const FrameSource& source, size_t first,
             return false;
           };
           for (auto& o : seg.objects) {
+            // Over the board: inside a board surface's footprint, or (where the hand hides
+            // part of the board, so its surfaces' footprints shrink) with its lowest points
+            // nearer the board's top than the seen floor.
+            const bool at_board_top = !boards.empty() && o.bottom >= 0.5 * (th.scene.seen_floor + board_top);
+            o.over_board = o.kind != Object::Kind::Surface && (at_board_top || over_a_board(o));
             // Board parts, marks, poles and slivers are fixtures: never tracked, but a
             // piece may rest on them.
             if (o.kind == Object::Kind::Surface || o.extent < th.scene.min_piece_width ||
                 standing_height(o, th.scene) < th.scene.min_piece_height ||
-                (o.top < board_top + th.scene.min_piece_height && over_a_board(o))) {
+                (o.top < board_top + th.scene.min_piece_height && o.over_board)) {
               o.xyz.clear();
               r.surfaces.push_back(std::move(o));
               continue;

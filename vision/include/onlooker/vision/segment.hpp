@@ -108,6 +108,8 @@ struct Object {
   std::array<int, 4> pixel_box{};  // col0,row0,col1,row1
   bool foot_hidden = false;      // the image just below its lowest pixels shows something
                                  // nearer the camera: its foot is hidden, its bottom unknown
+  bool over_board = false;       // its footprint's centre lies over a board surface (set by
+                                 // the pipeline's fixture step): it stands on the board
   std::vector<float> xyz;        // its points (3 per point), for voxel overlap and figures
 };
 
