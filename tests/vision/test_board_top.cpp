@@ -29,25 +29,38 @@ synthetic::Scene board_and_counter() {
   return s;
 }
 
-}  // namespace
+struct Segmented {
+  Thresholds th;
+  std::vector<FrameResult> frames;
+};
 
-TEST_CASE("a counter on the table beside the board is a piece; the board is a fixture") {
-  const fs::path dir = fs::temp_directory_path() / ("onlooker_vision_test_board_top_" + std::to_string(::getpid()));
+// Three frames of `scene` written as a recording, then the pipeline's thresholds and
+// per-frame step (segmentation and the fixture rule) over them.
+Segmented segment_scene(const synthetic::Scene& scene, const std::string& tag) {
+  const fs::path dir = fs::temp_directory_path() / ("onlooker_vision_test_" + tag + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const synthetic::Camera cam;
   for (int i = 0; i < 3; ++i) {
     const std::string name = "frame_00000" + std::to_string(i) + ".pcd";
-    REQUIRE(write_frame(synthetic::render(board_and_counter(), cam, name, 89), (dir / name).string()).empty());
+    REQUIRE(write_frame(synthetic::render(scene, cam, name, 89), (dir / name).string()).empty());
   }
   ExtractOptions opt;
   const auto source = open_source(dir.string(), opt.source);
-  const Thresholds th = derive_thresholds(*source, 0, source->size(), opt);
+  Segmented out;
+  out.th = derive_thresholds(*source, 0, source->size(), opt);
+  out.frames = segment_frames(*source, 0, source->size(), out.th, opt);
+  fs::remove_all(dir);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a counter on the table beside the board is a piece; the board is a fixture") {
+  const auto [th, results] = segment_scene(board_and_counter(), "board_top");
   // The counter's foot lies below the seen floor: segmentation keeps its top few millimetres.
   REQUIRE(th.scene.seen_floor > 0);
   REQUIRE(0.012 - th.scene.seen_floor < th.scene.min_piece_height);
-  const std::vector<FrameResult> results = segment_frames(*source, 0, source->size(), th, opt);
-  fs::remove_all(dir);
   for (const FrameResult& r : results) {
     REQUIRE(r.read_error.empty());
     std::vector<std::string> pieces;
@@ -70,25 +83,12 @@ TEST_CASE("a low mark at the board's top whose centre lies off the board surface
   // on the board's top can lie outside them: its lowest points, at the board's top and not at
   // the seen floor, still say it is on the board. Here a flat 4 mm green tile juts over the
   // board's right edge, so its centre lies beyond the board surface's footprint.
-  const fs::path dir = fs::temp_directory_path() / ("onlooker_vision_test_board_mark_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
   synthetic::Scene s;
   const double board = 0.02;
   s.boxes.push_back({{-0.12, -0.07, 0}, {0.12, 0.17, board}, {185, 140, 90}});
   s.boxes.push_back({{0.10, 0.03, board}, {0.15, 0.08, board + 0.004}, {40, 170, 60}});
   s.cylinders.push_back({0.0, 0.05, 0.016, board, board + 0.012, {210, 30, 30}});
-  const synthetic::Camera cam;
-  for (int i = 0; i < 3; ++i) {
-    const std::string name = "frame_00000" + std::to_string(i) + ".pcd";
-    REQUIRE(write_frame(synthetic::render(s, cam, name, 89), (dir / name).string()).empty());
-  }
-  ExtractOptions opt;
-  const auto source = open_source(dir.string(), opt.source);
-  const Thresholds th = derive_thresholds(*source, 0, source->size(), opt);
-  const std::vector<FrameResult> results = segment_frames(*source, 0, source->size(), th, opt);
-  fs::remove_all(dir);
-  for (const FrameResult& r : results) {
+  for (const FrameResult& r : segment_scene(s, "board_mark").frames) {
     REQUIRE(r.read_error.empty());
     std::vector<std::string> pieces;
     for (const Object& o : r.objects) pieces.push_back(o.colour);

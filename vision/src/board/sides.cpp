@@ -1,7 +1,7 @@
 // 6a. The table's sides (two-player recordings): the board surface's footprint, the side of
 // the board each move's hand reaches in from, and where pieces wait beside the board at the
-// first state. A recording whose hands come from both sides of a board surface shows two
-// players; one whose hand always comes from one side (a puzzle) is left as it is.
+// first state. A recording whose hands come from both sides of a board surface and that
+// keeps pieces beside the board shows two players; any other (a puzzle) is left as it is.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -51,6 +51,14 @@ TableSides find_sides(const Sequence& seq, const std::vector<int>& pieces, const
   }
   if (box[0].empty() || rep.size() < 2) return s;
   for (int k = 0; k < 4; ++k) s.board_box[k] = median(box[k]);
+  // Two players keep pieces beside the board (supplies, put-aside places) in some state; a
+  // puzzle's hand may reach across the board from either side of its centre (chess), but
+  // every piece stays on the board.
+  bool beside = false;
+  for (int f : rep)
+    for (int t : pieces)
+      if (const Object* o = perm.piece_at(seq, t, f); o && !s.on_board(o->foot)) beside = true;
+  if (!beside) return s;
   // Two players: hands from both sides of the board's centre between the states.
   bool seen[2] = {false, false};
   for (size_t i = 1; i < rep.size(); ++i)

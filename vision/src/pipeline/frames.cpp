@@ -116,8 +116,14 @@ std::vector<FrameResult> segment_frames(const FrameSource& source, size_t first,
             // Over the board: inside a board surface's footprint, or (where the hand hides
             // part of the board, so its surfaces' footprints shrink) with its lowest points
             // nearer the board's top than the seen floor.
+            // While a hand is in view, what stays low beside the board is taken for the
+            // board's too, as everything lower than its top once was: the hand stage leaves
+            // skin-coloured fragments at the hand's edges, and they reach past the board's
+            // edge. A piece waiting beside the board is seen whole in the frames without a
+            // hand (object permanence keeps it meanwhile).
             const bool at_board_top = !boards.empty() && o.bottom >= 0.5 * (th.scene.seen_floor + board_top);
-            o.over_board = o.kind != Object::Kind::Surface && (at_board_top || over_a_board(o));
+            o.over_board = o.kind != Object::Kind::Surface &&
+                           (at_board_top || over_a_board(o) || (!boards.empty() && seg.hand_points > 0));
             // Board parts, marks, poles and slivers are fixtures: never tracked, but a
             // piece may rest on them.
             if (o.kind == Object::Kind::Surface || o.extent < th.scene.min_piece_width ||
