@@ -2,6 +2,7 @@
 // its subcommand's callback during parsing and ends the process with its exit code, so
 // games_main.cpp only has to call register_theory_commands(app) before parsing.
 #include <CLI/CLI.hpp>
+#include <chrono>
 
 #include <cstdio>
 #include <cstdlib>
@@ -174,6 +175,7 @@ int play_two_player_command(const Game& g, LearnedRules& rules, const TheoryArgs
     if (o.side.empty() || o.side == names[p]) sides.push_back(p);
   if (sides.empty())
     throw GameError("--side must be " + names[0] + " or " + names[1] + " (got " + o.side + ")");
+  const auto t0 = std::chrono::steady_clock::now();
   const TurnRules model = model_rules(g);
   std::unique_ptr<Solver> solver;
   if (o.opponent == "perfect") solver = std::make_unique<Solver>(g, model);
@@ -218,6 +220,7 @@ int play_two_player_command(const Game& g, LearnedRules& rules, const TheoryArgs
         "%% %zu positions asked of the learned rules, %zu generated moves no hand can make\n",
         turns.positions(), turns.impossible());
   }
+  print_seconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return 0;
 }
 
@@ -392,7 +395,6 @@ void register_theory_commands(CLI::App& app) {
         j["goal"] = agreement_json(r.goal, *g);
         j["start"] = agreement_json(r.start, *g);
         j["verdict"] = r.verdict;
-        j["seconds"] = r.seconds;
         std::cout << j.dump(2) << "\n";
       } else {
         print_header(*g, rules, pa.src);
@@ -403,8 +405,9 @@ void register_theory_commands(CLI::App& app) {
           s = g->apply(s, r.moves[i]);
           std::cout << i + 1 << ". " << rules.move_text(r.moves[i]) << "    " << state_text(*g, s) << "\n";
         }
-        std::printf("%% %s; %zu states expanded, %.2f s\n", r.verdict.c_str(), r.expanded, r.seconds);
+        std::printf("%% %s; %zu states expanded\n", r.verdict.c_str(), r.expanded);
       }
+      print_seconds(r.seconds);
       return r.verified ? 0 : 2;
     });
   });

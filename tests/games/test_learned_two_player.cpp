@@ -204,13 +204,16 @@ TEST_CASE("Connect Four learned on a 4x4 board (where draws occur) holds on 7x6"
   check_exact(r);
 }
 
-TEST_CASE("games check: the same standard output on every run, text and JSON; its time on stderr") {
+TEST_CASE("games check and play: the same standard output on every run, text and JSON; time on stderr") {
   const std::string src = ONLOOKER_SOURCE_DIR;
   const std::string cases[] = {
       // a puzzle (candidate by candidate) and a two-player game (legal/4 generates)
       "check hanoi " + src + "/tests/e2e/expected/hanoi.pl --disks 3 --use legal/4",
       "check hexapawn " + src + "/tests/gdl/two_player/hexapawn.pl",
-      "check connect-four " + src + "/tests/gdl/two_player/connect_four.pl --sample 50"};
+      "check connect-four " + src + "/tests/gdl/two_player/connect_four.pl --sample 50",
+      // play: a puzzle solved by search over the learned rules, and a two-player match
+      "play hanoi " + src + "/tests/e2e/expected/hanoi.pl --disks 3",
+      "play hexapawn " + src + "/tests/gdl/two_player/hexapawn.pl --games 3"};
   for (const std::string& c : cases)
     for (const char* json : {"", " --json"}) {
       CAPTURE(c);
