@@ -143,6 +143,27 @@ add_test(NAME e2e.many.coloured-hanoi
                  "--width 320 --height 240 --pace 3 --moves random:15+optimal" 1 2)
 list(APPEND E2E_NAMES e2e.many.coloured-hanoi)
 
+# Two players (issue 15): one game, the hands of both players from their sides of the table;
+# the extraction must equal the truth (grid, supplies, put-aside places, owners, turns) and
+# vision's clause set, in `games traces`' vocabulary, must teach the rules traces of the
+# game teach (tests/e2e/run_two_player.sh).
+# name | game | render options | expected theory | extract options
+set(E2E_TWO_PLAYER_CASES
+  "two-player.tic-tac-toe|tic-tac-toe|--seed 3 --play random|tic_tac_toe.pl|")
+foreach(spec ${E2E_TWO_PLAYER_CASES})
+  string(REPLACE "|" ";" f "${spec}")
+  list(GET f 0 name)
+  list(GET f 1 game)
+  list(GET f 2 ropts)
+  list(GET f 3 expected)
+  list(GET f 4 xopts)
+  add_test(NAME e2e.${name}
+           COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV} TRUTH_CHECK=$<TARGET_FILE:vision_truth_check>
+                   bash ${CMAKE_CURRENT_SOURCE_DIR}/run_two_player.sh ${name} ${game}
+                   "--width 320 --height 240 --pace 3 ${ropts}" ${E2E_EXPECTED}/${expected} "${xopts}")
+  list(APPEND E2E_NAMES e2e.${name})
+endforeach()
+
 set_tests_properties(${E2E_NAMES} PROPERTIES LABELS e2e TIMEOUT 900
                      FAIL_REGULAR_EXPRESSION "E2E FAIL")
 # Chess's GDL check has clingo walk all 78,936 reachable states (1.2 million moves): about

@@ -33,7 +33,10 @@ set(TRUTH_CASES
   "peg2.full|peg|--pegs 2|--seed 1 --noise 1 --moves random:40"
   # TUM RGB-D folders (--format tum: PNG colour and 16-bit depth, back-projected by vision).
   "hanoi3.s1.n1.tum|hanoi|--disks 3|--seed 1 --noise 1 --format tum"
-  "peg2.s2.n1.tum|peg|--pegs 2|--seed 2 --noise 1 --moves random:30 --format tum")
+  "peg2.s2.n1.tum|peg|--pegs 2|--seed 2 --noise 1 --moves random:30 --format tum"
+  # Two players (the hands from both sides; supplies beside the board): the grid, the
+  # supplies, every state and move, owners, turns and movers.
+  "tic-tac-toe.s5.n1|tic-tac-toe||--seed 5 --noise 1 --play random")
 
 foreach(spec ${TRUTH_CASES})
   string(REPLACE "|" ";" f "${spec}")

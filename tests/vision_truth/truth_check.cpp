@@ -13,6 +13,12 @@
 // symmetry of the place grid, maps vision's pieces to the recorder's through the first
 // state (same place, same height in the stack), and then requires every later state and
 // move to agree under that one mapping: an identity switch shows up as a mismatch.
+//
+// Two-player recordings: the recorder's supply and put-aside places and vision's off-board
+// places are one cell each, keyed by role and side (left or right of the board as the camera
+// sees it; their pieces side by side, compared as sets). Pieces waiting in a supply are
+// mapped through the first move that takes each; the players by the side they sit on. Then
+// every piece's owner, every state's turn and every move's player must agree too.
 #include <algorithm>
 #include <fstream>
 #include <iostream>
@@ -28,6 +34,10 @@
 namespace {
 
 using Cell = std::pair<int, int>;                        // grid (x, y); y = 0 in 1-D
+                                                         // off-board: (off_cell(...), -1)
+// The cell of an off-board place: supply or aside, on the left (0) or right (1) side.
+int off_cell(bool supply, int side) { return -1 - (supply ? 0 : 2) - side; }
+bool off_board(const Cell& c) { return c.first < 0; }
 using Layout = std::map<Cell, std::vector<std::string>>;  // place -> stack bottom to top
 
 struct Side {
@@ -40,20 +50,40 @@ struct Side {
   };
   std::map<std::string, Attributes> attributes;
   std::vector<Layout> states;
-  struct Move { std::string piece; Cell from, to; };
+  struct Move { std::string piece; Cell from, to; std::string player; };
   std::vector<Move> moves;
+  bool two_player = false;
+  std::map<std::string, std::string> owner;  // piece -> player (sides: "left", "right")
+  std::vector<std::string> turns;            // per state
 };
 
 Side read_truth(const onlooker::obs::Truth& t) {
   Side s;
   std::map<std::string, Cell> cell_of;
   std::set<int> xs, ys;
+  // Two players: each player's side, from where their supply or put-aside place lies.
+  std::map<std::string, std::string> side_of;
+  for (const auto& p : t.places)
+    if (p.role && *p.role != "board" && p.owner) side_of[*p.owner] = p.x < 0 ? "left" : "right";
+  auto side = [&](const std::optional<std::string>& player) {
+    return player && side_of.count(*player) ? side_of.at(*player) : std::string("?");
+  };
   for (const auto& p : t.places) {
+    if (p.role && *p.role != "board") {
+      s.two_player = true;
+      cell_of[p.label] = {off_cell(*p.role == "supply", p.x < 0 ? 0 : 1), -1};
+      continue;
+    }
     const Cell c{static_cast<int>(p.grid.at(0)), p.grid.size() > 1 ? static_cast<int>(p.grid[1]) : 0};
     if (p.grid.size() > 1) s.dims = 2;
     cell_of[p.label] = c;
     xs.insert(c.first);
     ys.insert(c.second);
+  }
+  if (s.two_player) {
+    for (const auto& p : t.pieces)
+      if (p.owner) s.owner[p.label] = side(p.owner);
+    for (const auto& st : t.states) s.turns.push_back(side(st.turn));
   }
   s.xs.assign(xs.begin(), xs.end());
   if (s.dims == 2) s.ys.assign(ys.begin(), ys.end());
@@ -70,7 +100,7 @@ Side read_truth(const onlooker::obs::Truth& t) {
     }
     s.states.push_back(l);
   }
-  for (const auto& m : t.moves) s.moves.push_back({m.piece, cell_of.at(m.from), cell_of.at(m.to)});
+  for (const auto& m : t.moves) s.moves.push_back({m.piece, cell_of.at(m.from), cell_of.at(m.to), side(m.player)});
   return s;
 }
 
@@ -82,21 +112,27 @@ Side read_vision(const onlooker::obs::States& j) {
     for (const auto& p : j.board.y_places) s.ys.push_back(static_cast<int>(p.number));
   std::sort(s.xs.begin(), s.xs.end());
   std::sort(s.ys.begin(), s.ys.end());
+  // Vision's off-board places by name: role and side.
+  std::map<std::string, Cell> off;
+  for (const auto& o : j.board.off_board) off[o.name] = {off_cell(o.role == "supply", o.player == "left" ? 0 : 1), -1};
+  auto cell = [&](const std::string& place, int64_t x, int64_t y) {
+    return place.empty() ? Cell{static_cast<int>(x), static_cast<int>(y)} : off.at(place);
+  };
+  s.two_player = !j.players.empty();
   for (const auto& p : j.pieces) {
+    if (!p.owner.empty()) s.owner[p.name] = p.owner;
     s.pieces.push_back(p.name);
     s.attributes[p.name] = {p.colour, "", static_cast<double>(p.size_mm), static_cast<double>(p.height_mm)};
   }
   for (const auto& st : j.states) {
     Layout l;
-    for (const auto& cell : st.representation) {
-      const Cell c{static_cast<int>(cell.x), static_cast<int>(cell.y)};
-      for (const auto& nm : cell.stack) l[c].push_back(nm);
-    }
+    for (const auto& c : st.representation)
+      for (const auto& nm : c.stack) l[cell(c.place, c.x, c.y)].push_back(nm);
     s.states.push_back(l);
+    if (s.two_player) s.turns.push_back(st.turn);
   }
   for (const auto& m : j.moves)
-    s.moves.push_back({m.piece, {static_cast<int>(m.from_x), static_cast<int>(m.from_y)},
-                       {static_cast<int>(m.to_x), static_cast<int>(m.to_y)}});
+    s.moves.push_back({m.piece, cell(m.from_place, m.from_x, m.from_y), cell(m.to_place, m.to_x, m.to_y), m.player});
   return s;
 }
 
@@ -133,6 +169,10 @@ bool map_cell(const Cell& v, const Side& vis, const Side& tru, const Symmetry& s
     const auto it = std::find(axis.begin(), axis.end(), value);
     return it == axis.end() ? -1 : static_cast<int>(it - axis.begin());
   };
+  if (off_board(v)) {
+    out = v;
+    return true;
+  }
   int rx = rank(vis.xs, v.first), ry = vis.dims == 2 ? rank(vis.ys, v.second) : 0;
   if (rx < 0 || ry < 0) return false;
   if (sym.flip_x) rx = static_cast<int>(vis.xs.size()) - 1 - rx;
@@ -163,6 +203,7 @@ Result compare(const Side& vis, const Side& tru, const Symmetry& sym) {
         const auto it = r.piece_map.find(p);
         out[t].push_back(it == r.piece_map.end() ? "?" + p : it->second);
       }
+      if (off_board(t)) std::sort(out[t].begin(), out[t].end());  // side by side: a set
     }
     return true;
   };
@@ -178,8 +219,29 @@ Result compare(const Side& vis, const Side& tru, const Symmetry& sym) {
       return r;
     }
     const auto it = tru.states[0].find(t);
+    if (off_board(c)) continue;  // side by side: no order to map them by
     for (size_t k = 0; k < stack.size(); ++k)
       if (it != tru.states[0].end() && k < it->second.size()) r.piece_map[stack[k]] = it->second[k];
+  }
+  // Pieces waiting off the board: through the first move that takes each, then (never
+  // taken) in name order within their place.
+  std::set<std::string> taken;
+  for (const auto& [v, t] : r.piece_map) taken.insert(t);
+  for (size_t i = 0; i < std::min(vis.moves.size(), tru.moves.size()); ++i)
+    if (off_board(vis.moves[i].from) && !r.piece_map.count(vis.moves[i].piece) && !taken.count(tru.moves[i].piece)) {
+      r.piece_map[vis.moves[i].piece] = tru.moves[i].piece;
+      taken.insert(tru.moves[i].piece);
+    }
+  for (const auto& [c, stack] : vis.states[0]) {
+    const auto it = tru.states[0].find(c);
+    if (!off_board(c) || it == tru.states[0].end()) continue;
+    std::vector<std::string> left;
+    for (const auto& t : it->second)
+      if (!taken.count(t)) left.push_back(t);
+    std::sort(left.begin(), left.end());
+    size_t k = 0;
+    for (const auto& v : stack)
+      if (!r.piece_map.count(v) && k < left.size()) r.piece_map[v] = left[k++], taken.insert(left[k - 1]);
   }
   std::set<std::string> images;
   for (const auto& [v, t] : r.piece_map) images.insert(t);
@@ -191,6 +253,8 @@ Result compare(const Side& vis, const Side& tru, const Symmetry& sym) {
     for (auto it = truth.begin(); it != truth.end();) it = it->second.empty() ? truth.erase(it) : std::next(it);
     if (translate(vis.states[i], mapped)) {
       for (auto it = mapped.begin(); it != mapped.end();) it = it->second.empty() ? mapped.erase(it) : std::next(it);
+      for (auto& [c, stack] : truth)
+        if (off_board(c)) std::sort(stack.begin(), stack.end());
       if (mapped == truth) {
         ++r.states_equal;
         continue;
@@ -356,6 +420,26 @@ int main(int argc, char** argv) {
         for (size_t i = 0; i < problems.size() && i < kShown; ++i) report << "        " << problems[i] << "\n";
         if (problems.size() > kShown) report << "        ... and " << problems.size() - kShown << " more\n";
       };
+      if (tru.two_player) {
+        // Whose pieces, whose turn, who moved (players by side).
+        std::vector<std::string> owners, turns, players;
+        for (const auto& [v, t] : best.piece_map) {
+          const auto iv = vis.owner.find(v);
+          const std::string found = iv == vis.owner.end() ? "none" : iv->second;
+          if (found != tru.owner.at(t)) owners.push_back(v + "=" + t + ": found " + found + ", truth " + tru.owner.at(t));
+        }
+        for (size_t i = 0; i < std::min(vis.turns.size(), tru.turns.size()); ++i)
+          if (vis.turns[i] != tru.turns[i])
+            turns.push_back("state " + std::to_string(i) + ": found " + vis.turns[i] + ", truth " + tru.turns[i]);
+        for (size_t i = 0; i < std::min(vis.moves.size(), tru.moves.size()); ++i)
+          if (vis.moves[i].player != tru.moves[i].player)
+            players.push_back("move " + std::to_string(i) + ": found " + vis.moves[i].player + ", truth " +
+                              tru.moves[i].player);
+        need(vis.two_player, "two players seen (hands from both sides of the board)");
+        attribute(owners, "owners");
+        attribute(turns, "turns");
+        attribute(players, "movers");
+      }
       attribute(attributes.colour, "colours");
       attribute(attributes.size, "size order (within a shape)");
       attribute(attributes.height, "height order");

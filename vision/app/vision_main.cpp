@@ -172,6 +172,9 @@ int main(int argc, char** argv) {
   ex->add_flag("--no-goal", no_goal,
                "write no goal/1 examples (free play: the recording does not end where the game is won); "
                "start/1 examples are still written");
+  ex->add_flag("--drawn", opt.drawn,
+               "a recording of two players (hands from both sides of the board) ended drawn: draw/1 for the "
+               "final state (default: wins/2 for the player of the last move)");
   bool trace = false;
   ex->add_flag("--trace", trace,
                "print, per frame, every object with its track and whether the frame is quiet (every piece "

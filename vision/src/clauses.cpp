@@ -50,7 +50,92 @@ std::vector<std::string> state_ids(const Extraction& x) {
   return out;
 }
 
+namespace {
+
+// The x.states index that introduced each state id.
+std::vector<size_t> first_of_ids(const std::vector<std::string>& id_of_state) {
+  std::vector<size_t> first;
+  for (size_t i = 0; i < id_of_state.size(); ++i)
+    if (id_of_state[i] == "s" + std::to_string(first.size() + 1)) first.push_back(i);
+  return first;
+}
+
+// legal(State, Piece, From, To): each move in the state before it, once.
+template <class PlaceTerm>
+void add_legal_examples(logic::ClauseSet& cs, Builder& B, const Extraction& x,
+                        const std::vector<std::string>& id_of_state, PlaceTerm place) {
+  std::set<std::tuple<std::string, std::string, int, int, int, int>> legal_seen;
+  for (const auto& m : x.moves) {
+    if (m.state < 1 || static_cast<size_t>(m.state) > id_of_state.size()) continue;
+    const std::string& sid = id_of_state[m.state - 1];
+    if (legal_seen.insert({sid, m.piece, m.from_x, m.from_y, m.to_x, m.to_y}).second)
+      cs.positives.push_back(B.f("legal", {B.atom(sid), B.atom(m.piece), place(m.from_x, m.from_y),
+                                           place(m.to_x, m.to_y)}));
+  }
+}
+
+// The clause set of a two-player recording, in `games traces`' vocabulary (docs/two-player.md):
+// piece/1, colour/2, player/1 (turn order), owner/2, supply/2, aside/2, home_row/2, x/1, y/1,
+// state/1, turn/2, at/4 (off-board places by name, their pieces side by side: level 1) and
+// positive examples legal/4, under the directives that load kb/grid.pl and its bias.
+logic::ClauseSet two_player_clauses(const Extraction& x) {
+  logic::ClauseSet cs;
+  Builder B{cs.arena};
+  const bool two_d = x.board.dimensions == 2;
+  cs.directives.push_back(B.f("ensure_loaded", {B.atom(obs::kGridBackground)}));
+  cs.directives.push_back(
+      B.f("ensure_loaded", {B.f("/", {B.atom(obs::kBiasFolder), B.atom(obs::kTwoPlayerBias)})}));
+  auto player = [&](int side) { return B.atom(kSideNames[side]); };
+  auto place = [&](int px, int py) {
+    if (px < 0) return B.atom(kOffBoardNames[-px - 1]);
+    return two_d ? B.f("pos", {B.num(py), B.num(px)}) : B.num(px);
+  };
+  for (const auto& p : x.pieces) cs.background.push_back(B.f("piece", {B.atom(p.name)}));
+  for (const auto& p : x.pieces) cs.background.push_back(B.f("colour", {B.atom(p.name), B.atom(p.colour)}));
+  for (int side : x.players) cs.background.push_back(B.f("player", {player(side)}));
+  for (const auto& p : x.pieces)
+    if (p.owner >= 0) cs.background.push_back(B.f("owner", {B.atom(p.name), player(p.owner)}));
+  // The off-board places seen holding a piece, supplies first.
+  std::set<int> off;
+  for (const GameState& st : x.states)
+    for (int px : st.px)
+      if (px < 0) off.insert(-px - 1);
+  for (int k : off)
+    cs.background.push_back(B.f(off_board_supply(k) ? "supply" : "aside",
+                                {B.atom(kOffBoardNames[k]), player(off_board_side(k))}));
+  // home_row(P, R): the one board row all of P's pieces on the board start on.
+  if (two_d && !x.states.empty())
+    for (int side : x.players) {
+      std::set<int> rows;
+      for (size_t i = 0; i < x.pieces.size(); ++i)
+        if (x.pieces[i].owner == side && x.states.front().px[i] > 0) rows.insert(x.states.front().py[i]);
+      if (rows.size() == 1) cs.background.push_back(B.f("home_row", {player(side), B.num(*rows.begin())}));
+    }
+  int max_x = 0, max_y = 0;
+  for (int v : x.board.x_numbers) max_x = std::max(max_x, v);
+  for (int v : x.board.y_numbers) max_y = std::max(max_y, v);
+  for (int i = 1; i <= max_x; ++i) cs.background.push_back(B.f("x", {B.num(i)}));
+  if (two_d)
+    for (int i = 1; i <= max_y; ++i) cs.background.push_back(B.f("y", {B.num(i)}));
+  const std::vector<std::string> id_of_state = state_ids(x);
+  const std::vector<size_t> first_of_id = first_of_ids(id_of_state);
+  for (size_t i : first_of_id) cs.background.push_back(B.f("state", {B.atom(id_of_state[i])}));
+  for (size_t i : first_of_id)
+    if (x.states[i].turn >= 0)
+      cs.background.push_back(B.f("turn", {B.atom(id_of_state[i]), player(x.states[i].turn)}));
+  for (size_t i : first_of_id)
+    for (const auto& [xy, names] : x.states[i].stacks)
+      for (size_t level = 0; level < names.size(); ++level)
+        cs.background.push_back(B.f("at", {B.atom(id_of_state[i]), B.atom(names[level]), place(xy.first, xy.second),
+                                           B.num(xy.first < 0 ? 1 : static_cast<int64_t>(level) + 1)}));
+  add_legal_examples(cs, B, x, id_of_state, place);
+  return cs;
+}
+
+}  // namespace
+
 logic::ClauseSet make_clauses(const Extraction& x) {
+  if (x.board.sides.two_player) return two_player_clauses(x);
   logic::ClauseSet cs;
   Builder B{cs.arena};
   const bool two_d = x.board.dimensions == 2;
@@ -82,9 +167,7 @@ logic::ClauseSet make_clauses(const Extraction& x) {
   // observation; a configuration seen again keeps its id), state/1 and, per piece,
   // at(State, Piece, Place, Level) with level 1 at the bottom of its stack.
   const std::vector<std::string> id_of_state = state_ids(x);
-  std::vector<size_t> first_of_id;  // x.states index that introduced each id
-  for (size_t i = 0; i < x.states.size(); ++i)
-    if (id_of_state[i] == "s" + std::to_string(first_of_id.size() + 1)) first_of_id.push_back(i);
+  const std::vector<size_t> first_of_id = first_of_ids(id_of_state);
   for (size_t i : first_of_id) cs.background.push_back(B.f("state", {B.atom(id_of_state[i])}));
   for (size_t i : first_of_id)
     for (const auto& [xy, names] : x.states[i].stacks)
@@ -116,14 +199,7 @@ logic::ClauseSet make_clauses(const Extraction& x) {
   }
 
   // legal(State, Piece, From, To): the move in the state before it.
-  std::set<std::tuple<std::string, std::string, int, int, int, int>> legal_seen;
-  for (const auto& m : x.moves) {
-    if (m.state < 1 || static_cast<size_t>(m.state) > id_of_state.size()) continue;
-    const std::string& sid = id_of_state[m.state - 1];
-    if (legal_seen.insert({sid, m.piece, m.from_x, m.from_y, m.to_x, m.to_y}).second)
-      cs.positives.push_back(B.f("legal", {B.atom(sid), B.atom(m.piece), place(m.from_x, m.from_y),
-                                           place(m.to_x, m.to_y)}));
-  }
+  add_legal_examples(cs, B, x, id_of_state, place);
 
   // The bias: `:- ensure_loaded(bias/NAME).` for each file of kb/bias/ that applies.
   obs::Discovery found;
@@ -134,11 +210,18 @@ logic::ClauseSet make_clauses(const Extraction& x) {
   return cs;
 }
 
-std::optional<Warning> add_goal_examples(Extraction& x, bool goal) {
+std::optional<Warning> add_goal_examples(Extraction& x, bool goal, bool drawn) {
   const std::vector<std::string> ids = state_ids(x);
   if (ids.empty()) return std::nullopt;
   logic::ClauseSet& cs = x.clauses;
   Builder B{cs.arena};
+  if (x.board.sides.two_player) {
+    // The recording ends where the game ended: won by the last mover, or drawn.
+    if (goal && !x.moves.empty() && x.moves.back().player >= 0)
+      cs.positives.push_back(drawn ? B.f("draw", {B.atom(ids.back())})
+                                   : B.f("wins", {B.atom(ids.back()), B.atom(kSideNames[x.moves.back().player])}));
+    return std::nullopt;
+  }
   // The distinct ids in order of first observation (s1, s2, ...).
   std::vector<std::string> distinct;
   for (const std::string& id : ids)

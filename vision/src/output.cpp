@@ -2,6 +2,7 @@
 // one Graphviz file per state, written into a temporary sibling folder and renamed into place.
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <stdexcept>
 
 #include "onlooker/logic/files.hpp"
@@ -89,7 +90,18 @@ obs::States observed_states(const Extraction& x) {
   for (const auto& p : x.pieces)
     s.pieces.push_back({p.name, p.track, p.colour, p.size_mm, p.height_mm,
                         {std::lround(p.mean_rgb[0]), std::lround(p.mean_rgb[1]), std::lround(p.mean_rgb[2])},
-                        p.frames_seen});
+                        p.frames_seen, p.owner >= 0 ? kSideNames[p.owner] : ""});
+  for (int side : x.players) s.players.push_back(kSideNames[side]);
+  // Two players: the off-board places seen holding a piece, and the name of a place.
+  std::set<int> off;
+  for (const GameState& st : x.states)
+    for (int px : st.px)
+      if (px < 0) off.insert(-px - 1);
+  for (int k : off)
+    s.board.off_board.push_back(
+        {kOffBoardNames[k], off_board_supply(k) ? "supply" : "aside", kSideNames[off_board_side(k)]});
+  auto off_name = [](int px) { return px < 0 ? std::string(kOffBoardNames[-px - 1]) : std::string(); };
+  auto on_grid = [](int v) { return v < 0 ? 0 : v; };
   int max_x = 0, max_y = 0;
   for (int v : b.x_numbers) max_x = std::max(max_x, v);
   for (int v : b.y_numbers) max_y = std::max(max_y, v);
@@ -104,7 +116,8 @@ obs::States observed_states(const Extraction& x) {
     o.graph.nodes = st.graph.nodes;
     for (const auto& e : st.graph.edges) (e.on ? o.graph.on : o.graph.contact).emplace_back(e.a, e.b);
     for (size_t k = 0; k < x.pieces.size(); ++k)
-      o.pieces.push_back({x.pieces[k].name, st.px[k], two_d ? st.py[k] : 0, vec(st.positions[k])});
+      o.pieces.push_back({x.pieces[k].name, on_grid(st.px[k]), two_d ? st.py[k] : 0, vec(st.positions[k]),
+                          off_name(st.px[k])});
     // Every place, empty ones too, row by row.
     for (int py = two_d ? 1 : 0; py <= (two_d ? max_y : 0); ++py)
       for (int px = 1; px <= max_x; ++px) {
@@ -114,11 +127,19 @@ obs::States observed_states(const Extraction& x) {
             cell.stack.insert(cell.stack.end(), names.begin(), names.end());
         o.representation.push_back(std::move(cell));
       }
+    for (int k : off) {
+      obs::States::Cell cell{0, 0, {}, kOffBoardNames[k]};
+      for (const auto& [place, names] : st.stacks)
+        if (place.first == -(k + 1)) cell.stack.insert(cell.stack.end(), names.begin(), names.end());
+      o.representation.push_back(std::move(cell));
+    }
+    if (st.turn >= 0) o.turn = kSideNames[st.turn];
     s.states.push_back(std::move(o));
   }
   for (const auto& m : x.moves)
-    s.moves.push_back({m.state, m.piece, m.from_x, two_d ? m.from_y : 0, m.to_x, two_d ? m.to_y : 0,
-                       m.from_before, m.to_after});
+    s.moves.push_back({m.state, m.piece, on_grid(m.from_x), two_d ? m.from_y : 0, on_grid(m.to_x),
+                       two_d ? m.to_y : 0, m.from_before, m.to_after, off_name(m.from_x), off_name(m.to_x),
+                       m.player >= 0 ? kSideNames[m.player] : ""});
   return s;
 }
 

@@ -98,22 +98,32 @@ std::string states_to_json(const States& s) {
     j["board"]["y_places"] = places(b.y_places);
     j["board"]["y_sse"] = b.y_sse;
   }
+  if (!b.off_board.empty()) {
+    Json off = Json::array();
+    for (const auto& o : b.off_board) off.push_back({{"name", o.name}, {"role", o.role}, {"player", o.player}});
+    j["board"]["off_board"] = off;
+  }
   Json pieces = Json::array();
-  for (const auto& p : s.pieces)
-    pieces.push_back({{"name", p.name},
-                      {"track", p.track},
-                      {"colour", p.colour},
-                      {"size_mm", p.size_mm},
-                      {"height_mm", p.height_mm},
-                      {"rgb", {p.rgb[0], p.rgb[1], p.rgb[2]}},
-                      {"frames_seen", p.frames_seen}});
+  for (const auto& p : s.pieces) {
+    Json e = {{"name", p.name},
+              {"track", p.track},
+              {"colour", p.colour},
+              {"size_mm", p.size_mm},
+              {"height_mm", p.height_mm},
+              {"rgb", {p.rgb[0], p.rgb[1], p.rgb[2]}},
+              {"frames_seen", p.frames_seen}};
+    if (!p.owner.empty()) e["owner"] = p.owner;
+    pieces.push_back(e);
+  }
   j["pieces"] = pieces;
+  if (!s.players.empty()) j["players"] = s.players;
   Json states = Json::array();
   for (const auto& st : s.states) {
     Json ps = Json::array();
     for (const auto& p : st.pieces) {
       Json e = {{"name", p.name}, {"x", p.x}};
       if (two_d) e["y"] = p.y;
+      if (!p.place.empty()) e["place"] = p.place;
       e["position"] = vec(p.position);
       ps.push_back(e);
     }
@@ -121,17 +131,19 @@ std::string states_to_json(const States& s) {
     for (const auto& c : st.representation) {
       Json cell = {{"x", c.x}};
       if (two_d) cell["y"] = c.y;
+      if (!c.place.empty()) cell["place"] = c.place;
       cell["stack"] = c.stack;
       rep.push_back(cell);
     }
-    states.push_back({{"index", st.index},
-                      {"frame", st.frame},
-                      {"frame_name", st.frame_name},
-                      {"frames", {st.first_frame, st.last_frame}},
-                      {"graph", {{"nodes", st.graph.nodes}, {"on", pairs(st.graph.on)},
-                                 {"contact", pairs(st.graph.contact)}}},
-                      {"pieces", ps},
-                      {"representation", rep}});
+    Json e = {{"index", st.index},
+              {"frame", st.frame},
+              {"frame_name", st.frame_name},
+              {"frames", {st.first_frame, st.last_frame}},
+              {"graph", {{"nodes", st.graph.nodes}, {"on", pairs(st.graph.on)}, {"contact", pairs(st.graph.contact)}}},
+              {"pieces", ps},
+              {"representation", rep}};
+    if (!st.turn.empty()) e["turn"] = st.turn;
+    states.push_back(e);
   }
   j["states"] = states;
   Json moves = Json::array();
@@ -144,8 +156,11 @@ std::string states_to_json(const States& s) {
       mv["from"] = m.from_x;
       mv["to"] = m.to_x;
     }
+    if (!m.from_place.empty()) mv["from_place"] = m.from_place;
+    if (!m.to_place.empty()) mv["to_place"] = m.to_place;
     mv["from_before"] = m.from_before;
     mv["to_after"] = m.to_after;
+    if (!m.player.empty()) mv["player"] = m.player;
     moves.push_back(mv);
   }
   j["moves"] = moves;
@@ -200,6 +215,9 @@ States states_from_json(const std::string& text, const std::string& file) {
     s.board.y_places = places_of(b.at("y_places"));
     s.board.y_sse = b.at("y_sse").numbers();
   }
+  if (auto off = b.find("off_board"))
+    for (const Node& o : off->items())
+      s.board.off_board.push_back({o.at("name").string(), o.at("role").string(), o.at("player").string()});
   for (const Node& p : top.at("pieces").items()) {
     States::Piece q;
     q.name = p.at("name").string();
@@ -212,8 +230,10 @@ States states_from_json(const std::string& text, const std::string& file) {
     if (c.size() != 3) rgb.expected("an array of 3 integers");
     q.rgb = {c[0], c[1], c[2]};
     q.frames_seen = p.at("frames_seen").integer();
+    if (auto o = p.find("owner")) q.owner = o->string();
     s.pieces.push_back(std::move(q));
   }
+  if (auto pl = top.find("players")) s.players = pl->strings();
   for (const Node& st : top.at("states").items()) {
     States::State t;
     t.index = static_cast<uint64_t>(st.at("index").integer());
@@ -234,6 +254,7 @@ States states_from_json(const std::string& text, const std::string& file) {
       q.x = p.at("x").integer();
       if (two_d) q.y = p.at("y").integer();
       q.position = vec_of(p.at("position"));
+      if (auto pl = p.find("place")) q.place = pl->string();
       t.pieces.push_back(std::move(q));
     }
     for (const Node& c : st.at("representation").items()) {
@@ -241,8 +262,10 @@ States states_from_json(const std::string& text, const std::string& file) {
       cell.x = c.at("x").integer();
       if (two_d) cell.y = c.at("y").integer();
       cell.stack = c.at("stack").strings();
+      if (auto pl = c.find("place")) cell.place = pl->string();
       t.representation.push_back(std::move(cell));
     }
+    if (auto tu = st.find("turn")) t.turn = tu->string();
     s.states.push_back(std::move(t));
   }
   for (const Node& m : top.at("moves").items()) {
@@ -253,6 +276,9 @@ States states_from_json(const std::string& text, const std::string& file) {
     place_of(m.at("to"), two_d, mv.to_x, mv.to_y);
     mv.from_before = m.at("from_before").strings();
     mv.to_after = m.at("to_after").strings();
+    if (auto f = m.find("from_place")) mv.from_place = f->string();
+    if (auto t = m.find("to_place")) mv.to_place = t->string();
+    if (auto pl = m.find("player")) mv.player = pl->string();
     s.moves.push_back(std::move(mv));
   }
   return s;

@@ -123,10 +123,16 @@ void same_value(std::vector<PieceInfo>& pieces, int PieceInfo::*member, Same sam
 }  // namespace
 
 Board find_board(const Sequence& seq, const std::vector<int>& pieces, const Permanence& perm,
-                 const std::vector<int>& rep, const Vec3& normal, const Thresholds& th, const AttributeParams& p) {
+                 const std::vector<int>& rep, const Vec3& normal, const Thresholds& th, const TableSides& sides,
+                 const AttributeParams& p) {
   std::vector<Vec3> feet;
   for (int f : rep)
-    for (int t : pieces) feet.push_back(perm.piece_at(seq, t, f)->foot);
+    for (int t : pieces)
+      if (const Vec3& foot = perm.piece_at(seq, t, f)->foot; !sides.two_player || sides.on_board(foot))
+        feet.push_back(foot);
+  if (feet.empty())  // no piece ever on the board: the places are where they rest
+    for (int f : rep)
+      for (int t : pieces) feet.push_back(perm.piece_at(seq, t, f)->foot);
   BoardParams board_params = th.board;
   if (board_params.min_place_gap <= 0) {
     // Places are at least p.place_gap of the narrowest piece apart (pieces cannot overlap).
@@ -138,7 +144,10 @@ Board find_board(const Sequence& seq, const std::vector<int>& pieces, const Perm
     }
     if (std::isfinite(narrowest)) board_params.min_place_gap = p.place_gap * narrowest;
   }
-  return discover_board(feet, normal, board_params);
+  board_params.fewest_places = sides.two_player;
+  Board board = discover_board(feet, normal, board_params);
+  board.sides = sides;
+  return board;
 }
 
 std::vector<PieceInfo> piece_attributes(const Sequence& seq, const std::vector<int>& pieces, const Permanence& perm,
@@ -149,8 +158,8 @@ std::vector<PieceInfo> piece_attributes(const Sequence& seq, const std::vector<i
   std::vector<Key> order;
   for (int t : pieces) {
     const Object* o = perm.piece_at(seq, t, rep.front());
-    const Vec3 q = board.to_board(o->foot);
-    order.push_back({board.x_place(q.x), board.y_place(q.y), o->bottom, t});
+    const auto [px, py] = board.place(o->foot);
+    order.push_back({px, py, o->bottom, t});
   }
   std::sort(order.begin(), order.end(), [](const Key& p, const Key& q) {
     return std::tie(p.py, p.px, p.z, p.track) < std::tie(q.py, q.px, q.z, q.track);

@@ -160,6 +160,31 @@ double axis_entropy(const std::vector<double>& v, double bin) {
   return e;
 }
 
+// Positions along one axis split into places where neighbours lie at least `gap` apart:
+// the number of places and the squared spread within them, or no places (0) when one is
+// as wide as that gap (the axis is not one of the grid's).
+std::pair<int, double> gap_places(std::vector<double> v, double gap) {
+  std::sort(v.begin(), v.end());
+  int places = v.empty() ? 0 : 1;
+  double sse = 0, sum = 0;
+  size_t first = 0;
+  bool tight = true;
+  auto close = [&](size_t end) {
+    const double mean = sum / static_cast<double>(end - first);
+    for (size_t i = first; i < end; ++i) sse += (v[i] - mean) * (v[i] - mean);
+    tight = tight && v[end - 1] - v[first] < gap;
+  };
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (i > 0 && v[i] - v[i - 1] >= gap) {
+      close(i);
+      ++places, first = i, sum = 0;
+    }
+    sum += v[i];
+  }
+  if (!v.empty()) close(v.size());
+  return {tight ? places : 0, sse};
+}
+
 // Place numbers: spacing-based when the gaps are near multiples of the smallest one (so a
 // row never visited keeps its number), else consecutive.
 std::vector<int> number_places(const std::vector<double>& centres) {
@@ -194,6 +219,27 @@ Vec3 Board::to_board(const Vec3& p) const {
 int Board::x_place(double bx) const { return nearest(x_centres, x_numbers, bx); }
 int Board::y_place(double by) const { return dimensions == 2 ? nearest(y_centres, y_numbers, by) : 0; }
 
+int TableSides::side(const Vec3& p) const { return dot(p, u_axis) < 0.5 * (board_box[0] + board_box[1]) ? 0 : 1; }
+
+bool TableSides::on_board(const Vec3& p) const {
+  const double u = dot(p, u_axis), v = dot(p, v_axis);
+  return u >= board_box[0] && u <= board_box[1] && v >= board_box[2] && v <= board_box[3];
+}
+
+int TableSides::off_place(const Vec3& p) const {
+  const int s = side(p);
+  const double u = dot(p, u_axis), v = dot(p, v_axis);
+  for (const auto& [su, sv] : supply_spots[s])
+    if (std::hypot(u - su, v - sv) <= spot_radius) return s;
+  return 2 + s;
+}
+
+std::pair<int, int> Board::place(const Vec3& foot) const {
+  if (sides.two_player && !sides.on_board(foot)) return {-(sides.off_place(foot) + 1), 0};
+  const Vec3 q = to_board(foot);
+  return {x_place(q.x), y_place(q.y)};
+}
+
 Board discover_board(const std::vector<Vec3>& positions, const Vec3& normal, const BoardParams& params) {
   if (positions.empty()) throw std::runtime_error("no piece positions in any game state: nothing to build a board from");
   Board b;
@@ -222,6 +268,7 @@ Board discover_board(const std::vector<Vec3>& positions, const Vec3& normal, con
     // A square grid has no preferred singular direction: search the rotation whose two
     // axes make the sharpest histograms of the positions.
     double best = std::numeric_limits<double>::infinity(), best_t = 0;
+    std::pair<int, double> fewest{std::numeric_limits<int>::max(), 0.0};
     for (int step = 0; step < 180; ++step) {
       const double t = step * M_PI / 360.0;
       std::vector<double> pa(n), pb(n);
@@ -229,8 +276,23 @@ Board discover_board(const std::vector<Vec3>& positions, const Vec3& normal, con
         pa[i] = std::cos(t) * m(i, 0) + std::sin(t) * m(i, 1);
         pb[i] = -std::sin(t) * m(i, 0) + std::cos(t) * m(i, 1);
       }
+      if (params.fewest_places && params.min_place_gap > 0) {
+        const auto [ka, ea] = gap_places(pa, params.min_place_gap);
+        const auto [kb, eb] = gap_places(pb, params.min_place_gap);
+        const std::pair<int, double> score{ka * kb, ea + eb};
+        if (score.first == 0) continue;
+        if (score.first < fewest.first || (score.first == fewest.first && score.second < fewest.second - 1e-12))
+          fewest = score, best_t = t;
+        continue;
+      }
       const double e = axis_entropy(pa, 2 * params.noise) + axis_entropy(pb, 2 * params.noise);
       if (e < best - 1e-9) best = e, best_t = t;
+    }
+    // No rotation makes every place narrower than the gap between places: the histograms.
+    if (params.fewest_places && fewest.first == std::numeric_limits<int>::max()) {
+      BoardParams by_histograms = params;
+      by_histograms.fewest_places = false;
+      return discover_board(positions, normal, by_histograms);
     }
     a1 = {std::cos(best_t), std::sin(best_t)};
     // Of the two grid axes, x is the one closer to the camera's x direction.

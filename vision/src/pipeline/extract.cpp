@@ -150,9 +150,11 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
   refuse_small(dir, seq, piece_tracks, perm, runs.rep, th);
 
   // 6. Board and attributes, 7. states and moves.
-  x.board = find_board(seq, piece_tracks, perm, runs.rep, x.plane.normal, th);
+  const TableSides sides = find_sides(seq, piece_tracks, perm, runs.rep, x.plane);
+  x.board = find_board(seq, piece_tracks, perm, runs.rep, x.plane.normal, th, sides);
   x.pieces = piece_attributes(seq, piece_tracks, perm, runs.rep, x.board, th);
   make_states(x, seq, piece_tracks, perm, runs, a, scene);
+  drop_capture_states(x);
   make_moves(x, [&](size_t s, int changed) {
     const GameState &p = x.states[s - 1], &q = x.states[s];
     warn("not_one_move", q.frame, false,
@@ -160,13 +162,14 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
              q.frame_name + "): " + std::to_string(changed) + " pieces changed place" +
              (changed == 0 ? " (a piece moved within its place)" : " at once"));
   });
+  assign_turns(x, seq, a);
   if (x.states.size() == 1)
     warn("one_state", -1, false,
          dir + ": one game state only (frames " + std::to_string(x.states[0].first_frame) + "-" +
              std::to_string(x.states[0].last_frame) + "): no move was seen");
   x.seconds_segment = std::chrono::duration<double>(t1 - t0).count();
   x.clauses = make_clauses(x);
-  if (const auto w = add_goal_examples(x, opt.goal_examples); w && opt.warn) opt.warn(w->message);
+  if (const auto w = add_goal_examples(x, opt.goal_examples, opt.drawn); w && opt.warn) opt.warn(w->message);
   x.seconds_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return x;
 }

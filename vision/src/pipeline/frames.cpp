@@ -92,16 +92,43 @@ std::vector<FrameResult> segment_frames(const FrameSource& source, size_t first,
           Segmentation seg = segment_on_plane(frame, th.segment, mask, std::move(base));
           r.plane = seg.plane;
           r.hand_clusters = seg.hand_clusters;
-          // The board's top: what does not rise above it by a piece's height (its side
-          // faces, a square's edge) is part of the board.
+          r.hand_u = seg.hand_u;
+          r.hand_points = seg.hand_points;
+          // The board's top: what stands over a board surface and does not rise above that
+          // top by a piece's height (its side faces, a square's edge) is part of the board.
+          // A piece waiting on the table beside the board (a player's supply) is lower than
+          // the board's top and still a piece.
           double board_top = 0;
+          std::vector<const Object*> boards;
           for (const auto& o : seg.objects)
-            if (o.kind == Object::Kind::Surface) board_top = std::max(board_top, o.top);
+            if (o.kind == Object::Kind::Surface) {
+              board_top = std::max(board_top, o.top);
+              boards.push_back(&o);
+            }
+          auto over_a_board = [&](const Object& o) {
+            for (const Object* b : boards)
+              if (o.plane_u >= b->plane_box[0] && o.plane_u <= b->plane_box[1] && o.plane_v >= b->plane_box[2] &&
+                  o.plane_v <= b->plane_box[3])
+                return true;
+            return false;
+          };
           for (auto& o : seg.objects) {
+            // Over the board: inside a board surface's footprint, or (where the hand hides
+            // part of the board, so its surfaces' footprints shrink) with its lowest points
+            // nearer the board's top than the seen floor.
+            // While a hand is in view, what stays low beside the board is taken for the
+            // board's too, as everything lower than its top once was: the hand stage leaves
+            // skin-coloured fragments at the hand's edges, and they reach past the board's
+            // edge. A piece waiting beside the board is seen whole in the frames without a
+            // hand (object permanence keeps it meanwhile).
+            const bool at_board_top = !boards.empty() && o.bottom >= 0.5 * (th.scene.seen_floor + board_top);
+            o.over_board = o.kind != Object::Kind::Surface &&
+                           (at_board_top || over_a_board(o) || (!boards.empty() && seg.hand_points > 0));
             // Board parts, marks, poles and slivers are fixtures: never tracked, but a
             // piece may rest on them.
             if (o.kind == Object::Kind::Surface || o.extent < th.scene.min_piece_width ||
-                o.top - o.bottom < th.scene.min_piece_height || o.top < board_top + th.scene.min_piece_height) {
+                standing_height(o, th.scene) < th.scene.min_piece_height ||
+                (o.top < board_top + th.scene.min_piece_height && o.over_board)) {
               o.xyz.clear();
               r.surfaces.push_back(std::move(o));
               continue;

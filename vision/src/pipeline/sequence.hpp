@@ -30,6 +30,8 @@ struct FrameResult {
   std::string fatal;           // anything else: the run stops
   uint32_t width = 0, height = 0;
   int hand_clusters = 0;
+  double hand_u = 0;           // where the hand is (Segmentation::hand_u), when hand_points > 0
+  int hand_points = 0;
   Plane plane;
   std::vector<Object> objects;   // pieces (tracked), xyz dropped
   std::vector<Object> surfaces;  // board surface parts
@@ -150,14 +152,24 @@ void refuse_lost(const std::string& dir, const Sequence& seq, const Thresholds& 
 void refuse_small(const std::string& dir, const Sequence& seq, const std::vector<int>& pieces,
                   const Permanence& perm, const std::vector<int>& rep, const Thresholds& th);
 
+// --- 6a. the table's sides (board/sides.cpp)
+/// The board surface's footprint over the state frames `rep`, whether hands reach in from
+/// both sides of it (two players), and the first state's pieces beside it (the supplies).
+TableSides find_sides(const Sequence& seq, const std::vector<int>& pieces, const Permanence& perm,
+                      const std::vector<int>& rep, const Plane& plane);
+/// The side (0 left, 1 right of the board's centre) the hand is on between frames a and b
+/// (exclusive), weighted by its points; -1 when no hand is seen there.
+int hand_side(const Sequence& seq, int a, int b, const TableSides& sides);
+
 // --- 6. board and attributes
 struct AttributeParams {
   double place_gap = 0.75;           // places are at least this share of the narrowest piece apart
 };
-/// The board from the pieces' footprints in every state.
+/// The board from the pieces' footprints in every state (two players: those over the
+/// board's footprint; `sides` is kept in Board::sides).
 Board find_board(const Sequence& seq, const std::vector<int>& pieces, const Permanence& perm,
                  const std::vector<int>& rep, const Vec3& normal, const Thresholds& th,
-                 const AttributeParams& p = {});
+                 const TableSides& sides = {}, const AttributeParams& p = {});
 /// The pieces, named in reading order of the first state, with their attributes.
 std::vector<PieceInfo> piece_attributes(const Sequence& seq, const std::vector<int>& pieces, const Permanence& perm,
                                         const std::vector<int>& rep, const Board& board, const Thresholds& th);
@@ -165,8 +177,18 @@ std::vector<PieceInfo> piece_attributes(const Sequence& seq, const std::vector<i
 // --- 7. states and moves
 void make_states(Extraction& x, const Sequence& seq, const std::vector<int>& pieces, const Permanence& perm,
                  const StateRuns& runs, int first_frame, const SceneParams& scene);
-/// The moves; `warn(state index)` for two states apart by no or more than one change.
+/// The moves; `warn(state index)` for two states apart by no or more than one change. In a
+/// two-player recording a piece carried from the board to a put-aside place is the one a
+/// move captured, not a move.
 void make_moves(Extraction& x, const std::function<void(size_t state, int changed)>& not_one_move);
+/// Two-player recordings (x.board.sides.two_player), before make_moves: a state reached by
+/// carrying captured pieces aside only is the middle of a capture, not a state of the game.
+void drop_capture_states(Extraction& x);
+/// Two-player recordings, after make_moves: the owner of each piece (the side of the supply
+/// it waits in at the first state, else the side of the hand that first moves it, else the
+/// owner of the pieces of its colour), the players in turn order, each move's player and
+/// each state's turn. `first_frame`: the recording's frame of seq's first.
+void assign_turns(Extraction& x, const Sequence& seq, int first_frame);
 
 // --- trace events (pipeline/trace.cpp), JSON lines
 std::string trace_frame_event(const Sequence& seq, int f, const std::string& name);

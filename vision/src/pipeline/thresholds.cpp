@@ -31,6 +31,7 @@ Thresholds derive_thresholds(const FrameSource& source, size_t first, size_t n, 
   th.scene = opt.scene;
   th.board = opt.board;
   th.height_resolution_mm = opt.scene.attribute_resolution_mm;
+  th.scene.seen_floor = opt.segment.min_height;
   if (!opt.scale.world_scale) {
     th.segment.fixture_max_width = 0;
     return th;
@@ -47,6 +48,7 @@ Thresholds derive_thresholds(const FrameSource& source, size_t first, size_t n, 
     }
   }
   th.segment = scaled(opt.segment, scale, opt.scene.min_piece_width);
+  th.scene.seen_floor = th.segment.min_height;
   if (scale.focal > 0 && scale.table_depth > 0) {
     // The measurement noise of a piece at the table: its outline gains or loses a pixel at
     // either side (a table pixel: the pixel's width stretched along the view's slope), and

@@ -211,6 +211,8 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
     Object& o = found[i];
     if (hand[i]) {
       ++out.hand_clusters;
+      out.hand_u = (out.hand_u * out.hand_points + o.plane_u * o.points) / (out.hand_points + o.points);
+      out.hand_points += o.points;
       continue;
     }
     // The work area applies to whole clusters, so an object over the table's edge stays

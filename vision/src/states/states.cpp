@@ -43,8 +43,9 @@ void make_states(Extraction& x, const Sequence& seq, const std::vector<int>& pie
       Vec3 q = x.board.to_board(o->foot);
       q.z = o->bottom;
       st.positions.push_back(q);
-      st.px.push_back(x.board.x_place(q.x));
-      st.py.push_back(x.board.y_place(q.y));
+      const auto [px, py] = x.board.place(o->foot);
+      st.px.push_back(px);
+      st.py.push_back(py);
       stacks[{st.px.back(), st.py.back()}].push_back({o->bottom, p.name});
     }
     for (auto& [place, items] : stacks) {
@@ -55,6 +56,34 @@ void make_states(Extraction& x, const Sequence& seq, const std::vector<int>& pie
     }
     x.states.push_back(std::move(st));
   }
+}
+
+namespace {
+
+// A two-player piece carried from the board to a put-aside place: captured by the move.
+bool captured(const Board& b, int from_x, int to_x) {
+  return b.sides.two_player && from_x > 0 && to_x < 0 && !off_board_supply(-to_x - 1);
+}
+
+}  // namespace
+
+void drop_capture_states(Extraction& x) {
+  if (!x.board.sides.two_player) return;
+  std::vector<GameState> kept;
+  for (GameState& st : x.states) {
+    bool only_captures = !kept.empty();
+    bool any = false;
+    if (!kept.empty())
+      for (size_t i = 0; i < x.pieces.size() && only_captures; ++i) {
+        const GameState& p = kept.back();
+        if (p.px[i] == st.px[i] && p.py[i] == st.py[i]) continue;
+        any = true;
+        only_captures = captured(x.board, p.px[i], st.px[i]);
+      }
+    if (only_captures && any) continue;  // the capturing piece's carry follows
+    kept.push_back(std::move(st));
+  }
+  x.states = std::move(kept);
 }
 
 void make_moves(Extraction& x, const std::function<void(size_t state, int changed)>& not_one_move) {
@@ -68,6 +97,7 @@ void make_moves(Extraction& x, const std::function<void(size_t state, int change
     int changed = 0;
     for (size_t i = 0; i < x.pieces.size(); ++i) {
       if (p.px[i] == q.px[i] && p.py[i] == q.py[i]) continue;
+      if (captured(x.board, p.px[i], q.px[i])) continue;
       ++changed;
       Move m;
       m.piece = x.pieces[i].name;

@@ -15,7 +15,7 @@ bool established(const Sequence& seq, const Track& t, const SceneParams& scene) 
   // Pieces stand up from their support; holes, marks and squares of the board do not.
   std::vector<double> h;
   for (int f = 0; f < F; ++f)
-    if (const Object* o = seq.obj(t.id, f)) h.push_back(o->top - o->bottom);
+    if (const Object* o = seq.obj(t.id, f)) h.push_back(standing_height(*o, scene));
   return median(h) >= scene.min_piece_height;
 }
 
@@ -79,7 +79,7 @@ Pieces select_pieces(const Sequence& seq, const SceneParams& scene, const PieceP
       for (int f = 0; f < F; ++f)
         if (const Object* o = seq.obj(t, f); o && seq.rests(t, f)) {
           w.push_back(o->extent);
-          h.push_back(o->top - o->bottom);
+          h.push_back(standing_height(*o, scene));
         }
       if (w.empty()) return std::pair<double, double>{0, 0};
       return std::pair<double, double>{median(w), median(h)};

@@ -4,7 +4,9 @@
 // of the error curve or by the silhouette.
 #pragma once
 
+#include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "onlooker/vision/frame.hpp"
@@ -39,7 +41,39 @@ struct BoardParams {
   double noise = 0.003;            // position noise floor, metres
   double min_place_gap = 0.0;      // places are at least this far apart, metres (extract sets
                                    // it from the pieces' widths unless given)
+  // How a 2-D grid's rotation is chosen: false, the sharpest histograms of the positions;
+  // true (two-player recordings), the fewest places (positions split where they lie at least
+  // min_place_gap apart along an axis), then the least spread within them. Histograms of
+  // bins near a place's own spread can favour a grid's diagonal (a 3x3 board seen as 5x5).
+  bool fewest_places = false;
 };
+
+/// A recording of two players (their hands reach in from both sides of a board surface):
+/// what lies on the board's footprint is on the grid, what lies beside it is off the board,
+/// on the left or the right player's side (as the camera sees it). Off the board, a player's
+/// supply is where pieces wait at the first state, the put-aside place where pieces arrive
+/// during play. Coordinates are segmentation's in-plane (u, v) (plane_axes: u along the
+/// camera's x on the table).
+struct TableSides {
+  bool two_player = false;
+  Vec3 u_axis, v_axis;                   // plane_axes of the table plane
+  std::array<double, 4> board_box{};     // the board surface's footprint u0, u1, v0, v1
+  double spot_radius = 0;                // a piece this close to a supply spot stands on it
+  std::vector<std::pair<double, double>> supply_spots[2];  // (u, v) per side at the first state
+  /// The side of a camera-frame point: 0 left of the board's centre, 1 right.
+  int side(const Vec3& p) const;
+  /// Whether a camera-frame point lies over the board's footprint.
+  bool on_board(const Vec3& p) const;
+  /// The off-board place of a camera-frame point off the board (kOffBoardNames' index).
+  int off_place(const Vec3& p) const;
+};
+/// The players of a two-player recording, by side, and the off-board places: the supply
+/// of side 0 and 1, then their put-aside places ("s"/"a" and the player's initial, the names
+/// `games traces` gives).
+inline const char* const kSideNames[2] = {"left", "right"};
+inline const char* const kOffBoardNames[4] = {"sl", "sr", "al", "ar"};
+inline bool off_board_supply(int k) { return k < 2; }
+inline int off_board_side(int k) { return k % 2; }
 
 /// The board: its axes in camera coordinates and the places along each axis.
 struct Board {
@@ -54,6 +88,10 @@ struct Board {
   /// Place number along x (and y) of a board-frame position: the nearest centre's number.
   int x_place(double bx) const;
   int y_place(double by) const;
+  TableSides sides;                // two-player recordings only (sides.two_player)
+  /// The place of a camera-frame foot: grid numbers (x, y), or (-(k + 1), 0) for the
+  /// off-board place k of a two-player recording.
+  std::pair<int, int> place(const Vec3& foot) const;
 };
 
 /// Discovers the board from piece positions (camera frame) seen in game states and the

@@ -47,6 +47,8 @@ struct ExtractOptions {
   int threads = 2;
   bool strict = false;  // an unusable frame (unreadable, degenerate) is an error, not
                         // a skip with a warning
+  bool drawn = false;         // two players: the recorded game ended drawn (--drawn): draw/1,
+                              // not wins/2 for the last mover
   bool goal_examples = true;  // goal/1 examples from the final state (--no-goal: false, for
                               // free play); start/1 examples are always written
   std::function<void(size_t done, size_t total)> progress;   // may be empty
@@ -79,7 +81,9 @@ std::vector<std::string> state_ids(const Extraction& x);
 /// state (no goal examples; extract() has warned one_state);
 /// and the directive `:- ensure_loaded(bias/goal).`. Nothing when no state was seen.
 /// extract() calls it last, with goal = ExtractOptions::goal_examples.
-std::optional<Warning> add_goal_examples(Extraction& x, bool goal);
+/// Two-player recordings (x.board.sides.two_player) instead: with `goal`, wins(Last, P) for
+/// the player P of the last move, or with `drawn` draw(Last); no start/1, no directive.
+std::optional<Warning> add_goal_examples(Extraction& x, bool goal, bool drawn = false);
 
 /// `vision inspect`: segments one frame and describes its plane, objects and graph as text,
 /// with the thresholds extract would use at its scale (options.scale, the source's camera).

@@ -27,6 +27,7 @@ struct GameState {
   std::vector<int> px, py;         // place numbers (py all 0 in 1-D)
   /// Stacks per place, bottom to top: key (x, y) -> piece names.
   std::vector<std::pair<std::pair<int, int>, std::vector<std::string>>> stacks;
+  int turn = -1;                   // two players: the side (kSideNames) whose turn it is
 };
 
 struct Move {
@@ -34,6 +35,7 @@ struct Move {
   int from_x = 0, from_y = 0, to_x = 0, to_y = 0;
   std::vector<std::string> from_before, to_after;
   int state = 0;                   // index of the state after the move
+  int player = -1;                 // two players: the side (kSideNames) that made it
 };
 
 struct PieceInfo {
@@ -44,6 +46,7 @@ struct PieceInfo {
   int height_mm = 0;
   std::array<double, 3> mean_rgb{};
   int frames_seen = 0;
+  int owner = -1;                  // two players: the side (kSideNames) it belongs to, if known
 };
 
 /// One thing `vision extract` warns about, as states.json's `warnings` keep it. Kinds (a frame
@@ -82,6 +85,8 @@ struct Extraction {
   std::vector<GameState> states;
   std::vector<Move> moves;
   Board board;
+  std::vector<int> players;                 // two players (board.sides.two_player): their sides,
+                                            // in turn order
   CameraScale scale;                        // what the camera resolves (focal 0: not measured)
   int stable_frames = 0;                    // the quiet frames a state needed
   std::vector<std::string> notes;           // the scale and one line per established track (--verbose)

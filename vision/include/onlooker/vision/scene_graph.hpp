@@ -45,7 +45,18 @@ struct SceneParams {
   double on_rise = 0.5;             // A on B: A's bottom at least this share of --on-tolerance
                                     // above B's bottom (side by side is not on)
   double contact_margin = 0.02;     // metres: footprints this close are tested for touching voxels
+  double seen_floor = 0.008;        // metres, set from --min-height: segmentation keeps no point
+                                    // lower, so an object on the table is seen from here up
 };
+
+/// How tall an object stands: its seen span, or, when it is not over a board surface and its
+/// lowest seen points lie at the seen floor (within --on-tolerance), its top: it stands on
+/// the table and the floor hid its foot (a 12 mm counter above an 8 mm floor shows a 4 mm
+/// span). Over a board the span is the height: a 2 cm board's top lies within the floor's
+/// tolerance, and a square's mark on it must not stand as tall as the board.
+inline double standing_height(const Object& o, const SceneParams& s) {
+  return !o.over_board && o.bottom <= s.seen_floor + s.on_tolerance ? o.top : o.top - o.bottom;
+}
 
 /// A node-edge view of one frame: board "board" plus pieces.
 struct SceneGraph {

@@ -108,6 +108,8 @@ struct Object {
   std::array<int, 4> pixel_box{};  // col0,row0,col1,row1
   bool foot_hidden = false;      // the image just below its lowest pixels shows something
                                  // nearer the camera: its foot is hidden, its bottom unknown
+  bool over_board = false;       // its footprint's centre lies over a board surface (set by
+                                 // the pipeline's fixture step): it stands on the board
   std::vector<float> xyz;        // its points (3 per point), for voxel overlap and figures
 };
 
@@ -118,6 +120,8 @@ struct Segmentation {
   size_t plane_inliers = 0;      // of the sampled points
   std::vector<Object> objects;   // pieces and surfaces (hand removed unless keep_hand)
   int hand_clusters = 0;         // clusters removed as hand/arm
+  double hand_u = 0;             // their footprint centre's in-plane u, weighted by points
+  int hand_points = 0;           // ... and their points (0: no hand)
   std::array<double, 4> footprint{};  // table footprint u0,u1,v0,v1 in the in-plane frame
 };
 

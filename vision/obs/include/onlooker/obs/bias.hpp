@@ -16,6 +16,11 @@ inline constexpr const char* kBiasFolder = "bias";
 /// a clause set that has start/1 or goal/1 examples (vision's add_goal_examples).
 inline constexpr const char* kGoalBias = "goal";
 
+/// The bias file of two-player games (kb/bias/two_player.pl), loaded after kb/grid.pl by a
+/// clause set of a recording that shows two players (as `games traces` writes them).
+inline constexpr const char* kTwoPlayerBias = "two_player";
+inline constexpr const char* kGridBackground = "grid";
+
 /// What vision discovered that decides the bias.
 struct Discovery {
   int board_dimensions = 1;  // 1: places along one axis; 2: a grid of squares

@@ -57,6 +57,11 @@ struct States {
     std::vector<double> x_sse;          // the error curve the place count was chosen from
     std::vector<Place> y_places;        // 2-D only
     std::vector<double> y_sse;          // 2-D only
+    /// Two players: the places off the board (a supply or put-aside place and its player).
+    struct OffPlace {
+      std::string name, role, player;
+    };
+    std::vector<OffPlace> off_board;
   };
   struct Piece {
     std::string name;
@@ -65,6 +70,7 @@ struct States {
     int64_t size_mm = 0, height_mm = 0;
     std::array<int64_t, 3> rgb{};
     int64_t frames_seen = 0;
+    std::string owner;                  // two players: the player it belongs to ("" unknown)
   };
   struct Graph {
     std::vector<std::string> nodes;
@@ -75,10 +81,13 @@ struct States {
     std::string name;
     int64_t x = 0, y = 0;               // place numbers
     Vec3 position{};                    // board frame, metres
+    std::string place;                  // two players: an off-board place's name (x, y 0)
   };
   struct Cell {
     int64_t x = 0, y = 0;
     std::vector<std::string> stack;     // bottom to top; empty places are listed too
+    std::string place;                  // two players: an off-board place's name (x, y 0;
+                                        // its pieces side by side)
   };
   struct State {
     uint64_t index = 0;
@@ -88,12 +97,15 @@ struct States {
     Graph graph;
     std::vector<PiecePlace> pieces;
     std::vector<Cell> representation;
+    std::string turn;                   // two players: the player to move
   };
   struct Move {
     int64_t state = 0;                  // the state after the move
     std::string piece;
     int64_t from_x = 0, from_y = 0, to_x = 0, to_y = 0;
     std::vector<std::string> from_before, to_after;
+    std::string from_place, to_place;   // two players: off-board places by name (x, y 0)
+    std::string player;                 // two players: who made it
   };
 
   Frames frames;
@@ -101,6 +113,7 @@ struct States {
   Plane plane;
   Board board;
   std::vector<Piece> pieces;
+  std::vector<std::string> players;     // two players, in turn order (else empty, not written)
   std::vector<State> states;
   std::vector<Move> moves;
 

@@ -1,0 +1,80 @@
+// 6a. The table's sides (two-player recordings): the board surface's footprint, the side of
+// the board each move's hand reaches in from, and where pieces wait beside the board at the
+// first state. A recording whose hands come from both sides of a board surface and that
+// keeps pieces beside the board shows two players; any other (a puzzle) is left as it is.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "pipeline/sequence.hpp"
+#include "stats.hpp"
+
+namespace onlooker::vision::pipeline {
+
+namespace {
+
+double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+}  // namespace
+
+int hand_side(const Sequence& seq, int a, int b, const TableSides& sides) {
+  double sum = 0;
+  long points = 0;
+  for (int f = std::max(0, a + 1); f < std::min(b, seq.frames()); ++f) {
+    const FrameResult& r = seq.at(f);
+    sum += r.hand_u * r.hand_points;
+    points += r.hand_points;
+  }
+  if (points == 0) return -1;
+  return sum / points < 0.5 * (sides.board_box[0] + sides.board_box[1]) ? 0 : 1;
+}
+
+TableSides find_sides(const Sequence& seq, const std::vector<int>& pieces, const Permanence& perm,
+                      const std::vector<int>& rep, const Plane& plane) {
+  TableSides s;
+  plane_axes(plane, s.u_axis, s.v_axis);
+  // The board's footprint: per state frame, the union of its surfaces' footprints; the
+  // median of each side over the frames (a hand or a piece may hide part of it in one).
+  std::vector<double> box[4];
+  for (int f : rep) {
+    std::array<double, 4> u{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                            std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    bool any = false;
+    for (const Object& o : seq.at(f).surfaces)
+      if (o.kind == Object::Kind::Surface) {
+        any = true;
+        u = {std::min(u[0], o.plane_box[0]), std::max(u[1], o.plane_box[1]), std::min(u[2], o.plane_box[2]),
+             std::max(u[3], o.plane_box[3])};
+      }
+    if (any)
+      for (int k = 0; k < 4; ++k) box[k].push_back(u[k]);
+  }
+  if (box[0].empty() || rep.size() < 2) return s;
+  for (int k = 0; k < 4; ++k) s.board_box[k] = median(box[k]);
+  // Two players keep pieces beside the board (supplies, put-aside places) in some state; a
+  // puzzle's hand may reach across the board from either side of its centre (chess), but
+  // every piece stays on the board.
+  bool beside = false;
+  for (int f : rep)
+    for (int t : pieces)
+      if (const Object* o = perm.piece_at(seq, t, f); o && !s.on_board(o->foot)) beside = true;
+  if (!beside) return s;
+  // Two players: hands from both sides of the board's centre between the states.
+  bool seen[2] = {false, false};
+  for (size_t i = 1; i < rep.size(); ++i)
+    if (const int side = hand_side(seq, rep[i - 1], rep[i], s); side >= 0) seen[side] = true;
+  if (!(seen[0] && seen[1])) return s;
+  s.two_player = true;
+  // A piece stands on a supply spot when its footprint centre is closer to it than a piece
+  // is wide (two pieces cannot stand closer).
+  std::vector<double> widths;
+  for (int t : pieces)
+    if (const Object* o = perm.piece_at(seq, t, rep.front())) widths.push_back(o->extent);
+  s.spot_radius = widths.empty() ? 0 : median(widths);
+  for (int t : pieces)
+    if (const Object* o = perm.piece_at(seq, t, rep.front()); o && !s.on_board(o->foot))
+      s.supply_spots[s.side(o->foot)].emplace_back(dot(o->foot, s.u_axis), dot(o->foot, s.v_axis));
+  return s;
+}
+
+}  // namespace onlooker::vision::pipeline
