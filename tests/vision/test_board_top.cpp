@@ -95,3 +95,38 @@ TEST_CASE("a low mark at the board's top whose centre lies off the board surface
     CHECK(pieces == std::vector<std::string>{"red"});
   }
 }
+
+TEST_CASE(
+    "beside the board, a low object the hand's silhouette borders is the board's; a counter away "
+    "from the hand is a piece") {
+  // The hand hides part of the board and cuts the board's rim (side face and the edge of its
+  // top) out of its surfaces; where that rim lies past the board's edge it is low, beside the
+  // board, and borders the hand in the image. Here a green box as tall as the board's top
+  // (26 mm: under the board's top plus a piece's height) stands beside the board's right edge
+  // under a skin-coloured arm reaching in from the right; a blue 12 mm counter waits on the
+  // table beside the board's left edge, far from the arm. Before, either both were pieces (the
+  // board-top rule over a board's footprint only) or, with a hand in view, neither (everything
+  // low beside the board was the board's).
+  synthetic::Scene s;
+  const double board = 0.02;
+  s.boxes.push_back({{-0.12, -0.07, 0}, {0.12, 0.17, board}, {185, 140, 90}});
+  s.boxes.push_back({{0.13, 0.00, 0}, {0.21, 0.04, 0.026}, {40, 170, 60}});
+  s.boxes.push_back({{0.12, -0.01, 0.04}, {0.45, 0.06, 0.085}, {225, 180, 150}});
+  s.cylinders.push_back({0.0, 0.05, 0.016, board, board + 0.012, {210, 30, 30}});
+  s.cylinders.push_back({-0.20, 0.05, 0.016, 0, 0.012, {30, 60, 220}});
+  for (const FrameResult& r : segment_scene(s, "hand_cut").frames) {
+    REQUIRE(r.read_error.empty());
+    REQUIRE(r.hand_points > 0);
+    std::vector<std::string> pieces;
+    for (const Object& o : r.objects) pieces.push_back(o.colour);
+    std::sort(pieces.begin(), pieces.end());
+    CHECK(pieces == std::vector<std::string>{"blue", "red"});
+    // The green box was seen, next to the hand's pixels, and kept as a fixture.
+    const auto green = std::find_if(r.surfaces.begin(), r.surfaces.end(),
+                                    [](const Object& o) { return o.colour == "green"; });
+    REQUIRE(green != r.surfaces.end());
+    CHECK(green->hand_gap >= 1);
+    CHECK(green->hand_gap <= kHandGapLooked);
+    for (const Object& o : r.objects) CHECK(o.hand_gap == -1);
+  }
+}

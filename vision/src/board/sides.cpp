@@ -53,11 +53,14 @@ TableSides find_sides(const Sequence& seq, const std::vector<int>& pieces, const
   for (int k = 0; k < 4; ++k) s.board_box[k] = median(box[k]);
   // Two players keep pieces beside the board (supplies, put-aside places) in some state; a
   // puzzle's hand may reach across the board from either side of its centre (chess), but
-  // every piece stays on the board.
+  // every piece stays on the board. A piece beside the board counts where it rests: what the
+  // hand cuts out of the board's rim past its edge is the board's (frames.cpp), never a piece.
   bool beside = false;
   for (int f : rep)
     for (int t : pieces)
-      if (const Object* o = perm.piece_at(seq, t, f); o && !s.on_board(o->foot)) beside = true;
+      if (const Object* o = perm.piece_at(seq, t, f);
+          o && perm.rests_at(seq, t, f) && !s.on_board(o->foot))
+        beside = true;
   if (!beside) return s;
   // Two players: hands from both sides of the board's centre between the states.
   bool seen[2] = {false, false};

@@ -116,19 +116,22 @@ std::vector<FrameResult> segment_frames(const FrameSource& source, size_t first,
             // Over the board: inside a board surface's footprint, or (where the hand hides
             // part of the board, so its surfaces' footprints shrink) with its lowest points
             // nearer the board's top than the seen floor.
-            // While a hand is in view, what stays low beside the board is taken for the
-            // board's too, as everything lower than its top once was: the hand stage leaves
-            // skin-coloured fragments at the hand's edges, and they reach past the board's
-            // edge. A piece waiting beside the board is seen whole in the frames without a
-            // hand (object permanence keeps it meanwhile).
             const bool at_board_top = !boards.empty() && o.bottom >= 0.5 * (th.scene.seen_floor + board_top);
-            o.over_board = o.kind != Object::Kind::Surface &&
-                           (at_board_top || over_a_board(o) || (!boards.empty() && seg.hand_points > 0));
+            o.over_board = o.kind != Object::Kind::Surface && (at_board_top || over_a_board(o));
+            // Cut by the hand: what borders the hand's silhouette in the image (hand_gap: a
+            // grid neighbour across the sensor's band at an occluding edge) may be a part of
+            // something the hand hides. Beside a board, the hand cuts the board's rim (its
+            // side face and the edge of its top, 10-18 mm up to the board's top) out of the
+            // board's surfaces: a low object cut by the hand is the board's, as everything
+            // lower than the board's top once was. A piece waiting beside the board (a
+            // player's supply) borders the hand only in the few frames the hand passes by or
+            // picks it up, and is seen whole in the others (object permanence keeps it).
+            const bool cut_by_hand = !boards.empty() && o.hand_gap >= 0;
             // Board parts, marks, poles and slivers are fixtures: never tracked, but a
             // piece may rest on them.
             if (o.kind == Object::Kind::Surface || o.extent < th.scene.min_piece_width ||
                 standing_height(o, th.scene) < th.scene.min_piece_height ||
-                (o.top < board_top + th.scene.min_piece_height && o.over_board)) {
+                (o.top < board_top + th.scene.min_piece_height && (o.over_board || cut_by_hand))) {
               o.xyz.clear();
               r.surfaces.push_back(std::move(o));
               continue;

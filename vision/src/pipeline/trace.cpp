@@ -21,7 +21,9 @@ std::string trace_frame_event(const Sequence& seq, int f, const std::string& nam
                             {"track", track},
                             {"points", o.points},
                             {"centroid", {o.centroid.x, o.centroid.y, o.centroid.z}},
-                            {"bottom", o.bottom}});
+                            {"bottom", o.bottom},
+                            {"top", o.top},
+                            {"hand_gap", o.hand_gap}});
   }
   return e.dump();
 }

@@ -118,6 +118,46 @@ bool foot_hidden(const FrameWork& w, const Object& o, const std::vector<int>& px
   return checked >= p.foot_min_columns && static_cast<double>(hidden) >= p.foot_hidden_share * checked;
 }
 
+// Every object's hand_gap: the chessboard distance in the image from its nearest pixel to a
+// pixel of the hand's groups, up to kHandGapLooked (-1 beyond, or without a hand).
+void hand_gaps(const FrameWork& w, std::vector<Object>& found,
+               const std::vector<std::vector<int>>& pixels, const std::vector<char>& hand) {
+  const int W = w.W, H = w.H, R = kHandGapLooked;
+  std::vector<uint8_t> at_hand;
+  std::array<int, 4> hand_box{W, H, -1, -1};
+  for (int k : w.big) {
+    if (!w.hand_group[w.root_of[k]]) continue;
+    if (at_hand.empty()) at_hand.assign(static_cast<size_t>(W) * H, 0);
+    for (int i : w.comps[k].pixels) {
+      at_hand[i] = 1;
+      const int r = i / W, c = i % W;
+      hand_box = {std::min(hand_box[0], c), std::min(hand_box[1], r), std::max(hand_box[2], c),
+                  std::max(hand_box[3], r)};
+    }
+  }
+  if (at_hand.empty()) return;
+  for (size_t n = 0; n < found.size(); ++n) {
+    Object& o = found[n];
+    if (hand[n]) continue;
+    const auto& b = o.pixel_box;
+    if (b[0] > hand_box[2] + R || b[2] < hand_box[0] - R || b[1] > hand_box[3] + R ||
+        b[3] < hand_box[1] - R)
+      continue;
+    int best = R + 1;
+    for (int i : pixels[n]) {
+      const int r = i / W, c = i % W;
+      // The window of the best gap found so far (less one) round the pixel.
+      const int d = best - 1;
+      for (int rr = std::max(0, r - d); rr <= std::min(H - 1, r + d); ++rr)
+        for (int cc = std::max(0, c - d); cc <= std::min(W - 1, c + d); ++cc)
+          if (at_hand[static_cast<size_t>(rr) * W + cc])
+            best = std::min(best, std::max(std::abs(rr - r), std::abs(cc - c)));
+      if (best == 1) break;
+    }
+    if (best <= R) o.hand_gap = best;
+  }
+}
+
 }  // namespace
 
 MeasureParams measure_params(const SegmentParams& params) {
@@ -140,6 +180,7 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
   std::vector<std::vector<int>> groups(comps.size());
   for (int k : w.big) groups[w.merge.find(k)].push_back(k);
   std::vector<Object> found;
+  std::vector<std::vector<int>> found_pixels;
   std::vector<char> hand;
   for (int root : w.big) {
     if (groups[root].empty()) continue;
@@ -205,7 +246,9 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
               o.plane_u * u.z + o.plane_v * v.z - d * nrm.z};
     hand.push_back(w.hand_group[w.root_of[root]]);
     found.push_back(std::move(o));
+    found_pixels.push_back(std::move(px));
   }
+  hand_gaps(w, found, found_pixels, hand);
   const auto& fp = w.footprint;
   for (size_t i = 0; i < found.size(); ++i) {
     Object& o = found[i];

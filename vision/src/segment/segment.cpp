@@ -43,6 +43,7 @@ void merge_objects(Object& a, const Object& b, const Plane& plane) {
   a.pixel_box = {std::min(a.pixel_box[0], b.pixel_box[0]), std::min(a.pixel_box[1], b.pixel_box[1]),
                  std::max(a.pixel_box[2], b.pixel_box[2]), std::max(a.pixel_box[3], b.pixel_box[3])};
   if (!a.xyz.empty() && !b.xyz.empty()) a.xyz.insert(a.xyz.end(), b.xyz.begin(), b.xyz.end());
+  if (b.hand_gap >= 0 && (a.hand_gap < 0 || b.hand_gap < a.hand_gap)) a.hand_gap = b.hand_gap;
 }
 
 Segmentation segment_frame(const Frame& frame, const SegmentParams& params, const Plane* prior) {

@@ -88,6 +88,12 @@ struct Plane {
   }
 };
 
+/// How far from the hand's pixels (in the image) an object's `hand_gap` is measured: a grid
+/// neighbour (1) and the band a depth sensor leaves invalid at an occluding edge, a pixel on
+/// either side of the jump (the recorder's edge dropout; a Kinect's too, at least). An object
+/// this close borders the hand's silhouette: the hand may hide part of it.
+constexpr int kHandGapLooked = 3;
+
 /// One segment: a piece, part of the board surface, or the hand.
 struct Object {
   enum class Kind { Piece, Surface, Hand };
@@ -110,6 +116,9 @@ struct Object {
                                  // nearer the camera: its foot is hidden, its bottom unknown
   bool over_board = false;       // its footprint's centre lies over a board surface (set by
                                  // the pipeline's fixture step): it stands on the board
+  int hand_gap = -1;             // pixels (chessboard distance in the image) from its nearest
+                                 // pixel to one of the hand's, when at most kHandGapLooked
+                                 // (it borders the hand's silhouette); -1: farther, or no hand
   std::vector<float> xyz;        // its points (3 per point), for voxel overlap and figures
 };
 
