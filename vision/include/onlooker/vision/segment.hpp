@@ -88,6 +88,12 @@ struct Plane {
   }
 };
 
+/// How far from the hand's pixels (in the image) an object's `hand_gap` is measured: a grid
+/// neighbour (1) and the band a depth sensor leaves invalid at an occluding edge, a pixel on
+/// either side of the jump (the recorder's edge dropout; a Kinect's too, at least). An object
+/// this close borders the hand's silhouette: the hand may hide part of it.
+constexpr int kHandGapLooked = 3;
+
 /// One segment: a piece, part of the board surface, or the hand.
 struct Object {
   enum class Kind { Piece, Surface, Hand };
@@ -108,6 +114,11 @@ struct Object {
   std::array<int, 4> pixel_box{};  // col0,row0,col1,row1
   bool foot_hidden = false;      // the image just below its lowest pixels shows something
                                  // nearer the camera: its foot is hidden, its bottom unknown
+  bool over_board = false;       // its footprint's centre lies over a board surface (set by
+                                 // the pipeline's fixture step): it stands on the board
+  int hand_gap = -1;             // pixels (chessboard distance in the image) from its nearest
+                                 // pixel to one of the hand's, when at most kHandGapLooked
+                                 // (it borders the hand's silhouette); -1: farther, or no hand
   std::vector<float> xyz;        // its points (3 per point), for voxel overlap and figures
 };
 
@@ -118,6 +129,8 @@ struct Segmentation {
   size_t plane_inliers = 0;      // of the sampled points
   std::vector<Object> objects;   // pieces and surfaces (hand removed unless keep_hand)
   int hand_clusters = 0;         // clusters removed as hand/arm
+  double hand_u = 0;             // their footprint centre's in-plane u, weighted by points
+  int hand_points = 0;           // ... and their points (0: no hand)
   std::array<double, 4> footprint{};  // table footprint u0,u1,v0,v1 in the in-plane frame
 };
 
