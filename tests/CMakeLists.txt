@@ -4,6 +4,32 @@
 add_library(onlooker_doctest_main STATIC doctest_main.cpp)
 target_link_libraries(onlooker_doctest_main PUBLIC doctest::doctest)
 
+# Case lists register one test per entry "field|field|...": onlooker_case_fields(<spec>
+# <var>[=<default>]...) sets each variable, in order, to its field of the spec, or to its
+# default (empty without one) where the spec has fewer fields. Used here and in e2e/ and
+# vision_truth/.
+function(onlooker_case_fields spec)
+  string(REPLACE "|" ";" fields "${spec}")
+  list(LENGTH fields count)
+  set(i 0)
+  foreach(arg IN LISTS ARGN)
+    string(FIND "${arg}" "=" eq)
+    if(eq EQUAL -1)
+      set(var "${arg}")
+      set(value "")
+    else()
+      string(SUBSTRING "${arg}" 0 ${eq} var)
+      math(EXPR start "${eq} + 1")
+      string(SUBSTRING "${arg}" ${start} -1 value)
+    endif()
+    if(i LESS count)
+      list(GET fields ${i} value)
+    endif()
+    set(${var} "${value}" PARENT_SCOPE)
+    math(EXPR i "${i} + 1")
+  endforeach()
+endfunction()
+
 # One unit-test binary per module, from tests/<module>/*.cpp.
 function(onlooker_module_tests module)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
@@ -144,25 +170,7 @@ if(TARGET games AND TARGET ilp AND TARGET onlooker_games)
     "broken-capture|hexapawn||${GDL_TWO}/hexapawn.pl||--expect-different|s/(aside ?a ?op) //"
     "broken-turn|tic-tac-toe||${GDL_TWO}/tic_tac_toe.pl||--expect-different|s/(turn_after o x)/(turn_after o o)/")
   foreach(spec ${GDL_CASES})
-    string(REPLACE "|" ";" f "${spec}")
-    list(GET f 0 name)
-    list(GET f 1 game)
-    list(GET f 2 gopts)
-    list(GET f 3 theory)
-    list(GET f 4 obs)
-    list(LENGTH f nf)
-    set(expect "")
-    set(edit "")
-    if(nf GREATER 5)
-      list(GET f 5 expect)
-    endif()
-    if(nf GREATER 6)
-      list(GET f 6 edit)
-    endif()
-    set(check_opts "")
-    if(nf GREATER 7)
-      list(GET f 7 check_opts)
-    endif()
+    onlooker_case_fields("${spec}" name game gopts theory obs expect edit check_opts)
     add_test(NAME games.gdl.${name}
              COMMAND ${CMAKE_COMMAND} -E env GAMES=$<TARGET_FILE:games> ILP=$<TARGET_FILE:ilp>
                      CHECK=$<TARGET_FILE:gdl_clingo_check> SRC=${PROJECT_SOURCE_DIR}
@@ -189,15 +197,7 @@ if(TARGET games AND TARGET ilp)
     "hexapawn|--games 20 --seed 1||hexapawn.pl|||random perfect|"
     "connect-four|--columns 4 --rows 4 --games 10 --seed 1|--columns 7 --rows 6|connect_four.pl|--sample 300|--depth 2|random|random")
   foreach(spec ${TWO_PLAYER_CASES})
-    string(REPLACE "|" ";" f "${spec}")
-    list(GET f 0 game)
-    list(GET f 1 topts)
-    list(GET f 2 gopts)
-    list(GET f 3 expected)
-    list(GET f 4 copts)
-    list(GET f 5 popts)
-    list(GET f 6 opponents)
-    list(GET f 7 no_loss)
+    onlooker_case_fields("${spec}" game topts gopts expected copts popts opponents no_loss)
     add_test(NAME games.two_player.${game}
              COMMAND ${CMAKE_COMMAND} -E env GAMES=$<TARGET_FILE:games> ILP=$<TARGET_FILE:ilp>
                      SRC=${PROJECT_SOURCE_DIR} WORK=${CMAKE_CURRENT_BINARY_DIR}/work

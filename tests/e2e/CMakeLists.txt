@@ -56,23 +56,8 @@ set(E2E_CASES
 
 set(E2E_NAMES)
 foreach(spec ${E2E_CASES})
-  string(REPLACE "|" ";" f "${spec}")
-  list(GET f 0 name)
-  list(GET f 1 game)
-  list(GET f 2 gopts)
-  list(GET f 3 expected)
-  list(GET f 4 kind)
-  list(GET f 5 extra)
-  list(GET f 6 use)
-  set(min_precision 1)
-  list(LENGTH f nf)
-  if(nf GREATER 7)
-    list(GET f 7 min_precision)
-  endif()
-  set(render "${E2E_RENDER}")
-  if(nf GREATER 8)
-    list(GET f 8 render)
-  endif()
+  onlooker_case_fields("${spec}" name game gopts expected kind extra use min_precision=1
+                       "render=${E2E_RENDER}")
   add_test(NAME e2e.${name}
            COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV} MIN_PRECISION=${min_precision}
                    bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh ${name} ${game} "${gopts}"
@@ -92,11 +77,7 @@ list(APPEND E2E_NAMES e2e.tracking-error)
 # cases, tests/data/games/states/): learned, compared with the expected rules and checked
 # with no filter, without rendering.
 foreach(spec "hanoi3|hanoi|--disks 3|hanoi.pl" "peg3|peg|--pegs 3|peg.pl")
-  string(REPLACE "|" ";" f "${spec}")
-  list(GET f 0 name)
-  list(GET f 1 game)
-  list(GET f 2 gopts)
-  list(GET f 3 expected)
+  onlooker_case_fields("${spec}" name game gopts expected)
   add_test(NAME e2e.states.${name}
            COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV}
                    bash ${CMAKE_CURRENT_SOURCE_DIR}/learn_states.sh ${name} ${game} "${gopts}"

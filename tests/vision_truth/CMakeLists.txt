@@ -36,11 +36,7 @@ set(TRUTH_CASES
   "peg2.s2.n1.tum|peg|--pegs 2|--seed 2 --noise 1 --moves random:30 --format tum")
 
 foreach(spec ${TRUTH_CASES})
-  string(REPLACE "|" ";" f "${spec}")
-  list(GET f 0 name)
-  list(GET f 1 game)
-  list(GET f 2 gopts)
-  list(GET f 3 ropts)
+  onlooker_case_fields("${spec}" name game gopts ropts)
   set(size "--width 320 --height 240 --pace 3")
   if(name MATCHES "[.]full$")
     set(size "--width 640 --height 480 --pace 1")
