@@ -20,7 +20,8 @@ std::array<double, 3> rgb_to_hsv(double r, double g, double b) {
   const double delta = mx - mn;
   double h = 0;
   if (delta > 1e-12) {
-    if (mx == r) h = 60.0 * std::fmod((g - b) / delta, 6.0);
+    // (g - b) / delta lies in [-1, 1] when r is the largest: its remainder mod 6 is itself.
+    if (mx == r) h = 60.0 * ((g - b) / delta);
     else if (mx == g) h = 60.0 * ((b - r) / delta + 2.0);
     else h = 60.0 * ((r - g) / delta + 4.0);
     if (h < 0) h += 360.0;
@@ -59,23 +60,33 @@ void classify_above(FrameWork& w, const AboveParams& p) {
   // --min-height, there is no band and nothing changes.
   const double noise = p.noise_sigmas * w.params.noise_k, grow = p.grow_sigmas * w.params.noise_k;
   std::vector<int> band, queue;
-  for (size_t i = 0; i < w.n; ++i) {
-    if (!w.mask[i]) continue;
-    const float* q = &w.xyz[3 * i];
-    const double h = w.plane.height(q[0], q[1], q[2]);
-    if (h < p.min_height || h > p.max_height) continue;
+  // Locals: the stores below (int8_t, which may alias anything) would otherwise make every
+  // iteration reload the plane, the thresholds and the arrays' addresses.
+  const uint8_t* mask = w.mask.data();
+  const float* xyz = w.xyz;
+  const uint8_t* rgb = w.frame.rgb.data();
+  int8_t* cls = w.cls.data();
+  float* heights = w.heights;
+  const Plane plane = w.plane;
+  const double min_height = p.min_height, max_height = p.max_height;
+  const size_t n = w.n;
+  for (size_t i = 0; i < n; ++i) {
+    if (!mask[i]) continue;
+    const float* q = &xyz[3 * i];
+    const double h = plane.height(q[0], q[1], q[2]);
+    if (h < min_height || h > max_height) continue;
     const double z2 = static_cast<double>(q[2]) * q[2];
     const bool clear = !(noise > 0 && h < noise * z2);
     if (!clear && !(grow > 0 && h >= grow * z2)) continue;
-    const auto hsv = rgb_to_hsv(w.frame.rgb[3 * i], w.frame.rgb[3 * i + 1], w.frame.rgb[3 * i + 2]);
+    const auto hsv = rgb_to_hsv(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]);
     const int c = colour_class(hsv[0], hsv[1], hsv[2], w.params);
-    w.heights[i] = static_cast<float>(h);
+    heights[i] = static_cast<float>(h);
     if (clear) {
-      w.cls[i] = static_cast<int8_t>(c);
+      cls[i] = static_cast<int8_t>(c);
       w.above.push_back(static_cast<int>(i));
       if (c < kWhite) queue.push_back(static_cast<int>(i));
     } else if (c < kWhite) {
-      w.cls[i] = static_cast<int8_t>(-2 - c);  // in the band, not (yet) above
+      cls[i] = static_cast<int8_t>(-2 - c);  // in the band, not (yet) above
       band.push_back(static_cast<int>(i));
     }
   }

@@ -18,14 +18,17 @@ void find_components(FrameWork& w) {
   };
   const int W = w.W, H = w.H;
   const float* xyz = w.xyz;
+  const int8_t* cls = w.cls.data();  // locals: the stores into parent cannot move them
+  const uint8_t* layer = w.layer.data();
+  const Tolerance tol = w.tol;
   for (int i : w.above) parent[i] = i;
   static const int offsets[][2] = {{1, 0}, {0, 1}, {1, 1}, {-1, 1}, {2, 0}, {0, 2}};
   const int steps[6] = {1, W, W + 1, W - 1, 2, 2 * W};  // the same neighbours as indices
   for (int i : w.above) {
     const int r = i / W, c = i - r * W;
     const bool inside = c >= 1 && c + 2 < W && r + 2 < H;  // every neighbour in the image
-    const int8_t ci = w.cls[i];
-    const uint8_t li = w.layer[i];
+    const int8_t ci = cls[i];
+    const uint8_t li = layer[i];
     int ri = -1;  // root of i's set, found at the first join
     for (int k = 0; k < 6; ++k) {
       if (!inside) {
@@ -33,8 +36,8 @@ void find_components(FrameWork& w) {
         if (cc < 0 || cc >= W || rr >= H) continue;
       }
       const int j = i + steps[k];
-      if (w.cls[j] != ci || w.layer[j] != li) continue;
-      if (dist2(&xyz[3 * i], &xyz[3 * j]) < w.tol.squared(&xyz[3 * i], &xyz[3 * j])) {
+      if (cls[j] != ci || layer[j] != li) continue;
+      if (dist2(&xyz[3 * i], &xyz[3 * j]) < tol.squared(&xyz[3 * i], &xyz[3 * j])) {
         if (ri < 0) ri = find(i);
         const int rj = find(j);
         if (ri != rj) {

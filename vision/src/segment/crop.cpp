@@ -28,16 +28,26 @@ size_t pass_through(const Frame& frame, const SegmentParams& params, std::vector
   };
   const float z0 = at_least(params.min_depth), z1 = at_most(params.max_depth), side = at_most(lateral);
   const bool box = params.crop_x || params.crop_y || params.crop_z;
-  for (size_t i = 0; i < n; ++i) {
-    const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
-    bool ok = (z >= z0) & (z <= z1) & (std::abs(x) <= side) & (std::abs(y) <= side);
-    if (box && ok) {
-      if (params.crop_x && (x < (*params.crop_x)[0] || x > (*params.crop_x)[1])) ok = false;
-      if (params.crop_y && (y < (*params.crop_y)[0] || y > (*params.crop_y)[1])) ok = false;
-      if (params.crop_z && (z < (*params.crop_z)[0] || z > (*params.crop_z)[1])) ok = false;
+  uint8_t* out = mask.data();  // a local pointer: stores through it cannot move the frame's data
+  if (!box) {
+    for (size_t i = 0; i < n; ++i) {
+      const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
+      const bool ok = (z >= z0) & (z <= z1) & (std::abs(x) <= side) & (std::abs(y) <= side);
+      out[i] = ok;
+      valid += ok;
     }
-    mask[i] = ok;
-    valid += ok;
+  } else {
+    for (size_t i = 0; i < n; ++i) {
+      const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
+      bool ok = (z >= z0) & (z <= z1) & (std::abs(x) <= side) & (std::abs(y) <= side);
+      if (ok) {
+        if (params.crop_x && (x < (*params.crop_x)[0] || x > (*params.crop_x)[1])) ok = false;
+        if (params.crop_y && (y < (*params.crop_y)[0] || y > (*params.crop_y)[1])) ok = false;
+        if (params.crop_z && (z < (*params.crop_z)[0] || z > (*params.crop_z)[1])) ok = false;
+      }
+      out[i] = ok;
+      valid += ok;
+    }
   }
   if (valid == 0) {
     size_t finite = 0;

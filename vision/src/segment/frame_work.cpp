@@ -43,11 +43,6 @@ FrameWork::FrameWork(const Frame& f, const SegmentParams& p, const std::vector<u
   comp_of = comp_of_scratch.data();
 }
 
-float dist2(const float* a, const float* b) {
-  const float dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
-  return dx * dx + dy * dy + dz * dz;
-}
-
 // The second percentile is found only among the values above the first, where nth_element
 // leaves them.
 std::pair<double, double> percentiles(std::vector<float>& v, double q_lo, double q_hi) {

@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 #include <tuple>
+#include <utility>
 
 #include "segment/stages.hpp"
 #include "stats.hpp"
@@ -35,8 +36,9 @@ std::pair<double, double> noise_spread(const FrameWork& w, const std::vector<int
     slope_u.push_back(std::abs(w.pu(q)) / q[2]);
     slope_v.push_back(std::abs(w.pv(q)) / q[2]);
   }
-  const double z = median(zs), spread = 2 * sigmas * p.noise_k * z * z;
-  return {spread * median(slope_u), spread * median(slope_v)};
+  // Moved in: median takes its sample by value, and these are not read again.
+  const double z = median(std::move(zs)), spread = 2 * sigmas * p.noise_k * z * z;
+  return {spread * median(std::move(slope_u)), spread * median(std::move(slope_v))};
 }
 
 // Cuts off what rises narrow above an object's wide part: the tip of a pole above a disk
@@ -62,7 +64,7 @@ void cut_narrow_top(std::vector<int>& px, const FrameWork& w, const MeasureParam
     h_lo = std::min(h_lo, heights[i]);
     h_hi = std::max(h_hi, heights[i]);
   }
-  const double z = median(zs);
+  const double z = median(std::move(zs));
   const double slice = std::max(
       {p.fixture_min_slice, p.focal_px > 0 ? z / p.focal_px : 0.0, p.fixture_slice_sigmas * p.noise_k * z * z});
   const int bins = static_cast<int>((h_hi - h_lo) / slice) + 1;

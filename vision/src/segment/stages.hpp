@@ -98,7 +98,12 @@ struct FrameWork {
   std::vector<char> hand_group;
 };
 
-float dist2(const float* a, const float* b);
+/// Squared 3-D distance of two points (inline: the component and merging loops call it for
+/// every pair of neighbours).
+inline float dist2(const float* a, const float* b) {
+  const float dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+  return dx * dx + dy * dy + dz * dz;
+}
 /// Two percentiles q_lo <= q_hi of `v` (the values at rank q (n-1), rounded); reorders `v`.
 std::pair<double, double> percentiles(std::vector<float>& v, double q_lo, double q_hi);
 
