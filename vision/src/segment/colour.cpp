@@ -21,7 +21,8 @@ std::array<double, 3> rgb_to_hsv(double r, double g, double b) {
   double h = 0;
   if (delta > 1e-12) {
     // (g - b) / delta lies in [-1, 1] when r is the largest: its remainder mod 6 is itself.
-    if (mx == r) h = 60.0 * ((g - b) / delta);
+    if (mx == r)
+      h = 60.0 * ((g - b) / delta);
     else if (mx == g) h = 60.0 * ((b - r) / delta + 2.0);
     else h = 60.0 * ((r - g) / delta + 4.0);
     if (h < 0) h += 360.0;

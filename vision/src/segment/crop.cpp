@@ -1,7 +1,13 @@
 // 1. Crop: the pass-through mask (finite points in the depth range and the manual box).
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "onlooker/vision/segment.hpp"
 
@@ -30,7 +36,43 @@ size_t pass_through(const Frame& frame, const SegmentParams& params, std::vector
   const bool box = params.crop_x || params.crop_y || params.crop_z;
   uint8_t* out = mask.data();  // a local pointer: stores through it cannot move the frame's data
   if (!box) {
-    for (size_t i = 0; i < n; ++i) {
+    size_t i = 0;
+#if defined(__SSE2__)
+    // Four points at a time: their 12 floats as three vectors, regrouped into x, y and z of
+    // the four; the comparisons are the scalar loop's (ordered: false for NaN).
+    const __m128 vz0 = _mm_set1_ps(z0), vz1 = _mm_set1_ps(z1), vside = _mm_set1_ps(side);
+    const __m128 sign = _mm_set1_ps(-0.0f);
+    static constexpr auto kBytes = [] {
+      std::array<uint32_t, 16> t{};
+      for (int b = 0; b < 16; ++b)
+        for (int k = 0; k < 4; ++k)
+          if (b >> k & 1) t[b] |= uint32_t{1} << (8 * k);  // little-endian: point k at byte k
+      return t;
+    }();
+    static constexpr uint8_t kCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
+    for (; i + 4 <= n; i += 4) {
+      const __m128 a = _mm_loadu_ps(xyz + 3 * i);      // x0 y0 z0 x1
+      const __m128 b = _mm_loadu_ps(xyz + 3 * i + 4);  // y1 z1 x2 y2
+      const __m128 c = _mm_loadu_ps(xyz + 3 * i + 8);  // z2 x3 y3 z3
+      auto pick = [](__m128 lo, __m128 hi) {
+        return _mm_shuffle_ps(lo, hi, _MM_SHUFFLE(2, 0, 2, 0));
+      };
+      const __m128 x = pick(_mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 3, 0, 0)),
+                            _mm_shuffle_ps(b, c, _MM_SHUFFLE(1, 1, 2, 2)));
+      const __m128 y = pick(_mm_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 1, 1)),
+                            _mm_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3)));
+      const __m128 z = pick(_mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2)),
+                            _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 0, 0)));
+      const __m128 ok = _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(z, vz0), _mm_cmple_ps(z, vz1)),
+                                   _mm_and_ps(_mm_cmple_ps(_mm_andnot_ps(sign, x), vside),
+                                              _mm_cmple_ps(_mm_andnot_ps(sign, y), vside)));
+      // The four results as four mask bytes (one store) and their count, by table.
+      const int bits = _mm_movemask_ps(ok);
+      std::memcpy(out + i, &kBytes[bits], 4);
+      valid += kCount[bits];
+    }
+#endif
+    for (; i < n; ++i) {
       const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
       const bool ok = (z >= z0) & (z <= z1) & (std::abs(x) <= side) & (std::abs(y) <= side);
       out[i] = ok;
