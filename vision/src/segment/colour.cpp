@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "segment/stages.hpp"
+#include "segment/xyz4.hpp"
 
 namespace onlooker::vision {
 
@@ -71,14 +72,14 @@ void classify_above(FrameWork& w, const AboveParams& p) {
   const Plane plane = w.plane;
   const double min_height = p.min_height, max_height = p.max_height;
   const size_t n = w.n;
-  for (size_t i = 0; i < n; ++i) {
-    if (!mask[i]) continue;
+  auto visit = [&](size_t i) {
+    if (!mask[i]) return;
     const float* q = &xyz[3 * i];
     const double h = plane.height(q[0], q[1], q[2]);
-    if (h < min_height || h > max_height) continue;
+    if (h < min_height || h > max_height) return;
     const double z2 = static_cast<double>(q[2]) * q[2];
     const bool clear = !(noise > 0 && h < noise * z2);
-    if (!clear && !(grow > 0 && h >= grow * z2)) continue;
+    if (!clear && !(grow > 0 && h >= grow * z2)) return;
     const auto hsv = rgb_to_hsv(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]);
     const int c = colour_class(hsv[0], hsv[1], hsv[2], w.params);
     heights[i] = static_cast<float>(h);
@@ -90,7 +91,33 @@ void classify_above(FrameWork& w, const AboveParams& p) {
       cls[i] = static_cast<int8_t>(-2 - c);  // in the band, not (yet) above
       band.push_back(static_cast<int>(i));
     }
+  };
+  size_t next = 0;
+#if defined(__SSE2__)
+  // Four points at a time (xyz4.hpp), their heights as the scalar code computes them (in
+  // double, the same operations in the same order): only a point within the height range
+  // goes on to visit, which checks everything again.
+  const __m128d nx = _mm_set1_pd(plane.normal.x), ny = _mm_set1_pd(plane.normal.y);
+  const __m128d nz = _mm_set1_pd(plane.normal.z), nd = _mm_set1_pd(plane.d);
+  const __m128d lo = _mm_set1_pd(min_height), hi = _mm_set1_pd(max_height);
+  auto in_range = [&](__m128 x, __m128 y, __m128 z) {
+    const __m128d xd = _mm_cvtps_pd(x), yd = _mm_cvtps_pd(y), zd = _mm_cvtps_pd(z);
+    const __m128d h = _mm_add_pd(
+        _mm_add_pd(_mm_add_pd(_mm_mul_pd(nx, xd), _mm_mul_pd(ny, yd)), _mm_mul_pd(nz, zd)), nd);
+    return _mm_movemask_pd(
+        _mm_and_pd(_mm_cmpnlt_pd(h, lo), _mm_cmpngt_pd(h, hi)));  // !(h < lo || h > hi)
+  };
+  for (; next + 4 <= n; next += 4) {
+    __m128 x, y, z;
+    segment_stages::load_xyz4(xyz + 3 * next, x, y, z);
+    const int bits = in_range(x, y, z) |
+                     in_range(_mm_movehl_ps(x, x), _mm_movehl_ps(y, y), _mm_movehl_ps(z, z)) << 2;
+    if (bits == 0) continue;
+    for (int k = 0; k < 4; ++k)
+      if (bits >> k & 1) visit(next + k);
   }
+#endif
+  for (; next < n; ++next) visit(next);
   if (band.empty()) return;
   const int W = w.W, H = w.H;
   while (!queue.empty()) {

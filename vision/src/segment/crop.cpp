@@ -5,11 +5,8 @@
 #include <limits>
 #include <string>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include "onlooker/vision/segment.hpp"
+#include "segment/xyz4.hpp"
 
 namespace onlooker::vision {
 
@@ -38,8 +35,8 @@ size_t pass_through(const Frame& frame, const SegmentParams& params, std::vector
   if (!box) {
     size_t i = 0;
 #if defined(__SSE2__)
-    // Four points at a time: their 12 floats as three vectors, regrouped into x, y and z of
-    // the four; the comparisons are the scalar loop's (ordered: false for NaN).
+    // Four points at a time (xyz4.hpp); the comparisons are the scalar loop's (ordered:
+    // false for NaN).
     const __m128 vz0 = _mm_set1_ps(z0), vz1 = _mm_set1_ps(z1), vside = _mm_set1_ps(side);
     const __m128 sign = _mm_set1_ps(-0.0f);
     static constexpr auto kBytes = [] {
@@ -51,18 +48,8 @@ size_t pass_through(const Frame& frame, const SegmentParams& params, std::vector
     }();
     static constexpr uint8_t kCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
     for (; i + 4 <= n; i += 4) {
-      const __m128 a = _mm_loadu_ps(xyz + 3 * i);      // x0 y0 z0 x1
-      const __m128 b = _mm_loadu_ps(xyz + 3 * i + 4);  // y1 z1 x2 y2
-      const __m128 c = _mm_loadu_ps(xyz + 3 * i + 8);  // z2 x3 y3 z3
-      auto pick = [](__m128 lo, __m128 hi) {
-        return _mm_shuffle_ps(lo, hi, _MM_SHUFFLE(2, 0, 2, 0));
-      };
-      const __m128 x = pick(_mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 3, 0, 0)),
-                            _mm_shuffle_ps(b, c, _MM_SHUFFLE(1, 1, 2, 2)));
-      const __m128 y = pick(_mm_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 1, 1)),
-                            _mm_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3)));
-      const __m128 z = pick(_mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2)),
-                            _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 0, 0)));
+      __m128 x, y, z;
+      segment_stages::load_xyz4(xyz + 3 * i, x, y, z);
       const __m128 ok = _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(z, vz0), _mm_cmple_ps(z, vz1)),
                                    _mm_and_ps(_mm_cmple_ps(_mm_andnot_ps(sign, x), vside),
                                               _mm_cmple_ps(_mm_andnot_ps(sign, y), vside)));
