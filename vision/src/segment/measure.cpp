@@ -22,23 +22,30 @@ constexpr double kBoxPercentileZ = 2.054;
 // What the depth noise adds to the span of points px along the plane's u and v: a point
 // moves along its ray by sigma(z), so its u by sigma(z) times |u| / z (the ray's slope on
 // that axis) and likewise its v; the span's ends lie `sigmas` of that out either side. Along
-// the view (v) this is most of sigma, across it (u) little.
-std::pair<double, double> noise_spread(const FrameWork& w, const std::vector<int>& px,
-                                       double sigmas, const MeasureParams& p) {
+// the view (v) this is most of sigma, across it (u) little. z: the points' median depth
+// (median_depth); without along_u only v's is computed (u's is 0).
+std::pair<double, double> noise_spread(const FrameWork& w, const std::vector<int>& px, double z,
+                                       double sigmas, const MeasureParams& p, bool along_u = true) {
   if (!(p.noise_k > 0) || px.empty()) return {0, 0};
-  std::vector<double> zs, slope_u, slope_v;
-  zs.reserve(px.size());
-  slope_u.reserve(px.size());
+  std::vector<double> slope_u, slope_v;
+  if (along_u) slope_u.reserve(px.size());
   slope_v.reserve(px.size());
   for (int i : px) {
     const float* q = &w.xyz[3 * i];
-    zs.push_back(q[2]);
-    slope_u.push_back(std::abs(w.pu(q)) / q[2]);
+    if (along_u) slope_u.push_back(std::abs(w.pu(q)) / q[2]);
     slope_v.push_back(std::abs(w.pv(q)) / q[2]);
   }
+  const double spread = 2 * sigmas * p.noise_k * z * z;
   // Moved in: median takes its sample by value, and these are not read again.
-  const double z = median(std::move(zs)), spread = 2 * sigmas * p.noise_k * z * z;
-  return {spread * median(std::move(slope_u)), spread * median(std::move(slope_v))};
+  return {along_u ? spread * median(std::move(slope_u)) : 0.0, spread * median(std::move(slope_v))};
+}
+
+// The median camera z of the points px (not empty).
+double median_depth(const FrameWork& w, const std::vector<int>& px) {
+  std::vector<float> zs;
+  zs.reserve(px.size());
+  for (int i : px) zs.push_back(w.xyz[3 * i + 2]);
+  return median(std::move(zs));
 }
 
 // Cuts off what rises narrow above an object's wide part: the tip of a pole above a disk
@@ -80,7 +87,7 @@ void cut_narrow_top(std::vector<int>& px, const FrameWork& w, const MeasureParam
     bx = {std::min(bx[0], u), std::max(bx[1], u), std::min(bx[2], v), std::max(bx[3], v)};
     ++count[b];
   }
-  const auto [noise_u, noise_v] = noise_spread(w, px, p.fixture_slice_sigmas, p);
+  const auto [noise_u, noise_v] = noise_spread(w, px, z, p.fixture_slice_sigmas, p);
   auto width = [&](const std::array<double, 4>& bx) {
     return std::max(bx[1] - bx[0] - noise_u, bx[3] - bx[2] - noise_v);
   };
@@ -145,11 +152,17 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
   std::vector<char> hand;
   for (int root : w.big) {
     if (groups[root].empty()) continue;
+    // The group's pixels in row-major order. A component's usually are (they follow
+    // `above`), so merging them in turn sorts the whole; the check covers any that are not.
     std::vector<int> px;
-    for (int k : groups[root]) px.insert(px.end(), comps[k].pixels.begin(), comps[k].pixels.end());
+    for (int k : groups[root]) {
+      const auto mid = static_cast<std::ptrdiff_t>(px.size());
+      px.insert(px.end(), comps[k].pixels.begin(), comps[k].pixels.end());
+      std::inplace_merge(px.begin(), px.begin() + mid, px.end());
+    }
+    if (!std::is_sorted(px.begin(), px.end())) std::sort(px.begin(), px.end());
     if (static_cast<int>(px.size()) < w.min_points) continue;
-    if (p.fixture_max_width > 0) cut_narrow_top(px, w, p);
-    std::sort(px.begin(), px.end());
+    if (p.fixture_max_width > 0) cut_narrow_top(px, w, p);  // keeps the order
     Object o;
     int largest = groups[root].front();
     for (int k : groups[root])
@@ -198,7 +211,10 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
     // along the view, as wide as a piece), the side across it as it is (its noise is small
     // beside the pixel: taken off too, 24 mm pegs 2 m away were narrower than a piece); the
     // box keeps the points' own span.
-    const double noise_v = noise_spread(w, px, kBoxPercentileZ, p).second;
+    const double noise_v =
+        p.noise_k > 0 && !px.empty()
+            ? noise_spread(w, px, median_depth(w, px), kBoxPercentileZ, p, false).second
+            : 0.0;
     o.extent = std::max(u1 - u0, v1 - v0 - noise_v);
     o.plane_box = {u0, u1, v0, v1};
     o.foot_hidden = foot_hidden(w, o, px, p);
