@@ -8,17 +8,60 @@
 
 #include "segment/stages.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace onlooker::vision::segment_stages {
 
 namespace {
 
-// Smallest 3-D distance between two point sets, on about `samples` points of each.
-double min_distance(const Frame& f, const std::vector<int>& a, const std::vector<int>& b, size_t samples) {
-  const size_t sa = std::max<size_t>(1, a.size() / samples), sb = std::max<size_t>(1, b.size() / samples);
+// About `samples` points of a point set (every size / samples-th), coordinates one array
+// each, so that the distance loop below reads them four at a time.
+struct Samples {
+  std::vector<float> x, y, z;
+};
+
+Samples sample_points(const Frame& f, const std::vector<int>& a, size_t samples) {
+  const size_t step = std::max<size_t>(1, a.size() / samples);
+  Samples s;
+  for (size_t i = 0; i < a.size(); i += step) {
+    const float* q = &f.xyz[3 * a[i]];
+    s.x.push_back(q[0]);
+    s.y.push_back(q[1]);
+    s.z.push_back(q[2]);
+  }
+  return s;
+}
+
+// Smallest 3-D distance between two sampled point sets: dist2's arithmetic (the same
+// operations in the same order, so the same floats), its minimum in any order.
+double min_distance(const Samples& a, const Samples& b) {
   float best = std::numeric_limits<float>::infinity();
-  for (size_t i = 0; i < a.size(); i += sa)
-    for (size_t j = 0; j < b.size(); j += sb)
-      best = std::min(best, dist2(&f.xyz[3 * a[i]], &f.xyz[3 * b[j]]));
+  const size_t m = b.x.size();
+  for (size_t i = 0; i < a.x.size(); ++i) {
+    const float ax = a.x[i], ay = a.y[i], az = a.z[i];
+    size_t j = 0;
+#if defined(__SSE2__)
+    const __m128 vx = _mm_set1_ps(ax), vy = _mm_set1_ps(ay), vz = _mm_set1_ps(az);
+    __m128 vbest = _mm_set1_ps(best);
+    for (; j + 4 <= m; j += 4) {
+      const __m128 dx = _mm_sub_ps(vx, _mm_loadu_ps(&b.x[j]));
+      const __m128 dy = _mm_sub_ps(vy, _mm_loadu_ps(&b.y[j]));
+      const __m128 dz = _mm_sub_ps(vz, _mm_loadu_ps(&b.z[j]));
+      const __m128 d =
+          _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+      vbest = _mm_min_ps(vbest, d);
+    }
+    alignas(16) float lanes[4];
+    _mm_store_ps(lanes, vbest);
+    for (float v : lanes) best = std::min(best, v);
+#endif
+    for (; j < m; ++j) {
+      const float dx = ax - b.x[j], dy = ay - b.y[j], dz = az - b.z[j];
+      best = std::min(best, dx * dx + dy * dy + dz * dz);
+    }
+  }
   return std::sqrt(best);
 }
 
@@ -54,6 +97,13 @@ void merge_fragments(FrameWork& w, const FragmentParams& p) {
   }
   w.merge = UnionFind(comps.size());
   const auto& box = w.box;
+  std::vector<Samples> samples(comps.size());  // of the big components, when first needed
+  std::vector<char> sampled(comps.size(), 0);
+  auto samples_of = [&](int k) -> const Samples& {
+    if (!sampled[k])
+      samples[k] = sample_points(w.frame, comps[k].pixels, p.distance_samples), sampled[k] = 1;
+    return samples[k];
+  };
   for (size_t x = 0; x < w.big.size(); ++x)
     for (size_t y = x + 1; y < w.big.size(); ++y) {
       const int a = w.big[x], b = w.big[y];
@@ -65,8 +115,7 @@ void merge_fragments(FrameWork& w, const FragmentParams& p) {
       for (int d = 0; d < 3; ++d)
         if (box[a][d] > box[b][3 + d] + tol || box[b][d] > box[a][3 + d] + tol) overlap = false;
       if (!overlap) continue;
-      if (min_distance(w.frame, comps[a].pixels, comps[b].pixels, p.distance_samples) < p.gap_tolerances * tol)
-        w.merge.unite(a, b);
+      if (min_distance(samples_of(a), samples_of(b)) < p.gap_tolerances * tol) w.merge.unite(a, b);
     }
 }
 
