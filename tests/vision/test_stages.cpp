@@ -4,8 +4,11 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
+#include <utility>
 
 #include "onlooker/vision/board.hpp"
 #include "onlooker/vision/extract.hpp"
@@ -298,4 +301,51 @@ TEST_CASE("the table, not the floor round it that a far camera sees more of") {
   CHECK(seg.plane.d == doctest::Approx(table_d).epsilon(0.01));
   REQUIRE(seg.objects.size() == 1);
   CHECK(seg.objects[0].top == doctest::Approx(0.05).epsilon(0.1));
+}
+
+TEST_CASE("the pass-through keeps a point exactly where the depth range and the lateral bound do") {
+  // Random coordinates with NaN, infinities, sensor garbage, -0 and values at the bounds, on
+  // frames whose sizes are not all multiples of the four points done at a time.
+  SegmentParams p;
+  const double lateral = p.max_lateral_depths * p.max_depth;
+  const float specials[] = {std::numeric_limits<float>::quiet_NaN(),
+                            std::numeric_limits<float>::infinity(),
+                            -std::numeric_limits<float>::infinity(),
+                            1e30f,
+                            -0.0f,
+                            0.0f,
+                            static_cast<float>(p.min_depth),
+                            static_cast<float>(p.max_depth),
+                            std::nextafter(static_cast<float>(p.max_depth), 10.f),
+                            static_cast<float>(lateral),
+                            -static_cast<float>(lateral),
+                            std::nextafter(static_cast<float>(lateral), 100.f)};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> coord(-35.f, 35.f), depth(-0.5f, 3.5f);
+  std::uniform_int_distribution<int> pick(0, 15);
+  for (const auto& [width, height] :
+       {std::pair{7u, 3u}, std::pair{8u, 4u}, std::pair{5u, 5u}, std::pair{64u, 2u}}) {
+    Frame f;
+    f.name = "random.pcd";
+    f.width = width, f.height = height;
+    f.xyz.resize(3 * f.size());
+    f.rgb.assign(3 * f.size(), 128);
+    for (size_t k = 0; k < f.xyz.size(); ++k) {
+      const int s = pick(rng);
+      f.xyz[k] = s < 12 ? specials[s] : (k % 3 == 2 ? depth(rng) : coord(rng));
+    }
+    f.xyz[2] = 1.0f, f.xyz[0] = f.xyz[1] = 0.0f;  // one valid point: no "no valid points"
+    std::vector<uint8_t> mask;
+    const size_t valid = pass_through(f, p, mask);
+    REQUIRE(mask.size() == f.size());
+    size_t expected = 0;
+    for (size_t i = 0; i < f.size(); ++i) {
+      const double x = f.xyz[3 * i], y = f.xyz[3 * i + 1], z = f.xyz[3 * i + 2];
+      const bool keep =
+          z >= p.min_depth && z <= p.max_depth && std::abs(x) <= lateral && std::abs(y) <= lateral;
+      CHECK_MESSAGE(mask[i] == keep, "point " << i << " of " << width << "x" << height);
+      expected += keep;
+    }
+    CHECK(valid == expected);
+  }
 }
