@@ -39,11 +39,7 @@ set(TRUTH_CASES
   "tic-tac-toe.s5.n1|tic-tac-toe||--seed 5 --noise 1 --play random")
 
 foreach(spec ${TRUTH_CASES})
-  string(REPLACE "|" ";" f "${spec}")
-  list(GET f 0 name)
-  list(GET f 1 game)
-  list(GET f 2 gopts)
-  list(GET f 3 ropts)
+  onlooker_case_fields("${spec}" name game gopts ropts)
   set(size "--width 320 --height 240 --pace 3")
   if(name MATCHES "[.]full$")
     set(size "--width 640 --height 480 --pace 1")
