@@ -144,8 +144,7 @@ bool bi_cyclic_term(Machine& m, Cell* a) { return !m.is_acyclic(a[0]); }
 // unification and comparison
 
 bool bi_unify(Machine& m, Cell* a) {
-  if (m.prog().flags.occurs_check) return m.unify_occurs_check(a[0], a[1]);
-  return m.unify(a[0], a[1]);
+  return m.unify_flagged(a[0], a[1]);
 }
 bool bi_not_unify(Machine& m, Cell* a) {
   // Try, then undo: a local choicepoint-free trial using a trail mark.

@@ -363,7 +363,10 @@ Cell flag_value(Machine& m, std::string_view name) {
   if (name == "double_quotes")
     return make_atom(intern(f.double_quotes == DoubleQuotes::Codes ? "codes"
                             : f.double_quotes == DoubleQuotes::Chars ? "chars" : "atom"));
-  if (name == "occurs_check") return make_atom(intern(f.occurs_check ? "true" : "false"));
+  if (name == "occurs_check")
+    return make_atom(intern(f.occurs_check == OccursCheck::Error  ? "error"
+                            : f.occurs_check == OccursCheck::True ? "true"
+                                                                  : "false"));
   return 0;
 }
 
@@ -392,9 +395,14 @@ bool bi_set_flag(Machine& m, Cell* a) {
     else if (val == "atom") f.double_quotes = DoubleQuotes::Atom;
     else m.domain_error("flag_value", fv);
   } else if (name == "occurs_check") {
-    if (val == "true") f.occurs_check = true;
-    else if (val == "false") f.occurs_check = false;
+    if (val == "true")
+      f.occurs_check = OccursCheck::True;
+    else if (val == "false")
+      f.occurs_check = OccursCheck::False;
+    else if (val == "error")
+      f.occurs_check = OccursCheck::Error;
     else m.domain_error("flag_value", fv);
+    m.refresh_occurs_mode();
   } else if (name == "char_conversion" || name == "debug") {
     if (val != "on" && val != "off") m.domain_error("flag_value", fv);
   }

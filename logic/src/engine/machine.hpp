@@ -272,11 +272,16 @@ struct Predicate {
   std::unique_ptr<ArgIndex> owned_index[kIndexedArgs];
 };
 
+/// The occurs_check flag: unifications of `=/2` and of clause heads fail (True) or raise
+/// error(occurs_check(Var, Term), _) (Error) where a variable would be bound to a term that
+/// contains it.
+enum class OccursCheck : uint8_t { False = 0, True = 1, Error = 2 };
+
 struct Flags {
   DoubleQuotes double_quotes = DoubleQuotes::Codes;
   bool unknown_error = true;   // unknown = error | fail | warning (warning: fail quietly)
   bool unknown_warning = false;
-  bool occurs_check = false;
+  OccursCheck occurs_check = OccursCheck::False;
 };
 
 class ProgramImpl {
@@ -648,6 +653,20 @@ class Machine {
   }
   bool unify(Cell a, Cell b);
   bool unify_occurs_check(Cell a, Cell b);
+  /// Unification as `=/2` does it: with the occurs check when the occurs_check flag asks.
+  bool unify_flagged(Cell a, Cell b) {
+    if (occurs_mode_ != OccursCheck::False) [[unlikely]]
+      return unify_checked(a, b, occurs_mode_);
+    return unify(a, b);
+  }
+  /// Reads the occurs_check flag again (a top-level run's start and set_prolog_flag/2 do).
+  void refresh_occurs_mode() { occurs_mode_ = prog_->flags.occurs_check; }
+  bool occurs_checking() const { return occurs_mode_ != OccursCheck::False; }
+  /// Head unification under the occurs_check flag: binds the unbound `var` to `t` unless t
+  /// contains var (then false, or the error, per the flag). Out of line: the flag is rarely on.
+  [[gnu::noinline, gnu::cold]] bool head_bind_checked(Cell* var, Cell t);
+  /// unify() for head unification: with the occurs check when the flag asks for it.
+  bool unify_head_pair(Cell a, Cell b);
   /// False if the term is a rational tree (has a cycle). Linear in its distinct compounds.
   bool is_acyclic(Cell t);
   /// The term's variables in depth-first order (only the first with stop_at_first); safe on
@@ -702,6 +721,8 @@ class Machine {
   [[noreturn]] void evaluation_error(const char* what);
   [[noreturn]] void resource_error(const char* what);
   [[noreturn]] void syntax_error(const std::string& what);
+  /// error(occurs_check(Var, Term), _), as SWI-Prolog raises it under occurs_check=error.
+  [[noreturn]] void occurs_check_error(Cell var, Cell term);
   Cell indicator(Functor f);  // Name/Arity
 
   // --- running
@@ -836,6 +857,8 @@ class Machine {
   friend class onlooker::logic::Engine;
   [[noreturn]] void heap_overflow();
   bool unify_work(Cell a, Cell b, bool occurs_check);
+  // unify_work per the flag's value: under Error, a refusal by the occurs check raises.
+  bool unify_checked(Cell a, Cell b, OccursCheck oc);
   Cell store_impl(Cell term, std::vector<Cell>& cells, uint32_t& nvars, bool* shared,
                   std::vector<Cell*>* vars);
   ast::NodeId to_ast_cut(Cell t, ast::Arena& arena, std::unordered_map<Cell*, uint32_t>& names,
@@ -920,6 +943,11 @@ class Machine {
   // The current run's depth limit (UINT32_MAX: none), kept beside runs_ so that a call
   // compares with one field.
   uint32_t depth_cap_ = UINT32_MAX;
+  // The occurs_check flag as of the current run's start (or the last set_prolog_flag/2 of
+  // this engine), read by head unification.
+  OccursCheck occurs_mode_ = OccursCheck::False;
+  // The variable and term unify_work's occurs check refused last (read by unify_checked).
+  std::pair<Cell, Cell> occurs_refused_{};
   void set_depth_cap() {
     uint32_t d = runs_.empty() ? 0 : runs_.back().limits.max_depth;
     depth_cap_ = d ? d : UINT32_MAX;

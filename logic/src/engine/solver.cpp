@@ -162,6 +162,7 @@ void Machine::start(Cell goal, const Limits& limits) {
     schedule_gc(0, 0);
     last_user_ = nullptr;
     last_owner_ = nullptr;
+    refresh_occurs_mode();  // a nested run keeps the outer run's (set_prolog_flag/2 updates it)
   }
   push_cp(CpKind::Barrier, 0);
   r.barrier = static_cast<uint32_t>(cps_.size() - 1);
@@ -442,14 +443,17 @@ Cell Machine::load_arg(const Cell* base, Cell t, Cell* env) {
 
 // The two head cases every head-unification path shares: a clause variable (its first
 // occurrence takes the argument; the slot is newer than every choicepoint) and an atom or
-// small integer.
+// small integer. An unbound slot may already stand in a compound built for an earlier
+// argument (`p([f(X)|X], X)`), so under the occurs check it is unified as a variable.
 namespace {
 [[gnu::always_inline]] inline bool head_var(Machine& m, Cell* slot, Cell a) {
   if (*slot == make_ref(slot)) {
+    if (m.occurs_checking()) [[unlikely]]
+      return m.head_bind_checked(slot, a);
     *slot = a;
     return true;
   }
-  return m.unify(*slot, a);
+  return m.unify_head_pair(*slot, a);
 }
 [[gnu::always_inline]] inline bool head_const(Machine& m, Cell t, Cell a) {
   Cell d = deref(a);
@@ -463,7 +467,7 @@ namespace {
 bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env, int budget) {
   // Deeply nested non-last arguments: past `budget` levels, build the rest of the template
   // and unify it iteratively (no C++ recursion with the term's depth).
-  if (budget <= 0) return unify(load(base, t, env), a);
+  if (budget <= 0) return unify_head_pair(load(base, t, env), a);
   for (;;) {
     switch (tag_of(t)) {
       case kVar: return head_var(*this, env + payload(t), a);
@@ -482,7 +486,9 @@ bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env, int budget
         Cell d = deref(a);
         const Cell* tp = base + payload(t);
         if (tag_of(d) == kRef) {
-          bind(ptr_of(d), load(base, t, env));
+          Cell built = load(base, t, env);
+          if (occurs_checking()) return head_bind_checked(ptr_of(d), built);
+          bind(ptr_of(d), built);
           return true;
         }
         if (tag_of(d) != kStr) return false;
@@ -610,7 +616,8 @@ bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* 
 // One head argument: the cases of a clause head that need no recursion are done here
 // (variables, constants, compounds whose arguments are variables or constants); anything
 // deeper goes to unify_head().
-inline bool Machine::unify_head_arg(const Cell* base, Cell t, Cell a, Cell* env) {
+[[gnu::always_inline]] inline bool Machine::unify_head_arg(const Cell* base, Cell t, Cell a,
+                                                           Cell* env) {
   switch (tag_of(t)) {
     case kFirst: env[payload(t)] = a; return true;
     case kVar: return head_var(*this, env + payload(t), a);
@@ -620,7 +627,10 @@ inline bool Machine::unify_head_arg(const Cell* base, Cell t, Cell a, Cell* env)
       Cell d = deref(a);
       const Cell* tp = base + payload(t);
       if (tag_of(d) == kRef) {
-        bind(ptr_of(d), build_stored(base, tp, env));
+        Cell built = build_stored(base, tp, env);
+        if (occurs_checking()) [[unlikely]]
+          return head_bind_checked(ptr_of(d), built);
+        bind(ptr_of(d), built);
         return true;
       }
       if (tag_of(d) != kStr) return false;

@@ -228,6 +228,46 @@ bool Machine::unify(Cell a, Cell b) {
   return unify_work(a, b, false);
 }
 
+bool Machine::unify_head_pair(Cell a, Cell b) {
+  // unify() with the occurs check where the flag asks for it: only binding a variable to a
+  // compound, or two compounds, can make a cycle.
+  a = deref(a);
+  b = deref(b);
+  if (a == b) return true;
+  if (tag_of(a) == kRef) {
+    if (tag_of(b) == kRef) {
+      if (ptr_of(b) > ptr_of(a))
+        bind(ptr_of(b), a);
+      else
+        bind(ptr_of(a), b);
+      return true;
+    }
+    if (tag_of(b) == kStr && occurs_checking()) return head_bind_checked(ptr_of(a), b);
+    bind(ptr_of(a), b);
+    return true;
+  }
+  if (tag_of(b) == kRef) {
+    if (tag_of(a) == kStr && occurs_checking()) return head_bind_checked(ptr_of(b), a);
+    bind(ptr_of(b), a);
+    return true;
+  }
+  if (tag_of(a) != kStr || tag_of(b) != kStr) {
+    if (tag_of(a) != tag_of(b)) return false;
+    if (tag_of(a) == kFlt || tag_of(a) == kBig) return *ptr_of(a) == *ptr_of(b);
+    return false;
+  }
+  return unify_checked(a, b, occurs_mode_);
+}
+
+bool Machine::unify_checked(Cell a, Cell b, OccursCheck oc) {
+  if (oc == OccursCheck::False) return unify_work(a, b, false);
+  occurs_refused_ = {};
+  if (unify_work(a, b, true)) return true;
+  if (occurs_refused_.first && oc == OccursCheck::Error)
+    occurs_check_error(occurs_refused_.first, occurs_refused_.second);
+  return false;
+}
+
 // The general case. Plain for the first kPlainSteps compound pairs; then a compound's
 // header is forwarded to the compound it is being unified with (and put back at the end),
 // so meeting the pair again — a rational tree, or a shared subterm — costs nothing.
@@ -248,6 +288,7 @@ bool Machine::unify_work(Cell a, Cell b, bool occurs_check) {
           else bind(ptr_of(x), y);
         } else if (occurs_check && occurs_in(ptr_of(x), y)) {
           ok = false;
+          occurs_refused_ = {x, y};
           break;
         } else {
           bind(ptr_of(x), y);
@@ -255,6 +296,7 @@ bool Machine::unify_work(Cell a, Cell b, bool occurs_check) {
       } else if (ty == kRef) {
         if (occurs_check && occurs_in(ptr_of(y), x)) {
           ok = false;
+          occurs_refused_ = {y, x};
           break;
         }
         bind(ptr_of(y), x);
@@ -330,6 +372,25 @@ bool Machine::unify_work(Cell a, Cell b, bool occurs_check) {
   if (!ok) work_.resize(base);
   inferences_ += steps >> 10;  // big unifications count as work
   return ok;
+}
+
+bool Machine::head_bind_checked(Cell* var, Cell t) {
+  t = deref(t);
+  if (tag_of(t) == kRef) {
+    // Two variables: no cycle (and the younger is bound, as unify() does).
+    if (ptr_of(t) == var) return true;
+    if (ptr_of(t) > var)
+      bind(ptr_of(t), make_ref(var));
+    else
+      bind(var, t);
+    return true;
+  }
+  if (occurs_in(var, t)) {
+    if (occurs_mode_ == OccursCheck::Error) occurs_check_error(make_ref(var), t);
+    return false;
+  }
+  bind(var, t);
+  return true;
 }
 
 bool Machine::unify_probe(Cell a, Cell b) {
@@ -926,6 +987,10 @@ void Machine::evaluation_error(const char* what) {
 
 void Machine::resource_error(const char* what) {
   raise(*this, make_compound("resource_error", {make_atom(intern(what))}));
+}
+
+void Machine::occurs_check_error(Cell var, Cell term) {
+  raise(*this, make_compound("occurs_check", {var, term}));
 }
 
 void Machine::syntax_error(const std::string& what) {
