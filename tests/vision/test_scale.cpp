@@ -44,6 +44,54 @@ TEST_CASE("intrinsics fitted to an organized frame's points are the camera's") {
   CHECK_FALSE(fit_intrinsics(empty));
 }
 
+// A raised board (15-21 mm, as coloured Hanoi's) filling most of a near camera's view, the
+// table beyond it, noise 2-3 times a Kinect's: RANSAC's plane within the default 12 mm
+// tilts across the board's top and the table, and the height noise from its residuals is
+// 3-4 times the sensor's. The noise measured without a plane is the sensor's; the tilt is
+// seen (residuals over sqrt(2) times it), the plane refitted within 3.29 sigma, and the
+// height noise is the sensor's along the plane's normal (a refitted plane may still tilt
+// within its narrower band, so its residuals are not used).
+TEST_CASE("the depth noise without a plane, and a plane tilted across a raised board refitted") {
+  std::mt19937 rng(2027);
+  std::uniform_real_distribution<double> uni(0, 1);
+  for (int trial = 0; trial < 6; ++trial) {
+    CAPTURE(trial);
+    synthetic::Scene scene;
+    scene.table_y1 = 0.6;
+    const double rise = 0.015 + 0.006 * uni(rng);
+    scene.boxes.push_back({{-0.3, -0.3, 0}, {0.3, 0.02 + 0.06 * uni(rng), rise}, {200, 180, 140}});
+    synthetic::Camera cam;
+    cam.eye = {0, -0.45 - 0.05 * uni(rng), 0.4 + 0.05 * uni(rng)};
+    cam.target = {0, 0.05 + 0.05 * uni(rng), 0};
+    Frame f = synthetic::render(scene, cam, "board.pcd");
+    const double k = (2 + uni(rng)) * kKinectDepthNoise;
+    add_depth_noise(f, k, 100 + trial);
+    // 1/z's second differences along the rows: k itself, within a tenth.
+    CHECK(depth_noise_k(f) == doctest::Approx(k).epsilon(0.1).scale(0));
+    SegmentParams p;
+    const CameraScale s = measure_scale(f, p, std::nullopt, 0);
+    CHECK(s.ray_k > std::sqrt(2.0) * s.sensor_k);  // the first plane tilts
+    CHECK(s.plane_distance > 0);                   // and is refitted, within less than 12 mm
+    CHECK(s.plane_distance < p.plane_distance);
+    // Every frame keeps it (or 3 sigma of the height noise at the far end, if more).
+    CHECK(scaled(p, s, 0).plane_distance ==
+          doctest::Approx(std::max(s.plane_distance, 3 * s.sigma(1.2 * s.table_depth))));
+    // The height noise from the plane's residuals is the sensor's (times the incidence, as
+    // in the next test case), not a tilted plane's misfit.
+    CHECK(s.noise_k == doctest::Approx(k * s.incidence).epsilon(0.25).scale(0));
+  }
+  // Without depth noise (under the depth's resolution) nothing is measured: 0, and a plane
+  // that holds is not refitted.
+  synthetic::Scene scene;
+  const Frame clean = synthetic::render(scene, synthetic::Camera{}, "clean.pcd");
+  CHECK(depth_noise_k(clean) == 0);
+  Frame noisy = clean;
+  add_depth_noise(noisy, 2 * kKinectDepthNoise, 5);
+  const CameraScale held = measure_scale(noisy, SegmentParams{}, std::nullopt, 0);
+  CHECK(held.ray_k == doctest::Approx(held.sensor_k).epsilon(0.2).scale(0));
+  CHECK(held.plane_distance == 0);
+}
+
 TEST_CASE("the scale: table distance, incidence and the depth noise from the plane's residuals") {
   const synthetic::Camera cam;  // eye 0.85 m from the target, looking 50 degrees down
   Frame f = synthetic::render(synthetic::Scene{}, cam, "table.pcd");
@@ -58,7 +106,7 @@ TEST_CASE("the scale: table distance, incidence and the depth noise from the pla
   CHECK(s.incidence == doctest::Approx(std::sin(50 * M_PI / 180)).epsilon(0.1));
   // Noise along the ray shows as height noise times the incidence; the estimate is of the
   // height noise: k times the cosine (which varies over the table), within a quarter.
-  CHECK(s.noise_k == doctest::Approx(k * s.incidence).epsilon(0.25));
+  CHECK(s.noise_k == doctest::Approx(k * s.incidence).epsilon(0.25).scale(0));
   // Given, it is taken as it is.
   CHECK(measure_scale(f, p, std::nullopt, 2e-3).noise_k == 2e-3);
 

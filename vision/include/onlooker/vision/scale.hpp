@@ -32,6 +32,11 @@ struct CameraScale {
   double incidence = 1;       // |cos| of the angle between the view ray to the table and its normal
   double noise_k = 0;         // height noise sigma(z) = noise_k z^2 (metres, z in metres)
   std::string noise_origin;   // "estimated from the table's plane-fit residuals" or "--depth-noise"
+  double sensor_k = 0;        // the sensor's depth noise sigma(z) = sensor_k z^2 along the view
+                              // ray, measured without a plane (depth_noise_k); 0 = unknown
+  double ray_k = 0;           // the same from the table plane's residuals (measure_scale)
+  double plane_distance = 0;  // > 0: the plane's residuals exceeded the sensor's noise and it
+                              // was refitted with this inlier distance, metres (scaled keeps it)
   /// The width of one pixel at depth z, metres (0 when the focal length is unknown).
   double pixel(double z) const { return focal > 0 ? z / focal : 0; }
   /// The same on the table (stretched along the view's slope).
@@ -52,6 +57,16 @@ struct CameraScale {
 /// cx, fy, cy (exact for a rendered frame; within lens distortion for a real one). Nothing
 /// when fewer than 100 points are valid or the fit is degenerate.
 std::optional<Intrinsics> fit_intrinsics(const Frame& frame);
+
+/// The sensor's depth noise k of sigma(z) = k z^2, measured without fitting a plane: on any
+/// plane 1/z is affine in the pixel coordinates, so the second difference of 1/z along a
+/// row, 1/z(c-s) - 2/z(c) + 1/z(c+s), is noise alone, and under sigma(z) = k z^2 the noise
+/// of 1/z is k at every depth: the difference's sigma is sqrt(6) k when its three pixels err
+/// independently. Robust (1.4826 x the median of its absolute value: edges and curved
+/// surfaces are the minority of a table-top frame) and taken at the stride, 1 to 8 pixels,
+/// where it is largest (a sensor correlates its noise over neighbouring pixels, which hides
+/// it from short strides). 0 when fewer than 100 differences are valid.
+double depth_noise_k(const Frame& frame);
 
 /// Measures the scale on one frame: the focal length from `camera` (else fitted to the
 /// points), the table plane (params' RANSAC), its median depth and incidence, and, when
