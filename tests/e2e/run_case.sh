@@ -36,17 +36,8 @@ kb=$SRC/kb/games.pl
 
 now() { date +%s.%N; }
 secs() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
-fail() { echo "E2E FAIL [$name] $*"; exit 1; }
-# shellcheck disable=SC2086  # options are word lists on purpose
-stage() {  # stage LABEL LOG command...
-  local label=$1 log=$2
-  shift 2
-  if ! "$@" > "$log" 2>&1; then
-    echo "--- $label failed: $*"
-    tail -n 40 "$log"
-    fail "$label"
-  fi
-}
+# shellcheck source=stages.sh
+source "$(dirname "$0")/stages.sh"
 
 t0=$(now)
 # shellcheck disable=SC2086

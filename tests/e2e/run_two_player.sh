@@ -16,16 +16,8 @@ for v in GAMES VISION ILP THEORY_EQUAL TRUTH_CHECK SRC WORK; do
 done
 dir=$WORK/$name
 rm -rf "$dir" && mkdir -p "$dir" || exit 2
-fail() { echo "E2E FAIL [$name] $*"; exit 1; }
-stage() {  # stage LABEL LOG command...
-  local label=$1 log=$2
-  shift 2
-  if ! "$@" > "$log" 2>&1; then
-    echo "--- $label failed: $*"
-    tail -n 40 "$log"
-    fail "$label"
-  fi
-}
+# shellcheck source=stages.sh
+source "$(dirname "$0")/stages.sh"
 # shellcheck disable=SC2086  # options are word lists on purpose
 stage render "$dir/render.log" "$GAMES" render "$game" $ropts --out "$dir/rec" --quiet
 # shellcheck disable=SC2086

@@ -229,34 +229,8 @@ bool Machine::unify(Cell a, Cell b) {
 }
 
 bool Machine::unify_head_pair(Cell a, Cell b) {
-  // unify() with the occurs check where the flag asks for it: only binding a variable to a
-  // compound, or two compounds, can make a cycle.
-  a = deref(a);
-  b = deref(b);
-  if (a == b) return true;
-  if (tag_of(a) == kRef) {
-    if (tag_of(b) == kRef) {
-      if (ptr_of(b) > ptr_of(a))
-        bind(ptr_of(b), a);
-      else
-        bind(ptr_of(a), b);
-      return true;
-    }
-    if (tag_of(b) == kStr && occurs_checking()) return head_bind_checked(ptr_of(a), b);
-    bind(ptr_of(a), b);
-    return true;
-  }
-  if (tag_of(b) == kRef) {
-    if (tag_of(a) == kStr && occurs_checking()) return head_bind_checked(ptr_of(b), a);
-    bind(ptr_of(b), a);
-    return true;
-  }
-  if (tag_of(a) != kStr || tag_of(b) != kStr) {
-    if (tag_of(a) != tag_of(b)) return false;
-    if (tag_of(a) == kFlt || tag_of(a) == kBig) return *ptr_of(a) == *ptr_of(b);
-    return false;
-  }
-  return unify_checked(a, b, occurs_mode_);
+  // unify() with the occurs check where the flag asks for it (=/2's path under the flag).
+  return occurs_checking() ? unify_checked(a, b, occurs_mode_) : unify(a, b);
 }
 
 bool Machine::unify_checked(Cell a, Cell b, OccursCheck oc) {
