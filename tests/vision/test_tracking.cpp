@@ -156,3 +156,25 @@ TEST_CASE("tracking: a piece landing next to a still one of its colour does not 
   CHECK(t.tracks()[0].obs.back() == 1);  // A keeps the still peg at 0.14
   CHECK(t.tracks()[1].obs.back() == 0);  // B is the one that landed at 0.07
 }
+
+TEST_CASE("tracking: a piece put down short of its prediction keeps its track, A unseen") {
+  // Pegs without a hand at 8x pace (the vision matrix's peg, pace 8, noise 3): B is lifted,
+  // carried 12 cm in a frame towards A, which rests at x = 0.12, and put down at x = 0 in
+  // the frame the noise hides A. B's velocity (onward and up) predicts it beyond A's place,
+  // farther from where it landed than A is; the landing is next to where B was last seen,
+  // so B keeps it (before, A's free track took it, and the next frame gave A to B's: the two
+  // swapped).
+  Tracker t{TrackParams{}};
+  const Object a = piece(5, 0.12, 0.0, 0.024, 0.045);
+  for (int f = 0; f < 5; ++f) step(t, {a, piece(5, -0.12, 0.0, 0.024, 0.045)});
+  step(t, {a, piece(5, -0.12, 0.0, 0.024, 0.11)});  // lifted
+  step(t, {a, piece(5, 0.0, 0.0, 0.024, 0.11)});    // carried
+  step(t, {piece(5, 0.0, 0.0, 0.024, 0.045)});      // B put down; A not seen
+  REQUIRE(t.tracks().size() == 2);
+  CHECK(t.tracks()[0].obs.back() == -1);
+  CHECK(t.tracks()[1].obs.back() == 0);
+  step(t, {piece(5, 0.0, 0.0, 0.024, 0.045), a});
+  REQUIRE(t.tracks().size() == 2);
+  CHECK(t.tracks()[0].obs.back() == 1);  // A again
+  CHECK(t.tracks()[1].obs.back() == 0);
+}

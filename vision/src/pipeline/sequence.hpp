@@ -131,7 +131,7 @@ Permanence object_permanence(const Sequence& seq, const std::vector<int>& pieces
 struct Run {
   int first = 0, last = 0;
 };
-/// Quiet frames: every piece resting and still since the frame before.
+/// Quiet frames: every piece resting, and still since the frame before where it was seen there.
 std::vector<char> quiet_frames(const Sequence& seq, const std::vector<int>& pieces, const Permanence& perm,
                                const SceneParams& scene);
 struct StateRuns {

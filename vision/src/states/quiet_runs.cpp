@@ -1,6 +1,6 @@
-// 5. Quiet frames (every piece resting and still since the frame before), runs of at least
-// --stable-frames of them, and the game states: consecutive runs with one configuration
-// (the hand came and went, nothing moved) are one state.
+// 5. Quiet frames (every piece resting, and still since the frame before where it was seen
+// there), runs of at least --stable-frames of them, and the game states: consecutive runs
+// with one configuration (the hand came and went, nothing moved) are one state.
 #include "pipeline/sequence.hpp"
 
 namespace onlooker::vision::pipeline {
@@ -17,9 +17,15 @@ std::vector<char> quiet_frames(const Sequence& seq, const std::vector<int>& piec
         ok = false;
         break;
       }
+      // Still since the frame before. A piece not seen there at all (lost for a frame as it
+      // landed, and no rest before to stand for it) showed no motion either: the frame is
+      // quiet when it rests now, and the next frame must find it still (a state still needs
+      // --stable-frames quiet frames in a row). Before, such a frame was never quiet, and a
+      // landing lost for a frame cut a rest of three frames (8x pace without a hand) to one
+      // quiet frame: the state was missed and two moves looked like one.
       if (f > 0) {
         const Object* p = perm.piece_at(seq, t, f - 1);
-        if (!p || in_plane_distance(*o, *p) > scene.still_distance) {
+        if (p && in_plane_distance(*o, *p) > scene.still_distance) {
           ok = false;
           break;
         }

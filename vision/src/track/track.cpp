@@ -331,7 +331,18 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
           if (objects[d].colour_class != tracks_[t].colour_class) continue;
           const State& s = states_[t];
           if (!size_fits(s, objects[d])) continue;
-          const double dist = distance({s.x[0], s.x[1], s.x[2]}, objects[d].centroid);
+          // Where its velocity takes it, or, for a track seen in the frame before and
+          // predicted beyond the gate from there (moving faster than the gate allows),
+          // where it was last seen: a piece carried fast (without a hand at 8x pace, 12 cm
+          // a frame) stops where it is put down, and its prediction then lies a frame's
+          // travel beyond it, as far as a still piece of its colour next to it; the still
+          // one, unseen in that frame, took it (an identity swap, "2 pieces changed place
+          // at once"). Slower tracks (a piece at rest, one hidden for frames, its velocity
+          // damped) are predicted near where they were seen anyway.
+          const Vec3 predicted{s.x[0], s.x[1], s.x[2]};
+          double dist = distance(predicted, objects[d].centroid);
+          if (s.missed == 0 && distance(predicted, s.seen) > params_.gate)
+            dist = std::min(dist, distance(s.seen, objects[d].centroid));
           if (dist < params_.reacquire_gate) second[static_cast<size_t>(i) * C + j] = dist;
         }
       const std::vector<int> extra = hungarian(second, R, C, forbidden);
@@ -366,6 +377,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
     taken[assign[t]] = 1;
     const Object& o = objects[assign[t]];
     correct(s, o.centroid);
+    s.seen = o.centroid;
     // Its usual size: the largest median extent of params_.recent_views frames where it
     // overlapped its last
     // voxels (at rest, seen whole); a piece carried in the hand is seen in parts.
@@ -390,6 +402,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
     State s;
     const Vec3& c = objects[d].centroid;
     s.x[0] = c.x, s.x[1] = c.y, s.x[2] = c.z;
+    s.seen = c;
     for (auto& P : s.P)
       P[0][0] = params_.measurement_noise * params_.measurement_noise, P[1][1] = params_.initial_velocity_variance;
     s.keys = keys[d];

@@ -78,6 +78,7 @@ class Tracker {
  private:
   struct State {
     double x[3] = {0, 0, 0}, v[3] = {0, 0, 0};
+    Vec3 seen;                   // its centroid when last seen
     double P[3][2][2] = {};      // per-axis covariance of (position, velocity)
     std::vector<uint64_t> keys;  // voxels when last seen
     int missed = 0;

@@ -1,0 +1,111 @@
+// Quiet frames and states (states/quiet_runs.cpp) on hand-made sequences: pieces that move by
+// themselves, as without a hand at a fast pace, rest between two moves for as few frames as
+// a state needs; a piece lost for a frame as it lands must not cost that state.
+#include <doctest/doctest.h>
+
+#include <vector>
+
+#include "pipeline/sequence.hpp"
+
+using namespace onlooker::vision;
+using namespace onlooker::vision::pipeline;
+
+namespace {
+
+// One observation of a track per frame: where it is on the plane (u, metres) and whether it
+// rests; `seen` false leaves the frame without it.
+struct Sighting {
+  bool seen = true;
+  double u = 0;
+  bool rests = true;
+};
+
+// A sequence of F frames with one track per entry of `tracks` (each F sightings).
+Sequence make_sequence(const std::vector<std::vector<Sighting>>& tracks) {
+  const int F = static_cast<int>(tracks.front().size());
+  Sequence seq;
+  seq.results.resize(F);
+  seq.support.resize(F);
+  for (int f = 0; f < F; ++f) seq.used.push_back(f);
+  for (size_t t = 0; t < tracks.size(); ++t) {
+    Track tr;
+    tr.id = static_cast<int>(t);
+    tr.colour_class = kWhite;
+    tr.obs.assign(F, -1);
+    for (int f = 0; f < F; ++f) {
+      const Sighting& s = tracks[t][f];
+      if (!s.seen) continue;
+      Object o;
+      o.colour_class = kWhite;
+      o.points = 60;
+      o.plane_u = s.u;
+      o.top = 0.045;
+      tr.obs[f] = static_cast<int>(seq.results[f].objects.size());
+      seq.results[f].objects.push_back(o);
+      seq.support[f].push_back(s.rests);
+      ++tr.frames_seen;
+    }
+    seq.tracks.push_back(tr);
+  }
+  return seq;
+}
+
+SceneParams scene() {
+  SceneParams s;
+  s.stable_frames = 2;
+  s.still_distance = 0.006;
+  s.move_distance = 0.03;
+  return s;
+}
+
+StateRuns states_of(const Sequence& seq) {
+  const std::vector<int> pieces = {0, 1};
+  const Permanence perm = object_permanence(seq, pieces, scene());
+  return state_runs(seq, pieces, perm, quiet_frames(seq, pieces, perm, scene()), scene());
+}
+
+constexpr Sighting kLost{false, 0, false};
+Sighting rest(double u) {
+  return {true, u, true};
+}
+Sighting moving(double u) {
+  return {true, u, false};
+}
+
+}  // namespace
+
+TEST_CASE("states: a piece lost for a frame as it lands does not cost the rest after it") {
+  // Two pegs without a hand at 8x pace (the vision matrix's peg, pace 8, noise 3): A is
+  // lifted and carried 5 cm a frame, lost in the frame it lands (noise), rests two frames,
+  // then B moves the same way. Each rest between the moves is two frames seen still.
+  const std::vector<Sighting> a = {rest(0),   rest(0),   rest(0),   moving(0.05), moving(0.1),
+                                   kLost,     rest(0.1), rest(0.1), rest(0.1),    rest(0.1),
+                                   rest(0.1), rest(0.1), rest(0.1), rest(0.1)};
+  const std::vector<Sighting> b = {rest(0.2), rest(0.2), rest(0.2), rest(0.2),    rest(0.2),
+                                   rest(0.2), rest(0.2), rest(0.2), moving(0.25), moving(0.3),
+                                   kLost,     rest(0.3), rest(0.3), rest(0.3)};
+  const StateRuns runs = states_of(make_sequence({a, b}));
+  // Before, the frame after each loss was not quiet (nothing to compare it with), its one
+  // quiet frame made no state, and the moves of A and B were one "2 pieces changed place at
+  // once".
+  REQUIRE(runs.states.size() == 3);
+  CHECK(runs.states[0].first == 0);
+  CHECK(runs.states[1].first == 6);
+  CHECK(runs.states[1].last == 7);
+  CHECK(runs.states[2].first == 11);
+}
+
+TEST_CASE("states: a lone quiet frame, or one seen moving since the frame before, is no state") {
+  // A lands at 0.1 and rests there one frame only before B moves: one quiet frame is not
+  // --stable-frames of them, whether A was seen (moving) or lost in the frame before.
+  for (const bool lost : {false, true}) {
+    const Sighting landing = lost ? kLost : moving(0.1);
+    const std::vector<Sighting> a = {rest(0),   rest(0),   rest(0),   moving(0.05), landing,
+                                     rest(0.1), rest(0.1), rest(0.1), rest(0.1),    rest(0.1)};
+    const std::vector<Sighting> b = {rest(0.2), rest(0.2),    rest(0.2), rest(0.2), rest(0.2),
+                                     rest(0.2), moving(0.25), rest(0.3), rest(0.3), rest(0.3)};
+    const StateRuns runs = states_of(make_sequence({a, b}));
+    REQUIRE(runs.states.size() == 2);
+    CHECK(runs.states[1].first == 8);
+  }
+}
