@@ -103,6 +103,15 @@ if(TARGET ilp)
   add_dependencies(test_logic_learn_limit ilp)
   add_test(NAME logic.learn_limit COMMAND test_logic_learn_limit)
   set_tests_properties(logic.learn_limit PROPERTIES LABELS logic)
+
+  # `ilp run --memory 64`: endless growth raises resource_error(memory) and the process's
+  # peak memory stays within the cap (a child process per program).
+  add_executable(test_logic_memory_cap logic/cli/test_memory_cap.cpp)
+  target_link_libraries(test_logic_memory_cap PRIVATE onlooker_doctest_main onlooker_warnings)
+  target_compile_definitions(test_logic_memory_cap PRIVATE ONLOOKER_ILP="$<TARGET_FILE:ilp>")
+  add_dependencies(test_logic_memory_cap ilp)
+  add_test(NAME logic.memory_cap COMMAND test_logic_memory_cap)
+  set_tests_properties(logic.memory_cap PROPERTIES LABELS logic TIMEOUT 600)
 endif()
 
 # Golden tests: tests/golden/<module>/<case>.pl run with `ilp run <case>.pl -g main`

@@ -75,16 +75,16 @@ size_t byte_offset(std::string_view s, size_t ci) {
 }  // namespace
 
 Cell codes_of(Machine& m, std::string_view s) {
-  std::vector<Cell> items;
-  for (uint32_t cp : utf8_decode(s)) items.push_back(make_small(cp));
-  return m.make_list(items, kNil);
+  std::vector<uint32_t> cps = utf8_decode(s);
+  return m.build_list(cps.size(), kNil, [&](size_t i, Cell*) { return make_small(cps[i]); });
 }
 
 Cell chars_of(Machine& m, std::string_view s) {
-  std::vector<Cell> items;
+  std::vector<uint32_t> cps = utf8_decode(s);
   std::string buf;
-  for (uint32_t cp : utf8_decode(s)) items.push_back(make_atom(intern(char_atom_text(cp, buf))));
-  return m.make_list(items, kNil);
+  return m.build_list(cps.size(), kNil, [&](size_t i, Cell*) {
+    return make_atom(intern(char_atom_text(cps[i], buf)));
+  });
 }
 
 std::string number_text(Machine& m, Cell n) {

@@ -375,10 +375,10 @@ int bi_length(Machine& m, Cell* a, uint64_t& state) {
     if (!is_var(l)) return kFail;
     if (want < n) return kFail;
     m.charge_checked(static_cast<uint64_t>(want - n) >> 4);
-    std::vector<Cell> fresh;
-    fresh.reserve(static_cast<size_t>(want - n));
-    for (int64_t i = n; i < want; ++i) fresh.push_back(m.new_var());
-    return m.unify(l, m.make_list(fresh, kNil)) ? kLast : kFail;
+    // The list's cells at once, each element a fresh variable in its cons cell.
+    Cell fresh = m.build_list(static_cast<size_t>(want - n), kNil,
+                              [](size_t, Cell* slot) { return make_ref(slot); });
+    return m.unify(l, fresh) ? kLast : kFail;
   }
   if (l == kNil) return m.unify(len, make_small(n)) ? kLast : kFail;
   if (!is_var(l)) return kFail;  // not a list

@@ -102,8 +102,10 @@ void Machine::collect() {
     uint64_t b = kBit << (i & 63);
     if (bits[i >> 6] & b) return;  // the header is only ever marked with its block
     bits[i >> 6] |= b;
+    // The first argument pushed last, so traced first: a list's elements are marked as its
+    // spine is walked and the mark stack does not grow with the list's length.
     uint32_t arity = arity_of(*p);
-    for (uint32_t k = 1; k <= arity; ++k) mark_cell(p + k);
+    for (uint32_t k = arity; k >= 1; --k) mark_cell(p + k);
   };
   auto mark_raw = [lo, bits, raw](Cell* p) {
     size_t i = static_cast<size_t>(p - lo);
@@ -139,6 +141,26 @@ void Machine::collect() {
       if (in_heap(env + k)) mark_cell(env + k);
   };
 
+  // Traces from the cells marked so far. Called after each root, so that the mark stack
+  // holds one root's term at a time, not every root's cells (a deep recursion's envs).
+  auto trace = [&] {
+    while (!gc_stack_.empty()) {
+      Cell* p = gc_stack_.back();
+      gc_stack_.pop_back();
+      Cell c = *p;
+      Cell* q = ptr_of(c);
+      if (!in_heap(q)) continue;
+      switch (tag_of(c)) {
+        case kRef:
+          if (q != p) mark_cell(q);
+          break;
+        case kStr: mark_block(q); break;
+        case kFlt: case kBig: mark_raw(q); break;
+        default: break;
+      }
+    }
+  };
+
   // --- roots: continuation frames (each chain walked once), choicepoints, saved
   //     arguments, the API's cells.
   gc_frame_seen_.assign(frames_.size() / 64 + 1, 0);
@@ -150,6 +172,7 @@ void Machine::collect() {
       const Frame& fr = frames_[f];
       if (fr.env) mark_env(fr.env, fr.clause);
       else mark_value(fr.goal);
+      trace();
       f = fr.next;
     }
   };
@@ -164,6 +187,7 @@ void Machine::collect() {
     else mark_value(cp.goal);
     mark_value(cp.goal2);
     if (cp.flag && in_heap(cp.flag)) mark_cell(cp.flag);
+    trace();
   }
   for (Cell c : args_stack_) mark_value(c);
   for (Cell* p : *gc_root_cells)
@@ -171,22 +195,7 @@ void Machine::collect() {
   for (const auto& [key, slot] : b_slots) mark_value(*slot);
   for (const auto& [slot, old] : value_trail_) mark_value(old);
 
-  // --- trace
-  while (!gc_stack_.empty()) {
-    Cell* p = gc_stack_.back();
-    gc_stack_.pop_back();
-    Cell c = *p;
-    Cell* q = ptr_of(c);
-    if (!in_heap(q)) continue;
-    switch (tag_of(c)) {
-      case kRef:
-        if (q != p) mark_cell(q);
-        break;
-      case kStr: mark_block(q); break;
-      case kFlt: case kBig: mark_raw(q); break;
-      default: break;
-    }
-  }
+  trace();
 
   // --- forwarding: rank among marked cells
   gc_rank_.resize(words);

@@ -22,6 +22,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "engine/bounded_stack.hpp"
 #include "engine/cell.hpp"
 #include "onlooker/logic/ast.hpp"
 #include "onlooker/logic/diagnostics.hpp"
@@ -628,7 +629,7 @@ class Machine {
   Cell* top() const { return h_; }
   /// Allocates n cells; raises resource_error(memory) past the limit.
   Cell* alloc(size_t n) {
-    if (static_cast<size_t>(heap_end_ - h_) < n) heap_overflow();
+    if (static_cast<size_t>(heap_end_ - h_) < n) heap_overflow(n);
     Cell* p = h_;
     h_ += n;
     return p;
@@ -643,13 +644,33 @@ class Machine {
   Cell make_compound(Functor f, const Cell* args);
   Cell make_compound(const char* name, std::initializer_list<Cell> args);
   Cell make_list(const std::vector<Cell>& items, Cell tail);
+  /// A list of n elements built in place on the heap (no vector of items beside it):
+  /// item(i, slot) gives the i-th element, `slot` being its cell (an unbound variable is
+  /// make_ref(slot)); item may not allocate.
+  template <typename F>
+  Cell build_list(size_t n, Cell tail, F&& item) {
+    if (!n) return tail;
+    if (n > static_cast<size_t>(heap_reserve_end_ - heap_base_) / 3) heap_overflow(SIZE_MAX);
+    Cell* p = alloc(3 * n);
+    for (size_t i = 0; i < n; ++i) {
+      Cell* c = p + 3 * i;
+      c[0] = kDotFun;
+      c[1] = item(i, c + 1);
+      c[2] = i + 1 < n ? make_str(c + 3) : tail;
+    }
+    return make_str(p);
+  }
   bool get_integer(Cell c, int64_t& out) const;  // c dereferenced; false if not an integer
   double float_value(Cell c) const { return raw_to_double(*ptr_of(c)); }
 
   // --- binding
   void bind(Cell* var, Cell value) {
     *var = value;
-    if (var < hb_) trail_.push_back(var);
+    if (var < hb_) {
+      if (trail_.full()) [[unlikely]]
+        grow_trail(var);
+      trail_.push_unchecked(var);
+    }
   }
   bool unify(Cell a, Cell b);
   bool unify_occurs_check(Cell a, Cell b);
@@ -689,6 +710,7 @@ class Machine {
   /// back; load such cells with load_shared); without, a cyclic term raises
   /// representation_error(cyclic_term).
   Cell store_append(Cell term, std::vector<Cell>& cells, uint32_t& nvars, bool* shared = nullptr);
+  Cell store_append(Cell term, BoundedStack<Cell>& cells, uint32_t& nvars, bool* shared = nullptr);
   /// Instantiates a stored cell on the heap; VAR n maps to env[n] (fresh cells supplied by
   /// the caller, initialised unbound).
   Cell load(const Cell* base, Cell stored, Cell* env);
@@ -846,21 +868,35 @@ class Machine {
   /// A heap address the API layer holds (where the query's goal starts): forwarded.
   Cell** gc_heap_mark = nullptr;
   void note_peak();
-  /// Memory in use, in cells: heap, frames, choicepoints, trail, saved arguments and
-  /// findall collectors — what the memory limit bounds.
+  /// Memory in use, in cells: the heap up to its top, and the capacity reserved by the
+  /// frames, choicepoints, trail, saved arguments and findall collectors — what the memory
+  /// limit bounds.
   size_t memory_used() const;
-
+  /// The bytes the stacks may still add under the cap (BoundedStack's growth rule).
+  size_t stack_room() const;
+  /// Gives back what every stack holds beyond its size (`all`), or what a stack holds beyond
+  /// twice its size when that is more than half of it (not `all`: no churn near a size).
+  void trim_stacks(bool all);
+  /// A stack may not grow: resource_error(memory).
+  [[noreturn]] void stack_refused();
+  /// The stacks' reservation changed.
+  void stacks_changed() { update_heap_end(); }
 
  private:
   friend class onlooker::logic::EngineImpl;
   friend class onlooker::logic::Query;
   friend class onlooker::logic::Engine;
-  [[noreturn]] void heap_overflow();
+  /// alloc(n) found no room: returns when trimming the stacks made room, else raises.
+  [[noreturn]] void heap_overflow(size_t n);
+  /// The trail is full: grows it, or unbinds `var` (bound, not yet trailed) and raises.
+  [[gnu::noinline, gnu::cold]] void grow_trail(Cell* var);
+  /// Are there n cells of room on the heap (after trimming the stacks if needed)?
+  bool heap_room(size_t n);
   bool unify_work(Cell a, Cell b, bool occurs_check);
   // unify_work per the flag's value: under Error, a refusal by the occurs check raises.
   bool unify_checked(Cell a, Cell b, OccursCheck oc);
-  Cell store_impl(Cell term, std::vector<Cell>& cells, uint32_t& nvars, bool* shared,
-                  std::vector<Cell*>* vars);
+  template <typename Cells>
+  Cell store_impl(Cell term, Cells& cells, uint32_t& nvars, bool* shared, std::vector<Cell*>* vars);
   ast::NodeId to_ast_cut(Cell t, ast::Arena& arena, std::unordered_map<Cell*, uint32_t>& names,
                          const std::unordered_map<Cell*, ast::NodeId>* cut, size_t& budget);
   Outcome solve();
@@ -902,11 +938,20 @@ class Machine {
   // heap region (reserved once; never moves)
   Cell* heap_base_ = nullptr;
   Cell* heap_reserve_end_ = nullptr;
-  Cell* heap_end_ = nullptr;  // current limit
+  Cell* heap_end_ = nullptr;        // current limit: the cap less what the stacks reserve
+  Cell* cap_end_ = nullptr;         // the memory cap (heap and stacks together), as a heap address
+  Cell* heap_dirty_end_ = nullptr;  // heap pages at or above this were never touched
+  /// heap_end_ again after the cap or the stacks changed; the heap's pages the stacks now
+  /// take are given back (past a slack), so resident memory stays within the cap.
+  void update_heap_end();
+
   Cell* hb_ = nullptr;        // heap top of the newest choicepoint
   size_t reserved_cells_ = 0;
 
-  std::vector<Cell*> trail_;
+  // The stacks' capacity counts against the memory cap (bounded_stack.hpp).
+  MemoryBudget budget_{this};
+  bool untracked_store_ = false;  // handle_throw storing the ball: its marks are not counted
+  BoundedStack<Cell*> trail_{&budget_};
   std::vector<std::pair<Cell*, Cell>> value_trail_;  // assign_trailed: slot, old value
   /// Undoes trail entry `e`: a binding (the cell becomes unbound again) or an assignment.
   void undo_entry(Cell* e) {
@@ -920,11 +965,17 @@ class Machine {
     }
   }
   std::vector<uint8_t> local_flags_;  // has_local(), by functor id
-  std::vector<Frame> frames_;
-  std::vector<ChoicePoint> cps_;
-  std::vector<Cell> args_stack_;
-  std::vector<StoredTerm> collectors_;  // findall in progress; results appended
-  std::vector<std::vector<Cell>> collector_roots_;
+  BoundedStack<Frame> frames_{&budget_};
+  BoundedStack<ChoicePoint> cps_{&budget_};
+  BoundedStack<Cell> args_stack_{&budget_};
+  /// A findall in progress: its solutions stored one after the other (`cells`), and for
+  /// each its root cell and its variable count (| 1 << 32 when it shares subterms).
+  struct Collector {
+    explicit Collector(MemoryBudget* b) : cells(b), roots(b) {}
+    BoundedStack<Cell> cells;
+    BoundedStack<Cell> roots;
+  };
+  std::vector<Collector> collectors_;
   Cell areg_[256 + 8];         // the current goal's arguments
   // The goal to run before the frame at cont_ (resolve_clause's first body goal), when
   // has_pending_; its `next` is cont_.

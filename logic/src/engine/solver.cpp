@@ -4,6 +4,7 @@
 // handled here; everything else is a user predicate (clauses, with first-argument or
 // first-bound-argument indexing) or a builtin from the table.
 #include <sys/mman.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstring>
@@ -35,8 +36,8 @@ Machine::Machine(ProgramImpl* prog) : prog_(prog) {
   reserved_cells_ = cells;
   heap_reserve_end_ = heap_base_ + cells;
   default_heap_cap = std::min(kDefaultCapCells, cells / 2);
-  heap_end_ = heap_base_ + default_heap_cap;
-  h_ = hb_ = heap_base_;
+  cap_end_ = heap_end_ = heap_base_ + default_heap_cap;
+  h_ = hb_ = heap_dirty_end_ = heap_base_;
   gc_next_ = heap_reserve_end_;
   frames_.reserve(1024);
   cps_.reserve(256);
@@ -58,13 +59,36 @@ Machine::Machine(ProgramImpl* prog) : prog_(prog) {
   streams.push_back(std::move(err));
 }
 
-Machine::~Machine() { munmap(heap_base_, reserved_cells_ * sizeof(Cell)); }
+Machine::~Machine() {
+  budget_.m = nullptr;  // the stacks are freed after this: nothing to update then
+  munmap(heap_base_, reserved_cells_ * sizeof(Cell));
+}
 
-void Machine::heap_overflow() {
+bool Machine::heap_room(size_t n) {
+  if (static_cast<size_t>(heap_end_ - h_) >= n) return true;
+  // The stacks may hold capacity beyond their sizes (left by backtracking): give it back.
+  trim_stacks(true);
+  return static_cast<size_t>(heap_end_ - h_) >= n;
+}
+
+void Machine::grow_trail(Cell* var) {
+  try {
+    trail_.reserve(trail_.size() + 1);
+  } catch (...) {
+    *var = make_ref(var);  // the binding would not be undone on backtracking
+    throw;
+  }
+}
+
+void Machine::heap_overflow(size_t) {
+  // (No retry after trimming the stacks here: alloc() stays a check and a raise, which keeps
+  // its callers' fast paths tight. The stacks are trimmed where slack can appear instead:
+  // when a catch/3 catches, and at the periodic limit check when room runs short.)
   // Give back the margin so the error term itself can be built; restore() takes it away
   // again when the run ends.
   if (heap_end_ < heap_reserve_end_) {
     heap_end_ = std::min(heap_reserve_end_, heap_end_ + kErrorMargin);
+    heap_dirty_end_ = std::max(heap_dirty_end_, heap_end_);
     resource_error("memory");
   }
   throw std::bad_alloc();
@@ -108,10 +132,7 @@ void Machine::cut_to(uint32_t height) {
   uint32_t args_base = cps_[height].args_base;
   while (cps_.size() > height) {
     ChoicePoint& cp = cps_.back();
-    if (cp.kind == CpKind::Findall) {
-      collectors_.pop_back();
-      collector_roots_.pop_back();
-    }
+    if (cp.kind == CpKind::Findall) collectors_.pop_back();
     cps_.pop_back();
   }
   args_stack_.resize(args_base);
@@ -130,15 +151,62 @@ void Machine::check_limits() {
   }
   if (l.has_deadline && std::chrono::steady_clock::now() > l.deadline) resource_error("time");
   note_peak();
-  if (memory_used() > static_cast<size_t>(heap_end_ - heap_base_)) resource_error("memory");
+  // Room running short (under a quarter of the cap): give back what the stacks hold beyond
+  // their sizes (left by backtracking) before the heap or a stack is refused.
+  if (static_cast<size_t>(heap_end_ - h_) < static_cast<size_t>(cap_end_ - heap_base_) / 4)
+    trim_stacks(false);
+  if (memory_used() > static_cast<size_t>(cap_end_ - heap_base_)) resource_error("memory");
 }
 
 size_t Machine::memory_used() const {
-  size_t bytes = frames_.size() * sizeof(Frame) + cps_.size() * sizeof(ChoicePoint) +
-                 trail_.size() * sizeof(Cell*) + args_stack_.size() * sizeof(Cell);
-  for (size_t i = 0; i < collectors_.size(); ++i)
-    bytes += (collectors_[i].cells.size() + collector_roots_[i].size()) * sizeof(Cell);
-  return static_cast<size_t>(h_ - heap_base_) + bytes / sizeof(Cell);
+  return static_cast<size_t>(h_ - heap_base_) + budget_.reserved / sizeof(Cell);
+}
+
+size_t Machine::stack_room() const {
+  size_t cap = static_cast<size_t>(cap_end_ - heap_base_) * sizeof(Cell);
+  size_t used = static_cast<size_t>(h_ - heap_base_) * sizeof(Cell) + budget_.reserved;
+  return used < cap ? cap - used : 0;
+}
+
+namespace {
+constexpr size_t kReleaseSlack = size_t(1) << 20;  // bytes of heap pages left resident, at most
+}  // namespace
+
+void Machine::update_heap_end() {
+  size_t cap = static_cast<size_t>(cap_end_ - heap_base_);
+  size_t stacks = budget_.reserved / sizeof(Cell);
+  Cell* end = std::max(h_, heap_base_ + (stacks < cap ? cap - stacks : 0));
+  // The heap may have touched every page below the highest end it had: once the stacks
+  // take those pages' place (past a slack), give them back.
+  if (end >= heap_dirty_end_) {
+    heap_dirty_end_ = end;
+  } else if (static_cast<size_t>(heap_dirty_end_ - end) * sizeof(Cell) > kReleaseSlack) {
+    Cell* keep = heap_dirty_end_;
+    heap_dirty_end_ = end;
+    auto page = static_cast<uintptr_t>(sysconf(_SC_PAGESIZE));
+    uintptr_t from = (reinterpret_cast<uintptr_t>(end) + page - 1) & ~(page - 1);
+    uintptr_t to = (reinterpret_cast<uintptr_t>(keep) + page - 1) & ~(page - 1);
+    if (to > from) madvise(reinterpret_cast<void*>(from), to - from, MADV_DONTNEED);
+  }
+  heap_end_ = end;
+}
+
+void Machine::trim_stacks(bool all) {
+  frames_.shrink(all);
+  cps_.shrink(all);
+  trail_.shrink(all);
+  args_stack_.shrink(all);
+  for (Collector& c : collectors_) {
+    c.cells.shrink(all);
+    c.roots.shrink(all);
+  }
+}
+
+void Machine::stack_refused() {
+  // As heap_overflow: the margin lets the error term be built.
+  heap_end_ = std::min(heap_reserve_end_, std::max(heap_end_, h_) + kErrorMargin);
+  heap_dirty_end_ = std::max(heap_dirty_end_, heap_end_);
+  resource_error("memory");
 }
 
 // ---------------------------------------------------------------------------------------
@@ -155,7 +223,8 @@ void Machine::start(Cell goal, const Limits& limits) {
   }
   uint64_t cap = limits.heap_cells ? limits.heap_cells : default_heap_cap;
   cap = std::min<uint64_t>(cap, reserved_cells_ - kErrorMargin);
-  heap_end_ = heap_base_ + cap;
+  cap_end_ = heap_base_ + cap;
+  update_heap_end();
   r.start_inferences = inferences_;
   next_check_ = inferences_ + 1;
   if (runs_.empty()) {
@@ -168,7 +237,7 @@ void Machine::start(Cell goal, const Limits& limits) {
   r.barrier = static_cast<uint32_t>(cps_.size() - 1);
   r.done_frame = push_frame(0, nullptr, nullptr, 0, 0, 0, FrameKind::Done);
   cont_ = push_frame(goal, nullptr, nullptr, r.done_frame, static_cast<uint32_t>(cps_.size()), 0);
-  r.limits.heap_limit = heap_end_;
+  r.limits.heap_limit = cap_end_;
   runs_.push_back(r);
   set_depth_cap();
   solved_ = false;
@@ -201,7 +270,10 @@ void Machine::stop() {
   runs_.pop_back();
   set_depth_cap();
   solved_ = false;
-  if (runs_.empty()) heap_end_ = heap_base_ + default_heap_cap;
+  if (runs_.empty()) {
+    cap_end_ = heap_base_ + default_heap_cap;
+    update_heap_end();
+  }
 }
 
 Outcome Machine::run_nested(Cell goal, const Limits& limits) {
@@ -209,11 +281,12 @@ Outcome Machine::run_nested(Cell goal, const Limits& limits) {
   bool saved_solved = solved_;
   Cell saved_areg[8];
   std::memcpy(saved_areg, areg_, sizeof(saved_areg));
-  Cell* saved_end = heap_end_;
+  Cell* saved_end = cap_end_;
   uint64_t saved_check = next_check_;
   start(goal, limits);
-  heap_end_ = saved_end;  // a nested run keeps the outer cap
-  runs_.back().limits.heap_limit = heap_end_;
+  cap_end_ = saved_end;  // a nested run keeps the outer cap
+  update_heap_end();
+  runs_.back().limits.heap_limit = cap_end_;
   Outcome o = solve();
   Run r = runs_.back();
   if (o == Outcome::Success) {
@@ -224,7 +297,8 @@ Outcome Machine::run_nested(Cell goal, const Limits& limits) {
     set_depth_cap();
   } else {
     stop();
-    heap_end_ = saved_end;
+    cap_end_ = saved_end;
+    update_heap_end();
   }
   cont_ = saved_cont;
   solved_ = saved_solved;
@@ -297,17 +371,18 @@ Outcome Machine::solve() {
           case FrameKind::FindallCollect: {
             uint32_t aux = fr.aux;
             Cell t = fr.goal;
-            StoredTerm& col = collectors_[aux];
+            Collector& col = collectors_[aux];
             uint32_t nv = 0;
             bool shared = false;
+            // The collected solutions count against the memory limit (their stacks'
+            // capacity), and so does the room the result list will take on the heap while
+            // they are still held: their cells and a list cell (3 cells) each.
             Cell root = store_append(t, col.cells, nv, &shared);
-            // Collected solutions count against the memory limit (and go back on the heap).
-            if (memory_used() > static_cast<size_t>(heap_end_ - heap_base_) ||
-                col.cells.size() > static_cast<size_t>(heap_end_ - h_))
+            if (!heap_room(col.cells.size() + 3 * (col.roots.size() / 2 + 1)))
               resource_error("memory");
             // Each solution numbers its variables from 0; remember where its cells start.
-            collector_roots_[aux].push_back(root);
-            collector_roots_[aux].push_back(nv | (shared ? Cell(1) << 32 : 0));
+            col.roots.push_back(root);
+            col.roots.push_back(nv | (shared ? Cell(1) << 32 : 0));
             if (!backtrack()) return Outcome::Failure;
             break;
           }
@@ -371,19 +446,30 @@ bool Machine::backtrack() {
       case CpKind::Findall: {
         restore(cp);
         ChoicePoint c = cp;
-        StoredTerm col = std::move(collectors_.back());
-        std::vector<Cell> roots = std::move(collector_roots_.back());
+        Collector col = std::move(collectors_.back());
         cut_to(static_cast<uint32_t>(cps_.size() - 1));  // pops the collector too
-        std::vector<Cell> items;
-        items.reserve(roots.size() / 2);
-        for (size_t i = 0; i < roots.size(); i += 2) {
-          uint32_t nv = static_cast<uint32_t>(roots[i + 1]);
-          Cell* env = nv ? alloc(nv) : nullptr;
-          for (uint32_t k = 0; k < nv; ++k) env[k] = make_ref(env + k);
-          items.push_back(roots[i + 1] >> 32 ? load_shared(col.cells.data(), roots[i], env)
-                                             : load(col.cells.data(), roots[i], env));
+        // The list cells first, then each solution's copy (the room was checked as they
+        // were collected).
+        size_t n = col.roots.size() / 2;
+        Cell list = kNil;
+        if (n) {
+          Cell* lp = alloc(3 * n);
+          list = make_str(lp);
+          for (size_t i = 0; i < n; ++i) {
+            Cell* c = lp + 3 * i;
+            c[0] = kDotFun;
+            c[1] = kNil;  // (a valid cell while the solution is loaded)
+            c[2] = i + 1 < n ? make_str(c + 3) : kNil;
+          }
+          for (size_t i = 0; i < n; ++i) {
+            Cell root = col.roots[2 * i], info = col.roots[2 * i + 1];
+            uint32_t nv = static_cast<uint32_t>(info);
+            Cell* env = nv ? alloc(nv) : nullptr;
+            for (uint32_t k = 0; k < nv; ++k) env[k] = make_ref(env + k);
+            lp[3 * i + 1] = info >> 32 ? load_shared(col.cells.data(), root, env)
+                                       : load(col.cells.data(), root, env);
+          }
         }
-        Cell list = make_list(items, kNil);
         if (unify(c.goal2, list)) {
           cont_ = c.cont;
           return true;
@@ -397,7 +483,15 @@ bool Machine::backtrack() {
 bool Machine::handle_throw(Cell ball) {
   has_pending_ = false;
   StoredTerm saved;
-  store(ball, saved);
+  {
+    // The ball is stored whatever the cap: storing it may not raise (its marks uncounted).
+    untracked_store_ = true;
+    struct Reset {
+      bool& flag;
+      ~Reset() { flag = false; }
+    } reset{untracked_store_};
+    store(ball, saved);
+  }
   note_throw_site();
   for (;;) {
     ChoicePoint& cp = cps_.back();
@@ -411,7 +505,9 @@ bool Machine::handle_throw(Cell ball) {
       restore(cp);
       ChoicePoint c = cp;
       cut_to(static_cast<uint32_t>(cps_.size() - 1));
-      heap_end_ = runs_.back().limits.heap_limit;
+      cap_end_ = runs_.back().limits.heap_limit;
+      update_heap_end();
+      trim_stacks(false);  // what the stacks grew to before the error is free again
       Cell b = load(saved);
       size_t tr = trail_.size();
       Cell* hmark = h_;
@@ -540,7 +636,7 @@ bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env, int budget
     cp.arity = arity;
     cp.depth = depth;
     cp.cut_b = cut_b;
-    args_stack_.insert(args_stack_.end(), args, args + arity);
+    args_stack_.append(args, arity);
     break;
   }
   return resolve_clause(c, args, arity, next, cut_b, depth);
@@ -568,7 +664,7 @@ bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* 
       cp.arity = arity;
       cp.depth = depth;
       cp.cut_b = cut_b;
-      args_stack_.insert(args_stack_.end(), args, args + arity);
+      args_stack_.append(args, arity);
     }
     return resolve_clause(c, args, arity, next, cut_b, depth);
   }
@@ -868,7 +964,7 @@ bool Machine::call_builtin(const BuiltinDef* b, Cell* args, uint32_t arity, uint
   ChoicePoint& cp = cps_.back();
   cp.builtin = b;
   cp.arity = arity;
-  args_stack_.insert(args_stack_.end(), args, args + arity);
+  args_stack_.append(args, arity);
   uint64_t state = 0;
   int r;
   try {
@@ -1048,8 +1144,7 @@ bool Machine::call_control(Control c, Cell goal, Cell* sub, Cell* env, const Cla
       Cell tail = for_each_list(result, [](Cell) {});
       if (tag_of(tail) != kRef && tail != kNil) type_error("list", result);
       uint32_t h = static_cast<uint32_t>(cps_.size());
-      collectors_.emplace_back();
-      collector_roots_.emplace_back();
+      collectors_.emplace_back(&budget_);
       push_cp(CpKind::Findall, next);
       ChoicePoint& cp = cps_.back();
       cp.goal2 = result;

@@ -49,9 +49,20 @@ struct FunMarks {
 
 // Heap compounds already copied by store (sharing-preserving mode): the header holds
 // kGrey | offset of the copy; the original header is the copy's first cell.
+// store_impl's marks: its records count against the memory cap (they grow with the term).
+struct StoredVars {
+  explicit StoredVars(MemoryBudget* b) : cells(b) {}
+  BoundedStack<Cell*> cells;
+  ~StoredVars() {
+    for (Cell* p : cells) *p = make_ref(p);
+  }
+};
+
+template <typename Cells>
 struct StoredMarks {
-  std::vector<Cell*> cells;
-  const std::vector<Cell>* out = nullptr;
+  explicit StoredMarks(MemoryBudget* b) : cells(b) {}
+  BoundedStack<Cell*> cells;
+  const Cells* out = nullptr;
   ~StoredMarks() {
     for (Cell* p : cells) p[0] = (*out)[(p[0] & ~kGrey) >> 3];
   }
@@ -547,15 +558,22 @@ Cell Machine::store_append(Cell term, std::vector<Cell>& cells, uint32_t& nvars,
   return store_impl(term, cells, nvars, shared, nullptr);
 }
 
+Cell Machine::store_append(Cell term, BoundedStack<Cell>& cells, uint32_t& nvars, bool* shared) {
+  return store_impl(term, cells, nvars, shared, nullptr);
+}
+
 // Two modes. With `shared`, every heap compound is copied once: a compound met again (a
 // shared subterm or a cycle) becomes a reference to its copy and *shared is set, so cyclic
 // terms are copied with their cycles (copy_term, findall, throw, global variables). Without
 // it (clauses), a cyclic term raises representation_error(cyclic_term), as SWI-Prolog does;
 // shared subterms are copied out in full, within the heap's size.
-Cell Machine::store_impl(Cell term, std::vector<Cell>& cells, uint32_t& nvars, bool* shared,
+template <typename Cells>
+Cell Machine::store_impl(Cell term, Cells& cells, uint32_t& nvars, bool* shared,
                          std::vector<Cell*>* vars) {
-  MarkedVars marked;
-  StoredMarks copied;
+  // (Each mark is recorded before it is made: a record refused by the cap leaves no mark.)
+  MemoryBudget* budget = untracked_store_ ? nullptr : &budget_;
+  StoredVars marked(budget);
+  StoredMarks<Cells> copied(budget);
   copied.out = &cells;
   size_t root = cells.size();
   if (cells.empty()) cells.reserve(8);  // a small term (most facts) without regrowing from one cell
@@ -575,8 +593,8 @@ Cell Machine::store_impl(Cell term, std::vector<Cell>& cells, uint32_t& nvars, b
       case kRef: {
         Cell* p = ptr_of(t);
         Cell v = make_var(nvars++);
-        *p = v;
         marked.cells.push_back(p);
+        *p = v;
         cells[idx] = v;
         break;
       }
@@ -610,8 +628,8 @@ Cell Machine::store_impl(Cell term, std::vector<Cell>& cells, uint32_t& nvars, b
         cells[off] = h;
         cells[idx] = make_offset(kStr, off);
         if (shared) {
-          p[0] = kGrey | (static_cast<Cell>(off) << 3) | kFun;
           copied.cells.push_back(p);
+          p[0] = kGrey | (static_cast<Cell>(off) << 3) | kFun;
         }
         for (uint32_t i = n; i > 0; --i) stack.emplace_back(off + i, p[i]);
         break;
@@ -620,7 +638,7 @@ Cell Machine::store_impl(Cell term, std::vector<Cell>& cells, uint32_t& nvars, b
         cells[idx] = t;
     }
   }
-  if (vars) *vars = marked.cells;
+  if (vars) vars->assign(marked.cells.begin(), marked.cells.end());
   if (shared) charge((cells.size() - root) >> 10);
   return cells[root];
 }

@@ -27,9 +27,10 @@ namespace onlooker::logic {
 struct Limits {
   uint64_t inferences = 0;   // calls made; 0 = unlimited
   uint32_t depth = 0;        // nesting of calls (recursion depth); 0 = unlimited
-  /// Memory, in 8-byte cells: the heap plus frames, choicepoints, trail and findall
-  /// solutions being collected. 0 = the engine's default cap (1 GiB unless changed
-  /// with Engine::set_default_heap_cap).
+  /// Memory, in 8-byte cells: the heap in use plus the capacity the frames, choicepoints,
+  /// trail, saved arguments and findall solutions being collected reserve (a stack is
+  /// refused growth past it). 0 = the engine's default cap (1 GiB unless changed with
+  /// Engine::set_default_heap_cap).
   uint64_t heap_cells = 0;
   double seconds = 0;        // wall time; 0 = unlimited
 };
