@@ -201,3 +201,77 @@ TEST_CASE("occurs check: a head nested deeper than head unification recurses") {
         "occurs_check/2");
   CHECK(run(e, "set_prolog_flag(occurs_check, true), deep(B, " + goal + ")") == "true");
 }
+
+TEST_CASE("occurs check: clause/2, retract/1 and arg/3 unify as =/2 does, random pairs") {
+  // The stored clause q(H) (H: three arguments over X, Y, Z, renamed apart from the goal's
+  // A, B, C), the goal's arguments G: clause(q(G), true) and retract(q(G)) must give what
+  // q(G) = q(H) gives with H's variables fresh, and arg(1, f(T), U) what T = U gives, under
+  // each value.
+  std::mt19937_64 rng(20261221);
+  const std::vector<std::string> clause_vars = {"X", "Y", "Z"}, goal_vars = {"A", "B", "C"};
+  Engine e;
+  load(e, ":- dynamic(q/3).");
+  int clause_differ = 0, arg_differ = 0;  // pairs whose outcome depends on the flag
+  for (int i = 0; i < 150; ++i) {
+    const std::string h = args_of(rng, clause_vars, 3), g = args_of(rng, goal_vars, 3);
+    const std::string t = random_term(rng, goal_vars, 2), u = random_term(rng, goal_vars, 2);
+    CAPTURE(h);
+    CAPTURE(g);
+    CAPTURE(t);
+    CAPTURE(u);
+    std::string plain, plain_arg;
+    for (const char* flag : {"false", "true", "error"}) {
+      CAPTURE(flag);
+      const std::string store = "retractall(q(_, _, _)), assertz(q(" + h + ")), ";
+      const std::string want = outcome(e, store + "q(" + g + ") = q(" + h + ")", flag);
+      CHECK(outcome(e, store + "clause(q(" + g + "), true)", flag) == want);
+      CHECK(outcome(e, store + "retract(q(" + g + "))", flag) == want);
+      const std::string want_arg = outcome(e, t + " = " + u, flag);
+      CHECK(outcome(e, "arg(1, f(" + t + "), " + u + ")", flag) == want_arg);
+      if (std::string(flag) == "false") {
+        plain = want;
+        plain_arg = want_arg;
+      } else {
+        clause_differ += want != plain;
+        arg_differ += want_arg != plain_arg;
+      }
+    }
+  }
+  // The pairs exercise the check, not only plain unification.
+  CHECK(clause_differ > 10);
+  CHECK(arg_differ > 10);
+}
+
+TEST_CASE("occurs check: clause/2, retract/1, retractall/1 and arg/3 cases") {
+  Engine e;
+  load(e, ":- dynamic(p/2).");
+  const std::string store = "retractall(p(_, _)), assertz(p(X, f(X))), ";
+  // A head that only unifies by binding a variable to a term containing it.
+  CHECK(run(e, "set_prolog_flag(occurs_check, true), " + store + "clause(p(A, A), true)") ==
+        "false");
+  CHECK(run(e, "set_prolog_flag(occurs_check, false), " + store + "clause(p(A, A), true)") ==
+        "true");
+  CHECK(error_of(e, "set_prolog_flag(occurs_check, error), " + store + "clause(p(A, A), _)") ==
+        "occurs_check/2");
+  CHECK(run(e, "set_prolog_flag(occurs_check, true), " + store + "retract(p(A, A))") == "false");
+  CHECK(run(e, "set_prolog_flag(occurs_check, true), " + store + "\\+ retract(p(A, A)), p(_, _)") ==
+        "true");
+  CHECK(error_of(e, "set_prolog_flag(occurs_check, error), " + store + "retract(p(A, A))") ==
+        "occurs_check/2");
+  // retractall/1 removes only what unifies under the flag.
+  CHECK(run(e, "set_prolog_flag(occurs_check, true), " + store + "retractall(p(A, A)), p(_, _)") ==
+        "true");
+  CHECK(run(e, "set_prolog_flag(occurs_check, false), " + store +
+                   "retractall(p(A, A)), \\+ p(_, _)") == "true");
+  // Head and body together: the body's binding makes the head's check fail.
+  load(e, ":- dynamic(r/1).");
+  CHECK(run(e,
+            "set_prolog_flag(occurs_check, true), retractall(r(_)), assertz((r(X) :- s(X))), "
+            "clause(r(A), s(f(A)))") == "false");
+  // arg/3.
+  CHECK(run(e, "set_prolog_flag(occurs_check, true), arg(1, f(A), g(A))") == "false");
+  CHECK(run(e, "set_prolog_flag(occurs_check, false), arg(1, f(A), g(A))") == "true");
+  CHECK(error_of(e, "set_prolog_flag(occurs_check, error), arg(1, f(A), g(A))") ==
+        "occurs_check/2");
+  CHECK(run(e, "set_prolog_flag(occurs_check, true), arg(2, g(a, B), f(C)), B == f(C)") == "true");
+}

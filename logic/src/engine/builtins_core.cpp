@@ -215,7 +215,7 @@ bool bi_arg(Machine& m, Cell* a) {
   m.get_integer(n, i);
   if (i < 0) m.domain_error("not_less_than_zero", n);
   if (i < 1 || i > compound_arity(t)) return false;
-  return m.unify(a[2], arg_of(t, static_cast<uint32_t>(i)));
+  return m.unify_flagged(a[2], arg_of(t, static_cast<uint32_t>(i)));
 }
 
 bool bi_univ(Machine& m, Cell* a) {

@@ -85,11 +85,9 @@ Clause* next_matching(Machine& m, ClauseCursor& cur, Cell head, Cell body, bool 
     Cell* mark = m.top();
     Cell h, b;
     clause_term(m, c, h, b);
-    if (m.unify_probe(head, h) && m.unify_probe(body, b)) {
-      m.unify(head, h);
-      m.unify(body, b);
-      return c;
-    }
+    // As =/2 unifies (the occurs_check flag), head and body together.
+    const Cell mine[2] = {head, body}, theirs[2] = {h, b};
+    if (m.unify_pairs_flagged(mine, theirs, 2, true)) return c;
     m.h_ = mark;  // the copy is garbage: nothing points to it
   }
   return nullptr;
@@ -155,7 +153,7 @@ bool bi_retractall(Machine& m, Cell* a) {
     Cell* mark = m.top();
     Cell h, b;
     clause_term(m, c, h, b);
-    if (m.unify_probe(head, h)) m.prog().erase(c);
+    if (m.unify_pairs_flagged(&head, &h, 1, false)) m.prog().erase(c);
     m.h_ = mark;
   }
   m.prog().maybe_compact(p);  // this call's cursor is done with

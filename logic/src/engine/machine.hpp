@@ -695,6 +695,10 @@ class Machine {
   void term_vars(Cell t, std::vector<Cell>& out, bool stop_at_first = false);
   /// Would a and b unify? Leaves no bindings.
   bool unify_probe(Cell a, Cell b);
+  /// Unifies a[i] with b[i] for i < n as `=/2` does (under the occurs_check flag; under
+  /// `error` a refusal raises), all or nothing: when one fails, or when not `keep`, no
+  /// binding is left.
+  bool unify_pairs_flagged(const Cell* a, const Cell* b, size_t n, bool keep);
   bool occurs_in(Cell* var, Cell term);
   /// Standard order: <0, 0, >0.
   int compare(Cell a, Cell b);

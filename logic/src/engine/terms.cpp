@@ -389,6 +389,23 @@ bool Machine::unify_probe(Cell a, Cell b) {
   return ok;
 }
 
+bool Machine::unify_pairs_flagged(const Cell* a, const Cell* b, size_t n, bool keep) {
+  struct Restore {
+    Cell*& hb;
+    Cell* saved;
+    ~Restore() { hb = saved; }
+  } restore{hb_, hb_};
+  hb_ = h_;  // trail every binding so that all can be undone
+  size_t mark = trail_.size();
+  bool ok = true;
+  for (size_t i = 0; ok && i < n; ++i) ok = unify_flagged(a[i], b[i]);
+  if (!ok || !keep) {
+    for (size_t i = trail_.size(); i > mark; --i) *trail_[i - 1] = make_ref(trail_[i - 1]);
+    trail_.resize(mark);
+  }
+  return ok;
+}
+
 bool Machine::occurs_in(Cell* var, Cell term) {
   // Past kPlainSteps compounds, each is walked once (cyclic and shared terms). A header
   // forwarded by a unification in progress leads to the real one; the arguments are the
