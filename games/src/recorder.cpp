@@ -152,8 +152,10 @@ RecordSummary record(const Game& g, const std::vector<Move>& moves, const Record
           dyn.clear();
           dynamic_primitives(g, tl.frames[i], dyn);
           renderer.render(dyn, sensor, frame_seed(o.seed, i), fb);
-          for (int16_t owner : fb.owner)
-            if (owner >= 0) ++visible[i][owner];
+          // A piece's pixels that the sensor returns a depth for: an edge or dark pixel it
+          // drops (NaN) shows nothing of the piece to what reads the frame.
+          for (size_t k = 0; k < fb.owner.size(); ++k)
+            if (fb.owner[k] >= 0 && std::isfinite(fb.z[k])) ++visible[i][fb.owner[k]];
           bytes += tum ? write_tum_frame(tmp.string(), i, o.fps, fb, tum_scratch)
                        : write_pcd((tmp / frame_name(i)).string(), fb, scratch);
           done += 1;

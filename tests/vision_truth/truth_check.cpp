@@ -3,7 +3,8 @@
 // every game state and every move, and each piece's colour and its size and height order
 // among the pieces — and exits 0 only when they are equal.
 //
-// vision_truth_check --visibility TRUTH.json prints the pixels of the least visible piece
+// vision_truth_check --visibility TRUTH.json prints the pixels of the least visible piece (pixels
+// the sensor returns a depth for, after its dropouts: the points a reader of the frames gets)
 // (per piece the median over the frames of game states, then the least of those): the test
 // of a configuration vision refused as too small to see.
 //

@@ -62,7 +62,8 @@ std::string frame_name(size_t index);
 std::string frame_file(size_t index, const RecordOptions& o);
 
 /// truth.json text for a recording. `visible[f][p]`, when given, is the number of pixels of
-/// frame f that see piece p (before sensor dropouts).
+/// frame f that see piece p and that the sensor returns a depth for (after its edge and dark
+/// dropouts: what a reader of the frame can see of the piece).
 std::string truth_json(const Game& g, const Timeline& tl, const Camera& cam,
                        const RecordOptions& o,
                        const std::vector<std::vector<uint32_t>>* visible = nullptr);
