@@ -98,6 +98,19 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
   }
   x.stable_frames = th.scene.stable_frames;
   x.scale = th.scale;
+  // A flat top afloat over the board (frames.cpp) is a piece's top, its lower part hidden,
+  // where a hand moves the pieces: a carried piece borders the hand's silhouette and is no
+  // such top. It stands on the board. Pieces that move by themselves are afloat and flat when
+  // carried over the board too (a disk still for two frames at the top of its lift, seen from
+  // above), so there it keeps the bottom it is seen at (an object that does not rest).
+  {
+    int hand_frames = 0;
+    for (size_t i : seq.used) hand_frames += seq.results[i].hand_clusters > 0;
+    if (hand_frames >= th.scene.min_track_frames)
+      for (size_t i : seq.used)
+        for (Object& o : seq.results[i].objects)
+          if (o.top_face_base >= 0) o.bottom = o.top_face_base;
+  }
   if (th.scale.focal > 0) {
     x.notes.push_back(th.scale.text());
     char line[320];

@@ -112,6 +112,17 @@ std::vector<FrameResult> segment_frames(const FrameSource& source, size_t first,
                 return true;
             return false;
           };
+          // Whether another object of the frame (not a board surface) lies under o's
+          // footprint, its top no higher than o's bottom and a tolerance.
+          auto above_another = [&](const Object& o) {
+            for (const Object& b : seg.objects)
+              if (&b != &o && b.kind != Object::Kind::Surface &&
+                  b.top <= o.bottom + th.scene.on_tolerance && o.plane_box[0] <= b.plane_box[1] &&
+                  b.plane_box[0] <= o.plane_box[1] && o.plane_box[2] <= b.plane_box[3] &&
+                  b.plane_box[2] <= o.plane_box[3])
+                return true;
+            return false;
+          };
           for (auto& o : seg.objects) {
             // Over the board: inside a board surface's footprint, or (where the hand hides
             // part of the board, so its surfaces' footprints shrink) with its lowest points
@@ -127,11 +138,26 @@ std::vector<FrameResult> segment_frames(const FrameSource& source, size_t first,
             // player's supply) borders the hand only in the few frames the hand passes by or
             // picks it up, and is seen whole in the others (object permanence keeps it).
             const bool cut_by_hand = !boards.empty() && o.hand_gap >= 0;
+            // Flat but afloat: over a board, a flat object whose lowest points lie more than
+            // a piece's least height above the board's top, away from the hand's silhouette
+            // (a fragment of the fingers is afloat and flat too), is no board part or mark
+            // (those lie at the board's top) but the top of a piece whose lower part the view
+            // hides or a surface of its colour took: a knight seen from above on a square of
+            // its colour shows its top face alone, 3 mm of span 42 mm over the board; a
+            // bishop seen from above, its head (5 mm) over the body it hides. It is an object,
+            // not a fixture. Where no other object lies under it (the top disk of a tower
+            // rests on the disk below), the board's top is where it would stand
+            // (top_face_base; extract decides, see there); a fixture keeps nothing.
+            const bool afloat =
+                o.over_board && o.hand_gap < 0 && o.bottom > board_top + th.scene.min_piece_height;
+            if (afloat && o.top - o.bottom < th.scene.min_piece_height && !above_another(o))
+              o.top_face_base = board_top;
             // Board parts, marks, poles and slivers are fixtures: never tracked, but a
             // piece may rest on them.
             if (o.kind == Object::Kind::Surface || o.extent < th.scene.min_piece_width ||
-                standing_height(o, th.scene) < th.scene.min_piece_height ||
+                (standing_height(o, th.scene) < th.scene.min_piece_height && !afloat) ||
                 (o.top < board_top + th.scene.min_piece_height && (o.over_board || cut_by_hand))) {
+              o.top_face_base = -1;
               o.xyz.clear();
               r.surfaces.push_back(std::move(o));
               continue;

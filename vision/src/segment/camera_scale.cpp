@@ -236,6 +236,10 @@ SegmentParams scaled(const SegmentParams& params, const CameraScale& scale, doub
     const double area = 40 * (1.0 / 262.5) * (1.0 / 262.5);  // m^2 at 1 m
     const double pixel = scale.pixel(scale.table_depth);
     p.min_points = std::clamp(static_cast<int>(std::lround(area / (pixel * pixel))), kMinPiecePoints, 40);
+    // An object at the table's far end (a low camera's back row: 1.0 m where the table's
+    // median is 0.7 m) shows that area in half the points; measure_objects asks it for the
+    // points of the area at its own depth, never more than min_points.
+    p.min_points_area = area;
   }
   return p;
 }

@@ -9,6 +9,7 @@
 #include <tuple>
 #include <utility>
 
+#include "onlooker/vision/scale.hpp"
 #include "segment/stages.hpp"
 #include "stats.hpp"
 
@@ -46,6 +47,47 @@ double median_depth(const FrameWork& w, const std::vector<int>& px) {
   zs.reserve(px.size());
   for (int i : px) zs.push_back(w.xyz[3 * i + 2]);
   return median(std::move(zs));
+}
+
+// The fewest points an object of the pixels px must have: --min-points, or, where it follows
+// the camera scale (min_points_area), the points that area shows at the object's median
+// depth when it lies farther than the table (each pixel there is (z / f)^2), at least
+// kMinPiecePoints: a piece at the far end of a table seen at a low pitch is as large as one
+// at its middle, and its points fall with the square of its depth.
+int least_points(const FrameWork& w, const std::vector<int>& px, const MeasureParams& p) {
+  const int n = static_cast<int>(px.size());
+  if (n >= w.min_points || n < kMinPiecePoints || !(p.min_points_area > 0) || !(p.focal_px > 0))
+    return w.min_points;
+  const double pixel = median_depth(w, px) / p.focal_px;
+  const auto points = static_cast<int>(std::lround(p.min_points_area / (pixel * pixel)));
+  return std::clamp(points, kMinPiecePoints, w.min_points);
+}
+
+// Edges the sensor dropped: a structured-light sensor returns no depth at many pixels where
+// the depth jumps (an occluding edge; the recorder drops them all from noise 2), so a part a
+// few pixels wide seen against what lies far behind it loses its outer pixel on either side
+// of each row. The sides (0-2) of the pixels px (row-major) where, in at least half of their
+// rows, the pixel beyond the row's outermost one returns no depth: each adds a pixel (z / f)
+// back to the width across the view. A chess knight 0.77 m away at 160x120 and noise 2
+// spans 3 pixels, 9 mm between their centres, of its 20 mm, and was a fixture narrower than
+// --min-piece-width; a bishop's head over its foot was cut off as a pole's tip. Without
+// dropouts (a valid neighbour) nothing changes.
+int dropped_sides(const FrameWork& w, const std::vector<int>& px) {
+  const int W = w.W;
+  const float* xyz = w.xyz;
+  auto none = [&](int j) { return !std::isfinite(xyz[3 * j + 2]); };
+  int rows = 0, left = 0, right = 0;
+  for (size_t a = 0; a < px.size();) {
+    const int r = px[a] / W;
+    size_t e = a + 1;
+    while (e < px.size() && px[e] / W == r) ++e;
+    const int first = px[a], last = px[e - 1];
+    ++rows;
+    left += first % W > 0 && none(first - 1);
+    right += last % W < W - 1 && none(last + 1);
+    a = e;
+  }
+  return rows > 0 ? (2 * left >= rows) + (2 * right >= rows) : 0;
 }
 
 // Cuts off what rises narrow above an object's wide part: the tip of a pole above a disk
@@ -87,13 +129,18 @@ void cut_narrow_top(std::vector<int>& px, const FrameWork& w, const MeasureParam
     bx = {std::min(bx[0], u), std::max(bx[1], u), std::min(bx[2], v), std::max(bx[3], v)};
     ++count[b];
   }
+  // Each slice's pixels, row-major as px is, for the sides the sensor dropped.
+  std::vector<std::vector<int>> slice_px(bins);
+  for (int i : px) slice_px[bin_of(i)].push_back(i);
   const auto [noise_u, noise_v] = noise_spread(w, px, z, p.fixture_slice_sigmas, p);
-  auto width = [&](const std::array<double, 4>& bx) {
-    return std::max(bx[1] - bx[0] - noise_u, bx[3] - bx[2] - noise_v);
+  auto width = [&](int b) {
+    const auto& bx = box[b];
+    const int regained = p.focal_px > 0 ? dropped_sides(w, slice_px[b]) : 0;
+    return std::max(bx[1] - bx[0] + regained * z / p.focal_px - noise_u, bx[3] - bx[2] - noise_v);
   };
   int top = -1;  // the highest wide slice
   for (int b = bins - 1; b >= 0 && top < 0; --b)
-    if (count[b] >= p.fixture_slice_points && width(box[b]) >= p.fixture_max_width) top = b;
+    if (count[b] >= p.fixture_slice_points && width(b) >= p.fixture_max_width) top = b;
   if (top < 0) return;
   const double wide_height = (top + 1) * slice, narrow_height = (bins - 1 - top) * slice;
   if (narrow_height < p.min_height || wide_height < p.min_height) return;
@@ -175,6 +222,7 @@ MeasureParams measure_params(const SegmentParams& params) {
   p.min_height = params.min_height;
   p.focal_px = params.focal_px;
   p.noise_k = params.noise_k;
+  p.min_points_area = params.min_points_area;
   p.surface_min_extent = params.surface_min_extent;
   p.surface_max_height = params.surface_max_height;
   p.max_objects = params.max_objects;
@@ -202,7 +250,7 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
       std::inplace_merge(px.begin(), px.begin() + mid, px.end());
     }
     if (!std::is_sorted(px.begin(), px.end())) std::sort(px.begin(), px.end());
-    if (static_cast<int>(px.size()) < w.min_points) continue;
+    if (static_cast<int>(px.size()) < least_points(w, px, p)) continue;
     if (p.fixture_max_width > 0) cut_narrow_top(px, w, p);  // keeps the order
     Object o;
     int largest = groups[root].front();
@@ -256,7 +304,10 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
         p.noise_k > 0 && !px.empty()
             ? noise_spread(w, px, median_depth(w, px), kBoxPercentileZ, p, false).second
             : 0.0;
-    o.extent = std::max(u1 - u0, v1 - v0 - noise_v);
+    const double regained = p.focal_px > 0 && !px.empty()
+                                ? dropped_sides(w, px) * median_depth(w, px) / p.focal_px
+                                : 0.0;
+    o.extent = std::max(u1 - u0 + regained, v1 - v0 - noise_v);
     o.plane_box = {u0, u1, v0, v1};
     o.foot_hidden = foot_hidden(w, o, px, p);
     const double d = w.plane.d;

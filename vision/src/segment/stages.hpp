@@ -230,6 +230,7 @@ struct MeasureParams {
   int fixture_min_slices = 3;        // ... and those spanning fewer slices
   int fixture_slice_points = 3;      // a slice counts with at least this many points
   double focal_px = 0, noise_k = 0;  // the camera scale (SegmentParams)
+  double min_points_area = 0;        // SegmentParams::min_points_area
   double surface_min_extent = 0.12, surface_max_height = 0.05;
   int max_objects = 64;
 };

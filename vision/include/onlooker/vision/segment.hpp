@@ -55,6 +55,9 @@ struct SegmentParams {
   int min_points = 0;              // smaller clusters are noise; 0: from the camera scale
                                    // (scale.hpp: the points of 5.8 cm^2 at the table, 20-40),
                                    // 40 without one
+  double min_points_area = 0;      // with min_points from the camera scale: the area (m^2) it
+                                   // stands for; an object farther than the table shows it in
+                                   // fewer points and needs only those (down to 20); 0: off
   int max_objects = 64;            // more objects than this: the frame is no game's (skipped)
   int border_margin = 3;           // clusters within this many pixels of the image border...
   int hand_min_points = 300;       // ...and at least this many points (counted for a 525 px
@@ -116,6 +119,9 @@ struct Object {
                                  // nearer the camera: its foot is hidden, its bottom unknown
   bool over_board = false;       // its footprint's centre lies over a board surface (set by
                                  // the pipeline's fixture step): it stands on the board
+  double top_face_base = -1;     // a flat top afloat over a board (the pipeline's fixture
+                                 // step): the board's top it stands on where a hand moves the
+                                 // pieces; -1: none
   int hand_gap = -1;             // pixels (chessboard distance in the image) from its nearest
                                  // pixel to one of the hand's, when at most kHandGapLooked
                                  // (it borders the hand's silhouette); -1: farther, or no hand
