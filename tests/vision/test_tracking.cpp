@@ -1,13 +1,15 @@
 // Unit tests of the tracker's association rules on hand-made objects: a piece split into
 // fragments stays one object and one track, a hidden piece is found again where it was put
 // down, a narrow fixture never takes a piece's track, and two same-coloured neighbours are
-// never merged as fragments of one another.
+// never merged as fragments of one another, and two same-coloured pieces both hidden at once
+// keep their identities when one is put down nearer the other's spot than its own.
 #include <doctest/doctest.h>
 
 #include <cmath>
 
 #include "onlooker/vision/segment.hpp"
 #include "onlooker/vision/track.hpp"
+#include "pipeline/sequence.hpp"
 
 using namespace onlooker::vision;
 
@@ -155,4 +157,44 @@ TEST_CASE("tracking: a piece landing next to a still one of its colour does not 
   REQUIRE(t.tracks().size() == 2);
   CHECK(t.tracks()[0].obs.back() == 1);  // A keeps the still peg at 0.14
   CHECK(t.tracks()[1].obs.back() == 0);  // B is the one that landed at 0.07
+}
+
+TEST_CASE("tracking: a hidden resting piece keeps its identity when one of its colour lands near") {
+  // Hexapawn's capture as the camera sees it: white pawns A (x = 0.06) and B (x = 0) rest;
+  // B is lifted and carried off (hidden in the hand); the arm then hides A too, and B is put
+  // down at x = 0.15, 9 cm from A's spot and 15 cm from its own; A is seen again where it
+  // rested. Matching by distance alone gives B's landing A's track (the nearer) and A's
+  // spot B's: two pieces would change place where one did.
+  std::vector<std::vector<Object>> frames;
+  for (int f = 0; f < 20; ++f) {
+    std::vector<Object> objects;
+    if (f < 5 || f >= 14) objects.push_back(piece(0, 0.06, 0.0, 0.03, 0.012));  // A
+    if (f < 5) objects.push_back(piece(0, 0.0, 0.0, 0.03, 0.012));              // B at home
+    if (f >= 13) objects.push_back(piece(0, 0.15, 0.0, 0.03, 0.012));           // B put down
+    frames.push_back(std::move(objects));
+  }
+  onlooker::vision::pipeline::Sequence seq;
+  for (size_t f = 0; f < frames.size(); ++f) {
+    onlooker::vision::pipeline::FrameResult r;
+    r.plane = table();
+    r.objects = frames[f];
+    for (const auto& o : r.objects) r.keys.push_back(voxel_keys(o.xyz, 0.01));
+    seq.results.push_back(std::move(r));
+    seq.used.push_back(f);
+  }
+  onlooker::vision::pipeline::track_frames(seq, TrackParams{}, SceneParams{});
+  REQUIRE(seq.tracks.size() == 2);
+  for (const Track& t : seq.tracks) {
+    const Object* first = seq.obj(t.id, 0);
+    const Object* last = seq.obj(t.id, 19);
+    REQUIRE(first != nullptr);
+    REQUIRE(last != nullptr);
+    if (std::abs(first->centroid.x - 0.06) < 0.005) {
+      CHECK(std::abs(last->centroid.x - 0.06) < 0.005);  // A stayed where it rested
+      CHECK(t.frames_seen == 11);
+    } else {
+      CHECK(std::abs(last->centroid.x - 0.15) < 0.005);  // B is the one carried
+      CHECK(t.frames_seen == 12);
+    }
+  }
 }

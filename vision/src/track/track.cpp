@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iterator>
 #include <memory>
+#include <optional>
 
 #include <octomap/OcTree.h>
 
@@ -188,6 +189,63 @@ std::vector<Track> stitch_tracks(std::vector<Track> tracks,
       out.back().id = static_cast<int>(out.size()) - 1;
     }
   return out;
+}
+
+std::vector<Track> untangle_tracks(std::vector<Track> tracks,
+                                   const std::function<const Object*(int, int)>& observation,
+                                   const std::function<bool(int, int)>& rests, double same_spot) {
+  const int T = static_cast<int>(tracks.size());
+  if (T < 2) return tracks;
+  const int F = static_cast<int>(tracks.front().obs.size());
+  // An unseen stretch of a track: seen in frame a, then unseen until frame b, where it is
+  // seen again.
+  struct Gap {
+    int a = 0, b = 0;
+  };
+  auto gaps = [&](const Track& t) {
+    std::vector<Gap> out;
+    int last = -1;
+    for (int f = 0; f < F; ++f) {
+      if (t.obs[f] < 0) continue;
+      if (last >= 0 && f > last + 1) out.push_back({last, f});
+      last = f;
+    }
+    return out;
+  };
+  // Whether a piece seen as track t's object in frame a and as track u's in frame b stayed.
+  auto stays = [&](int t, int a, int u, int b) {
+    const int i = tracks[t].obs[a], j = tracks[u].obs[b];
+    if (!rests(a, i) || !rests(b, j)) return false;
+    const Object *p = observation(a, i), *q = observation(b, j);
+    return std::hypot(p->plane_u - q->plane_u, p->plane_v - q->plane_v) <= same_spot;
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    // The earliest exchange that adds a stay: (frame from which the tails are exchanged, t, u).
+    struct Exchange {
+      int from = 0, t = 0, u = 0;
+    };
+    std::optional<Exchange> best;
+    for (int t = 0; t < T; ++t)
+      for (int u = t + 1; u < T; ++u) {
+        if (tracks[t].colour_class != tracks[u].colour_class) continue;
+        for (const Gap& g : gaps(tracks[t]))
+          for (const Gap& h : gaps(tracks[u])) {
+            const int from = std::max(g.a, h.a) + 1;  // both unseen from here...
+            if (from > std::min(g.b, h.b)) continue;  // ...until one of them is seen again
+            const int before = stays(t, g.a, t, g.b) + stays(u, h.a, u, h.b);
+            const int after = stays(t, g.a, u, h.b) + stays(u, h.a, t, g.b);
+            if (after > before && (!best || from < best->from)) best = Exchange{from, t, u};
+          }
+      }
+    if (!best) break;
+    Track &t = tracks[best->t], &u = tracks[best->u];
+    for (int f = best->from; f < F; ++f) std::swap(t.obs[f], u.obs[f]);
+    for (Track* k : {&t, &u})
+      k->frames_seen = static_cast<int>(F - std::count(k->obs.begin(), k->obs.end(), -1));
+    changed = true;
+  }
+  return tracks;
 }
 
 void Tracker::predict(State& s) const {

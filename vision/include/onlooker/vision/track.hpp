@@ -63,6 +63,22 @@ std::vector<Track> stitch_tracks(std::vector<Track> tracks,
                                  const std::function<const Object*(int frame, int index)>& observation,
                                  const TrackParams& params);
 
+/// Gives back identities two tracks of one colour exchanged while both were unseen (the arm
+/// hides a resting piece while another of its colour is put down near it, and the tracker,
+/// matching by distance, gives the newcomer the hidden one's track). A piece at rest stays
+/// where it is unless a hand carries it: across each unseen stretch of a track (last seen in
+/// frame a, seen again in frame b), it "stays" when it rests in both frames within
+/// `same_spot` metres (in the table plane) of one place. Where the unseen stretches of two
+/// tracks of one colour overlap in time and joining each one's head to the other's tail
+/// makes more of the two stretches stay, the tails are exchanged; repeated until none would
+/// be (each exchange adds a stay, so it ends). `rests(f, i)`: object i of frame f rests on
+/// something. Candidates are taken in frame order, then track order: the result does not
+/// depend on anything else.
+std::vector<Track> untangle_tracks(
+    std::vector<Track> tracks,
+    const std::function<const Object*(int frame, int index)>& observation,
+    const std::function<bool(int frame, int index)>& rests, double same_spot);
+
 /// Tracks objects across frames in order; feed frames with `step`.
 class Tracker {
  public:
