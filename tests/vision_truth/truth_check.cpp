@@ -19,6 +19,7 @@
 // sees it; their pieces side by side, compared as sets). Pieces waiting in a supply are
 // mapped through the first move that takes each; the players by the side they sit on. Then
 // every piece's owner, every state's turn and every move's player must agree too.
+// A puzzle's extraction must not see two players.
 #include <algorithm>
 #include <fstream>
 #include <iostream>
@@ -435,10 +436,12 @@ int main(int argc, char** argv) {
           if (vis.moves[i].player != tru.moves[i].player)
             players.push_back("move " + std::to_string(i) + ": found " + vis.moves[i].player + ", truth " +
                               tru.moves[i].player);
-        need(vis.two_player, "two players seen (hands from both sides of the board)");
+        need(vis.two_player, "two players seen (arms from both sides of the table)");
         attribute(owners, "owners");
         attribute(turns, "turns");
         attribute(players, "movers");
+      } else {
+        need(!vis.two_player, "one player seen (a puzzle: the arm from one side of the table)");
       }
       attribute(attributes.colour, "colours");
       attribute(attributes.size, "size order (within a shape)");

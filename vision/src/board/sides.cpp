@@ -1,7 +1,7 @@
 // 6a. The table's sides (two-player recordings): the board surface's footprint, the side of
-// the board each move's hand reaches in from, and where pieces wait beside the board at the
-// first state. A recording whose hands come from both sides of a board surface and that
-// keeps pieces beside the board shows two players; any other (a puzzle) is left as it is.
+// the table each move's arm reaches in from, and where pieces wait beside the board at the
+// first state. A recording whose arms come from both sides of the table shows two players;
+// any other (a puzzle: one person, one side) is left as it is.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -18,15 +18,21 @@ double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * 
 }  // namespace
 
 int hand_side(const Sequence& seq, int a, int b, const TableSides& sides) {
-  double sum = 0;
-  long points = 0;
+  // An arm reaches in from its shoulder, outside the view: its footprint runs from the hand
+  // (over the board or beside it, within reach of the pieces) to where it leaves the image,
+  // farther out than any piece. So the end of the footprint farther from the board's centre
+  // is the arm's root, and its side is the player's, wherever the hand is (a hand reaching
+  // across the board's centre, to the far side of a chess board or a supply, does not
+  // change it). Each frame's vote is weighted by the hand's points.
+  const double centre = 0.5 * (sides.board_box[0] + sides.board_box[1]);
+  long votes[2] = {0, 0};
   for (int f = std::max(0, a + 1); f < std::min(b, seq.frames()); ++f) {
     const FrameResult& r = seq.at(f);
-    sum += r.hand_u * r.hand_points;
-    points += r.hand_points;
+    if (r.hand_points <= 0) continue;
+    votes[r.hand_u_max - centre > centre - r.hand_u_min ? 1 : 0] += r.hand_points;
   }
-  if (points == 0) return -1;
-  return sum / points < 0.5 * (sides.board_box[0] + sides.board_box[1]) ? 0 : 1;
+  if (votes[0] + votes[1] == 0) return -1;
+  return votes[1] >= votes[0] ? 1 : 0;
 }
 
 TableSides find_sides(const Sequence& seq, const std::vector<int>& pieces, const Permanence& perm,
@@ -51,18 +57,10 @@ TableSides find_sides(const Sequence& seq, const std::vector<int>& pieces, const
   }
   if (box[0].empty() || rep.size() < 2) return s;
   for (int k = 0; k < 4; ++k) s.board_box[k] = median(box[k]);
-  // Two players keep pieces beside the board (supplies, put-aside places) in some state; a
-  // puzzle's hand may reach across the board from either side of its centre (chess), but
-  // every piece stays on the board. A piece beside the board counts where it rests: what the
-  // hand cuts out of the board's rim past its edge is the board's (frames.cpp), never a piece.
-  bool beside = false;
-  for (int f : rep)
-    for (int t : pieces)
-      if (const Object* o = perm.piece_at(seq, t, f);
-          o && perm.rests_at(seq, t, f) && !s.on_board(o->foot))
-        beside = true;
-  if (!beside) return s;
-  // Two players: hands from both sides of the board's centre between the states.
+  // Two players sit on opposite sides of the table and each moves with their own arm: arms
+  // from both sides between the states. One person (a puzzle) reaches in from one side,
+  // however far across the board the hand goes. Whether pieces wait beside the board does
+  // not matter (hexapawn's start on it, and a game without a capture never puts one aside).
   bool seen[2] = {false, false};
   for (size_t i = 1; i < rep.size(); ++i)
     if (const int side = hand_side(seq, rep[i - 1], rep[i], s); side >= 0) seen[side] = true;

@@ -118,7 +118,10 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
     for (int f = 0; f < F; ++f) opt.trace(trace_frame_event(seq, f, x.frame_names[f]));
 
   // 3. Pieces.
-  const Pieces found = select_pieces(seq, scene);
+  PieceParams piece_params;
+  piece_params.size_resolution = 1e-3 * scene.attribute_resolution_mm;
+  piece_params.height_resolution = 1e-3 * th.height_resolution_mm;
+  const Pieces found = select_pieces(seq, scene, piece_params);
   const std::vector<int>& piece_tracks = found.tracks;
   for (const TrackSummary& s : found.summaries) {
     char line[200];

@@ -94,6 +94,8 @@ std::vector<FrameResult> segment_frames(const FrameSource& source, size_t first,
           r.hand_clusters = seg.hand_clusters;
           r.hand_u = seg.hand_u;
           r.hand_points = seg.hand_points;
+          r.hand_u_min = seg.hand_u_min;
+          r.hand_u_max = seg.hand_u_max;
           // The board's top: what stands over a board surface and does not rise above that
           // top by a piece's height (its side faces, a square's edge) is part of the board.
           // A piece waiting on the table beside the board (a player's supply) is lower than

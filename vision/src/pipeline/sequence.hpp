@@ -32,6 +32,7 @@ struct FrameResult {
   int hand_clusters = 0;
   double hand_u = 0;           // where the hand is (Segmentation::hand_u), when hand_points > 0
   int hand_points = 0;
+  double hand_u_min = 0, hand_u_max = 0;  // the in-plane u the hand's footprint spans
   Plane plane;
   std::vector<Object> objects;   // pieces (tracked), xyz dropped
   std::vector<Object> surfaces;  // board surface parts
@@ -102,8 +103,10 @@ struct Pieces {
   std::vector<TrackSummary> summaries;
 };
 struct PieceParams {
-  double same_shape = 0.15;          // share of width and height within which an unmoved object
-                                     // is shaped like a moved piece (and so a piece too)
+  double same_shape = 0.15;      // share of width and height within which an unmoved object
+                                 // is shaped like a moved piece (and so a piece too)...
+  double size_resolution = 0;    // ...or within these (metres), the camera's resolution of a
+  double height_resolution = 0;  // size and a height (Thresholds): closer cannot be told apart
 };
 Pieces select_pieces(const Sequence& seq, const SceneParams& scene, const PieceParams& p = {});
 
@@ -153,12 +156,13 @@ void refuse_small(const std::string& dir, const Sequence& seq, const std::vector
                   const Permanence& perm, const std::vector<int>& rep, const Thresholds& th);
 
 // --- 6a. the table's sides (board/sides.cpp)
-/// The board surface's footprint over the state frames `rep`, whether hands reach in from
+/// The board surface's footprint over the state frames `rep`, whether arms reach in from
 /// both sides of it (two players), and the first state's pieces beside it (the supplies).
 TableSides find_sides(const Sequence& seq, const std::vector<int>& pieces, const Permanence& perm,
                       const std::vector<int>& rep, const Plane& plane);
-/// The side (0 left, 1 right of the board's centre) the hand is on between frames a and b
-/// (exclusive), weighted by its points; -1 when no hand is seen there.
+/// The side (0 left, 1 right of the board's centre) the arm reaches in from between frames a
+/// and b (exclusive): the end of its footprint farther from the board's centre, weighted by
+/// its points; -1 when no hand is seen there.
 int hand_side(const Sequence& seq, int a, int b, const TableSides& sides);
 
 // --- 6. board and attributes

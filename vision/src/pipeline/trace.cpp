@@ -25,6 +25,12 @@ std::string trace_frame_event(const Sequence& seq, int f, const std::string& nam
                             {"top", o.top},
                             {"hand_gap", o.hand_gap}});
   }
+  const FrameResult& r = seq.at(f);
+  if (r.hand_points > 0)
+    e["hand"] = {{"points", r.hand_points},
+                 {"u", r.hand_u},
+                 {"u_min", r.hand_u_min},
+                 {"u_max", r.hand_u_max}};
   return e.dump();
 }
 

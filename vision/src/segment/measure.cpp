@@ -273,6 +273,10 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
     if (hand[i]) {
       ++out.hand_clusters;
       out.hand_u = (out.hand_u * out.hand_points + o.plane_u * o.points) / (out.hand_points + o.points);
+      out.hand_u_min =
+          out.hand_clusters == 1 ? o.plane_box[0] : std::min(out.hand_u_min, o.plane_box[0]);
+      out.hand_u_max =
+          out.hand_clusters == 1 ? o.plane_box[1] : std::max(out.hand_u_max, o.plane_box[1]);
       out.hand_points += o.points;
       continue;
     }

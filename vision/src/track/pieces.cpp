@@ -72,7 +72,9 @@ Pieces select_pieces(const Sequence& seq, const SceneParams& scene, const PieceP
   }
   // Objects that never move are pieces too when a moved piece rests on them (the bottom disk
   // of a tower) or when they are shaped like a moved piece (within p.same_shape in width and
-  // height); fixtures (poles, bases) are neither.
+  // height, or within the camera's resolution of a size and a height: a pawn in the board's
+  // far corner, seen more obliquely, measures 11 mm where the moved ones measure 13); fixtures
+  // (poles, bases) are neither.
   if (!scene.all_objects_are_pieces && !piece_tracks.empty()) {
     auto dims = [&](int t) {
       std::vector<double> w, h;
@@ -93,8 +95,9 @@ Pieces select_pieces(const Sequence& seq, const SceneParams& scene, const PieceP
       bool piece = false;
       const auto d = dims(t.id);
       for (const auto& m : moved_dims)
-        if (d.first > 0 && std::abs(d.first - m.first) < p.same_shape * m.first &&
-            std::abs(d.second - m.second) < p.same_shape * m.second)
+        if (d.first > 0 &&
+            std::abs(d.first - m.first) < std::max(p.same_shape * m.first, p.size_resolution) &&
+            std::abs(d.second - m.second) < std::max(p.same_shape * m.second, p.height_resolution))
           piece = true;
       for (int f = 0; f < F && !piece; ++f) {
         const Object* base = seq.obj(t.id, f);

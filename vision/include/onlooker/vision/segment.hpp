@@ -131,6 +131,7 @@ struct Segmentation {
   int hand_clusters = 0;         // clusters removed as hand/arm
   double hand_u = 0;             // their footprint centre's in-plane u, weighted by points
   int hand_points = 0;           // ... and their points (0: no hand)
+  double hand_u_min = 0, hand_u_max = 0;  // ... and the in-plane u their footprints span
   std::array<double, 4> footprint{};  // table footprint u0,u1,v0,v1 in the in-plane frame
 };
 
