@@ -130,7 +130,11 @@ list(APPEND E2E_NAMES e2e.many.coloured-hanoi)
 # game teach (tests/e2e/run_two_player.sh).
 # name | game | render options | expected theory | extract options
 set(E2E_TWO_PLAYER_CASES
-  "two-player.tic-tac-toe|tic-tac-toe|--seed 3 --play random|tic_tac_toe.pl|")
+  "two-player.tic-tac-toe|tic-tac-toe|--seed 3 --play random|tic_tac_toe.pl|"
+  # Hexapawn: three captures (each two carries, the taken pawn first), and a game without
+  # one, where no piece ever rests beside the board (two players: the arms' sides).
+  "two-player.hexapawn|hexapawn|--seed 5 --play random|hexapawn_captures.pl|"
+  "two-player.hexapawn-steps|hexapawn|--seed 3 --play random|hexapawn_step.pl|")
 foreach(spec ${E2E_TWO_PLAYER_CASES})
   string(REPLACE "|" ";" f "${spec}")
   list(GET f 0 name)
