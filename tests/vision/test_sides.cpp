@@ -1,6 +1,7 @@
 // The table's sides (board/sides.cpp): the side an arm reaches in from is its root's, the end
 // of its footprint farther from the board's centre, wherever the hand is; arms from both sides
-// are two players, whether or not any piece ever rests beside the board.
+// are two players, whether or not any piece ever rests beside the board; what is shorter
+// than an arm is none.
 #include <doctest/doctest.h>
 
 #include "pipeline/sequence.hpp"
@@ -79,4 +80,16 @@ TEST_CASE(
   CHECK(hand_side(seq, rep[0], rep[1], s) == 0);
   CHECK(hand_side(seq, rep[1], rep[2], s) == 1);
   CHECK(hand_side(seq, rep[2], rep[3], s) == 0);
+}
+
+TEST_CASE("sides: a piece lifted into the view's edge is no arm") {
+  // Without a hand, a peg lifted out of the view's left or right edge floats at the border
+  // and is taken for the hand: 1 cm wide, on either side. No arm is that short.
+  std::vector<int> rep;
+  const Arm peg_left{-0.178, -0.168, -0.173}, peg_right{0.168, 0.178, 0.173};
+  const Sequence seq = recording({peg_left, peg_right, peg_left}, rep);
+  const Permanence perm;
+  const TableSides s = find_sides(seq, {}, perm, rep, seq.at(0).plane, 0.15);
+  CHECK_FALSE(s.two_player);
+  CHECK(hand_side(seq, rep[0], rep[1], s) == -1);
 }

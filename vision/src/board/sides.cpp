@@ -23,12 +23,14 @@ int hand_side(const Sequence& seq, int a, int b, const TableSides& sides) {
   // farther out than any piece. So the end of the footprint farther from the board's centre
   // is the arm's root, and its side is the player's, wherever the hand is (a hand reaching
   // across the board's centre, to the far side of a chess board or a supply, does not
-  // change it). Each frame's vote is weighted by the hand's points.
+  // change it). Each frame's vote is weighted by the hand's points. What spans less than an
+  // arm is not one (without a hand, a peg lifted into the view's edge floats at the border
+  // and is taken for the hand: 1 cm wide, at either end of the board).
   const double centre = 0.5 * (sides.board_box[0] + sides.board_box[1]);
   long votes[2] = {0, 0};
   for (int f = std::max(0, a + 1); f < std::min(b, seq.frames()); ++f) {
     const FrameResult& r = seq.at(f);
-    if (r.hand_points <= 0) continue;
+    if (r.hand_points <= 0 || r.hand_u_max - r.hand_u_min < sides.arm_length) continue;
     votes[r.hand_u_max - centre > centre - r.hand_u_min ? 1 : 0] += r.hand_points;
   }
   if (votes[0] + votes[1] == 0) return -1;
@@ -36,8 +38,9 @@ int hand_side(const Sequence& seq, int a, int b, const TableSides& sides) {
 }
 
 TableSides find_sides(const Sequence& seq, const std::vector<int>& pieces, const Permanence& perm,
-                      const std::vector<int>& rep, const Plane& plane) {
+                      const std::vector<int>& rep, const Plane& plane, double arm_length) {
   TableSides s;
+  s.arm_length = arm_length;
   plane_axes(plane, s.u_axis, s.v_axis);
   // The board's footprint: per state frame, the union of its surfaces' footprints; the
   // median of each side over the frames (a hand or a piece may hide part of it in one).

@@ -153,7 +153,8 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
   refuse_small(dir, seq, piece_tracks, perm, runs.rep, th);
 
   // 6. Board and attributes, 7. states and moves.
-  const TableSides sides = find_sides(seq, piece_tracks, perm, runs.rep, x.plane);
+  const TableSides sides =
+      find_sides(seq, piece_tracks, perm, runs.rep, x.plane, th.segment.hand_min_extent);
   x.board = find_board(seq, piece_tracks, perm, runs.rep, x.plane.normal, th, sides);
   x.pieces = piece_attributes(seq, piece_tracks, perm, runs.rep, x.board, th);
   make_states(x, seq, piece_tracks, perm, runs, a, scene);

@@ -158,11 +158,13 @@ void refuse_small(const std::string& dir, const Sequence& seq, const std::vector
 // --- 6a. the table's sides (board/sides.cpp)
 /// The board surface's footprint over the state frames `rep`, whether arms reach in from
 /// both sides of it (two players), and the first state's pieces beside it (the supplies).
+/// `arm_length`: --hand-min-extent, the least length of an arm (TableSides::arm_length).
 TableSides find_sides(const Sequence& seq, const std::vector<int>& pieces, const Permanence& perm,
-                      const std::vector<int>& rep, const Plane& plane);
+                      const std::vector<int>& rep, const Plane& plane, double arm_length = 0);
 /// The side (0 left, 1 right of the board's centre) the arm reaches in from between frames a
 /// and b (exclusive): the end of its footprint farther from the board's centre, weighted by
-/// its points; -1 when no hand is seen there.
+/// its points, over the frames where it spans at least `sides.arm_length`; -1 when no arm
+/// is seen there.
 int hand_side(const Sequence& seq, int a, int b, const TableSides& sides);
 
 // --- 6. board and attributes

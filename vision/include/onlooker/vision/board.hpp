@@ -59,6 +59,8 @@ struct TableSides {
   Vec3 u_axis, v_axis;                   // plane_axes of the table plane
   std::array<double, 4> board_box{};     // the board surface's footprint u0, u1, v0, v1
   double spot_radius = 0;                // a piece this close to a supply spot stands on it
+  double arm_length = 0;                 // a hand's footprint spans at least this (metres) to
+                                         // be an arm: a piece lifted into the view's edge is not
   std::vector<std::pair<double, double>> supply_spots[2];  // (u, v) per side at the first state
   /// The side of a camera-frame point: 0 left of the board's centre, 1 right.
   int side(const Vec3& p) const;
