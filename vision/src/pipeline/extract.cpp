@@ -131,7 +131,10 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
     for (int f = 0; f < F; ++f) opt.trace(trace_frame_event(seq, f, x.frame_names[f]));
 
   // 3. Pieces.
-  const Pieces found = select_pieces(seq, scene);
+  PieceParams piece_params;
+  piece_params.size_resolution = 1e-3 * scene.attribute_resolution_mm;
+  piece_params.height_resolution = 1e-3 * th.height_resolution_mm;
+  const Pieces found = select_pieces(seq, scene, piece_params);
   const std::vector<int>& piece_tracks = found.tracks;
   for (const TrackSummary& s : found.summaries) {
     char line[200];
@@ -163,7 +166,8 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
   refuse_small(dir, seq, piece_tracks, perm, runs.rep, th);
 
   // 6. Board and attributes, 7. states and moves.
-  const TableSides sides = find_sides(seq, piece_tracks, perm, runs.rep, x.plane);
+  const TableSides sides =
+      find_sides(seq, piece_tracks, perm, runs.rep, x.plane, th.segment.hand_min_extent);
   x.board = find_board(seq, piece_tracks, perm, runs.rep, x.plane.normal, th, sides);
   x.pieces = piece_attributes(seq, piece_tracks, perm, runs.rep, x.board, th);
   make_states(x, seq, piece_tracks, perm, runs, a, scene);
