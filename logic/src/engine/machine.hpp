@@ -957,6 +957,11 @@ class Machine {
   bool untracked_store_ = false;  // handle_throw storing the ball: its marks are not counted
   BoundedStack<Cell*> trail_{&budget_};
   std::vector<std::pair<Cell*, Cell>> value_trail_;  // assign_trailed: slot, old value
+  /// Unbinds what the trail recorded past `mark` (bindings only: unification's) and drops it.
+  void undo_bindings_to(size_t mark) {
+    for (size_t i = trail_.size(); i > mark; --i) *trail_[i - 1] = make_ref(trail_[i - 1]);
+    trail_.resize(mark);
+  }
   /// Undoes trail entry `e`: a binding (the cell becomes unbound again) or an assignment.
   void undo_entry(Cell* e) {
     auto bits = reinterpret_cast<uintptr_t>(e);

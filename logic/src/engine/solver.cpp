@@ -516,8 +516,7 @@ bool Machine::handle_throw(Cell ball) {
                            static_cast<uint32_t>(cps_.size()), c.depth);
         return true;
       }
-      for (size_t i = trail_.size(); i > tr; --i) *trail_[i - 1] = make_ref(trail_[i - 1]);
-      trail_.resize(tr);
+      undo_bindings_to(tr);
       h_ = hmark;
       continue;
     }

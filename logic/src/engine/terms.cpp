@@ -383,8 +383,7 @@ bool Machine::unify_probe(Cell a, Cell b) {
   hb_ = h_;  // trail every binding so that all can be undone
   size_t mark = trail_.size();
   bool ok = unify(a, b);
-  for (size_t i = trail_.size(); i > mark; --i) *trail_[i - 1] = make_ref(trail_[i - 1]);
-  trail_.resize(mark);
+  undo_bindings_to(mark);
   hb_ = saved_hb;
   return ok;
 }
@@ -399,10 +398,7 @@ bool Machine::unify_pairs_flagged(const Cell* a, const Cell* b, size_t n, bool k
   size_t mark = trail_.size();
   bool ok = true;
   for (size_t i = 0; ok && i < n; ++i) ok = unify_flagged(a[i], b[i]);
-  if (!ok || !keep) {
-    for (size_t i = trail_.size(); i > mark; --i) *trail_[i - 1] = make_ref(trail_[i - 1]);
-    trail_.resize(mark);
-  }
+  if (!ok || !keep) undo_bindings_to(mark);
   return ok;
 }
 

@@ -85,13 +85,13 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
              ": no frame gave the camera scale (no table plane in any frame read for it): every "
              "threshold is as given");
 
+  // A hand is seen when hand clusters are in as many frames as make a track.
+  int hand_frames = 0;
+  for (size_t i : seq.used) hand_frames += seq.results[i].hand_clusters > 0;
+  const bool hand = hand_frames >= th.scene.min_track_frames;
   // A state needs this many quiet frames: with a hand in view, --stable-time at the frame
-  // rate; pieces that move by themselves, two (see SceneParams::stable_time). A hand is
-  // seen when hand clusters are in as many frames as make a track.
+  // rate; pieces that move by themselves, two (see SceneParams::stable_time).
   if (th.scene.stable_frames <= 0) {
-    int hand_frames = 0;
-    for (size_t i : seq.used) hand_frames += seq.results[i].hand_clusters > 0;
-    const bool hand = hand_frames >= th.scene.min_track_frames;
     const int fewest = th.scene.min_stable_frames;
     th.scene.stable_frames =
         hand ? std::max(fewest, static_cast<int>(std::lround(th.scene.stable_time * opt.scale.fps))) : fewest;
@@ -103,14 +103,10 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
   // such top. It stands on the board. Pieces that move by themselves are afloat and flat when
   // carried over the board too (a disk still for two frames at the top of its lift, seen from
   // above), so there it keeps the bottom it is seen at (an object that does not rest).
-  {
-    int hand_frames = 0;
-    for (size_t i : seq.used) hand_frames += seq.results[i].hand_clusters > 0;
-    if (hand_frames >= th.scene.min_track_frames)
-      for (size_t i : seq.used)
-        for (Object& o : seq.results[i].objects)
-          if (o.top_face_base >= 0) o.bottom = o.top_face_base;
-  }
+  if (hand)
+    for (size_t i : seq.used)
+      for (Object& o : seq.results[i].objects)
+        if (o.top_face_base >= 0) o.bottom = o.top_face_base;
   if (th.scale.focal > 0) {
     x.notes.push_back(th.scale.text());
     char line[320];

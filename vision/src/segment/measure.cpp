@@ -300,13 +300,14 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
     // along the view, as wide as a piece), the side across it as it is (its noise is small
     // beside the pixel: taken off too, 24 mm pegs 2 m away were narrower than a piece); the
     // box keeps the points' own span.
+    const double z_median =
+        (p.noise_k > 0 || p.focal_px > 0) && !px.empty() ? median_depth(w, px) : 0.0;
     const double noise_v =
         p.noise_k > 0 && !px.empty()
-            ? noise_spread(w, px, median_depth(w, px), kBoxPercentileZ, p, false).second
+            ? noise_spread(w, px, z_median, kBoxPercentileZ, p, false).second
             : 0.0;
-    const double regained = p.focal_px > 0 && !px.empty()
-                                ? dropped_sides(w, px) * median_depth(w, px) / p.focal_px
-                                : 0.0;
+    const double regained =
+        p.focal_px > 0 && !px.empty() ? dropped_sides(w, px) * z_median / p.focal_px : 0.0;
     o.extent = std::max(u1 - u0 + regained, v1 - v0 - noise_v);
     o.plane_box = {u0, u1, v0, v1};
     o.foot_hidden = foot_hidden(w, o, px, p);
