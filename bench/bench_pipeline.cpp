@@ -13,7 +13,6 @@
 //   bench_pipeline --matrix N [--seed S] [--jobs J] [--games hanoi,peg,...] [--max-mpixels M]
 //                  [--recordings 1|2] [--learn-nodes N] [--learn-time S]
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -23,10 +22,11 @@
 #include <mutex>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <sys/wait.h>
+
+#include "onlooker/logic/workers.hpp"
 
 namespace {
 
@@ -442,27 +442,24 @@ int run_matrix(int count, unsigned long long seed, int jobs, const std::string& 
     }
   std::vector<std::vector<Outcome>> outcomes(configs.size());
   std::mutex mu;
-  std::atomic<size_t> next{0};
-  auto worker = [&]() {
-    for (size_t i; (i = next++) < configs.size();) {
-      std::string row;
-      std::vector<Outcome> o;
-      run_config(configs[i], p, m, work + "/" + configs[i].name, keep, o, row);
-      std::lock_guard<std::mutex> lock(mu);
-      outcomes[i] = o;
-      std::printf("%s\n", row.c_str());
-      std::fflush(stdout);
-      for (size_t k = 0; k < o.size(); ++k)
-        for (int sem = 0; sem < 2; ++sem) {
-          std::FILE* f = partial[k * 2 + static_cast<size_t>(sem)];
-          std::fprintf(f, "%s\n", result_line(configs[i], o[k], sem == 1).c_str());
-          std::fflush(f);
-        }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < std::max(1, jobs); ++j) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  onlooker::logic::parallel_for(configs.size(), static_cast<unsigned>(std::max(1, jobs)),
+                                [&](size_t i, unsigned) {
+                                  std::string row;
+                                  std::vector<Outcome> o;
+                                  run_config(configs[i], p, m, work + "/" + configs[i].name, keep,
+                                             o, row);
+                                  std::lock_guard<std::mutex> lock(mu);
+                                  outcomes[i] = o;
+                                  std::printf("%s\n", row.c_str());
+                                  std::fflush(stdout);
+                                  for (size_t k = 0; k < o.size(); ++k)
+                                    for (int sem = 0; sem < 2; ++sem) {
+                                      std::FILE* f = partial[k * 2 + static_cast<size_t>(sem)];
+                                      std::fprintf(f, "%s\n",
+                                                   result_line(configs[i], o[k], sem == 1).c_str());
+                                      std::fflush(f);
+                                    }
+                                });
   for (std::FILE* f : partial) std::fclose(f);
   for (int k = 0; k < m.recordings; ++k)
     print_classes(configs, outcomes, static_cast<size_t>(k),

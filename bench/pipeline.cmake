@@ -6,7 +6,7 @@
 # every reachable state (games check), with each failure's class, by game and by factor.
 if(TARGET games AND TARGET vision AND TARGET ilp)
   add_executable(bench_pipeline ${CMAKE_CURRENT_LIST_DIR}/bench_pipeline.cpp)
-  target_link_libraries(bench_pipeline PRIVATE onlooker_warnings)
+  target_link_libraries(bench_pipeline PRIVATE onlooker_logic onlooker_warnings)
   target_compile_definitions(bench_pipeline PRIVATE
     ONLOOKER_GAMES_BIN="$<TARGET_FILE:games>" ONLOOKER_VISION_BIN="$<TARGET_FILE:vision>"
     ONLOOKER_ILP_BIN="$<TARGET_FILE:ilp>" ONLOOKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -11,6 +11,7 @@
 #include "onlooker/games/play.hpp"
 #include "onlooker/games/recorder.hpp"
 #include "onlooker/games/two_player.hpp"
+#include "onlooker/logic/progress.hpp"
 
 #include "game_flags.hpp"
 
@@ -131,12 +132,9 @@ int run_render(const GameArgs& a, RecordOptions o, const std::string& play, bool
   // Ctrl-C or a kill stops rendering; record() then removes its temporary folder.
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
+  onlooker::logic::ProgressBar bar("rendering", !quiet);
   std::function<void(size_t, size_t)> progress;
-  if (!quiet)
-    progress = [](size_t done, size_t total) {
-      std::fprintf(stderr, "\rrendering frame %zu/%zu", done, total);
-      if (done == total) std::fprintf(stderr, "\n");
-    };
+  if (bar.shown()) progress = [&bar](size_t done, size_t total) { bar.update(done, total); };
   const RecordSummary s = record(*g, moves, o, progress);
   if (g->players() > 1) {
     State end = g->start();

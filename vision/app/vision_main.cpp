@@ -3,13 +3,14 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
-#include <unistd.h>
+#include <memory>
 
 #include <CLI/CLI.hpp>
 
 #include "onlooker/vision/extract.hpp"
 #include "onlooker/vision/output.hpp"
 #include "onlooker/vision/report.hpp"
+#include "onlooker/logic/progress.hpp"
 
 using namespace onlooker::vision;
 
@@ -302,17 +303,10 @@ int main(int argc, char** argv) {
       opt.first_frame = static_cast<int>(a);
       opt.last_frame = hb ? static_cast<int>(b) : -1;
     }
-    const bool tty = !quiet && ::isatty(2);
-    if (tty)
-      opt.progress = [](size_t done, size_t total) {
-        if (done != total && done % 4 != 0) return;
-        const int width = 40, filled = static_cast<int>(width * done / std::max<size_t>(1, total));
-        std::fprintf(stderr, "\rsegmenting [%.*s%*s] %zu/%zu", filled,
-                     "########################################", width - filled, "", done, total);
-        if (done == total) std::fprintf(stderr, "\n");
-      };
-    opt.warn = [tty](const std::string& m) {
-      if (tty) std::fprintf(stderr, "\r\033[K");
+    auto bar = std::make_shared<onlooker::logic::ProgressBar>("segmenting", !quiet);
+    if (bar->shown()) opt.progress = [bar](size_t done, size_t total) { bar->update(done, total); };
+    opt.warn = [bar](const std::string& m) {
+      bar->clear_line();
       std::fprintf(stderr, "vision: warning: %s\n", m.c_str());
     };
     if (trace) opt.trace = [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); };

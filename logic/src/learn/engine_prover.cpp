@@ -1,13 +1,10 @@
-// Engine-backed background prover and coverage tester, with a small persistent thread pool.
+// Engine-backed background prover and coverage tester, one engine per worker of a pool.
 #include "onlooker/logic/learn/engine_prover.hpp"
 
-#include <condition_variable>
-#include <functional>
-#include <mutex>
-#include <thread>
 #include <unordered_map>
 
 #include "onlooker/logic/learn/search.hpp"
+#include "onlooker/logic/workers.hpp"
 
 namespace onlooker::logic::learn {
 
@@ -38,48 +35,8 @@ struct EngineProver::Impl {
   // Clauses add_to_background added, by their text.
   std::vector<std::pair<std::string, ClauseId>> added;
 
-  // Pool: workers 1..n-1 wait for a new generation, run job(worker), report back.
-  std::vector<std::thread> workers;
-  std::mutex m;
-  std::condition_variable start_cv, done_cv;
-  uint64_t generation = 0;
-  unsigned pending = 0;
-  bool quit = false;
-  std::function<void(unsigned)> job;
-
-  void worker_loop(unsigned w) {
-    uint64_t seen = 0;
-    while (true) {
-      std::function<void(unsigned)> j;
-      {
-        std::unique_lock<std::mutex> lock(m);
-        start_cv.wait(lock, [&] { return quit || generation != seen; });
-        if (quit) return;
-        seen = generation;
-        j = job;
-      }
-      j(w);
-      {
-        std::lock_guard<std::mutex> lock(m);
-        if (--pending == 0) done_cv.notify_one();
-      }
-    }
-  }
-
-  // Runs fn(0..n-1) with fn(0) on the calling thread.
-  void run(unsigned n, const std::function<void(unsigned)>& fn) {
-    if (n <= 1) { fn(0); return; }
-    {
-      std::lock_guard<std::mutex> lock(m);
-      job = [&fn, n](unsigned w) { if (w < n) fn(w); };
-      pending = static_cast<unsigned>(workers.size());
-      ++generation;
-    }
-    start_cv.notify_all();
-    fn(0);
-    std::unique_lock<std::mutex> lock(m);
-    done_cv.wait(lock, [&] { return pending == 0; });
-  }
+  // Coverage tests run on every engine at once, engine w on worker w.
+  std::unique_ptr<WorkerPool> pool;
 };
 
 EngineProver::EngineProver(std::shared_ptr<Program> program, const ProofLimits& limits,
@@ -92,18 +49,10 @@ EngineProver::EngineProver(std::shared_ptr<Program> program, const ProofLimits& 
   if (threads < 1) threads = 1;
   for (unsigned k = 0; k < threads; ++k)
     impl_->engines.push_back(std::make_unique<Engine>(impl_->program));
-  for (unsigned k = 1; k < threads; ++k)
-    impl_->workers.emplace_back([this, k] { impl_->worker_loop(k); });
+  impl_->pool = std::make_unique<WorkerPool>(threads);
 }
 
-EngineProver::~EngineProver() {
-  {
-    std::lock_guard<std::mutex> lock(impl_->m);
-    impl_->quit = true;
-  }
-  impl_->start_cv.notify_all();
-  for (auto& t : impl_->workers) t.join();
-}
+EngineProver::~EngineProver() = default;
 
 Engine& EngineProver::engine() { return *impl_->engines[0]; }
 
@@ -236,7 +185,7 @@ void EngineProver::test(const Clause& clause, std::span<const TermId> examples,
   if (examples.size() < 16 * n) n = 1;
   const size_t chunk = (examples.size() + n - 1) / n;
   const ast::Arena& ex_arena = impl_->example_arena;
-  impl_->run(n, [&](unsigned w) {
+  impl_->pool->run(n, [&](unsigned w) {
     Engine& e = *impl_->engines[w];
     ClauseId id = e.add_local_clause(carena, cnode);
     size_t lo = w * chunk, hi = std::min(examples.size(), lo + chunk);
