@@ -3,7 +3,10 @@
 // excluded), plus the per-frame cost of reading (vision's reader and PCL's) and of
 // segmenting alone, single-threaded.
 // Usage: bench_vision RECORDING_DIR [--threads N] [--frames N] [--pcl 1] (--pcl 1: also time
-// PCL's reader on the sample frames, for comparison).
+// PCL's reader on the sample frames, for comparison). Last line: the process's CPU time and
+// peak memory (getrusage), the sample included.
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -68,6 +71,12 @@ int main(int argc, char** argv) {
                 "(segmentation stage %.2f s); %zu pieces, %zu states, %zu moves\n",
                 threads, x.frame_names.size(), x.width, x.height, total, x.frame_names.size() / total,
                 x.seconds_segment, x.pieces.size(), x.states.size(), x.moves.size());
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    const double cpu = ru.ru_utime.tv_sec + ru.ru_stime.tv_sec +
+                       1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+    std::printf("process: %.2f s CPU (user + system), %.1f ms per frame read; peak RSS %.0f MB\n", cpu,
+                1000 * cpu / double(x.frame_names.size() + sample), ru.ru_maxrss / 1024.0);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_vision: %s\n", e.what());
     return 1;
