@@ -177,6 +177,41 @@ TEST_CASE("board discovery: 1-D line of places and a 2-D grid") {
   CHECK_THROWS_AS(discover_board({}, normal, {}), std::runtime_error);
 }
 
+TEST_CASE("board discovery: a row no piece stood on, between rows that did, is a place") {
+  // Seeded grids of 5-8 rows and columns at a pitch of 3-8 cm, one interior row never
+  // visited: the board has all its rows, the missing one where the lattice puts it.
+  const Vec3 normal{0, -0.7071, -0.7071};
+  const Vec3 ex{1, 0, 0}, ey{0, -0.7071, 0.7071};
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    std::mt19937 rng(seed);
+    const int rows = std::uniform_int_distribution<int>(5, 8)(rng);
+    const int missing = std::uniform_int_distribution<int>(1, rows - 2)(rng);
+    const double pitch = std::uniform_real_distribution<double>(0.03, 0.08)(rng);
+    std::uniform_real_distribution<double> jitter(-0.001, 0.001);
+    CAPTURE(seed);
+    CAPTURE(rows);
+    CAPTURE(missing);
+    std::vector<Vec3> feet;
+    for (int gx = 0; gx < rows; ++gx)
+      for (int gy = 0; gy < rows; ++gy) {
+        if (gy == missing) continue;
+        const double u = gx * pitch + jitter(rng), v = gy * pitch + jitter(rng);
+        feet.push_back({u * ex.x + v * ey.x, u * ex.y + v * ey.y, 1.0 + u * ex.z + v * ey.z});
+      }
+    BoardParams params;
+    params.min_place_gap = 0.5 * pitch;  // as extract sets it: pieces half a pitch wide
+    const Board b = discover_board(feet, normal, params);
+    REQUIRE(b.dimensions == 2);
+    CAPTURE(pitch);
+    CHECK(b.x_centres.size() == static_cast<size_t>(rows));
+    REQUIRE(b.y_centres.size() == static_cast<size_t>(rows));
+    for (int k = 0; k < rows; ++k) CHECK(b.y_numbers[k] == k + 1);
+    // The filled row lies a pitch from each neighbour (within the jitter).
+    CHECK(b.y_centres[missing] - b.y_centres[missing - 1] == doctest::Approx(pitch).epsilon(0.1));
+    CHECK(b.y_centres[missing + 1] - b.y_centres[missing] == doctest::Approx(pitch).epsilon(0.1));
+  }
+}
+
 namespace {
 
 synthetic::Scene three_objects() {

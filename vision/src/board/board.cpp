@@ -3,6 +3,7 @@
 // choice of k (elbow of the error curve, or silhouette), and numbering of the places.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <stdexcept>
@@ -149,15 +150,25 @@ Vec3 unit(Vec3 a) {
   return l > 0 ? Vec3{a.x / l, a.y / l, a.z / l} : a;
 }
 
+// The entropy of the positions' histogram along an axis, with bins of `bin`. The bins'
+// edges lie where they happen to: a row of places whose positions straddle an edge fills two
+// bins and looks as spread as two rows (a 7x7 grid at a pitch of 12 bins, each row on an
+// edge, scored worse than its diagonal). So the histogram is taken twice, the second with
+// its edges half a bin on, and the sharper counts: a row narrower than half a bin straddles
+// an edge in at most one of the two.
 double axis_entropy(const std::vector<double>& v, double bin) {
-  std::map<long, int> h;
-  for (double x : v) ++h[static_cast<long>(std::floor(x / bin))];
-  double e = 0;
-  for (auto& [b, c] : h) {
-    const double p = double(c) / v.size();
-    e -= p * std::log(p);
+  double best = std::numeric_limits<double>::infinity();
+  for (double phase : {0.0, 0.5}) {
+    std::map<long, int> h;
+    for (double x : v) ++h[static_cast<long>(std::floor(x / bin + phase))];
+    double e = 0;
+    for (auto& [b, c] : h) {
+      const double p = double(c) / v.size();
+      e -= p * std::log(p);
+    }
+    best = std::min(best, e);
   }
-  return e;
+  return best;
 }
 
 // Positions along one axis split into places where neighbours lie at least `gap` apart:
@@ -201,6 +212,33 @@ std::vector<int> number_places(const std::vector<double>& centres) {
     spaced[i] = 1 + static_cast<int>(std::lround(r));
   }
   return spaced;
+}
+
+// Spacing-based numbers with a gap (a row no piece ever stood on, between rows that are on
+// the lattice) leave that row out of the centres. The row is there all the same: it lies on
+// the lattice the others define, so its centre is put in where the least-squares line of
+// centre against number (the pitch and the first row's offset, from every numbered row)
+// puts it, and a foot near it is that row's, not its neighbour's.
+void fill_lattice(std::vector<double>& centres, std::vector<int>& numbers) {
+  const size_t n = centres.size();
+  if (n < 2 || numbers.back() - numbers.front() + 1 == static_cast<int>(n)) return;
+  double sn = 0, sc = 0, snn = 0, snc = 0;
+  for (size_t i = 0; i < n; ++i) {
+    sn += numbers[i], sc += centres[i];
+    snn += double(numbers[i]) * numbers[i], snc += numbers[i] * centres[i];
+  }
+  const double pitch = (n * snc - sn * sc) / (n * snn - sn * sn);
+  const double offset = (sc - pitch * sn) / n;
+  std::vector<double> c;
+  std::vector<int> num;
+  for (int k = numbers.front(), i = 0; k <= numbers.back(); ++k) {
+    if (numbers[i] == k) {
+      c.push_back(centres[i]), num.push_back(k), ++i;
+    } else {
+      c.push_back(offset + pitch * k), num.push_back(k);
+    }
+  }
+  centres = std::move(c), numbers = std::move(num);
 }
 
 int nearest(const std::vector<double>& centres, const std::vector<int>& numbers, double v) {
@@ -310,10 +348,12 @@ Board discover_board(const std::vector<Vec3>& positions, const Vec3& normal, con
   b.x_choice = choose_k(xs, params.k_max, params.k_method, params.elbow_min_drop, params.noise, params.min_place_gap);
   b.x_centres = kmeans_1d(xs, b.x_choice.k);
   b.x_numbers = number_places(b.x_centres);
+  fill_lattice(b.x_centres, b.x_numbers);
   if (b.dimensions == 2) {
     b.y_choice = choose_k(ys, params.k_max, params.k_method, params.elbow_min_drop, params.noise, params.min_place_gap);
     b.y_centres = kmeans_1d(ys, b.y_choice.k);
     b.y_numbers = number_places(b.y_centres);
+    fill_lattice(b.y_centres, b.y_numbers);
   }
   return b;
 }
