@@ -52,7 +52,10 @@ inline size_t common_prefix(const uint8_t* a, const uint8_t* b, size_t limit) {
 
 size_t lzf_compress(const uint8_t* in, size_t n, std::vector<uint8_t>& out,
                     std::vector<uint32_t>& table) {
-  out.resize(n + n / 32 + 16);
+  // Grown, never shrunk: a vector's resize zero-fills what it adds, which for a 1.2 MB
+  // plane cost as much as a tenth of its compression.
+  const size_t bound = n + n / 32 + 16;
+  if (out.size() < bound) out.resize(bound);
   table.assign(size_t(1) << kHashLog, 0);  // stores position + 1 (0 = empty)
   uint8_t* op = out.data();
   size_t lit = 0;  // start of pending literals
@@ -65,48 +68,52 @@ size_t lzf_compress(const uint8_t* in, size_t n, std::vector<uint8_t>& out,
       lit += run;
     }
   };
+  uint32_t* const tab = table.data();  // a local: stores through op may alias anything
   size_t ip = 0, misses = 0;
-  while (ip + 3 <= n) {
-    const bool wide = ip + 4 <= n;  // then ref + 4 <= n too, as ref < ip
+  // One position; `wide` says four bytes may be read at ip (then at ref too, as ref < ip).
+  auto step = [&](bool wide) __attribute__((always_inline)) {
     const uint32_t here = first3(in + ip, wide);
     const uint32_t h = hash_of(here);
-    const size_t ref1 = table[h];
-    table[h] = static_cast<uint32_t>(ip + 1);
-    if (ref1) {
-      const size_t ref = ref1 - 1;
-      const size_t dist = ip - ref;
-      if (dist <= kMaxOffset && first3(in + ref, wide) == here) {
-        // Matches may overlap their source (dist < len), as in every LZF coder: decoders
-        // copy byte by byte then (ours below; PCL's too, tested). Comparing words of an
-        // overlapping match is still a byte-wise comparison of the input.
-        const size_t limit = std::min(kMaxMatch, n - ip);
-        const size_t len = 3 + common_prefix(in + ref + 3, in + ip + 3, limit - 3);
-        flush(ip);
-        const size_t off = dist - 1;
-        const size_t l = len - 2;
-        if (l < 7) {
-          *op++ = static_cast<uint8_t>((l << 5) | (off >> 8));
-        } else {
-          *op++ = static_cast<uint8_t>((7 << 5) | (off >> 8));
-          *op++ = static_cast<uint8_t>(l - 7);
-        }
-        *op++ = static_cast<uint8_t>(off & 0xFF);
-        // Remember the position inside the match too (cheap, helps repeated runs).
-        if (ip + len + 2 < n) table[hash3(in + ip + len - 1)] = static_cast<uint32_t>(ip + len);
-        ip += len;
-        lit = ip;
-        misses = 0;
-        continue;
+    const size_t ref1 = tab[h];
+    tab[h] = static_cast<uint32_t>(ip + 1);
+    // One branch for "a match starts here": the slot is used, near enough and holds the
+    // same three bytes. Tested one after another, the distance test alone (is the slot's
+    // position one of the last 8 KiB?) went either way at random on noisy planes and was
+    // mispredicted every other byte. An empty slot reads the first bytes of the input,
+    // harmlessly (ip > 0 then).
+    const size_t ref = ref1 - (ref1 != 0);
+    const size_t dist = ip - ref;
+    if ((ref1 != 0) & (dist <= kMaxOffset) & (first3(in + ref, wide) == here)) {
+      // Matches may overlap their source (dist < len), as in every LZF coder: decoders
+      // copy byte by byte then (ours below; PCL's too, tested). Comparing words of an
+      // overlapping match is still a byte-wise comparison of the input.
+      const size_t limit = std::min(kMaxMatch, n - ip);
+      const size_t len = 3 + common_prefix(in + ref + 3, in + ip + 3, limit - 3);
+      flush(ip);
+      const size_t off = dist - 1;
+      const size_t l = len - 2;
+      if (l < 7) {
+        *op++ = static_cast<uint8_t>((l << 5) | (off >> 8));
+      } else {
+        *op++ = static_cast<uint8_t>((7 << 5) | (off >> 8));
+        *op++ = static_cast<uint8_t>(l - 7);
       }
+      *op++ = static_cast<uint8_t>(off & 0xFF);
+      // Remember the position inside the match too (cheap, helps repeated runs).
+      if (ip + len + 2 < n) tab[hash3(in + ip + len - 1)] = static_cast<uint32_t>(ip + len);
+      ip += len;
+      lit = ip;
+      misses = 0;
+      return;
     }
     // No match: step one byte, or more after many misses in a row (incompressible data).
     ++misses;
     ip += 1 + (misses >> 6);
-  }
+  };
+  while (ip + 4 <= n) step(true);
+  if (ip + 3 <= n) step(false);  // the last three bytes; any step leaves fewer than three
   flush(n);
-  const size_t size = static_cast<size_t>(op - out.data());
-  out.resize(size);
-  return size;
+  return static_cast<size_t>(op - out.data());
 }
 
 bool lzf_decompress(const uint8_t* in, size_t size, uint8_t* out, size_t n) {

@@ -9,7 +9,9 @@
 
 namespace onlooker::games::detail {
 
-/// Compresses in[0, n) into out (resized to fit); returns the compressed size.
+/// Compresses in[0, n) into the first bytes of out; returns their number. out is grown to
+/// the worst case (n + n / 32 + 16) if it is smaller, never shrunk, so a buffer reused for
+/// planes of one size is allocated and cleared once.
 size_t lzf_compress(const uint8_t* in, size_t n, std::vector<uint8_t>& out,
                     std::vector<uint32_t>& table);
 

@@ -20,9 +20,11 @@ size_t write_pcd(const std::string& path, const FrameBuffer& f, PcdScratch& scra
                               reinterpret_cast<const uint8_t*>(f.y.data()),
                               reinterpret_cast<const uint8_t*>(f.z.data()),
                               reinterpret_cast<const uint8_t*>(f.rgb.data())};
-  size_t packed = 0;
-  for (int p = 0; p < 4; ++p)
-    packed += detail::lzf_compress(planes[p], n * 4, scratch.packed[p], scratch.table);
+  size_t packed = 0, size[4];
+  for (int p = 0; p < 4; ++p) {
+    size[p] = detail::lzf_compress(planes[p], n * 4, scratch.packed[p], scratch.table);
+    packed += size[p];
+  }
   if (packed > 0xFFFFFFFFull || n * 16 > 0xFFFFFFFFull)
     throw std::runtime_error(path + ": frame too large for a PCD file");
   const uint32_t sizes[2] = {static_cast<uint32_t>(packed), static_cast<uint32_t>(n * 16)};
@@ -39,8 +41,7 @@ size_t write_pcd(const std::string& path, const FrameBuffer& f, PcdScratch& scra
   bool ok = std::fwrite(header, 1, hl, out) == static_cast<size_t>(hl) &&
             std::fwrite(sizes, 1, 8, out) == 8;
   for (int p = 0; p < 4 && ok; ++p)
-    ok = std::fwrite(scratch.packed[p].data(), 1, scratch.packed[p].size(), out) ==
-         scratch.packed[p].size();
+    ok = std::fwrite(scratch.packed[p].data(), 1, size[p], out) == size[p];
   const int err = errno;
   if (std::fclose(out) != 0 || !ok)
     throw std::runtime_error(path + ": write failed: " + std::strerror(ok ? errno : err));

@@ -18,11 +18,19 @@ inline uint64_t mix64(uint64_t z) {
 // std::round without a libm call (baseline x86-64 has no rounding instruction, so the
 // compiler cannot inline std::round; it was a tenth of the frame). Exact, ties away from
 // zero: t = trunc(x) and x - t (the fractional part of a float) are both representable.
+// Branch-free (the comparisons become 0/1 masks): on noisy colours and depths a branch on
+// the fraction is taken at random and mispredicted half the time.
 inline float round_half_away(float x) {
   if (!(std::fabs(x) < 8388608.0f)) return x;  // integral already (or NaN / inf)
   const float t = static_cast<float>(static_cast<int32_t>(x));
   const float f = x - t;
-  return f >= 0.5f ? t + 1 : f <= -0.5f ? t - 1 : t;
+  return t + static_cast<float>(f >= 0.5f) - static_cast<float>(f <= -0.5f);
+}
+
+// round_half_away for 0 <= x < 2^31, as an integer.
+inline uint32_t round_nonnegative(float x) {
+  const int32_t t = static_cast<int32_t>(x);
+  return static_cast<uint32_t>(t + (x - static_cast<float>(t) >= 0.5f));
 }
 
 // Lambert shading under a fixed light from above and slightly in front of the board.
@@ -46,8 +54,8 @@ inline float gauss2(uint64_t bits) {
   return (s * (1.0f / 1024.0f) - 1.0f) * 2.4494897f;
 }
 
-inline uint8_t clamp_u8(float v) {
-  return static_cast<uint8_t>(round_half_away(std::min(255.0f, std::max(0.0f, v))));
+inline uint32_t clamp_u8(float v) {
+  return round_nonnegative(std::min(255.0f, std::max(0.0f, v)));
 }
 
 }  // namespace
