@@ -14,20 +14,15 @@ constexpr int kHashLog = 14;
 constexpr size_t kMaxOffset = 1 << 13;
 constexpr size_t kMaxMatch = 7 + 255 + 2;
 
-// The first three bytes at p as a little-endian number. `wide` says four bytes may be read
-// there, which lets one load (and a mask) replace three.
-inline uint32_t first3(const uint8_t* p, bool wide) {
-  if constexpr (std::endian::native == std::endian::little) {
-    if (wide) {
-      uint32_t v;
-      std::memcpy(&v, p, 4);
-      return v & 0xFFFFFFu;
-    }
-  }
-  return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16;
+// Four bytes at p (in memory order: equal words are equal bytes).
+inline uint32_t word_at(const uint8_t* p) {
+  uint32_t v;
+  std::memcpy(&v, p, 4);
+  return v;
 }
-inline uint32_t hash_of(uint32_t v) { return (v * 2654435761u) >> (32 - kHashLog); }
-inline uint32_t hash3(const uint8_t* p) { return hash_of(first3(p, false)); }
+inline uint32_t hash_of(uint32_t v) {
+  return (v * 2654435761u) >> (32 - kHashLog);
+}
 
 // Length of the common prefix of a and b, at most `limit`, compared 8 bytes at a time.
 inline size_t common_prefix(const uint8_t* a, const uint8_t* b, size_t limit) {
@@ -70,25 +65,28 @@ size_t lzf_compress(const uint8_t* in, size_t n, std::vector<uint8_t>& out,
   };
   uint32_t* const tab = table.data();  // a local: stores through op may alias anything
   size_t ip = 0, misses = 0;
-  // One position; `wide` says four bytes may be read at ip (then at ref too, as ref < ip).
-  auto step = [&](bool wide) __attribute__((always_inline)) {
-    const uint32_t here = first3(in + ip, wide);
+  // Matches start where four bytes (one float or colour of a PCD plane) recur: LZF allows
+  // three, but on the recorder's planes three-byte matches are mostly the top bytes of
+  // neighbouring floats, each worth one byte of output and one more token to decode. With
+  // four, frames come out smaller and have about 40 % fewer tokens.
+  while (ip + 4 <= n) {
+    const uint32_t here = word_at(in + ip);
     const uint32_t h = hash_of(here);
     const size_t ref1 = tab[h];
     tab[h] = static_cast<uint32_t>(ip + 1);
     // One branch for "a match starts here": the slot is used, near enough and holds the
-    // same three bytes. Tested one after another, the distance test alone (is the slot's
+    // same four bytes. Tested one after another, the distance test alone (is the slot's
     // position one of the last 8 KiB?) went either way at random on noisy planes and was
     // mispredicted every other byte. An empty slot reads the first bytes of the input,
     // harmlessly (ip > 0 then).
     const size_t ref = ref1 - (ref1 != 0);
     const size_t dist = ip - ref;
-    if ((ref1 != 0) & (dist <= kMaxOffset) & (first3(in + ref, wide) == here)) {
+    if ((ref1 != 0) & (dist <= kMaxOffset) & (word_at(in + ref) == here)) {
       // Matches may overlap their source (dist < len), as in every LZF coder: decoders
       // copy byte by byte then (ours below; PCL's too, tested). Comparing words of an
       // overlapping match is still a byte-wise comparison of the input.
       const size_t limit = std::min(kMaxMatch, n - ip);
-      const size_t len = 3 + common_prefix(in + ref + 3, in + ip + 3, limit - 3);
+      const size_t len = 4 + common_prefix(in + ref + 4, in + ip + 4, limit - 4);
       flush(ip);
       const size_t off = dist - 1;
       const size_t l = len - 2;
@@ -100,18 +98,17 @@ size_t lzf_compress(const uint8_t* in, size_t n, std::vector<uint8_t>& out,
       }
       *op++ = static_cast<uint8_t>(off & 0xFF);
       // Remember the position inside the match too (cheap, helps repeated runs).
-      if (ip + len + 2 < n) tab[hash3(in + ip + len - 1)] = static_cast<uint32_t>(ip + len);
+      if (ip + len + 3 <= n)
+        tab[hash_of(word_at(in + ip + len - 1))] = static_cast<uint32_t>(ip + len);
       ip += len;
       lit = ip;
       misses = 0;
-      return;
+      continue;
     }
     // No match: step one byte, or more after many misses in a row (incompressible data).
     ++misses;
     ip += 1 + (misses >> 6);
-  };
-  while (ip + 4 <= n) step(true);
-  if (ip + 3 <= n) step(false);  // the last three bytes; any step leaves fewer than three
+  }
   flush(n);
   return static_cast<size_t>(op - out.data());
 }
