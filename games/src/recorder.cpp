@@ -12,15 +12,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <exception>
 #include <filesystem>
-#include <mutex>
-#include <thread>
 
 #include "onlooker/games/pcd.hpp"
 #include "onlooker/games/play.hpp"
 #include "onlooker/games/tum.hpp"
 #include "onlooker/logic/files.hpp"
+#include "onlooker/logic/workers.hpp"
 
 namespace onlooker::games {
 namespace fs = std::filesystem;
@@ -133,65 +131,44 @@ RecordSummary record(const Game& g, const std::vector<Move>& moves, const Record
     const bool tum = o.format == "tum";
     if (tum) make_tum_folders(tmp.string());
     const size_t n = tl.frames.size();
-    unsigned threads = o.threads > 0 ? static_cast<unsigned>(o.threads)
-                                     : std::max(1u, std::thread::hardware_concurrency());
-    threads = static_cast<unsigned>(std::min<size_t>(threads, n));
-    std::atomic<size_t> next{0}, done{0}, bytes{0};
-    std::atomic<bool> failed{false};
-    std::exception_ptr error;
+    const unsigned threads =
+        o.threads > 0 ? static_cast<unsigned>(o.threads) : logic::hardware_workers();
+    logic::WorkerPool pool(
+        static_cast<unsigned>(std::max<size_t>(1, std::min<size_t>(threads, n))));
+    std::atomic<size_t> bytes{0};
     std::vector<std::vector<uint32_t>> visible(n, std::vector<uint32_t>(g.pieces().size(), 0));
-    std::mutex mu;
-    auto work = [&] {
+    // Reused by each worker: one allocation per worker, not per frame.
+    struct Scratch {
       FrameBuffer fb;
-      PcdScratch scratch;
-      TumScratch tum_scratch;
+      PcdScratch pcd;
+      TumScratch tum;
       std::vector<Primitive> dyn;
-      try {
-        for (size_t i; !failed && (i = next.fetch_add(1)) < n;) {
+    };
+    std::vector<Scratch> scratch(pool.size());
+    pool.run_indices(
+        n,
+        [&](size_t i, unsigned w) {
           if (g_cancel.load()) throw GameError("interrupted; nothing was written");
-          dyn.clear();
-          dynamic_primitives(g, tl.frames[i], dyn);
-          renderer.render(dyn, sensor, frame_seed(o.seed, i), fb);
+          Scratch& s = scratch[w];
+          s.dyn.clear();
+          dynamic_primitives(g, tl.frames[i], s.dyn);
+          renderer.render(s.dyn, sensor, frame_seed(o.seed, i), s.fb);
           // A piece's pixels that the sensor returns a depth for: an edge or dark pixel it
           // drops (NaN) shows nothing of the piece to what reads the frame.
-          for (size_t k = 0; k < fb.owner.size(); ++k)
-            if (fb.owner[k] >= 0 && std::isfinite(fb.z[k])) ++visible[i][fb.owner[k]];
-          bytes += tum ? write_tum_frame(tmp.string(), i, o.fps, fb, tum_scratch)
-                       : write_pcd((tmp / frame_name(i)).string(), fb, scratch);
-          done += 1;
-        }
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!error) error = std::current_exception();
-        failed = true;
-      }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-    if (progress) {
-      // The calling thread renders too; progress is reported between its frames.
-      std::thread reporter([&] {
-        while (done < n && !failed) {
-          progress(done, n);
-          std::this_thread::sleep_for(std::chrono::milliseconds(200));
-        }
-      });
-      work();
-      for (auto& t : pool) t.join();
-      reporter.join();
-      progress(done, n);
-    } else {
-      work();
-      for (auto& t : pool) t.join();
-    }
-    if (error) std::rethrow_exception(error);
+          for (size_t k = 0; k < s.fb.owner.size(); ++k)
+            if (s.fb.owner[k] >= 0 && std::isfinite(s.fb.z[k])) ++visible[i][s.fb.owner[k]];
+          bytes += tum ? write_tum_frame(tmp.string(), i, o.fps, s.fb, s.tum)
+                       : write_pcd((tmp / frame_name(i)).string(), s.fb, s.pcd);
+        },
+        progress);
     if (g_cancel.load()) throw GameError("interrupted; nothing was written");
     if (tum) write_tum_index(tmp.string(), n, o.fps, cam);
     std::string why;
     const std::string truth_path = (tmp / "truth.json").string();
     if (!logic::write_file_atomically(truth_path, truth_json(g, tl, cam, o, &visible), &why))
       throw std::runtime_error(truth_path + ": " + why);
-    if (!logic::replace_folder(tmp.string(), out.string(), &why)) throw std::runtime_error(o.out_dir + ": " + why);
+    if (!logic::replace_folder(tmp.string(), out.string(), &why))
+      throw std::runtime_error(o.out_dir + ": " + why);
     sum.frames = n;
     sum.bytes = bytes;
   } catch (const GameError&) {
