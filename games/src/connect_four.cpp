@@ -10,7 +10,11 @@
 namespace onlooker::games::detail {
 namespace {
 
-constexpr double kSquare = 0.04;
+// Squares of 6 cm for discs 3.2 cm wide, as tic-tac-toe's (the supplies lie out at the same
+// pitch): vision joins fragments of one colour closer than 1.5 neighbour tolerances
+// (segment/stages.hpp), about 2.5 cm for a 320x240 camera at the far rows, 1.1 m away; the
+// 2.8 cm between neighbouring discs keep them apart, where 4 cm squares left 8 mm.
+constexpr double kSquare = 0.06;
 
 class ConnectFour final : public Game {
  public:
