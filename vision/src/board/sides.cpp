@@ -81,4 +81,61 @@ TableSides find_sides(const Sequence& seq, const std::vector<int>& pieces, const
   return s;
 }
 
+namespace {
+
+// One axis of the grid: places added beyond the first and the last one, at the grid's
+// pitch, while at least three quarters of the next place's square lie over the board's
+// footprint [lo, hi] (board metres). With a rim narrower than half a square round the outer
+// squares (drawn grids: 1.5 cm round 6 cm squares), the footprint ends at least a quarter
+// square short of that where the board has no further row, and at least a quarter square
+// beyond it where it has one that no piece reached: a quarter square of slack either way
+// for the footprint's edge (2nd..98th percentiles, the median over the states). The pitch
+// is the spacing the place numbers stand for; consecutive numbers over uneven gaps
+// (number_places found no pitch) are left as they are.
+constexpr double kSquareShare = 0.25;  // the next square's far quarter: 3/4 of it over the board
+constexpr double kPitchSlack = 0.2;    // share of the pitch a gap may differ from its steps' (as
+                                       // number_places allows)
+void extend_axis(std::vector<double>& centres, std::vector<int>& numbers, double lo, double hi) {
+  if (centres.size() < 2 || numbers.back() == numbers.front()) return;
+  const double pitch = (centres.back() - centres.front()) / (numbers.back() - numbers.front());
+  if (!(pitch > 0)) return;
+  for (size_t i = 1; i < centres.size(); ++i) {
+    const double steps = (centres[i] - centres[i - 1]) / pitch;
+    if (std::abs(steps - (numbers[i] - numbers[i - 1])) > kPitchSlack) return;
+  }
+  while (centres.front() - (1 + kSquareShare) * pitch >= lo) {
+    centres.insert(centres.begin(), centres.front() - pitch);
+    for (int& n : numbers) ++n;
+    numbers.insert(numbers.begin(), 1);
+  }
+  while (centres.back() + (1 + kSquareShare) * pitch <= hi) {
+    centres.push_back(centres.back() + pitch);
+    numbers.push_back(numbers.back() + 1);
+  }
+}
+
+}  // namespace
+
+void extend_to_footprint(Board& board) {
+  const TableSides& s = board.sides;
+  if (!s.two_player || board.dimensions != 2) return;
+  // The footprint's corners in board coordinates (the board's x and y axes lie in the
+  // table's plane, as u and v do: the plane's offset drops out).
+  double lo[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  double hi[2] = {-lo[0], -lo[1]};
+  const Vec3 o = board.origin;
+  for (int cu = 0; cu < 2; ++cu)
+    for (int cv = 0; cv < 2; ++cv) {
+      const double u = s.board_box[cu], v = s.board_box[2 + cv];
+      const Vec3 p{u * s.u_axis.x + v * s.v_axis.x, u * s.u_axis.y + v * s.v_axis.y,
+                   u * s.u_axis.z + v * s.v_axis.z};
+      const double bx = dot(p, board.x_axis) - dot(o, board.x_axis);
+      const double by = dot(p, board.y_axis) - dot(o, board.y_axis);
+      lo[0] = std::min(lo[0], bx), hi[0] = std::max(hi[0], bx);
+      lo[1] = std::min(lo[1], by), hi[1] = std::max(hi[1], by);
+    }
+  extend_axis(board.x_centres, board.x_numbers, lo[0], hi[0]);
+  extend_axis(board.y_centres, board.y_numbers, lo[1], hi[1]);
+}
+
 }  // namespace onlooker::vision::pipeline

@@ -165,6 +165,7 @@ Extraction extract(const FrameSource& source, const ExtractOptions& opt) {
   const TableSides sides =
       find_sides(seq, piece_tracks, perm, runs.rep, x.plane, th.segment.hand_min_extent);
   x.board = find_board(seq, piece_tracks, perm, runs.rep, x.plane.normal, th, sides);
+  extend_to_footprint(x.board);
   x.pieces = piece_attributes(seq, piece_tracks, perm, runs.rep, x.board, th);
   make_states(x, seq, piece_tracks, perm, runs, a, scene);
   drop_capture_states(x);

@@ -38,7 +38,15 @@ Permanence object_permanence(const Sequence& seq, const std::vector<int>& pieces
       last = rest ? f : -1;
     }
     // Over each stay at one spot, its fullest view stands for every frame of the stay: a view
-    // in part (the fingers letting go, the arm in front) would shift its footprint.
+    // in part (the fingers letting go, the arm in front) would shift its footprint. A view
+    // bordering the hand's silhouette is taken only where there is no other: what the hand
+    // carries low over the piece, of its colour, joins it there (more points, a top as high as
+    // the carried piece's).
+    auto fuller = [&](int a, int b) {
+      const Object *p = seq.obj(t, a), *q = seq.obj(t, b);
+      const bool clear_a = p->hand_gap < 0, clear_b = q->hand_gap < 0;
+      return clear_a != clear_b ? clear_a : p->points > q->points;
+    };
     for (int f = 0; f < F;) {
       const int g0 = at[f];
       if (g0 < 0 || !seq.rests(t, g0)) {
@@ -48,7 +56,7 @@ Permanence object_permanence(const Sequence& seq, const std::vector<int>& pieces
       int end = f, best = g0;
       while (end < F && at[end] >= 0 && seq.rests(t, at[end]) &&
              in_plane_distance(*seq.obj(t, at[end]), *seq.obj(t, g0)) <= spot) {
-        if (seq.obj(t, at[end])->points > seq.obj(t, best)->points) best = at[end];
+        if (fuller(at[end], best)) best = at[end];
         ++end;
       }
       for (int g = f; g < end; ++g) at[g] = best;
