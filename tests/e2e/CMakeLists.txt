@@ -134,7 +134,10 @@ set(E2E_TWO_PLAYER_CASES
   # Hexapawn: three captures (each two carries, the taken pawn first), and a game without
   # one, where no piece ever rests beside the board (two players: the arms' sides).
   "two-player.hexapawn|hexapawn|--seed 5 --play random|hexapawn_captures.pl|"
-  "two-player.hexapawn-steps|hexapawn|--seed 3 --play random|hexapawn_step.pl|")
+  "two-player.hexapawn-steps|hexapawn|--seed 3 --play random|hexapawn_step.pl|"
+  # Connect Four 5x4: 20 discs, two supplies laid out flat; red wins in 11 moves, before any
+  # disc reaches the top row (the grid extended over the board's footprint).
+  "two-player.connect-four|connect-four|--columns 5 --rows 4 --seed 3 --play random|connect_four_one_game.pl|")
 foreach(spec ${E2E_TWO_PLAYER_CASES})
   string(REPLACE "|" ";" f "${spec}")
   list(GET f 0 name)
