@@ -2,6 +2,10 @@
 // of its footprint farther from the board's centre, wherever the hand is; arms from both sides
 // are two players, whether or not any piece ever rests beside the board; what is shorter
 // than an arm is none.
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
 #include <doctest/doctest.h>
 
 #include "pipeline/sequence.hpp"
@@ -92,4 +96,89 @@ TEST_CASE("sides: a piece lifted into the view's edge is no arm") {
   const TableSides s = find_sides(seq, {}, perm, rep, seq.at(0).plane, 0.15);
   CHECK_FALSE(s.two_player);
   CHECK(hand_side(seq, rep[0], rep[1], s) == -1);
+}
+
+namespace {
+
+// A board of `columns` x `rows` squares of side `pitch` with a rim of `rim` round them, lying
+// in the plane's (u, v) axes round the origin; its footprint measured `error` too wide at
+// every edge (negative: too narrow). The grid found holds the columns first_col..last_col
+// and the rows first_row..last_row (1-based), numbered from 1 as number_places numbers them.
+Board found_board(int columns, int rows, double pitch, double rim, double error, int first_col,
+                  int last_col, int first_row, int last_row) {
+  Board b;
+  b.dimensions = 2;
+  b.origin = {0, 0, 1};
+  b.x_axis = {1, 0, 0}, b.y_axis = {0, 1, 0}, b.z_axis = {0, 0, -1};
+  b.sides.two_player = true;
+  b.sides.u_axis = {1, 0, 0}, b.sides.v_axis = {0, 1, 0};
+  const double hx = 0.5 * columns * pitch + rim + error, hy = 0.5 * rows * pitch + rim + error;
+  b.sides.board_box = {-hx, hx, -hy, hy};
+  for (int c = first_col; c <= last_col; ++c) {
+    b.x_centres.push_back((c - (columns + 1) / 2.0) * pitch);
+    b.x_numbers.push_back(c - first_col + 1);
+  }
+  for (int r = first_row; r <= last_row; ++r) {
+    b.y_centres.push_back((r - (rows + 1) / 2.0) * pitch);
+    b.y_numbers.push_back(r - first_row + 1);
+  }
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("sides: a two-player grid extends over the board's footprint to rows no piece reached") {
+  // Connect Four 5x4 in 6 cm squares with a 1.5 cm rim, the top row never reached.
+  Board b = found_board(5, 4, 0.06, 0.015, 0, 1, 5, 1, 3);
+  extend_to_footprint(b);
+  CHECK(b.x_centres.size() == 5);
+  REQUIRE(b.y_centres.size() == 4);
+  CHECK(b.y_centres.back() == doctest::Approx(0.09));
+  CHECK(b.y_numbers == std::vector<int>{1, 2, 3, 4});
+  // A first column never reached: added before, and the numbers move up.
+  b = found_board(5, 4, 0.06, 0.015, 0, 2, 5, 1, 4);
+  extend_to_footprint(b);
+  REQUIRE(b.x_centres.size() == 5);
+  CHECK(b.x_centres.front() == doctest::Approx(-0.12));
+  CHECK(b.x_numbers == std::vector<int>{1, 2, 3, 4, 5});
+  // A puzzle (one player) keeps the places its pieces visited.
+  b = found_board(5, 4, 0.06, 0.015, 0, 1, 5, 1, 3);
+  b.sides.two_player = false;
+  extend_to_footprint(b);
+  CHECK(b.y_centres.size() == 3);
+}
+
+TEST_CASE("sides: the grid's extension over seeded boards, rims and footprint errors") {
+  // Any rim narrower than half a square and a footprint off by less than a quarter square at
+  // each edge: the grid comes out as the board's, whichever outer rows were missed.
+  uint64_t state = 2026;
+  auto uniform = [&state]() {  // SplitMix64, in [0, 1)
+    uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) / 9007199254740992.0;
+  };
+  for (int trial = 0; trial < 500; ++trial) {
+    const int columns = 3 + static_cast<int>(uniform() * 7),
+              rows = 3 + static_cast<int>(uniform() * 6);
+    const double pitch = 0.03 + 0.05 * uniform();
+    const double rim = 0.49 * pitch * uniform();
+    const double error = (uniform() - 0.5) * 0.49 * pitch;
+    // Up to one outer row or column missed at each end; at least two places found (a pitch).
+    const int c0 = 1 + static_cast<int>(uniform() * 2),
+              c1 = std::max(c0 + 1, columns - static_cast<int>(uniform() * 2));
+    const int r0 = 1 + static_cast<int>(uniform() * 2),
+              r1 = std::max(r0 + 1, rows - static_cast<int>(uniform() * 2));
+    Board b = found_board(columns, rows, pitch, rim, error, c0, c1, r0, r1);
+    extend_to_footprint(b);
+    INFO("trial ", trial, ": ", columns, "x", rows, " pitch ", pitch, " rim ", rim, " error ",
+         error);
+    REQUIRE(b.x_centres.size() == static_cast<size_t>(columns));
+    REQUIRE(b.y_centres.size() == static_cast<size_t>(rows));
+    for (int c = 0; c < columns; ++c) {
+      CHECK(b.x_numbers[c] == c + 1);
+      CHECK(b.x_centres[c] == doctest::Approx((c + 1 - (columns + 1) / 2.0) * pitch));
+    }
+    for (int r = 0; r < rows; ++r) CHECK(b.y_numbers[r] == r + 1);
+  }
 }
