@@ -1,7 +1,7 @@
 // The table's sides (board/sides.cpp): the side an arm reaches in from is its root's, the end
 // of its footprint farther from the board's centre, wherever the hand is; arms from both sides
 // are two players, whether or not any piece ever rests beside the board; what is shorter
-// than an arm is none.
+// than an arm is none. A two-player grid extends over the board's footprint.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
