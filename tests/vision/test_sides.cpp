@@ -141,6 +141,14 @@ TEST_CASE("sides: a two-player grid extends over the board's footprint to rows n
   REQUIRE(b.x_centres.size() == 5);
   CHECK(b.x_centres.front() == doctest::Approx(-0.12));
   CHECK(b.x_numbers == std::vector<int>{1, 2, 3, 4, 5});
+  // Connect Four 7x6 with column 5 never reached: spaced numbers 1-4, 6, 7; 5 is added.
+  b = found_board(7, 6, 0.06, 0.015, 0, 1, 7, 1, 6);
+  b.x_centres.erase(b.x_centres.begin() + 4);
+  b.x_numbers = {1, 2, 3, 4, 6, 7};
+  extend_to_footprint(b);
+  REQUIRE(b.x_centres.size() == 7);
+  CHECK(b.x_centres[4] == doctest::Approx(0.06));
+  CHECK(b.x_numbers == std::vector<int>{1, 2, 3, 4, 5, 6, 7});
   // A puzzle (one player) keeps the places its pieces visited.
   b = found_board(5, 4, 0.06, 0.015, 0, 1, 5, 1, 3);
   b.sides.two_player = false;

@@ -167,8 +167,9 @@ TableSides find_sides(const Sequence& seq, const std::vector<int>& pieces, const
 /// is seen there.
 int hand_side(const Sequence& seq, int a, int b, const TableSides& sides);
 /// Two-player boards: places added along each grid axis, at the pitch of the places found,
-/// while their centres lie over the board's footprint (Board::sides.board_box): a row or
-/// column no piece reached (Connect Four's top row in a short game) is still the board's.
+/// where their numbers skip one and beyond them while three quarters of the next square lie
+/// over the board's footprint (Board::sides.board_box): a row or column no piece reached
+/// (Connect Four's top row in a short game, a column in the middle) is still the board's.
 void extend_to_footprint(Board& board);
 
 // --- 6. board and attributes
