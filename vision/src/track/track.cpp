@@ -248,6 +248,33 @@ std::vector<Track> untangle_tracks(std::vector<Track> tracks,
   return tracks;
 }
 
+std::vector<Track> split_jumps(std::vector<Track> tracks,
+                               const std::function<const Object*(int, int)>& observation,
+                               const std::function<bool(int, int)>& rests,
+                               const std::function<bool(int, int)>& near_hand, double max_step) {
+  if (tracks.empty()) return tracks;
+  const int F = static_cast<int>(tracks.front().obs.size());
+  // Tracks appended while the loop runs are checked in turn (a tail may jump again).
+  for (size_t t = 0; t < tracks.size(); ++t) {
+    for (int f = 1; f < F; ++f) {
+      const int i = tracks[t].obs[f - 1], j = tracks[t].obs[f];
+      if (i < 0 || j < 0 || !rests(f - 1, i) || !rests(f, j) || near_hand(f - 1, i) || near_hand(f, j)) continue;
+      const Object *p = observation(f - 1, i), *q = observation(f, j);
+      if (std::hypot(p->plane_u - q->plane_u, p->plane_v - q->plane_v) <= max_step) continue;
+      Track tail;
+      tail.colour_class = tracks[t].colour_class;
+      tail.obs.assign(F, -1);
+      for (int g = f; g < F; ++g) std::swap(tail.obs[g], tracks[t].obs[g]);
+      for (Track* k : {&tracks[t], &tail})
+        k->frames_seen = static_cast<int>(F - std::count(k->obs.begin(), k->obs.end(), -1));
+      tracks.push_back(std::move(tail));  // may reallocate: tracks[t] is not held across this
+      break;
+    }
+  }
+  for (size_t t = 0; t < tracks.size(); ++t) tracks[t].id = static_cast<int>(t);
+  return tracks;
+}
+
 void Tracker::predict(State& s) const {
   const double q = params_.process_noise * params_.process_noise;
   for (int a = 0; a < 3; ++a) {

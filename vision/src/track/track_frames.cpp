@@ -20,13 +20,18 @@ void track_frames(Sequence& seq, const TrackParams& track, const SceneParams& sc
   auto observation = [&](int f, int i) -> const Object* {
     return &seq.results[seq.used[f]].objects[i];
   };
+  auto rests = [&](int f, int i) { return static_cast<bool>(seq.support[f][i]); };
   seq.tracks = stitch_tracks(tracker.tracks(), observation, track);
+  // Two objects at rest in consecutive frames, farther apart than the tracker lets a track
+  // step without overlap and neither by the hand, are two objects (after stitching, which
+  // would join the halves again).
+  seq.tracks = split_jumps(
+      std::move(seq.tracks), observation, rests,
+      [&](int f, int i) { return seq.at(f).objects[i].hand_gap >= 0; }, track.gate);
   // A resting piece stays where it rested unless a hand carries it: the same spot as object
   // permanence's.
   seq.tracks = untangle_tracks(
-      std::move(seq.tracks), observation,
-      [&](int f, int i) { return static_cast<bool>(seq.support[f][i]); },
-      PermanenceParams{}.same_spot * scene.move_distance);
+      std::move(seq.tracks), observation, rests, PermanenceParams{}.same_spot * scene.move_distance);
 }
 
 }  // namespace onlooker::vision::pipeline
