@@ -220,3 +220,39 @@ TEST_CASE("tracking: a hidden resting piece keeps its identity when one of its c
     }
   }
 }
+
+TEST_CASE("tracking: table noise at rest, a new blob every frame, is not one track; a carried piece is") {
+  // A far camera at noise 2 (the vision matrix's Hanoi 3 at 2 m): the table's noise shows an
+  // orange blob of a disk's size somewhere every frame, 0.1-0.5 m from the last, each resting;
+  // the second chance (within the re-acquire gate) chained them into one track seen in every
+  // frame, resting at places far apart: a false piece. A red piece the hand carries stays one
+  // track: it borders the hand's silhouette where it jumps (its foot hidden by the fingers,
+  // it is seen standing).
+  const double noise_x[12] = {0.25, -0.05, 0.30, 0.0, -0.30, -0.10, 0.25, 0.05, -0.25, 0.15, -0.20, 0.10};
+  std::vector<std::vector<Object>> frames;
+  for (int f = 0; f < 12; ++f) {
+    Object blob = piece(1, noise_x[f], 0.2, 0.03, 0.012);
+    const double x = f < 5 ? 0.0 : f < 8 ? 0.12 * (f - 4) : 0.36;  // carried in frames 5-7
+    Object red = piece(0, x, -0.1, 0.03, 0.015);
+    if (f >= 4 && f <= 8) red.hand_gap = 1;
+    frames.push_back({red, blob});
+  }
+  onlooker::vision::pipeline::Sequence seq;
+  for (size_t f = 0; f < frames.size(); ++f) {
+    onlooker::vision::pipeline::FrameResult r;
+    r.plane = table();
+    r.objects = frames[f];
+    for (const auto& o : r.objects) r.keys.push_back(voxel_keys(o.xyz, 0.01));
+    seq.results.push_back(std::move(r));
+    seq.used.push_back(f);
+  }
+  onlooker::vision::pipeline::track_frames(seq, TrackParams{}, SceneParams{});
+  int red_tracks = 0;
+  for (const Track& t : seq.tracks) {
+    if (t.colour_class == 1) CHECK(t.frames_seen == 1);  // every blob its own track
+    if (t.colour_class != 0) continue;
+    ++red_tracks;
+    CHECK(t.frames_seen == 12);
+  }
+  CHECK(red_tracks == 1);
+}
