@@ -256,3 +256,41 @@ TEST_CASE("tracking: table noise at rest, a new blob every frame, is not one tra
   }
   CHECK(red_tracks == 1);
 }
+
+TEST_CASE("tracking: a one-frame glitch where a piece is put down does not take the piece's track") {
+  // Hanoi 7 without a hand at 160x120 (the vision matrix): the empty pole's tip shows as an
+  // object of the smallest disk's colour for a frame; the disk, lifted and carried there,
+  // lands 13 cm below where it was seen in the air (beyond the gate), and the glitch's hidden
+  // track, taken up again within the re-acquire gate, took it from the disk's own: the disk
+  // fell into several tracks, none seen in half the frames.
+  auto lifted = [](double x, double y) {
+    Object o = piece(2, x, y, 0.03, 0.15);  // its top 15 cm up, its bottom 13.5 cm
+    o.bottom = 0.135;
+    return o;
+  };
+  std::vector<std::vector<Object>> frames;
+  for (int f = 0; f < 12; ++f) {
+    std::vector<Object> objects;
+    if (f < 6) objects.push_back(piece(2, 0.0, 0.0, 0.03, 0.015));  // the disk rests
+    if (f == 6) objects.push_back(lifted(0.0, 0.0));
+    if (f == 7) objects.push_back(lifted(0.14, 0.0));                // carried over the pole
+    if (f >= 8) objects.push_back(piece(2, 0.14, 0.0, 0.03, 0.015));  // put down there
+    if (f == 2) objects.push_back(piece(2, 0.14, 0.0, 0.025, 0.015));  // the glitch
+    frames.push_back(std::move(objects));
+  }
+  onlooker::vision::pipeline::Sequence seq;
+  for (size_t f = 0; f < frames.size(); ++f) {
+    onlooker::vision::pipeline::FrameResult r;
+    r.plane = table();
+    r.objects = frames[f];
+    for (const auto& o : r.objects) r.keys.push_back(voxel_keys(o.xyz, 0.01));
+    seq.results.push_back(std::move(r));
+    seq.used.push_back(f);
+  }
+  onlooker::vision::pipeline::track_frames(seq, TrackParams{}, SceneParams{});
+  int disk = -1;  // the track of the disk at rest in frame 0
+  for (const Track& t : seq.tracks)
+    if (seq.obj(t.id, 0)) disk = t.id;
+  REQUIRE(disk >= 0);
+  CHECK(seq.tracks[disk].frames_seen == 12);  // every frame, the landing too
+}

@@ -352,7 +352,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
   for (int t = 0; t < T; ++t) cost[static_cast<size_t>(t) * C + D + t] = miss;
   for (int t = 0; t < T; ++t)
     for (int d = 0; d < D; ++d) {
-      if (objects[d].colour_class != tracks_[t].colour_class) continue;
+      if (objects[d].colour_class != tracks_[t].colour_class || states_[t].closed) continue;
       const State& s = states_[t];
       const double iou = voxel_iou(s.keys, keys[d]);
       if (iou >= params_.min_overlap) {
@@ -413,7 +413,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
       for (int i = 0; i < R; ++i)
         for (int j = 0; j < C; ++j) {
           const int t = free_tracks[i], d = left[j];
-          if (objects[d].colour_class != tracks_[t].colour_class) continue;
+          if (objects[d].colour_class != tracks_[t].colour_class || states_[t].closed) continue;
           const State& s = states_[t];
           if (!size_fits(s, objects[d])) continue;
           // Where its velocity takes it, or, for a track seen in the frame before and
@@ -456,6 +456,13 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
     tracks_[t].obs.push_back(assign[t]);
     State& s = states_[t];
     if (assign[t] < 0) {
+      // A new track lost before it was seen in confirm_frames frames in a row was a glitch:
+      // hidden, its track would be taken up again within the re-acquire gate, and a glitch at
+      // an empty pole's tip took the disk put down there from the disk's own track (which
+      // took the next glitch: one disk over three tracks, each seen in under half the
+      // frames). A piece seen so briefly that is seen again starts a new track, and
+      // stitch_tracks joins the two.
+      if (tracks_[t].frames_seen < params_.confirm_frames) s.closed = true;
       ++s.missed;
       continue;
     }

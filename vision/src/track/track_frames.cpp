@@ -5,7 +5,9 @@
 namespace onlooker::vision::pipeline {
 
 void track_frames(Sequence& seq, const TrackParams& track, const SceneParams& scene) {
-  Tracker tracker(track);
+  TrackParams params = track;
+  params.confirm_frames = scene.min_stable_frames;  // a one-frame glitch is no track
+  Tracker tracker(params);
   for (size_t i : seq.used)
     tracker.step(seq.results[i].objects, seq.results[i].keys, seq.results[i].plane);
   const int F = seq.frames();

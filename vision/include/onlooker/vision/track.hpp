@@ -35,6 +35,10 @@ struct TrackParams {
   double fragment_gap = 0.03;     // a same-coloured leftover this close to a track's object...
   double fragment_growth = 1.35;  // ...is a fragment of it when the union is at most this much
                                   // wider than the track's usual extent
+  int confirm_frames = 1;         // a new track seen in fewer frames in a row than this, then
+                                  // missed, is closed (a one-frame glitch: the tip of an empty
+                                  // pole, a blob of table noise) and never takes an object again;
+                                  // 1: none is. The pipeline sets SceneParams::min_stable_frames.
   // No flags (fixed choices):
   double hidden_damping = 0.7;    // a hidden track's velocity is multiplied by this each frame
                                   // (a hidden piece slows down rather than flies away)
@@ -112,6 +116,7 @@ class Tracker {
     double P[3][2][2] = {};      // per-axis covariance of (position, velocity)
     std::vector<uint64_t> keys;  // voxels when last seen
     int missed = 0;
+    bool closed = false;         // a glitch (TrackParams::confirm_frames): takes nothing more
     double extent = 0;           // its usual in-plane extent (see step)
     std::vector<double> recent_extents;  // the last (up to) 15, oldest first
   };
