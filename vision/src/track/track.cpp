@@ -261,6 +261,11 @@ std::vector<Track> split_jumps(std::vector<Track> tracks,
       if (i < 0 || j < 0 || !rests(f - 1, i) || !rests(f, j) || near_hand(f - 1, i) || near_hand(f, j)) continue;
       const Object *p = observation(f - 1, i), *q = observation(f, j);
       if (std::hypot(p->plane_u - q->plane_u, p->plane_v - q->plane_v) <= max_step) continue;
+      // Footprints that overlap are the same ground: one object merged with a square of
+      // the board or a piece beside it in one frame and not in the next (its footprint's
+      // centre moves by half the merged part's width).
+      const auto &a = p->plane_box, &b = q->plane_box;
+      if (a[1] >= b[0] && b[1] >= a[0] && a[3] >= b[2] && b[3] >= a[2]) continue;
       Track tail;
       tail.colour_class = tracks[t].colour_class;
       tail.obs.assign(F, -1);

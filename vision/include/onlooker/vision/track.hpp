@@ -86,7 +86,8 @@ std::vector<Track> untangle_tracks(
 /// Cuts a track where it jumps between two objects at rest: in two consecutive frames where
 /// it is seen resting (`rests(f, i)`) and neither of its objects borders the hand's silhouette
 /// (`near_hand(f, i)`), its footprint centres lie more than `max_step` metres apart in the table
-/// plane. A piece at rest moves only when it is lifted (then it rests in neither frame) or
+/// plane and the footprints (`plane_box`) do not overlap (an object merged with a square of
+/// the board in one frame and not in the next keeps its ground). A piece at rest moves only when it is lifted (then it rests in neither frame) or
 /// carried by a hand (which it borders as it is picked up and put down); table noise of a
 /// piece's colour, a new blob every frame, is chained by the tracker's second chance into one
 /// "track" that rests everywhere. The frames from the jump on become a new track (cut again
