@@ -221,14 +221,16 @@ TEST_CASE("tracking: a hidden resting piece keeps its identity when one of its c
   }
 }
 
-TEST_CASE("tracking: table noise at rest, a new blob every frame, is not one track; a carried piece is") {
+TEST_CASE(
+    "tracking: table noise at rest, a new blob every frame, is not one track; a carried piece is") {
   // A far camera at noise 2 (the vision matrix's Hanoi 3 at 2 m): the table's noise shows an
   // orange blob of a disk's size somewhere every frame, 0.1-0.5 m from the last, each resting;
   // the second chance (within the re-acquire gate) chained them into one track seen in every
   // frame, resting at places far apart: a false piece. A red piece the hand carries stays one
   // track: it borders the hand's silhouette where it jumps (its foot hidden by the fingers,
   // it is seen standing).
-  const double noise_x[12] = {0.25, -0.05, 0.30, 0.0, -0.30, -0.10, 0.25, 0.05, -0.25, 0.15, -0.20, 0.10};
+  const double noise_x[12] = {0.25, -0.05, 0.30,  0.0,  -0.30, -0.10,
+                              0.25, 0.05,  -0.25, 0.15, -0.20, 0.10};
   std::vector<std::vector<Object>> frames;
   for (int f = 0; f < 12; ++f) {
     Object blob = piece(1, noise_x[f], 0.2, 0.03, 0.012);
@@ -257,7 +259,8 @@ TEST_CASE("tracking: table noise at rest, a new blob every frame, is not one tra
   CHECK(red_tracks == 1);
 }
 
-TEST_CASE("tracking: a one-frame glitch where a piece is put down does not take the piece's track") {
+TEST_CASE(
+    "tracking: a one-frame glitch where a piece is put down does not take the piece's track") {
   // Hanoi 7 without a hand at 160x120 (the vision matrix): the empty pole's tip shows as an
   // object of the smallest disk's colour for a frame; the disk, lifted and carried there,
   // lands 13 cm below where it was seen in the air (beyond the gate), and the glitch's hidden
@@ -273,8 +276,8 @@ TEST_CASE("tracking: a one-frame glitch where a piece is put down does not take 
     std::vector<Object> objects;
     if (f < 6) objects.push_back(piece(2, 0.0, 0.0, 0.03, 0.015));  // the disk rests
     if (f == 6) objects.push_back(lifted(0.0, 0.0));
-    if (f == 7) objects.push_back(lifted(0.14, 0.0));                // carried over the pole
-    if (f >= 8) objects.push_back(piece(2, 0.14, 0.0, 0.03, 0.015));  // put down there
+    if (f == 7) objects.push_back(lifted(0.14, 0.0));                  // carried over the pole
+    if (f >= 8) objects.push_back(piece(2, 0.14, 0.0, 0.03, 0.015));   // put down there
     if (f == 2) objects.push_back(piece(2, 0.14, 0.0, 0.025, 0.015));  // the glitch
     frames.push_back(std::move(objects));
   }

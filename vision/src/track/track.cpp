@@ -258,7 +258,9 @@ std::vector<Track> split_jumps(std::vector<Track> tracks,
   for (size_t t = 0; t < tracks.size(); ++t) {
     for (int f = 1; f < F; ++f) {
       const int i = tracks[t].obs[f - 1], j = tracks[t].obs[f];
-      if (i < 0 || j < 0 || !rests(f - 1, i) || !rests(f, j) || near_hand(f - 1, i) || near_hand(f, j)) continue;
+      if (i < 0 || j < 0 || !rests(f - 1, i) || !rests(f, j) || near_hand(f - 1, i) ||
+          near_hand(f, j))
+        continue;
       const Object *p = observation(f - 1, i), *q = observation(f, j);
       if (std::hypot(p->plane_u - q->plane_u, p->plane_v - q->plane_v) <= max_step) continue;
       // Footprints that overlap are the same ground: one object merged with a square of

@@ -32,8 +32,8 @@ void track_frames(Sequence& seq, const TrackParams& track, const SceneParams& sc
       [&](int f, int i) { return seq.at(f).objects[i].hand_gap >= 0; }, track.gate);
   // A resting piece stays where it rested unless a hand carries it: the same spot as object
   // permanence's.
-  seq.tracks = untangle_tracks(
-      std::move(seq.tracks), observation, rests, PermanenceParams{}.same_spot * scene.move_distance);
+  seq.tracks = untangle_tracks(std::move(seq.tracks), observation, rests,
+                               PermanenceParams{}.same_spot * scene.move_distance);
 }
 
 }  // namespace onlooker::vision::pipeline

@@ -87,16 +87,18 @@ std::vector<Track> untangle_tracks(
 /// it is seen resting (`rests(f, i)`) and neither of its objects borders the hand's silhouette
 /// (`near_hand(f, i)`), its footprint centres lie more than `max_step` metres apart in the table
 /// plane and the footprints (`plane_box`) do not overlap (an object merged with a square of
-/// the board in one frame and not in the next keeps its ground). A piece at rest moves only when it is lifted (then it rests in neither frame) or
-/// carried by a hand (which it borders as it is picked up and put down); table noise of a
-/// piece's colour, a new blob every frame, is chained by the tracker's second chance into one
-/// "track" that rests everywhere. The frames from the jump on become a new track (cut again
-/// where it jumps). Returns the tracks with ids renumbered 0..n-1, the cut-off ones after
-/// all the others, in the order they were cut (track order, then frame order).
-std::vector<Track> split_jumps(std::vector<Track> tracks,
-                               const std::function<const Object*(int frame, int index)>& observation,
-                               const std::function<bool(int frame, int index)>& rests,
-                               const std::function<bool(int frame, int index)>& near_hand, double max_step);
+/// the board in one frame and not in the next keeps its ground). A piece at rest moves only when it
+/// is lifted (then it rests in neither frame) or carried by a hand (which it borders as it is
+/// picked up and put down); table noise of a piece's colour, a new blob every frame, is chained by
+/// the tracker's second chance into one "track" that rests everywhere. The frames from the jump on
+/// become a new track (cut again where it jumps). Returns the tracks with ids renumbered 0..n-1,
+/// the cut-off ones after all the others, in the order they were cut (track order, then frame
+/// order).
+std::vector<Track> split_jumps(
+    std::vector<Track> tracks,
+    const std::function<const Object*(int frame, int index)>& observation,
+    const std::function<bool(int frame, int index)>& rests,
+    const std::function<bool(int frame, int index)>& near_hand, double max_step);
 
 /// Tracks objects across frames in order; feed frames with `step`.
 class Tracker {
