@@ -28,10 +28,12 @@ fs::path temp_dir(const std::string& name) {
   return p;
 }
 
-// A table with a green disk at x (world metres), depth noise of about `noise` metres.
-Frame table_frame(const std::string& name, double x, double noise = 0, uint64_t seed = 1) {
+// A table with a green disk at x (world metres), `lift` metres above the table (0: resting
+// on it), depth noise of about `noise` metres.
+Frame table_frame(const std::string& name, double x, double noise = 0, uint64_t seed = 1,
+                  double lift = 0) {
   synthetic::Scene s;
-  s.cylinders.push_back({x, 0.05, 0.03, 0.0, 0.04, {30, 190, 40}});
+  s.cylinders.push_back({x, 0.05, 0.03, lift, lift + 0.04, {30, 190, 40}});
   Frame f = synthetic::render(s, synthetic::Camera{}, name, 97);
   uint64_t state = seed * 0x9E3779B97F4A7C15ull + 1;
   for (size_t i = 2; i < f.xyz.size(); i += 3) {
@@ -201,17 +203,20 @@ TEST_CASE("degenerate frames are skipped with a warning naming frame and cause, 
 }
 
 TEST_CASE("determinism: the same states and clauses for 1, 2 and 3 threads") {
-  // A disk jumps between two places on a noisy table: each frame's RANSAC plane differs a
-  // little, so a plane prior kept per thread (each thread's first frame fitting its own)
-  // shows in the output; this test fails with one.
+  // A disk moves between two places on a noisy table (lifted halfway in the first frame of
+  // each move: nothing at rest crosses 0.2 m in one frame): each frame's RANSAC plane
+  // differs a little, so a plane prior kept per thread (each thread's first frame fitting
+  // its own) shows in the output; this test fails with one.
   const fs::path rec = temp_dir("threads");
   int frame = 0;
   for (double x : {-0.1, 0.1, -0.1, 0.1})
     for (int i = 0; i < 9; ++i) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%06d.pcd", frame);
+      const bool in_flight = frame > 0 && i == 0;
       // Every seventh frame the table is seen slightly tilted.
-      Frame f = table_frame(name, x, 0.004, static_cast<uint64_t>(frame));
+      Frame f = in_flight ? table_frame(name, 0.0, 0.004, static_cast<uint64_t>(frame), 0.06)
+                          : table_frame(name, x, 0.004, static_cast<uint64_t>(frame));
       if (frame % 7 == 3)
         for (size_t p = 0; p < f.size(); ++p) f.xyz[3 * p + 2] += 0.02f * f.xyz[3 * p + 1];
       REQUIRE(write_frame(f, (rec / name).string()).empty());

@@ -55,10 +55,10 @@ std::string read_all(const fs::path& p) {
   return ss.str();
 }
 
-// The table with a green disk at world x.
-Frame disk_frame(const std::string& name, double x) {
+// The table with a green disk at world x, `lift` metres above the table (0: resting on it).
+Frame disk_frame(const std::string& name, double x, double lift = 0) {
   synthetic::Scene s;
-  s.cylinders.push_back({x, 0.05, 0.03, 0.0, 0.04, {30, 190, 40}});
+  s.cylinders.push_back({x, 0.05, 0.03, lift, lift + 0.04, {30, 190, 40}});
   return synthetic::render(s, synthetic::Camera{}, name, 97);
 }
 
@@ -81,13 +81,15 @@ TEST_CASE(
     "writes nothing") {
   const fs::path base = temp_dir("run"), rec = base / "rec";
   fs::create_directories(rec);
-  // A disk jumps between two places three times, 9 frames at each.
+  // A disk moves between two places three times, 9 frames at each, the first of them (but
+  // the recording's first) with the disk lifted halfway: nothing at rest crosses 0.2 m in one
+  // frame.
   int frame = 0;
   for (double x : {-0.1, 0.1, -0.1, 0.1})
     for (int i = 0; i < 9; ++i, ++frame) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%06d.pcd", frame);
-      Frame f = disk_frame(name, x);
+      Frame f = frame > 0 && i == 0 ? disk_frame(name, 0.0, 0.06) : disk_frame(name, x);
       if (frame == 4)
         std::fill(f.xyz.begin(), f.xyz.end(), std::numeric_limits<float>::quiet_NaN());
       if (frame == 22) std::fill(f.xyz.begin(), f.xyz.end(), 1e30f);
@@ -138,7 +140,7 @@ TEST_CASE(
     // The disk ends where it stood two states before: no goal/1 examples, and a warning.
     REQUIRE(s.warnings.size() == 4);  // nothing else went wrong
     CHECK(s.warnings.back().kind == "final_state_seen_before");
-    CHECK(s.warnings.back().file == "frame_000031.pcd");
+    CHECK(s.warnings.back().file == "frame_000032.pcd");  // the final state: frames 28-35 at rest
     CHECK_FALSE(s.warnings.back().skipped);
     CHECK(read_all(obs / "clauses.pl").find("goal(") == std::string::npos);
     CHECK(read_all(obs / "clauses.pl").find("\nstart(s1).\n") != std::string::npos);

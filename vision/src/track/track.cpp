@@ -248,6 +248,40 @@ std::vector<Track> untangle_tracks(std::vector<Track> tracks,
   return tracks;
 }
 
+std::vector<Track> split_jumps(std::vector<Track> tracks,
+                               const std::function<const Object*(int, int)>& observation,
+                               const std::function<bool(int, int)>& rests,
+                               const std::function<bool(int, int)>& near_hand, double max_step) {
+  if (tracks.empty()) return tracks;
+  const int F = static_cast<int>(tracks.front().obs.size());
+  // Tracks appended while the loop runs are checked in turn (a tail may jump again).
+  for (size_t t = 0; t < tracks.size(); ++t) {
+    for (int f = 1; f < F; ++f) {
+      const int i = tracks[t].obs[f - 1], j = tracks[t].obs[f];
+      if (i < 0 || j < 0 || !rests(f - 1, i) || !rests(f, j) || near_hand(f - 1, i) ||
+          near_hand(f, j))
+        continue;
+      const Object *p = observation(f - 1, i), *q = observation(f, j);
+      if (std::hypot(p->plane_u - q->plane_u, p->plane_v - q->plane_v) <= max_step) continue;
+      // Footprints that overlap are the same ground: one object merged with a square of
+      // the board or a piece beside it in one frame and not in the next (its footprint's
+      // centre moves by half the merged part's width).
+      const auto &a = p->plane_box, &b = q->plane_box;
+      if (a[1] >= b[0] && b[1] >= a[0] && a[3] >= b[2] && b[3] >= a[2]) continue;
+      Track tail;
+      tail.colour_class = tracks[t].colour_class;
+      tail.obs.assign(F, -1);
+      for (int g = f; g < F; ++g) std::swap(tail.obs[g], tracks[t].obs[g]);
+      for (Track* k : {&tracks[t], &tail})
+        k->frames_seen = static_cast<int>(F - std::count(k->obs.begin(), k->obs.end(), -1));
+      tracks.push_back(std::move(tail));  // may reallocate: tracks[t] is not held across this
+      break;
+    }
+  }
+  for (size_t t = 0; t < tracks.size(); ++t) tracks[t].id = static_cast<int>(t);
+  return tracks;
+}
+
 void Tracker::predict(State& s) const {
   const double q = params_.process_noise * params_.process_noise;
   for (int a = 0; a < 3; ++a) {
@@ -325,7 +359,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
   for (int t = 0; t < T; ++t) cost[static_cast<size_t>(t) * C + D + t] = miss;
   for (int t = 0; t < T; ++t)
     for (int d = 0; d < D; ++d) {
-      if (objects[d].colour_class != tracks_[t].colour_class) continue;
+      if (objects[d].colour_class != tracks_[t].colour_class || states_[t].closed) continue;
       const State& s = states_[t];
       const double iou = voxel_iou(s.keys, keys[d]);
       if (iou >= params_.min_overlap) {
@@ -386,7 +420,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
       for (int i = 0; i < R; ++i)
         for (int j = 0; j < C; ++j) {
           const int t = free_tracks[i], d = left[j];
-          if (objects[d].colour_class != tracks_[t].colour_class) continue;
+          if (objects[d].colour_class != tracks_[t].colour_class || states_[t].closed) continue;
           const State& s = states_[t];
           if (!size_fits(s, objects[d])) continue;
           // Where its velocity takes it, or, for a track seen in the frame before and
@@ -429,6 +463,13 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
     tracks_[t].obs.push_back(assign[t]);
     State& s = states_[t];
     if (assign[t] < 0) {
+      // A new track lost before it was seen in confirm_frames frames in a row was a glitch:
+      // hidden, its track would be taken up again within the re-acquire gate, and a glitch at
+      // an empty pole's tip took the disk put down there from the disk's own track (which
+      // took the next glitch: one disk over three tracks, each seen in under half the
+      // frames). A piece seen so briefly that is seen again starts a new track, and
+      // stitch_tracks joins the two.
+      if (tracks_[t].frames_seen < params_.confirm_frames) s.closed = true;
       ++s.missed;
       continue;
     }

@@ -5,7 +5,9 @@
 namespace onlooker::vision::pipeline {
 
 void track_frames(Sequence& seq, const TrackParams& track, const SceneParams& scene) {
-  Tracker tracker(track);
+  TrackParams params = track;
+  params.confirm_frames = scene.min_stable_frames;  // a one-frame glitch is no track
+  Tracker tracker(params);
   for (size_t i : seq.used)
     tracker.step(seq.results[i].objects, seq.results[i].keys, seq.results[i].plane);
   const int F = seq.frames();
@@ -20,13 +22,18 @@ void track_frames(Sequence& seq, const TrackParams& track, const SceneParams& sc
   auto observation = [&](int f, int i) -> const Object* {
     return &seq.results[seq.used[f]].objects[i];
   };
+  auto rests = [&](int f, int i) { return static_cast<bool>(seq.support[f][i]); };
   seq.tracks = stitch_tracks(tracker.tracks(), observation, track);
+  // Two objects at rest in consecutive frames, farther apart than the tracker lets a track
+  // step without overlap and neither by the hand, are two objects (after stitching, which
+  // would join the halves again).
+  seq.tracks = split_jumps(
+      std::move(seq.tracks), observation, rests,
+      [&](int f, int i) { return seq.at(f).objects[i].hand_gap >= 0; }, track.gate);
   // A resting piece stays where it rested unless a hand carries it: the same spot as object
   // permanence's.
-  seq.tracks = untangle_tracks(
-      std::move(seq.tracks), observation,
-      [&](int f, int i) { return static_cast<bool>(seq.support[f][i]); },
-      PermanenceParams{}.same_spot * scene.move_distance);
+  seq.tracks = untangle_tracks(std::move(seq.tracks), observation, rests,
+                               PermanenceParams{}.same_spot * scene.move_distance);
 }
 
 }  // namespace onlooker::vision::pipeline

@@ -35,6 +35,10 @@ struct TrackParams {
   double fragment_gap = 0.03;     // a same-coloured leftover this close to a track's object...
   double fragment_growth = 1.35;  // ...is a fragment of it when the union is at most this much
                                   // wider than the track's usual extent
+  int confirm_frames = 1;         // a new track seen in fewer frames in a row than this, then
+                                  // missed, is closed (a one-frame glitch: the tip of an empty
+                                  // pole, a blob of table noise) and never takes an object again;
+                                  // 1: none is. The pipeline sets SceneParams::min_stable_frames.
   // No flags (fixed choices):
   double hidden_damping = 0.7;    // a hidden track's velocity is multiplied by this each frame
                                   // (a hidden piece slows down rather than flies away)
@@ -79,6 +83,23 @@ std::vector<Track> untangle_tracks(
     const std::function<const Object*(int frame, int index)>& observation,
     const std::function<bool(int frame, int index)>& rests, double same_spot);
 
+/// Cuts a track where it jumps between two objects at rest: in two consecutive frames where
+/// it is seen resting (`rests(f, i)`) and neither of its objects borders the hand's silhouette
+/// (`near_hand(f, i)`), its footprint centres lie more than `max_step` metres apart in the table
+/// plane and the footprints (`plane_box`) do not overlap (an object merged with a square of
+/// the board in one frame and not in the next keeps its ground). A piece at rest moves only when it
+/// is lifted (then it rests in neither frame) or carried by a hand (which it borders as it is
+/// picked up and put down); table noise of a piece's colour, a new blob every frame, is chained by
+/// the tracker's second chance into one "track" that rests everywhere. The frames from the jump on
+/// become a new track (cut again where it jumps). Returns the tracks with ids renumbered 0..n-1,
+/// the cut-off ones after all the others, in the order they were cut (track order, then frame
+/// order).
+std::vector<Track> split_jumps(
+    std::vector<Track> tracks,
+    const std::function<const Object*(int frame, int index)>& observation,
+    const std::function<bool(int frame, int index)>& rests,
+    const std::function<bool(int frame, int index)>& near_hand, double max_step);
+
 /// Tracks objects across frames in order; feed frames with `step`.
 class Tracker {
  public:
@@ -98,6 +119,7 @@ class Tracker {
     double P[3][2][2] = {};      // per-axis covariance of (position, velocity)
     std::vector<uint64_t> keys;  // voxels when last seen
     int missed = 0;
+    bool closed = false;         // a glitch (TrackParams::confirm_frames): takes nothing more
     double extent = 0;           // its usual in-plane extent (see step)
     std::vector<double> recent_extents;  // the last (up to) 15, oldest first
   };
