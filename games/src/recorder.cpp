@@ -131,10 +131,8 @@ RecordSummary record(const Game& g, const std::vector<Move>& moves, const Record
     const bool tum = o.format == "tum";
     if (tum) make_tum_folders(tmp.string());
     const size_t n = tl.frames.size();
-    const unsigned threads =
-        o.threads > 0 ? static_cast<unsigned>(o.threads) : logic::hardware_workers();
     logic::WorkerPool pool(
-        static_cast<unsigned>(std::max<size_t>(1, std::min<size_t>(threads, n))));
+        logic::workers_for(o.threads > 0 ? static_cast<unsigned>(o.threads) : 0, n));
     std::atomic<size_t> bytes{0};
     std::vector<std::vector<uint32_t>> visible(n, std::vector<uint32_t>(g.pieces().size(), 0));
     // Reused by each worker: one allocation per worker, not per frame.

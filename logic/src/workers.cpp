@@ -125,13 +125,17 @@ void WorkerPool::run_indices(size_t count, const std::function<void(size_t, unsi
 
 void parallel_for(size_t count, unsigned threads, const std::function<void(size_t, unsigned)>& job,
                   const std::function<void(size_t, size_t)>& done) {
-  if (threads == 0) threads = hardware_workers();
-  WorkerPool pool(static_cast<unsigned>(std::max<size_t>(1, std::min<size_t>(threads, count))));
+  WorkerPool pool(workers_for(threads, count));
   pool.run_indices(count, job, done);
 }
 
 unsigned hardware_workers() {
   return std::max(1u, std::thread::hardware_concurrency());
+}
+
+unsigned workers_for(unsigned threads, size_t count) {
+  if (threads == 0) threads = hardware_workers();
+  return static_cast<unsigned>(std::max<size_t>(1, std::min<size_t>(threads, count)));
 }
 
 }  // namespace onlooker::logic

@@ -41,8 +41,7 @@ std::vector<FrameResult> segment_frames(const FrameSource& source, size_t first,
   std::condition_variable chain_turn;
   size_t chain_next = 0;       // the frame whose turn it is to choose its plane
   std::optional<Plane> prior;  // the plane of the latest frame that had one
-  logic::WorkerPool pool(
-      static_cast<unsigned>(std::max<size_t>(1, std::min<size_t>(std::max(1, opt.threads), n))));
+  logic::WorkerPool pool(logic::workers_for(static_cast<unsigned>(std::max(1, opt.threads)), n));
   // Reused by each worker: one allocation per worker, not per frame.
   std::vector<Frame> frames(pool.size());
   std::vector<std::vector<uint8_t>> masks(pool.size());
@@ -191,9 +190,7 @@ std::vector<FrameResult> segment_frames(const FrameSource& source, size_t first,
   };
   // Indices are handed out in frame order, so a frame waiting for its turn in the plane
   // chain waits only for frames already being worked on.
-  pool.run_indices(n, job,
-                   opt.progress ? std::function<void(size_t, size_t)>(opt.progress)
-                                : std::function<void(size_t, size_t)>());
+  pool.run_indices(n, job, opt.progress);
   return results;
 }
 

@@ -55,4 +55,8 @@ void parallel_for(size_t count, unsigned threads,
 /// The number of workers a `--threads 0` or `-j 0` means: the hardware threads, at least 1.
 unsigned hardware_workers();
 
+/// The workers worth starting for `count` items with `threads` asked for (0: the hardware's):
+/// no more than there are items, and at least 1.
+unsigned workers_for(unsigned threads, size_t count);
+
 }  // namespace onlooker::logic
