@@ -66,6 +66,10 @@ fi
 games=$1 vision=$2 check=$3 configs=$4 work=$5 seed=$6 count=$7 jobs=$8 min_exact=${9:-$7} cap=${10:-0}
 here=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$work" || exit 2
+# Two runs in one WORK folder would overwrite each other's recordings and results: the
+# second one stops instead (the lock goes with this process).
+exec 9> "$work/.lock"
+flock -n 9 || { echo "run_matrix.sh: another run is using $work; give this one its own WORK folder" >&2; exit 2; }
 list=$work/configs.txt
 "$configs" "$seed" "$count" "$cap" > "$list" || exit 2
 export games vision check work here
