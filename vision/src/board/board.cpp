@@ -208,17 +208,28 @@ std::vector<int> number_places(const std::vector<double>& centres) {
   std::vector<int> spaced(centres.size(), 1);
   for (size_t i = 1; i < centres.size(); ++i) {
     const double r = (centres[i] - centres[0]) / gmin;
-    if (std::abs(r - std::round(r)) > 0.2) return num;
+    if (std::abs(r - std::round(r)) > kLatticeSlack) return num;
     spaced[i] = 1 + static_cast<int>(std::lround(r));
   }
   return spaced;
 }
 
+int nearest(const std::vector<double>& centres, const std::vector<int>& numbers, double v) {
+  int best = 0;
+  for (size_t i = 1; i < centres.size(); ++i)
+    if (std::abs(centres[i] - v) < std::abs(centres[best] - v)) best = static_cast<int>(i);
+  return centres.empty() ? 0 : numbers[best];
+}
+
+}  // namespace
+
 // Spacing-based numbers with a gap (a row no piece ever stood on, between rows that are on
 // the lattice) leave that row out of the centres. The row is there all the same: it lies on
 // the lattice the others define, so its centre is put in where the least-squares line of
 // centre against number (the pitch and the first row's offset, from every numbered row)
-// puts it, and a foot near it is that row's, not its neighbour's.
+// puts it, and a foot near it is that row's, not its neighbour's. Board discovery fills its
+// axes so, and a two-player grid's extension over the board's footprint (sides.cpp) relies on
+// it for the rows between.
 void fill_lattice(std::vector<double>& centres, std::vector<int>& numbers) {
   const size_t n = centres.size();
   if (n < 2 || numbers.back() - numbers.front() + 1 == static_cast<int>(n)) return;
@@ -240,15 +251,6 @@ void fill_lattice(std::vector<double>& centres, std::vector<int>& numbers) {
   }
   centres = std::move(c), numbers = std::move(num);
 }
-
-int nearest(const std::vector<double>& centres, const std::vector<int>& numbers, double v) {
-  int best = 0;
-  for (size_t i = 1; i < centres.size(); ++i)
-    if (std::abs(centres[i] - v) < std::abs(centres[best] - v)) best = static_cast<int>(i);
-  return centres.empty() ? 0 : numbers[best];
-}
-
-}  // namespace
 
 Vec3 Board::to_board(const Vec3& p) const {
   const Vec3 q = add(p, origin, -1);

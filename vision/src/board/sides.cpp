@@ -83,40 +83,26 @@ TableSides find_sides(const Sequence& seq, const std::vector<int>& pieces, const
 
 namespace {
 
-// One axis of the grid: places added between found ones where the numbers skip one, and
-// beyond the first and the last one, at the grid's pitch, while at least three quarters of the next
-// place's square lie over the board's footprint [lo, hi] (board metres). With a rim narrower than
-// half a square round the outer squares (drawn grids: 1.5 cm round 6 cm squares), the footprint
-// ends at least a quarter square short of that where the board has no further row, and at least a
-// quarter square beyond it where it has one that no piece reached: a quarter square of slack either
-// way for the footprint's edge (2nd..98th percentiles, the median over the states). The pitch is
-// the spacing the place numbers stand for; consecutive numbers over uneven gaps (number_places
-// found no pitch) are left as they are.
+// One axis of the grid: places added between found ones where the numbers skip one
+// (fill_lattice, as board discovery fills them), and beyond the first and the last one, at the
+// grid's pitch, while at least three quarters of the next place's square lie over the board's
+// footprint [lo, hi] (board metres). With a rim narrower than half a square round the outer
+// squares (drawn grids: 1.5 cm round 6 cm squares), the footprint ends at least a quarter square
+// short of that where the board has no further row, and at least a quarter square beyond it
+// where it has one that no piece reached: a quarter square of slack either way for the
+// footprint's edge (2nd..98th percentiles, the median over the states). The pitch is the spacing
+// the place numbers stand for; consecutive numbers over uneven gaps (off the lattice by more
+// than kLatticeSlack: number_places found no pitch) are left as they are.
 constexpr double kSquareShare = 0.25;  // the next square's far quarter: 3/4 of it over the board
-constexpr double kPitchSlack = 0.2;    // share of the pitch a gap may differ from its steps' (as
-                                       // number_places allows)
 void extend_axis(std::vector<double>& centres, std::vector<int>& numbers, double lo, double hi) {
   if (centres.size() < 2 || numbers.back() == numbers.front()) return;
   const double pitch = (centres.back() - centres.front()) / (numbers.back() - numbers.front());
   if (!(pitch > 0)) return;
   for (size_t i = 1; i < centres.size(); ++i) {
     const double steps = (centres[i] - centres[i - 1]) / pitch;
-    if (std::abs(steps - (numbers[i] - numbers[i - 1])) > kPitchSlack) return;
+    if (std::abs(steps - (numbers[i] - numbers[i - 1])) > kLatticeSlack) return;
   }
-  // Places between two found ones that no piece reached (their numbers already skip them).
-  std::vector<double> all_centres{centres.front()};
-  std::vector<int> all_numbers{numbers.front()};
-  for (size_t i = 1; i < centres.size(); ++i) {
-    const int steps = numbers[i] - numbers[i - 1];
-    for (int k = 1; k < steps; ++k) {
-      all_centres.push_back(centres[i - 1] + (centres[i] - centres[i - 1]) * k / steps);
-      all_numbers.push_back(numbers[i - 1] + k);
-    }
-    all_centres.push_back(centres[i]);
-    all_numbers.push_back(numbers[i]);
-  }
-  centres = std::move(all_centres);
-  numbers = std::move(all_numbers);
+  fill_lattice(centres, numbers);
   while (centres.front() - (1 + kSquareShare) * pitch >= lo) {
     centres.insert(centres.begin(), centres.front() - pitch);
     for (int& n : numbers) ++n;

@@ -96,6 +96,16 @@ struct Board {
   std::pair<int, int> place(const Vec3& foot) const;
 };
 
+/// The share of the pitch by which a place's centre may lie off the lattice its number puts
+/// it on: the places' spacing-based numbers need every centre within it, and a two-player
+/// grid is extended only over centres within it.
+inline constexpr double kLatticeSlack = 0.2;
+
+/// Places no piece visited, between found ones: where the numbers (ascending) skip one, the
+/// skipped place is put in, at the centre the least-squares line of centre against number
+/// (every numbered place's) gives it, and numbered. Consecutive numbers are left as they are.
+void fill_lattice(std::vector<double>& centres, std::vector<int>& numbers);
+
 /// Discovers the board from piece positions (camera frame) seen in game states and the
 /// table normal (towards the camera). Throws std::runtime_error when there are no positions.
 Board discover_board(const std::vector<Vec3>& positions, const Vec3& normal,
