@@ -135,9 +135,9 @@ TEST_CASE("the scale: table distance, incidence and the depth noise from the pla
 
 TEST_CASE("a pole's tip above a disk of its colour class is cut off the disk") {
   synthetic::Scene scene;
-  const synthetic::Rgb orange{240, 125, 20}, wood{200, 120, 40};  // one colour class (orange)
-  scene.cylinders.push_back({0.0, 0.05, 0.03, 0.0, 0.015, orange});   // a disk, 15 mm tall
-  scene.cylinders.push_back({0.0, 0.05, 0.005, 0.0, 0.075, wood});    // a pole through it, 75 mm
+  const synthetic::Rgb orange{240, 125, 20}, wood{200, 120, 40};     // one colour class (orange)
+  scene.cylinders.push_back({0.0, 0.05, 0.03, 0.0, 0.015, orange});  // a disk, 15 mm tall
+  scene.cylinders.push_back({0.0, 0.05, 0.005, 0.0, 0.075, wood});   // a pole through it, 75 mm
   synthetic::Camera cam;
   cam.width = 640, cam.height = 480, cam.f = 525;
   const Frame f = synthetic::render(scene, cam, "pole.pcd");
@@ -164,8 +164,9 @@ TEST_CASE("a pole's tip above a disk of its colour class is cut off the disk") {
 
 TEST_CASE("a 15 mm disk under depth noise whose 3 sigma exceeds its height is found whole") {
   synthetic::Scene scene;  // a grey table
-  scene.cylinders.push_back({0.0, 0.05, 0.03, 0.0, 0.015, {215, 30, 35}});  // a red disk, 15 mm tall
-  const synthetic::Camera cam;  // 320x240, 262 px, 0.85 m
+  scene.cylinders.push_back(
+      {0.0, 0.05, 0.03, 0.0, 0.015, {215, 30, 35}});  // a red disk, 15 mm tall
+  const synthetic::Camera cam;                        // 320x240, 262 px, 0.85 m
   const Frame clean = synthetic::render(scene, cam, "disk.pcd");
   SegmentParams p;
   p.focal_px = 262;
@@ -183,4 +184,44 @@ TEST_CASE("a 15 mm disk under depth noise whose 3 sigma exceeds its height is fo
   CHECK(seg.objects[0].colour_class == 0);  // red
   CHECK(seg.objects[0].points > 0.6 * exact.objects[0].points);
   CHECK(seg.objects[0].extent == doctest::Approx(exact.objects[0].extent).epsilon(0.2));
+}
+
+TEST_CASE("a knight on a board of its colour class keeps its footprint under depth noise") {
+  // A brown board 20 mm thick (one colour class with the orange knight, as a chessboard's
+  // dark squares are) and a knight 26 mm wide, 45 mm tall, standing on it; the noise along
+  // the ray has sigma(z) = k z^2 of 9 mm at 0.85 m, above --min-height: 18% of the board's
+  // points rise more than that above its level and go with the knight into its layer.
+  synthetic::Scene scene;
+  scene.boxes.push_back({{-0.15, -0.1, 0.0}, {0.15, 0.2, 0.02}, {125, 90, 60}});
+  scene.boxes.push_back({{-0.013, 0.037, 0.02}, {0.013, 0.063, 0.065}, {240, 125, 20}});
+  const synthetic::Camera cam;  // 320x240, 262 px, 0.85 m
+  const Frame clean = synthetic::render(scene, cam, "knight.pcd");
+  SegmentParams p;
+  p.focal_px = 262;
+  auto knight = [](const Segmentation& seg) -> const Object* {
+    const Object* best = nullptr;
+    for (const auto& o : seg.objects)
+      if (o.kind == Object::Kind::Piece && o.top > 0.05 && (!best || o.points > best->points))
+        best = &o;
+    return best;
+  };
+  const Segmentation exact = segment_frame(clean, p);
+  const Object* truth = knight(exact);
+  REQUIRE(truth != nullptr);
+  const double u = truth->plane_u, v = truth->plane_v;
+  const double k = 0.009 / (0.85 * 0.85);
+  p.noise_k = k;
+  // Seeded draws: where the board's noise joined the knight, its footprint's centre moved by
+  // up to 6 cm from draw to draw (7 of these 12 off by more than half its width: a piece at
+  // rest never still). Its own points, clear of the board's noise, keep the centre over the
+  // knight, within half its width of where it stands (7 mm at most here).
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    Frame noisy = clean;
+    add_depth_noise(noisy, k, seed);
+    const Segmentation seg = segment_frame(noisy, p);
+    const Object* o = knight(seg);
+    INFO("seed ", seed);
+    REQUIRE(o != nullptr);
+    CHECK(std::hypot(o->plane_u - u, o->plane_v - v) < 0.5 * 0.026);
+  }
 }

@@ -19,6 +19,9 @@ namespace {
 
 // z of the 98th percentile of a normal distribution (MeasureParams::box_hi).
 constexpr double kBoxPercentileZ = 2.054;
+// sigma(z) above which a point is clear of a surface's depth noise (0.13% of the surface's
+// points are that high, one-sided), as AboveParams::noise_sigmas is of the table's.
+constexpr double kClearSigmas = 3;
 
 // What the depth noise adds to the span of points px along the plane's u and v: a point
 // moves along its ray by sigma(z), so its u by sigma(z) times |u| / z (the ray's slope on
@@ -291,6 +294,24 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
     // --min-height went with the surface, and its bottom is the surface's level (else a
     // knight on a square of its colour measures 8 mm short of one on another square).
     if (w.layer[px.front()] == 1) o.bottom = std::min<double>(o.bottom, w.layer_base[px.front()]);
+    // Its footprint from its own points. Where the depth noise's sigma exceeds --min-height,
+    // the surface's own points rise above its level + --min-height too (16% of them at one
+    // sigma) and those round the piece's foot went into its layer with it: an orange knight on
+    // the brown squares of a chessboard 1.7 m away at noise 2 (sigma 8 mm) moved its
+    // footprint's centre by a median 28 mm from frame to frame at rest, above the still
+    // distance (21 mm), and no state was still. A point kClearSigmas sigma(z) above the
+    // surface's level is clear of its noise (as a point above the table is of the table's)
+    // and so the piece's; where there are enough of them, they give the footprint (its
+    // centre, box and extent; the heights keep every point).
+    if (w.layer[px.front()] == 1 && p.noise_k > 0) {
+      std::vector<float> clear_u, clear_v;
+      for (size_t k = 0; k < px.size(); ++k) {
+        const double z = xyz[3 * px[k] + 2];
+        if (w.heights[px[k]] - w.layer_base[px[k]] >= kClearSigmas * p.noise_k * z * z)
+          clear_u.push_back(us[k]), clear_v.push_back(vs[k]);
+      }
+      if (static_cast<int>(clear_u.size()) >= kMinPiecePoints) us.swap(clear_u), vs.swap(clear_v);
+    }
     const auto [u0, u1] = percentiles(us, p.box_lo, p.box_hi);
     const auto [v0, v1] = percentiles(vs, p.box_lo, p.box_hi);
     o.plane_u = 0.5 * (u0 + u1);
