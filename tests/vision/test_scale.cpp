@@ -135,9 +135,9 @@ TEST_CASE("the scale: table distance, incidence and the depth noise from the pla
 
 TEST_CASE("a pole's tip above a disk of its colour class is cut off the disk") {
   synthetic::Scene scene;
-  const synthetic::Rgb orange{240, 125, 20}, wood{200, 120, 40};     // one colour class (orange)
-  scene.cylinders.push_back({0.0, 0.05, 0.03, 0.0, 0.015, orange});  // a disk, 15 mm tall
-  scene.cylinders.push_back({0.0, 0.05, 0.005, 0.0, 0.075, wood});   // a pole through it, 75 mm
+  const synthetic::Rgb orange{240, 125, 20}, wood{200, 120, 40};  // one colour class (orange)
+  scene.cylinders.push_back({0.0, 0.05, 0.03, 0.0, 0.015, orange});   // a disk, 15 mm tall
+  scene.cylinders.push_back({0.0, 0.05, 0.005, 0.0, 0.075, wood});    // a pole through it, 75 mm
   synthetic::Camera cam;
   cam.width = 640, cam.height = 480, cam.f = 525;
   const Frame f = synthetic::render(scene, cam, "pole.pcd");
@@ -164,9 +164,8 @@ TEST_CASE("a pole's tip above a disk of its colour class is cut off the disk") {
 
 TEST_CASE("a 15 mm disk under depth noise whose 3 sigma exceeds its height is found whole") {
   synthetic::Scene scene;  // a grey table
-  scene.cylinders.push_back(
-      {0.0, 0.05, 0.03, 0.0, 0.015, {215, 30, 35}});  // a red disk, 15 mm tall
-  const synthetic::Camera cam;                        // 320x240, 262 px, 0.85 m
+  scene.cylinders.push_back({0.0, 0.05, 0.03, 0.0, 0.015, {215, 30, 35}});  // a red disk, 15 mm tall
+  const synthetic::Camera cam;  // 320x240, 262 px, 0.85 m
   const Frame clean = synthetic::render(scene, cam, "disk.pcd");
   SegmentParams p;
   p.focal_px = 262;
