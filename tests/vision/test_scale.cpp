@@ -188,8 +188,8 @@ TEST_CASE("a 15 mm disk under depth noise whose 3 sigma exceeds its height is fo
 TEST_CASE("a knight on a board of its colour class keeps its footprint under depth noise") {
   // A brown board 20 mm thick (one colour class with the orange knight, as a chessboard's
   // dark squares are) and a knight 26 mm wide, 45 mm tall, standing on it; the noise along
-  // the ray has sigma(z) = k z^2 of 9 mm at 0.85 m, above --min-height: 18% of the board's
-  // points rise more than that above its level and go with the knight into its layer.
+  // the ray has sigma(z) = k z^2 of 9 mm at 0.85 m, above --min-height (8 mm): 19% of the
+  // board's points rise more than that above its level and go with the knight into its layer.
   synthetic::Scene scene;
   scene.boxes.push_back({{-0.15, -0.1, 0.0}, {0.15, 0.2, 0.02}, {125, 90, 60}});
   scene.boxes.push_back({{-0.013, 0.037, 0.02}, {0.013, 0.063, 0.065}, {240, 125, 20}});
