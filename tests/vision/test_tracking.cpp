@@ -181,6 +181,26 @@ TEST_CASE("tracking: a piece put down short of its prediction keeps its track, A
   CHECK(t.tracks()[1].obs.back() == 0);
 }
 
+TEST_CASE("tracking: a piece carried out of sight is found where it lands by its own track") {
+  // Connect Four at 640x480: disk B is picked from its supply and carried fast (20 cm a
+  // frame) towards the board, then hidden by the hand for six frames, while the arm hides
+  // disk A, resting 10 cm beyond where B lands. B's velocity, damped as it stays hidden,
+  // still predicts it 36 cm past its landing; A's spot is 10 cm from it, B's last sight
+  // 5 cm. Matched by its prediction, B's landing went to A's track and A, seen again at its
+  // spot, to B's: two pieces changed place where one moved.
+  Tracker t{TrackParams{}};
+  const Object a = piece(5, 0.55, 0.0, 0.03, 0.012);
+  for (int f = 0; f < 5; ++f) step(t, {a, piece(5, 0.0, 0.0, 0.03, 0.012)});
+  step(t, {a, piece(5, 0.2, 0.0, 0.03, 0.012)});
+  step(t, {a, piece(5, 0.4, 0.0, 0.03, 0.012)});
+  for (int f = 0; f < 6; ++f) step(t, {});             // both hidden
+  step(t, {piece(5, 0.45, 0.0, 0.03, 0.012)});          // B put down; A still hidden
+  step(t, {piece(5, 0.45, 0.0, 0.03, 0.012), a});       // A seen again
+  REQUIRE(t.tracks().size() == 2);
+  CHECK(t.tracks()[0].obs.back() == 1);  // A
+  CHECK(t.tracks()[1].obs.back() == 0);  // B
+}
+
 TEST_CASE("tracking: a hidden resting piece keeps its identity when one of its colour lands near") {
   // Hexapawn's capture as the camera sees it: white pawns A (x = 0.06) and B (x = 0) rest;
   // B is lifted and carried off (hidden in the hand); the arm then hides A too, and B is put

@@ -367,7 +367,13 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
         continue;
       }
       if (!size_fits(s, objects[d])) continue;
-      const double dist = distance({s.x[0], s.x[1], s.x[2]}, objects[d].centroid);
+      // A hidden track: where its velocity takes it or where it was last seen, the nearer.
+      // A disk carried fast and then hidden in the hand is predicted on past where it is put
+      // down, however damped its velocity (Connect Four at 640x480: 0.3-0.5 m past), and a
+      // resting disk hidden under the arm nearer its landing took it (as in the second
+      // chance below).
+      double dist = distance({s.x[0], s.x[1], s.x[2]}, objects[d].centroid);
+      if (s.missed > 0) dist = std::min(dist, distance(s.seen, objects[d].centroid));
       const double g = s.missed > 0 ? params_.reacquire_gate : params_.gate;
       if (dist < g) cost[static_cast<size_t>(t) * C + d] = 1.0 + dist / g;
     }
@@ -423,18 +429,15 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
           if (objects[d].colour_class != tracks_[t].colour_class || states_[t].closed) continue;
           const State& s = states_[t];
           if (!size_fits(s, objects[d])) continue;
-          // Where its velocity takes it, or, for a track seen in the frame before and
-          // predicted beyond the gate from there (moving faster than the gate allows),
-          // where it was last seen: a piece carried fast (without a hand at 8x pace, 12 cm
-          // a frame) stops where it is put down, and its prediction then lies a frame's
-          // travel beyond it, as far as a still piece of its colour next to it; the still
-          // one, unseen in that frame, took it (an identity swap, "2 pieces changed place
-          // at once"). Slower tracks (a piece at rest, one hidden for frames, its velocity
-          // damped) are predicted near where they were seen anyway.
+          // Where its velocity takes it or where it was last seen, the nearer: a piece
+          // carried fast (without a hand at 8x pace, 12 cm a frame) stops where it is put
+          // down, and its prediction then lies a frame's travel beyond it, as far as a still
+          // piece of its colour next to it; the still one, unseen in that frame, took it (an
+          // identity swap, "2 pieces changed place at once"). The same for one carried out of
+          // sight for frames (above).
           const Vec3 predicted{s.x[0], s.x[1], s.x[2]};
-          double dist = distance(predicted, objects[d].centroid);
-          if (s.missed == 0 && distance(predicted, s.seen) > params_.gate)
-            dist = std::min(dist, distance(s.seen, objects[d].centroid));
+          const double dist =
+              std::min(distance(predicted, objects[d].centroid), distance(s.seen, objects[d].centroid));
           if (dist < params_.reacquire_gate) second[static_cast<size_t>(i) * C + j] = dist;
         }
       const std::vector<int> extra = hungarian(second, R, C, forbidden);
