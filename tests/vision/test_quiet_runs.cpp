@@ -1,6 +1,7 @@
 // Quiet frames and states (states/quiet_runs.cpp) on hand-made sequences: pieces that move by
 // themselves, as without a hand at a fast pace, rest between two moves for as few frames as
-// a state needs; a piece lost for a frame as it lands must not cost that state.
+// a state needs; a piece lost for a frame as it lands must not cost that state; a piece in
+// the hand, out of sight, rests nowhere.
 #include <doctest/doctest.h>
 
 #include <vector>
@@ -18,6 +19,7 @@ struct Sighting {
   bool seen = true;
   double u = 0;
   bool rests = true;
+  bool by_hand = false;  // its silhouette borders the hand's
 };
 
 // A sequence of F frames with one track per entry of `tracks` (each F sightings).
@@ -40,6 +42,7 @@ Sequence make_sequence(const std::vector<std::vector<Sighting>>& tracks) {
       o.points = 60;
       o.plane_u = s.u;
       o.top = 0.045;
+      o.hand_gap = s.by_hand ? 1 : -1;
       tr.obs[f] = static_cast<int>(seq.results[f].objects.size());
       seq.results[f].objects.push_back(o);
       seq.support[f].push_back(s.rests);
@@ -108,4 +111,28 @@ TEST_CASE("states: a lone quiet frame, or one seen moving since the frame before
     REQUIRE(runs.states.size() == 2);
     CHECK(runs.states[1].first == 8);
   }
+}
+
+TEST_CASE("states: a piece hidden in the hand after a view against it rests nowhere") {
+  // Connect Four at 640x480: disk A is carried low over the board; in frame 3 a sliver of it
+  // shows against the hand with its foot within the on-tolerance of a disk below (a rest);
+  // the hand then hides it for four frames and puts it down at 0.3. Those four frames kept
+  // A where the sliver was, every piece still: a state with A at 0.1, where it never was.
+  Sighting sliver = rest(0.1);
+  sliver.by_hand = true;
+  const std::vector<Sighting> a = {rest(0), rest(0), rest(0),   sliver,    kLost,     kLost,
+                                   kLost,   kLost,   rest(0.3), rest(0.3), rest(0.3), rest(0.3)};
+  const std::vector<Sighting> b(a.size(), rest(0.5));
+  const StateRuns runs = states_of(make_sequence({a, b}));
+  REQUIRE(runs.states.size() == 2);
+  CHECK(runs.states[0].last == 2);
+  CHECK(runs.states[1].first == 8);
+  // A touched by the hand and seen again where it was rested all along.
+  std::vector<Sighting> touched = a;
+  for (size_t f = 3; f < touched.size(); ++f)
+    if (touched[f].seen) touched[f].u = 0;
+  touched[3].u = 0;
+  const StateRuns still = states_of(make_sequence({touched, b}));
+  REQUIRE(still.states.size() == 1);
+  CHECK(still.states[0].last == 11);
 }

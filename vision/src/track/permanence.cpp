@@ -1,7 +1,9 @@
 // 4. Object permanence: a piece that is not seen (the arm passes in front of it, it stands
 // behind another piece, the hand closes round it) is where it was last seen resting until it
 // is seen again; those frames see it through that observation. (If it was carried off
-// unseen, those frames repeat the state before, which merges with it.)
+// unseen, those frames repeat the state before, which merges with it.) One last seen against
+// the hand and next seen elsewhere was in the hand in between.
+#include <algorithm>
 #include <cmath>
 
 #include "pipeline/sequence.hpp"
@@ -36,6 +38,22 @@ Permanence object_permanence(const Sequence& seq, const std::vector<int>& pieces
         }
       }
       last = rest ? f : -1;
+    }
+    // Unseen after a view against the hand's silhouette and seen next somewhere else: the
+    // hand carried it in between, so those frames have no view of it (it rests nowhere). A
+    // disk carried low over the board's disks (Connect Four at 640x480), seen for a frame in
+    // 21 points with its foot within the on-tolerance of the disk below, rested there for
+    // the four frames it was then hidden in the hand, and those made a state.
+    for (int f = 1; f < F;) {
+      if (seq.obj(t, f) || at[f] < 0 || !seq.obj(t, f - 1) || seq.obj(t, f - 1)->hand_gap < 0) {
+        ++f;
+        continue;
+      }
+      int end = f;
+      while (end < F && !seq.obj(t, end)) ++end;
+      if (end < F && in_plane_distance(*seq.obj(t, end), *seq.obj(t, f - 1)) > spot)
+        std::fill(at.begin() + f, at.begin() + end, -1);
+      f = end;
     }
     // Over each stay at one spot, its fullest view stands for every frame of the stay: a view
     // in part (the fingers letting go, the arm in front) would shift its footprint. A view
