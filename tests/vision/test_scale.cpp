@@ -184,3 +184,33 @@ TEST_CASE("a 15 mm disk under depth noise whose 3 sigma exceeds its height is fo
   CHECK(seg.objects[0].points > 0.6 * exact.objects[0].points);
   CHECK(seg.objects[0].extent == doctest::Approx(exact.objects[0].extent).epsilon(0.2));
 }
+
+TEST_CASE("two disks of one colour side by side under depth noise are two objects") {
+  // The depth noise moves a point along its ray, so the fragment gap's 4 sigma does not
+  // bring two disks with the table seen between them closer across the view: seeded random
+  // radii and gaps (the table between the rims wider than the tolerance across the view,
+  // 1.5 x 12 mm, narrower than the 3-D one with the noise's 4 sigma, 1.5 x 32 mm).
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> radius(0.025, 0.04), gap(0.024, 0.042);
+  const synthetic::Camera cam;  // 320x240, 262 px, 0.85 m
+  const double k = 0.006 / (0.85 * 0.85);  // sigma 6 mm at the disks
+  for (int trial = 0; trial < 6; ++trial) {
+    CAPTURE(trial);
+    const double r1 = radius(rng), r2 = radius(rng), g = gap(rng);
+    CAPTURE(g);
+    synthetic::Scene scene;  // a grey table
+    const double x1 = -(r1 + g / 2), x2 = r2 + g / 2;
+    scene.cylinders.push_back({x1, 0.05, r1, 0.0, 0.015, {30, 165, 60}});
+    scene.cylinders.push_back({x2, 0.05, r2, 0.0, 0.015, {30, 165, 60}});
+    Frame f = synthetic::render(scene, cam, "disks.pcd");
+    add_depth_noise(f, k, 300 + trial);
+    SegmentParams p;
+    p.focal_px = 262;
+    p.noise_k = k;
+    const Segmentation seg = segment_frame(f, p);
+    int green = 0;
+    for (const auto& o : seg.objects)
+      if (o.colour_class == 3 && o.points >= 20) ++green;
+    CHECK(green == 2);
+  }
+}

@@ -20,6 +20,7 @@ namespace {
 // each, so that the distance loop below reads them four at a time.
 struct Samples {
   std::vector<float> x, y, z;
+  std::vector<int> pixel;
 };
 
 Samples sample_points(const Frame& f, const std::vector<int>& a, size_t samples) {
@@ -30,6 +31,7 @@ Samples sample_points(const Frame& f, const std::vector<int>& a, size_t samples)
     s.x.push_back(q[0]);
     s.y.push_back(q[1]);
     s.z.push_back(q[2]);
+    s.pixel.push_back(a[i]);
   }
   return s;
 }
@@ -63,6 +65,57 @@ double min_distance(const Samples& a, const Samples& b) {
     }
   }
   return std::sqrt(best);
+}
+
+// The nearest pair of two sampled point sets (indices into each).
+std::pair<size_t, size_t> nearest_pair(const Samples& a, const Samples& b) {
+  float best = std::numeric_limits<float>::infinity();
+  std::pair<size_t, size_t> out{0, 0};
+  for (size_t i = 0; i < a.x.size(); ++i)
+    for (size_t j = 0; j < b.x.size(); ++j) {
+      const float dx = a.x[i] - b.x[j], dy = a.y[i] - b.y[j], dz = a.z[i] - b.z[j];
+      const float d = dx * dx + dy * dy + dz * dz;
+      if (d < best) best = d, out = {i, j};
+    }
+  return out;
+}
+
+// The lowest height above the plane of a sampled point set.
+float lowest(const FrameWork& w, const Samples& a) {
+  float low = std::numeric_limits<float>::infinity();
+  for (size_t i = 0; i < a.x.size(); ++i)
+    low = std::min(low, static_cast<float>(w.plane.height(a.x[i], a.y[i], a.z[i])));
+  return low;
+}
+
+// Whether the image line between pixels p and q (of colour class `cls`) shows the ground
+// the two stand on: more than half of the pixels between them that return a depth are of
+// another colour class, not in front of the nearer end and no higher than `floor` (the
+// lower one's bottom), each by more than 3 sigma of the depth noise. Between two disks side
+// by side the camera sees the board or the table there; between the fragments of one piece
+// it sees what split them (a pole in front, the fingers beside a carried piece, above its
+// bottom), no return, or the piece itself where the noise took its points under the height
+// threshold (its own colour). The majority keeps a fragment of a ring whose chord to the
+// rest clips a board pixel at the rim joined.
+bool ground_between(const FrameWork& w, int p, int q, int cls, float floor) {
+  const int W = w.W, r0 = p / W, c0 = p % W, r1 = q / W, c1 = q % W;
+  const int steps = std::max(std::abs(r1 - r0), std::abs(c1 - c0));
+  const float near = std::min(w.xyz[3 * p + 2], w.xyz[3 * q + 2]);
+  int seen = 0, ground = 0;
+  for (int s = 1; s < steps; ++s) {
+    const int r = r0 + static_cast<int>(std::lround(double(s) * (r1 - r0) / steps));
+    const int c = c0 + static_cast<int>(std::lround(double(s) * (c1 - c0) / steps));
+    const float* x = &w.xyz[3 * (r * W + c)];
+    if (!std::isfinite(x[2])) continue;
+    ++seen;
+    const uint8_t* rgb = &w.frame.rgb[3 * (r * W + c)];
+    const auto hsv = rgb_to_hsv(rgb[0], rgb[1], rgb[2]);
+    if (colour_class(hsv[0], hsv[1], hsv[2], w.params) == cls) continue;
+    const double noise = 3 * w.params.noise_k * x[2] * x[2];
+    if (x[2] < near - noise || w.plane.height(x[0], x[1], x[2]) > floor + noise) continue;
+    ++ground;
+  }
+  return 2 * ground > seen;
 }
 
 }  // namespace
@@ -115,7 +168,19 @@ void merge_fragments(FrameWork& w, const FragmentParams& p) {
       for (int d = 0; d < 3; ++d)
         if (box[a][d] > box[b][3 + d] + tol || box[b][d] > box[a][3 + d] + tol) overlap = false;
       if (!overlap) continue;
-      if (min_distance(samples_of(a), samples_of(b)) < p.gap_tolerances * tol) w.merge.unite(a, b);
+      const Samples &sa = samples_of(a), &sb = samples_of(b);
+      if (!(min_distance(sa, sb) < p.gap_tolerances * tol)) continue;
+      // The tolerance's 4 sigma of depth noise lets two pieces of one colour side by side
+      // touch across the board seen between them: a chromatic pair is apart where the
+      // camera sees the ground they stand on between their nearest points. (The achromatic classes
+      // are the table's and the boards' fragments, split by shading and by their noise's
+      // holes into white and grey: as before.)
+      if (comps[a].cls < kWhite) {
+        const auto [i, j] = nearest_pair(sa, sb);
+        if (ground_between(w, sa.pixel[i], sb.pixel[j], comps[a].cls, std::min(lowest(w, sa), lowest(w, sb))))
+          continue;
+      }
+      w.merge.unite(a, b);
     }
 }
 
