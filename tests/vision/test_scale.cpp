@@ -214,3 +214,38 @@ TEST_CASE("two disks of one colour side by side under depth noise are two object
     CHECK(green == 2);
   }
 }
+
+TEST_CASE("a board's shaded front face is no object; a piece beside the board is") {
+  // A chessboard's front face is shaded grey below its white top, split into strips at
+  // every other square: each borders the board's surface and rises no higher than its top.
+  // Seeded random strip widths and offsets; a red disk on the board and a grey box 30 mm
+  // tall against its front face are objects.
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> width(0.04, 0.06), offset(0.0, 0.02);
+  synthetic::Camera cam;
+  cam.f = 400;
+  for (int trial = 0; trial < 4; ++trial) {
+    CAPTURE(trial);
+    synthetic::Scene scene;
+    const double y0 = -0.04, top = 0.02;
+    scene.boxes.push_back({{-0.2, y0, 0.0}, {0.2, 0.2, top}, {212, 203, 175}});  // the board
+    for (double x = -0.2 + offset(rng); x + 0.04 < 0.2; x += 0.1) {
+      const double w = width(rng);
+      scene.boxes.push_back({{x, y0 - 0.002, 0.0}, {std::min(0.2, x + w), y0, top}, {172, 167, 144}});
+    }
+    scene.cylinders.push_back({0.05, 0.08, 0.03, top, top + 0.015, {215, 30, 35}});
+    scene.boxes.push_back({{-0.17, y0 - 0.042, 0.0}, {-0.13, y0 - 0.002, 0.03}, {150, 150, 150}});
+    const Frame f = synthetic::render(scene, cam, "board.pcd");
+    SegmentParams p;
+    p.focal_px = cam.f;
+    const Segmentation seg = segment_frame(f, p);
+    int red = 0, achromatic = 0;
+    for (const auto& o : seg.objects) {
+      if (o.kind != Object::Kind::Piece) continue;
+      red += o.colour_class == 0;
+      achromatic += o.colour_class >= 8;
+    }
+    CHECK(red == 1);
+    CHECK(achromatic == 1);  // the box, not the strips
+  }
+}

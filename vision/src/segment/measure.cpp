@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 
 #include "onlooker/vision/scale.hpp"
@@ -229,6 +230,46 @@ MeasureParams measure_params(const SegmentParams& params) {
   return p;
 }
 
+namespace {
+
+// A board's side face is no object: the shaded strip of its front edge (another colour
+// class than its top, 48 mm wide, as tall as the board) borders the board's surface along
+// its top edge and rises no higher. layer_surfaces takes what rises more than --min-height
+// above a surface's level for something standing on it; what borders a surface and stays
+// within --min-height of its top is part of it. A piece beside the board or on it rises
+// above it (a 15 mm disk, a 20 mm peg); a chessboard's front face, split at every other
+// square into grey strips of 50-70 points, was tracked as pieces that flicker between the
+// strips (seed 2026's m031: 9 pieces of 5).
+void drop_surface_sides(FrameWork& w, const MeasureParams& p, std::vector<Object>& objects,
+                        const std::vector<int>& roots) {
+  std::unordered_map<int, int> of_group;  // group_borders' roots -> index into objects
+  for (size_t i = 0; i < objects.size(); ++i)
+    for (int k : w.big)
+      if (w.merge.find(k) == roots[i]) of_group[w.root_of[k]] = static_cast<int>(i);
+  std::vector<char> side(objects.size(), 0);
+  for (const auto& [key, count] : w.border) {
+    if (count < p.side_min_border) continue;
+    const auto a = of_group.find(static_cast<int>(key >> 32));
+    const auto b = of_group.find(static_cast<int>(key & 0xffffffffu));
+    if (a == of_group.end() || b == of_group.end() || a->second == b->second) continue;
+    for (const auto& [s, o] : {std::pair{a->second, b->second}, std::pair{b->second, a->second}}) {
+      const Object &surface = objects[s], &part = objects[o];
+      if (surface.kind == Object::Kind::Surface && part.kind != Object::Kind::Surface &&
+          part.top <= surface.top + p.min_height)
+        side[o] = 1;
+    }
+  }
+  size_t kept = 0;
+  for (size_t i = 0; i < objects.size(); ++i)
+    if (!side[i]) {
+      if (kept != i) objects[kept] = std::move(objects[i]);
+      ++kept;
+    }
+  objects.resize(kept);
+}
+
+}  // namespace
+
 void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
   const auto& comps = w.comps;
   const int W = w.W, H = w.H;
@@ -239,6 +280,7 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
   std::vector<Object> found;
   std::vector<std::vector<int>> found_pixels;
   std::vector<char> hand;
+  std::vector<int> found_root;  // each found object's group (w.merge's root)
   for (int root : w.big) {
     if (groups[root].empty()) continue;
     // The group's pixels in row-major order. A component's usually are (they follow
@@ -315,11 +357,13 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
     o.foot = {o.plane_u * u.x + o.plane_v * v.x - d * nrm.x, o.plane_u * u.y + o.plane_v * v.y - d * nrm.y,
               o.plane_u * u.z + o.plane_v * v.z - d * nrm.z};
     hand.push_back(w.hand_group[w.root_of[root]]);
+    found_root.push_back(root);
     found.push_back(std::move(o));
     found_pixels.push_back(std::move(px));
   }
   hand_gaps(w, found, found_pixels, hand);
   const auto& fp = w.footprint;
+  std::vector<int> kept_root;  // the group of each object of out.objects
   for (size_t i = 0; i < found.size(); ++i) {
     Object& o = found[i];
     if (hand[i]) {
@@ -336,8 +380,10 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
     // whole and an arm reaching over it still touches the image border above.
     if (o.plane_u < fp[0] || o.plane_u > fp[1] || o.plane_v < fp[2] || o.plane_v > fp[3]) continue;
     if (o.extent > p.surface_min_extent && o.top < p.surface_max_height) o.kind = Object::Kind::Surface;
+    kept_root.push_back(found_root[i]);
     out.objects.push_back(std::move(o));
   }
+  drop_surface_sides(w, p, out.objects, kept_root);
   const auto pieces = std::count_if(out.objects.begin(), out.objects.end(),
                                     [](const Object& o) { return o.kind == Object::Kind::Piece; });
   if (pieces > p.max_objects)
