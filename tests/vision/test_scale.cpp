@@ -192,7 +192,7 @@ TEST_CASE("two disks of one colour side by side under depth noise are two object
   // 1.5 x 12 mm, narrower than the 3-D one with the noise's 4 sigma, 1.5 x 32 mm).
   std::mt19937 rng(2026);
   std::uniform_real_distribution<double> radius(0.025, 0.04), gap(0.024, 0.042);
-  const synthetic::Camera cam;  // 320x240, 262 px, 0.85 m
+  const synthetic::Camera cam;             // 320x240, 262 px, 0.85 m
   const double k = 0.006 / (0.85 * 0.85);  // sigma 6 mm at the disks
   for (int trial = 0; trial < 6; ++trial) {
     CAPTURE(trial);
@@ -231,7 +231,8 @@ TEST_CASE("a board's shaded front face is no object; a piece beside the board is
     scene.boxes.push_back({{-0.2, y0, 0.0}, {0.2, 0.2, top}, {212, 203, 175}});  // the board
     for (double x = -0.2 + offset(rng); x + 0.04 < 0.2; x += 0.1) {
       const double w = width(rng);
-      scene.boxes.push_back({{x, y0 - 0.002, 0.0}, {std::min(0.2, x + w), y0, top}, {172, 167, 144}});
+      scene.boxes.push_back(
+          {{x, y0 - 0.002, 0.0}, {std::min(0.2, x + w), y0, top}, {172, 167, 144}});
     }
     scene.cylinders.push_back({0.05, 0.08, 0.03, top, top + 0.015, {215, 30, 35}});
     scene.boxes.push_back({{-0.17, y0 - 0.042, 0.0}, {-0.13, y0 - 0.002, 0.03}, {150, 150, 150}});

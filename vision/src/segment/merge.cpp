@@ -177,7 +177,8 @@ void merge_fragments(FrameWork& w, const FragmentParams& p) {
       // holes into white and grey: as before.)
       if (comps[a].cls < kWhite) {
         const auto [i, j] = nearest_pair(sa, sb);
-        if (ground_between(w, sa.pixel[i], sb.pixel[j], comps[a].cls, std::min(lowest(w, sa), lowest(w, sb))))
+        if (ground_between(w, sa.pixel[i], sb.pixel[j], comps[a].cls,
+                           std::min(lowest(w, sa), lowest(w, sb))))
           continue;
       }
       w.merge.unite(a, b);

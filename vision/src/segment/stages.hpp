@@ -233,7 +233,7 @@ struct MeasureParams {
   double min_points_area = 0;        // SegmentParams::min_points_area
   double surface_min_extent = 0.12, surface_max_height = 0.05;
   int max_objects = 64;
-  int side_min_border = 3;           // grid neighbours across a border that make groups touch
+  int side_min_border = 3;  // grid neighbours across a border that make groups touch
 };
 MeasureParams measure_params(const SegmentParams& params);
 /// The objects of the groups found; the hand counted, objects outside the work area left out.
