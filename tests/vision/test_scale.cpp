@@ -224,3 +224,69 @@ TEST_CASE("a knight on a board of its colour class keeps its footprint under dep
     CHECK(std::hypot(o->plane_u - u, o->plane_v - v) < 0.5 * 0.026);
   }
 }
+
+TEST_CASE("two disks of one colour side by side under depth noise are two objects") {
+  // The depth noise moves a point along its ray, so the fragment gap's 4 sigma does not
+  // bring two disks with the table seen between them closer across the view: seeded random
+  // radii and gaps (the table between the rims wider than the tolerance across the view,
+  // 1.5 x 12 mm, narrower than the 3-D one with the noise's 4 sigma, 1.5 x 32 mm).
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> radius(0.025, 0.04), gap(0.024, 0.042);
+  const synthetic::Camera cam;             // 320x240, 262 px, 0.85 m
+  const double k = 0.006 / (0.85 * 0.85);  // sigma 6 mm at the disks
+  for (int trial = 0; trial < 6; ++trial) {
+    CAPTURE(trial);
+    const double r1 = radius(rng), r2 = radius(rng), g = gap(rng);
+    CAPTURE(g);
+    synthetic::Scene scene;  // a grey table
+    const double x1 = -(r1 + g / 2), x2 = r2 + g / 2;
+    scene.cylinders.push_back({x1, 0.05, r1, 0.0, 0.015, {30, 165, 60}});
+    scene.cylinders.push_back({x2, 0.05, r2, 0.0, 0.015, {30, 165, 60}});
+    Frame f = synthetic::render(scene, cam, "disks.pcd");
+    add_depth_noise(f, k, 300 + trial);
+    SegmentParams p;
+    p.focal_px = 262;
+    p.noise_k = k;
+    const Segmentation seg = segment_frame(f, p);
+    int green = 0;
+    for (const auto& o : seg.objects)
+      if (o.colour_class == 3 && o.points >= 20) ++green;
+    CHECK(green == 2);
+  }
+}
+
+TEST_CASE("a board's shaded front face is no object; a piece beside the board is") {
+  // A chessboard's front face is shaded grey below its white top, split into strips at
+  // every other square: each borders the board's surface and rises no higher than its top.
+  // Seeded random strip widths and offsets; a red disk on the board and a grey box 30 mm
+  // tall against its front face are objects.
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> width(0.04, 0.06), offset(0.0, 0.02);
+  synthetic::Camera cam;
+  cam.f = 400;
+  for (int trial = 0; trial < 4; ++trial) {
+    CAPTURE(trial);
+    synthetic::Scene scene;
+    const double y0 = -0.04, top = 0.02;
+    scene.boxes.push_back({{-0.2, y0, 0.0}, {0.2, 0.2, top}, {212, 203, 175}});  // the board
+    for (double x = -0.2 + offset(rng); x + 0.04 < 0.2; x += 0.1) {
+      const double w = width(rng);
+      scene.boxes.push_back(
+          {{x, y0 - 0.002, 0.0}, {std::min(0.2, x + w), y0, top}, {172, 167, 144}});
+    }
+    scene.cylinders.push_back({0.05, 0.08, 0.03, top, top + 0.015, {215, 30, 35}});
+    scene.boxes.push_back({{-0.17, y0 - 0.042, 0.0}, {-0.13, y0 - 0.002, 0.03}, {150, 150, 150}});
+    const Frame f = synthetic::render(scene, cam, "board.pcd");
+    SegmentParams p;
+    p.focal_px = cam.f;
+    const Segmentation seg = segment_frame(f, p);
+    int red = 0, achromatic = 0;
+    for (const auto& o : seg.objects) {
+      if (o.kind != Object::Kind::Piece) continue;
+      red += o.colour_class == 0;
+      achromatic += o.colour_class >= 8;
+    }
+    CHECK(red == 1);
+    CHECK(achromatic == 1);  // the box, not the strips
+  }
+}
