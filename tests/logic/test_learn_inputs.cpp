@@ -463,3 +463,59 @@ TEST_CASE("several recordings: the universe is the sum of the recordings', not t
   REQUIRE(r.s->ok);
   CHECK(r.s->theory.random == 36 + 81);
 }
+
+namespace {
+
+// A hexapawn-like recording as vision writes one: what every recording of the game states
+// alike (the players, their home rows and put-aside places, the 3x3 board), then its own
+// pieces, states and move (white's pawn on column `col` steps ahead).
+std::string pawn_recording(int col) {
+  const std::string c = std::to_string(col);
+  return ":- ensure_loaded(grid).\n"
+         ":- ensure_loaded(bias/two_player).\n"
+         "player(white). player(black). aside(aw,white). aside(ab,black).\n"
+         "home_row(white,1). home_row(black,3).\n"
+         "x(1). x(2). x(3). y(1). y(2). y(3).\n"
+         "piece(a). piece(d). owner(a,white). owner(d,black).\n"
+         "state(s1). state(s2). turn(s1,white). turn(s2,black).\n"
+         "at(s1,a,pos(1," +
+         c +
+         "),1). at(s1,d,pos(3,2),1).\n"
+         "at(s2,a,pos(2," +
+         c +
+         "),1). at(s2,d,pos(3,2),1).\n"
+         "legal(s1,a,pos(1," +
+         c + "),pos(2," + c + ")).\n";
+}
+
+}  // namespace
+
+TEST_CASE("several recordings: a fact they all state is one fact, so a call answers as over one") {
+  // Each recording states the board and the players; merged, every shared fact once. Were
+  // they repeated, a call through k of them would answer n^k times over n recordings (and
+  // take n^k times the inferences): ahead/4 reads home_row/2 and place/1's x/1 and y/1 for
+  // two places, 3^6 = 729 answers from three recordings where one gives one.
+  const std::string games = kb("games.pl");
+  std::vector<std::string> inputs{games};
+  for (int col = 1; col <= 3; ++col)
+    inputs.push_back(temp_file("pawn_" + std::to_string(col) + ".pl", pawn_recording(col)));
+  OperatorTable ops = learner_operators();
+  InputSet in;
+  Diagnostics diags;
+  REQUIRE(read_inputs(inputs, ops, in, diags));
+  classify_examples(in);
+  REQUIRE(in.positives.size() == 3);
+  EngineProver prover(std::make_shared<Program>(), ProofLimits{}, 1);
+  REQUIRE(load_background(in, prover.engine(), diags));
+  Engine& e = prover.engine();
+  CHECK(test::all(e, "x(L)", "L") == "1,2,3");
+  CHECK(test::all(e, "home_row(P, R)", "P") == "white,black");
+  CHECK(test::first(e, "findall(L, place(L), Ls), length(Ls, N)", "N") == "9");
+  // Each recording's own state: one answer, as from that recording alone.
+  CHECK(test::all(e,
+                  "turn(S, white), findall(N, ahead(S, pos(1,1), pos(2,1), N), Ns), "
+                  "length(Ns, K)",
+                  "K") == "1,1,1");
+  // Its own facts are still its own: three pieces a, three states s1.
+  CHECK(test::first(e, "findall(P, owner(P, white), Ps), length(Ps, N)", "N") == "3");
+}

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 #include <set>
@@ -323,6 +324,77 @@ DirectiveUse directive_use(const ast::Arena& a, ast::NodeId g, std::string* note
   return DirectiveUse::Run;
 }
 
+// A hash of a ground term's structure (equal terms hash alike), or nothing when the term
+// holds a variable.
+std::optional<uint64_t> ground_hash(const ast::Arena& a, ast::NodeId id) {
+  uint64_t h = 14695981039346656037ull;
+  auto mix = [&h](uint64_t v) { h = (h ^ v) * 1099511628211ull; };
+  std::vector<ast::NodeId> todo{id};
+  while (!todo.empty()) {
+    ast::NodeId t = todo.back();
+    todo.pop_back();
+    const ast::Node& n = a.node(t);
+    mix(static_cast<uint64_t>(n.kind));
+    switch (n.kind) {
+      case ast::Kind::Var:
+        return std::nullopt;
+      case ast::Kind::Atom:
+        mix(n.atom.id);
+        break;
+      case ast::Kind::Int:
+        mix(static_cast<uint64_t>(n.integer));
+        break;
+      case ast::Kind::Float: {
+        double v = n.real == 0 ? 0.0 : n.real;  // 0.0 and -0.0 are equal
+        uint64_t bits = 0;
+        std::memcpy(&bits, &v, sizeof bits);
+        mix(bits);
+        break;
+      }
+      case ast::Kind::Compound:
+        mix(n.atom.id);
+        mix(n.arity);
+        for (ast::NodeId c : a.args(t)) todo.push_back(c);
+        break;
+    }
+  }
+  return h;
+}
+
+// The ground facts recordings gave so far, each once: several recordings each state what
+// they share (the players, the board's x/1 and y/1, home_row/2, supply/2 and aside/2), and
+// the merged background is the set of what they saw. Each repeat would be one more answer
+// of every call that reaches it, so a proof through k such facts of n recordings would take
+// n^k times the inferences of one recording's (hexapawn's ahead/4: two rank/3 calls, each
+// through home_row/2 and the x/1 and y/1 of place/1, n^6) and return each answer n^k times.
+class RecordedFacts {
+ public:
+  // Drops from `into.background` the ground facts of `file` (its own, not the files it
+  // consults) from index `from` on that are already in the set; adds the others.
+  void drop_repeats(InputSet& into, size_t from, const std::string& file) {
+    std::vector<InputSet::Item> keep(into.background.begin(), into.background.begin() + from);
+    for (size_t k = from; k < into.background.size(); ++k) {
+      InputSet::Item& b = into.background[k];
+      std::optional<uint64_t> h;
+      if (b.loc.file == file && !into.arena.is_compound(b.term, ":-", 2))
+        h = ground_hash(into.arena, b.term);
+      if (h && !insert(into.arena, *h, b.term)) continue;
+      keep.push_back(std::move(b));
+    }
+    into.background = std::move(keep);
+  }
+
+ private:
+  bool insert(const ast::Arena& a, uint64_t h, ast::NodeId t) {
+    std::vector<ast::NodeId>& same = by_hash_[h];
+    for (ast::NodeId u : same)
+      if (a.equal(u, t)) return false;
+    same.push_back(t);
+    return true;
+  }
+  std::unordered_map<uint64_t, std::vector<ast::NodeId>> by_hash_;
+};
+
 }  // namespace
 
 bool read_input(const std::string& path, const OperatorTable& ops, InputSet& into,
@@ -400,6 +472,7 @@ bool read_inputs(const std::vector<std::string>& paths, const OperatorTable& ops
                    [](const Input* a, const Input* b) { return a->hash < b->hash; });
   std::string previous;
   int repeat = 1;
+  RecordedFacts facts;
   for (Input* r : by_hash) {
     char hex[17];
     std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(r->hash));
@@ -412,7 +485,9 @@ bool read_inputs(const std::vector<std::string>& paths, const OperatorTable& ops
     }
     diags.add({Severity::Note, "recording " + tag + ": its pieces and states are named " + tag + "_NAME",
                {r->path, 0, 0}, {}});
+    size_t from = into.background.size();
     ok = read(*r, tag) && ok;
+    facts.drop_repeats(into, from, r->path);
   }
   return ok;
 }

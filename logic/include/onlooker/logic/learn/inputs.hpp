@@ -57,7 +57,9 @@ bool read_input(const std::string& path, const OperatorTable& ops, InputSet& int
 /// apart: renamed rNNNNNNNN_NAME, the tag a hash of the file's text (a repeat of an identical
 /// text gets _2, _3, ...); the other inputs are read first, in their order, then the
 /// recordings in the order of their hashes, so the merged set does not depend on the order
-/// or the names of the files. With one recording or none: each input as read_input, in order.
+/// or the names of the files. A ground fact that several recordings give (after renaming:
+/// what they share, such as the players and the board's x/1 and y/1) is kept once, the first
+/// recording's. With one recording or none: each input as read_input, in order.
 /// Each file is parsed once.
 bool read_inputs(const std::vector<std::string>& paths, const OperatorTable& ops, InputSet& into,
                  Diagnostics& diags);
