@@ -2,6 +2,7 @@
 #include "onlooker/logic/learn/search.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -75,6 +76,10 @@ struct Node {
   size_t fresh = 0;           // the negatives the score counts (see Searcher::fresh)
   bool acceptable = false;
   uint32_t added = kNoLiteral;  // the literal this refinement added to its parent
+  // While the node waits in the queue, res.neg as a bitset over the examples when that is
+  // smaller (more than one example in 32 covered): see pack().
+  std::vector<uint64_t> neg_bits;
+  bool packed = false;
 };
 
 // True when a is a better clause than b: higher score, then fewer literals, then the
@@ -155,8 +160,12 @@ class Searcher {
     while (!open.empty() && !stop_) {
       uint32_t ni = open.top();
       open.pop();
-      if (!promising(nodes_[ni])) continue;
-      expand(ni, open);
+      unpack(nodes_[ni]);
+      if (promising(nodes_[ni])) expand(ni, open);
+      // A node is popped once: its refinements are made, or none can beat the best, so the
+      // examples it covers are not needed again (best_ holds its own copy). A universe of
+      // 10^6 tuples is up to 4 MB a node.
+      release(nodes_[ni].res);
     }
     if (o_.trace)
       *o_.trace << "% search: " << evaluated_ << " nodes, " << table_nodes_ << " from tables, "
@@ -182,6 +191,35 @@ class Searcher {
   }
 
  private:
+  static void release(TestResult& r) {
+    std::vector<uint32_t>().swap(r.pos);
+    std::vector<uint32_t>().swap(r.neg);
+  }
+
+  // The negatives (under posonly: the generality examples) a queued node covers, held in
+  // the smaller of two forms until the node is expanded: the sorted indices (4 bytes each)
+  // or one bit per example. Every open node holds a list, and near the root most cover a
+  // large part of a universe of up to 10^6 tuples (Connect Four from three recordings:
+  // 1,300 open nodes, 2.7 GB as lists).
+  void pack(Node& n) const {
+    const size_t words = (neg_.size() + 63) / 64;
+    if (n.res.neg.size() * sizeof(uint32_t) <= words * sizeof(uint64_t)) return;
+    if (!std::is_sorted(n.res.neg.begin(), n.res.neg.end())) return;
+    n.neg_bits.assign(words, 0);
+    for (uint32_t k : n.res.neg) n.neg_bits[k / 64] |= uint64_t{1} << (k % 64);
+    std::vector<uint32_t>().swap(n.res.neg);
+    n.packed = true;
+  }
+
+  void unpack(Node& n) const {
+    if (!n.packed) return;
+    for (size_t w = 0; w < n.neg_bits.size(); ++w)
+      for (uint64_t b = n.neg_bits[w]; b; b &= b - 1)
+        n.res.neg.push_back(static_cast<uint32_t>(w * 64 + std::countr_zero(b)));
+    std::vector<uint64_t>().swap(n.neg_bits);
+    n.packed = false;
+  }
+
   bool expandable(const Node& n) const {
     if (n.res.p() == 0) return false;
     if (n.lits.size() + 2 > o_.clauselength) return false;
@@ -724,6 +762,7 @@ class Searcher {
       if (head_only && !new_vars) return true;
     }
     if (expandable(child)) {
+      pack(child);
       nodes_.push_back(std::move(child));
       open.push(static_cast<uint32_t>(nodes_.size() - 1));
     }
