@@ -177,6 +177,48 @@ TEST_CASE("board discovery: 1-D line of places and a 2-D grid") {
   CHECK_THROWS_AS(discover_board({}, normal, {}), std::runtime_error);
 }
 
+TEST_CASE("board discovery: two rows under many columns are a 2-D board, one noisy row is not") {
+  // Connect Four won in its first two rows: 7-9 columns, the second row a sixth to a third of
+  // the positions. The second singular value is under a quarter of the first, yet the
+  // positions across the rows stand in two places a pitch apart; one row with the same
+  // number of positions and 3 mm of noise either way is still one row.
+  const Vec3 normal{0, -0.7071, -0.7071};
+  const Vec3 ex{1, 0, 0}, ey{0, -0.7071, 0.7071};
+  auto at = [&](double u, double v) { return Vec3{u * ex.x + v * ey.x, u * ex.y + v * ey.y, 1.0 + u * ex.z + v * ey.z}; };
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    std::mt19937 rng(seed);
+    const int columns = std::uniform_int_distribution<int>(7, 9)(rng);
+    const double pitch = std::uniform_real_distribution<double>(0.04, 0.08)(rng);
+    const double share = std::uniform_real_distribution<double>(0.15, 0.3)(rng);
+    std::normal_distribution<double> noise(0.0, 0.002);
+    CAPTURE(seed);
+    CAPTURE(columns);
+    CAPTURE(share);
+    std::vector<Vec3> two_rows, one_row;
+    for (int c = 0; c < columns; ++c)
+      for (int i = 0; i < 4; ++i) {
+        two_rows.push_back(at(c * pitch + noise(rng), noise(rng)));
+        one_row.push_back(at(c * pitch + noise(rng), noise(rng)));
+      }
+    const int second = static_cast<int>(std::lround(share / (1 - share) * two_rows.size()));
+    for (int i = 0; i < second; ++i) {
+      const int c = std::uniform_int_distribution<int>(0, columns - 1)(rng);
+      two_rows.push_back(at(c * pitch + noise(rng), pitch + noise(rng)));
+      one_row.push_back(at(c * pitch + noise(rng), noise(rng)));
+    }
+    BoardParams params;
+    params.min_place_gap = 0.5 * pitch;  // as extract sets it: pieces half a pitch wide
+    const Board b = discover_board(two_rows, normal, params);
+    CHECK(b.singular_values[1] < params.dimension_ratio * b.singular_values[0]);
+    REQUIRE(b.dimensions == 2);
+    CHECK(b.x_centres.size() == static_cast<size_t>(columns));
+    CHECK(b.y_centres.size() == 2);
+    const Board line = discover_board(one_row, normal, params);
+    CHECK(line.dimensions == 1);
+    CHECK(line.x_centres.size() == static_cast<size_t>(columns));
+  }
+}
+
 TEST_CASE("board discovery: a row no piece stood on, between rows that did, is a place") {
   // Seeded grids of 5-8 rows and columns at a pitch of 3-8 cm, one interior row never
   // visited: the board has all its rows, the missing one where the lattice puts it.

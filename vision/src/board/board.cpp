@@ -303,6 +303,16 @@ Board discover_board(const std::vector<Vec3>& positions, const Vec3& normal, con
   const auto sv = svd.singularValues();
   b.singular_values = {sv(0), sv.size() > 1 ? sv(1) : 0.0};
   b.dimensions = (sv.size() > 1 && sv(1) > params.dimension_ratio * sv(0)) ? 2 : 1;
+  // Across the long axis too the positions may stand in places: two rows under seven
+  // columns (Connect Four won in its first two rows) have a second singular value of a
+  // quarter of the first. The positions across, clustered as each axis's places are, tell
+  // rows apart from one row's position noise.
+  if (b.dimensions == 1 && sv.size() > 1) {
+    std::vector<double> across(n);
+    for (int i = 0; i < n; ++i) across[i] = m.row(i).dot(svd.matrixV().col(1));
+    if (choose_k(across, params.k_max, params.k_method, params.elbow_min_drop, params.noise, params.min_place_gap).k > 1)
+      b.dimensions = 2;
+  }
   Eigen::Vector2d a1 = svd.matrixV().col(0);
   if (b.dimensions == 2) {
     // A square grid has no preferred singular direction: search the rotation whose two
