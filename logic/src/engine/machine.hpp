@@ -110,6 +110,20 @@ class TwoEnded {
   bool empty() const { return size() == 0; }
   void clear() { data_ = {}; base_ = 0; head_ = 0; }  // and gives the memory back
   void reserve_back(size_t n) { data_.reserve(n); }
+  /// Keeps, in order, the elements for which `keep(v)` is true (it may rewrite v); the
+  /// sequence then starts at position 0. The storage is kept unless it is mostly empty.
+  template <typename F>
+  void retain(F&& keep) {
+    size_t out = 0;
+    for (size_t i = head_; i < data_.size(); ++i) {
+      T v = data_[i];
+      if (keep(v)) data_[out++] = v;
+    }
+    data_.resize(out);
+    if (out * 4 < data_.capacity()) data_.shrink_to_fit();
+    base_ = 0;
+    head_ = 0;
+  }
 
  private:
   void grow_front() {
@@ -191,6 +205,40 @@ class KeyTable {
     slots_[i] = Slot{};
   }
   size_t size() const { return count_; }
+  /// Keeps the lists for which `keep(list)` is true (it may rewrite the list) and drops the
+  /// others; the table is rebuilt at the size the kept ones need. No cursor may point to a
+  /// dropped list.
+  template <typename F>
+  void retain(F&& keep) {
+    std::vector<Slot> old;
+    old.swap(slots_);
+    size_t kept = 0;
+    for (Slot& s : old) {
+      if (!s.key) continue;
+      if (keep(*s.list)) {
+        ++kept;
+      } else {
+        delete s.list;
+        s = Slot{};
+      }
+    }
+    count_ = 0;
+    mask_ = 0;
+    shift_ = 64;
+    if (!kept) return;
+    size_t n = 8;
+    while (n < kept * 2) n *= 2;
+    slots_.assign(n, Slot{});
+    mask_ = n - 1;
+    shift_ = 64 - std::countr_zero(n);
+    for (const Slot& s : old) {
+      if (!s.key) continue;
+      size_t i = home(s.key);
+      while (slots_[i].key) i = (i + 1) & mask_;
+      slots_[i] = s;
+    }
+    count_ = kept;
+  }
 
  private:
   struct Slot {

@@ -304,9 +304,17 @@ void ProgramImpl::trim_front(Predicate* p) {
 void ProgramImpl::compact(Predicate* p) {
   std::vector<Clause*> keep;
   keep.reserve(p->live);
-  for (int64_t i = p->clauses.begin(); i < p->clauses.end(); ++i) {
+  // The new position of each stored clause (its index in `keep`), -1 for a dropped one.
+  int64_t first = p->clauses.begin(), stored = p->clauses.end() - first;
+  std::vector<int64_t> moved(static_cast<size_t>(stored), -1);
+  for (int64_t i = first; i < p->clauses.end(); ++i) {
     Clause* c = p->clauses.at(i);
-    if (!c->erased()) keep.push_back(c); else drop(c);
+    if (c->erased()) {
+      drop(c);
+      continue;
+    }
+    moved[static_cast<size_t>(i - first)] = static_cast<int64_t>(keep.size());
+    keep.push_back(c);
   }
   p->clauses.clear();
   p->clauses.reserve_back(keep.size());
@@ -315,8 +323,25 @@ void ProgramImpl::compact(Predicate* p) {
   p->dead = 0;
   p->compact_floor = 0;
   p->trim_floor = 0;
-  for (int arg = 0; arg < Predicate::kIndexedArgs; ++arg)
-    if (p->index[arg].load(std::memory_order_relaxed)) rebuild_index(p, arg);
+  // The indexes are renumbered in place rather than rebuilt: a rebuild allocates two blocks
+  // for every distinct key (a list and its storage), which made most of the cost of
+  // compacting a predicate with a key per clause.
+  auto renumber = [&](PosList& list) {
+    list.retain([&](int64_t& pos) {
+      int64_t at = pos - first;
+      if (at < 0 || at >= stored) return false;
+      pos = moved[static_cast<size_t>(at)];
+      return pos >= 0;
+    });
+    list.skip = 0;
+    return !list.empty();
+  };
+  for (int arg = 0; arg < Predicate::kIndexedArgs; ++arg) {
+    ArgIndex* ix = p->index[arg].load(std::memory_order_relaxed);
+    if (!ix) continue;
+    ix->by_key.retain(renumber);
+    renumber(ix->vars);
+  }
   ++compactions_;
 }
 
