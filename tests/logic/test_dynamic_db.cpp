@@ -224,6 +224,48 @@ TEST_CASE("dynamic db: random asserts and retracts agree with a brute-force mode
   }
 }
 
+TEST_CASE("clause selection: stores of every size from 1 to 40 clauses agree with the model") {
+  // Around the sizes where a call stops scanning the store and opens an index (with a bound
+  // first argument a call scans up to kScanFrom clauses, unbound it indexes from
+  // kIndexFrom), consulted and asserted stores alike: every call pattern's solutions, in
+  // order, are the model's.
+  for (uint32_t seed : {11u, 12u, 13u}) {
+    std::mt19937 rng(seed);
+    auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<uint32_t>(n)); };
+    for (int n = 1; n <= 40; ++n) {
+      CAPTURE(seed);
+      CAPTURE(n);
+      int keys = 1 + pick(6);
+      auto maybe = [&](int var_pct) -> Pattern {
+        if (pick(100) < var_pct) return std::nullopt;
+        return pick(keys);
+      };
+      std::vector<ModelClause> model;
+      std::string text = ":- dynamic r/3.\n";
+      for (int i = 0; i < n; ++i) {
+        model.push_back(ModelClause{maybe(15), maybe(15), i + 1});
+        text += "s(" + arg_text(model.back().a, "_") + ", " + arg_text(model.back().b, "_") + ", " +
+                std::to_string(i + 1) + ").\n";
+      }
+      Engine e;
+      load(e, text);
+      for (const ModelClause& c : model)
+        REQUIRE(holds(e, "assertz(r(" + arg_text(c.a, "_") + ", " + arg_text(c.b, "_") + ", " +
+                             std::to_string(c.id) + "))"));
+      for (int q = 0; q < 12; ++q) {
+        Pattern pa = maybe(30), pb = maybe(40);
+        std::string args = arg_text(pa, "_") + ", " + arg_text(pb, "_");
+        std::string want = ids_of(model, pa, pb);
+        CHECK(first(e, "findall(I, s(" + args + ", I), L)", "L") == want);
+        CHECK(first(e, "findall(I, r(" + args + ", I), L)", "L") == want);
+        // The first solution alone, with the choicepoint the call may leave cut.
+        std::string one = want == "[]" ? "<fail>" : want.substr(1, want.find_first_of(",]") - 1);
+        CHECK(first(e, "once(s(" + args + ", I))", "I") == one);
+      }
+    }
+  }
+}
+
 TEST_CASE("dynamic db: 100,000 clauses asserted and retracted leave a small store") {
   Engine e;
   load(e, ":- dynamic m/1, rule/1.\nkeep(1).\n");

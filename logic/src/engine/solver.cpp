@@ -602,10 +602,10 @@ bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env, int budget
   }
 }
 
-// A call of a predicate with a few clauses and no local ones (no index, as open_cursor
-// would decide): the store is scanned here, and a cursor is only built when a second
-// candidate needs a choicepoint. Inlined into call_goal, its hot caller: this saves a
-// call level on most calls of a program.
+// A call of a predicate with a few clauses and no local ones (scan_clauses: no index, or
+// one whose candidates the first-argument key finds as well): the store is scanned here,
+// and a cursor is only built when a second candidate needs a choicepoint. Inlined into
+// call_goal, its hot caller: this saves a call level on most calls of a program.
 [[gnu::always_inline]] inline bool Machine::call_few_clauses(Predicate* pred, Cell* args,
                                                              uint32_t arity, uint32_t next,
                                                              uint32_t depth) {
@@ -926,7 +926,7 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
         existence_error("procedure", indicator(f));
       }
     }
-    if (pred && pred->live < 8 && (local_clauses.empty() || !has_local(f))) {
+    if (pred && scan_clauses(pred, args, arity) && (local_clauses.empty() || !has_local(f))) {
       if (!call_few_clauses(pred, args, arity, next, depth + 1)) return false;
     } else if (!try_clauses(nullptr, pred, f, args, arity, next, depth + 1)) {
       return false;
