@@ -7,7 +7,10 @@
 //   clauses and keeps the logical update view when clauses are added or retracted while a
 //   call is open;
 // - head variables whose first occurrence is marked in the clause (no test, no
-//   initialisation) bind as in general unification, whatever the order of their occurrences.
+//   initialisation) bind as in general unification, whatever the order of their occurrences;
+// - a clause `h :- !, ...` tried before a choicepoint is left (its head matched, its cut
+//   would remove the choicepoint): a head that fails part way leaves no binding behind,
+//   also of variables newer than the last choicepoint, and the next candidates are tried.
 #include <doctest/doctest.h>
 
 #include <cstdint>
@@ -185,4 +188,40 @@ TEST_CASE("fast paths: head variables met first take the argument") {
   CHECK(solutions(e, "h7(A, B), A == B, A = 5") == "{A=5;B=5;}");
   CHECK(solutions(e, "h8(1, L, [2]), L = [_|R]") == "{L=[1,2];R=[2];}");
   CHECK(solutions(e, "h8(1, [2|_], _)") == "");
+}
+
+TEST_CASE("fast paths: a neck-cut clause is tried before its choicepoint") {
+  Engine e;
+  load(e, R"(
+    q(X, X, b) :- !.
+    q(_, _, c).
+    r(f(Y), Y, z) :- !.
+    r(_, _, w).
+    s(_, a, 1) :- !.
+    s(_, b, 2) :- !.
+    s(_, _, 3).
+    t(g(A, B), A, B, 1) :- !, A = B.
+    t(_, _, _, 2).
+    fresh :- V = v(A, B), q(A, B, c), V = v(A2, B2), A2 \== B2.
+    fresh_r :- U = u(T), r(T, _, w), U = u(T2), var(T2).
+    ff(N) :- X = g(_, _), t(X, 1, 2, N).
+  )");
+  // The first clause's head binds A = B, then fails on its third argument.
+  CHECK(holds(e, "q(A, B, c), A \\== B"));
+  CHECK(holds(e, "fresh"));
+  CHECK(holds(e, "q(A, B, b), A == B"));
+  // A compound built for a caller's variable is undone too.
+  CHECK(holds(e, "r(T, U, w), var(T), var(U)"));
+  CHECK(holds(e, "fresh_r"));
+  CHECK(holds(e, "r(T, U, z), T == f(U)"));
+  // Neck cuts one after another: the first whose head matches is the only answer.
+  CHECK(solutions(e, "s(x, a, N)") == "{N=1;}");
+  CHECK(solutions(e, "s(x, b, N)") == "{N=2;}");
+  CHECK(solutions(e, "s(x, c, N)") == "{N=3;}");
+  CHECK(solutions(e, "findall(N, s(_, _, N), L)") == "{L=[1];}");
+  // The head matches, the body after the cut fails: no alternative is tried.
+  CHECK(solutions(e, "t(g(1, 2), 1, 2, N)") == "");
+  CHECK(solutions(e, "ff(N)") == "");
+  CHECK(solutions(e, "t(g(1, 1), 1, 1, N)") == "{N=1;}");
+  CHECK(solutions(e, "t(h, 1, 1, N)") == "{N=2;}");
 }

@@ -76,6 +76,9 @@ struct Clause {
   int64_t pos = 0;             // position in its predicate's ClauseStore
   Predicate* pred = nullptr;
   bool local = false;          // engine-local (candidate) clause
+  /// The body starts with a cut (`h :- !, ...`): once the head matches, the clause's
+  /// alternatives are cut, so a call may try the head before it leaves a choicepoint.
+  bool neck_cut = false;
   Atom file{};                 // source file and line when consulted (line 0: unknown)
   uint32_t line = 0;
   bool erased() const { return died != UINT64_MAX; }
@@ -976,6 +979,8 @@ class Machine {
                  uint32_t depth);
   bool try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* args, uint32_t arity,
                    uint32_t next, uint32_t depth);
+  [[gnu::noinline]] bool call_neck_cut(Clause* c, Predicate* pred, Cell* args, uint32_t arity,
+                                       uint32_t next, uint32_t depth, int64_t pos, Cell key);
   bool call_few_clauses(Predicate* pred, Cell* args, uint32_t arity, uint32_t next,
                         uint32_t depth);
   bool unify_head(const Cell* base, Cell tmpl, Cell arg, Cell* env, int budget = 256);

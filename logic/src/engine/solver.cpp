@@ -629,6 +629,9 @@ bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env, int budget
   if (!c) return false;
   for (; pos < end; ++pos) {
     if (!candidate(st.at(pos))) continue;
+    // Out of line: the loop here stays as small as it was for calls without a neck cut.
+    if (c->neck_cut) [[unlikely]]
+      return call_neck_cut(c, pred, args, arity, next, depth, pos, key);
     push_cp(CpKind::Clauses, next);
     ChoicePoint& cp = cps_.back();
     cp.cur.open_store(pred, gen, key, pos, end);  // next() returns this candidate
@@ -638,6 +641,44 @@ bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env, int budget
     args_stack_.append(args, arity);
     break;
   }
+  return resolve_clause(c, args, arity, next, cut_b, depth);
+}
+
+// call_few_clauses' candidate `c` is `h :- !, ...` and `pos` holds another candidate. The
+// cut removes c's alternatives as soon as its head has matched, so the head is tried first
+// with every binding trailed (hb_ at the top), and a choicepoint is left only if it fails:
+// then the scan goes on from `pos` as call_few_clauses' would (a later neck cut alike).
+bool Machine::call_neck_cut(Clause* c, Predicate* pred, Cell* args, uint32_t arity, uint32_t next,
+                            uint32_t depth, int64_t pos, Cell key) {
+  uint32_t cut_b = static_cast<uint32_t>(cps_.size());
+  const ClauseStore& st = pred->clauses;
+  int64_t end = st.end();
+  uint64_t gen = prog_->generation();
+  auto candidate = [gen, key](const Clause* k) {
+    return !(key && k->key0 && k->key0 != key) && k->visible(gen);
+  };
+  for (;;) {
+    if (pos == end) return resolve_clause(c, args, arity, next, cut_b, depth);
+    if (!c->neck_cut) break;
+    size_t mark = trail_.size();
+    Cell* saved_h = h_;
+    Cell* saved_hb = hb_;
+    hb_ = h_;
+    bool ok = resolve_clause(c, args, arity, next, cut_b, depth);
+    hb_ = saved_hb;
+    if (ok) return true;  // its cut finds nothing to cut
+    undo_bindings_to(mark);
+    h_ = saved_h;
+    c = st.at(pos++);
+    while (pos < end && !candidate(st.at(pos))) ++pos;
+  }
+  push_cp(CpKind::Clauses, next);
+  ChoicePoint& cp = cps_.back();
+  cp.cur.open_store(pred, gen, key, pos, end);  // next() returns this candidate
+  cp.arity = arity;
+  cp.depth = depth;
+  cp.cut_b = cut_b;
+  args_stack_.append(args, arity);
   return resolve_clause(c, args, arity, next, cut_b, depth);
 }
 
