@@ -584,16 +584,20 @@ struct ClauseCursor {
 };
 
 /// Does a call scan the predicate's store (call_few_clauses) rather than open an index? A
-/// store of under kIndexFrom live clauses is never indexed (open_cursor). Up to kScanFrom,
-/// a call with a bound first argument scans too: the scan filters by the same first-argument
-/// key the index would use first, so it finds the same candidates, and by callgrind a
-/// clause passed over costs about 8 instructions against about 300 for opening the index and
-/// its cursor (deriv's d/3, 10 clauses). Without a first-argument key the index may use a
-/// later argument, which the scan cannot.
+/// store of under kIndexFrom live clauses is never indexed (open_cursor). A call with a
+/// bound first argument scans a store of up to kScanFrom clauses too: the scan filters by
+/// the same first-argument key the index would use first, so it finds the same candidates,
+/// and by callgrind a clause passed over costs about 10 instructions against about 300 for
+/// opening the index and its cursor (deriv's d/3, 10 clauses). Those clauses are counted
+/// with the retracted ones the scan would pass (a compaction put off by an open call may
+/// leave many). Without a first-argument key the index may use a later argument, which the
+/// scan cannot.
 inline constexpr uint32_t kIndexFrom = 8, kScanFrom = 32;
 inline bool scan_clauses(const Predicate* pred, const Cell* args, uint32_t arity) {
-  return pred->live < kIndexFrom ||
-         (pred->live < kScanFrom && arity && heap_index_key(args[0]) != 0);
+  if (pred->live < kIndexFrom) return true;
+  const ClauseStore& st = pred->clauses;
+  return st.end() - std::max(st.begin(), st.skip) < kScanFrom && arity &&
+         heap_index_key(args[0]) != 0;
 }
 
 inline void ProgramImpl::open_cursor(ClauseCursor& cur, Predicate* pred, const Cell* args,
