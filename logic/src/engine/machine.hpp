@@ -76,6 +76,9 @@ struct Clause {
   int64_t pos = 0;             // position in its predicate's ClauseStore
   Predicate* pred = nullptr;
   bool local = false;          // engine-local (candidate) clause
+  /// The body starts with a cut (`h :- !, ...`): once the head matches, the clause's
+  /// alternatives are cut, so a call may try the head before it leaves a choicepoint.
+  bool neck_cut = false;
   Atom file{};                 // source file and line when consulted (line 0: unknown)
   uint32_t line = 0;
   bool erased() const { return died != UINT64_MAX; }
@@ -110,6 +113,20 @@ class TwoEnded {
   bool empty() const { return size() == 0; }
   void clear() { data_ = {}; base_ = 0; head_ = 0; }  // and gives the memory back
   void reserve_back(size_t n) { data_.reserve(n); }
+  /// Keeps, in order, the elements for which `keep(v)` is true (it may rewrite v); the
+  /// sequence then starts at position 0. The storage is kept unless it is mostly empty.
+  template <typename F>
+  void retain(F&& keep) {
+    size_t out = 0;
+    for (size_t i = head_; i < data_.size(); ++i) {
+      T v = data_[i];
+      if (keep(v)) data_[out++] = v;
+    }
+    data_.resize(out);
+    if (out * 4 < data_.capacity()) data_.shrink_to_fit();
+    base_ = 0;
+    head_ = 0;
+  }
 
  private:
   void grow_front() {
@@ -191,6 +208,40 @@ class KeyTable {
     slots_[i] = Slot{};
   }
   size_t size() const { return count_; }
+  /// Keeps the lists for which `keep(list)` is true (it may rewrite the list) and drops the
+  /// others; the table is rebuilt at the size the kept ones need. No cursor may point to a
+  /// dropped list.
+  template <typename F>
+  void retain(F&& keep) {
+    std::vector<Slot> old;
+    old.swap(slots_);
+    size_t kept = 0;
+    for (Slot& s : old) {
+      if (!s.key) continue;
+      if (keep(*s.list)) {
+        ++kept;
+      } else {
+        delete s.list;
+        s = Slot{};
+      }
+    }
+    count_ = 0;
+    mask_ = 0;
+    shift_ = 64;
+    if (!kept) return;
+    size_t n = 8;
+    while (n < kept * 2) n *= 2;
+    slots_.assign(n, Slot{});
+    mask_ = n - 1;
+    shift_ = 64 - std::countr_zero(n);
+    for (const Slot& s : old) {
+      if (!s.key) continue;
+      size_t i = home(s.key);
+      while (slots_[i].key) i = (i + 1) & mask_;
+      slots_[i] = s;
+    }
+    count_ = kept;
+  }
 
  private:
   struct Slot {
@@ -532,6 +583,23 @@ struct ClauseCursor {
   }
 };
 
+/// Does a call scan the predicate's store (call_few_clauses) rather than open an index? A
+/// store of under kIndexFrom live clauses is never indexed (open_cursor). A call with a
+/// bound first argument scans a store of up to kScanFrom clauses too: the scan filters by
+/// the same first-argument key the index would use first, so it finds the same candidates,
+/// and by callgrind a clause passed over costs about 10 instructions against about 300 for
+/// opening the index and its cursor (deriv's d/3, 10 clauses). Those clauses are counted
+/// with the retracted ones the scan would pass (a compaction put off by an open call may
+/// leave many). Without a first-argument key the index may use a later argument, which the
+/// scan cannot.
+inline constexpr uint32_t kIndexFrom = 8, kScanFrom = 32;
+inline bool scan_clauses(const Predicate* pred, const Cell* args, uint32_t arity) {
+  if (pred->live < kIndexFrom) return true;
+  const ClauseStore& st = pred->clauses;
+  return st.end() - std::max(st.begin(), st.skip) < kScanFrom && arity &&
+         heap_index_key(args[0]) != 0;
+}
+
 inline void ProgramImpl::open_cursor(ClauseCursor& cur, Predicate* pred, const Cell* args,
                                      uint32_t arity) {
   cur = ClauseCursor{};
@@ -542,7 +610,7 @@ inline void ProgramImpl::open_cursor(ClauseCursor& cur, Predicate* pred, const C
   const ClauseStore& st = pred->clauses;
   cur.pos = std::max(st.begin(), st.skip);
   cur.end = st.end();
-  if (pred->live >= 8 && arity) open_indexed(cur, pred, args, arity);
+  if (pred->live >= kIndexFrom && arity) open_indexed(cur, pred, args, arity);
 }
 
 struct ChoicePoint {
@@ -915,6 +983,8 @@ class Machine {
                  uint32_t depth);
   bool try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* args, uint32_t arity,
                    uint32_t next, uint32_t depth);
+  [[gnu::noinline]] bool call_neck_cut(Clause* c, Predicate* pred, Cell* args, uint32_t arity,
+                                       uint32_t next, uint32_t depth, int64_t pos, Cell key);
   bool call_few_clauses(Predicate* pred, Cell* args, uint32_t arity, uint32_t next,
                         uint32_t depth);
   bool unify_head(const Cell* base, Cell tmpl, Cell arg, Cell* env, int budget = 256);
