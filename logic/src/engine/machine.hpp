@@ -231,15 +231,7 @@ class KeyTable {
     if (!kept) return;
     size_t n = 8;
     while (n < kept * 2) n *= 2;
-    slots_.assign(n, Slot{});
-    mask_ = n - 1;
-    shift_ = 64 - std::countr_zero(n);
-    for (const Slot& s : old) {
-      if (!s.key) continue;
-      size_t i = home(s.key);
-      while (slots_[i].key) i = (i + 1) & mask_;
-      slots_[i] = s;
-    }
+    rehash(old, n);
     count_ = kept;
   }
 
@@ -254,7 +246,10 @@ class KeyTable {
   void grow() {
     std::vector<Slot> old;
     old.swap(slots_);
-    size_t n = old.empty() ? 8 : old.size() * 2;
+    rehash(old, old.empty() ? 8 : old.size() * 2);
+  }
+  // The table at `n` slots (a power of two) holding `old`'s lists.
+  void rehash(const std::vector<Slot>& old, size_t n) {
     slots_.assign(n, Slot{});
     mask_ = n - 1;
     shift_ = 64 - std::countr_zero(n);
