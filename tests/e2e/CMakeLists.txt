@@ -152,6 +152,21 @@ foreach(spec ${E2E_TWO_PLAYER_CASES})
   list(APPEND E2E_NAMES e2e.${name})
 endforeach()
 
+# Two players over several recorded games (issue 15 item 5, "from a few recorded games"):
+# the rules learned from vision's clause sets of all of them must be the game's in every
+# reachable state (games check). Hexapawn needs 12 random games for its capture (from 10
+# the capture keeps a condition the few captures seen all met), Connect Four 5x4 three,
+# one of them drawn (tests/e2e/run_two_player_many.sh; docs/two-player.md).
+add_test(NAME e2e.many.two-player.hexapawn
+         COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV}
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/run_two_player_many.sh many-two-player-hexapawn hexapawn ""
+                 "--width 320 --height 240 --pace 3 --play random" 1 2 3 4 5 6 7 8 9 10 11 12)
+add_test(NAME e2e.many.two-player.connect-four
+         COMMAND ${CMAKE_COMMAND} -E env ${E2E_ENV}
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/run_two_player_many.sh many-two-player-connect-four connect-four
+                 "--columns 5 --rows 4" "--width 320 --height 240 --pace 3 --play random" 1 2 3)
+list(APPEND E2E_NAMES e2e.many.two-player.hexapawn e2e.many.two-player.connect-four)
+
 set_tests_properties(${E2E_NAMES} PROPERTIES LABELS e2e TIMEOUT 900
                      FAIL_REGULAR_EXPRESSION "E2E FAIL")
 # Chess's GDL check has clingo walk all 78,936 reachable states (1.2 million moves): about
