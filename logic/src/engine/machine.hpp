@@ -980,8 +980,10 @@ class Machine {
                    uint32_t next, uint32_t depth);
   [[gnu::noinline]] bool call_neck_cut(Clause* c, Predicate* pred, Cell* args, uint32_t arity,
                                        uint32_t next, uint32_t depth, int64_t pos, Cell key);
-  bool call_few_clauses(Predicate* pred, Cell* args, uint32_t arity, uint32_t next,
-                        uint32_t depth);
+  void open_scan_choicepoint(Predicate* pred, uint64_t gen, Cell key, int64_t pos, int64_t end,
+                             Cell* args, uint32_t arity, uint32_t next, uint32_t depth,
+                             uint32_t cut_b);
+  bool call_few_clauses(Predicate* pred, Cell* args, uint32_t arity, uint32_t next, uint32_t depth);
   bool unify_head(const Cell* base, Cell tmpl, Cell arg, Cell* env, int budget = 256);
   bool unify_head_arg(const Cell* base, Cell tmpl, Cell arg, Cell* env);
   /// A body goal of an arithmetic builtin (BuiltinDef::arith) on small integers, evaluated

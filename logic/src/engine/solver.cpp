@@ -602,6 +602,28 @@ bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env, int budget
   }
 }
 
+// A stored clause a scan of `key`'s call may try: the first-argument key first, so that a
+// clause it rejects is not read further.
+[[gnu::always_inline]] static inline bool scan_candidate(const Clause* k, Cell key, uint64_t gen) {
+  return !(key && k->key0 && k->key0 != key) && k->visible(gen);
+}
+
+// The choicepoint of a scan whose next candidate is at `pos`: its cursor goes on over the
+// store from there (next() returns that candidate).
+[[gnu::always_inline]] inline void Machine::open_scan_choicepoint(Predicate* pred, uint64_t gen,
+                                                                  Cell key, int64_t pos,
+                                                                  int64_t end, Cell* args,
+                                                                  uint32_t arity, uint32_t next,
+                                                                  uint32_t depth, uint32_t cut_b) {
+  push_cp(CpKind::Clauses, next);
+  ChoicePoint& cp = cps_.back();
+  cp.cur.open_store(pred, gen, key, pos, end);
+  cp.arity = arity;
+  cp.depth = depth;
+  cp.cut_b = cut_b;
+  args_stack_.append(args, arity);
+}
+
 // A call of a predicate with a few clauses and no local ones (scan_clauses: no index, or
 // one whose candidates the first-argument key finds as well): the store is scanned here,
 // and a cursor is only built when a second candidate needs a choicepoint. Inlined into
@@ -614,10 +636,7 @@ bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env, int budget
   int64_t pos = std::max(st.begin(), st.skip), end = st.end();
   uint64_t gen = prog_->generation();
   Cell key = arity ? heap_index_key(args[0]) : 0;
-  auto candidate = [gen, key](const Clause* k) {
-    // The key first: a clause it rejects is not read further.
-    return !(key && k->key0 && k->key0 != key) && k->visible(gen);
-  };
+  auto candidate = [gen, key](const Clause* k) { return scan_candidate(k, key, gen); };
   Clause* c = nullptr;
   while (pos < end) {
     Clause* k = st.at(pos++);
@@ -632,13 +651,7 @@ bool Machine::unify_head(const Cell* base, Cell t, Cell a, Cell* env, int budget
     // Out of line: the loop here stays as small as it was for calls without a neck cut.
     if (c->neck_cut) [[unlikely]]
       return call_neck_cut(c, pred, args, arity, next, depth, pos, key);
-    push_cp(CpKind::Clauses, next);
-    ChoicePoint& cp = cps_.back();
-    cp.cur.open_store(pred, gen, key, pos, end);  // next() returns this candidate
-    cp.arity = arity;
-    cp.depth = depth;
-    cp.cut_b = cut_b;
-    args_stack_.append(args, arity);
+    open_scan_choicepoint(pred, gen, key, pos, end, args, arity, next, depth, cut_b);
     break;
   }
   return resolve_clause(c, args, arity, next, cut_b, depth);
@@ -654,9 +667,7 @@ bool Machine::call_neck_cut(Clause* c, Predicate* pred, Cell* args, uint32_t ari
   const ClauseStore& st = pred->clauses;
   int64_t end = st.end();
   uint64_t gen = prog_->generation();
-  auto candidate = [gen, key](const Clause* k) {
-    return !(key && k->key0 && k->key0 != key) && k->visible(gen);
-  };
+  auto candidate = [gen, key](const Clause* k) { return scan_candidate(k, key, gen); };
   for (;;) {
     if (pos == end) return resolve_clause(c, args, arity, next, cut_b, depth);
     if (!c->neck_cut) break;
@@ -672,13 +683,7 @@ bool Machine::call_neck_cut(Clause* c, Predicate* pred, Cell* args, uint32_t ari
     c = st.at(pos++);
     while (pos < end && !candidate(st.at(pos))) ++pos;
   }
-  push_cp(CpKind::Clauses, next);
-  ChoicePoint& cp = cps_.back();
-  cp.cur.open_store(pred, gen, key, pos, end);  // next() returns this candidate
-  cp.arity = arity;
-  cp.depth = depth;
-  cp.cut_b = cut_b;
-  args_stack_.append(args, arity);
+  open_scan_choicepoint(pred, gen, key, pos, end, args, arity, next, depth, cut_b);
   return resolve_clause(c, args, arity, next, cut_b, depth);
 }
 
