@@ -65,6 +65,22 @@ void step(Tracker& t, std::vector<Object> objects) {
   t.step(objects, keys, table());
 }
 
+// The pipeline's tracking stage (tracker, stitching, splitting, untangling) over `frames`,
+// every frame used.
+onlooker::vision::pipeline::Sequence tracked(const std::vector<std::vector<Object>>& frames) {
+  onlooker::vision::pipeline::Sequence seq;
+  for (size_t f = 0; f < frames.size(); ++f) {
+    onlooker::vision::pipeline::FrameResult r;
+    r.plane = table();
+    r.objects = frames[f];
+    for (const auto& o : r.objects) r.keys.push_back(voxel_keys(o.xyz, 0.01));
+    seq.results.push_back(std::move(r));
+    seq.used.push_back(f);
+  }
+  onlooker::vision::pipeline::track_frames(seq, TrackParams{}, SceneParams{});
+  return seq;
+}
+
 }  // namespace
 
 TEST_CASE("tracking: a piece split in two by the fingers is one object and one track") {
@@ -215,16 +231,7 @@ TEST_CASE("tracking: a hidden resting piece keeps its identity when one of its c
     if (f >= 13) objects.push_back(piece(0, 0.15, 0.0, 0.03, 0.012));           // B put down
     frames.push_back(std::move(objects));
   }
-  onlooker::vision::pipeline::Sequence seq;
-  for (size_t f = 0; f < frames.size(); ++f) {
-    onlooker::vision::pipeline::FrameResult r;
-    r.plane = table();
-    r.objects = frames[f];
-    for (const auto& o : r.objects) r.keys.push_back(voxel_keys(o.xyz, 0.01));
-    seq.results.push_back(std::move(r));
-    seq.used.push_back(f);
-  }
-  onlooker::vision::pipeline::track_frames(seq, TrackParams{}, SceneParams{});
+  const onlooker::vision::pipeline::Sequence seq = tracked(frames);
   REQUIRE(seq.tracks.size() == 2);
   for (const Track& t : seq.tracks) {
     const Object* first = seq.obj(t.id, 0);
@@ -259,16 +266,7 @@ TEST_CASE(
     if (f >= 4 && f <= 8) red.hand_gap = 1;
     frames.push_back({red, blob});
   }
-  onlooker::vision::pipeline::Sequence seq;
-  for (size_t f = 0; f < frames.size(); ++f) {
-    onlooker::vision::pipeline::FrameResult r;
-    r.plane = table();
-    r.objects = frames[f];
-    for (const auto& o : r.objects) r.keys.push_back(voxel_keys(o.xyz, 0.01));
-    seq.results.push_back(std::move(r));
-    seq.used.push_back(f);
-  }
-  onlooker::vision::pipeline::track_frames(seq, TrackParams{}, SceneParams{});
+  const onlooker::vision::pipeline::Sequence seq = tracked(frames);
   int red_tracks = 0;
   for (const Track& t : seq.tracks) {
     if (t.colour_class == 1) CHECK(t.frames_seen == 1);  // every blob its own track
@@ -301,16 +299,7 @@ TEST_CASE(
     if (f == 2) objects.push_back(piece(2, 0.14, 0.0, 0.025, 0.015));  // the glitch
     frames.push_back(std::move(objects));
   }
-  onlooker::vision::pipeline::Sequence seq;
-  for (size_t f = 0; f < frames.size(); ++f) {
-    onlooker::vision::pipeline::FrameResult r;
-    r.plane = table();
-    r.objects = frames[f];
-    for (const auto& o : r.objects) r.keys.push_back(voxel_keys(o.xyz, 0.01));
-    seq.results.push_back(std::move(r));
-    seq.used.push_back(f);
-  }
-  onlooker::vision::pipeline::track_frames(seq, TrackParams{}, SceneParams{});
+  const onlooker::vision::pipeline::Sequence seq = tracked(frames);
   int disk = -1;  // the track of the disk at rest in frame 0
   for (const Track& t : seq.tracks)
     if (seq.obj(t.id, 0)) disk = t.id;
