@@ -329,10 +329,10 @@ DirectiveUse directive_use(const ast::Arena& a, ast::NodeId g, std::string* note
 std::optional<uint64_t> ground_hash(const ast::Arena& a, ast::NodeId id) {
   uint64_t h = 14695981039346656037ull;
   auto mix = [&h](uint64_t v) { h = (h ^ v) * 1099511628211ull; };
-  std::vector<ast::NodeId> todo{id};
-  while (!todo.empty()) {
-    ast::NodeId t = todo.back();
-    todo.pop_back();
+  std::vector<ast::NodeId> pending{id};  // subterms still to hash
+  while (!pending.empty()) {
+    ast::NodeId t = pending.back();
+    pending.pop_back();
     const ast::Node& n = a.node(t);
     mix(static_cast<uint64_t>(n.kind));
     switch (n.kind) {
@@ -354,7 +354,7 @@ std::optional<uint64_t> ground_hash(const ast::Arena& a, ast::NodeId id) {
       case ast::Kind::Compound:
         mix(n.atom.id);
         mix(n.arity);
-        for (ast::NodeId c : a.args(t)) todo.push_back(c);
+        for (ast::NodeId c : a.args(t)) pending.push_back(c);
         break;
     }
   }
