@@ -960,6 +960,11 @@ class Machine {
   /// Are there n cells of room on the heap (after trimming the stacks if needed)?
   bool heap_room(size_t n);
   bool unify_work(Cell a, Cell b, bool occurs_check);
+  // --- unification of two compounds (terms.cpp)
+  /// The argument pairs of two compounds (px, py: their headers): variables and constants
+  /// settled in one loop, a pair of compounds through unify_work.
+  bool unify_args(Cell* px, Cell* py, bool occurs_check);
+  // ---
   // unify_work per the flag's value: under Error, a refusal by the occurs check raises.
   bool unify_checked(Cell a, Cell b, OccursCheck oc);
   template <typename Cells>

@@ -236,7 +236,57 @@ bool Machine::unify(Cell a, Cell b) {
     if (tag_of(a) == kFlt || tag_of(a) == kBig) return *ptr_of(a) == *ptr_of(b);
     return false;
   }
-  return unify_work(a, b, false);
+  return unify_args(ptr_of(a), ptr_of(b), false);
+}
+
+// Two compounds, argument by argument, with no work stack and no cycle bookkeeping: an
+// argument pair of variables, bound chains or constants is settled here. A pair of compounds
+// is handed to unify_work, which walks it with the cycle-safe machinery; that is one level
+// of C++ calls, and this loop is bounded by the arity, so a cyclic term still ends.
+bool Machine::unify_args(Cell* px, Cell* py, bool occurs_check) {
+  if (px == py) return true;
+  if (px[0] != py[0]) return false;
+  uint32_t n = arity_of(px[0]);
+  for (uint32_t i = 1; i <= n; ++i) {
+    Cell u = px[i], v = py[i];
+    if (u == v) continue;
+    u = deref(u);
+    v = deref(v);
+    if (u == v) continue;
+    Tag tu = tag_of(u), tv = tag_of(v);
+    if (tu == kRef) {
+      if (tv == kRef) {
+        if (ptr_of(v) > ptr_of(u))
+          bind(ptr_of(v), u);  // younger points to older
+        else
+          bind(ptr_of(u), v);
+        continue;
+      }
+      // A constant contains no variable; a compound may (the occurs check's walk).
+      if (tv == kStr && occurs_check) {
+        if (!unify_work(u, v, true)) return false;
+      } else {
+        bind(ptr_of(u), v);
+      }
+      continue;
+    }
+    if (tv == kRef) {
+      if (tu == kStr && occurs_check) {
+        if (!unify_work(u, v, true)) return false;
+      } else {
+        bind(ptr_of(v), u);
+      }
+      continue;
+    }
+    if (tu != tv) return false;
+    if (tu == kStr) {
+      if (i == n) return unify_work(u, v, occurs_check);  // a list's tail: no return here
+      if (!unify_work(u, v, occurs_check)) return false;
+      continue;
+    }
+    if (tu == kAtm || tu == kInt || *ptr_of(u) != *ptr_of(v)) return false;
+  }
+  return true;
 }
 
 bool Machine::unify_head_pair(Cell a, Cell b) {
@@ -247,7 +297,11 @@ bool Machine::unify_head_pair(Cell a, Cell b) {
 bool Machine::unify_checked(Cell a, Cell b, OccursCheck oc) {
   if (oc == OccursCheck::False) return unify_work(a, b, false);
   occurs_refused_ = {};
-  if (unify_work(a, b, true)) return true;
+  a = deref(a);
+  b = deref(b);
+  bool ok = tag_of(a) == kStr && tag_of(b) == kStr ? unify_args(ptr_of(a), ptr_of(b), true)
+                                                   : unify_work(a, b, true);
+  if (ok) return true;
   if (occurs_refused_.first && oc == OccursCheck::Error)
     occurs_check_error(occurs_refused_.first, occurs_refused_.second);
   return false;
