@@ -198,3 +198,53 @@ TEST_CASE("unify: rational trees in any argument of two compounds end") {
             .rfind("occurs_check(", 0) == 0);
   run(e, "set_prolog_flag(occurs_check, false)");
 }
+
+// The standard order of two compounds from their arity, name and arguments left to right,
+// with compare/3 only on the arguments that are not both compounds.
+const char* kOrderReference = R"(
+  ord(O, X, Y) :- compound(X), compound(Y), !,
+      functor(X, F, N), functor(Y, G, M),
+      ( N < M -> O = (<) ; N > M -> O = (>) ; compare(O0, F, G), O0 \== (=) -> O = O0
+      ; ord_args(1, N, X, Y, O) ).
+  ord(O, X, Y) :- compare(O, X, Y).
+  ord_args(I, N, _, _, O) :- I > N, !, O = (=).
+  ord_args(I, N, X, Y, O) :- arg(I, X, A), arg(I, Y, B), ord(O0, A, B),
+      ( O0 == (=) -> I1 is I + 1, ord_args(I1, N, X, Y, O) ; O = O0 ).
+  truth(G, T) :- ( call(G) -> T = t ; T = f ).
+)";
+
+TEST_CASE("compare: two compounds order as a comparison written in Prolog, random pairs") {
+  std::mt19937_64 rng(20261224);
+  const std::vector<std::string> vars = {"A", "B", "C"};
+  Engine e;
+  load(e, kOrderReference);
+  constexpr int kPairs = 1500;
+  int less = 0, equal = 0, greater = 0;
+  for (int i = 0; i < kPairs; ++i) {
+    Pair p = random_pair(rng, vars);
+    // Mostly equal prefixes, so that the walk goes past the first arguments.
+    std::string right = rng() % 2 ? p.left : p.right;
+    if (right == p.left && rng() % 2) {
+      size_t cut = right.rfind(')');
+      right = right.substr(0, cut) + (right[cut - 1] == '(' ? "" : ", ") + "z)";
+    }
+    // ==/2, @</2 and msort/2 must agree with compare/3.
+    std::string goal = "(" + p.pre + "true), L = " + p.left + ", R = " + right +
+                       ", compare(O1, L, R), ord(O2, L, R), msort([R, L], S), "
+                       "truth(L == R, E1), truth(O1 == (=), E2), "
+                       "truth(L @< R, L1), truth(O1 == (<), L2), "
+                       "( O1 \\== O2 -> K = differ(O1, O2) ; E1 \\== E2 -> K = eq"
+                       " ; L1 \\== L2 -> K = lt ; O1 == (>), S \\== [R, L] -> K = msort"
+                       " ; O1 \\== (>), S \\== [L, R] -> K = msort ; K = O1 )";
+    std::string k = first(e, goal, "K");
+    INFO("pair " << p.pre << p.left << " vs " << right << ": " << k);
+    CHECK((k == "<" || k == "=" || k == ">"));
+    less += k == "<";
+    equal += k == "=";
+    greater += k == ">";
+  }
+  INFO("less " << less << ", equal " << equal << ", greater " << greater);
+  CHECK(less * 10 >= kPairs);
+  CHECK(equal * 10 >= kPairs);
+  CHECK(greater * 10 >= kPairs);
+}

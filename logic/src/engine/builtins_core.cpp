@@ -164,8 +164,9 @@ bool bi_compare(Machine& m, Cell* a) {
     std::string_view n = atom_name(atom_of(o));
     if (n != "<" && n != ">" && n != "=") m.domain_error("order", o);
   }
+  static const Cell lt = make_atom(intern("<")), gt = make_atom(intern(">"));
   int c = m.compare(a[1], a[2]);
-  return m.unify(o, make_atom(intern(c < 0 ? "<" : (c > 0 ? ">" : "="))));
+  return m.unify(o, c < 0 ? lt : (c > 0 ? gt : make_atom(atoms::eq)));
 }
 bool bi_variant(Machine& m, Cell* a) { return m.variant(a[0], a[1]); }
 

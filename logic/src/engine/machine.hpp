@@ -964,6 +964,8 @@ class Machine {
   /// The argument pairs of two compounds (px, py: their headers): variables and constants
   /// settled in one loop, a pair of compounds through unify_work.
   bool unify_args(Cell* px, Cell* py, bool occurs_check);
+  /// compare() of two dereferenced terms that are not both compounds.
+  int compare_simple(Cell x, Cell y) const;
   // ---
   // unify_work per the flag's value: under Error, a refusal by the occurs check raises.
   bool unify_checked(Cell a, Cell b, OccursCheck oc);

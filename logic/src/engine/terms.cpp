@@ -501,81 +501,97 @@ int compare_atoms(Atom a, Atom b) {
 }
 }  // namespace
 
+// Two dereferenced terms that are not both compounds: their order, or 0 when they are equal.
+int Machine::compare_simple(Cell x, Cell y) const {
+  int cx = order_class(x), cy = order_class(y);
+  if (cx != cy) return cx < cy ? -1 : 1;
+  switch (cx) {
+    case 0:
+      return x == y ? 0 : ptr_of(x) < ptr_of(y) ? -1 : 1;
+    case 1: {
+      bool fx = tag_of(x) == kFlt, fy = tag_of(y) == kFlt;
+      if (!fx && !fy) {
+        int64_t i = 0, j = 0;
+        get_integer(x, i);
+        get_integer(y, j);
+        return i == j ? 0 : i < j ? -1 : 1;
+      }
+      auto as_double = [&](Cell c, bool is_float) {
+        if (is_float) return float_value(c);
+        int64_t v = 0;
+        get_integer(c, v);
+        return static_cast<double>(v);
+      };
+      double dx = as_double(x, fx), dy = as_double(y, fy);
+      if (dx < dy) return -1;
+      if (dx > dy) return 1;
+      if (fx != fy) return fx ? -1 : 1;  // equal value: Float before Int
+      if (fx && fy) {
+        // NaN or -0.0 vs 0.0: order by bits for a total order
+        Cell rx = *ptr_of(x), ry = *ptr_of(y);
+        if (rx != ry) return rx < ry ? -1 : 1;
+      }
+      return 0;
+    }
+    case 3:
+      return compare_atoms(atom_of(x), atom_of(y));
+    default:
+      return 0;  // not reached: two compounds go to compare()
+  }
+}
+
 int Machine::compare(Cell a, Cell b) {
-  std::vector<std::pair<Cell, Cell>> todo{{a, b}};
-  // Past kPlainSteps compound pairs, a compound's header is forwarded to the one it is
-  // compared with, as in unify: meeting it again compares that one instead. For finite
-  // terms this is exact (a compound met again was found equal to its partner, or the walk
-  // would have stopped); rational trees compare in finite time.
+  a = deref(a);
+  b = deref(b);
+  if (a == b) return 0;
+  if (tag_of(a) != kStr || tag_of(b) != kStr) return compare_simple(a, b);
+  // Two compounds: the pairs wait on the machine's work stack above `base` (no allocation
+  // for ordinary terms). Past kPlainSteps compound pairs, a compound's header is forwarded
+  // to the one it is compared with, as in unify: meeting it again compares that one
+  // instead. For finite terms this is exact (a compound met again was found equal to its
+  // partner, or the walk would have stopped); rational trees compare in finite time.
+  size_t base = work_.size();
+  work_.emplace_back(a, b);
   size_t steps = 0;
   struct Linked {
     Machine& m;
+    size_t base;
     size_t& steps;
     std::vector<std::pair<Cell*, Cell>> cells;
     ~Linked() {
       for (size_t i = cells.size(); i > 0; --i) cells[i - 1].first[0] = cells[i - 1].second;
+      m.work_.resize(base);
       m.charge(steps >> 10);
     }
-  } linked{*this, steps, {}};
-  while (!todo.empty()) {
-    auto [x, y] = todo.back();
-    todo.pop_back();
+  } linked{*this, base, steps, {}};
+  while (work_.size() > base) {
+    auto [x, y] = work_.back();
+    work_.pop_back();
     x = deref(x);
     y = deref(y);
     if (x == y) continue;
-    int cx = order_class(x), cy = order_class(y);
-    if (cx != cy) return cx < cy ? -1 : 1;
-    switch (cx) {
-      case 0: return ptr_of(x) < ptr_of(y) ? -1 : 1;
-      case 1: {
-        bool fx = tag_of(x) == kFlt, fy = tag_of(y) == kFlt;
-        if (!fx && !fy) {
-          int64_t i = 0, j = 0;
-          get_integer(x, i);
-          get_integer(y, j);
-          if (i != j) return i < j ? -1 : 1;
-          break;
-        }
-        double dx, dy;
-        int64_t i = 0;
-        if (fx) dx = float_value(x); else { get_integer(x, i); dx = static_cast<double>(i); }
-        if (fy) dy = float_value(y); else { get_integer(y, i); dy = static_cast<double>(i); }
-        if (dx < dy) return -1;
-        if (dx > dy) return 1;
-        if (fx != fy) return fx ? -1 : 1;  // equal value: Float before Int
-        if (fx && fy) {
-          // NaN or -0.0 vs 0.0: order by bits for a total order
-          Cell rx = *ptr_of(x), ry = *ptr_of(y);
-          if (rx != ry) return rx < ry ? -1 : 1;
-        }
-        break;
-      }
-      case 3: {
-        int c = compare_atoms(atom_of(x), atom_of(y));
-        if (c) return c;
-        break;
-      }
-      default: {
-        Cell* px = ptr_of(x);
-        Cell* py = ptr_of(y);
-        if (!linked.cells.empty()) {
-          while (tag_of(px[0]) == kRef) px = ptr_of(px[0]);
-          while (tag_of(py[0]) == kRef) py = ptr_of(py[0]);
-          if (px == py) break;
-        }
-        uint32_t nx = arity_of(px[0]), ny = arity_of(py[0]);
-        if (nx != ny) return nx < ny ? -1 : 1;
-        if (px[0] != py[0]) {
-          int c = compare_atoms(functor_name(functor_of(px[0])), functor_name(functor_of(py[0])));
-          if (c) return c;
-        }
-        if (++steps > kPlainSteps) {
-          linked.cells.emplace_back(px, px[0]);
-          px[0] = make_ref(py);
-        }
-        for (uint32_t i = nx; i > 0; --i) todo.emplace_back(px[i], py[i]);
-      }
+    if (tag_of(x) != kStr || tag_of(y) != kStr) {
+      if (int c = compare_simple(x, y)) return c;
+      continue;
     }
+    Cell* px = ptr_of(x);
+    Cell* py = ptr_of(y);
+    if (!linked.cells.empty()) {
+      while (tag_of(px[0]) == kRef) px = ptr_of(px[0]);
+      while (tag_of(py[0]) == kRef) py = ptr_of(py[0]);
+      if (px == py) continue;
+    }
+    uint32_t nx = arity_of(px[0]), ny = arity_of(py[0]);
+    if (nx != ny) return nx < ny ? -1 : 1;
+    if (px[0] != py[0]) {
+      int c = compare_atoms(functor_name(functor_of(px[0])), functor_name(functor_of(py[0])));
+      if (c) return c;
+    }
+    if (++steps > kPlainSteps) {
+      linked.cells.emplace_back(px, px[0]);
+      px[0] = make_ref(py);
+    }
+    for (uint32_t i = nx; i > 0; --i) work_.emplace_back(px[i], py[i]);
   }
   return 0;
 }
