@@ -248,3 +248,14 @@ TEST_CASE("compare: two compounds order as a comparison written in Prolog, rando
   CHECK(equal * 10 >= kPairs);
   CHECK(greater * 10 >= kPairs);
 }
+
+TEST_CASE("unify: a binding made when the trail is full is undone on backtracking") {
+  // 200,000 bindings of variables older than the choicepoint: the trail grows many times,
+  // each time inside the unification that binds (=/2 called through maplist/2).
+  Engine e;
+  CHECK(run(e, "length(L, 200000), (maplist(=(a), L), fail ; true), maplist(var, L)") == "true");
+  CHECK(run(e,
+            "length(L, 200000), length(M, 200000), (maplist(=, L, M), fail ; true), "
+            "maplist(var, L), maplist(var, M), term_variables(L-M, Vs), length(Vs, 400000)") ==
+        "true");
+}

@@ -966,6 +966,8 @@ class Machine {
   bool unify_args(Cell* px, Cell* py, bool occurs_check);
   /// compare() of two dereferenced terms that are not both compounds.
   int compare_simple(Cell x, Cell y) const;
+  /// The trail was full when `var` was bound: grows it (grow_trail) and trails var; true.
+  [[gnu::noinline, gnu::cold]] bool trail_grown(Cell* var);
   // ---
   // unify_work per the flag's value: under Error, a refusal by the occurs check raises.
   bool unify_checked(Cell a, Cell b, OccursCheck oc);

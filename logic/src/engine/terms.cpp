@@ -219,24 +219,40 @@ bool Machine::get_integer(Cell c, int64_t& out) const {
 // unification
 
 bool Machine::unify(Cell a, Cell b) {
-  // Fast paths: variables and atomic terms need no work stack.
+  // Fast paths: variables and atomic terms need no work stack. The binding is bind()'s, with
+  // a full trail handed to a call that returns the answer (no stack frame here).
   a = deref(a);
   b = deref(b);
   if (a == b) return true;
+  Cell* var;
+  Cell value;
   if (tag_of(a) == kRef) {
-    if (tag_of(b) == kRef && ptr_of(b) > ptr_of(a)) bind(ptr_of(b), a); else bind(ptr_of(a), b);
-    return true;
-  }
-  if (tag_of(b) == kRef) {
-    bind(ptr_of(b), a);
-    return true;
-  }
-  if (tag_of(a) != kStr || tag_of(b) != kStr) {
+    bool b_younger = tag_of(b) == kRef && ptr_of(b) > ptr_of(a);
+    var = b_younger ? ptr_of(b) : ptr_of(a);
+    value = b_younger ? a : b;
+  } else if (tag_of(b) == kRef) {
+    var = ptr_of(b);
+    value = a;
+  } else if (tag_of(a) != kStr || tag_of(b) != kStr) {
     if (tag_of(a) != tag_of(b)) return false;
     if (tag_of(a) == kFlt || tag_of(a) == kBig) return *ptr_of(a) == *ptr_of(b);
     return false;
+  } else {
+    return unify_args(ptr_of(a), ptr_of(b), false);
   }
-  return unify_args(ptr_of(a), ptr_of(b), false);
+  *var = value;
+  if (var < hb_) {
+    if (trail_.full()) [[unlikely]]
+      return trail_grown(var);
+    trail_.push_unchecked(var);
+  }
+  return true;
+}
+
+bool Machine::trail_grown(Cell* var) {
+  grow_trail(var);
+  trail_.push_unchecked(var);
+  return true;
 }
 
 // Two compounds, argument by argument, with no work stack and no cycle bookkeeping: an
