@@ -10,9 +10,11 @@
 //   initialisation) bind as in general unification, whatever the order of their occurrences;
 // - a clause `h :- !, ...` tried before a choicepoint is left (its head matched, its cut
 //   would remove the choicepoint): a head that fails part way leaves no binding behind,
-//   also of variables newer than the last choicepoint, and the next candidates are tried.
+//   also of variables newer than the last choicepoint, and the next candidates are tried;
+// - functor/3 and =../2 (functors remembered per thread) and arg/3 with a small integer.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <sstream>
@@ -224,4 +226,61 @@ TEST_CASE("fast paths: a neck-cut clause is tried before its choicepoint") {
   CHECK(solutions(e, "ff(N)") == "");
   CHECK(solutions(e, "t(g(1, 1), 1, 1, N)") == "{N=1;}");
   CHECK(solutions(e, "t(h, 1, 1, N)") == "{N=2;}");
+}
+
+TEST_CASE(
+    "fast paths: functor/3 and =../2 build the functor asked for, names and arities "
+    "that share a slot of the remembered functors") {
+  // 400 names x arities 1-6 in a random order, twice over: every slot of the table of
+  // remembered functors is taken, replaced and asked for again.
+  std::mt19937_64 rng(20261225);
+  std::vector<std::pair<int, int>> asks;
+  for (int round = 0; round < 2; ++round)
+    for (int name = 0; name < 400; ++name)
+      for (int arity = 1; arity <= 6; ++arity) asks.emplace_back(name, arity);
+  std::shuffle(asks.begin(), asks.end(), rng);
+  Engine e;
+  std::string wrong;
+  for (size_t i = 0; i < asks.size(); i += 50) {
+    // 50 asks a query: functor/3 one way, =.. the other, each read back both ways.
+    std::string goal = "true";
+    for (size_t j = i; j < std::min(asks.size(), i + 50); ++j) {
+      std::string name = "n" + std::to_string(asks[j].first);
+      std::string ar = std::to_string(asks[j].second);
+      std::string args;
+      for (int k = 0; k < asks[j].second; ++k) args += ", " + std::to_string(k);
+      goal += ", functor(T" + std::to_string(j) + ", " + name + ", " + ar + "), functor(T" +
+              std::to_string(j) + ", " + name + ", " + ar + "), T" + std::to_string(j) + " =.. [" +
+              name + "|_], U" + std::to_string(j) + " =.. [" + name + args + "], functor(U" +
+              std::to_string(j) + ", " + name + ", " + ar + "), arg(" + ar + ", U" +
+              std::to_string(j) + ", " + std::to_string(asks[j].second - 1) + ")";
+    }
+    if (run(e, goal) != "true") wrong += goal.substr(0, 200) + "\n";
+  }
+  CHECK(wrong.empty());
+  // The same name under another arity is another functor.
+  CHECK(run(e, "functor(T, g, 2), functor(U, g, 3), T \\= U, functor(U, g, 3)") == "true");
+  CHECK(run(e, "X =.. [g, 1], Y =.. [g, 1, 2], X \\= Y, Y = g(1, 2)") == "true");
+}
+
+TEST_CASE("fast paths: arg/3 with a small integer and a compound answers as the general path") {
+  Engine e;
+  CHECK(first(e, "arg(1, f(a, b), X)", "X") == "a");
+  CHECK(first(e, "arg(2, f(a, b), X)", "X") == "b");
+  CHECK(run(e, "arg(0, f(a, b), _)") == "false");
+  CHECK(run(e, "arg(3, f(a, b), _)") == "false");
+  CHECK(run(e, "arg(1, f(a, b), b)") == "false");
+  CHECK(run(e, "arg(4294967297, f(a), _)") == "false");  // not cut to 32 bits
+  CHECK(run(e, "arg(9223372036854775807, f(a), _)") == "false");
+  CHECK(iso_error(e, "arg(-1, f(a), _)") == "domain_error(not_less_than_zero,-1)");
+  CHECK(iso_error(e, "arg(-9223372036854775807, f(a), _)") ==
+        "domain_error(not_less_than_zero,-9223372036854775807)");
+  CHECK(iso_error(e, "arg(a, f(a), _)") == "type_error(integer,a)");
+  CHECK(iso_error(e, "arg(1, a, _)") == "type_error(compound,a)");
+  CHECK(iso_error(e, "arg(_, f(a), _)") == "instantiation_error");
+  CHECK(iso_error(e, "arg(1, _, _)") == "instantiation_error");
+  CHECK(first(e, "X = f(Y), arg(1, g(X), f(Z)), Z = 1", "Y") == "1");
+  // Under the occurs_check flag the argument is unified as =/2 does.
+  CHECK(run(e, "set_prolog_flag(occurs_check, true), arg(1, f(g(X)), X)") == "false");
+  run(e, "set_prolog_flag(occurs_check, false)");
 }

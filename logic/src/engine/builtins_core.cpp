@@ -2,6 +2,7 @@
 // term builtins: type tests, unification and comparison, term construction and
 // inspection, sorting, between/length.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <mutex>
@@ -173,6 +174,20 @@ bool bi_variant(Machine& m, Cell* a) { return m.variant(a[0], a[1]); }
 // ---------------------------------------------------------------------------------------
 // term construction and inspection
 
+// intern_functor() takes the tables' lock; a term built by functor/3 or =../2 in a loop asks
+// for the same few functors again and again. Functors are process-wide and never removed, so
+// a remembered answer stays right; each thread has its own table (no lock, no race).
+Functor cached_functor(Atom name, uint32_t arity) {
+  struct Entry {
+    uint32_t name = UINT32_MAX, arity = 0;
+    Functor f{};
+  };
+  thread_local std::array<Entry, 256> cache;
+  Entry& e = cache[(name.id * 0x9E3779B1u + arity) >> 24];
+  if (e.name != name.id || e.arity != arity) e = {name.id, arity, intern_functor(name, arity)};
+  return e.f;
+}
+
 bool bi_functor(Machine& m, Cell* a) {
   Cell t = deref(a[0]);
   if (!is_var(t)) {
@@ -198,7 +213,7 @@ bool bi_functor(Machine& m, Cell* a) {
   if (!is_atom(name)) m.type_error("atom", name);
   if (arity > kMaxArity) m.representation_error("max_arity");
   Cell* p = m.alloc(static_cast<size_t>(arity) + 1);
-  p[0] = make_fun(intern_functor(atom_of(name), static_cast<uint32_t>(arity)),
+  p[0] = make_fun(cached_functor(atom_of(name), static_cast<uint32_t>(arity)),
                   static_cast<uint32_t>(arity));
   for (int64_t i = 1; i <= arity; ++i) p[i] = make_ref(p + i);
   return m.unify(t, make_str(p));
@@ -208,6 +223,14 @@ bool bi_functor(Machine& m, Cell* a) {
 bool bi_arg(Machine& m, Cell* a) {
   Cell n = deref(a[0]);
   Cell t = deref(a[1]);
+  if (tag_of(n) == kInt && is_compound(t)) {  // the usual call: a small N, a compound
+    int64_t i = small_value(n);
+    if (i < 1 || i > compound_arity(t)) {
+      if (i < 0) m.domain_error("not_less_than_zero", n);
+      return false;
+    }
+    return m.unify_flagged(a[2], arg_of(t, static_cast<uint32_t>(i)));
+  }
   if (is_var(t)) m.instantiation_error();
   if (!is_compound(t)) m.type_error("compound", t);
   if (is_var(n)) m.instantiation_error();
@@ -245,7 +268,7 @@ bool bi_univ(Machine& m, Cell* a) {
   }
   if (is_compound(head)) m.type_error("atomic", head);
   if (!is_atom(head)) m.type_error("atom", head);
-  Functor f = intern_functor(atom_of(head), static_cast<uint32_t>(items.size() - 1));
+  Functor f = cached_functor(atom_of(head), static_cast<uint32_t>(items.size() - 1));
   return m.unify(t, m.make_compound(f, items.data() + 1));
 }
 
