@@ -259,3 +259,48 @@ TEST_CASE("unify: a binding made when the trail is full is undone on backtrackin
             "maplist(var, L), maplist(var, M), term_variables(L-M, Vs), length(Vs, 400000)") ==
         "true");
 }
+
+// Sorting by the standard order, written with compare/3 on the keys: a stable insertion
+// sort, and sort/2 as msort/2 without adjacent duplicates.
+const char* kSortReference = R"(
+  ref_msort(L, S) :- ins_sort(L, id, S).
+  ref_keysort(L, S) :- ins_sort(L, key, S).
+  ref_sort(L, S) :- ref_msort(L, S0), dedup(S0, S).
+  ins_sort([], _, []).
+  ins_sort([X|Xs], K, S) :- ins_sort(Xs, K, S0), ins(X, K, S0, S).
+  ins(X, _, [], [X]).
+  ins(X, K, [Y|Ys], S) :- key(K, X, Kx), key(K, Y, Ky), compare(O, Kx, Ky),
+      ( O == (>) -> S = [Y|S1], ins(X, K, Ys, S1) ; S = [X, Y|Ys] ).
+  key(id, X, X).
+  key(key, K-_, K).
+  dedup([], []).
+  dedup([X], [X]) :- !.
+  dedup([X, Y|T], S) :- ( X == Y -> dedup([Y|T], S) ; S = [X|S1], dedup([Y|T], S1) ).
+)";
+
+TEST_CASE("sort: msort/2, sort/2 and keysort/2 order as an insertion sort written in Prolog") {
+  // Lists of 0 to 40 elements (both sides of the insertion sort's bound of 16), with
+  // duplicates, variables, numbers that compare equal by value, and pairs with equal keys
+  // (keysort/2 keeps their order).
+  std::mt19937_64 rng(20261226);
+  static const std::vector<std::string> elements = {
+      "a", "b", "1", "2", "1.0", "f(A)", "f(B)", "g(1, a)", "A", "B", "[]", "\"s\"", "-1"};
+  Engine e;
+  load(e, kSortReference);
+  for (int i = 0; i < 300; ++i) {
+    size_t n = rng() % 41;
+    std::string list, pairs;
+    for (size_t k = 0; k < n; ++k) {
+      std::string el = elements[rng() % elements.size()];
+      list += (k ? ", " : "") + el;
+      pairs += (k ? ", " : "") + elements[rng() % 5] + "-" + std::to_string(k);
+    }
+    std::string goal = "L = [" + list + "], P = [" + pairs +
+                       "], msort(L, M1), ref_msort(L, M2), sort(L, S1), ref_sort(L, S2), "
+                       "keysort(P, K1), ref_keysort(P, K2), "
+                       "( M1 \\== M2 -> R = msort ; S1 \\== S2 -> R = sort"
+                       " ; K1 \\== K2 -> R = keysort ; R = ok )";
+    INFO("list [" << list << "], pairs [" << pairs << "]");
+    CHECK(first(e, goal, "R") == "ok");
+  }
+}

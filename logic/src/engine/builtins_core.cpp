@@ -283,37 +283,53 @@ bool bi_term_variables(Machine& m, Cell* a) {
 // ---------------------------------------------------------------------------------------
 // sorting
 
+// One vector of key and element pairs, sized by a first walk of the list: no allocation but
+// that one for a list of up to 16 elements (a stable insertion sort), one more beyond
+// (std::stable_sort's buffer).
 bool sort_impl(Machine& m, Cell in, Cell out, bool dedup, bool by_key, bool descending = false) {
-  std::vector<Cell> items = need_list(m, in);
+  size_t n = 0;
+  Cell tail = for_each_list(in, [&](Cell) { ++n; });
+  if (is_var(tail)) m.instantiation_error();
+  if (tail != kNil) m.type_error("list", deref(in));
   // The output must be a partial list (ISO type check).
-  Cell tail = for_each_list(out, [](Cell) {});
-  if (!is_var(tail) && tail != kNil) m.type_error("list", deref(out));
-  std::vector<Cell> keys(items.size());
-  for (size_t i = 0; i < items.size(); ++i) {
-    Cell e = deref(items[i]);
-    if (by_key) {
-      if (is_var(e)) m.instantiation_error();
-      if (!is_functor(e, functors::minus2)) m.type_error("pair", e);
-      keys[i] = arg_of(e, 1);
-    } else {
-      keys[i] = e;
+  Cell out_tail = for_each_list(out, [](Cell) {});
+  if (!is_var(out_tail) && out_tail != kNil) m.type_error("list", deref(out));
+  struct Item {
+    Cell key, item;
+  };
+  std::vector<Item> items;
+  items.reserve(n);
+  for_each_list(in, [&](Cell e) {
+    if (!by_key) {
+      items.push_back({e, e});
+      return;
     }
-  }
-  std::vector<size_t> order(items.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  uint64_t comparisons = 0;
-  std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) {
-    if ((++comparisons & 4095) == 0) m.charge_checked(16);
-    int c = m.compare(keys[x], keys[y]);
-    return descending ? c > 0 : c < 0;
+    if (is_var(e)) m.instantiation_error();
+    if (!is_functor(e, functors::minus2)) m.type_error("pair", e);
+    items.push_back({arg_of(e, 1), e});
   });
-  std::vector<Cell> sorted;
-  sorted.reserve(items.size());
-  for (size_t i : order) {
-    if (dedup && !sorted.empty() && m.compare(sorted.back(), items[i]) == 0) continue;
-    sorted.push_back(items[i]);
+  uint64_t comparisons = 0;
+  auto before = [&](const Item& x, const Item& y) {
+    if ((++comparisons & 4095) == 0) m.charge_checked(16);
+    int c = m.compare(x.key, y.key);
+    return descending ? c > 0 : c < 0;
+  };
+  if (n <= 16) {
+    for (size_t i = 1; i < n; ++i) {
+      Item t = items[i];
+      size_t j = i;
+      for (; j > 0 && before(t, items[j - 1]); --j) items[j] = items[j - 1];
+      items[j] = t;
+    }
+  } else {
+    std::stable_sort(items.begin(), items.end(), before);
   }
-  return m.unify(out, m.make_list(sorted, kNil));
+  size_t kept = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (dedup && kept > 0 && m.compare(items[kept - 1].item, items[i].item) == 0) continue;
+    items[kept++] = items[i];
+  }
+  return m.unify(out, m.build_list(kept, kNil, [&](size_t i, Cell*) { return items[i].item; }));
 }
 bool bi_msort(Machine& m, Cell* a) { return sort_impl(m, a[0], a[1], false, false); }
 bool bi_sort(Machine& m, Cell* a) { return sort_impl(m, a[0], a[1], true, false); }
