@@ -284,3 +284,23 @@ TEST_CASE("fast paths: arg/3 with a small integer and a compound answers as the 
   CHECK(run(e, "set_prolog_flag(occurs_check, true), arg(1, f(g(X)), X)") == "false");
   run(e, "set_prolog_flag(occurs_check, false)");
 }
+
+TEST_CASE("fast paths: =../2 both ways, built in place, with ISO's errors") {
+  Engine e;
+  CHECK(first(e, "f(A, b, [c]) =.. L, L = [F, X|T], X == A, T == [b, [c]]", "F") == "f");
+  CHECK(run(e, "f(A, b) =.. [f, B, b], A == B") == "true");
+  CHECK(first(e, "a =.. L", "L") == "[a]");
+  CHECK(first(e, "1.5 =.. L", "L") == "[1.5]");
+  CHECK(first(e, "X =.. [g, 1, Y, h(Y)], Y = 2", "X") == "g(1,2,h(2))");
+  CHECK(first(e, "X =.. [7]", "X") == "7");
+  CHECK(first(e, "X =.. [foo]", "X") == "foo");
+  CHECK(run(e, "f(a) =.. [f, b]") == "false");
+  CHECK(iso_error(e, "X =.. [f|a]") == "type_error(list,[f|a])");
+  CHECK(iso_error(e, "X =.. [f|_]") == "instantiation_error");
+  CHECK(iso_error(e, "X =.. []") == "domain_error(non_empty_list,[])");
+  CHECK(iso_error(e, "X =.. [F, 1]") == "instantiation_error");
+  CHECK(iso_error(e, "X =.. [f(a), 1]") == "type_error(atomic,f(a))");
+  CHECK(iso_error(e, "X =.. [f(a)]") == "type_error(atomic,f(a))");
+  CHECK(iso_error(e, "X =.. [1, 2]") == "type_error(atom,1)");
+  CHECK(iso_error(e, "L = [f|L], X =.. L").find("type_error(list,") != std::string::npos);
+}

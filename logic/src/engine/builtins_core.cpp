@@ -242,34 +242,44 @@ bool bi_arg(Machine& m, Cell* a) {
   return m.unify_flagged(a[2], arg_of(t, static_cast<uint32_t>(i)));
 }
 
+// Both ways without a vector beside the terms: the list is built in place, and a list to
+// compose is walked twice (its length first, then the arguments into the compound).
 bool bi_univ(Machine& m, Cell* a) {
   Cell t = deref(a[0]);
   if (!is_var(t)) {
     if (is_compound(t)) {
-      uint32_t n = compound_arity(t);
-      std::vector<Cell> items;
-      items.reserve(n + 1);
-      items.push_back(make_atom(functor_name(compound_functor(t))));
-      for (uint32_t i = 1; i <= n; ++i) items.push_back(arg_of(t, i));
-      return m.unify(a[1], m.make_list(items, kNil));
+      Cell name = make_atom(functor_name(compound_functor(t)));
+      return m.unify(a[1], m.build_list(compound_arity(t) + 1, kNil, [&](size_t i, Cell*) {
+        return i == 0 ? name : arg_of(t, static_cast<uint32_t>(i));
+      }));
     }
-    return m.unify(a[1], m.make_list({t}, kNil));
+    return m.unify(a[1], m.build_list(1, kNil, [&](size_t, Cell*) { return t; }));
   }
-  std::vector<Cell> items;
-  Cell tail = for_each_list(a[1], [&](Cell e) { items.push_back(e); });
+  size_t n = 0;
+  Cell head = 0;
+  Cell tail = for_each_list(a[1], [&](Cell e) {
+    if (n++ == 0) head = e;
+  });
   if (is_var(tail)) m.instantiation_error();
   if (tail != kNil) m.type_error("list", deref(a[1]));
-  if (items.empty()) m.domain_error("non_empty_list", kNil);
-  Cell head = deref(items[0]);
+  if (n == 0) m.domain_error("non_empty_list", kNil);
   if (is_var(head)) m.instantiation_error();
-  if (items.size() == 1) {
+  if (n == 1) {
     if (is_compound(head)) m.type_error("atomic", head);
     return m.unify(t, head);
   }
   if (is_compound(head)) m.type_error("atomic", head);
   if (!is_atom(head)) m.type_error("atom", head);
-  Functor f = cached_functor(atom_of(head), static_cast<uint32_t>(items.size() - 1));
-  return m.unify(t, m.make_compound(f, items.data() + 1));
+  if (n - 1 > kMaxArity) m.representation_error("max_arity");
+  uint32_t arity = static_cast<uint32_t>(n - 1);
+  Cell* p = m.alloc(n);
+  p[0] = make_fun(cached_functor(atom_of(head), arity), arity);
+  size_t i = 0;
+  for_each_list(a[1], [&](Cell e) {
+    if (i > 0) p[i] = e;
+    ++i;
+  });
+  return m.unify(t, make_str(p));
 }
 
 bool bi_copy_term(Machine& m, Cell* a) { return m.unify(a[1], m.copy_term(a[0])); }
