@@ -1,12 +1,17 @@
-// Unification of two compounds, whose argument pairs of variables, bound-variable chains and
-// constants are settled in one loop and whose compound argument pairs go to the general
-// (cycle-safe) walk:
+// Unification, the standard order and sorting. Two compounds are unified with their argument
+// pairs of variables, bound-variable chains and constants settled in one loop and their
+// compound argument pairs handed to the general (cycle-safe) walk:
 // - random pairs of compounds of arity 1 to 6 (constants of every kind, variables bound to
 //   one another before the unification, nested compounds and lists anywhere) give the same
 //   answer as a unifier written in Prolog from var/1, ==/2, functor/3 and arg/3;
 // - under occurs_check=true, =/2 on the same pairs answers as unify_with_occurs_check/2
 //   (the general walk with the check), and under error it raises where that fails;
-// - rational trees met in the first, a middle or the last argument end.
+// - rational trees met in the first, a middle or the last argument end;
+// - a binding made when the trail is full is undone on backtracking;
+// - compare/3, ==/2, @</2 and msort/2 on random pairs order as a comparison written in
+//   Prolog (compare/3 only on arguments that are not both compounds);
+// - msort/2, sort/2 and keysort/2 on random lists of 0 to 40 elements give a stable
+//   insertion sort's answer.
 #include <doctest/doctest.h>
 
 #include <random>
