@@ -304,3 +304,12 @@ TEST_CASE("fast paths: =../2 both ways, built in place, with ISO's errors") {
   CHECK(iso_error(e, "X =.. [1, 2]") == "type_error(atom,1)");
   CHECK(iso_error(e, "L = [f|L], X =.. L").find("type_error(list,") != std::string::npos);
 }
+
+TEST_CASE("fast paths: body arithmetic binding when the trail is full is undone on backtracking") {
+  // 200,000 variables older than the choicepoint bound by `X is 1 + 2` from a clause body:
+  // the trail grows many times inside the arithmetic fast path.
+  Engine e;
+  load(e, "three(X) :- X is 1 + 2.\n");
+  CHECK(run(e, "length(L, 200000), (maplist(three, L), fail ; true), maplist(var, L)") == "true");
+  CHECK(run(e, "length(L, 200000), maplist(three, L), L = [3|_], last(L, 3)") == "true");
+}

@@ -486,6 +486,10 @@ inline bool quick_leaf(Cell s, Cell* env, int64_t& out) {
   return true;
 }
 
+// Interned when the program starts (the atom tables are ready on first use), so that the
+// fast path below has no guard to test on each call.
+const Functor kMul = intern_functor(atoms::star, 2);
+
 // A stored expression: a small-integer leaf, or X+Y, X-Y, X*Y of two leaves whose result
 // fits a small integer. Anything else (floats, bigger terms, overflow, errors) is left to
 // the general evaluator, so results and errors are the same either way.
@@ -495,7 +499,6 @@ inline bool quick_value(const Cell* base, Cell s, Cell* env, int64_t& out) {
   if (arity_of(p[0]) != 2) return false;
   int64_t x, y;
   if (!quick_leaf(p[1], env, x) || !quick_leaf(p[2], env, y)) return false;
-  static const Functor kMul = intern_functor(intern("*"), 2);
   Functor f = functor_of(p[0]);
   bool overflow;
   if (f == functors::plus2) overflow = __builtin_add_overflow(x, y, &out);
@@ -514,7 +517,7 @@ bool Machine::quick_arith(const BuiltinDef* b, const Cell* base, const Cell* sub
     Cell v = make_small(y);
     Cell lhs = tag_of(sub[0]) == kVar ? deref(env[payload(sub[0])]) : sub[0];
     if (tag_of(lhs) == kRef) {
-      bind(ptr_of(lhs), v);
+      bind_quick(ptr_of(lhs), v);
       result = true;
     } else if (tag_of(lhs) == kInt || tag_of(lhs) == kAtm) {
       result = lhs == v;

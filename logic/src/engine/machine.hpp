@@ -968,6 +968,17 @@ class Machine {
   int compare_simple(Cell x, Cell y) const;
   /// The trail was full when `var` was bound: grows it (grow_trail) and trails var; true.
   [[gnu::noinline, gnu::cold]] bool trail_grown(Cell* var);
+  /// bind() with the full trail's growth out of line (trail_grown): no registers to save for it.
+  void bind_quick(Cell* var, Cell value) {
+    *var = value;
+    if (var < hb_) {
+      if (trail_.full()) [[unlikely]] {
+        trail_grown(var);
+        return;
+      }
+      trail_.push_unchecked(var);
+    }
+  }
   // ---
   // unify_work per the flag's value: under Error, a refusal by the occurs check raises.
   bool unify_checked(Cell a, Cell b, OccursCheck oc);
