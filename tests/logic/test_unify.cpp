@@ -5,7 +5,8 @@
 //   one another before the unification, nested compounds and lists anywhere) give the same
 //   answer as a unifier written in Prolog from var/1, ==/2, functor/3 and arg/3;
 // - under occurs_check=true, =/2 on the same pairs answers as unify_with_occurs_check/2
-//   (the general walk with the check), and under error it raises where that fails;
+//   (the general walk with the check), and under error it raises where that fails; the
+//   check reaches compound arguments in the first, a middle and the last position;
 // - rational trees met in the first, a middle or the last argument end;
 // - a binding made when the trail is full is undone on backtracking;
 // - compare/3, ==/2, @</2 and msort/2 on random pairs order as a comparison written in
@@ -308,4 +309,24 @@ TEST_CASE("sort: msort/2, sort/2 and keysort/2 order as an insertion sort writte
     INFO("list [" << list << "], pairs [" << pairs << "]");
     CHECK(first(e, goal, "R") == "ok");
   }
+}
+
+TEST_CASE("unify: the occurs check reaches compound arguments at every position") {
+  Engine e;
+  // A variable made equal to another in an earlier argument, then met inside a compound
+  // argument of the other side: first, middle and last position, and in a list's tail.
+  const std::vector<std::string> refused = {
+      "f(A, g(A)) = f(B, g(h(B)))",       "f(g(A), A) = f(g(h(B)), B)",
+      "f(A, g(A), c) = f(B, g(h(B)), c)", "[A|g(A)] = [B|g(h(B))]",
+      "f(A, [A]) = f(B, [h(B)])",         "f(A, A) = f(B, h(B))",
+  };
+  for (const std::string& goal : refused) {
+    INFO(goal);
+    CHECK(run(e, "set_prolog_flag(occurs_check, false), " + goal) == "true");
+    CHECK(run(e, "set_prolog_flag(occurs_check, true), " + goal) == "false");
+    CHECK(iso_error(e, "set_prolog_flag(occurs_check, error), " + goal).rfind("occurs_check(", 0) ==
+          0);
+  }
+  CHECK(run(e, "set_prolog_flag(occurs_check, true), f(A, g(A)) = f(B, g(h(C)))") == "true");
+  run(e, "set_prolog_flag(occurs_check, false)");
 }
