@@ -960,7 +960,7 @@ class Machine {
   /// Are there n cells of room on the heap (after trimming the stacks if needed)?
   bool heap_room(size_t n);
   bool unify_work(Cell a, Cell b, bool occurs_check);
-  // --- unification of two compounds (terms.cpp)
+  // --- unification, comparison and binding fast paths (terms.cpp, builtins_arith.cpp)
   /// The argument pairs of two compounds (px, py: their headers): variables and constants
   /// settled in one loop, a pair of compounds through unify_work.
   bool unify_args(Cell* px, Cell* py, bool occurs_check);
