@@ -402,6 +402,10 @@ void Engine::set_gc(const GcSettings& settings) {
   c.min_growth = settings.min_growth_cells ? settings.min_growth_cells : 1;
   c.proportional = settings.proportional;
 }
+void Engine::set_compiled_heads(bool on) {
+  impl_->close_query();
+  impl_->m->set_head_code(on);
+}
 uint64_t Engine::total_inferences() const { return impl_->m->inferences(); }
 std::optional<int> Engine::halt_requested() const {
   if (impl_->halted < 0) return std::nullopt;

@@ -81,6 +81,10 @@ struct Clause {
   bool neck_cut = false;
   Atom file{};                 // source file and line when consulted (line 0: unknown)
   uint32_t line = 0;
+  // --- compiled head (head_code.cpp): the head's unification as instructions (HeadOp),
+  // run by Machine::run_head_code in place of unify_head_arg over `hcells`; empty when the
+  // head is not compiled (no arguments, more than kHeadCodeMaxArity, or over the bound).
+  std::vector<Cell> hcode;
   bool erased() const { return died != UINT64_MAX; }
   bool visible(uint64_t gen) const { return born <= gen && gen < died; }
 };
@@ -456,6 +460,57 @@ void mark_first_occurrences(Machine& m, Cell heap_head, Clause* c);
 std::unique_ptr<Clause> compile_clause(Machine& m, Cell term, bool local);
 
 // ---------------------------------------------------------------------------------------
+// Compiled clause heads (head_code.cpp; run by Machine::run_head_code in solver.cpp)
+//
+// A head argument compiles to one instruction word (op | argument << 8 | variable << 16),
+// a compound argument to Struct with its FUN header in the next word and one sub-
+// instruction per argument of it; a constant's cell follows its instruction. Deeper
+// subterms and floats/bignums keep their stored cells (in Clause::hcells or cells) and run
+// the interpreter's unify_head / load on them. The code does exactly what unify_head_arg
+// does over the same cells, in the same order; it is not used under the occurs check.
+enum class HeadOp : uint8_t {
+  First,   // first occurrence: env[v] = A[a]
+  Var,     // later occurrence: unify env[v] with A[a]
+  Const,   // atom or small integer (next word) against A[a]
+  Struct,  // compound (header next word) against A[a], then arity sub-instructions
+  Term,    // any other stored cell (next word) against A[a], by unify_head_arg
+  // sub-instructions of Struct, one per argument of the compound
+  UFirst,  // first occurrence
+  UVar,    // later occurrence
+  UConst,  // atom or small integer (next word)
+  UTerm,   // a stored cell (next word): unify_head (read) or load (write)
+  // a list cell [X|Y] whose X and Y are variables, each a first (F) or later (V)
+  // occurrence: one word, op | argument << 8 | X's variable << 16 | Y's variable << 40
+  ListFF,
+  ListFV,
+  ListVF,
+  ListVV,
+};
+inline constexpr uint64_t kHeadListMaxVar = (uint64_t(1) << 24) - 1;
+inline uint64_t head_var2_of(Cell ins) {
+  return ins >> 40;
+}
+inline constexpr uint32_t kHeadCodeMaxArity = 255;
+inline constexpr size_t kHeadCodeMaxWords = 1024;
+inline constexpr Cell head_ins(HeadOp op, uint32_t arg, uint64_t var) {
+  return Cell(op) | (Cell(arg) << 8) | (var << 16);
+}
+inline HeadOp head_op(Cell ins) {
+  return static_cast<HeadOp>(ins & 0xff);
+}
+inline uint32_t head_arg(Cell ins) {
+  return static_cast<uint32_t>((ins >> 8) & 0xff);
+}
+inline uint64_t head_var_of(Cell ins) {
+  return ins >> 16;
+}
+inline uint64_t head_var1_of(Cell ins) {
+  return (ins >> 16) & kHeadListMaxVar;
+}
+/// Fills `c->hcode` from its head cells (after mark_first_occurrences).
+void compile_head_code(Clause* c);
+
+// ---------------------------------------------------------------------------------------
 // The machine
 
 enum class FrameKind : uint8_t {
@@ -744,7 +799,10 @@ class Machine {
     return unify(a, b);
   }
   /// Reads the occurs_check flag again (a top-level run's start and set_prolog_flag/2 do).
-  void refresh_occurs_mode() { occurs_mode_ = prog_->flags.occurs_check; }
+  void refresh_occurs_mode() {
+    occurs_mode_ = prog_->flags.occurs_check;
+    update_head_code();
+  }
   bool occurs_checking() const { return occurs_mode_ != OccursCheck::False; }
   /// Head unification under the occurs_check flag: binds the unbound `var` to `t` unless t
   /// contains var (then false, or the error, per the flag). Out of line: the flag is rarely on.
@@ -984,6 +1042,21 @@ class Machine {
                              Cell* args, uint32_t arity, uint32_t next, uint32_t depth,
                              uint32_t cut_b);
   bool call_few_clauses(Predicate* pred, Cell* args, uint32_t arity, uint32_t next, uint32_t depth);
+  // --- compiled heads (see HeadOp): on unless a test turns them off
+ public:
+  void set_head_code(bool on) {
+    head_code_on_ = on;
+    update_head_code();
+  }
+
+ private:
+  bool head_code_on_ = true;
+  bool head_code_ok_ = true;  // head_code_on_ and no occurs check: compiled heads run
+  void update_head_code() { head_code_ok_ = head_code_on_ && occurs_mode_ == OccursCheck::False; }
+  bool run_head_code(const Clause* c, const Cell* base, const Cell* args, Cell* env);
+  [[gnu::noinline]] bool interpret_head(const Clause* c, const Cell* base, const Cell* args,
+                                        uint32_t arity, Cell* env);
+  // --- end compiled heads
   bool unify_head(const Cell* base, Cell tmpl, Cell arg, Cell* env, int budget = 256);
   bool unify_head_arg(const Cell* base, Cell tmpl, Cell arg, Cell* env);
   /// A body goal of an arithmetic builtin (BuiltinDef::arith) on small integers, evaluated

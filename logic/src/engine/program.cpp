@@ -505,6 +505,7 @@ std::unique_ptr<Clause> compile_clause(Machine& m, Cell term, bool local) {
   c->key0 = clause_arg_key(c.get(), 0);
   c->neck_cut = !c->goals.empty() && c->goals[0] == make_atom(atoms::cut);
   mark_first_occurrences(m, head, c.get());
+  compile_head_code(c.get());
   return c;
 }
 

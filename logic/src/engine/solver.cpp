@@ -798,6 +798,139 @@ bool Machine::try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* 
   }
 }
 
+// A fused list instruction (HeadOp::ListFF ..): [X|Y] against `a`, X and Y variables each
+// a first occurrence (F1, F2) or a later one, as Struct does with its two sub-instructions.
+namespace {
+template <bool F1, bool F2>
+[[gnu::always_inline]] inline bool head_list(Machine& m, Cell ins, Cell a, Cell* env) {
+  Cell* x = env + head_var1_of(ins);
+  Cell* y = env + head_var2_of(ins);
+  Cell d = deref(a);
+  if (tag_of(d) == kRef) {
+    Cell* p = m.alloc(3);
+    p[0] = kDotFun;
+    if constexpr (F1)
+      p[1] = *x = make_ref(p + 1);
+    else
+      p[1] = *x;
+    if constexpr (F2)
+      p[2] = *y = make_ref(p + 2);
+    else
+      p[2] = *y;
+    m.bind(ptr_of(d), make_str(p));
+    return true;
+  }
+  if (tag_of(d) != kStr) return false;
+  Cell* dp = ptr_of(d);
+  if (dp[0] != kDotFun) return false;
+  if constexpr (F1)
+    *x = dp[1];
+  else if (!head_var(m, x, dp[1]))
+    return false;
+  if constexpr (F2)
+    *y = dp[2];
+  else if (!head_var(m, y, dp[2]))
+    return false;
+  return true;
+}
+}  // namespace
+
+// A compiled head (Clause::hcode) against the call's arguments: the same steps as
+// unify_head_arg over each argument, dispatched on instructions instead of stored cells.
+[[gnu::always_inline]] inline bool Machine::run_head_code(const Clause* c, const Cell* base,
+                                                          const Cell* args, Cell* env) {
+  const Cell* pc = c->hcode.data();
+  const Cell* end = pc + c->hcode.size();
+  while (pc != end) {
+    Cell ins = *pc++;
+    switch (head_op(ins)) {
+      case HeadOp::First:
+        env[head_var_of(ins)] = args[head_arg(ins)];
+        break;
+      case HeadOp::Var:
+        if (!head_var(*this, env + head_var_of(ins), args[head_arg(ins)])) return false;
+        break;
+      case HeadOp::Const:
+        if (!head_const(*this, *pc++, args[head_arg(ins)])) return false;
+        break;
+      case HeadOp::ListFF:
+        if (!head_list<true, true>(*this, ins, args[head_arg(ins)], env)) return false;
+        break;
+      case HeadOp::ListFV:
+        if (!head_list<true, false>(*this, ins, args[head_arg(ins)], env)) return false;
+        break;
+      case HeadOp::ListVF:
+        if (!head_list<false, true>(*this, ins, args[head_arg(ins)], env)) return false;
+        break;
+      case HeadOp::ListVV:
+        if (!head_list<false, false>(*this, ins, args[head_arg(ins)], env)) return false;
+        break;
+      case HeadOp::Struct: {
+        Cell fun = *pc++;
+        uint32_t n = arity_of(fun);
+        Cell d = deref(args[head_arg(ins)]);
+        if (tag_of(d) == kRef) {
+          // Write mode: the compound is built as build_stored builds it, then bound.
+          Cell* p = alloc(n + 1);
+          p[0] = fun;
+          for (uint32_t j = 1; j <= n; ++j) {
+            Cell u = *pc++;
+            switch (head_op(u)) {
+              case HeadOp::UFirst:
+                p[j] = env[head_var_of(u)] = make_ref(p + j);
+                break;
+              case HeadOp::UVar:
+                p[j] = env[head_var_of(u)];
+                break;
+              case HeadOp::UConst:
+                p[j] = *pc++;
+                break;
+              default:
+                p[j] = load(base, *pc++, env);
+            }
+          }
+          bind(ptr_of(d), make_str(p));
+          break;
+        }
+        if (tag_of(d) != kStr) return false;
+        Cell* dp = ptr_of(d);
+        if (dp[0] != fun) return false;
+        for (uint32_t j = 1; j <= n; ++j) {
+          Cell u = *pc++;
+          Cell x = dp[j];
+          switch (head_op(u)) {
+            case HeadOp::UFirst:
+              env[head_var_of(u)] = x;
+              break;
+            case HeadOp::UVar:
+              if (!head_var(*this, env + head_var_of(u), x)) return false;
+              break;
+            case HeadOp::UConst:
+              if (!head_const(*this, *pc++, x)) return false;
+              break;
+            default:
+              if (!unify_head(base, *pc++, x, env)) return false;
+          }
+        }
+        break;
+      }
+      default:  // Term: a float or bignum (what unify_head_arg passes to unify_head)
+        if (!unify_head(base, *pc++, args[head_arg(ins)], env)) return false;
+    }
+  }
+  return true;
+}
+
+// The head interpreted from its stored cells: clauses without head code, the occurs check,
+// and the tests comparing the two. Out of line, so that resolve_clause stays small.
+bool Machine::interpret_head(const Clause* c, const Cell* base, const Cell* args, uint32_t arity,
+                             Cell* env) {
+  const Cell* hp = base + payload(c->head) + 1;
+  for (uint32_t i = 0; i < arity; ++i)
+    if (!unify_head_arg(base, hp[i], args[i], env)) return false;
+  return true;
+}
+
 bool Machine::resolve_clause(Clause* c, Cell* args, uint32_t arity, uint32_t next,
                              uint32_t cut_b, uint32_t depth) {
   // env must not be null even without variables: a null env marks a heap goal.
@@ -805,10 +938,10 @@ bool Machine::resolve_clause(Clause* c, Cell* args, uint32_t arity, uint32_t nex
   Cell* env = nv ? alloc(nv) : h_;
   for (uint32_t v : c->init_vars) env[v] = make_ref(env + v);
   const Cell* base = c->hcells.empty() ? c->cells.data() : c->hcells.data();
-  if (arity) {
-    const Cell* hp = base + payload(c->head) + 1;
-    for (uint32_t i = 0; i < arity; ++i)
-      if (!unify_head_arg(base, hp[i], args[i], env)) return false;
+  if (head_code_ok_ && !c->hcode.empty()) {
+    if (!run_head_code(c, base, args, env)) return false;
+  } else if (arity) {
+    if (!interpret_head(c, base, args, arity, env)) return false;
   }
   size_t n = c->goals.size();
   uint32_t nxt = next;

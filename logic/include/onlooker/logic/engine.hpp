@@ -188,6 +188,9 @@ class Engine {
   /// Garbage collector settings for the following queries (tests force it to run often or
   /// turn it off).
   void set_gc(const GcSettings& settings);
+  /// Clause heads run as compiled instructions (on by default) or by the interpreter of
+  /// stored terms; both give the same answers (tests compare them).
+  void set_compiled_heads(bool on);
   /// Total inferences this engine has run.
   uint64_t total_inferences() const;
   /// Set once the program has called halt/0,1: the exit code it asked for.
