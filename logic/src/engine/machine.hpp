@@ -82,9 +82,19 @@ struct Clause {
   Atom file{};                 // source file and line when consulted (line 0: unknown)
   uint32_t line = 0;
   // --- compiled head (head_code.cpp): the head's unification as instructions (HeadOp),
-  // run by Machine::run_head_code in place of unify_head_arg over `hcells`; empty when the
-  // head is not compiled (no arguments, more than kHeadCodeMaxArity, or over the bound).
-  std::vector<Cell> hcode;
+  // run by Machine::run_head_code in place of unify_head_arg over `hcells`: hcode_len
+  // words at hcode_ptr, which points into hcode_small when they fit (no allocation for
+  // most asserted facts) or else into hcode_big. hcode_len is 0 when the head is not
+  // compiled (no arguments, more than kHeadCodeMaxArity of them, or over
+  // kHeadCodeMaxWords). hcode_ptr points into the clause itself: a Clause is never copied.
+  const Cell* hcode_ptr = nullptr;
+  uint32_t hcode_len = 0;
+  static constexpr size_t kSmallCode = 4;
+  Cell hcode_small[kSmallCode];
+  std::vector<Cell> hcode_big;
+  Clause() = default;
+  Clause(const Clause&) = delete;
+  Clause& operator=(const Clause&) = delete;
   bool erased() const { return died != UINT64_MAX; }
   bool visible(uint64_t gen) const { return born <= gen && gen < died; }
 };

@@ -839,36 +839,38 @@ template <bool F1, bool F2>
 // unify_head_arg over each argument, dispatched on instructions instead of stored cells.
 [[gnu::always_inline]] inline bool Machine::run_head_code(const Clause* c, const Cell* base,
                                                           const Cell* args, Cell* env) {
-  const Cell* pc = c->hcode.data();
-  const Cell* end = pc + c->hcode.size();
+  const Cell* pc = c->hcode_ptr;
+  const Cell* end = pc + c->hcode_len;
   while (pc != end) {
+    // Each top-level instruction is one argument's, in order.
     Cell ins = *pc++;
+    Cell a = *args++;
     switch (head_op(ins)) {
       case HeadOp::First:
-        env[head_var_of(ins)] = args[head_arg(ins)];
+        env[head_var_of(ins)] = a;
         break;
       case HeadOp::Var:
-        if (!head_var(*this, env + head_var_of(ins), args[head_arg(ins)])) return false;
+        if (!head_var(*this, env + head_var_of(ins), a)) return false;
         break;
       case HeadOp::Const:
-        if (!head_const(*this, *pc++, args[head_arg(ins)])) return false;
+        if (!head_const(*this, *pc++, a)) return false;
         break;
       case HeadOp::ListFF:
-        if (!head_list<true, true>(*this, ins, args[head_arg(ins)], env)) return false;
+        if (!head_list<true, true>(*this, ins, a, env)) return false;
         break;
       case HeadOp::ListFV:
-        if (!head_list<true, false>(*this, ins, args[head_arg(ins)], env)) return false;
+        if (!head_list<true, false>(*this, ins, a, env)) return false;
         break;
       case HeadOp::ListVF:
-        if (!head_list<false, true>(*this, ins, args[head_arg(ins)], env)) return false;
+        if (!head_list<false, true>(*this, ins, a, env)) return false;
         break;
       case HeadOp::ListVV:
-        if (!head_list<false, false>(*this, ins, args[head_arg(ins)], env)) return false;
+        if (!head_list<false, false>(*this, ins, a, env)) return false;
         break;
       case HeadOp::Struct: {
         Cell fun = *pc++;
         uint32_t n = arity_of(fun);
-        Cell d = deref(args[head_arg(ins)]);
+        Cell d = deref(a);
         if (tag_of(d) == kRef) {
           // Write mode: the compound is built as build_stored builds it, then bound.
           Cell* p = alloc(n + 1);
@@ -915,7 +917,7 @@ template <bool F1, bool F2>
         break;
       }
       default:  // Term: a float or bignum (what unify_head_arg passes to unify_head)
-        if (!unify_head(base, *pc++, args[head_arg(ins)], env)) return false;
+        if (!unify_head(base, *pc++, a, env)) return false;
     }
   }
   return true;
@@ -938,7 +940,7 @@ bool Machine::resolve_clause(Clause* c, Cell* args, uint32_t arity, uint32_t nex
   Cell* env = nv ? alloc(nv) : h_;
   for (uint32_t v : c->init_vars) env[v] = make_ref(env + v);
   const Cell* base = c->hcells.empty() ? c->cells.data() : c->hcells.data();
-  if (head_code_ok_ && !c->hcode.empty()) {
+  if (head_code_ok_ && c->hcode_len) {
     if (!run_head_code(c, base, args, env)) return false;
   } else if (arity) {
     if (!interpret_head(c, base, args, arity, env)) return false;
@@ -1088,7 +1090,11 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
       } else if (arity > 256) {
         args = ptr_of(load(base, g, env)) + 1;
       } else {
-        for (uint32_t i = 0; i < arity; ++i) areg_[i] = load_arg(base, sub[i], env);
+        // A variable first (most arguments of most goals), without load_arg's dispatch.
+        for (uint32_t i = 0; i < arity; ++i) {
+          Cell s = sub[i];
+          areg_[i] = tag_of(s) == kVar ? env[payload(s)] : load_arg(base, s, env);
+        }
         args = areg_;
       }
     }
