@@ -46,7 +46,11 @@ void make_states(Extraction& x, const Sequence& seq, const std::vector<int>& pie
       const auto [px, py] = x.board.place(o->foot);
       st.px.push_back(px);
       st.py.push_back(py);
-      stacks[{st.px.back(), st.py.back()}].push_back({o->bottom, p.name});
+      // Stacked bottom to top by the median height of their points (Object::middle): a bottom
+      // percentile takes the mixed pixels of the edge down to what is below (2 m away at
+      // noise 2 a red disk's bottom was 8 mm under the green disk's it stood on), a top one
+      // the tip of a pole left on a disk (a Hanoi disk's top 130 mm up, over the disk on it).
+      stacks[{st.px.back(), st.py.back()}].push_back({o->middle, p.name});
     }
     for (auto& [place, items] : stacks) {
       std::sort(items.begin(), items.end());
