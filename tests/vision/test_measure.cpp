@@ -176,58 +176,6 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "measure: at 160x120, disks 8 mm apart are told apart by their points' spread, a pixel "
-    "being 5-7 mm, seen from 45-60 degrees") {
-  // Coloured Hanoi's disks are 8 mm apart in diameter; at 160x120 (a 137 px focal length) a
-  // pixel is 5-7 mm on the table 0.7-0.95 m away. The footprint's percentile ends are rounded
-  // to a pixel each and told 80 and 88 mm disks as one size (seed 2026's m000); the spread of
-  // the points along u is sub-pixel.
-  const synthetic::Rgb colours[] = {{210, 30, 30}, {30, 160, 50}, {30, 60, 220}, {220, 200, 30}};
-  for (unsigned seed = 1; seed <= 4; ++seed) {
-    std::mt19937 rng(500 + seed);
-    const double distance = std::uniform_real_distribution<double>(0.7, 0.95)(rng);
-    // Seen from 45-60 degrees. Lower, the side wall's share of a disk's points changes from
-    // place to place (its points fall evenly over the width, the top's as a semicircle): at
-    // 37 degrees a disk's two places measured 3.9% apart and 8 mm steps were one size. At
-    // 68 degrees 0.75 m away the states were not all found (2 of 5) at this resolution.
-    const double pitch = std::uniform_real_distribution<double>(45, 60)(rng);
-    const double d0 = std::uniform_real_distribution<double>(0.064, 0.080)(rng);
-    const double diameters[] = {d0, d0 + 0.008, d0 + 0.016, d0 + 0.008};
-    std::vector<int> places = {0, 1, 2, 3};
-    std::shuffle(places.begin(), places.end(), rng);
-    std::vector<Disk> disks;
-    for (int i = 0; i < 4; ++i)
-      disks.push_back({diameters[i] / 2, kSizeDiskHeight, colours[i], places[i]});
-    CAPTURE(seed);
-    CAPTURE(distance);
-    CAPTURE(pitch);
-    CAPTURE(d0);
-    const Recording rec("sizes_low");
-    std::vector<std::pair<int, int>> moves;
-    std::vector<int> at = places;
-    int free_place = 4;
-    for (int k : {0, 1, 2, 3}) {
-      moves.push_back({k, free_place});
-      std::swap(free_place, at[k]);
-    }
-    synthetic::Camera cam = camera(distance, pitch);
-    cam.width = 160, cam.height = 120, cam.f = 137;
-    Row row;
-    row.spacing = 0.12;
-    render(rec.dir, disks, moves, row, cam, 0, rng);
-    const Extraction x = extract_quiet(rec.dir);
-    REQUIRE(x.pieces.size() == 4);
-    const auto p = by_disk(x, disks);
-    for (int i = 0; i < 4; ++i)
-      MESSAGE("disk ", 1000 * diameters[i], " mm: size ", p[i]->size_mm, " mm");
-    REQUIRE(x.states.size() == 5);
-    CHECK(p[0]->size_mm < p[1]->size_mm);
-    CHECK(p[1]->size_mm < p[2]->size_mm);
-    CHECK(p[1]->size_mm == p[3]->size_mm);
-  }
-}
-
-TEST_CASE(
     "measure: a 15 mm disk threaded on a pole of its colour is 15 mm tall under depth noise") {
   for (unsigned seed = 1; seed <= 3; ++seed) {
     std::mt19937 rng(100 + seed);

@@ -23,9 +23,6 @@ constexpr double kMedianEfficiency = 1.2533;
 constexpr double kMadToSigma = 1.4826;
 // z of the 98th percentile of a normal distribution (MeasureParams::box_hi).
 constexpr double kTopPercentileZ = 2.054;
-// A disk's diameter in standard deviations of its points' u seen from above (uniform over
-// the disk: the variance of one axis is r^2 / 4).
-constexpr double kSpreadWidths = 4;
 
 // One measurement of an attribute (metres) and the standard deviation the camera model
 // gives it.
@@ -39,10 +36,9 @@ struct Measured {
   double value = 0, error = 0;
 };
 
-Measured summarise(const std::vector<Observed>& obs, double relative_sd = 0) {
+Measured summarise(const std::vector<Observed>& obs) {
   std::vector<double> values, model;
-  for (const auto& o : obs)
-    values.push_back(o.value), model.push_back(std::max(o.model_sd, relative_sd * o.value));
+  for (const auto& o : obs) values.push_back(o.value), model.push_back(o.model_sd);
   Measured m;
   m.value = median(values);
   std::vector<double> dev;
@@ -54,21 +50,14 @@ Measured summarise(const std::vector<Observed>& obs, double relative_sd = 0) {
   return m;
 }
 
-// A piece's size: its width across the view (the plane's u, the camera's x on the table),
-// for a disk its diameter (as the truth's largest horizontal extent). The side along the view
-// loses the far rim behind a piece on it or the foot behind a piece before it, and its pixels
-// are the table's stretched ones (at 25 degrees of pitch, 2.4 times as long); the height is no
-// part of it (mixed in, it shrank 8 mm between two disks to 5).
-// The width is measured from the points' spread along u, 4 standard deviations: a disk's
-// diameter seen from above (its points' u fall as a semicircle), its side wall's points fall
-// evenly over the same diameter, so disks of one size measure alike wherever they are seen
-// from and a larger one measures larger. The ends of the footprint are not used: each is
-// rounded to a pixel at the piece's depth, a standard error of 0.29 pixels; 160x120 from 0.8 m
-// (4.7 mm pixels) measured the 80 and 88 mm disks of coloured Hanoi as one size, 81 mm. The
-// spread's error is its outline's rounding (u_var_error, segment/measure.cpp) through
-// d(4 sd) = 2 d(var) / sd. An object measured without the spread (u_var 0) keeps the ends: its
-// error is either end's rounding and its shift across the view by the depth noise times the
-// ray's slope there, averaged over the rows the outline spans.
+// A piece's size: its footprint's side across the view (the plane's u, the camera's x on the
+// table), for a disk its diameter (as the truth's largest horizontal extent). The side along
+// the view loses the far rim behind a piece on it or the foot behind a piece before it, and
+// its pixels are the table's stretched ones (at 25 degrees of pitch, 2.4 times as long); the
+// height is no part of it (mixed in, it shrank 8 mm between two disks to 5).
+// Its error: either end of the span is the outline's, rounded to a pixel at the piece's depth,
+// and moved across the view by the depth noise times the ray's slope there, averaged over the
+// rows the outline spans.
 Observed size_of(const Object& o, const CameraScale& scale) {
   const auto& bx = o.plane_box;
   Observed s{bx[1] - bx[0], 0};
@@ -80,37 +69,7 @@ Observed size_of(const Object& o, const CameraScale& scale) {
     const double end = std::hypot(kUniformSd * scale.pixel(z), shift);
     s.model_sd = std::sqrt(2.0) * end;
   }
-  if (o.u_var > 0) {
-    const double sd = std::sqrt(o.u_var);
-    s.value = kSpreadWidths * sd;
-    s.model_sd = 0.5 * kSpreadWidths * o.u_var_error / sd;
-  }
   return s;
-}
-
-// How much one piece's size varies with where it is seen from, relative to its size, pooled
-// over the pieces: the points' spread holds what the camera model leaves out (the share of
-// side wall to top that the view shows, a wall's points fall evenly over the width and a top's
-// as a semicircle, 4 sd of them 1.15 and 1 times the width; the strip a pole hides behind
-// it). Every two places a piece is seen at differ by sqrt(2) sigma times a normal deviate,
-// relative to the piece's median; sigma is 1.48 times the median of those differences over
-// sqrt(2), pooled over every piece's pairs (a median: a view the piece is partly hidden in is
-// an outlier). A piece seen from one place (pegs, chess pieces that do not move) has no spread
-// of its own, and its camera model gives it a tenth of a millimetre where two pegs of one size
-// at two places measured 26 and 27 mm. 0 with no piece seen at two places.
-double view_spread(const std::vector<std::vector<Observed>>& obs_of) {
-  std::vector<double> dev;
-  for (const auto& obs : obs_of) {
-    std::vector<double> v;
-    for (const auto& o : obs) v.push_back(o.value);
-    if (v.size() < 2) continue;
-    const double m = median(v);
-    if (!(m > 0)) continue;
-    for (size_t i = 0; i < v.size(); ++i)
-      for (size_t j = i + 1; j < v.size(); ++j)
-        dev.push_back(std::abs(v[i] - v[j]) / (std::sqrt(2.0) * m));
-  }
-  return dev.empty() ? 0 : kMadToSigma * median(dev);
 }
 
 // The level a resting piece stands on in state f: the highest top among the other pieces and
@@ -209,7 +168,6 @@ std::vector<PieceInfo> piece_attributes(const Sequence& seq, const std::vector<i
   // Each piece's size and height with the bound on its error (see Measured), in the order of
   // pieces_out.
   std::vector<Measured> sizes_of, heights_of;
-  std::vector<std::vector<Observed>> size_obs_of;
   for (size_t i = 0; i < order.size(); ++i) {
     PieceInfo info;
     info.name = piece_name(static_cast<int>(i));
@@ -222,8 +180,7 @@ std::vector<PieceInfo> piece_attributes(const Sequence& seq, const std::vector<i
     // on it when it is at its place and higher (the median height of its points), as in the
     // states' stacks: whether its bottom meets the top below (rests_on) is lost in the depth
     // noise (2 m away at noise 2, a red disk's bottom 11 mm under the top of the green disk
-    // it stood on, which was measured from its visible ring, 20 mm wider in its points'
-    // spread than seen whole).
+    // it stood on, which was measured from its visible ring).
     std::vector<int> whole;
     for (int f : rep) {
       const Object* o = perm.piece_at(seq, info.track, f);
@@ -238,12 +195,8 @@ std::vector<PieceInfo> piece_attributes(const Sequence& seq, const std::vector<i
     }
     if (whole.empty()) whole = rep;
     // One value per observation: a piece that stays put through several states is one
-    // measurement, not several (its noise does not average out). Its size is one value per
-    // place it is seen at (the median of those there): what a view leaves out of the spread
-    // is the same from one place (a chess knight that never moved was measured 7 times at
-    // 30.7 mm, beside another at 30.4 mm, and the two were told apart).
+    // measurement, not several (its noise does not average out).
     std::vector<Observed> size_obs, height_obs;
-    std::vector<std::pair<std::pair<int, int>, Observed>> size_at;
     std::vector<double> rgb[3];
     std::vector<int> seen;
     for (int f : whole) {
@@ -251,18 +204,8 @@ std::vector<PieceInfo> piece_attributes(const Sequence& seq, const std::vector<i
       if (std::find(seen.begin(), seen.end(), at) != seen.end()) continue;
       seen.push_back(at);
       const Object* o = perm.piece_at(seq, info.track, f);
-      size_at.push_back({board.place(o->foot), size_of(*o, th.scale)});
+      size_obs.push_back(size_of(*o, th.scale));
       for (int c = 0; c < 3; ++c) rgb[c].push_back(o->mean_rgb[c]);
-    }
-    std::sort(size_at.begin(), size_at.end(),
-              [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (size_t a = 0; a < size_at.size();) {
-      size_t b = a;
-      std::vector<double> values, model;
-      for (; b < size_at.size() && size_at[b].first == size_at[a].first; ++b)
-        values.push_back(size_at[b].second.value), model.push_back(size_at[b].second.model_sd);
-      size_obs.push_back({median(values), median(model)});
-      a = b;
     }
     // Heights where it rests (a piece carried in the hand has nothing under it), each state
     // once.
@@ -279,16 +222,12 @@ std::vector<PieceInfo> piece_attributes(const Sequence& seq, const std::vector<i
       const Object* o = perm.piece_at(seq, info.track, whole.front());
       height_obs.push_back({o->top - o->bottom, 0});
     }
-    size_obs_of.push_back(size_obs);
+    sizes_of.push_back(summarise(size_obs));
     heights_of.push_back(summarise(height_obs));
+    info.size_mm = static_cast<int>(std::lround(1000 * sizes_of.back().value));
     info.height_mm = static_cast<int>(std::lround(1000 * heights_of.back().value));
     for (int c = 0; c < 3; ++c) info.mean_rgb[c] = median(rgb[c]);
     pieces_out.push_back(info);
-  }
-  const double relative_sd = view_spread(size_obs_of);
-  for (size_t i = 0; i < pieces_out.size(); ++i) {
-    sizes_of.push_back(summarise(size_obs_of[i], relative_sd));
-    pieces_out[i].size_mm = static_cast<int>(std::lround(1000 * sizes_of[i].value));
   }
   // Which sizes are one value: sorted, they split where two neighbours differ by more than
   // kEqualSigmas standard errors of their difference (without a camera scale, more than

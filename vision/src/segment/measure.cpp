@@ -151,40 +151,6 @@ void cut_narrow_top(std::vector<int>& px, const FrameWork& w, const MeasureParam
   px.erase(std::remove_if(px.begin(), px.end(), [&](int i) { return bin_of(i) > top; }), px.end());
 }
 
-// The spread of the points px (row-major) along the plane's u: their mean and variance, and
-// the standard error of the variance from the outline's rounding to the pixel grid. An
-// outline crosses each pixel edge between the object and what is not it at a uniform
-// sub-pixel phase, so each such edge adds or drops a uniform share of a pixel's point
-// (variance 1/12) at that point's offset d from the mean, moving the variance by
-// (d^2 - var) / n per whole point. A disk 10 pixels wide has its ends rounded to a pixel
-// (a third of a pixel's standard error on its width) but its variance only to a few
-// hundredths of one: sizes 8 mm apart 9 mm pixels away are told apart by the spread and
-// not by the span.
-void u_spread(const FrameWork& w, const std::vector<int>& px, Object& o) {
-  if (px.size() < 2) return;
-  const int W = w.W, H = w.H;
-  std::vector<double> us;
-  us.reserve(px.size());
-  double sum = 0;
-  for (int i : px) us.push_back(w.pu(&w.xyz[3 * i])), sum += us.back();
-  const double n = static_cast<double>(px.size()), mean = sum / n;
-  double var = 0;
-  for (double u : us) var += (u - mean) * (u - mean);
-  var /= n;
-  auto inside = [&](int j) { return std::binary_search(px.begin(), px.end(), j); };
-  double err2 = 0;
-  for (size_t k = 0; k < px.size(); ++k) {
-    const int i = px[k], r = i / W, c = i % W;
-    const int edges = (c == 0 || !inside(i - 1)) + (c == W - 1 || !inside(i + 1)) +
-                      (r == 0 || !inside(i - W)) + (r == H - 1 || !inside(i + W));
-    const double d2 = (us[k] - mean) * (us[k] - mean);
-    err2 += edges * (d2 - var) * (d2 - var) / 12;
-  }
-  o.u_mean = mean;
-  o.u_var = var;
-  o.u_var_error = std::sqrt(err2) / n;
-}
-
 // Foot hidden: in most columns, the first valid pixel below the object's lowest one is more
 // than foot_step nearer the camera (another piece or the arm in front of it).
 bool foot_hidden(const FrameWork& w, const Object& o, const std::vector<int>& px, const MeasureParams& p) {
@@ -408,7 +374,6 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
         p.focal_px > 0 && !px.empty() ? dropped_sides(w, px) * z_median / p.focal_px : 0.0;
     o.extent = std::max(u1 - u0 + regained, v1 - v0 - noise_v);
     o.plane_box = {u0, u1, v0, v1};
-    u_spread(w, px, o);
     o.foot_hidden = foot_hidden(w, o, px, p);
     const double d = w.plane.d;
     o.foot = {o.plane_u * u.x + o.plane_v * v.x - d * nrm.x, o.plane_u * u.y + o.plane_v * v.y - d * nrm.y,

@@ -20,17 +20,6 @@ void plane_axes(const Plane& plane, Vec3& u, Vec3& v) {
 void merge_objects(Object& a, const Object& b, const Plane& plane) {
   const double wa = a.points, wb = b.points, w = std::max(1.0, wa + wb);
   auto mix = [&](double x, double y) { return (wa * x + wb * y) / w; };
-  // The spread along u pooled; the errors of the two variances are independent (their
-  // outlines' rounding), each weighted by its share of the points.
-  if (a.u_var > 0 && b.u_var > 0) {
-    const double mean = mix(a.u_mean, b.u_mean);
-    a.u_var = mix(a.u_var + (a.u_mean - mean) * (a.u_mean - mean),
-                  b.u_var + (b.u_mean - mean) * (b.u_mean - mean));
-    a.u_var_error = std::hypot(wa * a.u_var_error, wb * b.u_var_error) / w;
-    a.u_mean = mean;
-  } else {
-    a.u_mean = a.u_var = a.u_var_error = 0;  // one of them not measured
-  }
   a.centroid = {mix(a.centroid.x, b.centroid.x), mix(a.centroid.y, b.centroid.y), mix(a.centroid.z, b.centroid.z)};
   a.bbox_min = {std::min(a.bbox_min.x, b.bbox_min.x), std::min(a.bbox_min.y, b.bbox_min.y),
                 std::min(a.bbox_min.z, b.bbox_min.z)};

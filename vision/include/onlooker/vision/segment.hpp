@@ -115,11 +115,6 @@ struct Object {
   double plane_u = 0, plane_v = 0;  // centre of its footprint in an in-plane frame (metres)
   std::array<double, 4> plane_box{};  // footprint u0,u1,v0,v1 (2nd..98th percentiles)
   double extent = 0;             // largest in-plane extent, metres
-  double u_mean = 0, u_var = 0;  // its points' mean and variance along the plane's u (the
-                                 // spread the size is measured from: sub-pixel, unlike the
-                                 // footprint's ends; 0 when not measured)
-  double u_var_error = 0;        // the standard error of u_var from its outline's rounding to
-                                 // the pixel grid (each edge pixel's share is uniform, 1/12)
   Vec3 foot;                     // centre of the footprint on the plane, camera frame
   int points = 0;
   std::array<int, 4> pixel_box{};  // col0,row0,col1,row1
