@@ -4,6 +4,8 @@
 // the hand, out of sight, rests nowhere.
 #include <doctest/doctest.h>
 
+#include <random>
+#include <string>
 #include <vector>
 
 #include "pipeline/sequence.hpp"
@@ -135,4 +137,57 @@ TEST_CASE("states: a piece hidden in the hand after a view against it rests nowh
   const StateRuns still = states_of(make_sequence({touched, b}));
   REQUIRE(still.states.size() == 1);
   CHECK(still.states[0].last == 11);
+}
+
+TEST_CASE("states: a stack is ordered by its pieces' median heights, not their bottoms") {
+  // Two 15 mm disks at one place, b standing on a. Far away in depth noise the mixed pixels of
+  // b's rim (half b, half the table or a behind it) reach below a's bottom percentile (seed 1's
+  // m042: 2 m away at noise 2, a red disk's bottom 8 mm under the green disk's it stood on);
+  // the median height of b's points is a disk's height above a's.
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> mm(-0.002, 0.002);
+    const double h = 0.015;
+    Sequence seq;
+    seq.results.resize(1);
+    seq.support.resize(1);
+    seq.used.push_back(0);
+    Permanence perm;
+    Extraction x;
+    x.frame_names = {"frame_000000.pcd"};
+    x.board.x_centres = {0.0};
+    x.board.x_numbers = {1};
+    for (int k = 0; k < 2; ++k) {
+      Object o;
+      o.colour_class = kWhite;
+      o.points = 100;
+      o.foot = {0, 0, 1};
+      o.middle = (k + 0.5) * h + mm(rng);
+      o.top = (k + 1) * h + mm(rng);
+      // a's bottom on the table; b's dragged below it by its rim's mixed pixels.
+      o.bottom = k == 0 ? mm(rng) * 0.5 + 0.002 : -0.002 + mm(rng) * 0.5;
+      seq.results[0].objects.push_back(o);
+      seq.results[0].keys.emplace_back();
+      seq.support[0].push_back(true);
+      Track t;
+      t.id = k;
+      t.colour_class = kWhite;
+      t.obs = {k};
+      t.frames_seen = 1;
+      seq.tracks.push_back(t);
+      perm.seen_at.push_back({0});
+      PieceInfo p;
+      p.name = k == 0 ? "a" : "b";
+      p.track = k;
+      x.pieces.push_back(p);
+    }
+    StateRuns runs;
+    runs.states = {Run{0, 0}};
+    runs.rep = {0};
+    CAPTURE(seed);
+    make_states(x, seq, {0, 1}, perm, runs, 0, SceneParams{});
+    REQUIRE(x.states.size() == 1);
+    REQUIRE(x.states[0].stacks.size() == 1);
+    CHECK(x.states[0].stacks[0].second == std::vector<std::string>{"a", "b"});
+  }
 }
