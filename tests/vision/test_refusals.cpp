@@ -14,9 +14,8 @@ using namespace onlooker::vision::pipeline;
 namespace {
 
 // F frames; track 0 is seen in `seen` of them, in `points` points each, resting at u = 0 for
-// the first half of those frames and at u = 0.1 m for the rest (two places, 10 cm apart),
-// lost for `gap` frames between the two.
-Sequence lost_track(int F, int seen, int points, int gap = 0) {
+// the first half of those frames and at u = 0.1 m for the rest (two places, 10 cm apart).
+Sequence lost_track(int F, int seen, int points) {
   Sequence seq;
   seq.results.resize(F);
   seq.support.resize(F);
@@ -26,12 +25,11 @@ Sequence lost_track(int F, int seen, int points, int gap = 0) {
   t.obs.assign(F, -1);
   for (int f = 0; f < F; ++f) {
     seq.used.push_back(f);
-    const bool first_half = f < seen / 2;
-    if (!first_half && (f < seen / 2 + gap || f >= seen + gap)) continue;
+    if (f >= seen) continue;
     Object o;
     o.colour_class = kWhite;
     o.points = points;
-    o.plane_u = first_half ? 0.0 : 0.1;
+    o.plane_u = f < seen / 2 ? 0.0 : 0.1;
     o.top = 0.02;
     seq.results[f].objects.push_back(o);
     seq.support[f].push_back(true);
@@ -82,13 +80,6 @@ TEST_CASE("refused as lost: a piece-like object in too few points for a piece, n
   CHECK(why.find("rec: refused: a white object (track 0) moves like a piece") == 0);
   CHECK(why.find("in 15 points (median), fewer than the 20 a piece is measured from") !=
         std::string::npos);
-  // Seen in 30 points in 15 frames at one place and 15 at the other, lost for the 50 between:
-  // in the frames it should be seen in, from its first sighting to its last, a median of 0
-  // (seed 2026's m033, seen in 80 of 261 frames in a median of 28 points there, was a disk
-  // the truth showed in 13 pixels). Lost for 10 of 40, it is judged by the points it shows.
-  CHECK(refused(lost_track(110, 30, 30, 50), th, &why));
-  CHECK(why.find("in 0 points (median)") != std::string::npos);
-  CHECK_FALSE(refused(lost_track(110, 30, 30, 10), th));
   // Seen in most frames, it is a piece (or not), never lost; --min-piece-points 0 accepts all.
   CHECK_FALSE(refused(lost_track(110, 100, 15), th));
   Thresholds accept = th;

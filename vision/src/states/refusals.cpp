@@ -37,26 +37,15 @@ void refuse_unseen(const std::string& dir, const std::vector<int>& pieces, const
 // is the mean of 20 pixels. A track of 20-40 points is a piece the camera resolves: it was
 // refused under twice the bound, while the truth held the least visible piece at 22-40 pixels
 // (5 configurations of seeds 2026 and 1), a piece vision lost, not one the camera could not
-// see. The median is over the frames the piece should be seen in, from the track's first
-// sighting to its last, a frame it is lost in counting 0 points (as the truth's count of a
-// hidden piece's pixels is 0): a track seen in 80 of 261 frames in a median of 28 points there
-// was a disk of coloured Hanoi whose truth showed a piece in 13 pixels (seed 2026's m033); the
-// frames it is seen in are the best it shows, not what it shows.
+// see. The median is over the frames the track is seen in, the best it shows.
 void refuse_lost(const std::string& dir, const Sequence& seq, const Thresholds& th) {
   if (th.scene.min_piece_points > 0 && !th.scene.all_objects_are_pieces && th.scale.focal > 0)
     for (const auto& t : seq.tracks) {
       if (t.frames_seen < th.scene.min_track_frames || established(seq, t, th.scene)) continue;
       if (!rests_at_two_places(still_runs(seq, t.id, th.scene), th.scene)) continue;
-      // The frames it should be seen in: from its first sighting to its last, where a piece
-      // that is there shows its points, 0 in a frame it is lost in.
-      int first = -1, last = -1;
-      for (int f = 0; f < seq.frames(); ++f)
-        if (seq.obj(t.id, f)) last = f, first = first < 0 ? f : first;
       std::vector<double> pts;
-      for (int f = first; f >= 0 && f <= last; ++f) {
-        const Object* o = seq.obj(t.id, f);
-        pts.push_back(o ? o->points : 0);
-      }
+      for (int f = 0; f < seq.frames(); ++f)
+        if (const Object* o = seq.obj(t.id, f)) pts.push_back(o->points);
       const int m = static_cast<int>(median(pts));
       if (m >= th.scene.min_piece_points) continue;
       char line[500];
