@@ -29,15 +29,15 @@ void refuse_unseen(const std::string& dir, const std::vector<int>& pieces, const
 // median of fewer than --min-piece-points. The game it plays in is not seen whole; refused
 // like a piece under --min-piece-points (refuse_small), with the one bound both use and the
 // vision matrix's "rightly refused" too (tests/vision_matrix/run_matrix.sh: the truth's least
-// visible piece under 20 pixels, the median over the states' frames). What 20 points give: a
-// disk 5 pixels across, whose width one view measures to 4% from its outline's rounding to the
-// pixel grid (the spread's error, segment/measure.cpp; 2% at 40 points, by a simulation of
-// random sub-pixel positions), so that two widths 17% apart are told apart from one view each
-// (3 standard errors of their difference) and closer ones from more places; and a colour that
-// is the mean of 20 pixels. A track of 20-40 points is a piece the camera resolves: it was
-// refused under twice the bound, while the truth held the least visible piece at 22-40 pixels
-// (5 configurations of seeds 2026 and 1), a piece vision lost, not one the camera could not
-// see. The median is over the frames the track is seen in, the best it shows.
+// visible piece under 20 pixels, the median over the states' frames). Why 20: a piece of 20
+// points is a disk 5 pixels across, whose width one view gives to 9% from its outline's
+// rounding to the pixel grid (the spread's error, segment/measure.cpp: 0.35 / r^1.5 of it for
+// a disk r pixels in radius), and whose colour is the mean of 20 pixels; under it the width
+// is known to worse than a tenth, which is the step between a Hanoi game's disks. A track of
+// 20-40 points is a piece the camera resolves: it was refused under twice the bound, while the
+// truth held its least visible piece at 22-40 pixels (5 configurations of seeds 2026 and 1),
+// a piece vision lost, not one the camera could not see. The median is over the frames the
+// track is seen in, the best it shows.
 void refuse_lost(const std::string& dir, const Sequence& seq, const Thresholds& th) {
   if (th.scene.min_piece_points > 0 && !th.scene.all_objects_are_pieces && th.scale.focal > 0)
     for (const auto& t : seq.tracks) {
