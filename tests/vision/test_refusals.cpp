@@ -70,19 +70,14 @@ TEST_CASE("refused as lost: a piece-like object in too few points for a piece, n
   // whose least visible disk had 92 pixels, was refused so): a fragment, not a lost piece.
   CHECK_FALSE(refused(lost_track(110, 25, 62), th));
   CHECK_FALSE(refused(lost_track(110, 25, 2 * kMinPiecePoints), th));
-  // In 22-39 points: a piece the camera resolves (the vision matrix's truth held such
-  // recordings' least visible piece at 22-40 pixels, over the bound of 20 it refuses under);
-  // vision lost it, the camera did not. Under twice the bound it was refused.
-  for (int points : {22, 30, 36, 39}) CHECK_FALSE(refused(lost_track(110, 25, points), th));
-  // In 15 points, under the 20 a piece is measured from: the camera keeps losing it.
+  // In 30 points (under twice the 20 a piece is measured from): the camera keeps losing it.
   std::string why;
-  CHECK(refused(lost_track(110, 25, 15), th, &why));
+  CHECK(refused(lost_track(110, 25, 30), th, &why));
   CHECK(why.find("rec: refused: a white object (track 0) moves like a piece") == 0);
-  CHECK(why.find("in 15 points (median), fewer than the 20 a piece is measured from") !=
-        std::string::npos);
+  CHECK(why.find("in 30 points (median), fewer than twice the 20 a piece is measured from") != std::string::npos);
   // Seen in most frames, it is a piece (or not), never lost; --min-piece-points 0 accepts all.
-  CHECK_FALSE(refused(lost_track(110, 100, 15), th));
+  CHECK_FALSE(refused(lost_track(110, 100, 30), th));
   Thresholds accept = th;
   accept.scene.min_piece_points = 0;
-  CHECK_FALSE(refused(lost_track(110, 25, 15), accept));
+  CHECK_FALSE(refused(lost_track(110, 25, 30), accept));
 }

@@ -146,8 +146,12 @@ StateRuns state_runs(const Sequence& seq, const std::vector<int>& pieces, const 
                      const std::vector<char>& quiet, const SceneParams& scene);
 
 // --- refusals (states/refusals.cpp): throw Refused
+struct RefusalParams {
+  int lost_piece_factor = 2;         // a piece the camera keeps losing: in fewer than this many
+                                     // times --min-piece-points (median)
+};
 void refuse_unseen(const std::string& dir, const std::vector<int>& pieces, const Thresholds& th);
-void refuse_lost(const std::string& dir, const Sequence& seq, const Thresholds& th);
+void refuse_lost(const std::string& dir, const Sequence& seq, const Thresholds& th, const RefusalParams& p = {});
 void refuse_small(const std::string& dir, const Sequence& seq, const std::vector<int>& pieces,
                   const Permanence& perm, const std::vector<int>& rep, const Thresholds& th);
 

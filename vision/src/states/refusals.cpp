@@ -26,19 +26,16 @@ void refuse_unseen(const std::string& dir, const std::vector<int>& pieces, const
 
 // A piece the camera keeps losing: a track that rests at two places more than
 // --move-distance apart, as only a piece does, but is seen in too few frames to be one, in a
-// median of fewer than --min-piece-points. The game it plays in is not seen whole; refused
-// like a piece under --min-piece-points (refuse_small), with the one bound both use and the
-// vision matrix's "rightly refused" too (tests/vision_matrix/run_matrix.sh: the truth's least
-// visible piece under 20 pixels, the median over the states' frames). Why 20: a piece of 20
-// points is a disk 5 pixels across, whose width one view gives to 9% from its outline's
-// rounding to the pixel grid (the spread's error, segment/measure.cpp: 0.35 / r^1.5 of it for
-// a disk r pixels in radius), and whose colour is the mean of 20 pixels; under it the width
-// is known to worse than a tenth, which is the step between a Hanoi game's disks. A track of
-// 20-40 points is a piece the camera resolves: it was refused under twice the bound, while the
-// truth held its least visible piece at 22-40 pixels (5 configurations of seeds 2026 and 1),
-// a piece vision lost, not one the camera could not see. The median is over the frames the
-// track is seen in, the best it shows.
-void refuse_lost(const std::string& dir, const Sequence& seq, const Thresholds& th) {
+// median of fewer than twice --min-piece-points (so that the noise or a partial view takes
+// it under the points a piece is measured from). The game it plays in is not seen whole;
+// refused like a piece under --min-piece-points. The bound is the camera's (what a piece is
+// measured from), not the segmentation's smallest cluster: that is 40 points for a camera
+// that resolves more than the truth suite's (to merge fragments, camera_scale.cpp), and a
+// track of 40-80 points there is a piece the camera resolves, or a fragment of the board
+// that noise lifts above the table, never a piece too small for the camera (refused so, 6
+// of the first 48 configurations of bench_vision_matrix's seed 1 whose least visible piece
+// had 35-210 pixels).
+void refuse_lost(const std::string& dir, const Sequence& seq, const Thresholds& th, const RefusalParams& p) {
   if (th.scene.min_piece_points > 0 && !th.scene.all_objects_are_pieces && th.scale.focal > 0)
     for (const auto& t : seq.tracks) {
       if (t.frames_seen < th.scene.min_track_frames || established(seq, t, th.scene)) continue;
@@ -47,11 +44,12 @@ void refuse_lost(const std::string& dir, const Sequence& seq, const Thresholds& 
       for (int f = 0; f < seq.frames(); ++f)
         if (const Object* o = seq.obj(t.id, f)) pts.push_back(o->points);
       const int m = static_cast<int>(median(pts));
-      if (m >= th.scene.min_piece_points) continue;
+      const int bound = p.lost_piece_factor * th.scene.min_piece_points;
+      if (m >= bound) continue;
       char line[500];
       std::snprintf(line, sizeof line,
                     "%s: refused: a %s object (track %d) moves like a piece but is seen in only %d of %d frames, "
-                    "in %d points (median), fewer than the %d a piece is measured from: a pixel is %.1f mm "
+                    "in %d points (median), fewer than twice the %d a piece is measured from: a pixel is %.1f mm "
                     "wide at the table, "
                     "%.2f m away (focal length %.0f px); bring the camera closer, use a longer focal length or a "
                     "higher resolution, or accept it with --min-piece-points 0",
