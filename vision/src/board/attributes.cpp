@@ -153,13 +153,14 @@ Board find_board(const Sequence& seq, const std::vector<int>& pieces, const Perm
 std::vector<PieceInfo> piece_attributes(const Sequence& seq, const std::vector<int>& pieces, const Permanence& perm,
                                         const std::vector<int>& rep, const Board& board, const Thresholds& th) {
   std::vector<PieceInfo> pieces_out;
-  // Names in reading order of the first state: by place, bottom to top.
+  // Names in reading order of the first state: by place, bottom to top (by the median height
+  // of their points, as the states' stacks are: states.cpp).
   struct Key { int px, py; double z; int track; };
   std::vector<Key> order;
   for (int t : pieces) {
     const Object* o = perm.piece_at(seq, t, rep.front());
     const auto [px, py] = board.place(o->foot);
-    order.push_back({px, py, o->bottom, t});
+    order.push_back({px, py, o->middle, t});
   }
   std::sort(order.begin(), order.end(), [](const Key& p, const Key& q) {
     return std::tie(p.py, p.px, p.z, p.track) < std::tie(q.py, q.px, q.z, q.track);
@@ -174,14 +175,22 @@ std::vector<PieceInfo> piece_attributes(const Sequence& seq, const std::vector<i
     info.colour = colour_names()[seq.tracks[order[i].track].colour_class];
     info.frames_seen = seq.tracks[order[i].track].frames_seen;
     // Measured where it is seen whole: in the states where no piece stands on it (a disk
-    // above hides the far part of the rim below it from a low camera) and its foot is in
-    // view; in every state when there are none.
+    // above hides the middle of the disk below it, and the far part of its rim from a low
+    // camera) and its foot is in view; in every state when there are none. A piece stands
+    // on it when it is at its place and higher (the median height of its points), as in the
+    // states' stacks: whether its bottom meets the top below (rests_on) is lost in the depth
+    // noise (2 m away at noise 2, a red disk's bottom 11 mm under the top of the green disk
+    // it stood on, which was measured from its visible ring).
     std::vector<int> whole;
     for (int f : rep) {
       const Object* o = perm.piece_at(seq, info.track, f);
+      const auto place = board.place(o->foot);
+      const double mid = o->middle;
       bool covered = o->foot_hidden;
       for (int p : pieces)
-        if (p != info.track && rests_on(*perm.piece_at(seq, p, f), *o, th.scene)) covered = true;
+        if (const Object* q = perm.piece_at(seq, p, f);
+            p != info.track && board.place(q->foot) == place && q->middle > mid)
+          covered = true;
       if (!covered) whole.push_back(f);
     }
     if (whole.empty()) whole = rep;

@@ -332,6 +332,7 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
     o.mean_hsv = rgb_to_hsv(o.mean_rgb[0], o.mean_rgb[1], o.mean_rgb[2]);
     o.colour = colour_names()[colour_class(o.mean_hsv[0], o.mean_hsv[1], o.mean_hsv[2], w.params)];
     std::tie(o.bottom, o.top) = percentiles(hs, p.box_lo, p.box_hi);
+    o.middle = median(hs);
     // Cut off a surface of its colour (6b), it stands on that surface: its lowest
     // --min-height went with the surface, and its bottom is the surface's level (else a
     // knight on a square of its colour measures 8 mm short of one on another square).

@@ -29,6 +29,7 @@ void merge_objects(Object& a, const Object& b, const Plane& plane) {
   a.mean_hsv = rgb_to_hsv(a.mean_rgb[0], a.mean_rgb[1], a.mean_rgb[2]);
   a.bottom = std::min(a.bottom, b.bottom);
   a.top = std::max(a.top, b.top);
+  a.middle = mix(a.middle, b.middle);  // the medians' mean: the points are not kept everywhere
   a.plane_box = {std::min(a.plane_box[0], b.plane_box[0]), std::max(a.plane_box[1], b.plane_box[1]),
                  std::min(a.plane_box[2], b.plane_box[2]), std::max(a.plane_box[3], b.plane_box[3])};
   a.plane_u = 0.5 * (a.plane_box[0] + a.plane_box[1]);

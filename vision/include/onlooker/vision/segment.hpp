@@ -109,6 +109,9 @@ struct Object {
   std::array<double, 3> mean_hsv{};  // hue in degrees, s and v in 0..1
   double bottom = 0;             // height above the plane of its lowest points (2nd percentile)
   double top = 0;                // height above the plane of its highest points (98th percentile)
+  double middle = 0;             // ... and the median height of its points: what orders a stack
+                                 // (the noise lifts a top percentile, mixed edge pixels lower a
+                                 // bottom one, a pole's tip left on a disk drags a mean up)
   double plane_u = 0, plane_v = 0;  // centre of its footprint in an in-plane frame (metres)
   std::array<double, 4> plane_box{};  // footprint u0,u1,v0,v1 (2nd..98th percentiles)
   double extent = 0;             // largest in-plane extent, metres
