@@ -4,6 +4,7 @@
 // the hand, out of sight, rests nowhere.
 #include <doctest/doctest.h>
 
+#include <random>
 #include <vector>
 
 #include "pipeline/sequence.hpp"
@@ -135,4 +136,45 @@ TEST_CASE("states: a piece hidden in the hand after a view against it rests nowh
   const StateRuns still = states_of(make_sequence({touched, b}));
   REQUIRE(still.states.size() == 1);
   CHECK(still.states[0].last == 11);
+}
+
+TEST_CASE("states: a resting piece seen elsewhere for one frame keeps its states (seeded)") {
+  // Chess without a hand at 1.7 m: a resting piece's track takes, for one frame, a blob of
+  // its colour 8-12 cm off (the piece merged with board squares), then sees it again where it
+  // rested. Random plays of two pieces: each rest lasts three frames (two idle frames and the
+  // landing, 7x pace), and in some rests the piece not moved next shows one such view, in a
+  // frame where it rests at its spot in the frames before and after. Every rest is a state.
+  const SceneParams sp = scene();
+  const double spot = PermanenceParams{}.same_spot * sp.move_distance;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> far(1.5 * spot, 0.15),
+        jitter(-0.3 * sp.still_distance, 0.3 * sp.still_distance);
+    std::vector<std::vector<Sighting>> t(2);
+    double at[2] = {0, 0.5};
+    const int moves = 6;
+    for (int m = 0; m <= moves; ++m) {
+      for (int k = 0; k < 3; ++k)
+        for (int p = 0; p < 2; ++p) t[p].push_back(rest(at[p] + jitter(rng)));
+      if (m == moves) break;
+      const int mover = static_cast<int>(rng() % 2);
+      const double to = at[mover] + (rng() % 2 ? 0.1 : -0.1);
+      for (const double u : {at[mover], to})  // lifted, then carried over where it lands
+        for (int p = 0; p < 2; ++p)
+          t[p].push_back(p == mover ? moving(u) : rest(at[p] + jitter(rng)));
+      at[mover] = to;
+    }
+    // The glitches: in the middle frame of some rests, the piece that rests in all three.
+    int glitches = 0;
+    for (int m = 0; m <= moves; ++m) {
+      if (rng() % 3 == 0) continue;
+      const int f = 5 * m + 1, p = static_cast<int>(rng() % 2);
+      t[p][f].u += rng() % 2 ? far(rng) : -far(rng);
+      ++glitches;
+    }
+    CAPTURE(seed);
+    CAPTURE(glitches);
+    const StateRuns runs = states_of(make_sequence(t));
+    CHECK(runs.states.size() == static_cast<size_t>(moves + 1));
+  }
 }

@@ -55,6 +55,31 @@ Permanence object_permanence(const Sequence& seq, const std::vector<int>& pieces
         std::fill(at.begin() + f, at.begin() + end, -1);
       f = end;
     }
+    // A view at rest somewhere else for fewer frames than outvote a glitch (--min-stable-frames,
+    // two), between views resting at one spot in the frame before and the frame after, is no
+    // view of it: a piece at rest goes elsewhere only lifted, seen in the air or unseen in
+    // between, and does not come back in the next frame. Its track took another object there
+    // (its colour's board squares, merged with it: chess without a hand at 1.7 m, 200-600
+    // points 8-12 cm off where a piece of 80 rested), and the frame before and the one after
+    // were not still: a state of three frames was missed and two moves looked like one. Those
+    // frames see it as the frame before does, once each stay has its view (below); the stays
+    // either side keep theirs.
+    const int glitch = std::max(1, scene.min_stable_frames - 1);
+    auto rests_seen = [&](int f) { return at[f] == f && seq.rests(t, f); };
+    std::vector<std::pair<int, int>> glitches;  // [first, end) frames
+    for (int f = 1; f + 1 < F; ++f) {
+      const int before = at[f - 1];
+      if (!rests_seen(f) || before < 0 || !seq.rests(t, before)) continue;
+      const Object& a = *seq.obj(t, before);
+      if (in_plane_distance(*seq.obj(t, f), a) <= spot) continue;
+      int end = f + 1;
+      while (end < F && end - f < glitch && rests_seen(end) &&
+             in_plane_distance(*seq.obj(t, end), a) > spot)
+        ++end;
+      if (end >= F || !rests_seen(end) || in_plane_distance(*seq.obj(t, end), a) > spot) continue;
+      glitches.push_back({f, end});
+      f = end - 1;
+    }
     // Over each stay at one spot, its fullest view stands for every frame of the stay: a view
     // in part (the fingers letting go, the arm in front) would shift its footprint. A view
     // bordering the hand's silhouette is taken only where there is no other: what the hand
@@ -80,6 +105,8 @@ Permanence object_permanence(const Sequence& seq, const std::vector<int>& pieces
       for (int g = f; g < end; ++g) at[g] = best;
       f = end;
     }
+    for (const auto& [first, end] : glitches)
+      std::fill(at.begin() + first, at.begin() + end, at[first - 1]);
   }
   return out;
 }
