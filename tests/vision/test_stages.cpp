@@ -254,6 +254,51 @@ TEST_CASE("board discovery: a row no piece stood on, between rows that did, is a
   }
 }
 
+TEST_CASE("board discovery: a row left out is found though the rows' centres are off by noise") {
+  // Chess at 1.2 m: each row's centre is off its place by the noise of the pieces' footprints
+  // (up to 4% of the pitch here, 2 mm of 50), so the smallest gap between rows is short of a
+  // pitch and the last rows lie half a smallest gap off its multiples; the row no piece stood
+  // on was lost (8 x 7 places for 8 x 8). Seeded grids of 6-9 rows at a pitch of 3-8 cm, one
+  // interior row never visited.
+  const Vec3 normal{0, -0.7071, -0.7071};
+  const Vec3 ex{1, 0, 0}, ey{0, -0.7071, 0.7071};
+  int lost_before = 0;  // seeds whose smallest gap alone numbers the rows wrongly
+  for (unsigned seed = 1; seed <= 30; ++seed) {
+    std::mt19937 rng(seed);
+    const int rows = std::uniform_int_distribution<int>(6, 9)(rng);
+    const int missing = std::uniform_int_distribution<int>(1, rows - 2)(rng);
+    const double pitch = std::uniform_real_distribution<double>(0.03, 0.08)(rng);
+    std::uniform_real_distribution<double> off(-0.04 * pitch, 0.04 * pitch);
+    std::vector<double> row_off(rows);
+    for (double& o : row_off) o = off(rng);
+    CAPTURE(seed);
+    CAPTURE(rows);
+    CAPTURE(missing);
+    CAPTURE(pitch);
+    std::vector<Vec3> feet;
+    for (int gx = 0; gx < rows; ++gx)
+      for (int gy = 0; gy < rows; ++gy) {
+        if (gy == missing) continue;
+        const double u = gx * pitch, v = gy * pitch + row_off[gy];
+        feet.push_back({u * ex.x + v * ey.x, u * ex.y + v * ey.y, 1.0 + u * ex.z + v * ey.z});
+      }
+    double gmin = pitch, first = row_off[0], last = (rows - 1) * pitch + row_off[rows - 1];
+    for (int gy = 1; gy < rows; ++gy)
+      if (gy != missing && gy - 1 != missing)
+        gmin = std::min(gmin, pitch + row_off[gy] - row_off[gy - 1]);
+    const double r = (last - first) / gmin;
+    lost_before += std::abs(r - std::round(r)) > kLatticeSlack || std::lround(r) != rows - 1;
+    BoardParams params;
+    params.min_place_gap = 0.5 * pitch;
+    const Board b = discover_board(feet, normal, params);
+    REQUIRE(b.dimensions == 2);
+    CHECK(b.x_centres.size() == static_cast<size_t>(rows));
+    REQUIRE(b.y_centres.size() == static_cast<size_t>(rows));
+    for (int k = 0; k < rows; ++k) CHECK(b.y_numbers[k] == k + 1);
+  }
+  CHECK(lost_before > 0);  // the sample holds the case
+}
+
 namespace {
 
 synthetic::Scene three_objects() {

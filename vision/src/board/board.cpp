@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 
 #include <Eigen/Dense>
@@ -196,8 +197,26 @@ std::pair<int, double> gap_places(std::vector<double> v, double gap) {
   return {tight ? places : 0, sse};
 }
 
+// Numbers of sorted centres on a lattice of `pitch` (1 at the first), or none when one lies
+// more than kLatticeSlack of a pitch off it.
+std::optional<std::vector<int>> on_lattice(const std::vector<double>& centres, double pitch) {
+  std::vector<int> num(centres.size(), 1);
+  for (size_t i = 1; i < centres.size(); ++i) {
+    const double r = (centres[i] - centres[0]) / pitch;
+    if (std::abs(r - std::round(r)) > kLatticeSlack) return std::nullopt;
+    num[i] = 1 + static_cast<int>(std::lround(r));
+  }
+  return num;
+}
+
 // Place numbers: spacing-based when the gaps are near multiples of the smallest one (so a
-// row never visited keeps its number), else consecutive.
+// row never visited keeps its number), else consecutive. The smallest gap is a pitch off by
+// the noise of two centres, and that error adds up along the rows: a chess board's closest
+// rows 47 mm apart at its 50 mm pitch put its eighth row 7.47 of those from the first, off
+// the lattice, and the row no piece stood on was lost (8 x 7 places for 8 x 8). So when the
+// smallest gap does not number them, each gap is counted in pitches of the mean of the
+// one-pitch gaps (a gap is a few pitches at most: its own noise stays small), and the
+// pitch is the span over the pitches counted: the noise of the two end centres only.
 std::vector<int> number_places(const std::vector<double>& centres) {
   std::vector<int> num(centres.size());
   std::iota(num.begin(), num.end(), 1);
@@ -205,13 +224,23 @@ std::vector<int> number_places(const std::vector<double>& centres) {
   double gmin = std::numeric_limits<double>::infinity();
   for (size_t i = 1; i < centres.size(); ++i) gmin = std::min(gmin, centres[i] - centres[i - 1]);
   if (!(gmin > 0)) return num;
-  std::vector<int> spaced(centres.size(), 1);
+  if (auto spaced = on_lattice(centres, gmin)) return *spaced;
+  double one = 0;
+  int ones = 0;
+  for (size_t i = 1; i < centres.size(); ++i)
+    if (const double g = centres[i] - centres[i - 1]; g <= (1 + kLatticeSlack) * gmin)
+      one += g, ++ones;
+  one /= ones;
+  long pitches = 0;
   for (size_t i = 1; i < centres.size(); ++i) {
-    const double r = (centres[i] - centres[0]) / gmin;
+    const double r = (centres[i] - centres[i - 1]) / one;
     if (std::abs(r - std::round(r)) > kLatticeSlack) return num;
-    spaced[i] = 1 + static_cast<int>(std::lround(r));
+    pitches += std::lround(r);
   }
-  return spaced;
+  if (auto spaced =
+          on_lattice(centres, (centres.back() - centres.front()) / static_cast<double>(pitches)))
+    return *spaced;
+  return num;
 }
 
 int nearest(const std::vector<double>& centres, const std::vector<int>& numbers, double v) {
