@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <random>
 
 #include "onlooker/vision/segment.hpp"
 #include "onlooker/vision/track.hpp"
@@ -215,6 +216,37 @@ TEST_CASE("tracking: a piece carried out of sight is found where it lands by its
   REQUIRE(t.tracks().size() == 2);
   CHECK(t.tracks()[0].obs.back() == 1);  // A
   CHECK(t.tracks()[1].obs.back() == 0);  // B
+}
+
+TEST_CASE("tracking: a tall piece held tilted in the hand keeps its track (seeded)") {
+  // Peg solitaire at 0.7 m: a peg 24 mm wide and 45 mm tall, taken up by the hand, is seen
+  // 36-40 mm wide (held tilted), over the size gate of its track (24 mm at rest); a new
+  // track took it and the old one, last seen in the air, rested nowhere. A rigid piece's
+  // footprint in any pose is at most its diameter, the diagonal of its width and height.
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int play = 0; play < 30; ++play) {
+    const double w = 0.015 + 0.02 * unit(rng), h = w * (1.5 + unit(rng));
+    const double wide = w * (1.45 + (std::hypot(1.0, h / w) * 0.95 - 1.45) * unit(rng));
+    const double x0 = -0.1 + 0.2 * unit(rng), step_x = 0.02 + 0.04 * unit(rng);
+    const int rest = 3 + static_cast<int>(4 * unit(rng)),
+              carry = 2 + static_cast<int>(3 * unit(rng));
+    Tracker t{TrackParams{}};
+    int frames = 0;
+    for (int f = 0; f < rest; ++f, ++frames) step(t, {piece(1, x0, 0.0, w, h)});
+    for (int f = 1; f <= carry; ++f, ++frames) {
+      // Lifted a few centimetres (no overlap with its rest), tilted, bordering the hand.
+      Object held = piece(1, x0 + step_x * f, 0.0, wide, h + 0.03 + 0.01 * f);
+      held.bottom = 0.03 + 0.01 * f;
+      held.hand_gap = 1;
+      step(t, {held});
+    }
+    const double x1 = x0 + step_x * (carry + 1);
+    for (int f = 0; f < rest; ++f, ++frames) step(t, {piece(1, x1, 0.0, w, h)});
+    CAPTURE(play);
+    REQUIRE(t.tracks().size() == 1);
+    CHECK(t.tracks()[0].frames_seen == frames);
+  }
 }
 
 TEST_CASE("tracking: a hidden resting piece keeps its identity when one of its colour lands near") {

@@ -344,8 +344,14 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
   }
   // Without overlap, an object must also be of the track's size: a fixture's track must
   // not take the hand, nor a hidden disk's track a fragment of another.
+  // A piece bordering the hand may be held tilted, and its footprint is then up to its
+  // diameter (the diagonal of its width and height at rest: a 24 mm peg 45 mm tall, lifted
+  // at 0.7 m, is seen 36-40 mm wide), however exactly it is measured at rest.
   auto size_fits = [&](const State& s, const Object& o) {
-    return s.extent <= 0 || (o.extent <= params_.fragment_growth * s.extent && o.extent >= s.extent / 3);
+    if (s.extent <= 0) return true;
+    double largest = params_.fragment_growth * s.extent;
+    if (o.hand_gap >= 0) largest = std::max(largest, std::hypot(s.extent, s.height));
+    return o.extent <= largest && o.extent >= s.extent / 3;
   };
   const double forbidden = 1e9;
   // Columns D.. are "not seen in this frame", one per track, at a cost above any gated match
@@ -483,13 +489,20 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
     // Its usual size: the largest median extent of params_.recent_views frames where it
     // overlapped its last
     // voxels (at rest, seen whole); a piece carried in the hand is seen in parts.
-    if (voxel_iou(s.keys, keys[assign[t]]) >= params_.min_overlap) s.recent_extents.push_back(o.extent);
+    if (voxel_iou(s.keys, keys[assign[t]]) >= params_.min_overlap) {
+      s.recent_extents.push_back(o.extent);
+      s.recent_heights.push_back(o.top - o.bottom);
+    }
     s.keys = keys[assign[t]];
     s.missed = 0;
     if (s.recent_extents.empty()) s.recent_extents.push_back(o.extent);
+    if (s.recent_heights.empty()) s.recent_heights.push_back(o.top - o.bottom);
     if (s.recent_extents.size() > params_.recent_views) s.recent_extents.erase(s.recent_extents.begin());
+    if (s.recent_heights.size() > params_.recent_views)
+      s.recent_heights.erase(s.recent_heights.begin());
     // It only grows: a hand closing round a piece hides part of it for many frames.
     s.extent = std::max(s.extent, median(s.recent_extents));
+    s.height = std::max(s.height, median(s.recent_heights));
     ++tracks_[t].frames_seen;
   }
   for (int d = 0; d < kept; ++d) {
@@ -510,6 +523,8 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
     s.keys = keys[d];
     s.extent = objects[d].extent;
     s.recent_extents = {s.extent};
+    s.height = objects[d].top - objects[d].bottom;
+    s.recent_heights = {s.height};
     states_.push_back(std::move(s));
   }
   ++frames_;

@@ -122,6 +122,8 @@ class Tracker {
     bool closed = false;         // a glitch (TrackParams::confirm_frames): takes nothing more
     double extent = 0;           // its usual in-plane extent (see step)
     std::vector<double> recent_extents;  // the last (up to) 15, oldest first
+    double height = 0;                   // its usual height, top to bottom (as extent)
+    std::vector<double> recent_heights;  // the same views' heights
   };
   void predict(State& s) const;
   void correct(State& s, const Vec3& z) const;
