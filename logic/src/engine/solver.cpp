@@ -1090,10 +1090,33 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
       } else if (arity > 256) {
         args = ptr_of(load(base, g, env)) + 1;
       } else {
-        // A variable first (most arguments of most goals), without load_arg's dispatch.
-        for (uint32_t i = 0; i < arity; ++i) {
+        // A variable first (most arguments of most goals), without load_arg's dispatch; in
+        // argument order (a built argument's heap position is that of the loop's).
+        auto ld = [&](uint32_t i) {
           Cell s = sub[i];
           areg_[i] = tag_of(s) == kVar ? env[payload(s)] : load_arg(base, s, env);
+        };
+        switch (arity) {
+          case 1:
+            ld(0);
+            break;
+          case 2:
+            ld(0);
+            ld(1);
+            break;
+          case 3:
+            ld(0);
+            ld(1);
+            ld(2);
+            break;
+          case 4:
+            ld(0);
+            ld(1);
+            ld(2);
+            ld(3);
+            break;
+          default:
+            for (uint32_t i = 0; i < arity; ++i) ld(i);
         }
         args = areg_;
       }
