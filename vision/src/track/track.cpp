@@ -489,20 +489,16 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
     // Its usual size: the largest median extent of params_.recent_views frames where it
     // overlapped its last
     // voxels (at rest, seen whole); a piece carried in the hand is seen in parts.
-    if (voxel_iou(s.keys, keys[assign[t]]) >= params_.min_overlap) {
-      s.recent_extents.push_back(o.extent);
-      s.recent_heights.push_back(o.top - o.bottom);
-    }
+    if (s.recent.empty() || voxel_iou(s.keys, keys[assign[t]]) >= params_.min_overlap)
+      s.recent.push_back({o.extent, o.top - o.bottom});
     s.keys = keys[assign[t]];
     s.missed = 0;
-    if (s.recent_extents.empty()) s.recent_extents.push_back(o.extent);
-    if (s.recent_heights.empty()) s.recent_heights.push_back(o.top - o.bottom);
-    if (s.recent_extents.size() > params_.recent_views) s.recent_extents.erase(s.recent_extents.begin());
-    if (s.recent_heights.size() > params_.recent_views)
-      s.recent_heights.erase(s.recent_heights.begin());
+    if (s.recent.size() > params_.recent_views) s.recent.erase(s.recent.begin());
     // It only grows: a hand closing round a piece hides part of it for many frames.
-    s.extent = std::max(s.extent, median(s.recent_extents));
-    s.height = std::max(s.height, median(s.recent_heights));
+    std::vector<double> extents, heights;
+    for (const State::View& v : s.recent) extents.push_back(v.extent), heights.push_back(v.height);
+    s.extent = std::max(s.extent, median(extents));
+    s.height = std::max(s.height, median(heights));
     ++tracks_[t].frames_seen;
   }
   for (int d = 0; d < kept; ++d) {
@@ -522,9 +518,8 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
       P[0][0] = params_.measurement_noise * params_.measurement_noise, P[1][1] = params_.initial_velocity_variance;
     s.keys = keys[d];
     s.extent = objects[d].extent;
-    s.recent_extents = {s.extent};
     s.height = objects[d].top - objects[d].bottom;
-    s.recent_heights = {s.height};
+    s.recent = {{s.extent, s.height}};
     states_.push_back(std::move(s));
   }
   ++frames_;

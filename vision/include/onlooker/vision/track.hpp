@@ -121,9 +121,11 @@ class Tracker {
     int missed = 0;
     bool closed = false;         // a glitch (TrackParams::confirm_frames): takes nothing more
     double extent = 0;           // its usual in-plane extent (see step)
-    std::vector<double> recent_extents;  // the last (up to) 15, oldest first
-    double height = 0;                   // its usual height, top to bottom (as extent)
-    std::vector<double> recent_heights;  // the same views' heights
+    double height = 0;           // its usual height, top to bottom (as extent)
+    struct View {
+      double extent, height;
+    };
+    std::vector<View> recent;    // the last (up to) recent_views whole views, oldest first
   };
   void predict(State& s) const;
   void correct(State& s, const Vec3& z) const;
