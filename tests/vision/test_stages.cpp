@@ -362,6 +362,32 @@ TEST_CASE("segmentation of a synthetic table top") {
   CHECK_FALSE(has("green", "red", false));
 }
 
+TEST_CASE("a white piece's lit top and shaded walls are one piece, whatever their heights") {
+  // Lambert shading scales an achromatic surface's value by the cosine of its angle to the
+  // light: a white box's top, lit, stays white while its walls, turned from the light, are
+  // grey. The two groups lie one above the other (the top face at the top of the walls'
+  // span) and border along the top's near edge only, not all over as texture does.
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> u(0, 1);
+  const synthetic::Camera cam;
+  for (int trial = 0; trial < 8; ++trial) {
+    CAPTURE(trial);
+    const double side = 0.025 + 0.015 * u(rng), height = 0.035 + 0.025 * u(rng);
+    const double x = -0.15 + 0.3 * u(rng), y = 0.15 * u(rng);
+    const double lit = 255 * (0.8 + 0.15 * u(rng));  // white: HSV value above 0.75
+    const double shade = 0.5 + 0.2 * u(rng);         // the walls at 0.40..0.67: grey
+    const auto top = static_cast<uint8_t>(lit), wall = static_cast<uint8_t>(lit * shade);
+    synthetic::Scene s;
+    s.boxes.push_back({{x, y, 0.0}, {x + side, y + side, height - 0.0005}, {wall, wall, wall}});
+    s.boxes.push_back({{x, y, height - 0.0005}, {x + side, y + side, height}, {top, top, top}});
+    const Frame f = synthetic::render(s, cam, "white_box.pcd");
+    const Segmentation seg = segment_frame(f, SegmentParams{});
+    REQUIRE(seg.objects.size() == 1);
+    CHECK(seg.objects[0].top == doctest::Approx(height).epsilon(0.15));
+    CHECK(seg.objects[0].bottom < 0.3 * height);
+  }
+}
+
 TEST_CASE("the hand reaching in from the border is removed; no plane is an error") {
   const synthetic::Camera cam;
   synthetic::Scene s = three_objects();

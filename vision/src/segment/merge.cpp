@@ -248,10 +248,25 @@ void merge_textured(FrameWork& w, const TextureParams& p) {
   for (const auto& [key, count] : w.border) {
     const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
     if (w.hand_group[a] || w.hand_group[b]) continue;
-    if (count < p.min_border * std::min(w.group_size[a], w.group_size[b])) continue;
+    const size_t fewer = std::min(w.group_size[a], w.group_size[b]);
     const float shared = std::min(span[a][1], span[b][1]) - std::max(span[a][0], span[b][0]);
     const float smaller = std::max(p.min_span, std::min(span[a][1] - span[a][0], span[b][1] - span[b][0]));
-    if (shared < p.min_height_overlap * smaller) continue;  // one above the other: a disk's rim under another
+    // A white group at the top of a grey one's height span (within 3 sigma of the depth noise
+    // there) is one achromatic piece: shading scales a surface's value by the cosine of its
+    // angle to the light, and the lit top face shows white above the walls turned from it,
+    // grey (a white object's own walls on a grey one would be grey too: white over grey is
+    // never told apart as a stack). The face borders its walls along its near edge only, not
+    // all over as texture does: at least half a side of the face, sqrt(points) pixels long.
+    const int lit = comps[a].cls == kWhite ? a : b, dim = lit == a ? b : a;
+    const double top_noise = 3 * w.params.noise_k * w.group_box[lit][5] * w.group_box[lit][5];
+    const bool lit_top = comps[lit].cls == kWhite && comps[dim].cls == kGrey &&
+                         span[lit][0] >= span[dim][1] - top_noise &&
+                         count >= 0.5 * std::sqrt(static_cast<double>(w.group_size[lit]));
+    if (!lit_top) {
+      if (count < p.min_border * fewer) continue;
+      if (shared < p.min_height_overlap * smaller)
+        continue;  // one above the other: a disk's rim under another
+    }
     // A grey pole through a coloured disk borders it all round too: texture mixes hues,
     // so an achromatic group is never merged into a chromatic one.
     if ((comps[a].cls >= kWhite) != (comps[b].cls >= kWhite)) continue;
