@@ -257,10 +257,13 @@ void merge_textured(FrameWork& w, const TextureParams& p) {
     // grey (a white object's own walls on a grey one would be grey too: white over grey is
     // never told apart as a stack). The face borders its walls along its near edge only, not
     // all over as texture does: at least half a side of the face, sqrt(points) pixels long.
+    // Walls rise: a grey group flat within that noise is the same surface as the white, its
+    // value at the classes' boundary (a board's top between the pieces), and merges as texture.
     const int lit = comps[a].cls == kWhite ? a : b, dim = lit == a ? b : a;
     const double top_noise = 3 * w.params.noise_k * w.group_box[lit][5] * w.group_box[lit][5];
     const bool lit_top = comps[lit].cls == kWhite && comps[dim].cls == kGrey &&
                          span[lit][0] >= span[dim][1] - top_noise &&
+                         span[dim][1] - span[dim][0] > top_noise &&
                          count >= 0.5 * std::sqrt(static_cast<double>(w.group_size[lit]));
     if (!lit_top) {
       if (count < p.min_border * fewer) continue;
