@@ -381,10 +381,54 @@ TEST_CASE("a white piece's lit top and shaded walls are one piece, whatever thei
     s.boxes.push_back({{x, y, 0.0}, {x + side, y + side, height - 0.0005}, {wall, wall, wall}});
     s.boxes.push_back({{x, y, height - 0.0005}, {x + side, y + side, height}, {top, top, top}});
     const Frame f = synthetic::render(s, cam, "white_box.pcd");
-    const Segmentation seg = segment_frame(f, SegmentParams{});
-    REQUIRE(seg.objects.size() == 1);
-    CHECK(seg.objects[0].top == doctest::Approx(height).epsilon(0.15));
-    CHECK(seg.objects[0].bottom < 0.3 * height);
+    // Without a camera scale (the neighbour tolerance) and with the one extract fits (a
+    // pixel's footprint: the top's footprint covers its walls').
+    SegmentParams scaled;
+    scaled.focal_px = cam.f;
+    for (const SegmentParams& params : {SegmentParams{}, scaled}) {
+      const Segmentation seg = segment_frame(f, params);
+      REQUIRE(seg.objects.size() == 1);
+      CHECK(seg.objects[0].top == doctest::Approx(height).epsilon(0.15));
+      CHECK(seg.objects[0].bottom < 0.3 * height);
+    }
+  }
+}
+
+TEST_CASE("a white piece's lit top joins its own walls, not a grey neighbour's beside it") {
+  // A lit top joins the grey group under it when their footprints on the table agree within
+  // a pixel's footprint on the top face and the depth noise. A grey piece beside it that
+  // touches its walls is one grey group with them, whose footprint reaches a piece's width
+  // past the top: the two pieces stay apart (the white one its top alone).
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(0, 1);
+  const synthetic::Camera cam;
+  SegmentParams params;
+  params.focal_px = cam.f;  // the camera scale extract fits
+  for (int trial = 0; trial < 12; ++trial) {
+    CAPTURE(trial);
+    const double side = 0.025 + 0.01 * u(rng), height = 0.035 + 0.02 * u(rng);
+    const double x = -0.1 + 0.2 * u(rng), y = 0.1 * u(rng), gap = 0.001 + 0.004 * u(rng);
+    const double lit = 255 * (0.8 + 0.15 * u(rng)), shade = 0.5 + 0.2 * u(rng);
+    const auto top = static_cast<uint8_t>(lit), wall = static_cast<uint8_t>(lit * shade);
+    const auto grey = static_cast<uint8_t>(wall * (0.85 + 0.1 * u(rng)));
+    const double low = (0.5 + 0.3 * u(rng)) * height;
+    // The neighbour on the left or the right (one behind a lower piece is hidden, a nearer
+    // one hides the white one's walls).
+    const double nx = trial % 2 ? x + side + gap : x - gap - side;
+    synthetic::Scene s;
+    s.boxes.push_back({{x, y, 0.0}, {x + side, y + side, height - 0.0005}, {wall, wall, wall}});
+    s.boxes.push_back({{x, y, height - 0.0005}, {x + side, y + side, height}, {top, top, top}});
+    s.boxes.push_back({{nx, y, 0.0}, {nx + side, y + side, low}, {grey, grey, grey}});
+    const Segmentation seg = segment_frame(synthetic::render(s, cam, "beside_grey.pcd"), params);
+    CHECK(seg.objects.size() == 2);
+    if (seg.objects.size() != 2) continue;
+    // The white piece is its top: as wide as the piece, as high; the grey one holds the
+    // white one's walls too (one grey group), two pieces' width.
+    const auto white = std::find_if(seg.objects.begin(), seg.objects.end(),
+                                    [](const Object& o) { return o.colour == "white"; });
+    REQUIRE(white != seg.objects.end());
+    CHECK(white->extent < side + 0.005);
+    CHECK(white->top == doctest::Approx(height).epsilon(0.15));
   }
 }
 

@@ -118,6 +118,54 @@ bool ground_between(const FrameWork& w, int p, int q, int cls, float floor) {
   return 2 * ground > seen;
 }
 
+// A group's footprint on the table plane: its points' box in the in-plane frame (u0, v0,
+// u1, v1) and their centroid.
+struct Footprint {
+  double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
+  Vec3 centre;
+};
+
+Footprint footprint_of(const FrameWork& w, int group) {
+  Footprint f;
+  size_t n = 0;
+  for (int k : w.big) {
+    if (w.root_of[k] != group) continue;
+    for (int i : w.comps[k].pixels) {
+      const float* q = &w.xyz[3 * i];
+      const double u = w.pu(q), v = w.pv(q);
+      f.u0 = std::min(f.u0, u), f.u1 = std::max(f.u1, u);
+      f.v0 = std::min(f.v0, v), f.v1 = std::max(f.v1, v);
+      f.centre.x += q[0], f.centre.y += q[1], f.centre.z += q[2];
+      ++n;
+    }
+  }
+  if (n > 0) f.centre = {f.centre.x / n, f.centre.y / n, f.centre.z / n};
+  return f;
+}
+
+// Whether the walls' footprint on the table lies within the lit top's, grown by how far a
+// face's own walls reach past its points. Vertical walls project onto the face's rim; the
+// face's outermost points lie up to a pixel inside it, and a pixel at range r covers r / f
+// across the view and r / (f cos theta) along it on a face theta off the view (the top is
+// parallel to the table, as is the board beside a wall's foot). Depth noise moves a point
+// along its ray, in the plane by at most as much: 3 sigma(r). A neighbour's walls or a
+// board's front edge that the grey group holds too (joined to the walls as fragments of one
+// colour) lie beside the top, a piece's width or the gap to the board's edge outside it:
+// 10-30 mm past a hexapawn pawn's top where the tolerance is 8 mm (320x240, 1 m), while a
+// chess knight's own walls reach at most 0.8 of it (seed 2026's m038). Without the camera's
+// focal length, the neighbour tolerance at the top's depth.
+bool walls_under_top(const FrameWork& w, const Footprint& top, const Footprint& walls) {
+  const Vec3& c = top.centre;
+  const double r = std::sqrt(c.x * c.x + c.y * c.y + c.z * c.z);
+  const Vec3& n = w.plane.normal;
+  const double cos_view = std::abs(n.x * c.x + n.y * c.y + n.z * c.z) / std::max(r, 1e-9);
+  const double pixel = r / (w.params.focal_px * std::max(cos_view, 1e-3));  // along the view
+  const double tol = w.params.focal_px > 0 ? pixel + 3 * w.params.noise_k * r * r
+                                           : w.tol.at(static_cast<float>(c.z));
+  return walls.u0 >= top.u0 - tol && walls.u1 <= top.u1 + tol && walls.v0 >= top.v0 - tol &&
+         walls.v1 <= top.v1 + tol;
+}
+
 }  // namespace
 
 FragmentParams fragment_params(const SegmentParams& params) {
@@ -259,12 +307,16 @@ void merge_textured(FrameWork& w, const TextureParams& p) {
     // all over as texture does: at least half a side of the face, sqrt(points) pixels long.
     // Walls rise: a grey group flat within that noise is the same surface as the white, its
     // value at the classes' boundary (a board's top between the pieces), and merges as texture.
+    // The face lies over its walls: their footprint on the table within the face's (see
+    // walls_under_top); a neighbour's walls, or a board's edge, that the grey group holds too
+    // stand beside it.
     const int lit = comps[a].cls == kWhite ? a : b, dim = lit == a ? b : a;
     const double top_noise = 3 * w.params.noise_k * w.group_box[lit][5] * w.group_box[lit][5];
     const bool lit_top = comps[lit].cls == kWhite && comps[dim].cls == kGrey &&
                          span[lit][0] >= span[dim][1] - top_noise &&
                          span[dim][1] - span[dim][0] > top_noise &&
-                         count >= 0.5 * std::sqrt(static_cast<double>(w.group_size[lit]));
+                         count >= 0.5 * std::sqrt(static_cast<double>(w.group_size[lit])) &&
+                         walls_under_top(w, footprint_of(w, lit), footprint_of(w, dim));
     if (!lit_top) {
       if (count < p.min_border * fewer) continue;
       if (shared < p.min_height_overlap * smaller)
