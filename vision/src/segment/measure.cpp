@@ -302,6 +302,11 @@ void measure_objects(FrameWork& w, const MeasureParams& p, Segmentation& out) {
     for (int k : groups[root])
       if (comps[k].pixels.size() > comps[largest].pixels.size()) largest = k;
     o.colour_class = comps[largest].cls;
+    // Shading only darkens a surface: an achromatic object with a white fragment (a lit top
+    // over its shaded walls, merge.cpp) is white, however many points its grey walls hold.
+    if (o.colour_class >= kWhite)
+      for (int k : groups[root])
+        if (comps[k].cls == kWhite) o.colour_class = kWhite;
     o.points = static_cast<int>(px.size());
     o.pixel_box = {W, H, -1, -1};
     double sx = 0, sy = 0, sz = 0, sr = 0, sg = 0, sb = 0;
