@@ -390,6 +390,7 @@ TEST_CASE("a white piece's lit top and shaded walls are one piece, whatever thei
       REQUIRE(seg.objects.size() == 1);
       CHECK(seg.objects[0].top == doctest::Approx(height).epsilon(0.15));
       CHECK(seg.objects[0].bottom < 0.3 * height);
+      CHECK(seg.objects[0].colour_class == kWhite);  // however many points its walls hold
     }
   }
 }
