@@ -151,8 +151,8 @@ Footprint footprint_of(const FrameWork& w, int group) {
 // along its ray, in the plane by at most as much: 3 sigma(r). A neighbour's walls or a
 // board's front edge that the grey group holds too (joined to the walls as fragments of one
 // colour) lie beside the top, a piece's width or the gap to the board's edge outside it:
-// 10-30 mm past a hexapawn pawn's top where the tolerance is 8 mm (320x240, 1 m), while a
-// chess knight's own walls reach at most 0.8 of it (seed 2026's m038). Without the camera's
+// 9.5-30 mm past a hexapawn pawn's top where the tolerance is 8 mm (320x240, 1 m), while a
+// chess knight's own walls reach at most 0.75 of it (seed 2026's m038). Without the camera's
 // focal length, the neighbour tolerance at the top's depth.
 bool walls_under_top(const FrameWork& w, const Footprint& top, const Footprint& walls) {
   const Vec3& c = top.centre;
