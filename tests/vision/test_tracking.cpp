@@ -5,6 +5,7 @@
 // keep their identities when one is put down nearer the other's spot than its own.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -337,4 +338,62 @@ TEST_CASE(
     if (seq.obj(t.id, 0)) disk = t.id;
   REQUIRE(disk >= 0);
   CHECK(seq.tracks[disk].frames_seen == 12);  // every frame, the landing too
+}
+
+TEST_CASE(
+    "tracking: a piece carried without a hand, seen resting in the air, is one track (seeded)") {
+  // Hanoi 3 without a hand 1.8 m away at noise 3 (the vision matrix): the carried disk's
+  // bottom came within the on-tolerance (54 mm there) of the tower and the pole's tip below
+  // it, so it "rested" in the air, and a step of 96 mm between two such frames cut its track
+  // as a jump between two resting objects: the new track lost the disk's first state. A
+  // piece that moves by itself gathers speed a step at a time; table noise, a new blob every
+  // frame far from the last, is still cut into one track a blob.
+  std::mt19937 rng(1222);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double pi = std::acos(-1.0);
+  for (int play = 0; play < 30; ++play) {
+    const double angle = 2 * pi * unit(rng);
+    const double dx = std::cos(angle), dy = std::sin(angle);
+    const double top_speed = 0.09 + 0.06 * unit(rng);  // metres a frame, over the gate
+    const double gain = 0.03 + 0.04 * unit(rng);       // speed gained (and lost) a frame
+    const double x0 = -0.2 + 0.1 * unit(rng), y0 = -0.1 + 0.2 * unit(rng);
+    const int cruise = 1 + static_cast<int>(3 * unit(rng));
+    std::vector<double> speeds;
+    for (double v = gain; v < top_speed; v += gain) speeds.push_back(v);
+    const size_t up = speeds.size();
+    for (int c = 0; c < cruise; ++c) speeds.push_back(top_speed);
+    for (size_t k = up; k-- > 0;) speeds.push_back(speeds[k]);
+    std::vector<std::vector<Object>> frames;
+    double along = 0;
+    for (int f = 0; f < 4; ++f) frames.push_back({piece(0, x0, y0, 0.03, 0.015)});
+    for (double v : speeds) {
+      along += v;
+      // In the air, but its bottom within the on-tolerance of something: seen resting.
+      frames.push_back({piece(0, x0 + along * dx, y0 + along * dy, 0.03, 0.015)});
+    }
+    for (int f = 0; f < 4; ++f)
+      frames.push_back({piece(0, x0 + along * dx, y0 + along * dy, 0.03, 0.015)});
+    // Table noise of another colour: a blob every frame, 0.1-0.4 m from the last.
+    double bx = 0, by = 0.3;
+    for (auto& objects : frames) {
+      // Away from the last blob, turned back towards the middle where it would leave the table.
+      const double a = 2 * pi * unit(rng), r = 0.1 + 0.3 * unit(rng);
+      const double sx = bx + r * std::cos(a) > 0.5 || bx + r * std::cos(a) < -0.5 ? -1 : 1;
+      const double sy = by + r * std::sin(a) > 0.8 || by + r * std::sin(a) < 0.2 ? -1 : 1;
+      bx += sx * r * std::cos(a), by += sy * r * std::sin(a);
+      objects.push_back(piece(1, bx, by, 0.03, 0.012));
+    }
+    const onlooker::vision::pipeline::Sequence seq = tracked(frames);
+    CAPTURE(play);
+    int carried = 0;
+    for (const Track& t : seq.tracks) {
+      if (t.colour_class == 0) {
+        ++carried;
+        CHECK(t.frames_seen == static_cast<int>(frames.size()));
+      } else {
+        CHECK(t.frames_seen == 1);
+      }
+    }
+    CHECK(carried == 1);
+  }
 }

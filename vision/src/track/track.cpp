@@ -255,14 +255,33 @@ std::vector<Track> split_jumps(std::vector<Track> tracks,
   if (tracks.empty()) return tracks;
   const int F = static_cast<int>(tracks.front().obs.size());
   // Tracks appended while the loop runs are checked in turn (a tail may jump again).
+  auto step = [&](const Object* a, const Object* b) {
+    return std::array<double, 2>{b->plane_u - a->plane_u, b->plane_v - a->plane_v};
+  };
   for (size_t t = 0; t < tracks.size(); ++t) {
+    // Whether the step into frame f-1 was followed: within max_step, or within max_step of
+    // the followed step before it (constant velocity, as the tracker's filter predicts). A
+    // piece carried without a hand (pieces that move by themselves) gathers speed from
+    // rest a step at a time and may be seen "resting" in the air where its bottom comes
+    // within the on-tolerance of a piece or a pole's tip below (a Hanoi disk carried 96 mm
+    // a frame 1.8 m away at noise 3, the tolerance 54 mm): its steps are followed. Table
+    // noise, a new blob every frame 0.1-0.5 m from the last, has no followed step to go on.
+    bool followed = false;
+    std::array<double, 2> last_step{0, 0};
     for (int f = 1; f < F; ++f) {
       const int i = tracks[t].obs[f - 1], j = tracks[t].obs[f];
-      if (i < 0 || j < 0 || !rests(f - 1, i) || !rests(f, j) || near_hand(f - 1, i) ||
-          near_hand(f, j))
+      if (i < 0 || j < 0) {
+        followed = false;
         continue;
+      }
       const Object *p = observation(f - 1, i), *q = observation(f, j);
-      if (std::hypot(p->plane_u - q->plane_u, p->plane_v - q->plane_v) <= max_step) continue;
+      const std::array<double, 2> s = step(p, q);
+      const bool was_followed = followed;
+      followed = std::hypot(s[0], s[1]) <= max_step ||
+                 (was_followed && std::hypot(s[0] - last_step[0], s[1] - last_step[1]) <= max_step);
+      last_step = s;
+      if (followed || !rests(f - 1, i) || !rests(f, j) || near_hand(f - 1, i) || near_hand(f, j))
+        continue;
       // Footprints that overlap are the same ground: one object merged with a square of
       // the board or a piece beside it in one frame and not in the next (its footprint's
       // centre moves by half the merged part's width).

@@ -87,7 +87,12 @@ std::vector<Track> untangle_tracks(
 /// it is seen resting (`rests(f, i)`) and neither of its objects borders the hand's silhouette
 /// (`near_hand(f, i)`), its footprint centres lie more than `max_step` metres apart in the table
 /// plane and the footprints (`plane_box`) do not overlap (an object merged with a square of
-/// the board in one frame and not in the next keeps its ground). A piece at rest moves only when it
+/// the board in one frame and not in the next keeps its ground) and the step is not followed:
+/// a step is followed when it is within `max_step`, or within `max_step` of the step before it
+/// and that one was followed (constant velocity from rest: a piece that moves by itself, seen
+/// "resting" in the air over a piece or a pole's tip within the on-tolerance, is one piece;
+/// table noise, a new blob every frame farther than `max_step` from the last, starts no
+/// followed step). A piece at rest moves only when it
 /// is lifted (then it rests in neither frame) or carried by a hand (which it borders as it is
 /// picked up and put down); table noise of a piece's colour, a new blob every frame, is chained by
 /// the tracker's second chance into one "track" that rests everywhere. The frames from the jump on
