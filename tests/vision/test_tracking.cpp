@@ -397,3 +397,43 @@ TEST_CASE(
     CHECK(carried == 1);
   }
 }
+
+TEST_CASE(
+    "tracking: a piece put down over a hidden glitch of its colour keeps its track (seeded)") {
+  // Hanoi 7 without a hand at 160x120, and Hanoi 5 at noise 3 (the vision matrix): a blob of
+  // a disk's colour at a pole's tip, seen for two frames (a track, though never in as many
+  // frames in a row as make one) and hidden since, overlaps the disk put down there; the disk
+  // falls more than the gate in its last frame, and the hidden track took it by overlap though
+  // it is several times the blob's size. The disk's own track, last seen in the air, rested
+  // nowhere (21 and 12 states missed).
+  std::mt19937 rng(1223);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int play = 0; play < 30; ++play) {
+    const double w = 0.03 + 0.05 * unit(rng), blob = w * (0.25 + 0.45 * unit(rng));
+    const double x0 = -0.2 + 0.1 * unit(rng), x1 = 0.1 + 0.1 * unit(rng),
+                 y = -0.1 + 0.2 * unit(rng);
+    const double lift = 0.09 + 0.1 * unit(rng);  // the fall in the last frame, over the gate
+    const int blob_frame = 1 + static_cast<int>(3 * unit(rng));
+    auto lifted = [&](double x) {
+      Object o = piece(2, x, y, w, lift + 0.015);
+      o.bottom = lift;
+      return o;
+    };
+    std::vector<std::vector<Object>> frames;
+    for (int f = 0; f < 6; ++f) frames.push_back({piece(2, x0, y, w, 0.015)});
+    for (int f : {blob_frame, blob_frame + 1})
+      frames[f].push_back(piece(2, x1 + 0.3 * (blob - w) * unit(rng), y, blob, 0.015));
+    frames.push_back({lifted(x0)});
+    // Carried over in steps within the gate, then put down over the blob's spot.
+    const int steps = static_cast<int>(std::ceil((x1 - x0) / 0.07));
+    for (int k = 1; k <= steps; ++k) frames.push_back({lifted(x0 + (x1 - x0) * k / steps)});
+    for (int f = 0; f < 4; ++f) frames.push_back({piece(2, x1, y, w, 0.015)});
+    const onlooker::vision::pipeline::Sequence seq = tracked(frames);
+    CAPTURE(play);
+    int disk = -1;  // the track of the disk at rest in frame 0
+    for (const Track& t : seq.tracks)
+      if (seq.obj(t.id, 0)) disk = t.id;
+    REQUIRE(disk >= 0);
+    CHECK(seq.tracks[disk].frames_seen == static_cast<int>(frames.size()));
+  }
+}

@@ -366,11 +366,14 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
   // A piece bordering the hand may be held tilted, and its footprint is then up to its
   // diameter (the diagonal of its width and height at rest: a 24 mm peg 45 mm tall, lifted
   // at 0.7 m, is seen 36-40 mm wide), however exactly it is measured at rest.
+  auto largest = [&](const State& s, const Object& o) {
+    double out = params_.fragment_growth * s.extent;
+    if (o.hand_gap >= 0) out = std::max(out, std::hypot(s.extent, s.height));
+    return out;
+  };
   auto size_fits = [&](const State& s, const Object& o) {
     if (s.extent <= 0) return true;
-    double largest = params_.fragment_growth * s.extent;
-    if (o.hand_gap >= 0) largest = std::max(largest, std::hypot(s.extent, s.height));
-    return o.extent <= largest && o.extent >= s.extent / 3;
+    return o.extent <= largest(s, o) && o.extent >= s.extent / 3;
   };
   const double forbidden = 1e9;
   // Columns D.. are "not seen in this frame", one per track, at a cost above any gated match
@@ -387,7 +390,17 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
       if (objects[d].colour_class != tracks_[t].colour_class || states_[t].closed) continue;
       const State& s = states_[t];
       const double iou = voxel_iou(s.keys, keys[d]);
-      if (iou >= params_.min_overlap) {
+      // A hidden track never seen in as many frames in a row as make a track (noise: blobs
+      // of a disk's colour at a pole's tip, seen for a frame or two now and then, taken up
+      // one after another) whose last voxels overlap an object larger than its size gate:
+      // the object has come where the blob was (the disk put down over it, falling more
+      // than the gate in its last frame, and the blob's track took it from the disk's). The
+      // overlap does not match them; the size gate decides (and the second chance). A track
+      // seen longer keeps the overlap: a piece merged with a square of its colour, or two
+      // small disks merged, is still where it was.
+      const bool larger = s.missed > 0 && s.longest_run < params_.noise_frames && s.extent > 0 &&
+                          objects[d].extent > largest(s, objects[d]);
+      if (iou >= params_.min_overlap && !larger) {
         cost[static_cast<size_t>(t) * C + d] = 1.0 - iou;
         continue;
       }
@@ -499,6 +512,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
       // stitch_tracks joins the two.
       if (tracks_[t].frames_seen < params_.confirm_frames) s.closed = true;
       ++s.missed;
+      s.run = 0;
       continue;
     }
     taken[assign[t]] = 1;
@@ -512,6 +526,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
       s.recent.push_back({o.extent, o.top - o.bottom});
     s.keys = keys[assign[t]];
     s.missed = 0;
+    s.longest_run = std::max(s.longest_run, ++s.run);
     if (s.recent.size() > params_.recent_views) s.recent.erase(s.recent.begin());
     // It only grows: a hand closing round a piece hides part of it for many frames.
     std::vector<double> extents, heights;
@@ -539,6 +554,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
     s.extent = objects[d].extent;
     s.height = objects[d].top - objects[d].bottom;
     s.recent = {{s.extent, s.height}};
+    s.run = s.longest_run = 1;
     states_.push_back(std::move(s));
   }
   ++frames_;

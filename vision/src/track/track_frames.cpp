@@ -7,6 +7,7 @@ namespace onlooker::vision::pipeline {
 void track_frames(Sequence& seq, const TrackParams& track, const SceneParams& scene) {
   TrackParams params = track;
   params.confirm_frames = scene.min_stable_frames;  // a one-frame glitch is no track
+  params.noise_frames = scene.min_track_frames;     // glitches taken up one by one: noise
   Tracker tracker(params);
   for (size_t i : seq.used)
     tracker.step(seq.results[i].objects, seq.results[i].keys, seq.results[i].plane);

@@ -39,6 +39,10 @@ struct TrackParams {
                                   // missed, is closed (a one-frame glitch: the tip of an empty
                                   // pole, a blob of table noise) and never takes an object again;
                                   // 1: none is. The pipeline sets SceneParams::min_stable_frames.
+  int noise_frames = 0;           // a track never seen in this many frames in a row is noise
+                                  // (glitches taken up one after another): hidden, its last
+                                  // voxels take no object larger than its size gate by overlap;
+                                  // 0: none is. The pipeline sets SceneParams::min_track_frames.
   // No flags (fixed choices):
   double hidden_damping = 0.7;    // a hidden track's velocity is multiplied by this each frame
                                   // (a hidden piece slows down rather than flies away)
@@ -125,6 +129,8 @@ class Tracker {
     std::vector<uint64_t> keys;  // voxels when last seen
     int missed = 0;
     bool closed = false;         // a glitch (TrackParams::confirm_frames): takes nothing more
+    int run = 0;                 // frames seen in a row up to the last one seen
+    int longest_run = 0;         // the most frames it was seen in a row
     double extent = 0;           // its usual in-plane extent (see step)
     double height = 0;           // its usual height, top to bottom (as extent)
     struct View {
