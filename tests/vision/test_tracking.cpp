@@ -437,3 +437,41 @@ TEST_CASE(
     CHECK(seq.tracks[disk].frames_seen == static_cast<int>(frames.size()));
   }
 }
+
+TEST_CASE("tracking: a piece seen long enough, hidden, keeps a larger object by overlap (seeded)") {
+  // The other side of the case above: Hanoi and Chess of the vision matrix (seed 2026 m033,
+  // two small disks merged; m010, a piece merged with a square of its colour). A piece at
+  // rest, seen in as many frames in a row as make a track (SceneParams::min_track_frames) or
+  // more, is hidden for a frame or three (the arm over it) and seen again merged with
+  // something of its colour, wider than its size gate. Its last voxels overlap the merged
+  // object, and that overlap matches them; by size and distance alone no track would, and a
+  // new one would take the piece's place.
+  const int noise = SceneParams{}.min_track_frames;
+  std::mt19937 rng(1222);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int play = 0; play < 30; ++play) {
+    const double w = 0.03 + 0.05 * unit(rng);
+    const double x = -0.2 + 0.4 * unit(rng), y = -0.1 + 0.2 * unit(rng);
+    const int seen = noise + static_cast<int>(4 * unit(rng));  // about a quarter at the limit
+    const int hidden = 1 + static_cast<int>(3 * unit(rng));
+    // The merged object: 1.5-2.5 times as wide (over the gate, TrackParams::fragment_growth),
+    // the piece's spot inside it.
+    const double merged = w * (1.5 + unit(rng));
+    const double shift = (merged - w) / 2 * (2 * unit(rng) - 1);
+    std::vector<std::vector<Object>> frames;
+    for (int f = 0; f < seen; ++f) frames.push_back({piece(2, x, y, w, 0.015)});
+    for (int f = 0; f < hidden; ++f) frames.push_back({});
+    for (int f = 0; f < 4; ++f) frames.push_back({piece(2, x + shift, y, merged, 0.015)});
+    const onlooker::vision::pipeline::Sequence seq = tracked(frames);
+    CAPTURE(play);
+    CAPTURE(seen);
+    CAPTURE(hidden);
+    CAPTURE(merged / w);
+    int disk = -1;  // the track of the piece at rest in frame 0
+    for (const Track& t : seq.tracks)
+      if (seq.obj(t.id, 0)) disk = t.id;
+    REQUIRE(disk >= 0);
+    CHECK(seq.tracks.size() == 1);
+    CHECK(seq.tracks[disk].frames_seen == seen + 4);
+  }
+}
