@@ -255,14 +255,33 @@ std::vector<Track> split_jumps(std::vector<Track> tracks,
   if (tracks.empty()) return tracks;
   const int F = static_cast<int>(tracks.front().obs.size());
   // Tracks appended while the loop runs are checked in turn (a tail may jump again).
+  auto step = [&](const Object* a, const Object* b) {
+    return std::array<double, 2>{b->plane_u - a->plane_u, b->plane_v - a->plane_v};
+  };
   for (size_t t = 0; t < tracks.size(); ++t) {
+    // Whether the step into frame f-1 was followed: within max_step, or within max_step of
+    // the followed step before it (constant velocity, as the tracker's filter predicts). A
+    // piece carried without a hand (pieces that move by themselves) gathers speed from
+    // rest a step at a time and may be seen "resting" in the air where its bottom comes
+    // within the on-tolerance of a piece or a pole's tip below (a Hanoi disk carried 96 mm
+    // a frame 1.8 m away at noise 3, the tolerance 54 mm): its steps are followed. Table
+    // noise, a new blob every frame 0.1-0.5 m from the last, has no followed step to go on.
+    bool followed = false;
+    std::array<double, 2> last_step{0, 0};
     for (int f = 1; f < F; ++f) {
       const int i = tracks[t].obs[f - 1], j = tracks[t].obs[f];
-      if (i < 0 || j < 0 || !rests(f - 1, i) || !rests(f, j) || near_hand(f - 1, i) ||
-          near_hand(f, j))
+      if (i < 0 || j < 0) {
+        followed = false;
         continue;
+      }
       const Object *p = observation(f - 1, i), *q = observation(f, j);
-      if (std::hypot(p->plane_u - q->plane_u, p->plane_v - q->plane_v) <= max_step) continue;
+      const std::array<double, 2> s = step(p, q);
+      const bool was_followed = followed;
+      followed = std::hypot(s[0], s[1]) <= max_step ||
+                 (was_followed && std::hypot(s[0] - last_step[0], s[1] - last_step[1]) <= max_step);
+      last_step = s;
+      if (followed || !rests(f - 1, i) || !rests(f, j) || near_hand(f - 1, i) || near_hand(f, j))
+        continue;
       // Footprints that overlap are the same ground: one object merged with a square of
       // the board or a piece beside it in one frame and not in the next (its footprint's
       // centre moves by half the merged part's width).
@@ -347,11 +366,14 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
   // A piece bordering the hand may be held tilted, and its footprint is then up to its
   // diameter (the diagonal of its width and height at rest: a 24 mm peg 45 mm tall, lifted
   // at 0.7 m, is seen 36-40 mm wide), however exactly it is measured at rest.
+  auto largest = [&](const State& s, const Object& o) {
+    double out = params_.fragment_growth * s.extent;
+    if (o.hand_gap >= 0) out = std::max(out, std::hypot(s.extent, s.height));
+    return out;
+  };
   auto size_fits = [&](const State& s, const Object& o) {
     if (s.extent <= 0) return true;
-    double largest = params_.fragment_growth * s.extent;
-    if (o.hand_gap >= 0) largest = std::max(largest, std::hypot(s.extent, s.height));
-    return o.extent <= largest && o.extent >= s.extent / 3;
+    return o.extent <= largest(s, o) && o.extent >= s.extent / 3;
   };
   const double forbidden = 1e9;
   // Columns D.. are "not seen in this frame", one per track, at a cost above any gated match
@@ -368,7 +390,17 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
       if (objects[d].colour_class != tracks_[t].colour_class || states_[t].closed) continue;
       const State& s = states_[t];
       const double iou = voxel_iou(s.keys, keys[d]);
-      if (iou >= params_.min_overlap) {
+      // A hidden track never seen in as many frames in a row as make a track (noise: blobs
+      // of a disk's colour at a pole's tip, seen for a frame or two now and then, taken up
+      // one after another) whose last voxels overlap an object larger than its size gate:
+      // the object has come where the blob was (the disk put down over it, falling more
+      // than the gate in its last frame, and the blob's track took it from the disk's). The
+      // overlap does not match them; the size gate decides (and the second chance). A track
+      // seen longer keeps the overlap: a piece merged with a square of its colour, or two
+      // small disks merged, is still where it was.
+      const bool larger = s.missed > 0 && s.longest_run < params_.noise_frames && s.extent > 0 &&
+                          objects[d].extent > largest(s, objects[d]);
+      if (iou >= params_.min_overlap && !larger) {
         cost[static_cast<size_t>(t) * C + d] = 1.0 - iou;
         continue;
       }
@@ -480,6 +512,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
       // stitch_tracks joins the two.
       if (tracks_[t].frames_seen < params_.confirm_frames) s.closed = true;
       ++s.missed;
+      s.run = 0;
       continue;
     }
     taken[assign[t]] = 1;
@@ -493,6 +526,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
       s.recent.push_back({o.extent, o.top - o.bottom});
     s.keys = keys[assign[t]];
     s.missed = 0;
+    s.longest_run = std::max(s.longest_run, ++s.run);
     if (s.recent.size() > params_.recent_views) s.recent.erase(s.recent.begin());
     // It only grows: a hand closing round a piece hides part of it for many frames.
     std::vector<double> extents, heights;
@@ -520,6 +554,7 @@ void Tracker::step(std::vector<Object>& objects, std::vector<std::vector<uint64_
     s.extent = objects[d].extent;
     s.height = objects[d].top - objects[d].bottom;
     s.recent = {{s.extent, s.height}};
+    s.run = s.longest_run = 1;
     states_.push_back(std::move(s));
   }
   ++frames_;

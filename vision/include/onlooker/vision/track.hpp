@@ -39,6 +39,10 @@ struct TrackParams {
                                   // missed, is closed (a one-frame glitch: the tip of an empty
                                   // pole, a blob of table noise) and never takes an object again;
                                   // 1: none is. The pipeline sets SceneParams::min_stable_frames.
+  int noise_frames = 0;           // a track never seen in this many frames in a row is noise
+                                  // (glitches taken up one after another): hidden, its last
+                                  // voxels take no object larger than its size gate by overlap;
+                                  // 0: none is. The pipeline sets SceneParams::min_track_frames.
   // No flags (fixed choices):
   double hidden_damping = 0.7;    // a hidden track's velocity is multiplied by this each frame
                                   // (a hidden piece slows down rather than flies away)
@@ -87,7 +91,12 @@ std::vector<Track> untangle_tracks(
 /// it is seen resting (`rests(f, i)`) and neither of its objects borders the hand's silhouette
 /// (`near_hand(f, i)`), its footprint centres lie more than `max_step` metres apart in the table
 /// plane and the footprints (`plane_box`) do not overlap (an object merged with a square of
-/// the board in one frame and not in the next keeps its ground). A piece at rest moves only when it
+/// the board in one frame and not in the next keeps its ground) and the step is not followed:
+/// a step is followed when it is within `max_step`, or within `max_step` of the step before it
+/// and that one was followed (constant velocity from rest: a piece that moves by itself, seen
+/// "resting" in the air over a piece or a pole's tip within the on-tolerance, is one piece;
+/// table noise, a new blob every frame farther than `max_step` from the last, starts no
+/// followed step). A piece at rest moves only when it
 /// is lifted (then it rests in neither frame) or carried by a hand (which it borders as it is
 /// picked up and put down); table noise of a piece's colour, a new blob every frame, is chained by
 /// the tracker's second chance into one "track" that rests everywhere. The frames from the jump on
@@ -120,6 +129,8 @@ class Tracker {
     std::vector<uint64_t> keys;  // voxels when last seen
     int missed = 0;
     bool closed = false;         // a glitch (TrackParams::confirm_frames): takes nothing more
+    int run = 0;                 // frames seen in a row up to the last one seen
+    int longest_run = 0;         // the most frames it was seen in a row
     double extent = 0;           // its usual in-plane extent (see step)
     double height = 0;           // its usual height, top to bottom (as extent)
     struct View {
