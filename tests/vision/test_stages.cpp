@@ -389,59 +389,47 @@ int colour_noise(Frame& f, synthetic::Rgb of, double shade, double sd, uint32_t 
 
 }  // namespace
 
-TEST_CASE("a surface near a colour class's cut, under colour noise, is no hundreds of fragments") {
+TEST_CASE("a light board shaded near the white/grey cut, under colour noise, stays whole") {
   // A close 640x480 camera (700 px, 0.78 m) and the recorder's colour noise at its level 2
   // (8 per channel per 2x2 block). A light board (the recorder's 205, 200, 190) shaded to an
   // HSV value of 0.77, just above the white/grey cut at 0.75, broke into hundreds of grey
-  // fragments in the white; a skin-coloured block in shade (the recorder's hand, 225, 180,
-  // 150, hue 24 degrees, at 0.8 of its light) into red ones across the red/orange cut at 15.
-  // Past 4 x --max-objects + 64 fragments the frame is no game's and was skipped (at the
-  // default 64 objects, every frame of such recordings). Here --max-objects 2: the board or
-  // block and one disk. Seeded: several noise draws of each.
+  // fragments in the white. Past 4 x --max-objects + 64 fragments the frame is no game's and
+  // was skipped (at the default 64 objects, every frame of such recordings). Here
+  // --max-objects 2: the board and one disk. Seeded: several noise draws.
   synthetic::Camera cam;
   cam.width = 640, cam.height = 480, cam.f = 700;
   cam.eye = {0, -0.5, 0.6};
-  const synthetic::Rgb board{205, 200, 190}, skin{225, 180, 150};
-  for (const bool hand : {false, true})
-    for (uint32_t seed : {1u, 2u, 3u}) {
-      CAPTURE(hand);
-      CAPTURE(seed);
-      synthetic::Scene s;
-      s.table = {165, 125, 85};
-      if (hand) {
-        s.boxes.push_back({{-0.15, -0.05, 0.0}, {-0.03, 0.1, 0.06}, skin});
-        s.cylinders.push_back({0.08, 0.05, 0.03, 0.0, 0.015, {30, 60, 220}});  // a blue disk
-      } else {
-        s.boxes.push_back({{-0.15, -0.1, 0.0}, {0.15, 0.15, 0.02}, board});
-        s.cylinders.push_back({0.0, 0.05, 0.03, 0.02, 0.035, {215, 30, 35}});  // a red disk on it
-      }
-      Frame f = synthetic::render(s, cam, "scene.pcd");
-      const int noisy = hand ? colour_noise(f, skin, 0.8, 8, seed)
-                             : colour_noise(f, board, 0.77 / (205 / 255.0), 8, seed);
-      REQUIRE(noisy > cam.width * cam.height / (hand ? 20 : 8));
-      SegmentParams p;
-      p.max_objects = 2;
-      Segmentation seg;
-      CHECK_NOTHROW(seg = segment_frame(f, p));
-      int pieces = 0, disks = 0, surfaces = 0;
-      for (const auto& o : seg.objects) {
-        if (o.kind == Object::Kind::Surface) ++surfaces;
-        if (o.kind != Object::Kind::Piece) continue;
-        ++pieces;
-        disks += o.colour == (hand ? "blue" : "red");
-      }
-      CHECK(disks == 1);
-      if (!hand) {
-        CHECK(surfaces == 1);
-        CHECK(pieces == 1);
-      }
+  const synthetic::Rgb board{205, 200, 190};
+  for (uint32_t seed : {1u, 2u, 3u}) {
+    CAPTURE(seed);
+    synthetic::Scene s;
+    s.table = {165, 125, 85};
+    s.boxes.push_back({{-0.15, -0.1, 0.0}, {0.15, 0.15, 0.02}, board});
+    s.cylinders.push_back({0.0, 0.05, 0.03, 0.02, 0.035, {215, 30, 35}});  // a red disk on it
+    Frame f = synthetic::render(s, cam, "scene.pcd");
+    REQUIRE(colour_noise(f, board, 0.77 / (205 / 255.0), 8, seed) > cam.width * cam.height / 8);
+    SegmentParams p;
+    p.max_objects = 2;
+    Segmentation seg;
+    CHECK_NOTHROW(seg = segment_frame(f, p));
+    int pieces = 0, red = 0, surfaces = 0;
+    for (const auto& o : seg.objects) {
+      if (o.kind == Object::Kind::Surface) ++surfaces;
+      if (o.kind != Object::Kind::Piece) continue;
+      ++pieces;
+      red += o.colour == "red";
     }
+    CHECK(red == 1);
+    CHECK(surfaces == 1);
+    CHECK(pieces == 1);
+  }
 }
 
 TEST_CASE("the hand reaching in from the border is removed; no plane is an error") {
   const synthetic::Camera cam;
   synthetic::Scene s = three_objects();
-  s.boxes.push_back({{0.15, 0.03, 0.065}, {1.5, 0.07, 0.1}, {225, 175, 140}});  // arm from the right
+  s.boxes.push_back(
+      {{0.15, 0.03, 0.065}, {1.5, 0.07, 0.1}, {225, 175, 140}});  // arm from the right
   const Frame f = synthetic::render(s, cam, "hand.pcd");
   const Segmentation seg = segment_frame(f, SegmentParams{});
   CHECK(seg.hand_clusters >= 1);

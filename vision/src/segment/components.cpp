@@ -3,21 +3,18 @@
 // neighbour tolerance in 3-D, of one colour class and one layer (surfaces.cpp). The
 // organized counterpart of Euclidean cluster extraction: O(pixels), no kd-tree.
 //
-// A colour class is a stretch of a continuous scale (hue angle, or the lightness of the
-// achromatic), and a surface whose colour lies near a cut between two stretches, with the
-// sensor's colour noise on it, breaks into fragments of both: a light board shaded near the
-// white/grey cut (HSV value 0.75) into hundreds of grey fragments inside the white, the skin
-// of a hand near the red/orange cut (hue 15 degrees) into hundreds of red ones (a close
-// 640x480 camera at noise 2-3: 400-500 fragments of 10 points or more a frame, more than a
-// game has, and every frame skipped). So a component too small to be an object (fewer points
-// than measurement keeps of one at its depth) joins the component across a cut from it (the
-// neighbouring hue class, or white and grey) that it borders most, when that one holds most
-// of its outline (it lies inside it), and a component takes the class of most of its pixels.
-// Classes not side by side on a scale never join (a green disk's rim under a red one), nor do
-// the hues and the achromatic (a pole's tip on a board), nor components as large as an
-// object (a grey box against a white board's face), nor a fragment along another's edge (a
-// Hanoi pole's, hue 38 degrees by the yellow/orange cut at 42, beside a yellow disk: joined,
-// the disks took the pole and three of seed 1's configurations lost their stacks).
+// White and grey are one lightness scale cut at an HSV value of 0.75, and a light surface
+// shaded near the cut, with the sensor's colour noise on it, breaks into fragments of both:
+// a light board lit to 0.76 into hundreds of grey fragments inside the white (a close
+// 640x480 camera at noise 2-3: 400-480 fragments of 10 points or more a frame, more than a
+// game has, and every frame skipped). So a white or grey component too small to be an object
+// (fewer points than measurement keeps of one at its depth) joins the component of the other
+// of the two that it borders most, when that one holds most of its outline (it lies inside
+// it), and a component takes the class of most of its pixels. Components as large as an
+// object keep their own class (a grey box against a white board's face), and so does a
+// fragment along another's edge. The hue cuts are left alone: joined the same way (the skin
+// of a hand by the red/orange cut), seed 1's matrix gained four configurations, but seed
+// 2026's lost two and seed 1's one (pieces that never rested still, a carried peg's track).
 #include <algorithm>
 #include <array>
 #include <unordered_map>
@@ -29,15 +26,12 @@ namespace onlooker::vision::segment_stages {
 
 namespace {
 
-// Whether classes a and b are side by side on one scale: neighbouring hues (red next to
-// magenta round the circle), or white and grey.
+// Whether classes a and b are white and grey.
 bool across_cut(int a, int b) {
-  if (a > b) std::swap(a, b);
-  if (b < kWhite) return b - a == 1 || (a == 0 && b == kWhite - 1);
-  return a == kWhite && b == kGrey;
+  return (a == kWhite && b == kGrey) || (a == kGrey && b == kWhite);
 }
 
-// The joins of fragments smaller than w.min_points across a cut (see the top), on the sets
+// The joins of small fragments across the white/grey cut (see the top), on the sets
 // `find` gives: each small set to the set across a cut it shares the most grid-neighbour
 // pairs (within the tolerance, in one layer) with, the smaller root on a tie.
 template <class Find>
@@ -92,8 +86,8 @@ void join_cut_fragments(FrameWork& w, Find& find) {
   }
   // Its outline: the pairs of one of its pixels and an 8-neighbour not in it (any pixel: of
   // another set, not above the table, or without a return). It joins only a set that holds
-  // most of it, as a fragment inside a surface is held (a pole's fragments beside a disk are
-  // not: the table and the view behind border them too).
+  // most of it, as a fragment inside a surface is held (a fragment along a piece's edge is
+  // not: the table and the view behind border it too).
   std::unordered_map<int, int> outline;
   for (int i : w.above) {
     const int a = find(i);
