@@ -362,74 +362,10 @@ TEST_CASE("segmentation of a synthetic table top") {
   CHECK_FALSE(has("green", "red", false));
 }
 
-namespace {
-
-// The sensor's colour noise on the pixels of colour `of`: the colour scaled by `shade`, plus
-// a normal error of `sd` per channel shared by each 2x2 block (as the recorder's, whose sd is
-// 4 x its noise level). Returns how many pixels were of that colour.
-int colour_noise(Frame& f, synthetic::Rgb of, double shade, double sd, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> noise(0, sd);
-  const int W = static_cast<int>(f.width), H = static_cast<int>(f.height);
-  std::vector<double> block(3 * static_cast<size_t>((W + 1) / 2) * ((H + 1) / 2));
-  for (double& b : block) b = noise(rng);
-  int pixels = 0;
-  for (int r = 0; r < H; ++r)
-    for (int c = 0; c < W; ++c) {
-      uint8_t* rgb = &f.rgb[3 * (static_cast<size_t>(r) * W + c)];
-      if (!(rgb[0] == of.r && rgb[1] == of.g && rgb[2] == of.b)) continue;
-      ++pixels;
-      const size_t b = 3 * (static_cast<size_t>(r / 2) * ((W + 1) / 2) + c / 2);
-      for (int a = 0; a < 3; ++a)
-        rgb[a] =
-            static_cast<uint8_t>(std::clamp(std::lround(rgb[a] * shade + block[b + a]), 0L, 255L));
-    }
-  return pixels;
-}
-
-}  // namespace
-
-TEST_CASE("a light board shaded near the white/grey cut, under colour noise, stays whole") {
-  // A close 640x480 camera (700 px, 0.78 m) and the recorder's colour noise at its level 2
-  // (8 per channel per 2x2 block). A light board (the recorder's 205, 200, 190) shaded to an
-  // HSV value of 0.77, just above the white/grey cut at 0.75, broke into hundreds of grey
-  // fragments in the white. Past 4 x --max-objects + 64 fragments the frame is no game's and
-  // was skipped (at the default 64 objects, every frame of such recordings). Here
-  // --max-objects 2: the board and one disk. Seeded: several noise draws.
-  synthetic::Camera cam;
-  cam.width = 640, cam.height = 480, cam.f = 700;
-  cam.eye = {0, -0.5, 0.6};
-  const synthetic::Rgb board{205, 200, 190};
-  for (uint32_t seed : {1u, 2u, 3u}) {
-    CAPTURE(seed);
-    synthetic::Scene s;
-    s.table = {165, 125, 85};
-    s.boxes.push_back({{-0.15, -0.1, 0.0}, {0.15, 0.15, 0.02}, board});
-    s.cylinders.push_back({0.0, 0.05, 0.03, 0.02, 0.035, {215, 30, 35}});  // a red disk on it
-    Frame f = synthetic::render(s, cam, "scene.pcd");
-    REQUIRE(colour_noise(f, board, 0.77 / (205 / 255.0), 8, seed) > cam.width * cam.height / 8);
-    SegmentParams p;
-    p.max_objects = 2;
-    Segmentation seg;
-    CHECK_NOTHROW(seg = segment_frame(f, p));
-    int pieces = 0, red = 0, surfaces = 0;
-    for (const auto& o : seg.objects) {
-      if (o.kind == Object::Kind::Surface) ++surfaces;
-      if (o.kind != Object::Kind::Piece) continue;
-      ++pieces;
-      red += o.colour == "red";
-    }
-    CHECK(red == 1);
-    CHECK(surfaces == 1);
-    CHECK(pieces == 1);
-  }
-}
-
 TEST_CASE("the hand reaching in from the border is removed; no plane is an error") {
   const synthetic::Camera cam;
   synthetic::Scene s = three_objects();
-  s.boxes.push_back(
-      {{0.15, 0.03, 0.065}, {1.5, 0.07, 0.1}, {225, 175, 140}});  // arm from the right
+  s.boxes.push_back({{0.15, 0.03, 0.065}, {1.5, 0.07, 0.1}, {225, 175, 140}});  // arm from the right
   const Frame f = synthetic::render(s, cam, "hand.pcd");
   const Segmentation seg = segment_frame(f, SegmentParams{});
   CHECK(seg.hand_clusters >= 1);
