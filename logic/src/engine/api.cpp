@@ -406,6 +406,7 @@ void Engine::set_compiled_heads(bool on) {
   impl_->close_query();
   impl_->m->set_head_code(on);
 }
+void Engine::set_compiled_bodies(bool on) { impl_->program->impl_->compile_bodies = on; }
 uint64_t Engine::total_inferences() const { return impl_->m->inferences(); }
 std::optional<int> Engine::halt_requested() const {
   if (impl_->halted < 0) return std::nullopt;

@@ -56,6 +56,30 @@ struct StoredTerm {
 // ---------------------------------------------------------------------------------------
 // The database
 
+/// A compiled body goal (body_code.cpp): a top-level goal of a clause body that calls a
+/// user predicate (not a builtin, a control construct or a variable goal), decoded once at
+/// consult/assert time. call_goal takes its functor, arity, arguments and predicate from
+/// here instead of decoding the stored goal and looking the predicate up. The predicate is
+/// resolved when the clause is compiled if it exists then, else at its first call (it may
+/// be defined later); predicates are never removed (abolish/1 and reconsulting wipe their
+/// clauses, the Predicate stays), so a cached pointer never goes stale. Builtins all exist
+/// from the program's start, so a goal whose functor has no builtin then never gets one.
+struct BodyGoal {
+  /// The kind and argument shape: for a user predicate, kLoad (some argument is not a
+  /// variable: each is loaded by load_arg's rules from `sub`) or the arity (1..4) of a goal
+  /// whose arguments are all variables, loaded from env by their numbers in `var`;
+  /// kBuiltin for a builtin or control construct (predicate, functor, arity and `sub`
+  /// known; the interpreter's builtin path from there); kNone: not compiled (a variable
+  /// goal, more than 256 arguments, or compilation turned off).
+  static constexpr uint8_t kNone = 0, kBuiltin = 0xfe, kLoad = 0xff;
+  uint8_t shape = kNone;
+  uint32_t arity = 0;
+  Functor f{};
+  uint32_t var[4] = {};
+  const Cell* sub = nullptr;  // the stored arguments, in the clause's cells
+  mutable std::atomic<Predicate*> pred{nullptr};
+};
+
 struct Clause {
   std::vector<Cell> cells;     // storage for head and body
   Cell head = 0;               // stored cell
@@ -92,6 +116,9 @@ struct Clause {
   static constexpr size_t kSmallCode = 4;
   Cell hcode_small[kSmallCode];
   std::vector<Cell> hcode_big;
+  // --- compiled body goals (body_code.cpp): one record per entry of `goals` (null for
+  // facts); bgoals[i].shape is BodyGoal::kNone where goal i is not compiled.
+  std::unique_ptr<BodyGoal[]> bgoals;
   Clause() = default;
   Clause(const Clause&) = delete;
   Clause& operator=(const Clause&) = delete;
@@ -404,6 +431,8 @@ class ProgramImpl {
 
   OperatorTable ops;
   Flags flags;
+  /// Body goals of clauses compiled from now on get BodyGoal records (tests turn it off).
+  bool compile_bodies = true;
   std::unordered_map<std::string, StoredTerm> user_flags;  // set_prolog_flag on unknown names
   std::atomic<uint64_t> next_clause_id{1};
   std::vector<Predicate*> predicates_in_order;  // creation order, for listing
@@ -519,6 +548,9 @@ inline uint64_t head_var1_of(Cell ins) {
 }
 /// Fills `c->hcode` from its head cells (after mark_first_occurrences).
 void compile_head_code(Clause* c);
+/// Fills `c->bgoals` from its goals; `enabled` false leaves every goal uncompiled (tests
+/// compare the two paths).
+void compile_body_code(const ProgramImpl& prog, Clause* c, bool enabled);
 
 // ---------------------------------------------------------------------------------------
 // The machine
@@ -1062,8 +1094,10 @@ class Machine {
   uint32_t push_frame(Cell goal, Cell* env, const Clause* clause, uint32_t next, uint32_t cut_b,
                       uint32_t depth, FrameKind kind = FrameKind::Goal, uint32_t aux = 0);
   void check_limits();
+  // gi: 1 + the goal's index in owner->goals when it is a clause's top-level body goal
+  // (its BodyGoal record), else 0.
   bool call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next, uint32_t cut_b,
-                 uint32_t depth);
+                 uint32_t depth, uint32_t gi);
   bool try_clauses(ChoicePoint* retry, Predicate* pred, Functor f, Cell* args, uint32_t arity,
                    uint32_t next, uint32_t depth);
   [[gnu::noinline]] bool call_neck_cut(Clause* c, Predicate* pred, Cell* args, uint32_t arity,

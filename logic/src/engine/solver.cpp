@@ -316,7 +316,8 @@ Outcome Machine::solve() {
           if (h_ >= gc_next_) maybe_collect();
           has_pending_ = false;
           const Frame& p = pending_;
-          if (!call_goal(p.goal, p.env, p.clause, p.next, p.cut_b, p.depth)) {
+          // (A pending goal is always its clause's first: BodyGoal record 1.)
+          if (!call_goal(p.goal, p.env, p.clause, p.next, p.cut_b, p.depth, 1)) {
             if (!backtrack()) return Outcome::Failure;
           }
           continue;
@@ -332,10 +333,10 @@ Outcome Machine::solve() {
             Cell goal = fr.goal;
             Cell* env = fr.env;
             const Clause* owner = fr.clause;
-            uint32_t next = fr.next, cut_b = fr.cut_b, depth = fr.depth;
+            uint32_t next = fr.next, cut_b = fr.cut_b, depth = fr.depth, gi = fr.aux;
             // Last-call: a frame on top that no choicepoint can come back to is dead now.
             if (cont_ + 1 == frames_.size() && cont_ >= cps_.back().frames_top) frames_.pop_back();
-            if (!call_goal(goal, env, owner, next, cut_b, depth)) {
+            if (!call_goal(goal, env, owner, next, cut_b, depth, gi)) {
               if (!backtrack()) return Outcome::Failure;
             }
             break;
@@ -947,12 +948,16 @@ bool Machine::resolve_clause(Clause* c, Cell* args, uint32_t arity, uint32_t nex
   }
   size_t n = c->goals.size();
   uint32_t nxt = next;
-  for (size_t i = n; i > 1; --i) nxt = push_frame(c->goals[i - 1], env, c, nxt, cut_b, depth);
+  // A body goal's frame carries 1 + its index (its BodyGoal record) in aux.
+  for (size_t i = n; i > 1; --i)
+    nxt = push_frame(c->goals[i - 1], env, c, nxt, cut_b, depth, FrameKind::Goal,
+                     static_cast<uint32_t>(i));
   cont_ = nxt;
   // The first body goal is the next to run: the solver loop takes it from here, without
   // the round trip through a frame.
   if (n) {
-    // Only the fields the pending goal uses (its kind is Goal and its aux 0 for good).
+    // Only the fields the pending goal uses (its kind is Goal for good; it is goal 0, whose
+    // BodyGoal record its caller passes as 1).
     pending_.goal = c->goals[0];
     pending_.env = env;
     pending_.clause = c;
@@ -998,7 +1003,7 @@ void Machine::check_callable_body(Cell goal) {
 }
 
 bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next, uint32_t cut_b,
-                        uint32_t depth) {
+                        uint32_t depth, uint32_t gi) {
   // A clause entered here leaves its first body goal pending: that goal is called in the
   // next round of this loop rather than back in solve(), so a chain of calls (app/3
   // calling itself) stays in one C++ frame with its registers.
@@ -1014,114 +1019,166 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
     if (depth >= depth_cap_) resource_error("depth");
 
     const Cell* base = owner ? owner->cells.data() : nullptr;
-    Cell g = goal;
     Functor f;
     uint32_t arity = 0;
-    const Cell* sub = nullptr;  // the goal's arguments, stored (env != nullptr) or on the heap
-    if (env) {
-      switch (tag_of(g)) {
-        case kVar: {
-          // A variable body goal X means call(X): opaque to cut.
-          Cell h = deref(env[payload(g)]);
-          if (tag_of(h) == kRef) instantiation_error();
-          check_callable_body(h);
-          cont_ = push_frame(h, nullptr, nullptr, next, static_cast<uint32_t>(cps_.size()), depth);
-          return true;
-        }
-        case kAtm:
-          f = Functor{0};
-          break;
-        case kStr: {
-          const Cell* sp = base + payload(g);
-          f = functor_of(sp[0]);
-          arity = arity_of(sp[0]);
-          sub = sp + 1;
-          break;
-        }
-        default:
-          type_error("callable", load(base, g, env));
-      }
-    } else {
-      g = deref(g);
-      switch (tag_of(g)) {
-        case kRef: instantiation_error();
-        case kAtm: f = Functor{0}; break;
-        case kStr: {
-          Cell* p = ptr_of(g);
-          f = functor_of(p[0]);
-          arity = arity_of(p[0]);
-          sub = p + 1;
-          break;
-        }
-        default: type_error("callable", g);
-      }
-    }
-
     Predicate* pred;
-    if (arity == 0) {
-      Atom a = atom_of(g);
-      pred = prog_->lookup_atom(a);
-      if (!pred) f = intern_functor(a, 0);
-      else f = pred->functor;
+    Cell* args = areg_;
+    const BodyGoal* bg = gi ? &owner->bgoals[gi - 1] : nullptr;
+    uint8_t shape = bg ? bg->shape : BodyGoal::kNone;
+    if (shape != BodyGoal::kNone && shape != BodyGoal::kBuiltin) {
+      // A compiled call of a user predicate: decoded when the clause was compiled.
+      f = bg->f;
+      arity = bg->arity;
+      pred = bg->pred.load(std::memory_order_relaxed);
+      if (!pred) [[unlikely]] {
+        pred = prog_->lookup(f);  // defined after the clause was compiled (or still not)
+        if (pred) bg->pred.store(pred, std::memory_order_relaxed);
+      }
+      const uint32_t* v = bg->var;
+      switch (shape) {
+        case 1:
+          areg_[0] = env[v[0]];
+          break;
+        case 2:
+          areg_[0] = env[v[0]];
+          areg_[1] = env[v[1]];
+          break;
+        case 3:
+          areg_[0] = env[v[0]];
+          areg_[1] = env[v[1]];
+          areg_[2] = env[v[2]];
+          break;
+        case 4:
+          areg_[0] = env[v[0]];
+          areg_[1] = env[v[1]];
+          areg_[2] = env[v[2]];
+          areg_[3] = env[v[3]];
+          break;
+        default: {
+          // In argument order (a built argument's heap position is the interpreter's).
+          const Cell* sub = bg->sub;
+          for (uint32_t i = 0; i < arity; ++i) {
+            Cell s = sub[i];
+            areg_[i] = tag_of(s) == kVar ? env[payload(s)] : load_arg(base, s, env);
+          }
+        }
+      }
     } else {
-      pred = prog_->lookup(f);
-    }
-
-    if (pred && pred->builtin) {
-      const BuiltinDef* b = pred->builtin;
-      if (b->control != Control::None)
-        return call_control(b->control, g, const_cast<Cell*>(sub), env, owner, next, cut_b, depth);
-      if (b->arith && env) {
-        bool ok;
-        if (quick_arith(b, base, sub, env, ok)) {
-          if (!ok) return false;
-          cont_ = next;
-          return true;
-        }
-      }
-    }
-
-    // The goal's arguments as heap cells: stored goals are instantiated into the argument
-    // registers (or, past 256 arguments, as a whole term on the heap).
-    Cell* args = nullptr;
-    if (arity) {
-      if (!env) {
-        args = const_cast<Cell*>(sub);
-      } else if (arity > 256) {
-        args = ptr_of(load(base, g, env)) + 1;
+      Cell g = goal;
+      const Cell* sub = nullptr;  // the goal's arguments, stored (env != nullptr) or on the heap
+      if (shape == BodyGoal::kBuiltin) {
+        // A compiled builtin goal: its predicate and arguments known, the rest as below.
+        f = bg->f;
+        arity = bg->arity;
+        sub = bg->sub;
+        pred = bg->pred.load(std::memory_order_relaxed);
       } else {
-        // A variable first (most arguments of most goals), without load_arg's dispatch; in
-        // argument order (a built argument's heap position is that of the loop's).
-        auto ld = [&](uint32_t i) {
-          Cell s = sub[i];
-          areg_[i] = tag_of(s) == kVar ? env[payload(s)] : load_arg(base, s, env);
-        };
-        switch (arity) {
-          case 1:
-            ld(0);
-            break;
-          case 2:
-            ld(0);
-            ld(1);
-            break;
-          case 3:
-            ld(0);
-            ld(1);
-            ld(2);
-            break;
-          case 4:
-            ld(0);
-            ld(1);
-            ld(2);
-            ld(3);
-            break;
-          default:
-            for (uint32_t i = 0; i < arity; ++i) ld(i);
+        if (env) {
+          switch (tag_of(g)) {
+            case kVar: {
+              // A variable body goal X means call(X): opaque to cut.
+              Cell h = deref(env[payload(g)]);
+              if (tag_of(h) == kRef) instantiation_error();
+              check_callable_body(h);
+              cont_ =
+                  push_frame(h, nullptr, nullptr, next, static_cast<uint32_t>(cps_.size()), depth);
+              return true;
+            }
+            case kAtm:
+              f = Functor{0};
+              break;
+            case kStr: {
+              const Cell* sp = base + payload(g);
+              f = functor_of(sp[0]);
+              arity = arity_of(sp[0]);
+              sub = sp + 1;
+              break;
+            }
+            default:
+              type_error("callable", load(base, g, env));
+          }
+        } else {
+          g = deref(g);
+          switch (tag_of(g)) {
+            case kRef: instantiation_error();
+            case kAtm: f = Functor{0}; break;
+            case kStr: {
+              Cell* p = ptr_of(g);
+              f = functor_of(p[0]);
+              arity = arity_of(p[0]);
+              sub = p + 1;
+              break;
+            }
+            default: type_error("callable", g);
+          }
         }
-        args = areg_;
+        if (arity == 0) {
+          Atom a = atom_of(g);
+          pred = prog_->lookup_atom(a);
+          if (!pred) f = intern_functor(a, 0);
+          else f = pred->functor;
+        } else {
+          pred = prog_->lookup(f);
+        }
       }
+
+      if (pred && pred->builtin) {
+        const BuiltinDef* b = pred->builtin;
+        if (b->control != Control::None)
+          return call_control(b->control, g, const_cast<Cell*>(sub), env, owner, next, cut_b,
+                              depth);
+        if (b->arith && env) {
+          bool ok;
+          if (quick_arith(b, base, sub, env, ok)) {
+            if (!ok) return false;
+            cont_ = next;
+            return true;
+          }
+        }
+      }
+
+      // The goal's arguments as heap cells: stored goals are instantiated into the argument
+      // registers (or, past 256 arguments, as a whole term on the heap).
+      if (arity) {
+        if (!env) {
+          args = const_cast<Cell*>(sub);
+        } else if (arity > 256) {
+          args = ptr_of(load(base, g, env)) + 1;
+        } else {
+          // A variable first (most arguments of most goals), without load_arg's dispatch; in
+          // argument order (a built argument's heap position is that of the loop's).
+          auto ld = [&](uint32_t i) {
+            Cell s = sub[i];
+            areg_[i] = tag_of(s) == kVar ? env[payload(s)] : load_arg(base, s, env);
+          };
+          switch (arity) {
+            case 1:
+              ld(0);
+              break;
+            case 2:
+              ld(0);
+              ld(1);
+              break;
+            case 3:
+              ld(0);
+              ld(1);
+              ld(2);
+              break;
+            case 4:
+              ld(0);
+              ld(1);
+              ld(2);
+              ld(3);
+              break;
+            default:
+              for (uint32_t i = 0; i < arity; ++i) ld(i);
+          }
+        }
+      } else {
+        args = nullptr;
+      }
+      if (pred && pred->builtin) return call_builtin(pred->builtin, args, arity, next, depth);
     }
-    if (pred && pred->builtin) return call_builtin(pred->builtin, args, arity, next, depth);
     if (!pred || (pred->live == 0 && !pred->defined)) {
       bool local = false;
       if (!local_clauses.empty() && has_local(f)) {
@@ -1150,6 +1207,7 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
     next = pending_.next;
     cut_b = pending_.cut_b;
     depth = pending_.depth;
+    gi = 1;  // the clause's first goal
   }
 }
 

@@ -191,6 +191,10 @@ class Engine {
   /// Clause heads run as compiled instructions (on by default) or by the interpreter of
   /// stored terms; both give the same answers (tests compare them).
   void set_compiled_heads(bool on);
+  /// Body goals of the clauses consulted or asserted from now on are compiled (on by default)
+  /// or decoded at each call; both give the same answers (tests compare them). It is a
+  /// setting of the program, which engines may share.
+  void set_compiled_bodies(bool on);
   /// Total inferences this engine has run.
   uint64_t total_inferences() const;
   /// Set once the program has called halt/0,1: the exit code it asked for.
