@@ -506,7 +506,7 @@ std::unique_ptr<Clause> compile_clause(Machine& m, Cell term, bool local) {
   c->neck_cut = !c->goals.empty() && c->goals[0] == make_atom(atoms::cut);
   mark_first_occurrences(m, head, c.get());
   compile_head_code(c.get());
-  if (!c->goals.empty()) compile_body_code(m.prog(), c.get(), m.prog().compile_bodies);
+  compile_body_code(m.prog(), c.get(), m.prog().compile_bodies);
   return c;
 }
 

@@ -316,8 +316,7 @@ Outcome Machine::solve() {
           if (h_ >= gc_next_) maybe_collect();
           has_pending_ = false;
           const Frame& p = pending_;
-          // (A pending goal is always its clause's first: BodyGoal record 1.)
-          if (!call_goal(p.goal, p.env, p.clause, p.next, p.cut_b, p.depth, 1)) {
+          if (!call_goal(p.goal, p.env, p.clause, p.next, p.cut_b, p.depth, p.aux)) {
             if (!backtrack()) return Outcome::Failure;
           }
           continue;
@@ -964,6 +963,7 @@ bool Machine::resolve_clause(Clause* c, Cell* args, uint32_t arity, uint32_t nex
     pending_.next = nxt;
     pending_.cut_b = cut_b;
     pending_.depth = depth;
+    pending_.aux = 1;  // its BodyGoal record: the clause's first
     has_pending_ = true;
   }
   return true;
@@ -1207,7 +1207,7 @@ bool Machine::call_goal(Cell goal, Cell* env, const Clause* owner, uint32_t next
     next = pending_.next;
     cut_b = pending_.cut_b;
     depth = pending_.depth;
-    gi = 1;  // the clause's first goal
+    gi = pending_.aux;
   }
 }
 
