@@ -56,8 +56,8 @@ struct StoredTerm {
 // ---------------------------------------------------------------------------------------
 // The database
 
-/// A compiled body goal (body_code.cpp): a top-level goal of a clause body that calls a
-/// user predicate (not a builtin, a control construct or a variable goal), decoded once at
+/// A compiled body goal (body_code.cpp): a top-level goal of a clause body that is an atom
+/// or a compound (a user predicate's call, a builtin's or a control construct's), decoded at
 /// consult/assert time. call_goal takes its functor, arity, arguments and predicate from
 /// here instead of decoding the stored goal and looking the predicate up. The predicate is
 /// resolved when the clause is compiled if it exists then, else at its first call (it may
