@@ -313,3 +313,129 @@ TEST_CASE("fast paths: body arithmetic binding when the trail is full is undone 
   CHECK(run(e, "length(L, 200000), (maplist(three, L), fail ; true), maplist(var, L)") == "true");
   CHECK(run(e, "length(L, 200000), maplist(three, L), L = [3|_], last(L, 3)") == "true");
 }
+
+namespace {
+// Body goals of the builtins that run from the clause's stored arguments (type tests, =/2,
+// ==/2, \==/2, arg/3, functor/3: Machine::quick_arith and quick_builtin), each beside the
+// same goal through call/1, a heap term, which takes the builtin's general path.
+const char* kQuick = R"(
+  q_var(X) :- var(X).
+  q_nonvar(X) :- nonvar(X).
+  q_atom(X) :- atom(X).
+  q_number(X) :- number(X).
+  q_integer(X) :- integer(X).
+  q_atomic(X) :- atomic(X).
+  q_compound(X) :- compound(X).
+  q_callable(X) :- callable(X).
+  q_unify(X, Y) :- X = Y.
+  q_unify_s(X, Y) :- X = f(Y, _, a).
+  q_unify_l(X, Y) :- [Y|_] = X.
+  q_eq(X, Y) :- X == Y.
+  q_neq(X, Y) :- X \== Y.
+  q_eq_s(X) :- X == f(a).
+  q_arg(N, T, A) :- arg(N, T, A).
+  q_arg_s(N, T) :- arg(N, T, g(_)).
+  q_functor(T, F, N) :- functor(T, F, N).
+  q_const :- atom(foo), integer(3), atomic(7), \+ var(a), nonvar(f(_)), compound(f(x)),
+             3 == 3, a \== b, arg(1, f(z), z), functor(f(z), f, 1), functor(T, g, 2),
+             T = g(_, _), a = a.
+  % Canonical text of the arguments after the goal: variables named by first occurrence.
+  canon(T) :- term_variables(T, Vs), canon_vars(Vs, 0).
+  canon_vars([], _).
+  canon_vars([V|Vs], N) :- V = v(N), N1 is N + 1, canon_vars(Vs, N1).
+)";
+
+// A random term over the variables A, B, C (so that arguments share them).
+std::string quick_term(std::mt19937_64& rng, int depth) {
+  static const std::vector<std::string> leaves = {
+      "A",   "B",    "C", "_", "a", "[]", "'b c'", "0", "3", "-7", "1152921504606846976",
+      "2.5", "-0.0", "f", "g"};
+  if (depth <= 0 || rng() % 3 != 0) return leaves[rng() % leaves.size()];
+  switch (rng() % 4) {
+    case 0:
+      return "f(" + quick_term(rng, depth - 1) + ")";
+    case 1:
+      return "g(" + quick_term(rng, depth - 1) + ", " + quick_term(rng, depth - 1) + ")";
+    case 2:
+      return "[" + quick_term(rng, depth - 1) + "|" + quick_term(rng, depth - 1) + "]";
+    default:
+      return "f(" + quick_term(rng, depth - 1) + ", _, a)";
+  }
+}
+}  // namespace
+
+TEST_CASE("fast paths: type tests, =/2, ==/2, arg/3 and functor/3 in a body equal the builtins") {
+  Engine e;
+  load(e, kQuick);
+  std::mt19937_64 rng(20261222);
+  struct Case {
+    const char* fast;  // the clause-body predicate
+    const char* slow;  // the builtin goal over the same variables
+    int arity;         // of X, Y, Z used
+  };
+  const std::vector<Case> cases = {{"q_var(X)", "var(X)", 1},
+                                   {"q_nonvar(X)", "nonvar(X)", 1},
+                                   {"q_atom(X)", "atom(X)", 1},
+                                   {"q_number(X)", "number(X)", 1},
+                                   {"q_integer(X)", "integer(X)", 1},
+                                   {"q_atomic(X)", "atomic(X)", 1},
+                                   {"q_compound(X)", "compound(X)", 1},
+                                   {"q_callable(X)", "callable(X)", 1},
+                                   {"q_unify(X, Y)", "X = Y", 2},
+                                   {"q_unify_s(X, Y)", "X = f(Y, _, a)", 2},
+                                   {"q_unify_l(X, Y)", "[Y|_] = X", 2},
+                                   {"q_eq(X, Y)", "X == Y", 2},
+                                   {"q_neq(X, Y)", "X \\== Y", 2},
+                                   {"q_eq_s(X)", "X == f(a)", 1},
+                                   {"q_arg(N, X, Y)", "arg(N, X, Y)", 3},
+                                   {"q_arg_s(N, X)", "arg(N, X, g(_))", 3},
+                                   {"q_functor(X, F, N)", "functor(X, F, N)", 4}};
+  static const std::vector<std::string> ns = {
+      "0", "1", "2", "3", "-1", "a", "_", "N0", "1152921504606846976", "1.0"};
+  static const std::vector<std::string> fs = {"f",   "g",    "[]", "a",    "1",
+                                              "2.5", "f(x)", "_",  "'b c'"};
+  int checked = 0;
+  for (int round = 0; round < 300; ++round) {
+    // Some of A, B, C bound before the goal (to terms over the others: bound chains).
+    std::string setup = "Vs = [A, B, C, X, Y, N, F, N0], ";
+    if (rng() % 2) setup += "A = " + quick_term(rng, 2) + ", ";
+    if (rng() % 3 == 0) setup += "B = C, ";
+    std::string x = quick_term(rng, 3), y = quick_term(rng, 3);
+    std::string n = ns[rng() % ns.size()], f = fs[rng() % fs.size()];
+    for (const Case& c : cases) {
+      std::string bind = setup + "X = " + x + ", Y = " + y + ", N = " + n + ", F = " + f + ", ";
+      // The answer, then the terms after the goal is undone by backtracking.
+      auto goal = [&](const std::string& g) {
+        return bind + "(" + g + " -> R = yes ; R = no), ((" + g + ", fail) ; true), canon(Vs-R)";
+      };
+      std::string fast = solutions(e, goal(c.fast));
+      std::string slow = solutions(e, goal(std::string("call((") + c.slow + "))"));
+      INFO(c.fast << " with " << bind);
+      CHECK(fast == slow);
+      ++checked;
+    }
+  }
+  CHECK(checked == 300 * static_cast<int>(cases.size()));
+  CHECK(holds(e, "q_const"));
+  // Golden answers of the quick modes.
+  CHECK(solutions(e, "q_unify_s(X, 1), X = f(_, Z, _), var(Z)") != "");
+  CHECK(solutions(e, "q_functor(T, g, 2), T = g(P, Q), P \\== Q") != "");
+  CHECK(solutions(e, "q_functor(g(a, b), F, N)") == "{F=g;N=2;}");
+  CHECK(solutions(e, "q_arg(2, g(a, b), A)") == "{A=b;}");
+  CHECK(solutions(e, "q_arg(3, g(a, b), _)") == "");
+  CHECK(solutions(e, "q_atomic(X)") == "");
+  CHECK(solutions(e, "X = 2.5, q_number(X), q_atomic(X)") == "{X=2.5;}");
+  CHECK(solutions(e, "q_integer(1152921504606846976)") == "{}");
+  // Errors come from the builtin, with its name.
+  CHECK(solutions(e, "q_arg(-1, f(a), _)").find("not_less_than_zero") != std::string::npos);
+  CHECK(solutions(e, "q_functor(_, _, 1)").find("not sufficiently instantiated") !=
+        std::string::npos);
+}
+
+TEST_CASE("fast paths: =/2 from a body binding when the trail is full is undone on backtracking") {
+  Engine e;
+  load(e, "set_a(X) :- X = a.\nset_f(X) :- arg(1, f(b), X).\n");
+  CHECK(run(e, "length(L, 200000), (maplist(set_a, L), fail ; true), maplist(var, L)") == "true");
+  CHECK(run(e, "length(L, 200000), (maplist(set_f, L), fail ; true), maplist(var, L)") == "true");
+  CHECK(run(e, "length(L, 200000), maplist(set_a, L), last(L, a)") == "true");
+}

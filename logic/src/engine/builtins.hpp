@@ -13,6 +13,26 @@ namespace onlooker::logic::engine {
 /// The max_arity flag: compound terms up to this arity.
 inline constexpr int64_t kMaxArity = 1 << 20;
 
+/// BuiltinDef::arith kinds after the arithmetic ones (1-7): builtins that a clause body
+/// runs from its stored arguments (Machine::quick_arith, quick_unify, quick_builtin).
+enum QuickKind : uint8_t {
+  kQuickUnify = 8,     // =/2 (occurs_check flag false)
+  kQuickIdentical,     // ==/2
+  kQuickNotIdentical,  // \==/2
+  kQuickArg,           // arg/3, N a small integer, T a compound
+  kQuickFunctor,       // functor/3 of a term, or building one from an atom and a small N
+  // Type tests: a function of the tag of the dereferenced argument (quick_arith).
+  kQuickVar,
+  kQuickNonvar,
+  kQuickAtom,
+  kQuickNumber,
+  kQuickInteger,
+  kQuickAtomic,
+  kQuickCompound,
+  kQuickCallable,
+  kQuickEnd
+};
+
 /// Input stream `idx`, its text ready (user_input is read whole on first use).
 Stream& input_stream(Machine& m, int idx);
 

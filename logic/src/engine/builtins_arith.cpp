@@ -1,5 +1,6 @@
 // Arithmetic: is/2, the comparisons, and the ISO evaluable functors (plus the common
 // extras). Integers are 64-bit: overflow raises evaluation_error(int_overflow), never wraps.
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -509,10 +510,43 @@ inline bool quick_value(const Cell* base, Cell s, Cell* env, int64_t& out) {
 }
 }  // namespace
 
+namespace {
+// For each type test (QuickKind from kQuickVar), bit t set when the test holds for a
+// dereferenced cell of tag t: the builtins' own classification, tabled.
+const std::array<uint8_t, kQuickEnd - kQuickVar> kTestMasks = [] {
+  std::array<uint8_t, kQuickEnd - kQuickVar> masks{};
+  for (Cell t = 0; t < 8; ++t) {
+    bool holds[] = {is_var(t), !is_var(t),   is_atom(t),     is_number(t),
+                    is_int(t), is_atomic(t), is_compound(t), is_callable(t)};
+    static_assert(std::size(holds) == kQuickEnd - kQuickVar);
+    for (size_t k = 0; k < std::size(holds); ++k)
+      if (holds[k]) masks[k] |= static_cast<uint8_t>(1u << t);
+  }
+  return masks;
+}();
+}  // namespace
+
 bool Machine::quick_arith(const BuiltinDef* b, const Cell* base, const Cell* sub, Cell* env,
                           bool& result) {
+  uint8_t kind = b->arith;
+  if (kind >= kQuickVar) {
+    // A type test of a clause variable, an atom or a small integer (anything else stored,
+    // a compound or a float, is left to the builtin).
+    Cell s = sub[0];
+    Cell x;
+    if (tag_of(s) == kVar)
+      x = deref(env[payload(s)]);
+    else if (tag_of(s) == kAtm || tag_of(s) == kInt)
+      x = s;
+    else
+      return false;
+    result = (kTestMasks[kind - kQuickVar] >> tag_of(x)) & 1;
+    return true;
+  }
+  if (kind == kQuickUnify) return quick_unify(base, sub, env, result);
+  if (kind > kQuickUnify) return quick_builtin(b, base, sub, env, result);
   int64_t x, y;
-  if (b->arith == 1) {
+  if (kind == 1) {
     if (!quick_value(base, sub[1], env, y)) return false;
     Cell v = make_small(y);
     Cell lhs = tag_of(sub[0]) == kVar ? deref(env[payload(sub[0])]) : sub[0];
@@ -527,7 +561,7 @@ bool Machine::quick_arith(const BuiltinDef* b, const Cell* base, const Cell* sub
     return true;
   }
   if (!quick_value(base, sub[0], env, x) || !quick_value(base, sub[1], env, y)) return false;
-  switch (b->arith) {
+  switch (kind) {
     case 2: result = x == y; break;
     case 3: result = x != y; break;
     case 4: result = x < y; break;

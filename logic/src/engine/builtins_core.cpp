@@ -481,6 +481,108 @@ bool bi_halt1(Machine& m, Cell* a) { throw HaltRequest{static_cast<int>(need_int
 
 }  // namespace
 
+namespace {
+// A stored body argument as call_goal's argument loading makes it (Machine::load_arg: a
+// clause variable's cell, an atom or small integer itself, anything else built on the heap).
+inline Cell quick_load(Machine& m, const Cell* base, Cell s, Cell* env) {
+  if (tag_of(s) == kVar) return env[payload(s)];
+  if (tag_of(s) == kAtm || tag_of(s) == kInt) [[likely]]
+    return s;
+  return m.load(base, s, env);
+}
+// A stored argument that needs no building (a clause variable, an atom, a small integer),
+// dereferenced; 0 (no valid cell) for anything else.
+inline Cell quick_plain(Cell s, Cell* env) {
+  if (tag_of(s) == kVar) return deref(env[payload(s)]);
+  if (tag_of(s) == kAtm || tag_of(s) == kInt) return s;
+  return 0;
+}
+// Machine::unify with its variable cases inline: the same binding (a variable with a
+// non-variable, or the younger of two variables with the older) and the same trailing.
+inline bool quick_unify_cells(Machine& m, Cell a, Cell b) {
+  a = deref(a);
+  b = deref(b);
+  if (a == b) return true;
+  if (tag_of(a) == kRef) {
+    if (tag_of(b) == kRef && ptr_of(b) > ptr_of(a))
+      m.bind(ptr_of(b), a);
+    else
+      m.bind(ptr_of(a), b);
+    return true;
+  }
+  if (tag_of(b) == kRef) {
+    m.bind(ptr_of(b), a);
+    return true;
+  }
+  return m.unify(a, b);
+}
+}  // namespace
+
+bool Machine::quick_unify(const Cell* base, const Cell* sub, Cell* env, bool& result) {
+  if (occurs_checking()) return false;
+  Cell x = quick_load(*this, base, sub[0], env);
+  Cell y = quick_load(*this, base, sub[1], env);
+  result = quick_unify_cells(*this, x, y);
+  return true;
+}
+
+// What the general path would do for these goals (load the arguments, call the builtin),
+// done from the stored arguments: the same loads in the same order, the same unify/compare
+// calls, so answers, bindings and heap layout are the same. Modes that can raise an error
+// (arg/3 with a negative or unbound N, functor/3's checks) and the occurs_check flag go to
+// the general path, which raises with the builtin's context.
+bool Machine::quick_builtin(const BuiltinDef* b, const Cell* base, const Cell* sub, Cell* env,
+                            bool& result) {
+  switch (b->arith) {
+    case kQuickIdentical:
+    case kQuickNotIdentical: {
+      Cell x = quick_load(*this, base, sub[0], env);
+      Cell y = quick_load(*this, base, sub[1], env);
+      result = (compare(x, y) == 0) == (b->arith == kQuickIdentical);
+      return true;
+    }
+    case kQuickArg: {
+      Cell n = quick_plain(sub[0], env), t = quick_plain(sub[1], env);
+      if (tag_of(n) != kInt || tag_of(t) != kStr || n == 0 || t == 0 || occurs_checking())
+        return false;
+      int64_t i = small_value(n);
+      if (i < 0) return false;  // domain_error: the general path raises it
+      if (i < 1 || i > compound_arity(t)) {
+        result = false;
+        return true;
+      }
+      result = quick_unify_cells(*this, quick_load(*this, base, sub[2], env),
+                                 arg_of(t, static_cast<uint32_t>(i)));
+      return true;
+    }
+    case kQuickFunctor: {
+      Cell t = quick_plain(sub[0], env);
+      if (t == 0) return false;
+      if (tag_of(t) == kStr) {
+        Cell name = quick_plain(sub[1], env), arity = quick_plain(sub[2], env);
+        if (name == 0 || arity == 0) return false;
+        result = quick_unify_cells(*this, name, make_atom(functor_name(compound_functor(t)))) &&
+                 quick_unify_cells(*this, arity, make_small(compound_arity(t)));
+        return true;
+      }
+      if (tag_of(t) != kRef) return false;
+      // Building: an atom and a small integer from 1 to the maximum arity.
+      Cell name = quick_plain(sub[1], env), n = quick_plain(sub[2], env);
+      if (tag_of(name) != kAtm || tag_of(n) != kInt || name == 0 || n == 0) return false;
+      int64_t arity = small_value(n);
+      if (arity < 1 || arity > kMaxArity) return false;
+      Cell* p = alloc(static_cast<size_t>(arity) + 1);
+      p[0] = make_fun(cached_functor(atom_of(name), static_cast<uint32_t>(arity)),
+                      static_cast<uint32_t>(arity));
+      for (int64_t i = 1; i <= arity; ++i) p[i] = make_ref(p + i);
+      result = quick_unify_cells(*this, t, make_str(p));
+      return true;
+    }
+    default:
+      return false;
+  }
+}
+
 void register_term_builtins(std::vector<BuiltinDef>& t) {
   auto det = [&](const char* name, uint32_t arity, DetFn fn, const char* mode, const char* doc) {
     t.push_back({name, arity, fn, nullptr, Control::None, mode, doc});
@@ -528,6 +630,22 @@ void register_term_builtins(std::vector<BuiltinDef>& t) {
   det("plus", 3, bi_plus, "?integer, ?integer, ?integer", "X + Y = Z with any two known.");
   det("halt", 0, bi_halt0, "", "Stops the program (exit code 0).");
   det("halt", 1, bi_halt1, "+integer", "Stops the program with an exit code.");
+  // Run from a clause body's stored arguments in their usual modes (Machine::quick_builtin).
+  struct Quick {
+    const char* name;
+    uint32_t arity;
+    uint8_t kind;
+  };
+  const Quick quick[] = {{"=", 2, kQuickUnify},           {"var", 1, kQuickVar},
+                         {"nonvar", 1, kQuickNonvar},     {"atom", 1, kQuickAtom},
+                         {"number", 1, kQuickNumber},     {"integer", 1, kQuickInteger},
+                         {"atomic", 1, kQuickAtomic},     {"compound", 1, kQuickCompound},
+                         {"callable", 1, kQuickCallable}, {"==", 2, kQuickIdentical},
+                         {"\\==", 2, kQuickNotIdentical}, {"arg", 3, kQuickArg},
+                         {"functor", 3, kQuickFunctor}};
+  for (BuiltinDef& d : t)
+    for (const Quick& q : quick)
+      if (d.det && d.arity == q.arity && std::string_view(d.name) == q.name) d.arith = q.kind;
 }
 
 }  // namespace onlooker::logic::engine

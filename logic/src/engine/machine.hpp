@@ -310,7 +310,9 @@ struct BuiltinDef {
   const char* doc;
   /// is/2 (1) or an arithmetic comparison (=:= 2, =\= 3, < 4, > 5, =< 6, >= 7): a call
   /// from a clause body whose operands are small integers is evaluated from the clause's
-  /// cells, without building the expression on the heap (Machine::quick_arith).
+  /// cells, without building the expression on the heap (Machine::quick_arith). From
+  /// kQuickUnify on (builtins.hpp): a type test, =/2, ==/2, \==/2, arg/3 or functor/3 run
+  /// from the clause's cells in their usual modes (Machine::quick_builtin).
   uint8_t arith = 0;
 };
 
@@ -1094,6 +1096,16 @@ class Machine {
   /// builtin then runs); otherwise `result` is whether the goal succeeded.
   bool quick_arith(const BuiltinDef* b, const Cell* base, const Cell* sub, Cell* env,
                    bool& result);
+  // --- quick builtins (builtins_core.cpp)
+  /// A body goal of a builtin with a quick kind (BuiltinDef::arith >= kQuickUnify) run from
+  /// its stored arguments, without loading the argument registers or the builtin call: false
+  /// when its arguments are not in the mode handled (the general builtin then runs, and
+  /// raises what it raises); otherwise `result` is whether the goal succeeded.
+  bool quick_builtin(const BuiltinDef* b, const Cell* base, const Cell* sub, Cell* env,
+                     bool& result);
+  /// =/2 as quick_builtin runs it (its own function: the most frequent of them).
+  bool quick_unify(const Cell* base, const Cell* sub, Cell* env, bool& result);
+  // --- end quick builtins
   Cell build_stored(const Cell* base, const Cell* fun, Cell* env);
   Cell load_arg(const Cell* base, Cell tmpl, Cell* env);
   void check_callable_body(Cell goal);
