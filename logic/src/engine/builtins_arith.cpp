@@ -529,22 +529,6 @@ const std::array<uint8_t, kQuickEnd - kQuickVar> kTestMasks = [] {
 bool Machine::quick_arith(const BuiltinDef* b, const Cell* base, const Cell* sub, Cell* env,
                           bool& result) {
   uint8_t kind = b->arith;
-  if (kind >= kQuickVar) {
-    // A type test of a clause variable, an atom or a small integer (anything else stored,
-    // a compound or a float, is left to the builtin).
-    Cell s = sub[0];
-    Cell x;
-    if (tag_of(s) == kVar)
-      x = deref(env[payload(s)]);
-    else if (tag_of(s) == kAtm || tag_of(s) == kInt)
-      x = s;
-    else
-      return false;
-    result = (kTestMasks[kind - kQuickVar] >> tag_of(x)) & 1;
-    return true;
-  }
-  if (kind == kQuickUnify) return quick_unify(base, sub, env, result);
-  if (kind > kQuickUnify) return quick_builtin(b, base, sub, env, result);
   int64_t x, y;
   if (kind == 1) {
     if (!quick_value(base, sub[1], env, y)) return false;
@@ -560,6 +544,22 @@ bool Machine::quick_arith(const BuiltinDef* b, const Cell* base, const Cell* sub
     }
     return true;
   }
+  if (kind >= kQuickVar) {
+    // A type test of a clause variable, an atom or a small integer (anything else stored,
+    // a compound or a float, is left to the builtin).
+    Cell s = sub[0];
+    Cell t;
+    if (tag_of(s) == kVar)
+      t = deref(env[payload(s)]);
+    else if (tag_of(s) == kAtm || tag_of(s) == kInt)
+      t = s;
+    else
+      return false;
+    result = (kTestMasks[kind - kQuickVar] >> tag_of(t)) & 1;
+    return true;
+  }
+  if (kind == kQuickUnify) return quick_unify(base, sub, env, result);
+  if (kind > kQuickUnify) return quick_builtin(b, base, sub, env, result);
   if (!quick_value(base, sub[0], env, x) || !quick_value(base, sub[1], env, y)) return false;
   switch (kind) {
     case 2: result = x == y; break;
