@@ -526,24 +526,11 @@ const std::array<uint8_t, kQuickEnd - kQuickVar> kTestMasks = [] {
 }();
 }  // namespace
 
-bool Machine::quick_arith(const BuiltinDef* b, const Cell* base, const Cell* sub, Cell* env,
+// The kinds from kQuickUnify on: the type tests here (a leaf: no call, no saved register),
+// =/2 and the others by tail calls.
+bool Machine::quick_other(const BuiltinDef* b, const Cell* base, const Cell* sub, Cell* env,
                           bool& result) {
   uint8_t kind = b->arith;
-  int64_t x, y;
-  if (kind == 1) {
-    if (!quick_value(base, sub[1], env, y)) return false;
-    Cell v = make_small(y);
-    Cell lhs = tag_of(sub[0]) == kVar ? deref(env[payload(sub[0])]) : sub[0];
-    if (tag_of(lhs) == kRef) {
-      bind_quick(ptr_of(lhs), v);
-      result = true;
-    } else if (tag_of(lhs) == kInt || tag_of(lhs) == kAtm) {
-      result = lhs == v;
-    } else {
-      return false;  // a compound, float or big integer on the left: the general path
-    }
-    return true;
-  }
   if (kind >= kQuickVar) {
     // A type test of a clause variable, an atom or a small integer (anything else stored,
     // a compound or a float, is left to the builtin).
@@ -559,9 +546,29 @@ bool Machine::quick_arith(const BuiltinDef* b, const Cell* base, const Cell* sub
     return true;
   }
   if (kind == kQuickUnify) return quick_unify(base, sub, env, result);
-  if (kind > kQuickUnify) return quick_builtin(b, base, sub, env, result);
+  return quick_builtin(b, base, sub, env, result);
+}
+
+bool Machine::quick_arith(const BuiltinDef* b, const Cell* base, const Cell* sub, Cell* env,
+                          bool& result) {
+  if (b->arith >= kQuickUnify) return quick_other(b, base, sub, env, result);
+  int64_t x, y;
+  if (b->arith == 1) {
+    if (!quick_value(base, sub[1], env, y)) return false;
+    Cell v = make_small(y);
+    Cell lhs = tag_of(sub[0]) == kVar ? deref(env[payload(sub[0])]) : sub[0];
+    if (tag_of(lhs) == kRef) {
+      bind_quick(ptr_of(lhs), v);
+      result = true;
+    } else if (tag_of(lhs) == kInt || tag_of(lhs) == kAtm) {
+      result = lhs == v;
+    } else {
+      return false;  // a compound, float or big integer on the left: the general path
+    }
+    return true;
+  }
   if (!quick_value(base, sub[0], env, x) || !quick_value(base, sub[1], env, y)) return false;
-  switch (kind) {
+  switch (b->arith) {
     case 2: result = x == y; break;
     case 3: result = x != y; break;
     case 4: result = x < y; break;

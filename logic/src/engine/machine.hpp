@@ -1103,6 +1103,8 @@ class Machine {
   /// raises what it raises); otherwise `result` is whether the goal succeeded.
   bool quick_builtin(const BuiltinDef* b, const Cell* base, const Cell* sub, Cell* env,
                      bool& result);
+  /// quick_arith's dispatch of the kinds from kQuickUnify on (and the type tests).
+  bool quick_other(const BuiltinDef* b, const Cell* base, const Cell* sub, Cell* env, bool& result);
   /// =/2 as quick_builtin runs it (its own function: the most frequent of them).
   bool quick_unify(const Cell* base, const Cell* sub, Cell* env, bool& result);
   // --- end quick builtins
