@@ -1,5 +1,6 @@
 // Arithmetic: is/2, the comparisons, and the ISO evaluable functors (plus the common
 // extras). Integers are 64-bit: overflow raises evaluation_error(int_overflow), never wraps.
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -509,8 +510,48 @@ inline bool quick_value(const Cell* base, Cell s, Cell* env, int64_t& out) {
 }
 }  // namespace
 
+namespace {
+// For each type test (QuickKind from kQuickVar), bit t set when the test holds for a
+// dereferenced cell of tag t: the builtins' own classification, tabled.
+const std::array<uint8_t, kQuickEnd - kQuickVar> kTestMasks = [] {
+  std::array<uint8_t, kQuickEnd - kQuickVar> masks{};
+  for (Cell t = 0; t < 8; ++t) {
+    bool holds[] = {is_var(t), !is_var(t),   is_atom(t),     is_number(t),
+                    is_int(t), is_atomic(t), is_compound(t), is_callable(t)};
+    static_assert(std::size(holds) == kQuickEnd - kQuickVar);
+    for (size_t k = 0; k < std::size(holds); ++k)
+      if (holds[k]) masks[k] |= static_cast<uint8_t>(1u << t);
+  }
+  return masks;
+}();
+}  // namespace
+
+// The kinds from kQuickUnify on: the type tests here (a leaf: no call, no saved register),
+// =/2 and the others by tail calls.
+bool Machine::quick_other(const BuiltinDef* b, const Cell* base, const Cell* sub, Cell* env,
+                          bool& result) {
+  uint8_t kind = b->arith;
+  if (kind >= kQuickVar) {
+    // A type test of a clause variable, an atom or a small integer (anything else stored,
+    // a compound or a float, is left to the builtin).
+    Cell s = sub[0];
+    Cell t;
+    if (tag_of(s) == kVar)
+      t = deref(env[payload(s)]);
+    else if (tag_of(s) == kAtm || tag_of(s) == kInt)
+      t = s;
+    else
+      return false;
+    result = (kTestMasks[kind - kQuickVar] >> tag_of(t)) & 1;
+    return true;
+  }
+  if (kind == kQuickUnify) return quick_unify(base, sub, env, result);
+  return quick_builtin(b, base, sub, env, result);
+}
+
 bool Machine::quick_arith(const BuiltinDef* b, const Cell* base, const Cell* sub, Cell* env,
                           bool& result) {
+  if (b->arith >= kQuickUnify) return quick_other(b, base, sub, env, result);
   int64_t x, y;
   if (b->arith == 1) {
     if (!quick_value(base, sub[1], env, y)) return false;
