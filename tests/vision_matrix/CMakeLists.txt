@@ -21,7 +21,7 @@ set(VISION_MATRIX_BENCH_MPIXELS 200 CACHE STRING "largest recording of bench_vis
 # visible piece returns under 20 pixels); the others fail by noise 2-3, resolution, distance,
 # pitch and game size (docs/vision.md, "Vision matrix"). Raise it as they are fixed; the goal
 # is every configuration exact or rightly refused.
-set(VISION_MATRIX_MIN_EXACT 24 CACHE STRING "least number of exact configurations in the sample")
+set(VISION_MATRIX_MIN_EXACT 25 CACHE STRING "least number of exact configurations in the sample")
 add_test(NAME vision.matrix
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_matrix.sh $<TARGET_FILE:games>
                  $<TARGET_FILE:vision> $<TARGET_FILE:vision_truth_check>
