@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -49,6 +50,25 @@ inline std::string all(Engine& e, std::string_view goal, std::string_view var) {
   Query q = e.query(goal);
   std::string out;
   while (q.next()) out += (out.empty() ? "" : ",") + text_of(q.value(var), e);
+  if (q.outcome() == Outcome::Error) out += "<error: " + q.error_text() + ">";
+  return out;
+}
+
+/// The first `max_solutions` solutions of `goal` under a limit of `inferences`, each as
+/// "{T1;T2;...;}" of the writeq texts of `vars`, then "<error: TEXT>" if it raised: the
+/// answers two engines must agree on in the differential tests.
+inline std::string solutions_text(Engine& e, std::string_view goal,
+                                  std::initializer_list<std::string_view> vars,
+                                  uint64_t inferences, int max_solutions) {
+  Limits lim;
+  lim.inferences = inferences;
+  Query q = e.query(goal, lim);
+  std::string out;
+  for (int n = 0; n < max_solutions && q.next(); ++n) {
+    out += "{";
+    for (std::string_view v : vars) out += text_of(q.value(v), e) + ";";
+    out += "}";
+  }
   if (q.outcome() == Outcome::Error) out += "<error: " + q.error_text() + ">";
   return out;
 }

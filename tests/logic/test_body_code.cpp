@@ -160,19 +160,9 @@ std::string goal(Gen& g) {
   }
 }
 
+// Every solution's bindings of Q0..Q2, then the error if it raised.
 std::string solutions(Engine& e, const std::string& goal) {
-  Limits lim;
-  lim.inferences = 100000;
-  Query q = e.query(goal, lim);
-  std::string out;
-  int n = 0;
-  while (q.next() && n++ < 30) {
-    out += "{";
-    for (const char* v : {"Q0", "Q1", "Q2"}) out += text_of(q.value(v), e) + ";";
-    out += "}";
-  }
-  if (q.outcome() == Outcome::Error) out += "<error: " + q.error_text() + ">";
-  return out;
+  return solutions_text(e, goal, {"Q0", "Q1", "Q2"}, 100000, 30);
 }
 
 }  // namespace
